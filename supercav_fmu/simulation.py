@@ -42,7 +42,7 @@ from .checks import ParameterError
 from .dynamics import FIN_MODELS, PLANING_MODELS, Controls, VehicleDynamics, lift_input_kernel
 from .fast_paths import jit, jitable
 from .frames import angle_of_attack, euler_from_quaternion, path_angles, rotation_matrix
-from .rigid_body import rk4_step
+from .rigid_body import ANGULAR_VELOCITY_B, rk4_step
 from .vehicle import DEFAULT_FIN_SETBACK, Vehicle, fin_set_geometry, volume_ahead_kernel
 from .ventilation import VentilatedCavityGas, _gas_step_kernel
 from .water import Water, cavitation_number_kernel
@@ -267,6 +267,31 @@ class Simulation:
         self._rows = []
         if self.record:
             self._record()
+
+    def seed_pitch_rate(self, pitch_rate: float) -> None:
+        """Raise the initialised start's body pitch rate omega_z by ``pitch_rate`` [rad/s].
+
+        A balance is an equilibrium of the model to round-off; a run that is to show whether it is
+        stable needs a disturbance, and this is the one used by the validation (Fig. 9 seed,
+        linear-against-nonlinear runs). At zero yaw and roll omega_z (body) is dpsi/dt. On the rig the
+        state is laid again on the pivot constraint (``balancing.pivot_state``: the mass centre's
+        velocity v_pivot + omega x d), so the pivot stays at rest relative to the carriage.
+
+        Raises
+        ------
+        RuntimeError
+            Before :meth:`initialize` or after the first step (the seed belongs to the start).
+        """
+        if not self.initialized or self.step_index != 0:
+            raise RuntimeError("Simulation.seed_pitch_rate: only right after initialize() (the seed is part "
+                               f"of the start; step_index = {getattr(self, 'step_index', None)})")
+        if self.settings.rig_mode:
+            self.state = pivot_state(self.initial_depth, self.initial_speed, self.pitch_balanced, self.pivot_body,
+                                     float(self.state[ANGULAR_VELOCITY_B][2]) + pitch_rate)
+        else:
+            state = self.state.copy()
+            state[ANGULAR_VELOCITY_B.start + 2] += pitch_rate
+            self.state = state
 
     # ------------------------------------------------------------------------------------------
     # time stepping

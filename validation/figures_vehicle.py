@@ -60,6 +60,24 @@ def fig9_figure(open_loop, closed_loop, path):
     return _save(figure, path)
 
 
+def departure_figure(runs, limit, figure_distance, path):
+    """|H - H0| of long open-loop runs on a log scale, with the departure threshold and Fig. 9 a's extent."""
+    figure, axis = plt.subplots(figsize=(8, 4.5))
+    for beta, run in runs.items():
+        frame = run.frame
+        error = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).abs()
+        axis.semilogy(frame["distance [m]"], error.clip(lower=1e-6), label=f"beta_n = {beta:g} deg")
+    axis.axhline(limit, color="k", ls="--", lw=1, label=f"departure threshold {limit:g} m")
+    axis.axvline(figure_distance, color="0.4", ls=":", lw=1, label=f"end of Fig. 9 a ({figure_distance:g} m)")
+    axis.set_ylim(1e-5, None)
+    axis.set_xlabel("distance s [m]")
+    axis.set_ylabel("|H - H0| [m]")
+    axis.set_title("Section 7: open loop from the seeded balance (0.01 rad/s pitch rate)")
+    axis.legend(fontsize=8, ncol=2)
+    axis.grid(alpha=0.3, which="both")
+    return _save(figure, path)
+
+
 def fig10_figure(runs, cases, path):
     """Paths of the mass centre at delta-control, with the paper's surface distances marked."""
     figure, axis = plt.subplots(figsize=(8, 4))

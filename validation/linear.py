@@ -72,7 +72,7 @@ from supercav_fmu.cavity_unsteady import UnsteadyCavity
 from supercav_fmu.checks import ParameterError, check_range
 from supercav_fmu.dynamics import Controls, VehicleDynamics
 from supercav_fmu.frames import quaternion_from_euler, rotation_matrix
-from supercav_fmu.rigid_body import make_state
+from supercav_fmu.rigid_body import ANGULAR_VELOCITY_B, ATTITUDE, make_state
 
 #: Cone angles of Table 3 [deg] (paper section 6); 80 and 90 deg are used when a balance exists.
 TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
@@ -929,19 +929,14 @@ def _frozen_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_
     sim.initialize()
     if not sim.settings.autopilot and sim.balance is not None:
         sim.set_inputs({"delta_z": math.degrees(sim.balance.delta_z)})
-    if sim.settings.rig_mode:  # the mass centre's velocity on the pivot constraint
-        state = pivot_state(sim.initial_depth, sim.initial_speed, sim.pitch_balanced, sim.pivot_body,
-                            pitch_rate_perturbation)
-    else:
-        state = sim.state.copy()
-        state[12] += pitch_rate_perturbation  # omega_z (body) = dpsi/dt at zero yaw and roll
-    sim.state = state
+    sim.seed_pitch_rate(pitch_rate_perturbation)  # on the rig: on the pivot constraint
     rows = []
     for _ in range(int(round(duration / sim.settings.internal_step))):
         sim.step()
         state = sim.state
-        pitch = euler_from_quaternion(state[6:10])[1]
-        rows.append((sim.time, float(state[1]) + sim.initial_depth, pitch - trim.pitch, float(state[12]),
+        pitch = euler_from_quaternion(state[ATTITUDE])[1]
+        rows.append((sim.time, float(state[1]) + sim.initial_depth, pitch - trim.pitch,
+                     float(state[ANGULAR_VELOCITY_B][2]),
                      float(sim.current_loads().planing_force)))
     return np.array(rows)
 

@@ -152,6 +152,27 @@ class Run:
         return float(self.frame["distance [m]"].iloc[-1])
 
 
+def started_case(cone_angle_deg: float, autopilot: bool, delta_z_deg: float | None = None,
+                 delta_y_deg: float = 0.0, internal_step: float = INTERNAL_STEP, parameters=None,
+                 pitch_rate_seed: float = 0.0) -> Simulation:
+    """The section 5 vehicle initialised at its balance, ready to run (arguments: :func:`run_case`)."""
+    params = {"internal_step": internal_step, "autopilot": autopilot}
+    params.update(parameters or {})
+    sim = Simulation.from_parameters(params, record=True)
+    sim.set_inputs({"cone_angle": cone_angle_deg, "delta_y": delta_y_deg})
+    sim.initialize()
+    if delta_z_deg is None:
+        delta_z_deg = 0.0 if autopilot else math.degrees(sim.delta_z_balanced)
+    sim.set_inputs({"delta_z": delta_z_deg})
+    if pitch_rate_seed:
+        sim.seed_pitch_rate(pitch_rate_seed)
+    return sim
+
+
+def _finished(cone_angle_deg: float, sim: Simulation, event, wall: float, reason: str = "ran to the end") -> Run:
+    return Run(cone_angle_deg, sim.results(), event, sim.stop_event.reason if event else reason, sim, wall)
+
+
 def run_case(cone_angle_deg: float, autopilot: bool, delta_z_deg: float | None = None, delta_y_deg: float = 0.0,
              stop_distance: float = RUN_DISTANCE, internal_step: float = INTERNAL_STEP, parameters=None,
              pitch_rate_seed: float = 0.0) -> Run:
@@ -167,26 +188,17 @@ def run_case(cone_angle_deg: float, autopilot: bool, delta_z_deg: float | None =
         With it on: an offset added to the law.
     delta_y_deg : float
         Rotary angle in the horizontal plane (course manoeuvre).
+    stop_distance : float
+        Horizontal distance [m] at which the run ends (unless an event ends it first).
     pitch_rate_seed : float
-        Added to the balanced start's pitch rate omega_z [rad/s] (0: the balance itself).
+        Added to the balanced start's pitch rate omega_z [rad/s] (0: the balance itself;
+        ``Simulation.seed_pitch_rate``).
     """
-    params = {"internal_step": internal_step, "autopilot": autopilot}
-    params.update(parameters or {})
-    sim = Simulation.from_parameters(params, record=True)
-    sim.set_inputs({"cone_angle": cone_angle_deg, "delta_y": delta_y_deg})
-    sim.initialize()
-    if delta_z_deg is None:
-        delta_z_deg = 0.0 if autopilot else math.degrees(sim.delta_z_balanced)
-    sim.set_inputs({"delta_z": delta_z_deg})
-    if pitch_rate_seed:
-        state = sim.state.copy()
-        state[12] += pitch_rate_seed  # omega_z (body) = dpsi/dt at zero yaw and roll
-        sim.state = state
+    sim = started_case(cone_angle_deg, autopilot, delta_z_deg, delta_y_deg, internal_step, parameters,
+                       pitch_rate_seed)
     start = time.perf_counter()
     event = sim.run(stop_distance=stop_distance)
-    wall = time.perf_counter() - start
-    reason = sim.stop_event.reason if event else "ran to the end"
-    return Run(cone_angle_deg, sim.results(), event, reason, sim, wall)
+    return _finished(cone_angle_deg, sim, event, time.perf_counter() - start)
 
 
 def depth_change(run: Run) -> float:
@@ -263,6 +275,77 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                             f"shows 40 deg)",
                             "pass" if held < CLOSED_LOOP_LIMIT and held_run.event is None else "fail", "absolute",
                             f"value < reference means depth held; run ended: {held_run.reason}"))
+    return checks
+
+
+#: Section 7 says the balanced motion is unstable "for any beta_n"; Fig. 9 a shows the 40 deg case over
+#: 500 m. Beyond the figure, the open-loop runs of every Table 3 cone angle with a defined law (not the
+#: 80 / 90 deg balances, which need |delta| > 20 deg) are continued to this distance [m] (three times the
+#: figure's; chosen on 2026-12-12 after the 500 m runs had shown 40 deg and the disk not yet clearly
+#: divergent, see docs/vehicle.md) and asked whether they leave the balanced depth.
+DEPARTURE_DISTANCE = 1500.0
+#: Departure from the balanced depth that counts as having left the balanced motion [m]: ten per cent of
+#: the running depth H = 10 m, four times the band :data:`CLOSED_LOOP_LIMIT` the stabilised runs keep.
+DEPARTURE_LIMIT = 1.0
+#: Cone angles [deg] of the long open-loop runs.
+DEPARTURE_CONE_ANGLES = (30.0, 40.0, 60.0, 120.0, 150.0, 180.0)
+
+
+#: Length [m] of the pieces in which a departure run is advanced (it stops after the piece in which it
+#: left the band: beyond that the vehicle dives on, far outside the balance the model was set up for).
+DEPARTURE_PIECE = 25.0
+
+
+def departure_runs(cone_angles=DEPARTURE_CONE_ANGLES, stop_distance: float = DEPARTURE_DISTANCE) -> dict:
+    """Open-loop runs (no stabilisation) from the seeded balance, by cone angle [deg]: each to
+    ``stop_distance`` [m], or to the end of the :data:`DEPARTURE_PIECE` in which |H - H0| first exceeded
+    :data:`DEPARTURE_LIMIT`, or to an event."""
+    runs = {}
+    for beta in cone_angles:
+        sim = started_case(beta, autopilot=False, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
+        start, event, reached, reason = time.perf_counter(), None, 0.0, "ran to the end"
+        while event is None and reached < stop_distance:
+            reached = min(reached + DEPARTURE_PIECE, stop_distance)
+            event = sim.run(stop_distance=reached)
+            if abs(float(sim.state[1]) - sim.reference_height) > DEPARTURE_LIMIT:
+                reason = f"stopped at the end of the {DEPARTURE_PIECE:g} m piece in which it left the band"
+                break
+        runs[beta] = _finished(beta, sim, event, time.perf_counter() - start, reason)
+    return runs
+
+
+def departure_distance(run: Run, limit: float = DEPARTURE_LIMIT) -> float:
+    """Distance [m] at which |H - H0| first exceeds ``limit`` [m], or at which a divergence event ended
+    the run (NaN if neither)."""
+    frame = run.frame
+    error = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).abs().to_numpy()
+    beyond = np.flatnonzero(error > limit)
+    if beyond.size:
+        return float(frame["distance [m]"].iloc[beyond[0]])
+    if run.event in DIVERGENCE_EVENTS:
+        return float(frame["distance [m]"].iloc[-1])
+    return math.nan
+
+
+def departure_checks(runs: dict) -> list[Check]:
+    """Section 7, 'unstable for any beta_n': each long open-loop run leaves the balanced depth by more than
+    :data:`DEPARTURE_LIMIT` within :data:`DEPARTURE_DISTANCE` (value: the distance [m] at which it did)."""
+    checks = []
+    for beta, run in runs.items():
+        where = departure_distance(run)
+        left = not math.isnan(where)
+        end = float(run.frame["distance [m]"].iloc[-1])
+        checks.append(Check(f"stability/open_loop_departure/{beta:g}", where if left else end,
+                            DEPARTURE_DISTANCE, "m", 0.0,
+                            "section 7: the balanced motion without stabilisation is unstable in depth 'for any "
+                            f"beta_n' (Fig. 9 a shows 40 deg over 500 m; here up to {DEPARTURE_DISTANCE:g} m)",
+                            "pass" if left else "fail", "absolute",
+                            f"value: the distance at which |H - H0| first exceeded {DEPARTURE_LIMIT:g} m (10 % of "
+                            f"H) or a divergence event ended the run, from the pitch-rate seed of "
+                            f"{FIG9_PITCH_RATE_SEED:g} rad/s; passes when that happens within the reference; "
+                            + ("" if left else f"|H - H0| stayed below the band (largest {depth_change(run):.3f} m), "
+                               "the value is where the run ended; ")
+                            + f"run ended: {run.reason}"))
     return checks
 
 
@@ -379,6 +462,10 @@ def run(out_dir=None, progress=print) -> list[Check]:
     progress("vehicle: Fig. 9 (stability, 4 runs of 500 m)")
     open_loop, closed_loop = fig9_runs()
     checks += fig9_checks(open_loop, closed_loop)
+    progress(f"vehicle: section 7 beyond Fig. 9 ({len(DEPARTURE_CONE_ANGLES)} open-loop runs of "
+             f"{DEPARTURE_DISTANCE:g} m)")
+    long_runs = departure_runs()
+    checks += departure_checks(long_runs)
     progress("vehicle: Fig. 10 (delta-control in depth, 2 runs)")
     depth_runs = fig10_runs()
     checks += fig10_checks(depth_runs)
@@ -392,7 +479,8 @@ def run(out_dir=None, progress=print) -> list[Check]:
     checks += fig13_checks(depth_step)
     checks = [_tagged(check) for check in checks]
     if out is not None:
-        _write_figures(out, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame, depth_step)
+        _write_figures(out, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame, depth_step,
+                       long_runs)
     return checks
 
 
@@ -414,7 +502,7 @@ def _tagged(check: Check) -> Check:
 
 
 def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame=None,
-                   depth_step=None) -> None:
+                   depth_step=None, long_runs=None) -> None:
     """Draw the vehicle figures into the report's figure folder and register their captions."""
     from . import figures_vehicle
     from .report import figure_path, register_figure
@@ -439,6 +527,15 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          "Horizontal paths at delta_y-control with depth stabilisation on",
          "order of turning 40 deg > 60 deg > disk", "ordering", "section 8, Figs. 10-11"),
     )
+    if long_runs is not None:
+        figures += (
+            ("departure", lambda path: figures_vehicle.departure_figure(long_runs, DEPARTURE_LIMIT, RUN_DISTANCE,
+                                                                         path),
+             f"Depth error |H - H0| without stabilisation over {DEPARTURE_DISTANCE:g} m from the seeded balance, "
+             "every cone angle with a defined law (log scale)",
+             f"section 7 'unstable for any beta_n': |H - H0| > {DEPARTURE_LIMIT:g} m", "threshold",
+             "section 7 (beyond Fig. 9 a's 500 m)"),
+        )
     if cone_frame is not None:
         figures += (
             ("fig12", lambda path: figures_vehicle.fig12_figure(cone_frame, FIG12_STEP_TIME, path),

@@ -103,6 +103,22 @@ def test_without_stabilisation_the_balanced_motion_diverges():
     assert checks["fig9/closed_loop_depth_error/40"].status == "pass"
 
 
+@pytest.mark.parametrize("beta", vehicle.DEPARTURE_CONE_ANGLES)
+def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
+    """Section 7: "the motion of the balanced SC-vehicle with the cone cavitators ... is also unstable for
+    any beta_n". Reference: |H - H0| > 1.0 m (10 % of H = 10 m, four times the 0.25 m band the stabilised
+    runs keep) within 1500 m of open-loop flight from the balance with the 0.01 rad/s pitch-rate seed, for
+    every Table 3 cone angle with a defined law (30, 40, 60, 120, 150, 180 deg). The horizon is beyond
+    Fig. 9 a's 500 m (that figure's check is the strict xfail above) and was set after the 500 m runs were
+    seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg), 962 m (40),
+    986 m (60), 630 m (120), 771 m (150), 1008 m (disk)."""
+    run = vehicle.departure_runs(cone_angles=(beta,))[beta]
+    assert run.event in (None, *vehicle.DIVERGENCE_EVENTS), run.reason
+    where = vehicle.departure_distance(run)
+    assert not math.isnan(where), f"|H - H0| stayed below 1 m: {vehicle.depth_change(run):.3f} m over 1500 m"
+    assert where <= vehicle.DEPARTURE_DISTANCE
+
+
 def test_law_17_holds_depth_over_500_m(stabilised_run):
     """Section 7 / Fig. 9 b: law (17), k = (2, 5, 10), beta_n = 40 deg holds depth over s = 500 m:
     the run reaches 500 m without an event and |H - H0| < 0.25 m (0.05 L) throughout."""

@@ -216,3 +216,42 @@ def test_program_path_controller_turns_towards_the_commanded_course():
     assert chi > math.radians(0.2)
     frame = sim.results()
     assert float(np.max(np.abs(frame["depth [m]"] - 10.0))) < 0.05
+
+
+def test_pitch_rate_seed_raises_omega_z_only_and_only_at_the_start():
+    """Simulation.seed_pitch_rate (the Fig. 9 seed): the balanced start with omega_z raised by exactly the
+    seed and nothing else changed; refused before initialize() and after the first step."""
+    sim = Simulation.from_parameters({"internal_step": 1e-3})
+    sim.set_inputs({"cone_angle": 40.0})
+    with pytest.raises(RuntimeError, match="only right after initialize"):
+        sim.seed_pitch_rate(0.01)
+    sim.initialize()
+    before = sim.state.copy()
+    sim.seed_pitch_rate(0.01)
+    change = sim.state - before
+    assert change[12] == pytest.approx(0.01, abs=1e-15)  # omega_z (body) [rad/s]
+    assert np.count_nonzero(change) == 1
+    sim.step()
+    with pytest.raises(RuntimeError, match="step_index = 1"):
+        sim.seed_pitch_rate(0.01)
+
+
+def test_pitch_rate_seed_on_the_rig_keeps_the_pivot_on_the_carriage():
+    """Rig mode: the seeded start is laid on the pivot constraint: the pivot point moves at the towing
+    speed along x_E (v_cg + omega x (p - cg) = (V, 0, 0)) while the body turns at the seed."""
+    from supercav_fmu.frames import rotation_matrix
+
+    sim = Simulation.from_parameters({"rig_mode": True, "start_balanced": False, "autopilot": False,
+                                      "body_length": 1.2, "body_diameter": 0.12, "mass": 15.4, "x_cg": 0.6,
+                                      "inertia_y": 0.5, "pivot_station": 0.5, "initial_depth": 0.15,
+                                      "initial_speed": 8.5, "fin_layout": 2, "leakage_law": 2,
+                                      "gas_supply_rate_initial": 0.0068, "equivalent_disk_diameter": 0.05})
+    sim.set_inputs({"cone_angle": 40.0})
+    sim.initialize()
+    sim.seed_pitch_rate(0.2)
+    state = sim.state
+    assert state[12] == pytest.approx(0.2, abs=1e-15)
+    omega_e = rotation_matrix(state[6:10]) @ state[10:13]
+    pivot_from_cg_e = rotation_matrix(state[6:10]) @ sim.pivot_body
+    pivot_velocity = state[3:6] + np.cross(omega_e, pivot_from_cg_e)
+    assert np.allclose(pivot_velocity, [8.5, 0.0, 0.0], rtol=0.0, atol=1e-12)
