@@ -152,7 +152,9 @@ def depth_runs():
 @pytest.mark.parametrize("beta", [pytest.param(40.0, marks=pytest.mark.xfail(strict=True, reason=(
     "not reproduced: measured 290.4 m against 416 m (-30 %); the model's 40 deg cone climbs faster than the "
     "paper's, whatever the fin span from 0.24 to 0.30 m (289-292 m) and with either eq. (9) axis memory "
-    "(290.9 m per section); docs/vehicle.md 'The fins'"))), 60.0])
+    "(290.9 m per section); Table 3's own lift slopes with the section 8 rotary angles imply s40 / s60 = 0.65 "
+    "against the printed 416 / 474 = 0.88 (model 0.63); docs/vehicle.md 'The fins' and 'What the simulation "
+    "shows'"))), 60.0])
 def test_surface_distance_of_delta_control(depth_runs, beta):
     """Section 8: beta_n = 40 deg, delta_z = 1.2 deg reaches the surface after 416 m; 60 deg, 4.3 deg after
     474 m; within 10 %."""
