@@ -154,7 +154,7 @@ def test_linear_response_matches_the_nonlinear_simulation():
     # reference: the nonlinear model itself - the difference of two Simulation runs from the 40 deg
     # balance (true unsteady Logvinovich cavity, RK4 with h = 0.25 ms, p_c frozen at the trim), one with
     # dpsi/dt raised by 0.01 rad/s, over 0.06 s, delta_z held at delta_z*. Tolerance: max deviation
-    # 2 % of the peak height response and 10 % of the peak pitch response (measured 0.8 % and 3.7 %;
+    # 2 % of the peak height response and 10 % of the peak pitch response (measured 0.53 % and 2.2 %;
     # the remainder shrinks with the step: it is the simulation's O(h) drift from the trim,
     # docs/linearisation.md).
     frame = lin.perturbation_response(40.0, pitch_rate_perturbation=0.01, duration=0.06,
