@@ -1254,7 +1254,7 @@ def rig_trim_point(speed: float = 8.5, cone_angle_deg: float = 40.0, contact: st
     _check_rig_arguments(speed, cone_angle_deg, delta_z_deg, where)
     if contact not in RIG_CONTACTS:
         raise ParameterError(f"{where}: contact = {contact!r} is not one of {list(RIG_CONTACTS)}")
-    sim, _, _ = _rig_simulation(speed, cone_angle_deg, delta_z_deg)
+    sim, _, _ = _rig_simulation(speed, cone_angle_deg, delta_z_deg, overrides=overrides)
     curve = RigMomentCurve(sim, math.radians(delta_z_deg))
     equilibria = curve.equilibria()
     matching = [e for e in equilibria if e.contact == contact]

@@ -137,3 +137,12 @@ def test_margins_rig_cli_prints_trim_and_poles(capsys):
         assert text in out, text
     assert main(["margins", "--rig", "--speed", "12"]) == 2
     assert "outside the valid range [7, 10] m/s" in capsys.readouterr().out
+
+
+def test_rig_trim_point_passes_its_overrides_to_the_rig():
+    """``overrides`` reach the rig's interface parameters (they were silently dropped before
+    2026-12-12: a study with cavity_axis_lift = 0 got the default's trim and poles)."""
+    default = lin.rig_trim_point(8.5, 40.0, "upper")
+    memory = lin.rig_trim_point(8.5, 40.0, "upper", overrides={"cavity_axis_lift": 0})
+    assert default.dynamics.cavity_axis_lift == "current"
+    assert memory.dynamics.cavity_axis_lift == "section"
