@@ -1,9 +1,12 @@
 """The ``supercav`` console script.
 
 Subcommands are listed in :data:`COMMANDS`; each names the functions that add its arguments and
-run it, imported only when needed. To add a subcommand (e.g. ``margins``), write
-``add_cli_arguments(parser)`` and ``run_cli(args) -> int`` in its module and add one
-:class:`Command` line to :data:`COMMANDS`.
+run it, imported only when needed. To add a subcommand, write ``add_cli_arguments(parser)`` and
+``run_cli(args) -> int`` in its module and add one :class:`Command` line to :data:`COMMANDS`. A
+subcommand whose module parses its own command line (``margins``: ``validation.linear.margins_main``)
+has no ``add_arguments``: it is handed the rest of the command line, so that building the parser
+(``supercav --help``, the other subcommands) imports nothing of its module. ``supercav_fmu`` does
+not import ``validation`` (control, matplotlib) unless ``supercav margins`` is run.
 
 Exit: pythonfmu 0.7.0's binary can abort at interpreter exit (exit status 134, after the output
 was printed) in any process that instantiated one of its FMUs (docs/fmi.md). When the console
@@ -21,11 +24,15 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Command:
-    """One subcommand: its name, help line and ``module:function`` of its two entry points."""
+    """One subcommand: its name, help line and ``module:function`` of its two entry points.
+
+    ``add_arguments`` None: ``run`` parses its own arguments; it is called with the list of the
+    command line's words after the subcommand's name (``--help`` included) and imported only then.
+    """
 
     name: str
     help: str
-    add_arguments: str
+    add_arguments: str | None
     run: str
 
 
@@ -35,29 +42,8 @@ COMMANDS: tuple[Command, ...] = (
     Command("simulate", "run the FMU through fmpy; write a CSV and a plot",
             "supercav_fmu.fmu_driver:add_cli_arguments", "supercav_fmu.fmu_driver:run_cli"),
     Command("margins", "linearised stability of a trim point: poles, gain and phase margins (validation.linear)",
-            "supercav_fmu.cli:_margins_arguments", "supercav_fmu.cli:_margins_run"),
+            None, "validation.linear:margins_main"),
 )
-
-
-def _margins_arguments(parser: argparse.ArgumentParser) -> None:
-    """Arguments of ``supercav margins`` (those of :func:`validation.linear.margins_main`)."""
-    parser.add_argument("--cone-angle", type=float, default=40.0, help="cone angle beta_n [deg], 30-180 (default 40)")
-    parser.add_argument("--pade-order", type=int, default=None,
-                        help="order of the Pade approximation of the cavity transit delay (default: validation.linear's)")
-    from validation.linear import add_rig_arguments
-
-    add_rig_arguments(parser)
-
-
-def _margins_run(args) -> int:
-    from validation.linear import margins_main
-
-    argv = ["--cone-angle", str(args.cone_angle)]
-    if args.pade_order is not None:
-        argv += ["--pade-order", str(args.pade_order)]
-    if args.rig:
-        argv += ["--rig", "--speed", str(args.speed), "--contact", args.contact]
-    return int(margins_main(argv))
 
 
 def _resolve(reference: str):
@@ -71,15 +57,24 @@ def build_parser() -> argparse.ArgumentParser:
         prog="supercav", description="Supercavitating vehicles with cone cavitators (FMI 2.0 FMU, model, validation)")
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for command in COMMANDS:
+        if command.add_arguments is None:  # run parses the rest itself (its --help too)
+            subparser = subparsers.add_parser(command.name, help=command.help, add_help=False)
+            subparser.set_defaults(_run=command.run, _forward=True)
+            continue
         subparser = subparsers.add_parser(command.name, help=command.help, description=command.help)
         _resolve(command.add_arguments)(subparser)
-        subparser.set_defaults(_run=command.run)
+        subparser.set_defaults(_run=command.run, _forward=False)
     return parser
 
 
 def run(argv: list[str]) -> int:
     """Parse ``argv`` and run the subcommand; returns the exit status (never exits)."""
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, rest = parser.parse_known_args(argv)
+    if args._forward:
+        return int(_resolve(args._run)(rest))
+    if rest:
+        parser.error(f"unrecognized arguments: {' '.join(rest)}")
     return int(_resolve(args._run)(args))
 
 

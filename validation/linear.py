@@ -1493,7 +1493,7 @@ def _format_poles(poles) -> str:
 
 
 def add_rig_arguments(parser) -> None:
-    """The rig options of ``supercav margins`` (shared by :func:`margins_main` and ``supercav_fmu.cli``)."""
+    """The rig options of ``supercav margins`` (:func:`margins_main`; ``supercav_fmu.cli`` hands it its arguments)."""
     parser.add_argument("--rig", action="store_true",
                         help="the pitch-free towing-tank rig (paper section 10) instead of a vehicle balance")
     parser.add_argument("--speed", type=float, default=8.5, help="rig towing speed [m/s], 7-10 (default 8.5)")

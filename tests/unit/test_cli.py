@@ -1,0 +1,60 @@
+"""Unit tests of the ``supercav`` console script's parser (supercav_fmu.cli).
+
+What is verified:
+
+* building the parser, ``supercav --help`` and ``supercav simulate --help`` do not import
+  ``validation`` (validation.linear pulls in control and matplotlib; supercav_fmu must stay usable
+  without the validation package): checked in a fresh interpreter, where sys.modules is clean;
+* ``supercav margins`` hands every word after its name, unchanged and in order, to
+  ``validation.linear.margins_main`` and returns its exit status;
+* a subcommand with its own arguments still rejects unknown words (exit 2, "unrecognized arguments").
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from supercav_fmu import cli
+
+_PROBE = """
+import sys
+from supercav_fmu.cli import build_parser, main
+build_parser()
+sys.argv = {argv!r}
+status = main()
+print("STATUS", status)
+print("IMPORTED", sorted(name for name in sys.modules if name == "validation" or name.startswith("validation.")))
+"""
+
+
+@pytest.mark.parametrize("argv", [["supercav", "--help"], ["supercav", "simulate", "--help"],
+                                  ["supercav", "build-fmu", "--help"]])
+def test_parser_and_help_do_not_import_validation(argv):
+    # reference: item 1 of the review; the parser is built and --help printed without validation.linear
+    done = subprocess.run([sys.executable, "-c", _PROBE.format(argv=argv)], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "usage: supercav" in done.stdout
+    assert "STATUS 0" in done.stdout
+    assert "IMPORTED []" in done.stdout, done.stdout
+
+
+def test_margins_forwards_its_words_to_margins_main(monkeypatch):
+    # reference: the margins command is validation.linear.margins_main, given the rest of the command line
+    linear = pytest.importorskip("validation.linear")
+    seen = []
+    monkeypatch.setattr(linear, "margins_main", lambda argv: seen.append(list(argv)) or 7)
+    words = ["--rig", "--speed", "8.5", "--cone-angle", "-40", "--contact=lower", "--pade-order", "4", "--help"]
+    assert cli.run(["margins", *words]) == 7
+    assert seen == [words]
+
+
+def test_other_subcommands_still_reject_unknown_words(capsys):
+    # reference: argparse's parse_args behaviour before the margins command forwarded its words
+    with pytest.raises(SystemExit) as exit_request:
+        cli.run(["build-fmu", "--out", "somewhere", "--no-such-option"])
+    assert exit_request.value.code == 2
+    assert "unrecognized arguments: --no-such-option" in capsys.readouterr().err
