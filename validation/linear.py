@@ -1891,12 +1891,14 @@ def _rig_checks(analyses, reference) -> list:
         checks.append(compare("linear/rig/8.5/40/quasi_steady_stiffness", fast_gas.quasi_steady_stiffness,
                               trim.stiffness, "1/s^2", 0.01,
                               "central difference of the steady pivot-moment curve (RigMomentCurve) at the trim",
-                              "relative", note=tagged_note("predicted", "Jacobian A + E C (gas in equilibrium, "
-                                                                        "delays at DC) against the trim solver's curve")))
+                              "relative", note=tagged_note("verification", "Jacobian A + E C (gas in equilibrium, "
+                                                                           "delays at DC) against the trim solver's "
+                                                                           "curve")))
         pade = [rig_analyse(trim, order).frequency for order in (DEFAULT_PADE_ORDER, DEFAULT_PADE_ORDER + 2)]
         checks.append(compare("linear/rig/8.5/40/pade_convergence", pade[0], pade[1], "Hz", 0.01,
                               f"Pade order {DEFAULT_PADE_ORDER} against {DEFAULT_PADE_ORDER + 2}: pitch-mode frequency "
-                              f"(numerical convergence, no paper value)", "relative"))
+                              f"(numerical convergence, no paper value)", "relative",
+                              note=tagged_note("verification", "Pade approximation of the cavity transit delay")))
         for duration, tolerance in RIG_AGREEMENT_WINDOWS:
             frame = rig_perturbation_response(8.5, 40.0, duration=duration)
             nonlinear, linear = frame["nonlinear pitch [rad]"], frame["linear pitch [rad]"]
@@ -1904,8 +1906,9 @@ def _rig_checks(analyses, reference) -> list:
             checks.append(compare(f"linear/rig/8.5/40/nonlinear_agreement/pitch/{duration:g}s", error, 0.0, "1",
                                   tolerance, "difference of two nonlinear rig Simulation runs (pitch-rate perturbation "
                                   f"0.01 rad/s, {duration:g} s, p_c frozen) vs the linear model",
-                                  note=tagged_note("predicted", "max |nonlinear - linear| / max |nonlinear|; "
-                                                                f"transit delay tau = {1e3 * trim.transit_time:.0f} ms")))
+                                  note=tagged_note("verification", "max |nonlinear - linear| / max |nonlinear|; "
+                                                                   f"transit delay tau = {1e3 * trim.transit_time:.0f} "
+                                                                   "ms")))
     return checks
 
 
@@ -1957,7 +1960,8 @@ def run(out_dir) -> list:
     low, high = convergence["closed_loop_max_real [1/s]"]
     checks.append(compare("linear/pade_convergence/40", low, high, "1/s", 0.01,
                           f"Pade order {DEFAULT_PADE_ORDER} against {DEFAULT_PADE_ORDER + 2}: rightmost closed-loop "
-                          f"pole, beta_n = 40 deg (numerical convergence, no paper value)", tolerance_kind="relative"))
+                          f"pole, beta_n = 40 deg (numerical convergence, no paper value)", tolerance_kind="relative",
+                          note=tagged_note("verification", "Pade approximation of the cavity transit delay")))
     print(pade_convergence(cached_trim(40.0)).to_string(index=False), flush=True)
 
     study = gain_study(cached_trim(40.0), jacobians=analyses[40.0].jacobians)
@@ -1973,7 +1977,7 @@ def run(out_dir) -> list:
                               "difference of two nonlinear Simulation runs (pitch-rate perturbation 0.01 rad/s, "
                               f"{PERTURBATION_DURATION:g} s, step {PERTURBATION_STEP:g} s, p_c frozen) vs the "
                               "linear model",
-                              note=tagged_note("predicted", "max |nonlinear - linear| / max |nonlinear|")))
+                              note=tagged_note("verification", "max |nonlinear - linear| / max |nonlinear|")))
 
     reference = cached_trim(40.0)
     grid = np.radians(np.arange(30.0, 180.0 + 1e-9, 0.5))

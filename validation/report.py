@@ -10,10 +10,13 @@ What a part does to appear in the report
   manifest ``DIR/figures/manifest.json``. A PNG found under ``DIR`` without a manifest entry is
   still shown, under its part if its name starts with ``<part>_``, with a visible warning that it
   has no caption.
-* It labels a check as calibrated or predicted, or as a known non-reproduction, with a tag at the
-  start of the check's ``note`` (:func:`tagged_note`): ``[calibrated] fitted on ...``,
-  ``[predicted] ...``, ``[not reproduced] ...`` (a failing check so tagged counts as "not
-  reproduced", not as "failed"). Untagged notes are read by keywords (:func:`basis_label`).
+* It labels a check as calibrated, predicted or numerical verification, or as a known
+  non-reproduction, with a tag at the start of the check's ``note`` (:func:`tagged_note`):
+  ``[calibrated] fitted on ...``, ``[predicted] ...``, ``[verification] ...`` (the code checked
+  against itself: a linear model against finite differences or nonlinear runs, a Pade order
+  against a higher one; no paper or tank number is predicted), ``[not reproduced] ...`` (a failing
+  check so tagged counts as "not reproduced", not as "failed"). Untagged notes are read by
+  keywords (:func:`basis_label`).
 
 The page (:func:`write_report`): a summary (checks passed / failed / not reproduced, parts with
 errors, links), one section per part (its error if it raised, a table id / computed / reference /
@@ -68,7 +71,10 @@ PART_MISSING = "not implemented"
 PART_STATUSES = (PART_RAN, PART_ERROR, PART_MISSING)
 
 #: Tags a part may put at the start of a check's note (see :func:`tagged_note`).
-NOTE_TAGS = ("calibrated", "predicted", "not reproduced")
+NOTE_TAGS = ("calibrated", "predicted", "verification", "not reproduced")
+
+#: The basis column's labels a tag sets (:func:`basis_label`; "" is shown as "—").
+BASIS_TAGS = ("calibrated", "predicted", "verification")
 
 #: Packages whose versions the report lists (the model's and the validation's dependencies).
 ENVIRONMENT_PACKAGES = ("numpy", "scipy", "pandas", "matplotlib", "control", "fmpy", "pythonfmu")
@@ -362,13 +368,14 @@ def check_outcome(record: Mapping) -> str:
 
 
 def basis_label(note: str) -> str:
-    """"calibrated", "predicted" or "" (not stated) for a check, from its note.
+    """"calibrated", "predicted", "verification" or "" (not stated) for a check, from its note.
 
-    The tag wins (:func:`tagged_note`). Without a tag: "calibrated" when the note says calibrated /
-    fitted (and not "not calibrated" / "uncalibrated"), "predicted" when it says predicted.
+    The tag wins (:func:`tagged_note`; "verification" is set by its tag only). Without a tag:
+    "calibrated" when the note says calibrated / fitted (and not "not calibrated" /
+    "uncalibrated"), "predicted" when it says predicted.
     """
     tag = note_tag(note)
-    if tag in ("calibrated", "predicted"):
+    if tag in BASIS_TAGS:
         return tag
     text = (note or "").lower()
     if re.search(r"\b(calibrat\w*|fitted)\b", text) and not re.search(r"\b(not|un)[ -]?calibrat", text):
@@ -505,6 +512,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 .not-reproduced { background: #fbe9c0; } .error { background: #f9d0d0; }
 .badge { display: inline-block; padding: 0.1em 0.6em; border-radius: 0.8em; font-size: 0.9em; }
 .calibrated { color: #8a4b00; font-weight: bold; } .predicted { color: #0b5394; }
+.verification { color: #555; font-style: italic; }
 pre.traceback { background: #fff0f0; border: 1px solid #e0a0a0; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
 .figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 1em; }
 figure { margin: 0; border: 1px solid #ddd; padding: 0.5em; background: #fafafa; }
@@ -516,7 +524,9 @@ figcaption { font-size: 0.88em; } .warning { color: #a00; font-weight: bold; }
 
 _BASIS_TITLE = {"calibrated": "a model quantity was fitted on this reference (see the note)",
                 "predicted": "no model quantity was fitted on this reference",
-                "": "the part did not label this check as calibrated or predicted"}
+                "verification": "numerical verification: the code against itself (finite differences, "
+                                "nonlinear runs, a higher Pade order), not a prediction of the paper or the tank",
+                "": "the part did not label this check as calibrated, predicted or verification"}
 
 
 def _e(text) -> str:
@@ -533,7 +543,7 @@ def _anchor(prefix: str, name: str) -> str:
 
 def _check_rows(records: list[Mapping], row_anchor: dict[str, str]) -> str:
     header = ("<tr><th>id</th><th>computed</th><th>reference</th><th>deviation</th><th>unit</th>"
-              "<th>tolerance</th><th>status</th><th title='calibrated or predicted, from the note of the check'>basis</th><th>source</th><th>note</th></tr>")
+              "<th>tolerance</th><th>status</th><th title='calibrated, predicted or verification, from the note of the check'>basis</th><th>source</th><th>note</th></tr>")
     rows = []
     for record in records:
         outcome = check_outcome(record)

@@ -146,3 +146,22 @@ def test_rig_trim_point_passes_its_overrides_to_the_rig():
     memory = lin.rig_trim_point(8.5, 40.0, "upper", overrides={"cavity_axis_lift": 0})
     assert default.dynamics.cavity_axis_lift == "current"
     assert memory.dynamics.cavity_axis_lift == "section"
+
+
+def test_rig_numerical_verification_checks_are_tagged_verification(monkeypatch):
+    # reference: docs/report.md, basis `verification`: the rig linearisation checked against the trim
+    # solver's moment curve, a higher Pade order and nonlinear runs verifies the code, it predicts no
+    # paper or tank number. The two nonlinear runs are replaced by a test double (only the notes are read).
+    import pandas as pd
+
+    from validation import report
+
+    frame = pd.DataFrame({"nonlinear pitch [rad]": [1.0, 2.0], "linear pitch [rad]": [1.0, 2.0]})
+    monkeypatch.setattr(lin, "rig_perturbation_response", lambda *args, **kwargs: frame)
+    checks = {check.id: check for check in lin._rig_checks({}, lin.tank_ricochet_frequency())}
+    verification = {"linear/rig/8.5/40/quasi_steady_stiffness", "linear/rig/8.5/40/pade_convergence",
+                    "linear/rig/8.5/40/nonlinear_agreement/pitch/0.1s",
+                    "linear/rig/8.5/40/nonlinear_agreement/pitch/0.25s"}
+    assert set(checks) == verification
+    for check_id, check in checks.items():
+        assert report.basis_label(check.note) == "verification", check_id

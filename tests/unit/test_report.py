@@ -120,6 +120,8 @@ def test_check_outcome(record, expected):
 @pytest.mark.parametrize("note, expected", [
     ("[calibrated] leakage constant fitted on section 5", "calibrated"),
     ("[predicted] nothing fitted", "predicted"),
+    ("[verification] linear model against finite differences of the nonlinear one", "verification"),
+    ("[Verification] fitted? no: the tag wins", "verification"),
     ("gamma calibrated on Q_in = 72.125 l/s", "calibrated"),
     ("rig parameters fitted on the tank frequency", "calibrated"),
     ("not calibrated: pure prediction", "predicted"),
@@ -221,6 +223,18 @@ def test_part_outcome_log_replaces_by_name(tmp_path):
                                                                    ("b", "not implemented", ())]
     with pytest.raises(ParameterError, match="PartOutcome: status = 'done'"):
         report.PartOutcome("c", "done")
+
+
+def test_verification_basis_is_shown_in_the_basis_column():
+    # reference: docs/report.md, tag [verification] -> basis "verification" (class, title, text of the cell)
+    record = {"id": "fake/verified", "value": 1.0, "reference": 1.0, "unit": "1", "tolerance": 0.01,
+              "tolerance_kind": "relative", "source": "fake source", "status": "pass",
+              "note": report.tagged_note("verification", "linear against nonlinear")}
+    parser = _PageParser()
+    parser.feed(report._check_rows([record], {"fake/verified": "check-fake-verified"}))
+    assert parser.rows[-1][7] == "verification"
+    assert re.search(r'<td class="verification" title="numerical verification[^"]*">verification</td>',
+                     report._check_rows([record], {"fake/verified": "a"}))
 
 
 # ------------------------------------------------------------------------------------------------
