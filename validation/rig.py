@@ -30,6 +30,9 @@ Public API
     starts at the model's own wall trims (:func:`model_trims`) and 0.1 deg either side.
 ``regime_table(run_case, cases) -> DataFrame``
     The map (columns :data:`RIG_MAP_COLUMNS`).
+``ricochet_choices(table, assumed_rotary_angle) -> list[RicochetChoice]``
+    Which classified run each ricochet-frequency check reads (pure: from the map table alone); the
+    main check falls back to another adapter when the assumed one has no ricochet, and says so.
 ``run(out_dir) -> list[Check]``
     The part: regime map through the FMU, the three regimes, the ricochet frequencies, figures.
 
@@ -617,6 +620,8 @@ REGIME_CHECKS = {
     rg.UPPER_WALL_PLANING: "tank/regime/upper_wall_planing",
     rg.RICOCHET: "tank/regime/ricochet",
 }
+#: The ricochet-frequency check at the assumed adapter (:func:`ricochet_choices`).
+MAIN_FREQUENCY_CHECK = "tank/ricochet_frequency"
 
 
 def _case_text(row) -> str:
@@ -786,8 +791,11 @@ def steady_check(table: pd.DataFrame, frames: dict, regime: str) -> Check:
 
 
 def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: str,
-                    check_id: str = "tank/ricochet_frequency") -> Check:
-    """``check_id`` [Hz] against 4.6 Hz ([P] section 10), status predicted (nothing fitted)."""
+                    check_id: str = MAIN_FREQUENCY_CHECK) -> Check:
+    """``check_id`` [Hz] against 4.6 Hz ([P] section 10), status predicted (nothing fitted).
+
+    ``case_text`` (which run the frequency was read from, :attr:`RicochetChoice.provenance`) opens the
+    note, right after its tag."""
     reference = tank.regime(rg.RICOCHET).frequency
     tolerance_text = (f"tolerance {FREQUENCY_TOLERANCE:.0%}: one 50 frame/s video frame (0.02 s, [P] section 2) "
                       f"in one 0.217 s period")
@@ -797,8 +805,8 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
                        note=f"[not reproduced] no ricochet in the regime map, so no frequency; {tolerance_text}. "
                             f"{assumptions_note}")
     comparison = rg.compare_ricochet_frequency(estimate, status="predicted", tank_test=tank)
-    note = (f"[predicted] spectral {estimate.spectral:.3f} Hz, crossings {estimate.crossings:.3f} Hz "
-            f"({estimate.n_cycles} cycles over {estimate.duration:.2f} s) in {case_text}; no rig parameter "
+    note = (f"[predicted] {case_text}: spectral {estimate.spectral:.3f} Hz, crossings {estimate.crossings:.3f} Hz "
+            f"({estimate.n_cycles} cycles over {estimate.duration:.2f} s); no rig parameter "
             f"was fitted on the 4.6 Hz; {tolerance_text}. {assumptions_note}")
     return compare(check_id, comparison.computed, comparison.reference, "Hz",
                    FREQUENCY_TOLERANCE, reference.source, "relative", note=note)
@@ -854,21 +862,66 @@ def ricochet_cases(table: pd.DataFrame, assumed_rotary_angle: float) -> dict[flo
     return dict(sorted(first.items(), key=lambda item: (item[0] != assumed_rotary_angle, item[0])))
 
 
+@dataclass(frozen=True)
+class RicochetChoice:
+    """The run a ricochet-frequency check reads: its check id, the map row and the assumed adapter [deg]."""
+
+    check_id: str
+    row: pd.Series
+    assumed_rotary_angle_deg: float
+
+    @property
+    def rotary_angle_deg(self) -> float:
+        return float(self.row["rotary_angle_deg"])
+
+    @property
+    def fallback(self) -> bool:
+        """True for the main check when the assumed adapter had no ricochet (another adapter's run stands in)."""
+        return self.check_id == MAIN_FREQUENCY_CHECK and self.rotary_angle_deg != self.assumed_rotary_angle_deg
+
+    @property
+    def provenance(self) -> str:
+        """Which adapter, speed and start the ricochet came from; a fallback says so in its first word."""
+        row = self.row
+        start = row.get("start_data", GRID_START)
+        start_text = "the study grid" if start == GRID_START else f"the model's {start}"
+        run = (f"psi0 = {row['start_pitch_deg']:.4g} deg, V = {row['towing_speed_m_s']:g} m/s, "
+               f"beta_n = {row['cone_angle_deg']:g} deg, start: {start_text}")
+        adapter, assumed = f"{self.rotary_angle_deg:+g} deg", f"{self.assumed_rotary_angle_deg:+g} deg"
+        if self.fallback:
+            return (f"FALLBACK, no ricochet run at the assumed delta_z = {assumed} adapter: read from the "
+                    f"delta_z = {adapter} adapter's first ricochet run, {run}")
+        if self.check_id == MAIN_FREQUENCY_CHECK:
+            return f"from the assumed delta_z = {adapter} adapter's first ricochet run, {run}"
+        return f"from the delta_z = {adapter} adapter's first ricochet run (assumed adapter: {assumed}), {run}"
+
+
+def ricochet_choices(table: pd.DataFrame, assumed_rotary_angle: float) -> list[RicochetChoice]:
+    """The runs the ricochet-frequency checks read, from the classified map alone (no run is made).
+
+    :data:`MAIN_FREQUENCY_CHECK` reads the first ricochet row at the assumed adapter, or, when that
+    adapter has none, at the lowest other rotary angle with one (:attr:`RicochetChoice.fallback`);
+    ``tank/ricochet_frequency/delta_z/<deg>`` the first ricochet row at every other adapter. Empty
+    without a ricochet."""
+    return [RicochetChoice(MAIN_FREQUENCY_CHECK if n == 0 else f"{MAIN_FREQUENCY_CHECK}/delta_z/{rotary:g}", row,
+                           float(assumed_rotary_angle))
+            for n, (rotary, row) in enumerate(ricochet_cases(table, assumed_rotary_angle).items())]
+
+
 def ricochet_frequency_checks(table: pd.DataFrame, frames: dict, tank: TankTest, assumed_rotary_angle: float,
                               note: str) -> tuple[list[Check], tuple | None]:
-    """The ricochet frequency against 4.6 Hz: ``tank/ricochet_frequency`` at the assumed adapter (or the
-    first adapter with a ricochet), ``tank/ricochet_frequency/delta_z/<deg>`` at every other adapter with
-    one; each the first ricochet case there, spectral estimate over the settled window. Also returns the
-    key of the main check's run (for the spectrum figure; None without a ricochet)."""
+    """The ricochet frequency against 4.6 Hz at the runs of :func:`ricochet_choices`, spectral estimate
+    over the settled window; each note opens with the run it was read from (and FALLBACK when the main
+    check's run is not at the assumed adapter). Also returns the key of the main check's run (for the
+    spectrum figure; None without a ricochet)."""
     checks, spectrum_case = [], None
-    for n, (rotary, row) in enumerate(ricochet_cases(table, assumed_rotary_angle).items()):
-        key = row_key(row)
+    for choice in ricochet_choices(table, assumed_rotary_angle):
+        key = row_key(choice.row)
         frame = frames[key]
         estimate = rg.oscillation_frequency(frame["time_s"], np.radians(frame["pitch_deg"]),
                                             settle_time=SETTLE_TIME)
-        check_id = "tank/ricochet_frequency" if n == 0 else f"tank/ricochet_frequency/delta_z/{rotary:g}"
-        spectrum_case = key if n == 0 else spectrum_case
-        checks.append(frequency_check(estimate, tank, _case_text(row), note, check_id))
+        spectrum_case = key if choice.check_id == MAIN_FREQUENCY_CHECK else spectrum_case
+        checks.append(frequency_check(estimate, tank, choice.provenance, note, choice.check_id))
     if not checks:
         checks.append(frequency_check(None, tank, "", note))
     return checks, spectrum_case

@@ -230,6 +230,48 @@ def test_a_ricochet_frequency_check_per_adapter(rig_data):
     assert [c.id for c in none] == ["tank/ricochet_frequency"] and math.isnan(none[0].value) and case is None
 
 
+def test_ricochet_choices_name_adapter_speed_and_start_and_show_the_fallback(rig_data):
+    """ricochet_choices on a synthetic classified map (no run): the main check takes the assumed 0 deg
+    adapter's first ricochet when there is one; without it, the lowest other adapter's first ricochet,
+    and the note then opens with FALLBACK. Every note names adapter, speed and start."""
+    _, tank = rig_data
+    table = _table([rg.RICOCHET, rg.NO_CONTACT, rg.RICOCHET, rg.RICOCHET, rg.RICOCHET])
+    table["rotary_angle_deg"] = [14.0, 0.0, 7.5, 7.5, 0.0]
+    table["towing_speed_m_s"] = [7.0, 7.0, 8.5, 7.0, 10.0]
+    table["start_data"] = [rig.GRID_START, rig.GRID_START, "upper-wall trim +0.1 deg", rig.GRID_START,
+                           rig.GRID_START]
+    with_assumed = rig.ricochet_choices(table, 0.0)
+    assert [(c.check_id, c.rotary_angle_deg, c.fallback) for c in with_assumed] == [
+        ("tank/ricochet_frequency", 0.0, False), ("tank/ricochet_frequency/delta_z/7.5", 7.5, False),
+        ("tank/ricochet_frequency/delta_z/14", 14.0, False)]
+    assert with_assumed[0].row["start_pitch_deg"] == 4.0  # the ricochet at 0 deg, not the no-contact run
+    assert with_assumed[0].provenance == ("from the assumed delta_z = +0 deg adapter's first ricochet run, "
+                                          "psi0 = 4 deg, V = 10 m/s, beta_n = 40 deg, start: the study grid")
+    assert with_assumed[1].provenance.startswith("from the delta_z = +7.5 deg adapter's first ricochet run "
+                                                 "(assumed adapter: +0 deg), psi0 = 2 deg, V = 8.5 m/s")
+
+    without = table[table["rotary_angle_deg"] != 0.0].reset_index(drop=True)
+    fallback = rig.ricochet_choices(without, 0.0)
+    assert [(c.check_id, c.rotary_angle_deg, c.fallback) for c in fallback] == [
+        ("tank/ricochet_frequency", 7.5, True), ("tank/ricochet_frequency/delta_z/14", 14.0, False)]
+    assert fallback[0].provenance == (
+        "FALLBACK, no ricochet run at the assumed delta_z = +0 deg adapter: read from the delta_z = +7.5 deg "
+        "adapter's first ricochet run, psi0 = 2 deg, V = 8.5 m/s, beta_n = 40 deg, "
+        "start: the model's upper-wall trim +0.1 deg")
+    assert rig.ricochet_choices(_table([rg.NO_CONTACT]), 0.0) == []
+
+    # the checks: same run, same value as before; the note opens with the run after its tag
+    t = np.arange(0.0, 1.0 + 1e-9, 0.01)
+    frames = {rig.row_key(row): pd.DataFrame({"time_s": t, "pitch_deg": np.sin(2 * np.pi * f * t)})
+              for (_, row), f in zip(without.iterrows(), (3.0, 4.6, 8.0))}
+    checks, spectrum_case = rig.ricochet_frequency_checks(without, frames, tank, 0.0, "")
+    assert [c.id for c in checks] == ["tank/ricochet_frequency", "tank/ricochet_frequency/delta_z/14"]
+    assert checks[0].value == pytest.approx(4.6, rel=0.05) and checks[0].status == "pass"
+    assert checks[0].note.startswith("[predicted] FALLBACK, no ricochet run at the assumed delta_z = +0 deg")
+    assert checks[1].note.startswith("[predicted] from the delta_z = +14 deg adapter's first ricochet run")
+    assert spectrum_case == rig.row_key(without.iloc[1])
+
+
 def test_frequency_check_tolerance_is_one_video_frame_per_cycle(rig_data):
     _, tank = rig_data
     assert rig.FREQUENCY_TOLERANCE == pytest.approx(0.02 * RICOCHET_FREQUENCY)  # 0.02 s x 4.6 Hz = 9.2 %
