@@ -1856,6 +1856,15 @@ def _plot_rig(analyses, reference_hz):
 #: 8.5 m/s; the instantaneous loads) and through it (the delayed cavity at the transom), with their
 #: tolerances [1] on max |nonlinear - linear| / max |nonlinear| of the pitch (CHOICE: the second is
 #: loose because the tangent-line cavity of the delay representation is an approximation).
+#: Where the 25 % comes from: it was set AFTER 14 % had been measured at 8.5 m/s, 40 deg (commit
+#: 0f0db4a, per-section eq. (9) memory); it is an empirical bound at that one point, not derived.
+#: Since the quasi-steady eq. (9) axis default (90708c4) the same measure is 22.8 % (0.1 s: 1.59 %).
+#: What the parts contribute (measured, docs/linearisation.md section 6): the Pade approximation
+#: (order 6 against 8) < 0.12 % of the peak at six rig points; halving the perturbation or the
+#: internal step changes it by < 0.4 points; so the error is the delay representation's first-order
+#: structure (tangent-line cavity, folded axis lift), and it depends on the operating point:
+#: 13-34 % over 0.25 s at 7-10 m/s, 40 and 60 deg (33.7 % at 7 m/s, 40 deg, beyond this tolerance).
+#: The tolerance holds for the checked point only; it is not changed here.
 RIG_AGREEMENT_WINDOWS = ((0.1, 0.02), (0.25, 0.25))
 
 
