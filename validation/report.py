@@ -371,16 +371,19 @@ def basis_label(note: str) -> str:
     """"calibrated", "predicted", "verification" or "" (not stated) for a check, from its note.
 
     The tag wins (:func:`tagged_note`; "verification" is set by its tag only). Without a tag:
-    "calibrated" when the note says calibrated / fitted (and not "not calibrated" /
-    "uncalibrated"), "predicted" when it says predicted.
+    "predicted" when it denies a calibration ("not calibrated", "nothing calibrated on ...",
+    "uncalibrated"), "calibrated" when it says calibrated / fitted, "predicted" when it says predicted.
     """
     tag = note_tag(note)
     if tag in BASIS_TAGS:
         return tag
     text = (note or "").lower()
-    if re.search(r"\b(calibrat\w*|fitted)\b", text) and not re.search(r"\b(not|un)[ -]?calibrat", text):
+    negated = re.search(r"\b(?:not|nothing|never|no)\s+(?:\w+\s+){0,2}calibrat|\bun-?calibrat", text)
+    if negated:
+        return "predicted"
+    if re.search(r"\b(calibrat\w*|fitted)\b", text):
         return "calibrated"
-    if re.search(r"\b(predicted|prediction|not calibrated|uncalibrated)\b", text):
+    if re.search(r"\b(predicted|prediction)\b", text):
         return "predicted"
     return ""
 

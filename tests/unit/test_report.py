@@ -126,6 +126,10 @@ def test_check_outcome(record, expected):
     ("rig parameters fitted on the tank frequency", "calibrated"),
     ("not calibrated: pure prediction", "predicted"),
     ("uncalibrated", "predicted"),
+    # an untagged basis word after another tag: "nothing calibrated" denies a calibration (the Table 3
+    # not-reproduced notes were labelled "calibrated" until 2026-12-12)
+    ("[not reproduced] measured 0.364 deg (nothing calibrated on Table 3)", "predicted"),
+    ("no parameter was calibrated on it", "predicted"),
     ("frequency predicted from the rig assumptions", "predicted"),
     ("disk: eq. (13) c_x0 = 0.8275, no friction", ""),
     ("", ""),
