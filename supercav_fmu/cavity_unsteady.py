@@ -96,6 +96,7 @@ _PLANE = _F["plane"]
 # single components as integer constants (compiled code reads them as constants)
 _BX, _DX, _DY, _DZ = _F["birth_x"], _F["dir_x"], _F["dir_y"], _F["dir_z"]
 _O0X, _O1X, _O2X = _F["offset0_x"], _F["offset1_x"], _F["offset2_x"]
+_SIGMA = _F["sigma"]
 _NF = len(FIELD_NAMES)
 
 #: Names of the stored current-cavitator values (the quasi-steady frontal part).
@@ -569,7 +570,8 @@ class UnsteadyCavity:
     # set-up
     # ---------------------------------------------------------------------------------------
     def initialize_steady(self, time, cavitator_position, direction, speed, base_diameter, cone_angle,
-                          sigma, water, spacing, lift_coefficient=0.0, lift_direction=(0.0, 1.0, 0.0)):
+                          sigma, water, spacing, lift_coefficient=0.0, lift_direction=(0.0, 1.0, 0.0),
+                          lift_sigma=None, cavity_pressure=None):
         """Fill the history as if the cavitator had always moved straight at constant conditions.
 
         Sections are placed every ``spacing`` metres of path (choose ``spacing = V dt`` to match
@@ -603,6 +605,18 @@ class UnsteadyCavity:
             Cavitator c_y [1] for the axis offset of eq. (9).
         lift_direction : array_like (3,)
             Unit direction of the cavitator lift in the earth frame.
+        lift_sigma : float, optional
+            Cavitation number [1] of the eq. (9) lift offsets of every section, in (0, 0.2] (default
+            ``sigma``). With ``lift_offset="current"`` the time loop bends the whole axis by the newest
+            section's offsets, i.e. at the sigma of the current cavitator depth, while each section keeps
+            its own sigma for its expansion; a cavity laid from delayed signals (the linearisation,
+            ``validation.linear``) passes the current sigma here to represent that.
+        cavity_pressure : float, optional
+            p_c [Pa] (absolute). If given, each section expands at the sigma of its own birth depth on
+            the straight line, ``2 (p_atm + rho g depth - p_c) / (rho V^2)``, as :meth:`advance` lets it
+            (``pressure_depth="path"``): the exact cavity of straight motion inclined to the horizontal
+            at constant p_c (``sigma`` then only seeds the search for the closure). Default: every
+            section at ``sigma`` (exact for level motion).
         """
         where = "UnsteadyCavity.initialize_steady"
         time = _scalar_finite("time", time, where)
@@ -631,14 +645,40 @@ class UnsteadyCavity:
             raise ParameterError(f"{where}: spacing = {spacing!r} needs {count} sections, more than "
                                  f"max_sections = {self.max_sections}")
         xi = spacing * np.arange(count - 1, -1, -1, dtype=float)  # oldest first
-        area = steady._main_area(xi, s_1, radius, sqrt_cx0, sigma)
-        area_rate = speed * steady._main_slope(xi, radius, sqrt_cx0, sigma)
+        expansion_sigma = sigma
+        if cavity_pressure is not None:
+            xi, expansion_sigma, section_sigma = self._inclined_layout(
+                position, direction, speed, x_1, s_1, radius, sqrt_cx0, spacing, count,
+                _scalar_finite("cavity_pressure", cavity_pressure, where), water, where)
+            count = xi.size
+        area = steady._main_area(xi, s_1, radius, sqrt_cx0, expansion_sigma)
+        area_rate = speed * steady._main_slope(xi, radius, sqrt_cx0, expansion_sigma)
 
         row, factor, offsets = self._section_row(time, 0.0, position, direction, speed, base_diameter,
                                                     cone_angle, sigma, lift_coefficient, lift_dir,
                                                     water.gravity, x_1, s_1, 0.0)
+        if lift_sigma is not None:
+            lift_sigma = float(check_range("lift_sigma", lift_sigma, 0.0, steady.SIGMA_MAX, where, "",
+                                           low_inclusive=False))
+            lift_offsets = _offset_vectors(base_diameter, gamma, sqrt_cx0, lift_sigma, speed, water.gravity,
+                                           lift_coefficient, lift_dir)
+            offsets = (lift_offsets[0], lift_offsets[1], offsets[2])  # eq. (10) keeps the section's sigma
+            for k in range(3):
+                row[_O0X + k] = offsets[0][k]
+                row[_O1X + k] = offsets[1][k]
         block = self._sections[:, :count]
         block[:] = np.asarray(row)[:, None]
+        if cavity_pressure is not None:  # each section's sigma at birth: its eq. (10) offset, and eq. (9)'s
+            block[_SIGMA] = section_sigma
+            for j, sigma_j in enumerate(section_sigma):
+                own = _offset_vectors(base_diameter, gamma, sqrt_cx0, float(sigma_j), speed, water.gravity,
+                                      lift_coefficient, lift_dir)
+                block[_O2, j] = own[2]
+                if lift_sigma is None:
+                    block[_O0, j] = own[0]
+                    block[_O1, j] = own[1]
+            newest = block[:, count - 1]
+            offsets = (tuple(newest[_O0]), tuple(newest[_O1]), tuple(newest[_O2]))
         block[_T] = time - xi / speed
         block[_PATH] = -xi
         d = np.asarray(direction)
@@ -650,6 +690,36 @@ class UnsteadyCavity:
         self.time = time
         self.path = 0.0
         self._set_cavitator(position, direction, speed, base_diameter, cone_angle, factor, offsets)
+
+    def _inclined_layout(self, position, direction, speed, x_1, s_1, radius, sqrt_cx0, spacing, count,
+                         cavity_pressure, water, where):
+        """The sections of a straight cavity at constant p_c (:meth:`initialize_steady`, ``cavity_pressure``),
+        up to and including the first closed one, oldest first: distances ``xi`` behind x_1 [m], the sigma of
+        each section's expansion (at its birth point's depth, as :meth:`advance` ages it) and the sigma it
+        was born with (at the cavitator's depth then, as :meth:`advance` stores it for eqs. (9)-(10))."""
+        scale = 2.0 / (water.density * speed * speed)
+
+        def sigma_at(distance_behind):  # sigma at the depth of the point this far behind the cavitator
+            depth = -(position[1] - direction[1] * distance_behind)
+            return scale * (water.atmospheric_pressure + water.density * water.gravity * depth - cavity_pressure)
+
+        while True:
+            xi = spacing * np.arange(count, dtype=float)  # youngest first
+            expansion = sigma_at(x_1 + xi)
+            closed = np.flatnonzero(steady._main_area(xi, s_1, radius, sqrt_cx0, expansion) <= 0.0)
+            if closed.size:
+                last = int(closed[0]) + 1
+                born = sigma_at(xi[:last])
+                both = np.concatenate([expansion[:last], born])
+                if np.any(both <= 0.0) or np.any(both > steady.SIGMA_MAX):
+                    raise ParameterError(f"{where}: cavity_pressure = {cavity_pressure!r} Pa gives sigmas "
+                                         f"{float(both.min()):.4g} ... {float(both.max()):.4g} along the cavity, "
+                                         f"outside (0, {steady.SIGMA_MAX:g}]")
+                return xi[:last][::-1].copy(), expansion[:last][::-1].copy(), born[::-1].copy()
+            if count >= self.max_sections:
+                raise ParameterError(f"{where}: with cavity_pressure = {cavity_pressure!r} Pa the inclined cavity "
+                                     f"does not close within max_sections = {self.max_sections} sections")
+            count = min(2 * count, self.max_sections)
 
     # ---------------------------------------------------------------------------------------
     # time step

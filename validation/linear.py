@@ -327,15 +327,19 @@ class TrimLinearisation:
         return Controls(delta_z=self.trim.delta_z + float(u[0]), delta_y=float(u[1]),
                         fin_deflection=float(u[2]), cone_angle=self.trim.cone_angle)
 
-    def delayed_cavity(self, d, cavitator_x: float) -> UnsteadyCavity:
+    def delayed_cavity(self, d, cavitator_x: float, cavitator_height: float | None = None) -> UnsteadyCavity:
         """The steady cavity of the straight path tangent to the cavitator's path tau ago.
 
         The section at the transom's station was born at the delayed cavitator position
         ``(x_n - s, y_n* + d_0, z_n* + d_3)`` moving along the delayed direction (path angle
         ``theta* + d_1``, course ``chi* + d_4``); the cavity is laid (eqs. 6-10) from the point
-        ``s`` ahead of it along that direction, ``s`` the transit distance, at the sigma of the birth
-        depth with the frozen p_c, with the delayed lift vector ``c_y e_lift + (0, d_2, d_5)`` for
-        eq. (9).
+        ``s`` ahead of it along that direction, ``s`` the transit distance, each section at the sigma
+        of its own birth depth on that line with the frozen p_c (``initialize_steady(cavity_pressure=...)``:
+        the exact cavity of straight inclined motion, so that the wall slope at the transom carries the
+        sigma gradient of the climbing or sinking path), with the delayed lift vector
+        ``c_y e_lift + (0, d_2, d_5)`` for eq. (9). With the quasi-steady axis deflection (``cavity_axis_lift = 1``) the eq. (9) offsets
+        take the sigma of the current cavitator height ``cavitator_height`` [m] (earth y; the trim's
+        if None), as the time loop does (``UnsteadyCavity.initialize_steady(lift_sigma=...)``).
         """
         trim = self.trim
         theta = self._path_trim[0] + float(d[1])
@@ -346,9 +350,12 @@ class TrimLinearisation:
                           self._cavitator_trim[2] + float(d[3])])
         start = birth + s * direction
         water = self.dynamics.water
+        lift_sigma = None
         if self.gas == "frozen":
-            sigma = 2.0 * (float(water.pressure_at_depth(-birth[1])) - trim.cavity_pressure) / (
-                water.density * self._cavitator_speed ** 2)
+            sigma = self._frozen_sigma(-birth[1])
+            if getattr(self.dynamics, "cavity_axis_lift", "section") == "current":
+                height = self._cavitator_trim[1] if cavitator_height is None else float(cavitator_height)
+                lift_sigma = self._frozen_sigma(-height)
         else:
             sigma = trim.sigma
         lift = trim.lift_vector + np.array([0.0, float(d[2]), float(d[5])])
@@ -357,8 +364,15 @@ class TrimLinearisation:
         self._cavity.initialize_steady(0.0, start, direction, self._cavitator_speed,
                                        self.dynamics.cavitator.base_diameter, trim.cone_angle, sigma, water,
                                        trim.spacing, lift_coefficient=lift_coefficient,
-                                       lift_direction=lift_direction)
+                                       lift_direction=lift_direction, lift_sigma=lift_sigma,
+                                       cavity_pressure=trim.cavity_pressure if self.gas == "frozen" else None)
         return self._cavity
+
+    def _frozen_sigma(self, depth: float) -> float:
+        """sigma [1] at ``depth`` [m] with p_c frozen at the trim's (cavitator speed)."""
+        water = self.dynamics.water
+        return 2.0 * (float(water.pressure_at_depth(depth)) - self.trim.cavity_pressure) / (
+            water.density * self._cavitator_speed ** 2)
 
     def evaluate(self, x, u, d):
         """``(dx/dt (8,), w (6,))`` at deviations ``x``, ``u``, delayed signals ``d``.
@@ -368,7 +382,8 @@ class TrimLinearisation:
         dynamics = self.dynamics
         state = self.rigid_state(x)
         controls = self.controls(u)
-        cavity = self.delayed_cavity(d, float(dynamics.cavitator_position(state)[0]))
+        cavitator = dynamics.cavitator_position(state)
+        cavity = self.delayed_cavity(d, float(cavitator[0]), float(cavitator[1]))
         loads = dynamics.loads(state, controls, cavity, self.cavity_pressure(state))
         self.evaluations += 1
         return self.state_derivative(x, state, loads), self.signals(state, loads)
@@ -1856,16 +1871,15 @@ def _plot_rig(analyses, reference_hz):
 #: 8.5 m/s; the instantaneous loads) and through it (the delayed cavity at the transom), with their
 #: tolerances [1] on max |nonlinear - linear| / max |nonlinear| of the pitch (CHOICE: the second is
 #: loose because the tangent-line cavity of the delay representation is an approximation).
-#: Where the 25 % comes from: it was set AFTER 14 % had been measured at 8.5 m/s, 40 deg (commit
-#: 0f0db4a, per-section eq. (9) memory); it is an empirical bound at that one point, not derived.
-#: Since the quasi-steady eq. (9) axis default (90708c4) the same measure is 22.8 % (0.1 s: 1.59 %).
-#: What the parts contribute (measured, docs/linearisation.md section 6): the Pade approximation
-#: (order 6 against 8) < 0.12 % of the peak at six rig points; halving the perturbation or the
-#: internal step changes it by < 0.4 points; so the error is the delay representation's first-order
-#: structure (tangent-line cavity, folded axis lift), and it depends on the operating point:
-#: 13-34 % over 0.25 s at 7-10 m/s, 40 and 60 deg (33.7 % at 7 m/s, 40 deg, beyond this tolerance).
-#: The tolerance holds for the checked point only; it is not changed here.
-RIG_AGREEMENT_WINDOWS = ((0.1, 0.02), (0.25, 0.25))
+#: History of the second tolerance (docs/linearisation.md section 6): 25 % was set AFTER 14 % had been
+#: measured at 8.5 m/s, 40 deg (0f0db4a), and the same measure had grown to 22.8 % (33.7 % at 7 m/s)
+#: when the delayed cavity missed two things the time loop does: the quasi-steady eq. (9) offsets at
+#: the current cavitator's sigma, and each section's own birth sigma along the climbing or sinking
+#: path (the wall slope at the transom). With both (2026-12-12) the error over 0.25 s is 2.3-5.5 % at
+#: 7 / 8.5 / 10 m/s for 40 and 60 deg (0.1 s: 0.28-0.66 %); the tolerance was then set to 10 %, about
+#: twice the worst of those six points, so that a regression of that size is caught (chosen after
+#: the measurement, as the 25 % was).
+RIG_AGREEMENT_WINDOWS = ((0.1, 0.02), (0.25, 0.10))
 
 
 def _rig_checks(analyses, reference) -> list:

@@ -15,6 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from supercav_fmu import cavity_steady as cs
+from supercav_fmu.cavitator import base_diameter_for_equivalent_disk
 from supercav_fmu.cavity_unsteady import FIELD_NAMES, SECTION_EXPANSION_CONSTANT, UnsteadyCavity
 from supercav_fmu.checks import ParameterError
 from supercav_fmu.water import Water
@@ -160,6 +161,52 @@ def test_initialize_steady_offsets_match_eqs_9_10():
         expected_y = -H + cs.axis_offset_gravity(x, V, SIGMA) + cs.axis_offset_lift(x, D_N, DISK, SIGMA, c_y)
         np.testing.assert_allclose(centre[:, 1], expected_y, rtol=0, atol=tol)
         np.testing.assert_allclose(centre[:, 0], -x, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("lift_offset", ["section", "current"])
+def test_inclined_initialize_steady_is_what_advance_keeps_on_that_path(lift_offset):
+    """initialize_steady(cavity_pressure=p_c) on a straight path climbing at 3 deg (40 deg cone, c_y = 0.1)
+    is the steady state of advance() along that path at constant p_c: after 0.3 s of advance from it,
+    every living section equals a fresh layout at the new cavitator position (area, area rate, birth
+    points, sigma, axis offsets; birth path relative to the current path) to 1e-9 relative / 1e-12 m.
+    With lift_offset "current" the fresh layout gets the eq. (9) offsets at the current cavitator's sigma
+    (lift_sigma), as the time loop sets them. A single-sigma layout differs by > 1e-4 in area (the
+    sigma gradient along the climbing path: 2 g sin(3 deg) L_c / V^2 ~ 5e-4 against sigma = 0.02)."""
+    beta, c_y, theta, p_c = math.radians(40.0), 0.1, math.radians(3.0), cavity_pressure()
+    d_n = float(base_diameter_for_equivalent_disk(D_N, beta))
+    direction = (math.cos(theta), math.sin(theta), 0.0)
+
+    def position(distance):
+        return (distance * direction[0], -H + distance * direction[1], 0.0)
+
+    def sigma_at(point):
+        return 2.0 * (float(WATER.pressure_at_depth(-point[1])) - p_c) / (WATER.density * V ** 2)
+
+    def layout(distance, time, lift_sigma=None, inclined=True):
+        cav = UnsteadyCavity(4096, lift_offset=lift_offset)
+        cav.initialize_steady(time, position(distance), direction, V, d_n, beta, sigma_at(position(distance)),
+                              WATER, V * DT, lift_coefficient=c_y, lift_direction=(0.0, 1.0, 0.0),
+                              lift_sigma=lift_sigma, cavity_pressure=p_c if inclined else None)
+        return cav
+
+    current = (lambda point: sigma_at(point)) if lift_offset == "current" else (lambda point: None)
+    run = layout(0.0, 0.0, current(position(0.0)))
+    steps = 300
+    for k in range(1, steps + 1):
+        run.advance(DT, position(V * DT * k), direction, V, d_n, beta, p_c, WATER, c_y, (0.0, 1.0, 0.0))
+    end = V * DT * steps
+    fresh = layout(end, steps * DT, current(position(end)))
+    a, b = run.sections(), fresh.sections()
+    assert len(a["area"]) == len(b["area"])
+    for name in FIELD_NAMES:
+        got, want = np.asarray(a[name]), np.asarray(b[name])
+        if name == "birth_path":
+            got, want = got - run.path, want - fresh.path
+        np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12, err_msg=name)
+    single = layout(end, steps * DT, current(position(end)), inclined=False).sections()
+    n = min(len(single["area"]), len(b["area"]))
+    assert np.max(np.abs(np.asarray(single["area"])[-n:] - np.asarray(b["area"])[-n:])
+                  / np.max(b["area"])) > 1e-4
 
 
 def test_query_outside_length_is_zero():

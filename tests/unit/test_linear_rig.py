@@ -167,12 +167,14 @@ def test_rig_numerical_verification_checks_are_tagged_verification(monkeypatch):
         assert report.basis_label(check.note) == "verification", check_id
 
 
-@pytest.mark.parametrize("speed, measured", [(8.5, 0.228), (7.0, 0.337)])
+@pytest.mark.parametrize("speed, measured", [(8.5, 0.036), (7.0, 0.055)])
 def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_amplitude(speed, measured):
-    # reference: docs/linearisation.md section 6, "Where the 25 % tolerance comes from": the error over
-    # 0.25 s at 40 deg (22.8 % at 8.5 m/s, the checked point; 33.7 % at 7 m/s, beyond the 25 %), of
-    # which the Pade order (6 vs 8) makes < 0.12 % of the peak and halving the perturbation < 0.1
-    # point. Tolerances: 0.5 % of the peak / 0.5 point / 1 point on the table's values.
+    # reference: docs/linearisation.md section 6, "The agreement through the delay": the error over
+    # 0.25 s at 40 deg (3.6 % at 8.5 m/s, the checked point; 5.5 % at 7 m/s, the worst of six points),
+    # of which the Pade order (6 vs 8) makes 0.43 / 0.68 % of the peak and halving the perturbation
+    # < 0.1 point. Tolerances: 1 % of the peak / 0.5 point / 1 point on the table's values; both speeds
+    # within the 10 % tolerance (it was 22.8 % / 33.7 % before the delayed cavity took each section's
+    # birth sigma and the current sigma of the eq. (9) offsets).
     def error(frame):
         return float(np.max(np.abs(frame["nonlinear pitch [rad]"] - frame["linear pitch [rad]"]))
                      / np.max(np.abs(frame["nonlinear pitch [rad]"])))
@@ -181,8 +183,8 @@ def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_ampl
     order8 = lin.rig_perturbation_response(speed, CONE, duration=0.25, order=lin.DEFAULT_PADE_ORDER + 2)
     half = lin.rig_perturbation_response(speed, CONE, duration=0.25, pitch_rate_perturbation=0.005)
     peak = float(np.max(np.abs(order6["nonlinear pitch [rad]"])))
-    assert float(np.max(np.abs(order6["linear pitch [rad]"] - order8["linear pitch [rad]"]))) / peak < 0.005
+    assert float(np.max(np.abs(order6["linear pitch [rad]"] - order8["linear pitch [rad]"]))) / peak < 0.01
     assert abs(error(half) - error(order6)) < 0.005
     assert error(order6) == pytest.approx(measured, abs=0.01)
     tolerance = dict(lin.RIG_AGREEMENT_WINDOWS)[0.25]
-    assert (error(order6) <= tolerance) == (speed == 8.5)  # the 25 % holds at the checked point only
+    assert error(order6) <= tolerance
