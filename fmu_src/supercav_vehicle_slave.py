@@ -24,15 +24,17 @@ Rules that this file keeps (measured on pythonfmu 0.7.0, see ``docs/fmi.md``):
   bit-identically.
 * Output reads are cheap (docs/performance.md, "FMU"): the outputs are converted and checked once
   per ``do_step`` into one value list per FMI type, and ``get_real`` / ``get_integer`` /
-  ``get_boolean`` answer a request made only of outputs from those lists by value reference; any
-  other request (a parameter, an input, a reference of another type or an unknown one) takes
-  pythonfmu's general per-variable path, unchanged.
+  ``get_boolean`` answer a request made only of outputs from those lists (a request of all of a
+  type's outputs in value-reference order, as fmpy's recorder makes every step, with a copy of the
+  list; another by value reference); any other request (a parameter, an input, a reference of
+  another type or an unknown one) takes pythonfmu's general per-variable path, unchanged.
 """
 
 from __future__ import annotations
 
 import copy
 import math
+import operator
 
 from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability
 from pythonfmu import Integer, Real
@@ -46,6 +48,9 @@ _PYTHON_TYPES = {"Real": float, "Integer": int, "Boolean": bool}
 # Output names per FMI type, in interface order: the order of the slave's output value lists.
 _OUTPUT_NAMES = {kind: tuple(v.name for v in interface.OUTPUTS if v.type == kind)
                  for kind in ("Real", "Integer", "Boolean")}
+# the Real outputs of a Simulation.outputs() dict as a tuple, in that order
+_READ_REALS = (operator.itemgetter(*_OUTPUT_NAMES["Real"]) if len(_OUTPUT_NAMES["Real"]) > 1
+               else lambda outputs: tuple(outputs[name] for name in _OUTPUT_NAMES["Real"]))
 
 
 def _range_text(variable: interface.Variable) -> str:
@@ -115,6 +120,7 @@ class SupercavVehicle(Fmi2Slave):
         self._output_values = {kind: [_PYTHON_TYPES[kind](0)] * len(names)
                                for kind, names in _OUTPUT_NAMES.items()}
         self._output_slots = {kind: {} for kind in _OUTPUT_NAMES}
+        self._output_refs = {kind: [] for kind in _OUTPUT_NAMES}   # value references in list order
         self._simulation = None
         self._initial_inputs = None      # inputs at initialisation (they size the cavitator)
         self._built_parameters = None    # parameters the current Simulation was built from
@@ -160,27 +166,36 @@ class SupercavVehicle(Fmi2Slave):
             getter=lambda _kind=kind, _index=index: self._output_values[_kind][_index])
         self.register_variable(scalar)
         self._output_slots[kind][scalar.value_reference] = index
+        self._output_refs[kind].append(scalar.value_reference)
 
     # ----------------------------------------------------------------------------------------
     # reading values (fmi2GetReal / fmi2GetInteger / fmi2GetBoolean)
-    def _get_outputs(self, kind: str, vrs, general):
-        """Values of ``vrs`` if all are outputs of type ``kind``; otherwise pythonfmu's
-        per-variable ``general`` path (parameters, inputs, and its errors for a bad reference)."""
+    def _get_outputs(self, kind: str, vrs):
+        """Values of ``vrs`` if all are outputs of type ``kind``, else None. A request of all the
+        kind's outputs in value-reference order (what fmpy's recorder asks every step) is a copy of
+        the value list; another request is looked up reference by reference."""
+        values = self._output_values[kind]
+        if vrs == self._output_refs[kind]:
+            return values[:]
+        slots = self._output_slots[kind]
         try:
-            slots = self._output_slots[kind]
-            values = self._output_values[kind]
             return [values[slots[vr]] for vr in vrs]
-        except Exception:
-            return general(vrs)
+        except Exception:  # not all outputs of this kind
+            return None
 
+    # pythonfmu's per-variable path (parameters, inputs, and its errors for a bad reference) is
+    # taken only when the request is not made of outputs of the asked type.
     def get_real(self, vrs):
-        return self._get_outputs("Real", vrs, super().get_real)
+        values = self._get_outputs("Real", vrs)
+        return super().get_real(vrs) if values is None else values
 
     def get_integer(self, vrs):
-        return self._get_outputs("Integer", vrs, super().get_integer)
+        values = self._get_outputs("Integer", vrs)
+        return super().get_integer(vrs) if values is None else values
 
     def get_boolean(self, vrs):
-        return self._get_outputs("Boolean", vrs, super().get_boolean)
+        values = self._get_outputs("Boolean", vrs)
+        return super().get_boolean(vrs) if values is None else values
 
     def _set_value(self, variable: interface.Variable, store: dict, value) -> None:
         """Setter of a parameter or input: accept a valid value, log and remember a bad one."""
@@ -268,8 +283,8 @@ class SupercavVehicle(Fmi2Slave):
 
     def _accept_outputs(self, outputs: dict) -> bool:
         """Copy the model outputs if every one is finite; otherwise keep the last finite ones."""
-        reals = [float(outputs[name]) for name in _OUTPUT_NAMES["Real"]]
-        if not all(map(math.isfinite, reals)):
+        reals = [*map(float, _READ_REALS(outputs))]
+        if not math.isfinite(sum(reals)):  # a non-finite value, or (rarely) an overflowing sum
             for name, value in zip(_OUTPUT_NAMES["Real"], reals):
                 if not math.isfinite(value):
                     self._stop_reason = f"output {name} = {value!r} is not finite"
