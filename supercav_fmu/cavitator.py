@@ -46,7 +46,10 @@ from .fast_paths import finite_vector, jitable
 from .frames import cavitator_axis_components
 from .friction import FORMULAS, VALID_REYNOLDS, formula_kernel, skin_friction_coefficient
 
-#: Validity of eqs. (2) and (13): 30 deg <= beta_n <= 180 deg [P] section 3.
+#: Validity of eq. (13): 30 deg <= beta_n <= 180 deg [P] section 3; the same range is used for eqs.
+#: (1)-(2), as the paper's Tables 1-3 do, although [P] section 4 warns that below beta_n = 40 deg the
+#: measured c_ny(delta) becomes non-monotonic (detachment moving to the leeward side) and "formulae
+#: (1), (2) may not be applied": results at 30-40 deg are the formulas', not a validated range.
 CONE_ANGLE_MIN = math.radians(30.0)
 CONE_ANGLE_MAX = math.pi
 #: Validity of eq. (1): |delta| <= 20 deg [P] section 2.
@@ -223,7 +226,8 @@ def efficiency(cone_angle):
 
 def efficiency_relative_to_disk(cone_angle):
     """|mu(beta_n)| / |mu(pi)|: the control efficiency of a cone against the equivalent disk,
-    eqs. (14)-(15) ([P] section 4: 1.415 at 60 deg, "+41.5 %"; 4.4 at 40 deg) [1]."""
+    eqs. (14)-(15) [1]. [P] section 4 prints 1.415 at 60 deg ("+41.5 %") and 4.4 at 40 deg; these
+    formulas give 1.41378 and 4.39618 (tests/acceptance, docs/physics-cavitator.md section 5)."""
     return _scalar(np.abs(efficiency(cone_angle)) / abs(efficiency(math.pi)))
 
 
@@ -263,10 +267,12 @@ def lift_coefficient(cone_angle, sigma, delta, on_out_of_range="raise"):
         Cavitation number [1], 0 <= sigma <= :data:`SIGMA_MAX`.
     delta : float or array_like
         Inclination of the cavitator axis to the flow [rad], |delta| <= 20 deg ([P] eq. 1).
-    on_out_of_range : {"raise", "clip"}
+    on_out_of_range : {"raise", "clip", "extrapolate"}
         "raise" (default): :class:`ParameterError` outside the validity. "clip": delta is clipped to
         +/-20 deg and sigma to [0, SIGMA_MAX], so that c_y saturates (EXTRAPOLATION policy for
-        transients of the vehicle simulation; no physics is claimed beyond 20 deg).
+        transients of the vehicle simulation; no physics is claimed beyond 20 deg). "extrapolate":
+        eq. (1) continued linearly beyond 20 deg, sigma (and Re) still clipped silently as with "clip"
+        (the balancing near beta_cr, where Table 3 itself goes to 24.7 and -65.1 deg).
 
     Returns
     -------
@@ -300,8 +306,8 @@ def friction_drag_coefficient(cone_angle, reynolds, friction=DEFAULT_FRICTION, o
         Reynolds number on the generatrix, Re = V l / nu, l = :func:`generatrix_length` [1].
     friction : str
         Formula of :func:`supercav_fmu.friction.skin_friction_coefficient`.
-    on_out_of_range : {"raise", "clip"}
-        "clip" evaluates c_f at Re clipped into the formula's validity range.
+    on_out_of_range : {"raise", "clip", "extrapolate"}
+        "clip" and "extrapolate" evaluate c_f at Re clipped into the formula's validity range.
     """
     where = "friction_drag_coefficient"
     _check_policy(on_out_of_range, where)
@@ -339,7 +345,7 @@ def drag_coefficient(cone_angle, sigma, delta, reynolds=None, friction=DEFAULT_F
         Reynolds number on the generatrix; None: no skin friction (pure eqs. 3 and 12).
     friction : str
         Skin-friction formula (:mod:`supercav_fmu.friction`).
-    on_out_of_range : {"raise", "clip"}
+    on_out_of_range : {"raise", "clip", "extrapolate"}
         See :func:`lift_coefficient`.
 
     Returns
@@ -474,10 +480,11 @@ class Cavitator:
         beta_n [rad], 30 deg ... 180 deg; mutable (cavity control by the cone angle, [P] section 9).
     friction : str
         Skin-friction formula of eq. (11) (:mod:`supercav_fmu.friction`).
-    on_out_of_range : {"raise", "clip"}
+    on_out_of_range : {"raise", "clip", "extrapolate"}
         Policy when the inclination exceeds 20 deg, sigma leaves [0, SIGMA_MAX] or Re leaves the
-        friction formula's range. "raise" (default) or "clip" (coefficients saturate at the bound;
-        for transients of the vehicle simulation; see :func:`lift_coefficient`).
+        friction formula's range. "raise" (default), "clip" (coefficients saturate at the bound;
+        for transients of the vehicle simulation) or "extrapolate" (eqs. (1), (3) continued beyond
+        20 deg, sigma and Re clipped); see :func:`lift_coefficient`.
     """
 
     def __init__(self, base_diameter, cone_angle, friction=DEFAULT_FRICTION, on_out_of_range="raise"):

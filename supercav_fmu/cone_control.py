@@ -11,8 +11,9 @@ no eq. (9) lift offset), no planing. A depth step is a jump of the cavitator's d
 "stepwise increase of the immersion depth" read literally).
 
 Cavity: by default the team's ``cavity_unsteady.UnsteadyCavity`` on a straight level path
-(:class:`SharedCavityRun`; sections fixed in the water, each under the hydrostatic pressure of its own
-centre, so a depth step leaves the older sections at the old depth). Option
+(:class:`SharedCavityRun`; sections fixed in the water, each under the hydrostatic pressure at the
+depth of its birth point (``pressure_depth="path"``, the class default; docs/physics-cavity.md
+section 2.4), so a depth step leaves the older sections at the old depth). Option
 ``cavity_model="straight-run"``: this module's private :class:`StraightRunCavity`, written before the
 shared class landed and kept as an independent cross-check (the two agree to 0.2 % in L_c on the
 Fig. 12 step, unit-tested): sections are born at x_1 = D_n behind the cavitator base with the
@@ -285,8 +286,9 @@ class SharedCavityRun:
     with the interface of :class:`StraightRunCavity` (length, volume, max_diameter, profile, ...).
 
     The cavitator moves along +x_E at depth H(t) (position (path, -H, 0)); sections stay where they
-    were born and expand under the hydrostatic pressure of their own centre (eq. (10) floating
-    included), so a depth step leaves the older sections at the old depth (unlike
+    were born and expand under the hydrostatic pressure at the depth of their birth point
+    (``UnsteadyCavity``'s default ``pressure_depth="path"``: the eq. (10) floating of the centre does
+    not enter), so a depth step leaves the older sections at the old depth (unlike
     :class:`StraightRunCavity`, where p_inf(H(t)) acts on all sections). No cavitator lift
     (delta = 0): eq. (9) offsets vanish.
     """

@@ -607,7 +607,9 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
     v_cavitator_b = (vb[0] + wr[0], vb[1] + wr[1], vb[2] + wr[2])
     speed_n = math.sqrt(v_cavitator_b[0] ** 2 + v_cavitator_b[1] ** 2 + v_cavitator_b[2] ** 2)
     p_inf = model.atmospheric_pressure + density * model.gravity * depth_n
-    sigma = 2.0 * (p_inf - cavity_pressure) / (density * speed_n ** 2)
+    # sigma at the cavitator's inflow; undefined at rest, where every load that uses it has zero dynamic
+    # pressure: taken as 0 there (docs/frames.md: the loads of a body at rest stay continuous)
+    sigma = 2.0 * (p_inf - cavity_pressure) / (density * speed_n ** 2) if speed_n > 0.0 else 0.0
     (c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low, reynolds_high,
      policy) = cavitator_parameters
     (cfx, cfy, cfz, cav_drag, cav_lift, _, _, _, lx, ly, lz, _, _, c_y_signed, _) = cavitator_loads_kernel(
@@ -684,7 +686,9 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
                     immersion, gap, geometric, rate, radius_b, speed_t, density, strip_cap, False)
                     if planing_force > 0.0 else 0.0)
             else:
-                incidence = body_slope - wall_slope + model.planing_rate_factor * immersion_rate / speed_t
+                # the immersion-rate term w / V is 0 at rest (as planing.immersion_rate_incidence)
+                rate_term = model.planing_rate_factor * immersion_rate / speed_t if speed_t > 0.0 else 0.0
+                incidence = body_slope - wall_slope + rate_term
                 incidence = min(max(incidence, -0.5 * math.pi), 0.5 * math.pi)
                 planing_force = planing_module.normal_force_kernel(
                     immersion, gap, incidence, radius_b, speed_t, density, model.planing_model)

@@ -4,7 +4,7 @@ This is the "known formula for the boundary layer" of the paper's eq. (11) (its 
 the paper does not print). Three named formulas are offered; each gives the mean skin-friction
 coefficient ``c_f = D_f / (q A_wetted)`` of a plate of length ``l`` at ``Re = V l / nu``.
 
-Default: ``"prandtl-schlichting"``. Reason (see ``docs/physics-cavitator.md`` section 3): with the
+Default: ``"prandtl-schlichting"``. Reason (see ``docs/physics-cavitator.md`` section 4): with the
 cone generatrix as the length, the paper's Table 2 cone columns are reproduced within 0.85 % by
 Prandtl-Schlichting and within 0.94 % by ITTC-1957 (both inside the 1 % tolerance), while laminar
 Blasius is off by up to 6.3 %. At the paper's case Re = 4.6e6 ... 3.9e7, so the boundary layer on

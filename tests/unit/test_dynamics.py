@@ -255,3 +255,18 @@ def test_pitch_rate_seed_on_the_rig_keeps_the_pivot_on_the_carriage():
     pivot_from_cg_e = rotation_matrix(state[6:10]) @ sim.pivot_body
     pivot_velocity = state[3:6] + np.cross(omega_e, pivot_from_cg_e)
     assert np.allclose(pivot_velocity, [8.5, 0.0, 0.0], rtol=0.0, atol=1e-12)
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_loads_of_a_vehicle_at_rest_are_finite_and_the_cavitator_carries_none(balanced_40):
+    """A state with zero velocity and zero rates (a body at rest in its laid cavity): the loads are
+    finite (no division by the zero inflow speed in sigma or in the planing rate term w / V, found by the
+    equation audit of 2026-12-12) and the cavitator force is zero (zero dynamic pressure)."""
+    dynamics, result = balanced_40
+    state = level_state(DEPTH, SPEED, result.pitch)
+    controls = Controls(delta_z=result.delta_z, cone_angle=math.radians(40.0))
+    cavity, pressure = dynamics.steady_cavity(state, controls, SIGMA, SPACING)
+    state[3:6] = 0.0
+    loads = dynamics.loads(state, controls, cavity, pressure)
+    assert np.all(np.isfinite(loads.force_earth)) and np.all(np.isfinite(loads.moment_body))
+    assert loads.cavitator_drag == 0.0 and loads.cavitator_lift == 0.0
