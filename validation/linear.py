@@ -1875,7 +1875,7 @@ def _plot_rig(analyses, reference_hz):
 #: measured at 8.5 m/s, 40 deg (0f0db4a), and the same measure had grown to 22.8 % (33.7 % at 7 m/s)
 #: when the delayed cavity missed two things the time loop does: the quasi-steady eq. (9) offsets at
 #: the current cavitator's sigma, and each section's own birth sigma along the climbing or sinking
-#: path (the wall slope at the transom). With both (2026-12-12) the error over 0.25 s is 2.3-5.5 % at
+#: path (the wall slope at the transom). With both (2026-12-12) the error over 0.25 s is 2.3-5.4 % at
 #: 7 / 8.5 / 10 m/s for 40 and 60 deg (0.1 s: 0.28-0.66 %); the tolerance was then set to 10 %, about
 #: twice the worst of those six points, so that a regression of that size is caught (chosen after
 #: the measurement, as the 25 % was).

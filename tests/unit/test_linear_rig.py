@@ -167,11 +167,11 @@ def test_rig_numerical_verification_checks_are_tagged_verification(monkeypatch):
         assert report.basis_label(check.note) == "verification", check_id
 
 
-@pytest.mark.parametrize("speed, measured", [(8.5, 0.036), (7.0, 0.055)])
+@pytest.mark.parametrize("speed, measured", [(8.5, 0.036), (7.0, 0.054)])
 def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_amplitude(speed, measured):
     # reference: docs/linearisation.md section 6, "The agreement through the delay": the error over
-    # 0.25 s at 40 deg (3.6 % at 8.5 m/s, the checked point; 5.5 % at 7 m/s, the worst of six points),
-    # of which the Pade order (6 vs 8) makes 0.43 / 0.68 % of the peak and halving the perturbation
+    # 0.25 s at 40 deg (3.6 % at 8.5 m/s, the checked point; 5.4 % at 7 m/s, the worst of six points),
+    # of which the Pade order (6 vs 8) makes 0.43 / 0.69 % of the peak and halving the perturbation
     # < 0.1 point. Tolerances: 1 % of the peak / 0.5 point / 1 point on the table's values; both speeds
     # within the 10 % tolerance (it was 22.8 % / 33.7 % before the delayed cavity took each section's
     # birth sigma and the current sigma of the eq. (9) offsets).
