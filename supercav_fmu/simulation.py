@@ -41,7 +41,8 @@ from .cavity_unsteady import (UnsteadyCavity, _advance_sections, _cone, _frontal
 from .checks import ParameterError
 from .dynamics import FIN_MODELS, PLANING_MODELS, Controls, VehicleDynamics, lift_input_kernel
 from .fast_paths import jit, jitable
-from .frames import angle_of_attack, euler_from_quaternion, path_angles, rotation_matrix
+from .frames import (angle_of_attack, euler_angles_kernel, euler_from_quaternion, path_angles, rotation_matrix,
+                     rotation_rows)
 from .rigid_body import ANGULAR_VELOCITY_B, rk4_step
 from .vehicle import DEFAULT_FIN_SETBACK, Vehicle, fin_set_geometry, volume_ahead_kernel
 from .ventilation import VentilatedCavityGas, _gas_step_kernel
@@ -316,9 +317,15 @@ class Simulation:
             delta_z += self.program.delta_z(height_error, vartheta)
             fin_deflection += self.program.fin_deflection(chi, math.radians(inputs["path_course"]))
         elif self.settings.autopilot:
-            _, pitch, _ = euler_from_quaternion(state[6:10])
-            pitch_rate = float((rotation_matrix(state[6:10]) @ state[10:13])[2])
-            speed = math.sqrt(float(state[3:6] @ state[3:6]))
+            # the state is the simulation's own (finite, unit-norm quaternion): the frames kernels,
+            # without the public functions' checks (docs/performance.md)
+            qw, qx, qy, qz, wx, wy, wz = state[6:13].tolist()
+            norm_squared = qw * qw + qx * qx + qy * qy + qz * qz
+            _, pitch, _ = euler_angles_kernel(qw, qx, qy, qz, norm_squared)
+            row_z = rotation_rows(qw, qx, qy, qz, norm_squared)[2]
+            pitch_rate = row_z[0] * wx + row_z[1] * wy + row_z[2] * wz  # (R omega_B)_z
+            vx, vy, vz = state[3:6].tolist()
+            speed = math.sqrt(vx * vx + vy * vy + vz * vz)
             command = self.stabilizer.command(float(state[1]) - self.reference_height, pitch, pitch_rate, speed)
             delta_z = command + delta_z
         return Controls(delta_z=delta_z, delta_y=math.radians(inputs["delta_y"]),
