@@ -18,10 +18,14 @@ initial transient, :attr:`ClassificationThresholds.settle_fraction`):
 * ``wall_contact`` is the code of the FMU output of the same name (``supercav_fmu/interface.py``):
   0 no contact, 1 lower wall, 2 upper wall, 3 elsewhere (a side wall). A *wall alternation* is a
   change between lower and upper wall in the sequence of contacts, samples with code 0 or 3 skipped.
-  A side-wall contact counts as neither wall nor free.
+  A side-wall contact counts as neither wall nor free. A *contact episode* is a maximal run of that
+  sequence on one wall; its contact time is its number of samples times their sample interval. Episodes
+  shorter than ``min_contact_dwell`` (default 0.039 s, one period of the model's cavity ringing) are
+  dropped before the changes are counted: contact flicker, not a wall-to-wall swing
+  (:func:`count_wall_alternations`; ``min_contact_dwell = 0`` is the earlier count, docs/rig-runs.md sections 4-10);
 * fewer than ``min_settled_samples`` samples in the window -> ``"undetermined"``;
-* at least ``min_wall_alternations`` alternations -> ``"ricochet"`` (default 4: two full cycles
-  lower-upper-lower-upper-lower);
+* at least ``min_wall_alternations`` alternations (of episodes of at least ``min_contact_dwell``) ->
+  ``"ricochet"`` (default 4: two full cycles lower-upper-lower-upper-lower);
 * else the lower (upper) wall in contact for at least ``dominant_contact_fraction`` of the window
   and the pitch range (max - min) in the window at most ``steady_pitch_range`` ->
   ``"lower_wall_planing"`` (``"upper_wall_planing"``);
@@ -75,6 +79,13 @@ UPPER_WALL = 2
 SIDE_WALL = 3
 WALL_CONTACT_CODES = (NO_WALL, LOWER_WALL, UPPER_WALL, SIDE_WALL)
 
+#: Period of the model's tank-cavity ringing [s]: the cavitation number of the rig's ringing reference
+#: run (8.5 m/s, psi0 = -6.9 deg, 40 deg cone, delta_z = 0; ``validation.rig_convergence.RINGING_CASE``)
+#: has its spectral peak over 0.3-1 s at 25.8 / 26.0 / 26.1 Hz at internal steps of 1 / 0.5 / 0.25 ms
+#: (period 38.8 / 38.5 / 38.3 ms, measured 2026-12-12, docs/rig-runs.md section 11): the frequency does not
+#: move with the step, the amplitude does (section 10). 38.8 ms rounded up to the millisecond.
+CAVITY_RINGING_PERIOD = 0.039
+
 
 # --------------------------------------------------------------------------------------------
 # Input checks
@@ -120,6 +131,18 @@ class ClassificationThresholds:
         Share of the settled window a wall (or no contact) must hold to name the regime [1].
     min_wall_alternations : int
         Lower/upper side changes that make a ricochet (4 = two full cycles) [1].
+    min_contact_dwell : float
+        Shortest contact episode that counts in the alternations [s] (:func:`count_wall_alternations`);
+        default :data:`CAVITY_RINGING_PERIOD` (0.039 s, 4 samples at the rig's 0.01 s communication step).
+        Reason: the model's ventilated tank cavity rings at about 26 Hz, with an amplitude set mostly by
+        the internal step (docs/rig-runs.md sections 10-11); while the tail crosses the narrow band
+        between the walls the ringing makes it touch one wall, then the other, for a sample or two, and
+        a contact made by one ringing cycle lasts less than its period. A tail that stays on a wall for
+        a ringing period or more is a wall contact of the swing. The number is the ringing period, not
+        a fit to any case's verdict or to the paper's 4.6 Hz; a ricochet at 4.6 Hz whose contacts last
+        a quarter of its period (54 ms) passes it. It also drops the contacts of a genuine wall-to-wall
+        oscillation so fast that they last under 39 ms (above about 6.5 Hz at that quarter period).
+        0 counts every contact sample: the earlier rule (docs/rig-runs.md sections 4-10).
     steady_pitch_range : float
         Largest pitch range (max - min) over the settled window of a *steady* planing [rad];
         default 1 deg, about a sixth of the tail-to-wall angle of the assumed rig (6 deg,
@@ -132,6 +155,7 @@ class ClassificationThresholds:
     settle_fraction: float = 0.5
     dominant_contact_fraction: float = 0.8
     min_wall_alternations: int = 4
+    min_contact_dwell: float = CAVITY_RINGING_PERIOD
     steady_pitch_range: float = math.radians(1.0)
     min_settled_samples: int = 10
 
@@ -141,6 +165,7 @@ class ClassificationThresholds:
         check_range("dominant_contact_fraction", self.dominant_contact_fraction, 0.5, 1.0, where, "1",
                     low_inclusive=False)
         check_range("min_wall_alternations", self.min_wall_alternations, 1, 1e6, where, "1")
+        check_range("min_contact_dwell", self.min_contact_dwell, 0.0, 10.0, where, "s")
         check_positive("steady_pitch_range", self.steady_pitch_range, where, "rad")
         check_range("min_settled_samples", self.min_settled_samples, 2, 1e9, where, "1")
 
@@ -162,11 +187,15 @@ class RegimeDiagnostics:
     lower_fraction, upper_fraction, free_fraction : float
         Shares of the window in contact with the lower wall, the upper wall, neither [1].
     wall_alternations : int
-        Lower/upper side changes in the window.
+        Lower/upper side changes in the window, between contact episodes of at least
+        ``min_contact_dwell``.
     pitch_range : float
         Max - min pitch over the window [rad].
     mean_pitch : float
         Mean pitch over the window [rad].
+    all_wall_alternations : int
+        Lower/upper side changes in the window counting every contact sample (``min_contact_dwell = 0``:
+        the earlier count, docs/rig-runs.md sections 4-10), for audit.
     """
 
     regime: str
@@ -180,23 +209,49 @@ class RegimeDiagnostics:
     wall_alternations: int
     pitch_range: float
     mean_pitch: float
+    all_wall_alternations: int = 0
 
 
-def count_wall_alternations(wall_contact) -> int:
+def count_wall_alternations(wall_contact, time=None, *, min_dwell: float = 0.0) -> int:
     """Number of changes between lower and upper wall in the sequence of wall contacts.
 
     Samples without contact (0) or on a side wall (3) are skipped, so lower, free, upper counts one
-    change.
+    change. The remaining sequence falls into *contact episodes*, maximal runs on one wall; an
+    episode's contact time is the sum of the sample intervals of its samples (sample i stands for
+    ``time[i + 1] - time[i]``, the last one for the interval before it), so free samples inside a
+    run do not lengthen it. Episodes with a contact time below ``min_dwell`` are dropped (contact
+    flicker), neighbouring episodes on the same wall then join, and the changes between the episodes
+    left are counted. With ``min_dwell = 0`` every episode counts: the plain count of changes.
 
     Parameters
     ----------
     wall_contact : array_like
         Contact code per sample: 0 none, 1 lower wall, 2 upper wall, 3 side wall [1].
+    time : array_like, optional
+        Strictly increasing sample times [s], as long as ``wall_contact``; needed when ``min_dwell > 0``.
+    min_dwell : float
+        Shortest contact episode that counts [s] (:attr:`ClassificationThresholds.min_contact_dwell`).
     """
+    where = "count_wall_alternations"
+    check_range("min_dwell", min_dwell, 0.0, math.inf, where, "s")
     codes = np.asarray(wall_contact, dtype=float)
-    sides = codes[(codes == LOWER_WALL) | (codes == UPPER_WALL)]
+    on_wall = (codes == LOWER_WALL) | (codes == UPPER_WALL)
+    sides = codes[on_wall]
     if sides.size < 2:
         return 0
+    if min_dwell > 0.0:
+        if time is None:
+            raise ParameterError(f"{where}: min_dwell = {min_dwell:g} s needs the sample times")
+        time = _as_series("time", time, where)
+        _same_length(where, time=time, wall_contact=codes)
+        _check_time(time, where)
+        steps = np.diff(time)
+        durations = np.append(steps, steps[-1])[on_wall]
+        starts = np.flatnonzero(np.r_[True, np.diff(sides) != 0])
+        contact_time = np.add.reduceat(durations, starts)
+        sides = sides[starts][contact_time >= min_dwell]
+        if sides.size < 2:
+            return 0
     return int(np.count_nonzero(np.diff(sides)))
 
 
@@ -255,7 +310,10 @@ def regime_diagnostics(time, pitch, wall_contact, *, settle_time: float | None =
     lower = float(np.mean(codes == LOWER_WALL))
     upper = float(np.mean(codes == UPPER_WALL))
     free = float(np.mean(codes == NO_WALL))
-    alternations = count_wall_alternations(codes)
+    window_time = time[inside]
+    alternations = (count_wall_alternations(codes, window_time, min_dwell=thresholds.min_contact_dwell)
+                    if n >= 2 else 0)
+    all_alternations = count_wall_alternations(codes)
     pitch_range = float(np.ptp(window_pitch))
     mean_pitch = float(np.mean(window_pitch))
     share = thresholds.dominant_contact_fraction
@@ -265,14 +323,17 @@ def regime_diagnostics(time, pitch, wall_contact, *, settle_time: float | None =
 
     def verdict(regime: str, reason: str) -> RegimeDiagnostics:
         return RegimeDiagnostics(regime, reason, start, end, n, lower, upper, free, alternations,
-                                 pitch_range, mean_pitch)
+                                 pitch_range, mean_pitch, all_alternations)
+
+    dwell_text = (f"contact episodes >= {thresholds.min_contact_dwell * 1e3:.3g} ms; "
+                  f"{all_alternations} counting every contact")
 
     if n < thresholds.min_settled_samples:
         return verdict(UNDETERMINED, f"only {n} samples in the settled window "
                                      f"(< {thresholds.min_settled_samples})")
     if alternations >= thresholds.min_wall_alternations:
         return verdict(RICOCHET, f"{alternations} lower/upper wall alternations "
-                                 f">= {thresholds.min_wall_alternations}")
+                                 f">= {thresholds.min_wall_alternations} ({dwell_text})")
     for fraction, regime, wall in ((lower, LOWER_WALL_PLANING, "lower"),
                                    (upper, UPPER_WALL_PLANING, "upper")):
         if fraction >= share:
@@ -283,7 +344,7 @@ def regime_diagnostics(time, pitch, wall_contact, *, settle_time: float | None =
     if free >= share:
         return verdict(NO_CONTACT, f"no wall contact {free:.0%} of the window")
     return verdict(UNDETERMINED, f"no rule holds: lower {lower:.0%}, upper {upper:.0%}, none {free:.0%}, "
-                                 f"{alternations} alternations, {range_text}")
+                                 f"{alternations} alternations ({dwell_text}), {range_text}")
 
 
 def classify_regime(time, pitch, wall_contact, *, settle_time: float | None = None,

@@ -581,11 +581,12 @@ def trim_cases(grid: MapGrid, find_trims: TrimFinder = model_trims,
 RIG_MAP_COLUMNS = rg.MAP_COLUMNS + ["rotary_angle_deg", "start_data", "trim_pitch_deg"]
 
 
-def regime_table(run_case, cases, progress=None) -> pd.DataFrame:
+def regime_table(run_case, cases, progress=None, thresholds=None) -> pd.DataFrame:
     """:func:`validation.regimes.regime_map` of every :class:`MapCase` (failed runs recorded).
 
     ``run_case(start_pitch_deg, speed, cone_angle_deg, rotary_angle_deg)`` as :func:`case_runner`
-    makes it; ``progress(done, total, row)`` after each case. Columns :data:`RIG_MAP_COLUMNS`.
+    makes it; ``progress(done, total, row)`` after each case; ``thresholds`` the classifier's
+    (:class:`validation.regimes.ClassificationThresholds`, default its defaults). Columns :data:`RIG_MAP_COLUMNS`.
     """
     tables = []
     for done, case in enumerate(cases, start=1):
@@ -593,7 +594,7 @@ def regime_table(run_case, cases, progress=None) -> pd.DataFrame:
             return run_case(pitch, speed, cone, rotary)
 
         table = rg.regime_map(run_one, [case.start_pitch_deg], [case.speed], [case.cone_angle_deg],
-                              settle_time=SETTLE_TIME, on_error="record")
+                              settle_time=SETTLE_TIME, thresholds=thresholds, on_error="record")
         table["rotary_angle_deg"] = float(case.rotary_angle_deg)
         table["start_data"] = case.start_data
         table["trim_pitch_deg"] = float(case.trim_pitch_deg)

@@ -11,7 +11,7 @@ the communication step, the run length, the classifier and its settle time are t
 the study is not part of the report (about 4 minutes on 2 cores).
 
 Run: ``python -m validation.rig_convergence [--map report/rig_regime_map.csv] [--steps 1e-3 5e-4 2.5e-4]
-[--jobs 2] [--whole-map]``. Without ``--map`` the 147-case map is first run in process at the report's
+[--jobs 2] [--whole-map] [--min-contact-dwell 0.039]``. Without ``--map`` the 147-case map is first run in process at the report's
 1 ms step to select the cases; ``--whole-map`` reruns all 147 instead.
 
 Public API
@@ -93,7 +93,7 @@ def study_cases(table: pd.DataFrame, lower_trim_adapters_deg: Iterable[float] = 
 
 
 def _rows(case: rig.MapCase, steps: Sequence[float], duration: float, communication_step: float,
-          ringing_window_start: float) -> list[dict]:
+          ringing_window_start: float, thresholds: rg.ClassificationThresholds | None = None) -> list[dict]:
     """The rows of one case at every step (a worker of :func:`convergence_table`)."""
     assumptions, tank = load_rig_assumptions(), load_tank_test()
     rows = []
@@ -102,7 +102,7 @@ def _rows(case: rig.MapCase, steps: Sequence[float], duration: float, communicat
         run_case = rig.case_runner(rig.run_in_process, assumptions, tank, duration=duration,
                                    communication_step=communication_step, keep=frames, internal_step=step)
         started = _time.perf_counter()
-        mapped = rig.regime_table(run_case, [case]).iloc[0]
+        mapped = rig.regime_table(run_case, [case], thresholds=thresholds).iloc[0]
         elapsed = _time.perf_counter() - started
         row = {column: mapped[column] for column in COLUMNS if column in mapped.index}
         row.update(start_data=case.start_data, trim_pitch_deg=case.trim_pitch_deg, internal_step_s=float(step),
@@ -126,7 +126,7 @@ def _rows(case: rig.MapCase, steps: Sequence[float], duration: float, communicat
 def convergence_table(cases: Sequence[rig.MapCase], steps: Sequence[float] = STEPS, *,
                       duration: float = rig.RUN_DURATION, communication_step: float = rig.COMMUNICATION_STEP,
                       ringing_window_start: float = RINGING_WINDOW_START, jobs: int = 1,
-                      progress=None) -> pd.DataFrame:
+                      progress=None, thresholds: rg.ClassificationThresholds | None = None) -> pd.DataFrame:
     """Run every case at every internal step and classify it as the report does.
 
     Parameters
@@ -143,6 +143,8 @@ def convergence_table(cases: Sequence[rig.MapCase], steps: Sequence[float] = STE
         Worker processes (1: in this process).
     progress : callable, optional
         ``progress(done, total, rows)`` after each case.
+    thresholds : validation.regimes.ClassificationThresholds, optional
+        The classifier's thresholds (default: the report's, the defaults).
 
     Returns
     -------
@@ -154,7 +156,7 @@ def convergence_table(cases: Sequence[rig.MapCase], steps: Sequence[float] = STE
         (NaN otherwise); ``run_time_s`` the wall time of the run [s].
     """
     work = partial(_rows, steps=tuple(steps), duration=duration, communication_step=communication_step,
-                   ringing_window_start=ringing_window_start)
+                   ringing_window_start=ringing_window_start, thresholds=thresholds)
     results = []
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
@@ -243,7 +245,8 @@ def main(argv: Sequence[str] | None = None) -> pd.DataFrame:
     argv : sequence of str, optional
         ``--map CSV`` (a report's ``rig_regime_map.csv``; default: run the map in process at the report's
         step), ``--whole-map`` (rerun every map case instead of :func:`study_cases`), ``--steps`` [s],
-        ``--jobs``, ``--out CSV`` (the long table).
+        ``--jobs``, ``--out CSV`` (the long table), ``--min-contact-dwell`` [s] (the classifier's
+        :attr:`~validation.regimes.ClassificationThresholds.min_contact_dwell`; 0: the earlier count).
 
     Returns
     -------
@@ -256,7 +259,10 @@ def main(argv: Sequence[str] | None = None) -> pd.DataFrame:
     parser.add_argument("--jobs", type=int, default=2, help="worker processes")
     parser.add_argument("--whole-map", action="store_true", help="rerun all 147 map cases, not the selection")
     parser.add_argument("--out", help="write the long table to this CSV")
+    parser.add_argument("--min-contact-dwell", type=float, default=rg.ClassificationThresholds.min_contact_dwell,
+                        help="shortest wall-contact episode counted in the alternations [s] (0: every contact)")
     args = parser.parse_args(argv)
+    thresholds = rg.ClassificationThresholds(min_contact_dwell=args.min_contact_dwell)
     started = _time.perf_counter()
 
     def progress(done, total, rows):
@@ -270,10 +276,11 @@ def main(argv: Sequence[str] | None = None) -> pd.DataFrame:
         table = pd.read_csv(args.map, keep_default_na=False, na_values=[""])
     else:
         print(f"[convergence] the map in process at h = {rig.INTERNAL_STEP * 1e3:g} ms", flush=True)
-        found = convergence_table(map_cases(), (rig.INTERNAL_STEP,), jobs=args.jobs)
+        found = convergence_table(map_cases(), (rig.INTERNAL_STEP,), jobs=args.jobs, thresholds=thresholds)
         table = found.rename(columns={"internal_step_s": "_step"})
     cases = (map_cases() if table is None else study_cases(table)) + [RINGING_CASE]
-    result = convergence_table(cases, args.steps, jobs=args.jobs, progress=progress)
+    print(f"[convergence] classifier: min_contact_dwell = {thresholds.min_contact_dwell:g} s", flush=True)
+    result = convergence_table(cases, args.steps, jobs=args.jobs, progress=progress, thresholds=thresholds)
     if args.out:
         result.to_csv(args.out, index=False)
     print(format_table(result))

@@ -126,6 +126,122 @@ def test_wall_alternations_skip_free_samples():
     assert rg.count_wall_alternations([]) == 0
 
 
+# Contact flicker (docs/rig-runs.md section 11): the rig samples at 0.01 s; the model's cavity rings at
+# about 26 Hz (period CAVITY_RINGING_PERIOD = 0.039 s), and while the tail crosses the band between the
+# walls it touches the opposite wall for a sample or two.
+RIG_SAMPLE = 0.01  # [s] the rig's communication step
+
+
+def wall_to_wall_run(duration=2.0, frequency=2.4, rate=1.0 / RIG_SAMPLE, contact_level=0.5):
+    """A slow wall-to-wall swing sampled like the rig: tail down (nose up) on the lower wall."""
+    t = np.arange(0.0, duration, 1.0 / rate)
+    s = np.sin(2 * np.pi * frequency * t)
+    contact = np.where(s > contact_level, rg.LOWER_WALL, np.where(s < -contact_level, rg.UPPER_WALL, rg.NO_WALL))
+    return t, np.radians(5.0 * s), contact.astype(float)
+
+
+def with_flicker(t, contact, frequency=2.4, width=(1, 2)):
+    """``contact`` with opposite-wall blips of 1-2 samples where the swing crosses the band between the walls.
+
+    At each mean crossing of the swing, the samples just before it touch the wall the tail is heading
+    for, then the one it comes from, then the one it heads for, each for ``width`` samples.
+    """
+    flickered = contact.copy()
+    s = np.sin(2 * np.pi * frequency * t)
+    crossings = np.flatnonzero(np.diff(np.sign(s)) != 0)
+    for k, i in enumerate(crossings):
+        heading = rg.LOWER_WALL if s[i + 1] > s[i] else rg.UPPER_WALL
+        coming = rg.UPPER_WALL if heading == rg.LOWER_WALL else rg.LOWER_WALL
+        n = width[k % len(width)]
+        pattern = [heading] * n + [rg.NO_WALL] + [coming] * n + [rg.NO_WALL] + [heading] * n
+        j = max(i - len(pattern) // 2, 0)
+        flickered[j:j + len(pattern)] = pattern[:flickered.size - j]
+    return flickered
+
+
+def test_clean_wall_to_wall_swing_keeps_its_alternation_count():
+    t, pitch, contact = wall_to_wall_run()
+    clean = rg.count_wall_alternations(contact)
+    # 2.4 Hz over 2 s: 4.8 cycles, about 9 side changes; each contact lasts a third of the period (139 ms).
+    assert 8 <= clean <= 10
+    assert rg.count_wall_alternations(contact, t, min_dwell=rg.CAVITY_RINGING_PERIOD) == clean
+    d = rg.regime_diagnostics(t, pitch, contact, settle_time=0.0)
+    assert d.wall_alternations == d.all_wall_alternations == clean
+    assert d.regime == rg.RICOCHET
+
+
+def test_contact_flicker_is_not_counted_with_the_dwell_rule():
+    t, pitch, contact = wall_to_wall_run()
+    clean = rg.count_wall_alternations(contact)
+    flickered = with_flicker(t, contact)
+    assert np.count_nonzero(flickered != contact) > 0
+    # threshold 0: the earlier count, every blip is two more changes
+    old = rg.count_wall_alternations(flickered)
+    assert old >= clean + 2 * 8
+    assert rg.count_wall_alternations(flickered, t, min_dwell=0.0) == old
+    # the dwell rule: blips of 1-2 samples (10-20 ms < 39 ms) are dropped, the clean count is left
+    assert rg.count_wall_alternations(flickered, t, min_dwell=rg.CAVITY_RINGING_PERIOD) == clean
+    d = rg.regime_diagnostics(t, pitch, flickered, settle_time=0.0)
+    assert d.wall_alternations == clean and d.all_wall_alternations == old
+    assert "counting every contact" in d.reason
+
+
+def test_flicker_alone_is_no_ricochet_with_the_dwell_rule():
+    # One slow swing (one real alternation) with a flickering passage: a ricochet only by the old count.
+    t = np.arange(0.0, 1.0, RIG_SAMPLE)
+    contact = np.where(t < 0.4, rg.UPPER_WALL, np.where(t >= 0.6, rg.LOWER_WALL, rg.NO_WALL)).astype(float)
+    contact[[45, 49, 53]] = rg.LOWER_WALL
+    contact[[47, 51]] = rg.UPPER_WALL
+    pitch = np.radians(np.linspace(-8.0, -1.0, t.size))
+    assert rg.count_wall_alternations(contact) == 5
+    assert rg.count_wall_alternations(contact, t, min_dwell=rg.CAVITY_RINGING_PERIOD) == 1
+    old = rg.ClassificationThresholds(min_contact_dwell=0.0)
+    assert rg.classify_regime(t, pitch, contact, settle_time=0.0, thresholds=old) == rg.RICOCHET
+    assert rg.classify_regime(t, pitch, contact, settle_time=0.0) == rg.UNDETERMINED
+
+
+def test_contact_time_is_the_sum_of_sample_intervals():
+    # An episode's free samples do not lengthen it: 3 contact samples at 0.01 s (30 ms) spread over
+    # 90 ms are flicker; 4 (40 ms) are a contact; the threshold is compared with the contact time.
+    t = np.arange(0.0, 0.3, RIG_SAMPLE)
+    base = np.zeros(t.size)
+    base[:5], base[-5:] = rg.UPPER_WALL, rg.UPPER_WALL
+    three = base.copy()
+    three[[10, 13, 16]] = rg.LOWER_WALL
+    four = three.copy()
+    four[19] = rg.LOWER_WALL
+    dwell = rg.CAVITY_RINGING_PERIOD
+    assert rg.count_wall_alternations(three, t, min_dwell=dwell) == 0
+    assert rg.count_wall_alternations(four, t, min_dwell=dwell) == 2
+    assert rg.count_wall_alternations(four, t, min_dwell=0.041) == 0
+    # The same samples at 5 ms: half the contact time.
+    assert rg.count_wall_alternations(four, t / 2, min_dwell=dwell) == 0
+
+
+def test_dwell_rule_needs_the_sample_times_and_a_non_negative_dwell():
+    with pytest.raises(ParameterError, match="sample times"):
+        rg.count_wall_alternations([1, 2, 1], min_dwell=0.01)
+    with pytest.raises(ParameterError, match="min_dwell"):
+        rg.count_wall_alternations([1, 2, 1], [0.0, 0.1, 0.2], min_dwell=-0.01)
+    with pytest.raises(ParameterError, match="differ in length"):
+        rg.count_wall_alternations([1, 2, 1], [0.0, 0.1], min_dwell=0.01)
+    with pytest.raises(ParameterError, match="min_contact_dwell"):
+        rg.ClassificationThresholds(min_contact_dwell=-1.0)
+    assert rg.ClassificationThresholds().min_contact_dwell == rg.CAVITY_RINGING_PERIOD == 0.039
+
+
+def test_fast_oscillation_with_short_contacts_is_no_ricochet_with_the_dwell_rule():
+    # The rule's known limit (ClassificationThresholds.min_contact_dwell): a 15 Hz wall-to-wall
+    # oscillation whose contacts last a quarter period (17 ms) is flicker to it; the old count calls it
+    # a ricochet. The paper's 4.6 Hz with the same contact share (55 ms) stays a ricochet.
+    t, pitch, contact = ricochet_run(frequency=15.0)
+    old = rg.ClassificationThresholds(min_contact_dwell=0.0)
+    assert rg.classify_regime(t, pitch, contact, thresholds=old) == rg.RICOCHET
+    assert rg.classify_regime(t, pitch, contact) != rg.RICOCHET
+    t, pitch, contact = ricochet_run(frequency=RICOCHET_FREQUENCY)
+    assert rg.classify_regime(t, pitch, contact) == rg.RICOCHET
+
+
 @pytest.mark.parametrize("kwargs, name", [
     (dict(time=[0, 1, 1, 2]), "time"), (dict(pitch=[0, math.nan, 0, 0]), "pitch"),
     (dict(wall_contact=[0, 0, 0]), "differ in length"),
@@ -233,7 +349,18 @@ def test_steady_planing_is_classified_by_its_wall(side, pitch_deg, seed):
 
 @settings(max_examples=30, deadline=None)
 @given(frequency=st.floats(2.0, 15.0), phase=st.floats(0.0, 2 * math.pi))
-def test_any_wall_to_wall_oscillation_is_a_ricochet(frequency, phase):
+def test_any_wall_to_wall_oscillation_is_a_ricochet_by_the_plain_count(frequency, phase):
+    # min_contact_dwell = 0: every contact counts (the count of docs/rig-runs.md sections 4-10).
+    t, pitch, contact = ricochet_run(frequency=frequency, phase=phase)
+    old = rg.ClassificationThresholds(min_contact_dwell=0.0)
+    assert rg.classify_regime(t, pitch, contact, thresholds=old) == rg.RICOCHET
+
+
+@settings(max_examples=30, deadline=None)
+@given(frequency=st.floats(2.0, 6.0), phase=st.floats(0.0, 2 * math.pi))
+def test_any_wall_to_wall_oscillation_with_contacts_of_a_ringing_period_is_a_ricochet(frequency, phase):
+    # Default rule: each contact lasts a quarter period (s > 0.7), >= 42 ms up to 6 Hz, above the
+    # 39 ms dwell; faster oscillations: test_fast_oscillation_with_short_contacts_is_no_ricochet_...
     t, pitch, contact = ricochet_run(frequency=frequency, phase=phase)
     assert rg.classify_regime(t, pitch, contact) == rg.RICOCHET
 
