@@ -16,15 +16,16 @@ fitted on the 4.6 Hz, so the frequency is a prediction).
 |----------------------------|------------------------------------------|---------------------------------------------|---------------|
 | 2 upper-wall planing       | -4 deg, 8.5 m/s, 40 deg, 0               | upper_wall_planing (upper 88 %, range 0.31 deg) | must pass |
 | 2 ... steady               | psi* -/+ 0.1 deg, 8.5 m/s, 40, 0 (psi* -6.939 deg) | both upper_wall_planing, amplification 0.05-0.06 | must pass |
-| 3 ricochet                 | +2 deg, 7 m/s, 40 deg, +14 deg           | ricochet (12 alternations, wall to wall)    | must pass     |
-| 3 ricochet, f vs 4.6 Hz    | same                                     | spectral 2.43 Hz, crossings 2.65 Hz (-47 %) | xfail strict  |
-| 3 ricochet at an adapter   | 0 deg, 7 m/s, 40 deg, +7.5 deg           | ricochet (6 alternations, wall to wall)     | must pass     |
+| 3 ricochet                 | +2 deg, 7 m/s, 40 deg, +14 deg           | undetermined: 1 alternation of contacts >= 0.039 s (12 counting flicker) | xfail strict |
+| 3 ricochet, f vs 4.6 Hz    | same                                     | swing at spectral 2.43 Hz, crossings 2.65 Hz (-47 %) | xfail strict  |
+| 3 ricochet at an adapter   | 0 deg, 7 m/s, 40 deg, +7.5 deg           | undetermined: 1 alternation (6 counting flicker) | xfail strict |
 | 3 ... f vs 4.6 Hz          | same                                     | spectral 2.15 Hz (< 1 cycle in the window)  | xfail strict  |
+| 3 ... what the runs show   | both cases above                         | wall-to-wall swing, both walls touched      | must pass     |
 | 1 lower-wall trim (consistency) | psi*, 10 m/s, 40, +14 deg (psi* +0.350 deg) | stays on the equilibrium (range 0.00 deg): not regime evidence | must pass |
 | 1 ... steady               | psi* -/+ 0.1 deg, same                   | amplification 4.2 / 2.5 (grows)             | xfail strict  |
 
 "Steady" (a rule of these tests and of the check tank/regime/<wall>/steady, not of the
-classifier, which is unchanged): started 0.1 deg either side of the trim, the largest |psi - psi*|
+classifier): started 0.1 deg either side of the trim, the largest |psi - psi*|
 over the settled window is at most the starting 0.1 deg (amplification <= 1): the disturbance of the
 start does not grow. The classifier's 1 deg range over 0.5 s does not see a departure that is still
 small at 1 s (docs/rig-runs.md section 8). Tolerance of the frequency: one 50 frame/s video frame
@@ -129,38 +130,51 @@ def test_upper_wall_planing_is_steady(upper_wall_trim_runs):
         assert rig.disturbance_amplification(runs[offset], trim, TRIM_OFFSET) <= STEADY_AMPLIFICATION
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "not reproduced: with the flicker-robust alternation count (contact episodes of at least one cavity "
+    "ringing period, 0.039 s; validation.regimes.CAVITY_RINGING_PERIOD) this run (+2 deg, 7 m/s, +14 deg) has 1 "
+    "lower/upper alternation in the settled window (12 counting every contact sample): through its 6-10 deg "
+    "swing the contact changes wall every sample or two (the cavity at the tail rings at 26 Hz with more than "
+    "the gap), no run of the 147-case map is a ricochet at any internal step; docs/rig-runs.md section 11"))
 def test_ricochet_is_classified(ricochet_run, rig_data):
-    """Regime 3: the tail strikes the lower and the upper wall by turns (>= 4 alternations; +2 deg, 7 m/s,
-    40 deg, delta_z +14 deg: 12 alternations).
-
-    The alternation count includes the contact flicker of the pulsating cavity (docs/rig-runs.md
-    section 6), so the test also asks that it is an angular swing from wall to wall: the model is
-    nose-up when its tail touches the lower wall and nose-down when it touches the upper wall, by at
-    least the pitch band in which the transom crosses the gap (validation.rig_geometry, 7 m/s: 1.96
-    deg; measured: -1.9 deg on the lower wall, -4.9 deg on the upper wall, mean over the window).
-    """
+    """Regime 3: the tail strikes the lower and the upper wall by turns (>= 4 alternations of contact
+    episodes lasting at least one cavity-ringing period, validation.regimes.ClassificationThresholds)."""
     diagnostics = rg.classify_run(ricochet_run, settle_time=rig.SETTLE_TIME)
     assert diagnostics.regime == rg.RICOCHET, diagnostics
-    assert diagnostics.lower_fraction > 0.0 and diagnostics.upper_fraction > 0.0
-    _assert_wall_to_wall(ricochet_run, rig_data, 7.0)
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "not reproduced: delta_z = +7.5 deg, 7 m/s, psi0 = 0 deg has 1 alternation of contact episodes of at least "
+    "0.039 s (6 counting every sample); docs/rig-runs.md section 11"))
 def test_ricochet_at_the_plus_7_5_deg_adapter(adapter_ricochet_run, rig_data):
-    """Regime 3 at another adapter (delta_z = +7.5 deg, 7 m/s, psi0 = 0 deg): 6 alternations, wall to
-    wall (measured: -2.7 deg on the lower wall, -6.6 deg on the upper wall; band 1.96 deg)."""
+    """Regime 3 at another adapter (delta_z = +7.5 deg, 7 m/s, psi0 = 0 deg)."""
     diagnostics = rg.classify_run(adapter_ricochet_run, settle_time=rig.SETTLE_TIME)
     assert diagnostics.regime == rg.RICOCHET, diagnostics
-    _assert_wall_to_wall(adapter_ricochet_run, rig_data, 7.0)
 
 
-@pytest.mark.xfail(strict=True, reason="measured (predicted, nothing fitted): spectral 2.43 Hz, crossings 2.65 Hz "
+def test_the_former_ricochet_runs_swing_from_wall_to_wall(ricochet_run, adapter_ricochet_run, rig_data):
+    """What the model does show in the two runs above: an angular swing from wall to wall. The model is
+    nose-up when its tail touches the lower wall and nose-down when it touches the upper wall, by at least
+    the pitch band in which the transom crosses the gap (validation.rig_geometry, 7 m/s: 1.96 deg;
+    measured: -1.9 / -4.9 deg at +14 deg, -2.7 / -6.6 deg at +7.5 deg, mean over the window), and both
+    walls are touched. It is not counted as a ricochet (the contacts flicker, section 11 of
+    docs/rig-runs.md); its frequency is in the strict xfails below."""
+    for run in (ricochet_run, adapter_ricochet_run):
+        diagnostics = rg.classify_run(run, settle_time=rig.SETTLE_TIME)
+        assert diagnostics.lower_fraction > 0.0 and diagnostics.upper_fraction > 0.0
+        _assert_wall_to_wall(run, rig_data, 7.0)
+
+
+@pytest.mark.xfail(strict=True, reason="measured (predicted, nothing fitted): the wall-to-wall swing (not a "
+                                       "classified ricochet, above) at spectral 2.43 Hz, crossings 2.65 Hz "
                                        "over the 0.5 s settled window (about one cycle), -47 % from 4.6 Hz; "
                                        "no rig parameter was calibrated on the frequency (docs/rig-runs.md)")
 def test_ricochet_at_the_paper_frequency(ricochet_run):
     assert _spectral_frequency(ricochet_run) == pytest.approx(RICOCHET_FREQUENCY, rel=FREQUENCY_TOLERANCE)
 
 
-@pytest.mark.xfail(strict=True, reason="measured (predicted, nothing fitted): spectral 2.15 Hz over the 0.5 s "
+@pytest.mark.xfail(strict=True, reason="measured (predicted, nothing fitted): swing (not a classified ricochet) "
+                                       "at spectral 2.15 Hz over the 0.5 s "
                                        "window, less than one cycle (no crossing estimate; resolution 1.96 Hz), "
                                        "-53 % from 4.6 Hz")
 def test_adapter_ricochet_at_the_paper_frequency(adapter_ricochet_run):
