@@ -355,6 +355,51 @@ def self_oscillation_expected(sigma, vapour_sigma, threshold=PARYSHEV_SELF_OSCIL
     return vapour_sigma / sigma > threshold
 
 
+def cavity_breathing_frequency(cavity_length, free_volume, cavity_pressure, density=constants.WATER_DENSITY,
+                               polytropic_exponent=1.0):
+    """Natural frequency of the volume ("breathing") oscillation of a ventilated cavity [Hz], lumped.
+
+    Derived here (not from the paper or a verified source) from the two laws the model integrates:
+    the unsteady section law of Logvinovich's principle, ``d2S/dt2 = -k (p_inf - p_c) / rho`` with
+    ``k = 4 pi / A^2`` (the form behind eq. (7), ``cavity_unsteady``), and the ideal gas of the cavity,
+    ``p_g W^n = const`` over a cycle fast against the supply and the leakage. A uniform pressure
+    perturbation accelerates every living section alike, ``delta S'' = k delta p_c / rho``; summed over
+    the cavity length, ``delta W'' = k L_c delta p_c / rho``; with ``delta p_c = -n p_c delta W / W``::
+
+        f = (1 / 2 pi) sqrt(n k L_c p_c / (rho W))
+
+    Ignored: the sections born and closed within a cycle, the vapour part of p_c, the leakage and the
+    supply (which set the damping, not the frequency), radiation into the water.
+
+    Parameters
+    ----------
+    cavity_length : float
+        L_c [m], > 0.
+    free_volume : float
+        Gas volume W (cavity volume minus the body inside it) [m^3], > 0.
+    cavity_pressure : float
+        p_c [Pa] (absolute), > 0.
+    density : float
+        Water density [kg/m^3].
+    polytropic_exponent : float
+        n [1] of the gas (1: isothermal, the model's default).
+
+    Returns
+    -------
+    float
+        [Hz]
+    """
+    where = "cavity_breathing_frequency"
+    for name, value in (("cavity_length", cavity_length), ("free_volume", free_volume),
+                        ("cavity_pressure", cavity_pressure), ("density", density),
+                        ("polytropic_exponent", polytropic_exponent)):
+        check_positive(name, value, where)
+    from .cavity_steady import SECTION_EXPANSION_CONSTANT
+    stiffness = polytropic_exponent * SECTION_EXPANSION_CONSTANT * cavity_length * cavity_pressure / (
+        density * free_volume)
+    return math.sqrt(stiffness) / (2.0 * math.pi)
+
+
 def _steady_mid_section_area(case: CalibrationCase, sigma: float) -> float:
     c_x0 = _cone_drag_coefficient_zero_sigma(case.cone_angle)
     d_c = steady_cavity_max_diameter(case.cavitator_diameter, c_x0, sigma)

@@ -245,3 +245,16 @@ def test_twin_vortex_leakage_scaling_for_the_eq4_cavity():
         return vent.twin_vortex_leakage(9.0, vent.ellipsoid_cavity_volume(d_c, l_c), d_c, sigma, 1.0)
     s1, s2 = 0.03, 0.04
     assert q(s1) / q(s2) == pytest.approx((1 + s1) / (1 + s2) * (s2 / s1) ** 4, rel=1e-12)
+
+
+def test_cavity_breathing_frequency_formula():
+    """f = sqrt(n k L_c p_c / (rho W)) / (2 pi), k = 4 pi / A^2 = pi (A = 2): L_c = 2 m, W = 0.02 m^3,
+    p_c = 1e5 Pa, rho = 1000 -> sqrt(pi * 1e4) / 2 pi = 28.209 Hz; n = 1.4 scales it by sqrt(1.4)."""
+    from supercav_fmu.ventilation import cavity_breathing_frequency
+
+    f = cavity_breathing_frequency(2.0, 0.02, 1.0e5, 1000.0)
+    assert f == pytest.approx(math.sqrt(math.pi * 1.0e4) / (2.0 * math.pi), rel=1e-12)
+    assert f == pytest.approx(28.209, abs=1e-3)
+    assert cavity_breathing_frequency(2.0, 0.02, 1.0e5, 1000.0, 1.4) == pytest.approx(f * math.sqrt(1.4), rel=1e-12)
+    with pytest.raises(ParameterError, match="free_volume"):
+        cavity_breathing_frequency(2.0, 0.0, 1.0e5)

@@ -1,0 +1,58 @@
+"""The 26 Hz "ringing" of the model's tank cavity is the lumped breathing mode of the ventilated cavity.
+
+Not a paper number: a verification of the mechanism behind the rig's cavity pulsation
+(docs/rig-runs.md sections 6 and 10-12). The rig runs' cavitation number oscillates at a
+step-independent frequency (25.8-26.1 Hz at the upper-wall trim, 8.5 m/s; 41-46 Hz in the swinging
+run at +7.5 deg, 7 m/s); supercav_fmu.ventilation.cavity_breathing_frequency predicts it from the
+section law of eq. (7) and the isothermal gas: f = sqrt(k L_c p_c / (rho W)) / 2 pi, with the run's
+mean cavity length, free gas volume and cavity pressure. Tolerance 5 % (the lumped estimate ignores
+the sections born and closed within a cycle, and the second case's oscillation is of large amplitude,
+sigma between 0 and 0.14; tolerance set before these measurements): measured at h = 0.25 ms on
+2026-12-12, 26.07 Hz against the lumped 26.44 Hz (-1.4 %) and 45.80 Hz against 43.91 Hz (+4.3 %).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from supercav_fmu.simulation import Simulation
+from supercav_fmu.ventilation import cavity_breathing_frequency
+from validation import rig
+from validation.tank_data import load_rig_assumptions, load_tank_test
+
+pytestmark = pytest.mark.slow
+
+SAMPLE = 0.002  # [s] sampling of sigma (250 Hz, above twice the mode)
+#: [s] internal step: 0.25 ms, where the ringing is step-converged (docs/rig-runs.md section 10; at the
+#: rig's 1 ms the large-amplitude case rings at 41.4 Hz instead of 45.7 Hz)
+INTERNAL_STEP = 2.5e-4
+
+
+def _ringing(start_pitch_deg, speed, delta_z_deg, duration=1.0, settle=0.3):
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    sim = Simulation.from_parameters(rig.rig_parameters(assumptions, tank, start_pitch_deg=start_pitch_deg,
+                                                        towing_speed=speed, internal_step=INTERNAL_STEP))
+    sim.set_inputs({**rig.rig_inputs(assumptions, tank), "delta_z": delta_z_deg})
+    sim.initialize()
+    sigma, length, volume, pressure = [], [], [], []
+    for k in range(1, int(round(duration / SAMPLE)) + 1):
+        sim.advance_to(k * SAMPLE)
+        if k * SAMPLE > settle:
+            sigma.append(sim.outputs()["cavitation_number"])
+            length.append(sim.cavity.length)
+            volume.append(sim._free_volume())
+            pressure.append(sim.cavity_pressure())
+    x = np.asarray(sigma) - np.mean(sigma)
+    spectrum = np.abs(np.fft.rfft(x * np.hanning(x.size), 16 * x.size))
+    frequencies = np.fft.rfftfreq(16 * x.size, SAMPLE)
+    band = frequencies > 5.0  # above the pitch motion (< 3 Hz)
+    measured = float(frequencies[band][np.argmax(spectrum[band])])
+    lumped = cavity_breathing_frequency(float(np.mean(length)), float(np.mean(volume)), float(np.mean(pressure)))
+    return measured, lumped
+
+
+@pytest.mark.parametrize("start_pitch_deg, speed, delta_z_deg", [(-6.9, 8.5, 0.0), (2.0, 7.0, 7.5)])
+def test_cavity_ringing_is_the_lumped_breathing_mode(start_pitch_deg, speed, delta_z_deg):
+    measured, lumped = _ringing(start_pitch_deg, speed, delta_z_deg)
+    assert measured == pytest.approx(lumped, rel=0.05), (measured, lumped)
