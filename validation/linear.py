@@ -334,9 +334,13 @@ class TrimLinearisation:
         ``(x_n - s, y_n* + d_0, z_n* + d_3)`` moving along the delayed direction (path angle
         ``theta* + d_1``, course ``chi* + d_4``); the cavity is laid (eqs. 6-10) from the point
         ``s`` ahead of it along that direction, ``s`` the transit distance, each section at the sigma
-        of its own birth depth on that line with the frozen p_c (``initialize_steady(cavity_pressure=...)``:
-        the exact cavity of straight inclined motion, so that the wall slope at the transom carries the
-        sigma gradient of the climbing or sinking path), with the delayed lift vector
+        of its own birth depth on that line against one p_c (``initialize_steady(cavity_pressure=...)``:
+        the exact cavity of straight inclined motion at that p_c, so that the wall slope at the transom
+        carries the sigma gradient of the climbing or sinking path): the trim's with ``gas = "frozen"``
+        (exact); with ``"equilibrium"`` (p_c holding sigma0 at the cavitator's depth at every instant)
+        the p_c of the transom section's birth (an approximation, chosen by measurement). With the
+        quasi-steady axis the eq. (9) offsets take the current sigma (sigma0 in equilibrium), with the
+        delayed lift vector
         ``c_y e_lift + (0, d_2, d_5)`` for eq. (9). With the quasi-steady axis deflection (``cavity_axis_lift = 1``) the eq. (9) offsets
         take the sigma of the current cavitator height ``cavitator_height`` [m] (earth y; the trim's
         if None), as the time loop does (``UnsteadyCavity.initialize_steady(lift_sigma=...)``).
@@ -350,14 +354,20 @@ class TrimLinearisation:
                           self._cavitator_trim[2] + float(d[3])])
         start = birth + s * direction
         water = self.dynamics.water
-        lift_sigma = None
+        height = self._cavitator_trim[1] if cavitator_height is None else float(cavitator_height)
         if self.gas == "frozen":
-            sigma = self._frozen_sigma(-birth[1])
-            if getattr(self.dynamics, "cavity_axis_lift", "section") == "current":
-                height = self._cavitator_trim[1] if cavitator_height is None else float(cavitator_height)
-                lift_sigma = self._frozen_sigma(-height)
+            pressure = trim.cavity_pressure
+            current_sigma = self._sigma_at(-height, pressure)
         else:
-            sigma = trim.sigma
+            # p_c(t) holds sigma0 at the cavitator's depth at every instant; the sections are laid against
+            # the p_c of the transom section's birth (sigma0 there, each other section at its own birth
+            # depth's sigma against it). Chosen by measurement against the time loop run with that p_c
+            # (docs/linearisation.md section 6): better than the p_c of the current depth, of a depth a
+            # third of the way to it, or one sigma for all sections
+            pressure = self._equilibrium_pressure(-birth[1])
+            current_sigma = trim.sigma
+        sigma = self._sigma_at(-birth[1], pressure)
+        lift_sigma = current_sigma if getattr(self.dynamics, "cavity_axis_lift", "section") == "current" else None
         lift = trim.lift_vector + np.array([0.0, float(d[2]), float(d[5])])
         lift_coefficient = float(np.linalg.norm(lift))
         lift_direction = lift / lift_coefficient if lift_coefficient > 0.0 else (0.0, 1.0, 0.0)
@@ -365,14 +375,19 @@ class TrimLinearisation:
                                        self.dynamics.cavitator.base_diameter, trim.cone_angle, sigma, water,
                                        trim.spacing, lift_coefficient=lift_coefficient,
                                        lift_direction=lift_direction, lift_sigma=lift_sigma,
-                                       cavity_pressure=trim.cavity_pressure if self.gas == "frozen" else None)
+                                       cavity_pressure=pressure)
         return self._cavity
 
-    def _frozen_sigma(self, depth: float) -> float:
-        """sigma [1] at ``depth`` [m] with p_c frozen at the trim's (cavitator speed)."""
+    def _sigma_at(self, depth: float, cavity_pressure: float) -> float:
+        """sigma [1] at ``depth`` [m] against ``cavity_pressure`` [Pa] (cavitator speed)."""
         water = self.dynamics.water
-        return 2.0 * (float(water.pressure_at_depth(depth)) - self.trim.cavity_pressure) / (
+        return 2.0 * (float(water.pressure_at_depth(depth)) - cavity_pressure) / (
             water.density * self._cavitator_speed ** 2)
+
+    def _equilibrium_pressure(self, depth: float) -> float:
+        """p_c [Pa] that holds the trim's sigma0 at ``depth`` [m] (``gas = "equilibrium"``)."""
+        water = self.dynamics.water
+        return float(water.pressure_at_depth(depth)) - self.trim.sigma * float(water.dynamic_pressure(self.trim.speed))
 
     def evaluate(self, x, u, d):
         """``(dx/dt (8,), w (6,))`` at deviations ``x``, ``u``, delayed signals ``d``.
@@ -398,9 +413,7 @@ class TrimLinearisation:
         """
         if self.gas == "frozen":
             return self.trim.cavity_pressure
-        water = self.dynamics.water
-        depth = -float(self.dynamics.cavitator_position(state)[1])
-        return float(water.pressure_at_depth(depth)) - self.trim.sigma * float(water.dynamic_pressure(self.trim.speed))
+        return self._equilibrium_pressure(-float(self.dynamics.cavitator_position(state)[1]))
 
     def state_derivative(self, x, state, loads) -> np.ndarray:
         """dx/dt of the core states (:attr:`state_names`) from the rigid-body state and its loads."""
@@ -903,7 +916,7 @@ def perturbation_response(cone_angle_deg: float = 40.0, pitch_rate_perturbation:
 
 
 def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pitch_rate_perturbation: float,
-                    duration: float):
+                    duration: float, gas: str = "frozen"):
     """``(base rows, nonlinear difference rows, linear outputs)`` of a pitch-rate perturbation.
 
     Two :func:`_frozen_pressure_run` runs (unperturbed, perturbed) and the initial response of the
@@ -912,8 +925,8 @@ def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pit
     """
     import control as ct
 
-    base = _frozen_pressure_run(trim, parameters, inputs, 0.0, duration)
-    perturbed = _frozen_pressure_run(trim, parameters, inputs, pitch_rate_perturbation, duration)
+    base = _frozen_pressure_run(trim, parameters, inputs, 0.0, duration, gas)
+    perturbed = _frozen_pressure_run(trim, parameters, inputs, pitch_rate_perturbation, duration, gas)
     x0 = np.zeros(system.nstates)
     x0[core_state_index(system, "pitch_rate")] = pitch_rate_perturbation
     times = np.concatenate([[0.0], base[:, 0]])
@@ -922,22 +935,33 @@ def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pit
 
 
 def _frozen_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_rate_perturbation: float,
-                         duration: float):
+                         duration: float, gas: str = "frozen"):
     """Rows (time, height deviation, pitch deviation, dpsi/dt, planing force) of one nonlinear run.
 
     ``Simulation.from_parameters(parameters)`` with ``inputs``, started as it starts itself (the
     balance, or the rig at its initial pitch), the pitch rate raised by ``pitch_rate_perturbation``
     [rad/s]; with the autopilot off and a balance, delta_z is held at delta_z*. On the rig the
-    mass centre's velocity is kept on the pivot constraint ``v = v_pivot + omega x d``.
+    mass centre's velocity is kept on the pivot constraint ``v = v_pivot + omega x d``. ``gas``: the
+    cavity pressure of the run, as the linearisation's limits (:meth:`TrimLinearisation.cavity_pressure`):
+    ``"frozen"``, the trim's p_c; ``"equilibrium"``, the p_c holding the trim's sigma0 at the cavitator's
+    current depth at every step (the time loop then integrates each section's expansion against it).
     """
     from supercav_fmu.frames import euler_from_quaternion
     from supercav_fmu.simulation import Simulation
 
+    if gas not in TrimLinearisation.GAS_MODELS:
+        raise ParameterError(f"linear._frozen_pressure_run: gas = {gas!r} is not one of "
+                             f"{list(TrimLinearisation.GAS_MODELS)}")
+
     class FrozenPressureSimulation(Simulation):
-        """Simulation with p_c held at the trim's (private hook of this module, not of the model)."""
+        """Simulation with p_c prescribed by the gas limit (private hook of this module, not of the model)."""
 
         def cavity_pressure(self):
-            return trim.cavity_pressure
+            if gas == "frozen":
+                return trim.cavity_pressure
+            depth = -float(self.dynamics.cavitator_position(self.state)[1])
+            water = self.water
+            return float(water.pressure_at_depth(depth)) - trim.sigma * float(water.dynamic_pressure(trim.speed))
 
     sim = FrozenPressureSimulation.from_parameters(parameters)
     sim.set_inputs(inputs)
@@ -1450,7 +1474,7 @@ def rig_results_table(points=None):
 
 
 def rig_perturbation_response(speed: float = 8.5, cone_angle_deg: float = 40.0, pitch_rate_perturbation: float = 0.01,
-                              duration: float = 0.1, order: int = DEFAULT_PADE_ORDER):
+                              duration: float = 0.1, order: int = DEFAULT_PADE_ORDER, gas: str = "frozen"):
     """Pitch-rate perturbation at the upper-wall rig trim: the nonlinear rig ``Simulation`` against the linear model.
 
     As :func:`perturbation_response`: two runs of ``Simulation`` in ``rig_mode`` started at psi*
@@ -1469,8 +1493,8 @@ def rig_perturbation_response(speed: float = 8.5, cone_angle_deg: float = 40.0, 
     trim = rig_trim_point(speed, cone_angle_deg, "upper")
     _, parameters, inputs = _rig_simulation(speed, cone_angle_deg, math.degrees(trim.delta_z),
                                             start_pitch_deg=math.degrees(trim.pitch))
-    base, difference, linear = _perturbed_runs(trim, rig_analyse(trim, order).plant, parameters, inputs,
-                                               pitch_rate_perturbation, duration)
+    base, difference, linear = _perturbed_runs(trim, rig_analyse(trim, order, gas).plant, parameters, inputs,
+                                               pitch_rate_perturbation, duration, gas)
     return pd.DataFrame({
         "time [s]": base[:, 0],
         "nonlinear pitch [rad]": difference[:, 2], "linear pitch [rad]": linear[0],

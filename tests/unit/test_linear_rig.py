@@ -188,3 +188,19 @@ def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_ampl
     assert error(order6) == pytest.approx(measured, abs=0.01)
     tolerance = dict(lin.RIG_AGREEMENT_WINDOWS)[0.25]
     assert error(order6) <= tolerance
+
+
+def test_rig_gas_equilibrium_limit_against_the_time_loop_with_that_pressure():
+    """The gas-in-equilibrium limit of the linear rig model against the nonlinear rig run whose cavity
+    pressure holds sigma0 at the cavitator's current depth at every step (linear._frozen_pressure_run,
+    gas = "equilibrium"): pitch-rate perturbation 0.01 rad/s, 8.5 m/s, 40 deg, max |nonlinear - linear| /
+    max |nonlinear| of the pitch. Reference: docs/linearisation.md section 6, measured 2026-12-12:
+    0.45 % over 0.1 s and 7.8 % over 0.25 s (the single-sigma layout used before gave 26 % over
+    0.25 s, the p_c of the current depth 41 %). Tolerances 2 % and 10 %."""
+    def error(duration):
+        frame = lin.rig_perturbation_response(8.5, CONE, duration=duration, gas="equilibrium")
+        return float(np.max(np.abs(frame["nonlinear pitch [rad]"] - frame["linear pitch [rad]"]))
+                     / np.max(np.abs(frame["nonlinear pitch [rad]"])))
+
+    assert error(0.1) < 0.02
+    assert error(0.25) < 0.10
