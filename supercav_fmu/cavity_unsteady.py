@@ -693,10 +693,41 @@ class UnsteadyCavity:
 
     def _inclined_layout(self, position, direction, speed, x_1, s_1, radius, sqrt_cx0, spacing, count,
                          cavity_pressure, water, where):
-        """The sections of a straight cavity at constant p_c (:meth:`initialize_steady`, ``cavity_pressure``),
-        up to and including the first closed one, oldest first: distances ``xi`` behind x_1 [m], the sigma of
-        each section's expansion (at its birth point's depth, as :meth:`advance` ages it) and the sigma it
-        was born with (at the cavitator's depth then, as :meth:`advance` stores it for eqs. (9)-(10))."""
+        """The sections of a straight cavity at constant p_c (:meth:`initialize_steady`, ``cavity_pressure``).
+
+        Parameters
+        ----------
+        position, direction : tuple of 3 floats
+            Cavitator base centre [m] and unit direction of motion [1], earth frame.
+        speed : float
+            V [m/s].
+        x_1, s_1, radius, sqrt_cx0 : float
+            Frontal length [m], agreement area [m^2], R_n [m], sqrt(c_x0) [1] of eqs. (6)-(8).
+        spacing : float
+            Distance between sections [m].
+        count : int
+            First guess of the number of sections (doubled until one is closed).
+        cavity_pressure : float
+            p_c [Pa], > 0 (absolute).
+        water : Water
+        where : str
+            Name for error messages.
+
+        Returns
+        -------
+        xi, expansion_sigma, born_sigma : ndarray
+            Oldest first, up to and including the first closed section: distances behind x_1 [m], the
+            sigma of each section's expansion (at its birth point's depth, as :meth:`advance` ages it) and
+            the sigma it was born with (at the cavitator's depth then, as :meth:`advance` stores it for
+            eqs. (9)-(10)) [1].
+
+        Raises
+        ------
+        ParameterError
+            p_c not positive; a sigma along the cavity outside (0, SIGMA_MAX] (named, with the range met
+            before any closure); no closure within ``max_sections``.
+        """
+        check_positive("cavity_pressure", cavity_pressure, where, "Pa")
         scale = 2.0 / (water.density * speed * speed)
 
         def sigma_at(distance_behind):  # sigma at the depth of the point this far behind the cavitator
@@ -706,6 +737,14 @@ class UnsteadyCavity:
         while True:
             xi = spacing * np.arange(count, dtype=float)  # youngest first
             expansion = sigma_at(x_1 + xi)
+            outside = np.flatnonzero((expansion <= 0.0) | (expansion > steady.SIGMA_MAX))
+            if outside.size:  # reached before any closure: the cavity cannot be laid at this p_c
+                area = steady._main_area(xi[:outside[0]], s_1, radius, sqrt_cx0, expansion[:outside[0]])
+                if not np.any(area <= 0.0):
+                    raise ParameterError(f"{where}: cavity_pressure = {cavity_pressure!r} Pa gives sigma = "
+                                         f"{float(expansion[outside[0]]):.4g} at {float(x_1 + xi[outside[0]]):.3f} m "
+                                         f"behind the cavitator, before the cavity closes; valid range "
+                                         f"(0, {steady.SIGMA_MAX:g}]")
             closed = np.flatnonzero(steady._main_area(xi, s_1, radius, sqrt_cx0, expansion) <= 0.0)
             if closed.size:
                 last = int(closed[0]) + 1

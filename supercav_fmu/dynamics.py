@@ -608,7 +608,9 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
     speed_n = math.sqrt(v_cavitator_b[0] ** 2 + v_cavitator_b[1] ** 2 + v_cavitator_b[2] ** 2)
     p_inf = model.atmospheric_pressure + density * model.gravity * depth_n
     # sigma at the cavitator's inflow; undefined at rest, where every load that uses it has zero dynamic
-    # pressure: taken as 0 there (docs/frames.md: the loads of a body at rest stay continuous)
+    # pressure: taken as 0 there, so that a state at rest has finite (cavitator-free) loads. Not a limit:
+    # the cavitator drag c_x0 (1 + sigma) q S_n tends to c_x0 S_n (p_inf - p_c) as V -> 0, and at small
+    # nonzero V the fins' sigma leaves its validity (a ParameterError)
     sigma = 2.0 * (p_inf - cavity_pressure) / (density * speed_n ** 2) if speed_n > 0.0 else 0.0
     (c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low, reynolds_high,
      policy) = cavitator_parameters

@@ -372,13 +372,17 @@ def basis_label(note: str) -> str:
 
     The tag wins (:func:`tagged_note`; "verification" is set by its tag only). Without a tag:
     "predicted" when it denies a calibration ("not calibrated", "nothing calibrated on ...",
+    "no rig parameter was calibrated": a negation up to four words before the verb, or
     "uncalibrated"), "calibrated" when it says calibrated / fitted, "predicted" when it says predicted.
+    Keywords cannot read a note that both affirms and denies a calibration ("c_x0 fitted on Table 2;
+    not calibrated on this value" reads as predicted): such a note must carry its tag (the report's
+    parts tag every note that speaks of a calibration).
     """
     tag = note_tag(note)
     if tag in BASIS_TAGS:
         return tag
     text = (note or "").lower()
-    negated = re.search(r"\b(?:not|nothing|never|no)\s+(?:\w+\s+){0,2}calibrat|\bun-?calibrat", text)
+    negated = re.search(r"\b(?:not|nothing|never|no)\s+(?:[\w.]+\s+){0,4}calibrat|\bun-?calibrat", text)
     if negated:
         return "predicted"
     if re.search(r"\b(calibrat\w*|fitted)\b", text):

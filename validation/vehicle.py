@@ -342,7 +342,8 @@ def departure_checks(runs: dict) -> list[Check]:
                             "pass" if left else "fail", "absolute",
                             f"value: the distance at which |H - H0| first exceeded {DEPARTURE_LIMIT:g} m (10 % of "
                             f"H) or a divergence event ended the run, from the pitch-rate seed of "
-                            f"{FIG9_PITCH_RATE_SEED:g} rad/s; passes when that happens within the reference; "
+                            f"{FIG9_PITCH_RATE_SEED:g} rad/s; passes when that happens within the reference (horizon and "
+                            f"band chosen after the 500 m runs had been seen, docs/vehicle.md); "
                             + ("" if left else f"|H - H0| stayed below the band (largest {depth_change(run):.3f} m), "
                                "the value is where the run ended; ")
                             + f"run ended: {run.reason}"))

@@ -25,7 +25,7 @@ pytestmark = pytest.mark.slow
 
 SAMPLE = 0.002  # [s] sampling of sigma (250 Hz, above twice the mode)
 #: [s] internal step: 0.25 ms, where the ringing is step-converged (docs/rig-runs.md section 10; at the
-#: rig's 1 ms the large-amplitude case rings at 41.4 Hz instead of 45.7 Hz)
+#: rig's 1 ms the large-amplitude case rings at 41.8 Hz instead of 45.8 Hz)
 INTERNAL_STEP = 2.5e-4
 
 
@@ -47,6 +47,8 @@ def _ringing(start_pitch_deg, speed, delta_z_deg, duration=1.0, settle=0.3):
     spectrum = np.abs(np.fft.rfft(x * np.hanning(x.size), 16 * x.size))
     frequencies = np.fft.rfftfreq(16 * x.size, SAMPLE)
     band = frequencies > 5.0  # above the pitch motion (< 3 Hz)
+    # the 0.7 s window resolves 1.43 Hz; the zero-padded peak of a single dominant tone is located much
+    # finer than that (its error is what the tolerance has to cover, with the lumped estimate's)
     measured = float(frequencies[band][np.argmax(spectrum[band])])
     lumped = cavity_breathing_frequency(float(np.mean(length)), float(np.mean(volume)), float(np.mean(pressure)))
     return measured, lumped

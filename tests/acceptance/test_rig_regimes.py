@@ -135,7 +135,9 @@ def test_upper_wall_planing_is_steady(upper_wall_trim_runs):
     "ringing period, 0.039 s; validation.regimes.CAVITY_RINGING_PERIOD) this run (+2 deg, 7 m/s, +14 deg) has 1 "
     "lower/upper alternation in the settled window (12 counting every contact sample): through its 6-10 deg "
     "swing the contact changes wall every sample or two (the cavity at the tail rings at 26 Hz with more than "
-    "the gap), no run of the 147-case map is a ricochet at any internal step; docs/rig-runs.md section 11"))
+    "the gap), no run of the 147-case map is a ricochet at any internal step; continued past 1 s this run stops "
+    "at 1.07 s (transom more than a body diameter into the wall): a transient swing, and at 2.4 Hz a 0.51 s "
+    "window could not hold 4 clean alternations anyway; docs/rig-runs.md section 11"))
 def test_ricochet_is_classified(ricochet_run, rig_data):
     """Regime 3: the tail strikes the lower and the upper wall by turns (>= 4 alternations of contact
     episodes lasting at least one cavity-ringing period, validation.regimes.ClassificationThresholds)."""
@@ -145,7 +147,8 @@ def test_ricochet_is_classified(ricochet_run, rig_data):
 
 @pytest.mark.xfail(strict=True, reason=(
     "not reproduced: delta_z = +7.5 deg, 7 m/s, psi0 = 0 deg has 1 alternation of contact episodes of at least "
-    "0.039 s (6 counting every sample); docs/rig-runs.md section 11"))
+    "0.039 s (6 counting every sample); continued past 1 s it stops at 1.14 s (a fin's sigma above 1 in the "
+    "cavity pulsation); docs/rig-runs.md section 11"))
 def test_ricochet_at_the_plus_7_5_deg_adapter(adapter_ricochet_run, rig_data):
     """Regime 3 at another adapter (delta_z = +7.5 deg, 7 m/s, psi0 = 0 deg)."""
     diagnostics = rg.classify_run(adapter_ricochet_run, settle_time=rig.SETTLE_TIME)

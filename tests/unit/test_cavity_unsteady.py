@@ -463,3 +463,19 @@ def test_lift_offset_is_checked_and_kept_in_the_state():
     assert cav.copy().lift_offset == "current"
     with pytest.raises(ParameterError, match="lift_offset"):
         UnsteadyCavity(4096).set_state(cav.get_state())
+
+
+def test_inclined_layout_names_the_sigma_that_leaves_its_range():
+    """initialize_steady(cavity_pressure=...) on a steep dive at 50 m/s: sigma falls to 0 along the cavity
+    before it closes; the error names sigma, where, and the valid range (not max_sections); a negative
+    p_c is refused by name."""
+    direction = (math.cos(math.radians(-20.0)), math.sin(math.radians(-20.0)), 0.0)
+    p_c = cavity_pressure(speed=50.0)
+    cav = UnsteadyCavity(4096)
+    with pytest.raises(ParameterError, match=r"gives sigma = .* behind the cavitator, before the cavity closes; "
+                                             r"valid range \(0, 0.2\]"):
+        cav.initialize_steady(0.0, (0.0, -H, 0.0), direction, 50.0, D_N, DISK, SIGMA, WATER, 50.0 * DT,
+                              cavity_pressure=p_c)
+    with pytest.raises(ParameterError, match="cavity_pressure"):
+        cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, SIGMA, WATER, V * DT,
+                              cavity_pressure=-49325.0)

@@ -130,6 +130,8 @@ def test_check_outcome(record, expected):
     # not-reproduced notes were labelled "calibrated" until 2026-12-12)
     ("[not reproduced] measured 0.364 deg (nothing calibrated on Table 3)", "predicted"),
     ("no parameter was calibrated on it", "predicted"),
+    ("no rig parameter was calibrated on the frequency", "predicted"),
+    ("nothing of the rig was calibrated on the 4.6 Hz", "predicted"),
     ("frequency predicted from the rig assumptions", "predicted"),
     ("disk: eq. (13) c_x0 = 0.8275, no friction", ""),
     ("", ""),
