@@ -26,14 +26,21 @@ CONTACT_LABELS = {0: "none", 1: "lower", 2: "upper", 3: "side"}
 
 
 def representative_cases(table, frames):
-    """{regime: (key, label)} for the three recorded regimes: a case classified so, else the closest."""
-    from .rig import nearest_candidate, row_key
+    """{regime: (key, label)} for the three recorded regimes: a case that counts as evidence of it
+    (:func:`validation.rig.regime_evidence`), else one classified so but not evidence (started on, or
+    beside and departing from, the model's own trim; labelled so), else the closest case."""
+    from .rig import nearest_candidate, regime_evidence, row_key
 
     chosen = {}
     for regime in rg.RECORDED_REGIMES:
         found = table[table["regime"] == regime]
-        if len(found):
-            row, label = found.iloc[0], f"{regime.replace('_', ' ')} (classified)"
+        evidence = regime_evidence(table, regime, frames)
+        if len(evidence):
+            row, label = evidence.iloc[0], f"{regime.replace('_', ' ')} (classified)"
+        elif len(found):
+            row = found.iloc[0]
+            label = (f"{regime.replace('_', ' ')} (classified, but started on or beside the model's own trim: "
+                     f"not evidence)")
         else:
             row = nearest_candidate(table, regime)
             if row is None:

@@ -430,3 +430,30 @@ def test_disturbance_amplification_and_the_steady_check():
     assert "neighbours both lower_wall_planing" in growing.note  # the classifier alone calls it steady
     absent = rig.steady_check(*table_and_frames(-3.0), rg.UPPER_WALL_PLANING)
     assert absent.status == "fail" and "no upper-wall trim" in absent.note
+
+
+def test_time_series_figure_labels_a_trim_start_as_not_evidence():
+    """validation.figures_rig.representative_cases: a lower-wall verdict that comes only from a start on the
+    model's own trim is shown, but labelled as not evidence (rig.regime_evidence excludes it); a grid
+    start classified upper-wall planing is shown as evidence; a regime with no case is 'NOT FOUND'."""
+    import pandas as pd
+
+    from validation import figures_rig, regimes as rg_
+
+    rows = [
+        dict(start_pitch_deg=-3.4, towing_speed_m_s=7.0, cone_angle_deg=40.0, rotary_angle_deg=7.5,
+             regime=rg_.LOWER_WALL_PLANING, start_data="lower-wall trim", error="", wall_alternations=0,
+             lower_fraction=1.0, upper_fraction=0.0, free_fraction=0.0, pitch_range_deg=0.0),
+        dict(start_pitch_deg=-6.0, towing_speed_m_s=7.0, cone_angle_deg=40.0, rotary_angle_deg=0.0,
+             regime=rg_.UPPER_WALL_PLANING, start_data=rig.GRID_START, error="", wall_alternations=0,
+             lower_fraction=0.0, upper_fraction=0.9, free_fraction=0.1, pitch_range_deg=0.5),
+        dict(start_pitch_deg=2.0, towing_speed_m_s=8.5, cone_angle_deg=40.0, rotary_angle_deg=14.0,
+             regime=rg_.UNDETERMINED, start_data=rig.GRID_START, error="", wall_alternations=2,
+             lower_fraction=0.3, upper_fraction=0.1, free_fraction=0.6, pitch_range_deg=6.5),
+    ]
+    table = pd.DataFrame(rows)
+    frames = {rig.row_key(row): None for _, row in table.iterrows()}
+    chosen = figures_rig.representative_cases(table, frames)
+    assert "not evidence" in chosen[rg_.LOWER_WALL_PLANING][1]
+    assert chosen[rg_.UPPER_WALL_PLANING][1] == "upper wall planing (classified)"
+    assert chosen[rg_.RICOCHET][1].startswith("NOT FOUND")
