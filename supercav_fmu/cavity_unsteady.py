@@ -523,6 +523,10 @@ class UnsteadyCavity:
         self.time = 0.0
         self.path = 0.0
         self._cx0_cache = {}
+        # :attr:`length` of the current sections, None until asked; every method that changes the
+        # sections, the stored cavitator or the path sets it back to None (_set_cavitator,
+        # initialize_steady, accept_advance - hence advance -, set_state)
+        self._length = None
 
     # ---------------------------------------------------------------------------------------
     # helpers
@@ -543,6 +547,7 @@ class UnsteadyCavity:
     _offset_vectors = staticmethod(_offset_vectors)
 
     def _set_cavitator(self, position, direction, speed, base_diameter, cone_angle, factor, offsets):
+        self._length = None
         _store_cavitator(self._cavitator, position, direction, speed, base_diameter, cone_angle, factor, offsets)
 
     def _section_row(self, time, path, position, direction, speed, base_diameter, cone_angle,
@@ -666,6 +671,7 @@ class UnsteadyCavity:
             for k in range(3):
                 row[_O0X + k] = offsets[0][k]
                 row[_O1X + k] = offsets[1][k]
+        self._length = None  # the sections change from here on
         block = self._sections[:, :count]
         block[:] = np.asarray(row)[:, None]
         if cavity_pressure is not None:  # each section's sigma at birth: its eq. (10) offset, and eq. (9)'s
@@ -830,6 +836,7 @@ class UnsteadyCavity:
         """Take the result of one :func:`_advance_sections` step (from :meth:`advance` or a compiled caller):
         the new time [s] and path [m], then the living block ``start:end``; ``RuntimeError`` when the kernel
         found ``max_sections`` reached (status :data:`_FULL`)."""
+        self._length = None  # the kernel has changed the sections in place
         self.time, self.path = time, path
         if status == _FULL:
             raise RuntimeError(
@@ -909,8 +916,14 @@ class UnsteadyCavity:
         ``x_1 + (path now - path at the birth of the closure point)``, the closure point being
         interpolated linearly in S between the oldest living and the closing section.  While the
         cavity has not closed yet (no closing section) the length to the oldest section.
+
+        Computed once per state of the cavity (the time loop reads it twice a step: the events and
+        the next step's loads).
         """
-        return float(_length_kernel(self._block, self._cavitator, self.path))
+        length = self._length
+        if length is None:
+            length = self._length = float(_length_kernel(self._block, self._cavitator, self.path))
+        return length
 
     def _frontal_volume(self):
         """Exact integral of eq. (6)/(8) over 0..x_1 [m^3]: S_n 3/(5a) ((1 + a x_1)^(5/3) - 1), a = 3f/R_n."""
@@ -979,6 +992,7 @@ class UnsteadyCavity:
         self._cavitator[:] = np.asarray(state["cavitator"], dtype=float)
         self.time = float(state["time"])
         self.path = float(state["path"])
+        self._length = None
 
     def copy(self) -> "UnsteadyCavity":
         """Independent copy (same sections, same time)."""

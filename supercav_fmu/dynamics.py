@@ -317,11 +317,25 @@ class VehicleDynamics:
         cavitator_motion : ndarray (2, 3)
             :meth:`cavitator_motion` at ``new_state``.
         """
+        new_state, values, motion = self.rk4_step_in_cavity_values(state, h, controls, cavity, cavity_pressure)
+        return new_state, loads_from_values(values), motion
+
+    def rk4_step_in_cavity_values(self, state, h, controls: Controls, cavity, cavity_pressure: float):
+        """:meth:`rk4_step_in_cavity` with the first-stage loads as the tuple of :func:`loads_kernel`
+        (the time loop reads a few of them by the ``VALUE_*`` indices and builds the :class:`Loads`
+        with :func:`loads_from_values` only when it needs them all).
+
+        Returns
+        -------
+        new_state : ndarray (13,)
+        start_values : tuple of float
+            The loads of the first stage, in the order of :func:`loads_from_values`.
+        cavitator_motion : ndarray (2, 3)
+        """
         if cavity._cavitator[-1] == 0.0:
             raise ParameterError("UnsteadyCavity.query: the cavity is empty; call initialize_steady or advance first")
-        new_state, values, motion = _rk4_in_cavity(np.asarray(state, dtype=float), float(h),
-                                                   *self._kernel_inputs(controls, cavity, cavity_pressure))
-        return new_state, loads_from_values(values), motion
+        return _rk4_in_cavity(np.asarray(state, dtype=float), float(h),
+                              *self._kernel_inputs(controls, cavity, cavity_pressure))
 
     def _cavitator_force_body(self, cav) -> np.ndarray:
         """Cavitator force in body axes from ``Cavitator.loads()`` (see
@@ -424,9 +438,13 @@ class VehicleDynamics:
     @staticmethod
     def cavity_lift_input(loads: Loads):
         """(|c_y|, unit lift direction in E) of the cavitator, the input of eq. (9)."""
-        d = loads.cavitator_lift_direction_earth
-        c_y, x, y, z = lift_input_kernel(float(loads.cavitator_lift_coefficient), float(d[0]), float(d[1]),
-                                         float(d[2]))
+        return VehicleDynamics.lift_input(loads.cavitator_lift_coefficient, loads.cavitator_lift_direction_earth)
+
+    @staticmethod
+    def lift_input(lift_coefficient, lift_direction):
+        """(|c_y|, unit lift direction in E) of the cavitator's signed c_y and lift direction (3 floats)."""
+        c_y, x, y, z = lift_input_kernel(float(lift_coefficient), float(lift_direction[0]), float(lift_direction[1]),
+                                         float(lift_direction[2]))
         return c_y, (x, y, z)
 
 
@@ -477,12 +495,20 @@ def _unpack_model(values, r_fin_stations, fin_station_index):
                      ((v[38], v[39], v[40]), (v[41], v[42], v[43]), (v[44], v[45], v[46])))
 
 
+#: Positions in the tuple of :func:`loads_kernel` of the values the time loop reads without a
+#: :class:`Loads` (``Simulation.step``): the cavitator's signed c_y, its lift direction in E, the
+#: transom's immersion.
+VALUE_LIFT_COEFFICIENT = 8
+VALUE_LIFT_DIRECTION = slice(9, 12)
+VALUE_IMMERSION = 14
+
+
 def loads_from_values(values) -> Loads:
     """The :class:`Loads` of the tuple returned by :func:`loads_kernel`."""
     return Loads(force_earth=np.array(values[0:3]), moment_body=np.array(values[3:6]), cavitator_drag=values[6],
-                 cavitator_lift=values[7], cavitator_lift_coefficient=values[8],
-                 cavitator_lift_direction_earth=np.array(values[9:12]), planing_force=values[12],
-                 wall_contact=int(values[13]), immersion=values[14], fin_force_body=np.array(values[15:18]),
+                 cavitator_lift=values[7], cavitator_lift_coefficient=values[VALUE_LIFT_COEFFICIENT],
+                 cavitator_lift_direction_earth=np.array(values[VALUE_LIFT_DIRECTION]), planing_force=values[12],
+                 wall_contact=int(values[13]), immersion=values[VALUE_IMMERSION], fin_force_body=np.array(values[15:18]),
                  thrust=values[18], wetted_length=values[19], body_friction=values[20])
 
 

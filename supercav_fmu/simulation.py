@@ -39,7 +39,8 @@ from .cavity_unsteady import LIFT_OFFSET_CHOICES as CAVITY_AXIS_LIFT
 from .cavity_unsteady import (UnsteadyCavity, _advance_sections, _cone, _frontal_volume_kernel, _length_kernel,
                               _lift_unit, _normalised, _sections_volume, raise_zero_lift_direction)
 from .checks import ParameterError
-from .dynamics import FIN_MODELS, PLANING_MODELS, Controls, VehicleDynamics, lift_input_kernel
+from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION, VALUE_LIFT_COEFFICIENT, VALUE_LIFT_DIRECTION,
+                       Controls, VehicleDynamics, lift_input_kernel, loads_from_values)
 from .fast_paths import jit, jitable
 from .frames import (angle_of_attack, euler_angles_kernel, euler_from_quaternion, path_angles, rotation_matrix,
                      rotation_rows)
@@ -344,15 +345,21 @@ class Simulation:
             if self.settings.rig_mode:
                 new_state, loads = self._rig_rk4_step(state, h, controls, pressure)
                 motion = dynamics.cavitator_motion(new_state)
+                lift_coefficient, lift_e, immersion = (loads.cavitator_lift_coefficient,
+                                                       loads.cavitator_lift_direction_earth, loads.immersion)
             else:
-                # compiled: the four RK4 stages with the loads against the moving snapshot
-                new_state, loads, motion = dynamics.rk4_step_in_cavity(state, h, controls, cavity, pressure)
+                # compiled: the four RK4 stages with the loads against the moving snapshot; the
+                # Loads of the first stage only for the record (or an error message)
+                new_state, values, motion = dynamics.rk4_step_in_cavity_values(state, h, controls, cavity, pressure)
+                loads = loads_from_values(values) if self.record else None
+                lift_coefficient, lift_e, immersion = (values[VALUE_LIFT_COEFFICIENT], values[VALUE_LIFT_DIRECTION],
+                                                       values[VALUE_IMMERSION])
         except ParameterError as error:
             # a load law left its validity inside the step (e.g. the fins' sigma > 1 when the
             # ventilated cavity's pressure swings, docs/rig-runs.md section 6): the run cannot go on,
             # and the caller should see it as a stop with the reason, like the other events
             raise SimulationStop("model range", f"Simulation.step at t = {self.time:.4f} s: {error}") from error
-        if not np.all(np.isfinite(new_state)):
+        if not _all_finite(new_state):
             raise SimulationStop("non-finite", f"Simulation.step: the state became non-finite at t = {self.time:.6f} s")
         # cavity: new section at the cavitator's new position; its lift for eq. (9) is the one at
         # the start of the step (the loads of the first RK4 stage), a lag of one step; then the gas
@@ -362,17 +369,16 @@ class Simulation:
         _, sqrt_cx0, factor, gamma = cavity._cone_parameters(cone_angle)
         gas = self.gas
         ventilated = self.settings.ventilated
-        lift_e = loads.cavitator_lift_direction_earth
         (start, end, cavity_time, cavity_path, cavity_status, gas_mass, gas_status, free_volume, depth_n,
          speed) = _after_rigid_step(
             cavity._sections, cavity._cavitator, cavity._start, cavity._end, cavity.max_sections, float(cavity.time),
-            float(cavity.path), float(h), motion, float(loads.cavitator_lift_coefficient), lift_e, pressure,
+            float(cavity.path), float(h), motion, float(lift_coefficient), lift_e, pressure,
             self._step_constants, cavity._depth_at_centre, cavity._lift_offset_current,
             float(self.cavitator.base_diameter), cone_angle, sqrt_cx0,
             factor, gamma, ventilated, float(gas.gas_mass), gas._kernel_values(), float(self.inputs["gas_supply_rate"]),
             self._drag_coefficient_zero_sigma(controls.cone_angle))
         if cavity_status == _LIFT_DIRECTION_ZERO:
-            c_y, lift_direction = dynamics.cavity_lift_input(loads)
+            c_y, lift_direction = dynamics.lift_input(lift_coefficient, lift_e)
             raise_zero_lift_direction(where, lift_direction, c_y)
         cavity.accept_advance(start, end, cavity_time, cavity_path, cavity_status, where)
         self.state = new_state
@@ -383,7 +389,7 @@ class Simulation:
         self._last_loads = None
         if self.record:
             self._record(loads)
-        self._check_events(loads)
+        self._check_events(immersion)
 
     def _drag_coefficient_zero_sigma(self, cone_angle) -> float:
         """c_x0 of eq. (13) at ``cone_angle``, cached for the last angle (it changes only with the input)."""
@@ -465,7 +471,9 @@ class Simulation:
         return _free_volume_kernel(volume, float(self.cavity.length), vehicle.length, vehicle.cylinder_start,
                                    vehicle.body_radius, 0.5 * self.cavitator.base_diameter)
 
-    def _check_events(self, loads) -> None:
+    def _check_events(self, immersion) -> None:
+        """Raise :class:`SimulationStop` for an event at the current state; ``immersion`` [m] is the
+        transom's of the step's first-stage loads."""
         depth = -float(self.state[1])
         if depth <= 0.0:
             raise SimulationStop("surface", f"the mass centre reached the water surface at t = {self.time:.4f} s, "
@@ -474,9 +482,9 @@ class Simulation:
             raise SimulationStop("cavity collapse",
                                  f"the cavity (length {self.cavity.length:.3f} m) closed on the forebody "
                                  f"(cylinder starts at {self.vehicle.cylinder_start:.3f} m) at t = {self.time:.4f} s")
-        if loads.immersion > self.vehicle.body_diameter:
+        if immersion > self.vehicle.body_diameter:
             raise SimulationStop("afterbody out of the cavity",
-                                 f"the transom is {loads.immersion:.3f} m into the cavity wall (more than the body "
+                                 f"the transom is {immersion:.3f} m into the cavity wall (more than the body "
                                  f"diameter) at t = {self.time:.4f} s")
 
     # ------------------------------------------------------------------------------------------
@@ -605,6 +613,15 @@ def _free_volume_kernel(cavity_volume, cavity_length, body_length, cylinder_star
     inside = min(cavity_length, body_length)
     body = volume_ahead_kernel(inside, body_length, cylinder_start, body_radius, cavitator_radius)
     return max(cavity_volume - body, 1e-6)
+
+
+@jit
+def _all_finite(values):
+    """True if no element of the array ``values`` is NaN or +-inf (``np.all(np.isfinite(values))``)."""
+    for value in values.flat:
+        if not math.isfinite(value):
+            return False
+    return True
 
 
 #: Statuses of :func:`_after_rigid_step`'s cavity part.

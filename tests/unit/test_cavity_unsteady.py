@@ -479,3 +479,34 @@ def test_inclined_layout_names_the_sigma_that_leaves_its_range():
     with pytest.raises(ParameterError, match="cavity_pressure"):
         cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, SIGMA, WATER, V * DT,
                               cavity_pressure=-49325.0)
+
+
+def test_length_cache_follows_every_change_of_the_cavity():
+    """The cached ``length`` (computed once per state) equals a fresh evaluation of its kernel after
+    each method that changes the cavity: initialize_steady, advance (accept_advance), set_state,
+    copy; a new, empty cavity has the length of its (zero) stored cavitator."""
+    from supercav_fmu.cavity_unsteady import _length_kernel
+
+    def fresh(cav):
+        return float(_length_kernel(cav._block, cav._cavitator, cav.path))
+
+    cav = UnsteadyCavity()
+    assert cav.length == fresh(cav) == 0.0
+    cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, SIGMA, WATER, V * DT)
+    developed = cav.length
+    assert developed == fresh(cav) > 0.0
+    saved = cav.get_state()
+    lengths = [developed]
+    p_c = cavity_pressure()
+    for k in range(5):  # a lower p_c than the steady one: the cavity grows every step
+        cav.advance(DT, (V * DT * (k + 1), -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, 0.9 * p_c, WATER)
+        assert cav.length == fresh(cav)
+        lengths.append(cav.length)
+    assert len(set(lengths)) == len(lengths)  # every step changed it: a stale cache would show
+    other = cav.copy()
+    assert other.length == cav.length == fresh(other)
+    cav.set_state(saved)
+    assert cav.length == developed == fresh(cav)
+    assert other.length == lengths[-1]  # the copy is independent
+    cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, 2.0 * SIGMA, WATER, V * DT)
+    assert cav.length == fresh(cav) < developed

@@ -459,3 +459,17 @@ def test_cavity_query_matches_the_vectorised_reference(balanced_simulation, offs
     radius_only, centre_only = simulation.cavity.query(points)
     close(radius_only, ref_radius)
     close(centre_only, ref_centre, 100.0)
+
+
+def test_all_finite_of_the_time_loop_is_np_isfinite_all():
+    """``simulation._all_finite`` (compiled) has the semantics of ``np.all(np.isfinite(a))``: NaN,
+    +inf and -inf anywhere are non-finite; the largest and the smallest floats are finite."""
+    from supercav_fmu.simulation import _all_finite
+
+    base = np.array([1.0, -2.0, np.finfo(float).max, -np.finfo(float).max, 5e-324, 0.0, -0.0])
+    assert _all_finite(base)
+    for bad in (np.nan, np.inf, -np.inf):
+        for k in range(base.size):
+            values = base.copy()
+            values[k] = bad
+            assert not _all_finite(values) and not np.all(np.isfinite(values))
