@@ -734,11 +734,10 @@ class UnsteadyCavity:
             before any closure); no closure within ``max_sections``.
         """
         check_positive("cavity_pressure", cavity_pressure, where, "Pa")
-        scale = 2.0 / (water.density * speed * speed)
 
         def sigma_at(distance_behind):  # sigma at the depth of the point this far behind the cavitator
             depth = -(position[1] - direction[1] * distance_behind)
-            return scale * (water.atmospheric_pressure + water.density * water.gravity * depth - cavity_pressure)
+            return water.cavitation_number(depth, cavity_pressure, speed)
 
         while True:
             xi = spacing * np.arange(count, dtype=float)  # youngest first

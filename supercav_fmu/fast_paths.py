@@ -255,6 +255,17 @@ def finite_vector(value) -> bool:
     return isinstance(value, np.ndarray) and value.dtype == np.float64 and math.isfinite(value.sum())
 
 
+@jit
+def all_finite(values) -> bool:
+    """True if no element of the float array ``values`` is NaN or +-inf: exactly ``np.all(np.isfinite(values))``,
+    compiled (the time loop's check of each new state). Unlike :func:`finite_vector` it has no false
+    alarm on an overflowing sum, so it needs no full check behind it."""
+    for value in values.flat:
+        if not math.isfinite(value):
+            return False
+    return True
+
+
 #: Status codes of :func:`brent_root`.
 ROOT_CONVERGED, ROOT_NOT_CONVERGED, ROOT_NAN = 0, 1, 2
 

@@ -41,7 +41,7 @@ from .cavity_unsteady import (UnsteadyCavity, _advance_sections, _cone, _frontal
 from .checks import ParameterError
 from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION, VALUE_LIFT_COEFFICIENT, VALUE_LIFT_DIRECTION,
                        Controls, VehicleDynamics, lift_input_kernel, loads_from_values)
-from .fast_paths import jit, jitable
+from .fast_paths import all_finite, jit, jitable
 from .frames import (angle_of_attack, euler_angles_kernel, euler_from_quaternion, path_angles, rotation_matrix,
                      rotation_rows)
 from .rigid_body import ANGULAR_VELOCITY_B, rk4_step
@@ -359,7 +359,7 @@ class Simulation:
             # ventilated cavity's pressure swings, docs/rig-runs.md section 6): the run cannot go on,
             # and the caller should see it as a stop with the reason, like the other events
             raise SimulationStop("model range", f"Simulation.step at t = {self.time:.4f} s: {error}") from error
-        if not _all_finite(new_state):
+        if not all_finite(new_state):
             raise SimulationStop("non-finite", f"Simulation.step: the state became non-finite at t = {self.time:.6f} s")
         # cavity: new section at the cavitator's new position; its lift for eq. (9) is the one at
         # the start of the step (the loads of the first RK4 stage), a lag of one step; then the gas
@@ -613,15 +613,6 @@ def _free_volume_kernel(cavity_volume, cavity_length, body_length, cylinder_star
     inside = min(cavity_length, body_length)
     body = volume_ahead_kernel(inside, body_length, cylinder_start, body_radius, cavitator_radius)
     return max(cavity_volume - body, 1e-6)
-
-
-@jit
-def _all_finite(values):
-    """True if no element of the array ``values`` is NaN or +-inf (``np.all(np.isfinite(values))``)."""
-    for value in values.flat:
-        if not math.isfinite(value):
-            return False
-    return True
 
 
 #: Statuses of :func:`_after_rigid_step`'s cavity part.

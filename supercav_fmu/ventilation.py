@@ -68,7 +68,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import constants
-from .cavity_steady import cavity_length_eq4, cavity_max_diameter
+from .cavity_steady import SECTION_EXPANSION_CONSTANT, cavity_length_eq4, cavity_max_diameter
 from .checks import ParameterError, check_finite, check_positive, check_range
 from .fast_paths import ROOT_CONVERGED, ROOT_NAN, brent_root, jit, jitable
 from .water import Water, dynamic_pressure_kernel, hydrostatic_pressure_kernel
@@ -394,7 +394,6 @@ def cavity_breathing_frequency(cavity_length, free_volume, cavity_pressure, dens
                         ("cavity_pressure", cavity_pressure), ("density", density),
                         ("polytropic_exponent", polytropic_exponent)):
         check_positive(name, value, where)
-    from .cavity_steady import SECTION_EXPANSION_CONSTANT
     stiffness = polytropic_exponent * SECTION_EXPANSION_CONSTANT * cavity_length * cavity_pressure / (
         density * free_volume)
     return math.sqrt(stiffness) / (2.0 * math.pi)

@@ -277,6 +277,12 @@ def undelayed(jac: CoreJacobians, signals) -> CoreJacobians:
     return dataclasses.replace(jac, A=A, B=B, E=E, B_cavity_frozen=frozen)
 
 
+def equilibrium_cavity_pressure(trim, water, depth: float) -> float:
+    """p_c [Pa] that holds the trim's sigma0 at ``depth`` [m]: the gas-in-equilibrium limit
+    (``p_inf(depth) - sigma0 rho V^2 / 2``, the definition of sigma, at the trim's speed)."""
+    return float(water.pressure_at_depth(depth)) - trim.sigma * float(water.dynamic_pressure(trim.speed))
+
+
 class TrimLinearisation:
     """The nonlinear core of the linearisation at a trim point.
 
@@ -364,7 +370,7 @@ class TrimLinearisation:
             # depth's sigma against it). Chosen by measurement against the time loop run with that p_c
             # (docs/linearisation.md section 6): better than the p_c of the current depth, of a depth a
             # third of the way to it, or one sigma for all sections
-            pressure = self._equilibrium_pressure(-birth[1])
+            pressure = equilibrium_cavity_pressure(trim, water, -birth[1])
             current_sigma = trim.sigma
         sigma = self._sigma_at(-birth[1], pressure)
         lift_sigma = current_sigma if getattr(self.dynamics, "cavity_axis_lift", "section") == "current" else None
@@ -380,14 +386,7 @@ class TrimLinearisation:
 
     def _sigma_at(self, depth: float, cavity_pressure: float) -> float:
         """sigma [1] at ``depth`` [m] against ``cavity_pressure`` [Pa] (cavitator speed)."""
-        water = self.dynamics.water
-        return 2.0 * (float(water.pressure_at_depth(depth)) - cavity_pressure) / (
-            water.density * self._cavitator_speed ** 2)
-
-    def _equilibrium_pressure(self, depth: float) -> float:
-        """p_c [Pa] that holds the trim's sigma0 at ``depth`` [m] (``gas = "equilibrium"``)."""
-        water = self.dynamics.water
-        return float(water.pressure_at_depth(depth)) - self.trim.sigma * float(water.dynamic_pressure(self.trim.speed))
+        return float(self.dynamics.water.cavitation_number(depth, cavity_pressure, self._cavitator_speed))
 
     def evaluate(self, x, u, d):
         """``(dx/dt (8,), w (6,))`` at deviations ``x``, ``u``, delayed signals ``d``.
@@ -413,7 +412,8 @@ class TrimLinearisation:
         """
         if self.gas == "frozen":
             return self.trim.cavity_pressure
-        return self._equilibrium_pressure(-float(self.dynamics.cavitator_position(state)[1]))
+        return equilibrium_cavity_pressure(self.trim, self.dynamics.water,
+                                           -float(self.dynamics.cavitator_position(state)[1]))
 
     def state_derivative(self, x, state, loads) -> np.ndarray:
         """dx/dt of the core states (:attr:`state_names`) from the rigid-body state and its loads."""
@@ -919,14 +919,14 @@ def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pit
                     duration: float, gas: str = "frozen"):
     """``(base rows, nonlinear difference rows, linear outputs)`` of a pitch-rate perturbation.
 
-    Two :func:`_frozen_pressure_run` runs (unperturbed, perturbed) and the initial response of the
+    Two :func:`_prescribed_pressure_run` runs (unperturbed, perturbed) and the initial response of the
     linear ``system`` (core pitch rate perturbed, Pade states zero) at the same times; the linear
     outputs are those of ``system`` (rows), one column per run row.
     """
     import control as ct
 
-    base = _frozen_pressure_run(trim, parameters, inputs, 0.0, duration, gas)
-    perturbed = _frozen_pressure_run(trim, parameters, inputs, pitch_rate_perturbation, duration, gas)
+    base = _prescribed_pressure_run(trim, parameters, inputs, 0.0, duration, gas)
+    perturbed = _prescribed_pressure_run(trim, parameters, inputs, pitch_rate_perturbation, duration, gas)
     x0 = np.zeros(system.nstates)
     x0[core_state_index(system, "pitch_rate")] = pitch_rate_perturbation
     times = np.concatenate([[0.0], base[:, 0]])
@@ -934,8 +934,8 @@ def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pit
     return base, perturbed - base, linear
 
 
-def _frozen_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_rate_perturbation: float,
-                         duration: float, gas: str = "frozen"):
+def _prescribed_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_rate_perturbation: float,
+                             duration: float, gas: str = "frozen"):
     """Rows (time, height deviation, pitch deviation, dpsi/dt, planing force) of one nonlinear run.
 
     ``Simulation.from_parameters(parameters)`` with ``inputs``, started as it starts itself (the
@@ -950,20 +950,18 @@ def _frozen_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_
     from supercav_fmu.simulation import Simulation
 
     if gas not in TrimLinearisation.GAS_MODELS:
-        raise ParameterError(f"linear._frozen_pressure_run: gas = {gas!r} is not one of "
+        raise ParameterError(f"linear._prescribed_pressure_run: gas = {gas!r} is not one of "
                              f"{list(TrimLinearisation.GAS_MODELS)}")
 
-    class FrozenPressureSimulation(Simulation):
+    class PrescribedPressureSimulation(Simulation):
         """Simulation with p_c prescribed by the gas limit (private hook of this module, not of the model)."""
 
         def cavity_pressure(self):
             if gas == "frozen":
                 return trim.cavity_pressure
-            depth = -float(self.dynamics.cavitator_position(self.state)[1])
-            water = self.water
-            return float(water.pressure_at_depth(depth)) - trim.sigma * float(water.dynamic_pressure(trim.speed))
+            return equilibrium_cavity_pressure(trim, self.water, -float(self.dynamics.cavitator_position(self.state)[1]))
 
-    sim = FrozenPressureSimulation.from_parameters(parameters)
+    sim = PrescribedPressureSimulation.from_parameters(parameters)
     sim.set_inputs(inputs)
     sim.initialize()
     if not sim.settings.autopilot and sim.balance is not None:

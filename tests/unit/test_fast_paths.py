@@ -462,9 +462,9 @@ def test_cavity_query_matches_the_vectorised_reference(balanced_simulation, offs
 
 
 def test_all_finite_of_the_time_loop_is_np_isfinite_all():
-    """``simulation._all_finite`` (compiled) has the semantics of ``np.all(np.isfinite(a))``: NaN,
+    """``fast_paths.all_finite`` (compiled) has the semantics of ``np.all(np.isfinite(a))``: NaN,
     +inf and -inf anywhere are non-finite; the largest and the smallest floats are finite."""
-    from supercav_fmu.simulation import _all_finite
+    from supercav_fmu.fast_paths import all_finite as _all_finite
 
     base = np.array([1.0, -2.0, np.finfo(float).max, -np.finfo(float).max, 5e-324, 0.0, -0.0])
     assert _all_finite(base)

@@ -192,7 +192,7 @@ def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_ampl
 
 def test_rig_gas_equilibrium_limit_against_the_time_loop_with_that_pressure():
     """The gas-in-equilibrium limit of the linear rig model against the nonlinear rig run whose cavity
-    pressure holds sigma0 at the cavitator's current depth at every step (linear._frozen_pressure_run,
+    pressure holds sigma0 at the cavitator's current depth at every step (linear._prescribed_pressure_run,
     gas = "equilibrium"): pitch-rate perturbation 0.01 rad/s, 8.5 m/s, 40 deg, max |nonlinear - linear| /
     max |nonlinear| of the pitch. Reference: docs/linearisation.md section 6, measured 2026-12-12:
     0.45 % over 0.1 s and 7.8 % over 0.25 s (the single-sigma layout used before gave 26 % over
