@@ -73,8 +73,13 @@ def safe_cone_angle(cone_angle):
     """cone_angle clipped into [30, 180] deg by at most round-off, for the cavitator functions.
 
     ``math.radians(30.0)`` is 29.999999999999996 deg after ``np.degrees``; the checks of
-    :mod:`supercav_fmu.cavitator` would reject it.  Call after the range check.
+    :mod:`supercav_fmu.cavitator` would reject it.  Call after the range check.  A Python float
+    gives a float (``min``/``max``, the value ``np.clip`` gives, without its few microseconds of
+    overhead per call: the time loop calls this once per internal step); anything else goes
+    through ``np.clip``.
     """
+    if type(cone_angle) is float:
+        return min(max(cone_angle, _CONE_ANGLE_MIN_SAFE), CONE_ANGLE_MAX)
     return np.clip(cone_angle, _CONE_ANGLE_MIN_SAFE, CONE_ANGLE_MAX)
 
 
