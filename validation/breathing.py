@@ -1,0 +1,270 @@
+"""The breathing mode of the model's ventilated cavity: linear prediction against the time loop
+(docs/physics-ventilation.md, "Linear stability of the breathing mode"; docs/rig-runs.md section 12).
+
+The physics is :mod:`supercav_fmu.cavity_breathing` (pure functions); this module only reads a running
+:class:`~supercav_fmu.simulation.Simulation` for the parameters of a :class:`BreathingCase`, builds the
+three cases of the study, and measures the mode in the time loop: two runs from the same start, one
+with the gas mass raised by a small fraction, and a damped sinusoid fitted to the *difference* of
+their cavitation numbers (the linear response to the perturbation, free of whatever the unperturbed
+run does by itself). Nothing of the model is changed.
+
+Cases (:data:`CASES`)
+---------------------
+``"rig-trim"``
+    Tank rig, upper-wall trim: 8.5 m/s, start pitch -6.9 deg, delta_z 0 (docs/rig-runs.md section 6).
+``"rig-swing"``
+    Tank rig, +7.5 deg adapter, 7 m/s, start pitch +2 deg (the large-amplitude ringing).
+``"vehicle"``
+    The section 5 vehicle, ``Simulation`` defaults (re-entrant-jet leakage).
+
+Run: ``python -m validation.breathing [--steps 5e-4 2.5e-4 1.25e-4] [--duration 0.4]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import curve_fit
+
+from supercav_fmu import cavity_breathing
+from supercav_fmu.cavity_breathing import BreathingCase
+from supercav_fmu.cavity_steady import SIGMA_MAX, max_diameter_kernel
+from supercav_fmu.cavitator import drag_coefficient_zero_sigma
+from supercav_fmu.simulation import Simulation
+from supercav_fmu.ventilation import leakage_rate
+
+from . import rig
+from .tank_data import load_rig_assumptions, load_tank_test
+
+#: name -> (rig start pitch [deg], towing speed [m/s], delta_z [deg]); None: the section 5 vehicle.
+CASES = {"rig-trim": (-6.9, 8.5, 0.0), "rig-swing": (2.0, 7.0, 7.5), "vehicle": None}
+#: Length of the measured response [s] per case: the rig's mode grows ~7/s (0.6 s: x 70 from a 1e-6
+#: mass perturbation, still linear); the vehicle's decays ~25/s (0.25 s: e^-6).
+DURATIONS = {"rig-trim": 0.6, "rig-swing": 0.6, "vehicle": 0.25}
+
+
+def build_simulation(case: str, internal_step: float) -> Simulation:
+    """An initialised :class:`Simulation` of one of :data:`CASES` at the internal step [s]."""
+    spec = CASES[case]
+    if spec is None:
+        sim = Simulation.from_parameters({"internal_step": internal_step})
+    else:
+        pitch, speed, delta_z = spec
+        assumptions, tank = load_rig_assumptions(), load_tank_test()
+        sim = Simulation.from_parameters(rig.rig_parameters(assumptions, tank, start_pitch_deg=pitch,
+                                                            towing_speed=speed, internal_step=internal_step))
+        sim.set_inputs({**rig.rig_inputs(assumptions, tank), "delta_z": delta_z})
+    sim.initialize()
+    return sim
+
+
+def breathing_case(sim: Simulation, memory: bool = True) -> BreathingCase:
+    """The :class:`BreathingCase` of a simulation's current state.
+
+    * lifetime T: the cavity time minus the birth time of the closure (interpolated between the
+      closing and the oldest living section as ``UnsteadyCavity.length`` does);
+    * speed V: the mean birth speed of the living sections; W: ``sim._free_volume()``;
+      p_g: ``sim.gas.gas_pressure``;
+    * leakage derivatives of the simulation's law at the cavitator's sigma, with the cavity volume
+      W_c and the leakage Q_out of the current state (:func:`cavity_breathing.twin_vortex_derivatives`,
+      :func:`cavity_breathing.reentrant_jet_derivatives`; zero for ``"none"``);
+    * the body's cross-section at the closure when the cavity closes on the body (L_c < body length).
+    """
+    cavity, gas, water = sim.cavity, sim.gas, sim.water
+    sections = cavity.sections()
+    birth, area, rate = sections["birth_time"], sections["area"], sections["area_rate"]
+    if area[0] <= 0.0:  # a closing section: interpolate the closure between it and the oldest living one
+        fraction = area[1] / (area[1] - area[0])
+        closure_birth = birth[1] - fraction * (birth[1] - birth[0])
+        closure_rate = abs(rate[1] + fraction * (rate[0] - rate[1]))
+    else:
+        closure_birth, closure_rate = birth[0], abs(rate[0])
+    lifetime = cavity.time - closure_birth
+    speed = float(np.mean(sections["speed"]))
+    outputs = sim.outputs()
+    sigma = outputs["cavitation_number"]
+    depth = -float(sim.dynamics.cavitator_position(sim.state)[1])
+    flow_speed = outputs["speed"]
+    q_dyn = float(water.dynamic_pressure(flow_speed))
+    sigma_v = float(water.cavitation_number(depth, water.vapour_pressure, flow_speed))
+    c_x0 = float(drag_coefficient_zero_sigma(sim.cavitator.cone_angle))
+    diameter = float(max_diameter_kernel(sim.cavitator.base_diameter, c_x0, min(max(sigma, 1e-4), SIGMA_MAX)))
+    cavity_volume = cavity.volume
+    leakage = leakage_rate(sim.leakage_law, speed=flow_speed, sigma=sigma, vapour_sigma=sigma_v,
+                           max_diameter=diameter, cavity_volume=cavity_volume,
+                           leakage_constant=gas.leakage_constant, gravity=water.gravity)
+    if sim.leakage_law == "twin-vortex":
+        d_pressure, d_volume = cavity_breathing.twin_vortex_derivatives(leakage, sigma, cavity_volume, q_dyn)
+    elif sim.leakage_law == "re-entrant-jet":
+        d_pressure, d_volume = cavity_breathing.reentrant_jet_derivatives(leakage, sigma, sigma_v, q_dyn)
+    else:
+        d_pressure, d_volume = 0.0, 0.0
+    body_area = 0.0
+    if cavity.length < sim.vehicle.length:
+        radius = float(sim.vehicle.radius_at(cavity.length, 0.5 * sim.cavitator.base_diameter))
+        body_area = math.pi * radius * radius
+    return BreathingCase(lifetime=lifetime, speed=speed, free_volume=sim._free_volume(),
+                         gas_pressure=gas.gas_pressure, leakage_pressure_derivative=d_pressure,
+                         leakage_volume_derivative=d_volume, body_area_at_closure=body_area,
+                         closure_area_rate=max(closure_rate, 1e-12), density=water.density,
+                         polytropic_exponent=gas.polytropic_exponent, memory=memory)
+
+
+def matrix_pencil(signal, sample, order):
+    """Complex exponents s [1/s] and amplitudes of ``signal ~ sum_k c_k exp(s_k t)`` by the matrix
+    pencil method (Hua & Sarkar, IEEE Trans. ASSP 38 (1990) 814): Hankel matrix of the samples,
+    truncated SVD of rank ``order``, eigenvalues z_k = exp(s_k sample) of the shifted pencil, amplitudes
+    by least squares. Returns (s, c) sorted by |c| descending.
+    """
+    x = np.asarray(signal, dtype=float)
+    n = x.size
+    pencil = n // 3
+    hankel = np.array([x[i:i + pencil + 1] for i in range(n - pencil)])
+    _, _, vh = np.linalg.svd(hankel, full_matrices=False)
+    basis = vh[:order]
+    z = np.linalg.eigvals(np.linalg.pinv(basis[:, :-1].T) @ basis[:, 1:].T)
+    vandermonde = z[None, :] ** np.arange(n)[:, None]
+    amplitudes = np.linalg.lstsq(vandermonde, x.astype(complex), rcond=None)[0]
+    order_of = np.argsort(-np.abs(amplitudes))
+    return np.log(z[order_of]) / sample, amplitudes[order_of]
+
+
+def oscillatory_modes(signal, sample, order=12, minimum_share=0.05):
+    """The oscillating modes (Im s > 0) of :func:`matrix_pencil` whose amplitude is at least
+    ``minimum_share`` of the largest oscillating one: a list of (frequency [Hz], rate [1/s], |amplitude|),
+    largest first. Each conjugate pair is counted once (|amplitude| of one member)."""
+    exponents, amplitudes = matrix_pencil(signal, sample, order)
+    modes = [(s.imag / (2.0 * math.pi), s.real, abs(c)) for s, c in zip(exponents, amplitudes) if s.imag > 0.0]
+    if not modes:
+        return []
+    largest = max(m[2] for m in modes)
+    return [m for m in modes if m[2] >= minimum_share * largest]
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """One time-loop measurement of the breathing mode (:func:`measure`)."""
+
+    case: str
+    internal_step: float       # [s]
+    modes: list                # (frequency [Hz], rate [1/s], |amplitude| [1]) of :func:`oscillatory_modes`
+    amplitude: float           # largest |d sigma| of the difference signal [1]
+
+    @property
+    def dominant(self):
+        """(frequency [Hz], rate [1/s]) of the largest mode."""
+        return self.modes[0][:2]
+
+
+def measure(case: str, internal_step: float, duration: float = 0.6, perturbation: float = 1e-6,
+            sample: float = 5e-4, analysis_sample: float = 2e-3, order: int = 12):
+    """Measure the breathing mode of one case in the time loop (module docstring).
+
+    Two runs from the initialised start (t = 0, the laid steady cavity and the gas at its
+    equilibrium), the second with the gas mass multiplied by ``1 + perturbation`` before the first
+    step; sigma (cavitator depth) sampled every ``sample`` s for ``duration`` s; the modes of the
+    difference (decimated to ``analysis_sample``) by :func:`oscillatory_modes`.
+
+    Returns
+    -------
+    (Measurement, BreathingCase at t = 0, (time [s], difference of sigma [1]))
+    """
+    traces = []
+    for relative in (0.0, perturbation):
+        sim = build_simulation(case, internal_step)
+        if relative:
+            sim.gas.gas_mass *= 1.0 + relative
+        else:
+            linear_case = breathing_case(sim)
+        sigma = []
+        for k in range(1, int(round(duration / sample)) + 1):
+            sim.advance_to(k * sample)
+            sigma.append(sim.outputs()["cavitation_number"])
+        traces.append(np.asarray(sigma))
+    difference = traces[1] - traces[0]
+    time = sample * np.arange(1, difference.size + 1)
+    every = max(int(round(analysis_sample / sample)), 1)
+    modes = oscillatory_modes(difference[::every], sample * every, order)
+    return (Measurement(case, internal_step, modes, float(np.max(np.abs(difference)))), linear_case,
+            (time, difference))
+
+
+def prediction(case: BreathingCase):
+    """(frequency [Hz], growth rate [1/s]) of the breathing eigenvalue from the lumped guess."""
+    root = cavity_breathing.breathing_eigenvalue(case)
+    return root.imag / (2.0 * math.pi), root.real
+
+
+def frozen_predictions(case: str, internal_step: float, settle: float = 0.3, duration: float = 1.0,
+                       every: float = 0.02, sample: float = 2e-3):
+    """The breathing eigenvalue of the *current* state along an unperturbed run (frozen coefficients).
+
+    For a run whose state does not stay near its start (the swinging rig run): every ``every`` s after
+    ``settle`` the :class:`BreathingCase` of the state and its least stable eigenvalue; sigma sampled
+    every ``sample`` s over the same window for its spectral peak above 5 Hz (as
+    tests/acceptance/test_rig_cavity_ringing.py measures it).
+
+    Returns
+    -------
+    dict of arrays: ``time`` [s], ``frequency`` [Hz], ``rate`` [1/s], ``lumped`` [Hz], ``omega`` [1]
+    (omega_0 T), and the float ``peak`` [Hz].
+    """
+    sim = build_simulation(case, internal_step)
+    rows, sigma = [], []
+    stride = int(round(every / sample))
+    for k in range(1, int(round(duration / sample)) + 1):
+        sim.advance_to(k * sample)
+        if k * sample <= settle:
+            continue
+        sigma.append(sim.outputs()["cavitation_number"])
+        if k % stride == 0:
+            linear = breathing_case(sim)
+            frequency, rate = prediction(linear)
+            omega_0 = cavity_breathing.lumped_angular_frequency(linear)
+            rows.append((sim.time, frequency, rate, omega_0 / (2.0 * math.pi), omega_0 * linear.lifetime))
+    x = np.asarray(sigma) - np.mean(sigma)
+    spectrum = np.abs(np.fft.rfft(x * np.hanning(x.size), 16 * x.size))
+    frequencies = np.fft.rfftfreq(16 * x.size, sample)
+    band = frequencies > 5.0
+    table = np.asarray(rows)
+    return {"time": table[:, 0], "frequency": table[:, 1], "rate": table[:, 2], "lumped": table[:, 3],
+            "omega": table[:, 4], "peak": float(frequencies[band][np.argmax(spectrum[band])])}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", nargs="+", default=list(CASES))
+    parser.add_argument("--steps", nargs="+", type=float, default=[5e-4, 2.5e-4, 1.25e-4])
+    parser.add_argument("--duration", type=float, default=None, help="[s]; default per case (DURATIONS)")
+    parser.add_argument("--perturbation", type=float, default=1e-6)
+    parser.add_argument("--frozen", action="store_true", help="also the frozen-coefficient predictions along "
+                                                                  "an unperturbed 1 s run (0.25 ms)")
+    args = parser.parse_args(argv)
+    if args.frozen:
+        for name in args.cases:
+            frozen = frozen_predictions(name, 2.5e-4)
+            q = lambda v: " / ".join(f"{x:.2f}" for x in np.percentile(v, [10, 50, 90]))  # noqa: E731
+            print(f"{name:10s} frozen 0.3-1 s (10/50/90 %): predicted {q(frozen['frequency'])} Hz, "
+                  f"{q(frozen['rate'])} 1/s; lumped {q(frozen['lumped'])} Hz; Omega {q(frozen['omega'])}; "
+                  f"spectral peak of sigma {frozen['peak']:.2f} Hz", flush=True)
+    for name in args.cases:
+        for h in args.steps:
+            result, linear, _ = measure(name, h, args.duration or DURATIONS[name], args.perturbation)
+            f_mem, r_mem = prediction(linear)
+            f_nol, r_nol = prediction(linear.without_leakage())
+            f_lump = cavity_breathing.lumped_angular_frequency(linear) / (2.0 * math.pi)
+            measured = ", ".join(f"{f:.2f} Hz {r:+.2f} 1/s ({a:.1e})" for f, r, a in result.modes[:4])
+            print(f"{name:10s} h={h:.3g} s: measured {measured}; max dsigma {result.amplitude:.2e}; predicted "
+                  f"{f_mem:.2f} Hz, {r_mem:+.2f} 1/s (no leakage {f_nol:.2f} Hz, {r_nol:+.2f} 1/s; lumped "
+                  f"{f_lump:.2f} Hz); T = {linear.lifetime:.4f} s, Omega = "
+                  f"{cavity_breathing.lumped_angular_frequency(linear) * linear.lifetime:.2f}, "
+                  f"W = {linear.free_volume:.4g} m^3, p_g = {linear.gas_pressure:.5g} Pa, "
+                  f"dQ/dp = {linear.leakage_pressure_derivative:.3g}, dQ/dW = {linear.leakage_volume_derivative:.3g}, "
+                  f"A_body = {linear.body_area_at_closure:.3g}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
