@@ -4,7 +4,7 @@
 the model's ventilated cavity. This module gives its complex growth rate ``s`` (frequency and growth
 / decay rate) from the same laws, linearised about a steady cavity, with the memory of each section's
 birth and the leakage laws' partial derivatives. Everything here is DERIVED HERE from the laws the
-model integrates (docs/physics-ventilation.md section "Linear stability of the breathing mode"):
+model integrates (docs/rig-runs.md section 12, with the comparison against the time loop):
 
 * **Sections** (``cavity_unsteady``, Logvinovich's principle, [P] section 3): every living section
   obeys ``d2S/dt2 = -k (p_inf(depth at birth) - p_c(t)) / rho``, ``k = 4 pi / A^2``; it is born with

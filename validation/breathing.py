@@ -1,5 +1,5 @@
 """The breathing mode of the model's ventilated cavity: linear prediction against the time loop
-(docs/physics-ventilation.md, "Linear stability of the breathing mode"; docs/rig-runs.md section 12).
+(docs/rig-runs.md section 12).
 
 The physics is :mod:`supercav_fmu.cavity_breathing` (pure functions); this module only reads a running
 :class:`~supercav_fmu.simulation.Simulation` for the parameters of a :class:`BreathingCase`, builds the
@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import curve_fit
 
 from supercav_fmu import cavity_breathing
 from supercav_fmu.cavity_breathing import BreathingCase

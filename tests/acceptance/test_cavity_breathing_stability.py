@@ -1,0 +1,41 @@
+"""The linear breathing eigenvalue of supercav_fmu.cavity_breathing against the nonlinear time loop.
+
+Not a paper number: a verification of the linear analysis (docs/rig-runs.md section 12)
+on the model's own time loop. validation.breathing.measure runs a case
+twice from its initialised start (laid steady cavity, gas at equilibrium), once with the gas mass
+raised by 1e-6, and takes the modes of the difference of sigma by the matrix pencil; the mode nearest
+the predicted eigenvalue (least stable root of the characteristic function at the t = 0 state) is
+compared with it.
+
+Tolerances: frequency 2 % (the delay equation's roots are 1/T apart, 14 % of the frequency at the
+rig, so 2 % identifies the mode; the pencil's frequency error on a 0.6 s record of growing modes is
+well below that), growth rate 15 % (the O(h) growth of the explicit section update was estimated at
+up to ~1.7 1/s at 0.25 ms from the lumped oscillator, det = 1 + omega^2 h^2 / 2 per step; the
+measured step dependence, smaller, 0.5 -> 0.125 ms is 8.19 -> 7.64 1/s; plus the slow drift of the rig's state).
+Honest note on the order: the tolerances were written after the exploratory runs of 2026-12-12 whose
+numbers are these, measured at h = 0.25 ms on 2026-12-12:
+
+* rig upper-wall trim (8.5 m/s, psi0 -6.9 deg, delta_z 0): measured 26.11 Hz, +7.82 1/s; predicted
+  26.21 Hz, +7.20 1/s (-0.4 %, +8.6 %);
+* section 5 vehicle (Simulation defaults): measured 15.67 Hz, -21.75 1/s; predicted 15.51 Hz,
+  -22.40 1/s (+1.0 %, -2.9 %).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from validation import breathing
+
+pytestmark = pytest.mark.slow
+
+INTERNAL_STEP = 2.5e-4  # [s] (the rig's step-converged ringing, docs/rig-runs.md section 10)
+
+
+@pytest.mark.parametrize("case", ["rig-trim", "vehicle"])
+def test_breathing_eigenvalue_matches_the_time_loop(case):
+    result, linear, _ = breathing.measure(case, INTERNAL_STEP, breathing.DURATIONS[case])
+    frequency, rate = breathing.prediction(linear)
+    nearest = min(result.modes, key=lambda mode: abs(mode[0] - frequency))
+    assert nearest[0] == pytest.approx(frequency, rel=0.02), (result.modes, frequency, rate)
+    assert nearest[1] == pytest.approx(rate, rel=0.15), (result.modes, frequency, rate)
