@@ -5,6 +5,8 @@
 * ``rig_regime_map``: :func:`validation.regimes.plot_regime_map` of the map.
 * ``rig_spectrum``: pitch spectrum of the ricochet run (or of the closest candidate, labelled), with
   the paper's 4.6 Hz and the tolerance band.
+* ``rig_pulsation``: one lower-wall trim neighbour with the model's gas balance and with the cavity
+  pressure held (:mod:`validation.rig_pulsation`, a diagnostic): pitch and sigma against time.
 """
 
 from __future__ import annotations
@@ -110,8 +112,36 @@ def spectrum_figure(frame, settle_time, reference, tolerance, label):
     return figure
 
 
-def write_figures(out_dir, table, frames, spectrum_case, tank):
-    """Draw and register the rig figures; returns the :class:`validation.report.FigureRecord` list."""
+def pulsation_figure(case, frames_by_treatment, settle_time):
+    """Pitch deviation from the trim [deg] and cavitation number of one rig case under each gas
+    treatment of :mod:`validation.rig_pulsation` (``{treatment: frame}``)."""
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    for index, (treatment, frame) in enumerate(frames_by_treatment.items()):
+        style = {"color": f"C{index}", "lw": 1.2 if index else 0.9}
+        top.plot(frame["time_s"], frame["pitch_deg"] - case.trim_pitch_deg, label=treatment, **style)
+        bottom.plot(frame["time_s"], frame["cavitation_number"], label=treatment, **style)
+    offset = case.start_pitch_deg - case.trim_pitch_deg
+    for sign in (-1.0, 1.0):
+        top.axhline(sign * abs(offset), color="grey", ls="--", lw=0.8)
+    for axis in (top, bottom):
+        axis.axvline(settle_time, color="grey", ls=":", lw=1)
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=8)
+    top.set_ylabel("psi - psi* [deg]")
+    bottom.set_ylabel("cavitation number sigma")
+    bottom.set_xlabel("time [s]")
+    top.set_title(f"{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n "
+                  f"{case.cone_angle_deg:g} deg, delta_z {case.rotary_angle_deg:+g} deg (in process)\n"
+                  f"dashed: the starting offset; 'p_c held' is a diagnostic, not the model", fontsize=8)
+    figure.tight_layout()
+    return figure
+
+
+def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None):
+    """Draw and register the rig figures; returns the :class:`validation.report.FigureRecord` list.
+
+    ``pulsation``: ``(case, {treatment: frame})`` of :mod:`validation.rig_pulsation` for the figure
+    ``rig_pulsation`` (None: not drawn)."""
     from .rig import FREQUENCY_TOLERANCE, SETTLE_TIME
 
     reference = tank.regime(rg.RICOCHET).frequency.value
@@ -147,5 +177,17 @@ def write_figures(out_dir, table, frames, spectrum_case, tank):
             out_dir, PART, "spectrum", figure=figure, caption=label,
             compared_with="paper ricochet frequency 4.6 Hz",
             tolerance=f"+/-{FREQUENCY_TOLERANCE:.0%} (one 50 frame/s video frame per cycle)", source=SOURCE))
+        plt.close(figure)
+    if pulsation is not None:
+        case, by_treatment = pulsation
+        figure = pulsation_figure(case, by_treatment, SETTLE_TIME)
+        records.append(report.register_figure(
+            out_dir, PART, "pulsation", figure=figure,
+            caption="Why the lower-wall planing is not steady in the model: a start 0.1 deg beside the model's "
+                    "lower-wall trim with the model's gas balance (the cavity's breathing mode is unstable, sigma "
+                    "swings towards 0, the disturbance grows) and, as a diagnostic, with the cavity pressure held "
+                    "at the start's value (no breathing mode; the disturbance decays). docs/rig-runs.md sections "
+                    "12-13; table rig_pulsation.csv",
+            compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
         plt.close(figure)
     return records

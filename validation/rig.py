@@ -73,6 +73,7 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time as _time
 from dataclasses import dataclass
@@ -266,18 +267,20 @@ def _check_run_arguments(duration, communication_step, where):
 
 
 def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float], duration: float = RUN_DURATION,
-                   communication_step: float = COMMUNICATION_STEP) -> pd.DataFrame:
+                   communication_step: float = COMMUNICATION_STEP, simulation_class=None) -> pd.DataFrame:
     """One rig run with :class:`supercav_fmu.simulation.Simulation` in this process.
 
     The same sequence as the FMU slave (``from_parameters``, ``set_inputs``, ``initialize``,
     ``advance_to`` each communication point, ``outputs``), so that it agrees with :class:`FmuRig`
     to round-off. A :class:`~supercav_fmu.simulation.SimulationStop` ends the run: the frame holds
     the rows up to the last completed communication step and ``attrs["stop_reason"]`` the reason.
+    ``simulation_class``: a subclass of ``Simulation`` for a diagnostic run (e.g.
+    :class:`validation.rig_pulsation.HeldPressureSimulation`); None: the model itself.
     """
     from supercav_fmu.simulation import Simulation, SimulationStop
 
     _check_run_arguments(duration, communication_step, "rig.run_in_process")
-    simulation = Simulation.from_parameters(dict(parameters))
+    simulation = (simulation_class or Simulation).from_parameters(dict(parameters))
     simulation.set_inputs(dict(inputs))
     simulation.initialize()
     n_steps = int(round(duration / communication_step))
@@ -739,6 +742,8 @@ STEADY_CHECKS = {
     rg.LOWER_WALL_PLANING: "tank/regime/lower_wall_planing/steady",
     rg.UPPER_WALL_PLANING: "tank/regime/upper_wall_planing/steady",
 }
+#: The checks of regime 1 whose note carries the p_c-held diagnostic (:mod:`validation.rig_pulsation`).
+LOWER_WALL_CHECK_IDS = (REGIME_CHECKS[rg.LOWER_WALL_PLANING], STEADY_CHECKS[rg.LOWER_WALL_PLANING])
 
 
 def disturbance_amplification(frame: pd.DataFrame, trim_pitch_deg: float, offset_deg: float,
@@ -948,13 +953,21 @@ def run(out_dir) -> list[Check]:
         run_case = case_runner(fmu_rig.run, rig, tank, keep=frames)
         table = regime_table(run_case, cases, progress)
     table.to_csv(out_dir / "rig_regime_map.csv", index=False)
+    from . import rig_pulsation
+
+    print("[rig] diagnostic: the lower-wall trim starts again with the cavity pressure held (in process)", flush=True)
+    pulsation_rows, pulsation_case = rig_pulsation.for_report(cases, table, frames)
+    pulsation_rows.to_csv(out_dir / "rig_pulsation.csv", index=False)
+    diagnostic = rig_pulsation.diagnostic_note(pulsation_rows)
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
+    checks = [dataclasses.replace(check, note=f"{check.note} {diagnostic}")
+              if diagnostic and check.id in LOWER_WALL_CHECK_IDS else check for check in checks]
     frequency_checks, spectrum_case = ricochet_frequency_checks(table, frames, tank, assumed_rotary_angle_deg(rig),
                                                                 note)
     checks += frequency_checks
     from . import figures_rig
 
-    figures_rig.write_figures(out_dir, table, frames, spectrum_case, tank)
+    figures_rig.write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=pulsation_case)
     return checks

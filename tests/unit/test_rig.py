@@ -311,6 +311,12 @@ def test_figures_and_sigma_summary_from_a_synthetic_map(tmp_path, rig_data):
     records = figures_rig.write_figures(tmp_path, table, frames, None, tank)
     assert sorted(r.name for r in records) == ["regime_map", "spectrum", "time_series"]
     assert all(report.is_png(tmp_path / r.file) for r in records)
+    # with the pulsation diagnostic's case (validation.rig_pulsation) the fourth figure is drawn
+    case = rig.MapCase(1.1, 9.0, 40.0, 7.5, "lower-wall trim +0.1 deg", 1.0)
+    by_treatment = {"gas balance": frames[(0.0, 9.0, 40.0, 0.0)], "p_c held": frames[(1.0, 9.0, 40.0, 0.0)]}
+    records = figures_rig.write_figures(tmp_path, table, frames, None, tank, pulsation=(case, by_treatment))
+    assert sorted(r.name for r in records) == ["pulsation", "regime_map", "spectrum", "time_series"]
+    assert all(report.is_png(tmp_path / r.file) for r in records)
     assert rig.initial_cavitation_numbers(frames) == {(9.0, 40.0): 0.02}
     assert "0.0200 (9 m/s, 40 deg)" in rig.cavitation_number_text(frames, tank)
 

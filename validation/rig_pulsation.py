@@ -1,0 +1,257 @@
+"""What the cavity's breathing-mode pulsation does to the rig's regimes (docs/rig-runs.md section 13).
+
+The model's tank cavity self-oscillates: its breathing mode (gas spring of the free volume against
+the Logvinovich sections' inertia) is linearly unstable at the rig's sigma_v / sigma ~ 135, as
+Paryshev's criterion expects, and the leakage laws hardly damp it (docs/rig-runs.md section 12,
+:mod:`supercav_fmu.cavity_breathing`). This module asks what that pulsation does to the regimes, by
+rerunning rig cases with the cavity pressure **held** at its value at the start (the gas equilibrium
+:meth:`Simulation.initialize` finds), which removes the breathing mode and nothing else: the cavity
+sections still expand against ``p_inf(depth of their birth) - p_c``, the loads, the rig and the
+classifier are the report's.
+
+This is a DIAGNOSTIC, not a model option and not a result of the model: the held pressure is a
+harness hook (:class:`HeldPressureSimulation`, like the prescribed pressure of
+:func:`validation.linear._prescribed_pressure_run`), runs are in process
+(:func:`validation.rig.run_in_process`, equal to the FMU's to 1e-9 for the model itself), and no check
+of the report depends on it. The report draws one case of it (figure ``rig_pulsation``) so that the
+reader of the failing lower-wall check sees the mechanism.
+
+Run: ``python -m validation.rig_pulsation [--whole-map]``: the lower-wall trims of the map at the
+nose-up adapters and their 0.1 deg neighbours under both gas treatments (about 25 s); with
+``--whole-map`` also the regime counts of the 147-case map under both (about 90 s).
+
+Public API
+----------
+``GAS_TREATMENTS``
+    ``("gas balance", "p_c held")``.
+``HeldPressureSimulation``
+    ``Simulation`` with p_c held at its value after ``initialize()``.
+``lower_trim_cases(grid=None) -> list[MapCase]``
+    The map's starts at the model's lower-wall trims and 0.1 deg either side.
+``pulsation_table(cases, treatments=GAS_TREATMENTS, frames=None) -> DataFrame``
+    One row per case and treatment (columns :data:`COLUMNS`).
+``whole_map_counts(treatments=GAS_TREATMENTS) -> DataFrame``
+    Regime counts of the report's map under each treatment.
+``main(argv=None)``
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time as _time
+from functools import partial
+
+import numpy as np
+import pandas as pd
+
+from supercav_fmu.checks import ParameterError
+from supercav_fmu.simulation import Simulation
+
+from . import rig
+from .tank_data import load_rig_assumptions, load_tank_test
+
+GAS_BALANCE = "gas balance"
+HELD = "p_c held"
+#: The two gas treatments compared: the model's own gas balance, and p_c held at the start's value.
+GAS_TREATMENTS = (GAS_BALANCE, HELD)
+#: Start of the window of the sigma statistics [s] (after the start transient, as the ringing window of
+#: :mod:`validation.rig_convergence`).
+SIGMA_WINDOW_START = 0.3
+#: The case the report draws: the middle towing speed of the grid, the first nose-up adapter, the
+#: neighbour 0.1 deg above the model's lower-wall trim there (chosen as the first such case of the map,
+#: not on its outcome).
+REPORT_CASE = {"speed": 8.5, "rotary_angle_deg": 7.5, "offset_deg": rig.TRIM_START_OFFSET_DEG}
+#: Columns of :func:`pulsation_table`.
+COLUMNS = ["start_pitch_deg", "towing_speed_m_s", "cone_angle_deg", "rotary_angle_deg", "start_data",
+           "trim_pitch_deg", "gas", "regime", "lower_fraction", "pitch_range_deg", "amplification",
+           "sigma_min", "sigma_max", "sigma_std", "error"]
+
+
+class HeldPressureSimulation(Simulation):
+    """The model with its cavity pressure held at the value of the start (diagnostic hook).
+
+    After :meth:`initialize` (which finds the gas equilibrium of the start), :meth:`cavity_pressure`
+    returns that p_c for the rest of the run; the time loop takes p_c from it once per step. The gas
+    balance is still integrated but no longer acts on the cavity. Not a model option: see the module
+    docstring.
+    """
+
+    _held_pressure = None
+
+    def initialize(self) -> None:
+        super().initialize()
+        self._held_pressure = super().cavity_pressure()
+
+    def cavity_pressure(self) -> float:
+        if self._held_pressure is None:
+            return super().cavity_pressure()
+        return self._held_pressure
+
+
+def run_function(treatment: str):
+    """The ``run(parameters, inputs, duration, communication_step)`` of a gas treatment (in process)."""
+    if treatment == GAS_BALANCE:
+        return rig.run_in_process
+    if treatment == HELD:
+        return partial(rig.run_in_process, simulation_class=HeldPressureSimulation)
+    raise ParameterError(f"rig_pulsation.run_function: treatment = {treatment!r} is not one of {list(GAS_TREATMENTS)}")
+
+
+def lower_trim_cases(grid: rig.MapGrid | None = None) -> list[rig.MapCase]:
+    """The map's starts at the model's lower-wall trims and 0.1 deg either side (every adapter and speed
+    of ``grid``, default the report's :func:`validation.rig.default_grid`)."""
+    if grid is None:
+        grid = rig.default_grid(load_rig_assumptions(), load_tank_test())
+    return [case for case in rig.trim_cases(grid) if case.start_data.startswith("lower-wall trim")]
+
+
+def _sigma_statistics(frame: pd.DataFrame) -> tuple[float, float, float]:
+    window = frame.loc[frame["time_s"] >= SIGMA_WINDOW_START, "cavitation_number"].to_numpy()
+    if window.size == 0:
+        return math.nan, math.nan, math.nan
+    return float(window.min()), float(window.max()), float(window.std())
+
+
+def pulsation_table(cases, treatments=GAS_TREATMENTS, frames: dict | None = None) -> pd.DataFrame:
+    """Each case under each gas treatment: verdict, lower-wall share, pitch range, amplification of the
+    0.1 deg start offset (:func:`validation.rig.disturbance_amplification`; NaN at the trim itself) and
+    sigma's range and standard deviation from :data:`SIGMA_WINDOW_START` on.
+
+    ``frames``, if given, is filled with ``(treatment, case key) -> frame``.
+    """
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    parts = []
+    for treatment in treatments:
+        keep: dict = {}
+        run_case = rig.case_runner(run_function(treatment), assumptions, tank, keep=keep)
+        parts.append(treatment_rows(cases, rig.regime_table(run_case, cases), keep, treatment))
+        if frames is not None:
+            frames.update({(treatment, key): frame for key, frame in keep.items()})
+    return pd.concat(parts, ignore_index=True)
+
+
+def treatment_rows(cases, table: pd.DataFrame, frames: dict, treatment: str) -> pd.DataFrame:
+    """The :data:`COLUMNS` rows of ``cases`` from a map ``table`` of them (same order) and their run
+    ``frames`` (case key -> frame), labelled ``treatment``."""
+    rows = []
+    for case, (_, row) in zip(cases, table.iterrows()):
+        frame = frames.get(case.key)
+        offset = case.start_pitch_deg - case.trim_pitch_deg
+        amplification = (rig.disturbance_amplification(frame, case.trim_pitch_deg, abs(offset))
+                         if frame is not None and abs(offset) > 1e-9 else math.nan)
+        sigma = _sigma_statistics(frame) if frame is not None else (math.nan,) * 3
+        rows.append([case.start_pitch_deg, case.speed, case.cone_angle_deg, case.rotary_angle_deg,
+                     case.start_data, case.trim_pitch_deg, treatment, row["regime"], row["lower_fraction"],
+                     row["pitch_range_deg"], amplification, *sigma, row["error"]])
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def for_report(cases, table: pd.DataFrame, frames: dict):
+    """The report's use of this diagnostic, from the rig part's own map (through the FMU, the model's
+    gas balance): its lower-wall trim cases rerun with p_c held (in process).
+
+    Returns
+    -------
+    (DataFrame, (MapCase, dict) or None)
+        The :func:`pulsation_table` rows of both treatments, and the :data:`REPORT_CASE` with its two
+        frames for the figure (None if the map has no such case).
+    """
+    lower = [case for case in cases if case.start_data.startswith("lower-wall trim")]
+    if not lower:
+        return pd.DataFrame(columns=COLUMNS), None
+    by_key = {rig.row_key(row): row for _, row in table.iterrows()}
+    model_table = pd.DataFrame([by_key[case.key] for case in lower])
+    held_frames: dict = {}
+    rows = pd.concat([treatment_rows(lower, model_table, frames, GAS_BALANCE),
+                      pulsation_table(lower, (HELD,), held_frames)], ignore_index=True)
+    figure_case = next((case for case in lower if case.speed == REPORT_CASE["speed"]
+                        and case.rotary_angle_deg == REPORT_CASE["rotary_angle_deg"]
+                        and abs(case.start_pitch_deg - case.trim_pitch_deg - REPORT_CASE["offset_deg"]) < 1e-9),
+                       None)
+    if figure_case is None or figure_case.key not in frames:
+        return rows, None
+    return rows, (figure_case, {GAS_BALANCE: frames[figure_case.key], HELD: held_frames[(HELD, figure_case.key)]})
+
+
+def diagnostic_note(rows: pd.DataFrame) -> str:
+    """One sentence for the lower-wall checks of the report: the trim neighbours' verdicts and
+    amplifications under each treatment of ``rows`` (:func:`for_report`); "" without neighbours."""
+    near = rows[rows["amplification"].notna()]
+    if near.empty:
+        return ""
+    parts = []
+    for treatment in dict.fromkeys(near["gas"]):
+        group = near[near["gas"] == treatment]
+        planing = int((group["regime"] == rig.rg.LOWER_WALL_PLANING).sum())
+        parts.append(f"{treatment}: {planing} of {len(group)} classified lower-wall planing, amplification "
+                     f"{group['amplification'].min():.2f}-{group['amplification'].max():.2f}, sigma "
+                     f"{group['sigma_min'].min():.4f}-{group['sigma_max'].max():.4f}")
+    return (f"Diagnostic, not the model (p_c held at the start's value removes the cavity's unstable breathing "
+            f"mode; figure rig_pulsation, docs/rig-runs.md sections 12-13), the {len(near) // len(parts)} trim "
+            f"neighbours: " + "; ".join(parts) + ".")
+
+
+def report_case_frames() -> tuple[rig.MapCase, dict]:
+    """The :data:`REPORT_CASE` run under both treatments: ``(case, {treatment: frame})``."""
+    from . import linear
+
+    speed, rotary = REPORT_CASE["speed"], REPORT_CASE["rotary_angle_deg"]
+    assumptions = load_rig_assumptions()
+    cone = round(math.degrees(assumptions.cavitator_cone_angle), 9)
+    trim = math.degrees(linear.rig_trim_point(speed, cone, "lower", delta_z_deg=rotary).pitch)
+    case = rig.MapCase(trim + REPORT_CASE["offset_deg"], speed, cone, rotary,
+                       f"lower-wall trim {REPORT_CASE['offset_deg']:+g} deg", trim)
+    frames: dict = {}
+    pulsation_table([case], frames=frames)
+    return case, {treatment: frames[(treatment, case.key)] for treatment in GAS_TREATMENTS
+                  if (treatment, case.key) in frames}
+
+
+def whole_map_counts(treatments=GAS_TREATMENTS) -> pd.DataFrame:
+    """Regime counts (rows: regime, columns: treatment) of the report's 147-case map, in process."""
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    grid = rig.default_grid(assumptions, tank)
+    cases = grid.cases() + rig.trim_cases(grid)
+    counts = {}
+    for treatment in treatments:
+        table = rig.regime_table(rig.case_runner(run_function(treatment), assumptions, tank), cases)
+        counts[treatment] = table["regime"].value_counts()
+    return pd.DataFrame(counts).fillna(0).astype(int)
+
+
+def format_table(table: pd.DataFrame) -> str:
+    """A Markdown table: one line per case, a cell per treatment (verdict, lower share, amplification,
+    sigma range)."""
+    treatments = list(dict.fromkeys(table["gas"]))
+    lines = ["| case (40 deg cone) | " + " | ".join(treatments) + " |",
+             "|---" * (len(treatments) + 1) + "|"]
+    keys = ["rotary_angle_deg", "towing_speed_m_s", "start_data"]
+    for (rotary, speed, start), group in table.groupby(keys, sort=False):
+        cells = []
+        for treatment in treatments:
+            row = group[group["gas"] == treatment].iloc[0]
+            amplification = "" if np.isnan(row["amplification"]) else f", A {row['amplification']:.2f}"
+            cells.append(f"{row['regime']} L{100 * row['lower_fraction']:.0f}{amplification}, "
+                         f"sigma {row['sigma_min']:.4f}-{row['sigma_max']:.4f}")
+        lines.append(f"| {rotary:+g} deg, {speed:g} m/s, {start} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--whole-map", action="store_true", help="also the regime counts of the 147-case map")
+    args = parser.parse_args(argv)
+    started = _time.perf_counter()
+    table = pulsation_table(lower_trim_cases())
+    print(format_table(table))
+    print(f"({len(table)} runs in {_time.perf_counter() - started:.0f} s)", flush=True)
+    if args.whole_map:
+        started = _time.perf_counter()
+        print(whole_map_counts().to_string())
+        print(f"(whole map in {_time.perf_counter() - started:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
