@@ -186,8 +186,9 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None):
             caption="Why the lower-wall planing is not steady in the model: a start 0.1 deg beside the model's "
                     "lower-wall trim with the model's gas balance (the cavity's breathing mode is unstable, sigma "
                     "swings towards 0, the disturbance grows) and, as a diagnostic, with the cavity pressure held "
-                    "at the start's value (no breathing mode; the disturbance decays). docs/rig-runs.md sections "
-                    "12-13; table rig_pulsation.csv",
+                    "at the start's value (no breathing mode; the disturbance decays). Sampled at the 0.01 s "
+                    "communication step: the 26-45 Hz oscillation of sigma is under-resolved (its envelope is not). "
+                    "docs/rig-runs.md sections 12-13; table rig_pulsation.csv",
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
         plt.close(figure)
     return records
