@@ -292,6 +292,35 @@ def build_fmu(out_dir: Path | str, slave_script: Path | str | None = None,
     return fmu_path
 
 
+def stale_sources(fmu_path: Path | str, slave_script: Path | str | None = None,
+                  package_source: Path | str | None = None) -> list[str]:
+    """The source files whose packed copy in ``fmu_path`` differs from the current one ([] if none).
+
+    Compares, byte for byte, the FMU's ``resources/supercav_vehicle_slave.py`` with the slave script
+    (default :func:`slave_script_path`) and its ``resources/supercav_fmu/`` with the package's
+    ``*.py`` files (default :func:`package_dir`): a file changed, added or removed since the build is
+    named. An FMU that cannot be read as a zip archive is named as a whole (rebuild it).
+    """
+    import zipfile
+
+    script = Path(slave_script) if slave_script is not None else slave_script_path()
+    source = Path(package_source) if package_source is not None else package_dir()
+    current = {f"resources/{SLAVE_SCRIPT_NAME}": script}
+    current.update({f"resources/supercav_fmu/{path.relative_to(source).as_posix()}": path
+                    for path in sorted(source.rglob("*.py")) if "__pycache__" not in path.parts})
+    try:
+        with zipfile.ZipFile(fmu_path) as archive:
+            packed = {name for name in archive.namelist()
+                      if name == f"resources/{SLAVE_SCRIPT_NAME}"
+                      or (name.startswith("resources/supercav_fmu/") and name.endswith(".py"))}
+            stale = sorted(name for name in packed ^ set(current))
+            stale += sorted(name for name in packed & set(current)
+                            if archive.read(name) != current[name].read_bytes())
+    except (OSError, zipfile.BadZipFile) as error:
+        return [f"{fmu_path} ({error})"]
+    return stale
+
+
 def build_fmu_in_subprocess(out_dir: Path | str, timeout: float = 300.0) -> Path:
     """:func:`build_fmu` in a child Python process (keeps the caller's modules and sys.path clean)."""
     out_dir = Path(out_dir).resolve()

@@ -92,6 +92,11 @@ PARAMETERS: tuple[Variable, ...] = (
     _p("speed_mode", "", 0, 0, 1, "0: speed held by thrust along the axis; 1: free (no thrust)", "Integer"),
     _p("ventilated", "", True, None, None, "True: ventilated cavity with gas balance; False: vapour cavity",
        "Boolean"),
+    _p("cavity_pressure_held", "", False, None, None,
+       "True: the cavity pressure is held at its value at the start (the gas equilibrium of the initial supply, "
+       "or the vapour pressure) and the gas balance is not integrated: no breathing mode of the cavity. A "
+       "simplification (constant cavity pressure), not the paper's model (docs/rig-runs.md section 13)",
+       "Boolean"),
     _p("planing_model", "", 0, 0, 2, "Planing: 0 Logvinovich (default), 1 sin*cos, 2 unsteady impulse form (docs)",
        "Integer"),
     _p("planing_rate_factor", "1", 1.0, 0.0, 1000.0,

@@ -75,6 +75,7 @@ class SimulationSettings:
     internal_step: float = 1.0e-3
     speed_mode: int = 0
     ventilated: bool = True
+    cavity_pressure_held: bool = False
     planing_model: str = "logvinovich"
     fin_model: str = "tulin"
     start_balanced: bool = True
@@ -123,6 +124,7 @@ class Simulation:
         self.inputs = {k: float(v) for k, v in interface.default_inputs().items()}
         self.initialized = False
         self._rows: list = []
+        self._held_cavity_pressure = None  # [Pa], set by initialize() with settings.cavity_pressure_held
 
     # ------------------------------------------------------------------------------------------
     # construction from the interface names
@@ -161,7 +163,8 @@ class Simulation:
             cavitator_diameter=values["cavitator_diameter"], cylinder_start=cylinder_start, fins=fins)
         settings = SimulationSettings(
             internal_step=values["internal_step"], speed_mode=int(values["speed_mode"]),
-            ventilated=bool(values["ventilated"]), planing_model=PLANING_MODELS[int(values["planing_model"])],
+            ventilated=bool(values["ventilated"]), cavity_pressure_held=bool(values["cavity_pressure_held"]),
+            planing_model=PLANING_MODELS[int(values["planing_model"])],
             fin_model=FIN_MODELS[int(values["fin_model"])], start_balanced=bool(values["start_balanced"]),
             autopilot=bool(values["autopilot"]), k1=values["k1"], k2=values["k2"], k3=values["k3"],
             leakage_law=int(values["leakage_law"]), rig_mode=bool(values["rig_mode"]),
@@ -193,6 +196,7 @@ class Simulation:
     def initialize(self) -> None:
         """Size the cavitator, find the gas equilibrium, balance, and lay the developed cavity."""
         vehicle, water, settings = self.vehicle, self.water, self.settings
+        self._held_cavity_pressure = None
         cone_angle = math.radians(self.inputs["cone_angle"])
         self.initial_cone_angle = cone_angle
         if vehicle.cavitator_diameter > 0.0:
@@ -262,6 +266,9 @@ class Simulation:
         # sigma is referred to the cavitator's depth, as in the balance and in every step
         depth_cavitator = -float(self.dynamics.cavitator_position(self.state)[1])
         self.gas.initialize_for_sigma(sigma0, free, speed, depth_cavitator)
+        if settings.cavity_pressure_held:
+            # the start's p_c for the whole run; the gas balance is no longer integrated (step)
+            self._held_cavity_pressure = self.cavity_pressure()
         self.step_index = 0
         self.t0 = 0.0
         self.initialized = True
@@ -304,7 +311,11 @@ class Simulation:
         return self.t0 + self.step_index * self.settings.internal_step
 
     def cavity_pressure(self) -> float:
-        """p_c [Pa]: the gas model's, or the vapour pressure for a vapour cavity."""
+        """p_c [Pa]: the gas model's, or the vapour pressure for a vapour cavity; with
+        ``cavity_pressure_held`` the value at the start (:meth:`initialize`) for the whole run."""
+        held = self._held_cavity_pressure
+        if held is not None:
+            return held
         return self.gas.cavity_pressure if self.settings.ventilated else self.water.vapour_pressure
 
     def _controls(self, state) -> Controls:
@@ -368,7 +379,7 @@ class Simulation:
         cone_angle = _cone(controls.cone_angle, where)
         _, sqrt_cx0, factor, gamma = cavity._cone_parameters(cone_angle)
         gas = self.gas
-        ventilated = self.settings.ventilated
+        ventilated = self.settings.ventilated and self._held_cavity_pressure is None  # integrate the gas?
         (start, end, cavity_time, cavity_path, cavity_status, gas_mass, gas_status, free_volume, depth_n,
          speed) = _after_rigid_step(
             cavity._sections, cavity._cavitator, cavity._start, cavity._end, cavity.max_sections, float(cavity.time),
@@ -564,7 +575,7 @@ class Simulation:
         """The whole time-stepping state, JSON-safe (lists, floats)."""
         return {"state": [float(x) for x in self.state], "step_index": int(self.step_index), "t0": float(self.t0),
                 "inputs": dict(self.inputs), "cavity": self.cavity.get_state(), "gas": self.gas.get_state(),
-                "cone_angle": float(self.cavitator.cone_angle)}
+                "cone_angle": float(self.cavitator.cone_angle), "held_cavity_pressure": self._held_cavity_pressure}
 
     def set_state(self, saved: dict) -> None:
         """Restore a state of :meth:`get_state` (bit-identical replay)."""
@@ -575,6 +586,8 @@ class Simulation:
         self.cavity.set_state(saved["cavity"])
         self.gas.set_state(saved["gas"])
         self.cavitator.cone_angle = float(saved["cone_angle"])
+        held = saved.get("held_cavity_pressure")
+        self._held_cavity_pressure = None if held is None else float(held)
         self._last_loads = None
         # the recorded history after the restored time is no longer the run's history
         now = self.time

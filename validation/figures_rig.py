@@ -131,8 +131,9 @@ def pulsation_figure(case, frames_by_treatment, settle_time):
     bottom.set_ylabel("cavitation number sigma")
     bottom.set_xlabel("time [s]")
     top.set_title(f"{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n "
-                  f"{case.cone_angle_deg:g} deg, delta_z {case.rotary_angle_deg:+g} deg (in process)\n"
-                  f"dashed: the starting offset; 'p_c held' is a diagnostic, not the model", fontsize=8)
+                  f"{case.cone_angle_deg:g} deg, delta_z {case.rotary_angle_deg:+g} deg\n"
+                  f"dashed: the starting offset; 'p_c held' (cavity_pressure_held) is a diagnostic, not the shipped "
+                  f"model", fontsize=8)
     figure.tight_layout()
     return figure
 

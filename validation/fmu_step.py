@@ -3,8 +3,8 @@
 ``python -m validation --out DIR`` (no subcommand) builds ``DIR/SupercavVehicle.fmu`` first with
 :func:`supercav_fmu.fmu_build.build_fmu_in_subprocess` (a child process: pythonfmu imports the
 slave script in the building process, docs/fmi.md pitfall 1). A part that simulates through the
-FMU finds it with :func:`fmu_path`, or, when run alone (``python -m validation vehicle``), builds it
-if it is missing with :func:`ensure_fmu`.
+FMU finds it with :func:`fmu_path`, or, when run alone (``python -m validation rig``), builds it with
+:func:`ensure_fmu` if it is missing or was built from other sources than this clone's.
 """
 
 from __future__ import annotations
@@ -34,7 +34,18 @@ def build_fmu(out_dir: Path | str, timeout: float = 300.0) -> Path:
     return build_fmu_in_subprocess(out_dir, timeout=timeout)
 
 
-def ensure_fmu(out_dir: Path | str) -> Path:
-    """The FMU of ``out_dir``, built first when it is not there yet."""
+def ensure_fmu(out_dir: Path | str, progress=print) -> Path:
+    """The FMU of ``out_dir``, built first when it is not there yet or when it was built from other
+    sources than this clone's (:func:`supercav_fmu.fmu_build.stale_sources`: a report folder reused
+    after the code changed would otherwise run the old model); ``progress`` says why it rebuilds."""
+    from supercav_fmu.fmu_build import stale_sources
+
     path = fmu_path(out_dir)
-    return path if path.is_file() else build_fmu(out_dir)
+    if not path.is_file():
+        return build_fmu(out_dir)
+    stale = stale_sources(path)
+    if stale:
+        shown = ", ".join(stale[:3]) + (f" and {len(stale) - 3} more" if len(stale) > 3 else "")
+        progress(f"[fmu] {path} was built from other sources ({shown}): rebuilding it", flush=True)
+        return build_fmu(out_dir)
+    return path

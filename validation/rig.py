@@ -267,20 +267,18 @@ def _check_run_arguments(duration, communication_step, where):
 
 
 def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float], duration: float = RUN_DURATION,
-                   communication_step: float = COMMUNICATION_STEP, simulation_class=None) -> pd.DataFrame:
+                   communication_step: float = COMMUNICATION_STEP) -> pd.DataFrame:
     """One rig run with :class:`supercav_fmu.simulation.Simulation` in this process.
 
     The same sequence as the FMU slave (``from_parameters``, ``set_inputs``, ``initialize``,
     ``advance_to`` each communication point, ``outputs``), so that it agrees with :class:`FmuRig`
     to round-off. A :class:`~supercav_fmu.simulation.SimulationStop` ends the run: the frame holds
     the rows up to the last completed communication step and ``attrs["stop_reason"]`` the reason.
-    ``simulation_class``: a subclass of ``Simulation`` for a diagnostic run (e.g.
-    :class:`validation.rig_pulsation.HeldPressureSimulation`); None: the model itself.
     """
     from supercav_fmu.simulation import Simulation, SimulationStop
 
     _check_run_arguments(duration, communication_step, "rig.run_in_process")
-    simulation = (simulation_class or Simulation).from_parameters(dict(parameters))
+    simulation = Simulation.from_parameters(dict(parameters))
     simulation.set_inputs(dict(inputs))
     simulation.initialize()
     n_steps = int(round(duration / communication_step))
@@ -949,14 +947,14 @@ def run(out_dir) -> list[Check]:
               f"beta_n {row['cone_angle_deg']:g} deg, delta_z {row['rotary_angle_deg']:+g} deg: {row['regime']} "
               f"({_time.perf_counter() - started:.0f} s)", flush=True)
 
+    from . import rig_pulsation
+
     with FmuRig(_rig_fmu(out_dir)) as fmu_rig:
         run_case = case_runner(fmu_rig.run, rig, tank, keep=frames)
         table = regime_table(run_case, cases, progress)
+        print("[rig] diagnostic: the lower-wall trim starts again with the cavity pressure held", flush=True)
+        pulsation_rows, pulsation_case = rig_pulsation.for_report(cases, table, frames, fmu_rig.run)
     table.to_csv(out_dir / "rig_regime_map.csv", index=False)
-    from . import rig_pulsation
-
-    print("[rig] diagnostic: the lower-wall trim starts again with the cavity pressure held (in process)", flush=True)
-    pulsation_rows, pulsation_case = rig_pulsation.for_report(cases, table, frames)
     pulsation_rows.to_csv(out_dir / "rig_pulsation.csv", index=False)
     diagnostic = rig_pulsation.diagnostic_note(pulsation_rows)
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)

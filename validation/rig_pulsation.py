@@ -5,31 +5,29 @@ the Logvinovich sections' inertia) is linearly unstable at the rig's sigma_v / s
 Paryshev's criterion expects, and the leakage laws hardly damp it (docs/rig-runs.md section 12,
 :mod:`supercav_fmu.cavity_breathing`). This module asks what that pulsation does to the regimes, by
 rerunning rig cases with the cavity pressure **held** at its value at the start (the gas equilibrium
-:meth:`Simulation.initialize` finds), which removes the breathing mode and nothing else: the cavity
-sections still expand against ``p_inf(depth of their birth) - p_c``, the loads, the rig and the
-classifier are the report's.
+``Simulation.initialize`` finds; the model option ``cavity_pressure_held``), which removes the
+breathing mode and nothing else: the cavity sections still expand against ``p_inf(depth of their
+birth) - p_c``, the loads, the rig and the classifier are the report's.
 
-This is a DIAGNOSTIC, not a model option and not a result of the model: the held pressure is a
-harness hook (:class:`HeldPressureSimulation`, like the prescribed pressure of
-:func:`validation.linear._prescribed_pressure_run`), runs are in process
-(:func:`validation.rig.run_in_process`, equal to the FMU's to 1e-9 for the model itself), and no check
-of the report depends on it. The report draws one case of it (figure ``rig_pulsation``) so that the
-reader of the failing lower-wall check sees the mechanism.
+This is a DIAGNOSTIC: the held pressure is a simplification the model offers, not the paper's model
+(which has the gas balance) nor the shipped default, and no check of the report depends on it. The
+report reruns its lower-wall trim cases so through the FMU and draws one of them (figure
+``rig_pulsation``), so that the reader of the failing lower-wall checks sees the mechanism.
 
-Run: ``python -m validation.rig_pulsation [--whole-map]``: the lower-wall trims of the map at the
-nose-up adapters and their 0.1 deg neighbours under both gas treatments (about 25 s); with
-``--whole-map`` also the regime counts of the 147-case map under both (about 90 s).
+Run: ``python -m validation.rig_pulsation [--whole-map]``: in process, the lower-wall trims of the map
+at the nose-up adapters and their 0.1 deg neighbours under both gas treatments (about 10 s); with
+``--whole-map`` also the regime counts of the 147-case map under both (about 50 s).
 
 Public API
 ----------
 ``GAS_TREATMENTS``
-    ``("gas balance", "p_c held")``.
-``HeldPressureSimulation``
-    ``Simulation`` with p_c held at its value after ``initialize()``.
+    ``("gas balance", "p_c held")``; ``TREATMENT_PARAMETERS`` their interface parameters.
 ``lower_trim_cases(grid=None) -> list[MapCase]``
     The map's starts at the model's lower-wall trims and 0.1 deg either side.
-``pulsation_table(cases, treatments=GAS_TREATMENTS, frames=None) -> DataFrame``
+``pulsation_table(cases, treatments=GAS_TREATMENTS, frames=None, run=rig.run_in_process) -> DataFrame``
     One row per case and treatment (columns :data:`COLUMNS`).
+``for_report(cases, table, frames, run)``, ``diagnostic_note(rows)``
+    The report's use: held reruns of its own map's lower-wall cases, and the sentence for its checks.
 ``whole_map_counts(treatments=GAS_TREATMENTS) -> DataFrame``
     Regime counts of the report's map under each treatment.
 ``main(argv=None)``
@@ -40,13 +38,11 @@ from __future__ import annotations
 import argparse
 import math
 import time as _time
-from functools import partial
 
 import numpy as np
 import pandas as pd
 
 from supercav_fmu.checks import ParameterError
-from supercav_fmu.simulation import Simulation
 
 from . import rig
 from .tank_data import load_rig_assumptions, load_tank_test
@@ -68,34 +64,16 @@ COLUMNS = ["start_pitch_deg", "towing_speed_m_s", "cone_angle_deg", "rotary_angl
            "sigma_min", "sigma_max", "sigma_std", "error"]
 
 
-class HeldPressureSimulation(Simulation):
-    """The model with its cavity pressure held at the value of the start (diagnostic hook).
-
-    After :meth:`initialize` (which finds the gas equilibrium of the start), :meth:`cavity_pressure`
-    returns that p_c for the rest of the run; the time loop takes p_c from it once per step. The gas
-    balance is still integrated but no longer acts on the cavity. Not a model option: see the module
-    docstring.
-    """
-
-    _held_pressure = None
-
-    def initialize(self) -> None:
-        super().initialize()
-        self._held_pressure = super().cavity_pressure()
-
-    def cavity_pressure(self) -> float:
-        if self._held_pressure is None:
-            return super().cavity_pressure()
-        return self._held_pressure
+#: The interface parameters of each treatment (on top of :func:`validation.rig.rig_parameters`).
+TREATMENT_PARAMETERS = {GAS_BALANCE: {}, HELD: {"cavity_pressure_held": True}}
 
 
-def run_function(treatment: str):
-    """The ``run(parameters, inputs, duration, communication_step)`` of a gas treatment (in process)."""
-    if treatment == GAS_BALANCE:
-        return rig.run_in_process
-    if treatment == HELD:
-        return partial(rig.run_in_process, simulation_class=HeldPressureSimulation)
-    raise ParameterError(f"rig_pulsation.run_function: treatment = {treatment!r} is not one of {list(GAS_TREATMENTS)}")
+def treatment_parameters(treatment: str) -> dict:
+    """The interface parameters of a gas treatment (:data:`TREATMENT_PARAMETERS`)."""
+    if treatment not in TREATMENT_PARAMETERS:
+        raise ParameterError(f"rig_pulsation.treatment_parameters: treatment = {treatment!r} is not one of "
+                             f"{list(TREATMENT_PARAMETERS)}")
+    return dict(TREATMENT_PARAMETERS[treatment])
 
 
 def lower_trim_cases(grid: rig.MapGrid | None = None) -> list[rig.MapCase]:
@@ -113,18 +91,20 @@ def _sigma_statistics(frame: pd.DataFrame) -> tuple[float, float, float]:
     return float(window.min()), float(window.max()), float(window.std())
 
 
-def pulsation_table(cases, treatments=GAS_TREATMENTS, frames: dict | None = None) -> pd.DataFrame:
+def pulsation_table(cases, treatments=GAS_TREATMENTS, frames: dict | None = None,
+                    run=rig.run_in_process) -> pd.DataFrame:
     """Each case under each gas treatment: verdict, lower-wall share, pitch range, amplification of the
     0.1 deg start offset (:func:`validation.rig.disturbance_amplification`; NaN at the trim itself) and
     sigma's range and standard deviation from :data:`SIGMA_WINDOW_START` on.
 
-    ``frames``, if given, is filled with ``(treatment, case key) -> frame``.
+    ``frames``, if given, is filled with ``(treatment, case key) -> frame``; ``run`` is
+    :func:`validation.rig.run_in_process` or ``FmuRig(...).run``.
     """
     assumptions, tank = load_rig_assumptions(), load_tank_test()
     parts = []
     for treatment in treatments:
         keep: dict = {}
-        run_case = rig.case_runner(run_function(treatment), assumptions, tank, keep=keep)
+        run_case = rig.case_runner(run, assumptions, tank, keep=keep, **treatment_parameters(treatment))
         parts.append(treatment_rows(cases, rig.regime_table(run_case, cases), keep, treatment))
         if frames is not None:
             frames.update({(treatment, key): frame for key, frame in keep.items()})
@@ -147,9 +127,9 @@ def treatment_rows(cases, table: pd.DataFrame, frames: dict, treatment: str) -> 
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
-def for_report(cases, table: pd.DataFrame, frames: dict):
-    """The report's use of this diagnostic, from the rig part's own map (through the FMU, the model's
-    gas balance): its lower-wall trim cases rerun with p_c held (in process).
+def for_report(cases, table: pd.DataFrame, frames: dict, run):
+    """The report's use of this diagnostic, from the rig part's own map (the model's gas balance) and
+    its ``run`` (``FmuRig(...).run``): its lower-wall trim cases rerun with p_c held.
 
     Returns
     -------
@@ -164,7 +144,7 @@ def for_report(cases, table: pd.DataFrame, frames: dict):
     model_table = pd.DataFrame([by_key[case.key] for case in lower])
     held_frames: dict = {}
     rows = pd.concat([treatment_rows(lower, model_table, frames, GAS_BALANCE),
-                      pulsation_table(lower, (HELD,), held_frames)], ignore_index=True)
+                      pulsation_table(lower, (HELD,), held_frames, run)], ignore_index=True)
     figure_case = next((case for case in lower if case.speed == REPORT_CASE["speed"]
                         and case.rotary_angle_deg == REPORT_CASE["rotary_angle_deg"]
                         and abs(case.start_pitch_deg - case.trim_pitch_deg - REPORT_CASE["offset_deg"]) < 1e-9),
@@ -187,8 +167,8 @@ def diagnostic_note(rows: pd.DataFrame) -> str:
         parts.append(f"{treatment}: {planing} of {len(group)} classified lower-wall planing, amplification "
                      f"{group['amplification'].min():.2f}-{group['amplification'].max():.2f}, sigma "
                      f"{group['sigma_min'].min():.4f}-{group['sigma_max'].max():.4f}")
-    return (f"Diagnostic, not the model (p_c held at the start's value removes the cavity's unstable breathing "
-            f"mode; figure rig_pulsation, docs/rig-runs.md sections 12-13), the {len(near) // len(parts)} trim "
+    return (f"Diagnostic, not the shipped model (cavity_pressure_held: p_c held at the start's value removes the "
+            f"cavity's unstable breathing mode; figure rig_pulsation, docs/rig-runs.md sections 12-13), the {len(near) // len(parts)} trim "
             f"neighbours: " + "; ".join(parts) + ".")
 
 
@@ -215,7 +195,8 @@ def whole_map_counts(treatments=GAS_TREATMENTS) -> pd.DataFrame:
     cases = grid.cases() + rig.trim_cases(grid)
     counts = {}
     for treatment in treatments:
-        table = rig.regime_table(rig.case_runner(run_function(treatment), assumptions, tank), cases)
+        table = rig.regime_table(rig.case_runner(rig.run_in_process, assumptions, tank,
+                                                 **treatment_parameters(treatment)), cases)
         counts[treatment] = table["regime"].value_counts()
     return pd.DataFrame(counts).fillna(0).astype(int)
 

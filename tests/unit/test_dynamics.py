@@ -270,3 +270,27 @@ def test_loads_of_a_vehicle_at_rest_are_finite_and_the_cavitator_carries_none(ba
     loads = dynamics.loads(state, controls, cavity, pressure)
     assert np.all(np.isfinite(loads.force_earth)) and np.all(np.isfinite(loads.moment_body))
     assert loads.cavitator_drag == 0.0 and loads.cavitator_lift == 0.0
+
+
+def test_cavity_pressure_held_keeps_the_start_pressure_and_stops_the_gas_balance():
+    """cavity_pressure_held (interface option, docs/rig-runs.md section 13): the start is the model's own
+    (same gas equilibrium, same p_c), then p_c stays at that value and the gas state is not integrated;
+    the held value survives get_state -> JSON -> set_state; off (the default), p_c moves."""
+    runs = {}
+    for held in (False, True):
+        sim = Simulation.from_parameters({"autopilot": True, "cavity_pressure_held": held})
+        sim.set_inputs({"cone_angle": 40.0})
+        sim.initialize()
+        start = (sim.cavity_pressure(), sim.gas.gas_mass)
+        sim.advance_to(0.05)
+        saved = json.loads(json.dumps(sim.get_state()))
+        sim.advance_to(0.1)
+        runs[held] = (start, sim.cavity_pressure(), sim.gas.gas_mass, sim.outputs(), saved, sim)
+    (start_off, p_off, _, _, _, _), (start_on, p_on, mass_on, outputs_on, saved_on, sim_on) = runs[False], runs[True]
+    assert start_on == start_off                       # the same start
+    assert p_on == start_on[0] and mass_on == start_on[1]   # held, and the gas not integrated
+    assert p_off != start_off[0]                       # the model's own p_c moves
+    assert outputs_on["cavity_pressure"] == start_on[0]
+    sim_on.set_state(saved_on)
+    sim_on.advance_to(0.1)
+    assert sim_on.outputs() == outputs_on and sim_on.cavity_pressure() == start_on[0]

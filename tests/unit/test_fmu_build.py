@@ -360,3 +360,38 @@ def test_model_stop_ends_simulate_fmu_with_the_good_rows(plumbing_report):
     """SimulationStop -> discard -> fmpy returns the rows up to the last good step."""
     assert 1 < plumbing_report["stop_rows"] < 201
     assert plumbing_report["stop_last_depth"] >= 0.0
+
+
+def test_stale_sources_names_changed_added_and_removed_files(tmp_path):
+    """fmu_build.stale_sources (used by validation.fmu_step.ensure_fmu to rebuild a report folder's FMU
+    after the code changed): byte-for-byte comparison of the packed sources with the current ones."""
+    import zipfile
+
+    from supercav_fmu.fmu_build import stale_sources
+
+    package = tmp_path / "supercav_fmu"
+    package.mkdir()
+    (package / "a.py").write_text("A = 1\n")
+    (package / "b.py").write_text("B = 2\n")
+    slave = tmp_path / "supercav_vehicle_slave.py"
+    slave.write_text("SLAVE = 1\n")
+
+    def pack(files):
+        path = tmp_path / "x.fmu"
+        with zipfile.ZipFile(path, "w") as archive:
+            for name, text in files.items():
+                archive.writestr(name, text)
+        return path
+
+    same = {"resources/supercav_vehicle_slave.py": "SLAVE = 1\n", "resources/supercav_fmu/a.py": "A = 1\n",
+            "resources/supercav_fmu/b.py": "B = 2\n", "modelDescription.xml": "<x/>"}
+    assert stale_sources(pack(same), slave, package) == []
+    changed = {**same, "resources/supercav_fmu/b.py": "B = 3\n"}
+    assert stale_sources(pack(changed), slave, package) == ["resources/supercav_fmu/b.py"]
+    (package / "c.py").write_text("C = 3\n")  # added to the package since the build
+    removed = {k: v for k, v in same.items() if not k.endswith("a.py")}
+    assert stale_sources(pack(removed), slave, package) == ["resources/supercav_fmu/a.py",
+                                                           "resources/supercav_fmu/c.py"]
+    (tmp_path / "broken.fmu").write_text("not a zip")
+    problem = stale_sources(tmp_path / "broken.fmu", slave, package)
+    assert len(problem) == 1 and "broken.fmu" in problem[0]

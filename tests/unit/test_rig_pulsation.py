@@ -1,7 +1,8 @@
 """validation.rig_pulsation: the p_c-held diagnostic of the rig (docs/rig-runs.md section 13).
 
-Unit tests of the harness (no paper number): the held pressure is held and nothing else changes, the
-rows and the report note are built from the frames as documented, bad input is named.
+Unit tests of the harness (no paper number): the treatments' parameters, the rows and the report
+note built from the frames as documented, bad input named. The model option itself
+(``cavity_pressure_held``) is tested in tests/unit/test_dynamics.py.
 """
 
 from __future__ import annotations
@@ -15,39 +16,13 @@ import pytest
 from supercav_fmu.checks import ParameterError
 from validation import regimes as rg
 from validation import rig, rig_pulsation
-from validation.tank_data import load_rig_assumptions, load_tank_test
 
 
-def _parameters(start_pitch_deg=-1.3, speed=8.5):
-    assumptions, tank = load_rig_assumptions(), load_tank_test()
-    return (rig.rig_parameters(assumptions, tank, start_pitch_deg=start_pitch_deg, towing_speed=speed),
-            {**rig.rig_inputs(assumptions, tank), "delta_z": 7.5})
-
-
-def test_held_pressure_is_the_start_equilibrium_and_stays():
-    """p_c after initialize() is the model's own (the same start), then constant while the gas state
-    moves."""
-    from supercav_fmu.simulation import Simulation
-
-    parameters, inputs = _parameters()
-    held = rig_pulsation.HeldPressureSimulation.from_parameters(parameters)
-    model = Simulation.from_parameters(parameters)
-    for sim in (held, model):
-        sim.set_inputs(inputs)
-        sim.initialize()
-    start = held.cavity_pressure()
-    assert start == model.cavity_pressure()  # identical start: the same gas equilibrium
-    for sim in (held, model):
-        sim.advance_to(0.2)
-    assert held.cavity_pressure() == start
-    assert held.gas.cavity_pressure != start  # the gas balance still runs, it no longer acts
-    assert model.cavity_pressure() != start
-
-
-def test_run_function_names_the_treatments():
-    assert rig_pulsation.run_function(rig_pulsation.GAS_BALANCE) is rig.run_in_process
+def test_treatment_parameters_name_the_treatments():
+    assert rig_pulsation.treatment_parameters(rig_pulsation.GAS_BALANCE) == {}
+    assert rig_pulsation.treatment_parameters(rig_pulsation.HELD) == {"cavity_pressure_held": True}
     with pytest.raises(ParameterError, match=r"treatment = 'frozen' is not one of \['gas balance', 'p_c held'\]"):
-        rig_pulsation.run_function("frozen")
+        rig_pulsation.treatment_parameters("frozen")
 
 
 def _frame(pitch, sigma):
@@ -77,5 +52,5 @@ def test_rows_and_note_from_frames():
     assert rows.loc[0, "sigma_min"] == pytest.approx(0.01, abs=2e-4)
     note = rig_pulsation.diagnostic_note(rows)
     assert "the 1 trim neighbours" in note and "gas balance: 0 of 1 classified lower-wall planing" in note
-    assert "amplification 3.00-3.00" in note and "Diagnostic, not the model" in note
+    assert "amplification 3.00-3.00" in note and "Diagnostic, not the shipped model" in note
     assert rig_pulsation.diagnostic_note(rows.iloc[[1]]) == ""
