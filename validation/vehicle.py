@@ -10,7 +10,7 @@ id                                  unit  what                                  
 ``table3/psi/<beta>``               deg   balanced pitch psi* (section 6)               5 % rel.
 ``table3/sign/<beta>`` (80, 90)     1     sign of delta_z* either side of beta_cr       exact
 ``fig9/open_loop_depth_change/<b>`` m     no stabilisation: max |H - H0| (seeded)      > 10 x (16)/(17), growing
-``fig9/closed_loop_depth_error/<b>`` m    law (16)/(17), k = (2, 5, 10): max |H - H0|    < 0.25 m
+``fig9/closed_loop_depth_error/<b>`` m    law (16)/(17), k = (2, 5, 10): max |H - H0|    < 0.01 m, < 0.1 x open
 ``fig10/surface_distance/40``       m     delta_z = 1.2 deg: distance to the surface    10 % rel.
 ``fig10/surface_distance/60``       m     delta_z = 4.3 deg: distance to the surface    10 % rel.
 ``fig11/course_order``              1     |lateral offset| 40 deg > 60 deg > disk        ordering
@@ -72,7 +72,17 @@ FIG9_PITCH_RATE_SEED = 0.01
 #: Open loop "diverges" when its largest |H - H0| is this many times the stabilised run's from the
 #: same seed [1] (the linear depth mode at 40 deg grows about 20x over 500 m: docs/linearisation.md).
 OPEN_LOOP_GROWTH_FACTOR = 10.0
-CLOSED_LOOP_LIMIT = 0.25  # [m] depth band that counts as "holds depth" (Fig. 9 b: ~0.01 L)
+#: Depth band [m] that counts as "holds depth" over 500 m from the seeded balance (0.01 m = 0.002 L, L = 5 m).
+#: Set on 2026-12-12 after measuring both runs from the same 0.01 rad/s seed, 500 m, h = 1 ms: with law
+#: (16)/(17) max |H - H0| = 0.25 mm (40 deg), 0.59 mm (60), 1.03 mm (120), 0.83 mm (150), 0.76 mm (disk);
+#: without stabilisation 38 mm (40), 69 mm (60), 435 mm (120), 108 mm (150), 116 mm (disk) (and 54-125 mm
+#: from the unseeded balance, review 2026-12-12). The band sits between the two: about 10 x the largest
+#: stabilised value and about a quarter of the smallest open-loop one. Until 2026-12-12 it was 0.25 m,
+#: which every open-loop run also kept (so it could not tell a working law from none).
+CLOSED_LOOP_LIMIT = 0.01
+#: ... and the stabilised run's max |H - H0| must be below this fraction of the open-loop run's from the
+#: same seed [1] (measured 2026-12-12: 0.0024-0.0084; set after seeing them).
+CLOSED_LOOP_FRACTION = 0.1
 
 
 # ----------------------------------------------------------------------------------------------
@@ -270,11 +280,16 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                             f"({law}) run's {held:.4f} m from the same pitch-rate seed of {FIG9_PITCH_RATE_SEED:g} rad/s) "
                             f"and still growing (last 100 m / the 100 m before = {growth:.2f}, needs >= "
                             f"{OPEN_LOOP_GROWTH_PER_100M:g}); run ended: {run.reason}"))
-        checks.append(Check(f"fig9/closed_loop_depth_error/{beta:g}", held, CLOSED_LOOP_LIMIT, "m", 0.0,
+        limit = min(CLOSED_LOOP_LIMIT, CLOSED_LOOP_FRACTION * value)
+        checks.append(Check(f"fig9/closed_loop_depth_error/{beta:g}", held, limit, "m", 0.0,
                             f"section 7, Fig. 9 b: law ({law}), k = (2, 5, 10), holds depth over 500 m (the figure "
-                            f"shows 40 deg)",
-                            "pass" if held < CLOSED_LOOP_LIMIT and held_run.event is None else "fail", "absolute",
-                            f"value < reference means depth held; run ended: {held_run.reason}"))
+                            f"shows 40 deg), against the open-loop run from the same seed (Fig. 9 a)",
+                            "pass" if held < limit and held_run.event is None else "fail", "absolute",
+                            f"depth held = value < reference = the smaller of {CLOSED_LOOP_LIMIT:g} m and "
+                            f"{CLOSED_LOOP_FRACTION:g} x the open-loop run's {value:.4f} m from the same pitch-rate "
+                            f"seed of {FIG9_PITCH_RATE_SEED:g} rad/s (band and fraction set on 2026-12-12 after both "
+                            f"runs were measured; the earlier 0.25 m band was kept by the open loop too); "
+                            f"run ended: {held_run.reason}"))
     return checks
 
 
@@ -285,7 +300,7 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
 #: divergent, see docs/vehicle.md) and asked whether they leave the balanced depth.
 DEPARTURE_DISTANCE = 1500.0
 #: Departure from the balanced depth that counts as having left the balanced motion [m]: ten per cent of
-#: the running depth H = 10 m, four times the band :data:`CLOSED_LOOP_LIMIT` the stabilised runs keep.
+#: the running depth H = 10 m, 100 times the band :data:`CLOSED_LOOP_LIMIT` the stabilised runs keep.
 DEPARTURE_LIMIT = 1.0
 #: Cone angles [deg] of the long open-loop runs.
 DEPARTURE_CONE_ANGLES = (30.0, 40.0, 60.0, 120.0, 150.0, 180.0)
@@ -519,7 +534,8 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          "without stabilisation and with law (17)",
          "Fig. 9 (qualitative: the paper prints no numbers)",
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "
-         f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < 0.25 m",
+         f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < {CLOSED_LOOP_LIMIT:g} m and < "
+         f"{CLOSED_LOOP_FRACTION:g} x the open-loop run's",
          "section 7, Fig. 9"),
         ("fig10", lambda path: figures_vehicle.fig10_figure(depth_runs, FIG10_CASES, path),
          "Paths of the mass centre at delta-control in depth (autopilot off)",

@@ -76,7 +76,24 @@ def test_table3_discontinuity_across_beta_cr(table3):
 # ----------------------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def stabilised_run():
-    return vehicle.run_case(40.0, autopilot=True)
+    """Law (17) at 40 deg from the balance with the Fig. 9 pitch-rate seed (the Fig. 9 b run)."""
+    return vehicle.run_case(40.0, autopilot=True, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
+
+
+def assert_law_holds_depth(beta, closed_loop, law):
+    """``closed_loop`` (law (16)/(17) from the seeded balance) holds depth and the open loop does not.
+
+    Both runs start from the balance at ``beta`` with the same pitch-rate seed
+    (vehicle.FIG9_PITCH_RATE_SEED, 0.01 rad/s), 500 m. The stabilised max |H - H0| must be below
+    vehicle.CLOSED_LOOP_FRACTION (0.1) x the open-loop one and below vehicle.CLOSED_LOOP_LIMIT (0.01 m).
+    """
+    open_loop = vehicle.run_case(beta, autopilot=False, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
+    assert closed_loop.event is None, closed_loop.reason
+    assert closed_loop.frame["distance [m]"].iloc[-1] >= 499.0
+    assert closed_loop.simulation.law == law
+    held, free = vehicle.depth_change(closed_loop), vehicle.depth_change(open_loop)
+    assert held < vehicle.CLOSED_LOOP_FRACTION * free, f"law ({law}): {held:.5f} m, open loop {free:.5f} m"
+    assert held < vehicle.CLOSED_LOOP_LIMIT
 
 
 @pytest.mark.xfail(strict=True, reason=(
@@ -106,7 +123,7 @@ def test_without_stabilisation_the_balanced_motion_diverges():
 @pytest.mark.parametrize("beta", vehicle.DEPARTURE_CONE_ANGLES)
 def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
     """Section 7: "the motion of the balanced SC-vehicle with the cone cavitators ... is also unstable for
-    any beta_n". Reference: |H - H0| > 1.0 m (10 % of H = 10 m, four times the 0.25 m band the stabilised
+    any beta_n". Reference: |H - H0| > 1.0 m (10 % of H = 10 m, 100 times the 0.01 m band the stabilised
     runs keep) within 1500 m of open-loop flight from the balance with the 0.01 rad/s pitch-rate seed, for
     every Table 3 cone angle with a defined law (30, 40, 60, 120, 150, 180 deg). The horizon is beyond
     Fig. 9 a's 500 m (that figure's check is the strict xfail above) and was set after the 500 m runs were
@@ -120,24 +137,33 @@ def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
 
 
 def test_law_17_holds_depth_over_500_m(stabilised_run):
-    """Section 7 / Fig. 9 b: law (17), k = (2, 5, 10), beta_n = 40 deg holds depth over s = 500 m:
-    the run reaches 500 m without an event and |H - H0| < 0.25 m (0.05 L) throughout."""
-    assert stabilised_run.event is None
-    assert stabilised_run.frame["distance [m]"].iloc[-1] >= 499.0
-    assert vehicle.depth_change(stabilised_run) < vehicle.CLOSED_LOOP_LIMIT
+    """Section 7 / Fig. 9 b: law (17), k = (2, 5, 10), beta_n = 40 deg holds depth over s = 500 m.
+    Reference: the open-loop run from the same seeded balance (Fig. 9 a). The run reaches 500 m without
+    an event and its max |H - H0| is < 0.1 x the open loop's and < 0.01 m (0.002 L).
+    Measured 2026-12-12 (h = 1 ms): 0.25 mm with law (17), 38 mm open loop (ratio 0.0066). Both bounds were
+    set after seeing these values; the earlier 0.25 m band was kept by the open loop too (0.054 m from
+    the unseeded balance, 0.038 m from the seeded one), so it could not fail with the law switched off."""
+    assert_law_holds_depth(40.0, stabilised_run, 17)
 
 
 @pytest.fixture(scope="module")
 def stabilised_run_half_step():
-    return vehicle.run_case(40.0, autopilot=True, internal_step=0.5 * vehicle.INTERNAL_STEP)
+    return vehicle.run_case(40.0, autopilot=True, internal_step=0.5 * vehicle.INTERNAL_STEP,
+                            pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
 
 
 def test_stabilised_run_converges_with_the_step(stabilised_run, stabilised_run_half_step):
     """Issue 3, results converge: halving the step (1 ms -> 0.5 ms; the cavity section spacing halves with
-    it) changes the mean depth of the stabilised 500 m run by less than 5 mm (0.1 % of L) and its mean
-    pitch by less than 1 %. The section 8 distances: test_surface_distance_converges_with_the_step."""
+    it) changes the depth response H(s) - H0 of the seeded stabilised 500 m run by at most 20 % of its
+    largest value (compared at the coarse run's distances), and its mean pitch (the balance psi*, which
+    depends on the section spacing) by less than 1 %. Tolerances from the review of 2026-12-12, kept after
+    measuring on 2026-12-12: depth difference 1.1e-5 m against an excursion of 2.5e-4 m (4.6 %); mean pitch
+    -0.002 %. The section 8 distances: test_surface_distance_converges_with_the_step."""
     coarse, fine = stabilised_run.frame, stabilised_run_half_step.frame
-    assert abs(coarse["depth [m]"].mean() - fine["depth [m]"].mean()) < 5e-3
+    dz_coarse = coarse["depth [m]"] - coarse["depth [m]"].iloc[0]
+    dz_fine = (np.interp(coarse["distance [m]"], fine["distance [m]"], fine["depth [m]"])
+               - fine["depth [m]"].iloc[0])
+    assert np.max(np.abs(dz_coarse - dz_fine)) <= 0.2 * np.max(np.abs(dz_coarse))
     assert coarse["pitch [deg]"].mean() == pytest.approx(fine["pitch [deg]"].mean(), rel=0.01)
 
 
@@ -199,9 +225,11 @@ def test_course_manoeuvre_order():
 @pytest.mark.parametrize("beta", [120.0, 150.0, 180.0])
 def test_law_16_holds_depth_of_blunt_cavitators(beta):
     """Section 7: 'the stabilization algorithm (16) is applicable for the cone cavitators when
-    beta_cr < beta_n < 180 deg' (and for the disk, [26]): with law (16), k = (2, 5, 10), from the balanced
-    start, the run reaches 500 m without an event and |H - H0| < 0.25 m throughout (the Fig. 9 b band)."""
-    run = vehicle.run_case(beta, autopilot=True)
-    assert run.event is None, run.reason
-    assert run.simulation.law == 16
-    assert vehicle.depth_change(run) < vehicle.CLOSED_LOOP_LIMIT
+    beta_cr < beta_n < 180 deg' (and for the disk, [26]): with law (16), k = (2, 5, 10), from the seeded
+    balance, the run reaches 500 m without an event and its max |H - H0| is < 0.1 x the open-loop run's
+    from the same start and < 0.01 m (the Fig. 9 b criterion, test_law_17_holds_depth_over_500_m).
+    Measured 2026-12-12 (h = 1 ms), law (16) / open loop: 1.03 / 435 mm (120 deg), 0.83 / 108 mm (150),
+    0.76 / 116 mm (disk); the bounds were set after seeing these values (the earlier 0.25 m band was kept
+    by the open loop too: 0.125, 0.056, 0.075 m from the unseeded balance)."""
+    run = vehicle.run_case(beta, autopilot=True, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
+    assert_law_holds_depth(beta, run, 16)
