@@ -7,6 +7,7 @@
 | fmi2Reset, then a run                  | a fresh instance's run                     | bit-identical    |
 | two instances, cone 40 / 60 deg        | in-process Simulation of each              | 1e-9 (1 + |v|)  |
 | out-of-range / non-finite input        | interface.py range, issue 4 item 4         | status discard   |
+| its log message                        | name, value, interface.py range, instance  | text             |
 | communication step independence        | 0.01 s steps vs 0.05 s steps               | 1e-9 (1 + |v|)  |
 """
 
@@ -19,7 +20,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-from supercav_fmu import interface
+from supercav_fmu import fmu_driver, interface
 
 from conftest import REAL_OUTPUTS, assert_trajectories_match, run_in_process
 
@@ -28,17 +29,27 @@ DISCARD = 2  # fmi2Discard
 
 
 class Instance:
-    """One FMU2Slave instance with name-based access (logging on, messages collected)."""
+    """One FMU2Slave instance with name-based access (logging on, messages collected).
 
-    def __init__(self, fmu_path, unzipped, name):
+    The FMU logs through the driver's process-lifetime callbacks (``fmu_driver._persistent_callbacks``,
+    which append to ``fmu_driver._LOG_SINK["messages"]``), not through a per-instance Python logger:
+    fmpy 0.3.32's logger proxy can jump into a freed thunk (docs/fmi.md). The slave prefixes every
+    message with its instance name, so :attr:`messages` picks this instance's from the shared list.
+    """
+
+    def __init__(self, fmu_path, unzipped, name, log):
         self.md = read_model_description(str(fmu_path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
-        self.messages = []
+        self.name, self._log = name, log
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipped,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(loggingOn=True, callbacks=None)
+        self.fmu.instantiate(loggingOn=True, callbacks=fmu_driver._persistent_callbacks())
         self.time = 0.0
+
+    @property
+    def messages(self):
+        return [message for message in self._log if message.startswith(f"{self.name}: ")]
 
     def start(self, values=None):
         self.fmu.setupExperiment(startTime=0.0)
@@ -80,10 +91,11 @@ def unzipped(fmu_path):
 
 @pytest.fixture
 def make(fmu_path, unzipped):
-    created = []
+    created, log = [], []
+    fmu_driver._LOG_SINK["messages"] = log
 
     def factory(name="vehicle"):
-        instance = Instance(fmu_path, unzipped, name)
+        instance = Instance(fmu_path, unzipped, name, log)
         created.append(instance)
         return instance
 
@@ -93,6 +105,7 @@ def make(fmu_path, unzipped):
             instance.close()
         except FMICallException:
             pass
+    fmu_driver._LOG_SINK["messages"] = None
 
 
 def test_rollback_replays_bit_identically(make):
@@ -177,9 +190,21 @@ def test_two_instances_with_different_cone_angles_are_independent(make):
     # so the 40 deg cone's drag, at equal equivalent disk, differs; here only "each its own answer".
 
 
-@pytest.mark.parametrize("name, value", [("cone_angle", 500.0), ("cone_angle", math.nan),
-                                         ("delta_z", math.inf), ("gas_supply_rate", -1.0)])
-def test_bad_input_gives_discard_finite_outputs_and_a_message(make, name, value):
+def assert_logged(instance, name, value, valid_range):
+    """A message of ``instance`` (the place: its instance name) names ``name = value`` and the valid range,
+    and the discarded step's message repeats it."""
+    problem = f"{name} = {value!r} "
+    text = "\n".join(instance.messages)
+    assert any(problem in m and f"valid range {valid_range}" in m for m in instance.messages), text
+    assert any(m.startswith(f"{instance.name}: step discarded: ") and problem in m for m in instance.messages), text
+
+
+# Valid ranges: supercav_fmu/interface.py (written into modelDescription.xml).
+@pytest.mark.parametrize("name, value, valid_range", [("cone_angle", 500.0, "[30, 180] deg"),
+                                                      ("cone_angle", math.nan, "[30, 180] deg"),
+                                                      ("delta_z", math.inf, "[-20, 20] deg"),
+                                                      ("gas_supply_rate", -1.0, "[0, 10] m3/s")])
+def test_bad_input_gives_discard_finite_outputs_and_a_message(make, name, value, valid_range):
     vehicle = make()
     vehicle.start()
     vehicle.run(2)
@@ -191,14 +216,16 @@ def test_bad_input_gives_discard_finite_outputs_and_a_message(make, name, value)
     after = vehicle.outputs()
     assert all(math.isfinite(x) for x in after)
     assert after == before
+    assert_logged(vehicle, name, value, valid_range)
 
 
-def test_bad_parameter_gives_discard(make):
+def test_bad_parameter_gives_discard_and_a_message(make):
     vehicle = make()
     vehicle.start({"mass": -5.0})
     with pytest.raises(FMICallException) as raised:
         vehicle.step()
     assert raised.value.status == DISCARD
+    assert_logged(vehicle, "mass", -5.0, "[0.01, 1e+06] kg")      # interface.py: mass in [0.01, 1e6] kg
 
 
 def test_communication_step_does_not_change_the_answer(make):
