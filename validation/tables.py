@@ -14,7 +14,7 @@ id                                 unit    tolerance
 ``table2/D_n/<beta>``              mm      +/- 0.05 absolute
 ``table2/F_nx/<beta>``             kN      +/- 1 % relative
 ``text/beta_critical``             deg     +/- 0.01 absolute
-``text/disk_efficiency``           1/rad   +/- 0.0005 absolute (3 printed decimals)
+``text/disk_efficiency``           1/rad   +/- 0.0005 absolute (3 printed decimals); by construction
 ``text/efficiency_crossover``      deg     +/- 0.1 absolute
 ``text/efficiency_gain/60``        %       +/- 1 % relative (of the 41.5 %)
 ``text/efficiency_gain/40``        1       +/- 1 % relative (of the factor 4.4)
@@ -85,6 +85,11 @@ def _check(prefix, key, value, reference: ref.Reference, unit=None, note=""):
                    kind, note)
 
 
+#: Note of the checks that hold by construction: the model's disk lift slope is the published -0.783
+#: (cavitator.DISK_LIFT_SLOPE_ZERO_SIGMA; eq. (2) itself gives -0.79036 at 180 deg), so these are not predictions.
+BY_CONSTRUCTION = "by construction (the disk value is taken from Table 1, docs/physics-cavitator.md)"
+
+
 def table1_checks() -> list[Check]:
     """gamma (eq. 5), c_x0 (eq. 13), c_y0^delta (eq. 2) against Table 1."""
     checks = []
@@ -94,7 +99,7 @@ def table1_checks() -> list[Check]:
         checks.append(_check("table1/gamma", key, cav.equivalent_disk_ratio(beta), ref.TABLE1_GAMMA[beta_deg]))
         checks.append(_check("table1/c_x0", key, cav.drag_coefficient_zero_sigma(beta), ref.TABLE1_C_X0[beta_deg]))
         checks.append(_check("table1/c_y0_delta", key, cav.lift_slope_zero_sigma(beta),
-                             ref.TABLE1_C_Y0_DELTA[beta_deg]))
+                             ref.TABLE1_C_Y0_DELTA[beta_deg], note=BY_CONSTRUCTION if beta_deg == 180.0 else ""))
     return checks
 
 
@@ -138,7 +143,8 @@ def text_checks(case: Case = PAPER_CASE, include_cavity_length: bool = True) -> 
     """beta_cr, efficiency crossover and gains ([P] sections 3-4), cavity length (section 5)."""
     checks = [
         _check("text/beta_critical", None, math.degrees(cav.critical_cone_angle()), ref.CRITICAL_CONE_ANGLE_DEG),
-        _check("text/disk_efficiency", None, abs(cav.efficiency(math.pi)), ref.DISK_EFFICIENCY),
+        _check("text/disk_efficiency", None, abs(cav.efficiency(math.pi)), ref.DISK_EFFICIENCY,
+               note=BY_CONSTRUCTION + "; |mu_disk| = 0.783 / 0.8275"),
         _check("text/efficiency_crossover", None, math.degrees(cav.efficiency_crossover_angle()),
                ref.EFFICIENCY_CROSSOVER_DEG),
         _check("text/efficiency_gain/60", None,

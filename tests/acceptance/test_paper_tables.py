@@ -60,11 +60,25 @@ def test_table1_c_x0(beta_deg, reference):
     assert cav.drag_coefficient_zero_sigma(math.radians(beta_deg)) == pytest.approx(reference, abs=0.001)
 
 
-@pytest.mark.parametrize("beta_deg, reference", _cases(TABLE1_C_Y0_DELTA))
+@pytest.mark.parametrize("beta_deg, reference", [
+    *_cases(TABLE1_C_Y0_DELTA)[:-1],
+    pytest.param(180.0, TABLE1_C_Y0_DELTA[-1], id="beta=180-by-construction")])
 def test_table1_c_y0_delta(beta_deg, reference):
-    """Table 1, c_y0^delta [1/rad], eq. (2) (sign-corrected cubic; disk -0.783 of section 2);
-    tolerance +/- 0.001."""
+    """Table 1, c_y0^delta [1/rad], eq. (2) (sign-corrected cubic); tolerance +/- 0.001.
+    beta = 180 holds by construction: the model's disk slope is the section 2 value -0.783, which is also
+    Table 1's disk entry (test_table1_disk_lift_slope_is_the_section2_constant)."""
     assert cav.lift_slope_zero_sigma(math.radians(beta_deg)) == pytest.approx(reference, abs=0.001)
+
+
+def test_table1_disk_lift_slope_is_the_section2_constant():
+    """By construction, not computed by eq. (2): the model's disk c_y0^delta is the section 2 value
+    -0.783 (cavitator.DISK_LIFT_SLOPE_ZERO_SIGMA, docs/physics-cavitator.md section 3), Table 1's disk
+    entry. Eq. (2) itself (sign-corrected cubic) at 180 deg: -2.05e-7 180^3 + 1.355e-4 180^2
+    - 3.325e-2 180 + 2 = -0.79036 (hand arithmetic; docs: -0.7904), tolerance 5e-6 (round-off); that is
+    0.0074 from Table 1, outside its +/- 0.001, so the model's choice of the constant is what passes."""
+    assert cav.lift_slope_zero_sigma(math.pi) == cav.DISK_LIFT_SLOPE_ZERO_SIGMA == -0.783
+    assert float(cav._lift_slope_cubic(180.0)) == pytest.approx(-0.79036, abs=5e-6)
+    assert abs(float(cav._lift_slope_cubic(180.0)) - TABLE1_C_Y0_DELTA[-1]) > 0.001
 
 
 @pytest.mark.parametrize("beta_deg, reference", _cases(TABLE2_D_N_MM))
@@ -88,9 +102,13 @@ def test_text_critical_cone_angle():
     assert math.degrees(cav.critical_cone_angle()) == pytest.approx(86.85, abs=0.01)
 
 
-def test_text_disk_efficiency():
-    """Section 4: |mu| = 0.946 for the disk (eq. 15); tolerance +/- 0.0005 (3 printed decimals)."""
+def test_text_disk_efficiency_by_construction():
+    """Section 4: |mu| = 0.946 for the disk (eq. 15); tolerance +/- 0.0005 (3 printed decimals).
+    By construction: |mu_disk| = 0.783 / 0.8275 (the section 2 constant over eq. (13) at 180 deg, exactly
+    0.8275), test_table1_disk_lift_slope_is_the_section2_constant; with eq. (2)'s -0.79036 it would be
+    0.79036 / 0.8275 = 0.9551. The derived 65.4 deg, +41.5 % and x4.4 below are genuine checks."""
     assert abs(cav.efficiency(math.pi)) == pytest.approx(0.946, abs=0.0005)
+    assert abs(cav.efficiency(math.pi)) == pytest.approx(-cav.DISK_LIFT_SLOPE_ZERO_SIGMA / 0.8275, rel=1e-12)
 
 
 def test_text_efficiency_crossover():
