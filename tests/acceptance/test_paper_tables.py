@@ -27,6 +27,7 @@ import math
 import pytest
 
 from supercav_fmu import cavitator as cav
+from supercav_fmu import cavity_steady
 from supercav_fmu.water import Water
 
 WATER = Water(density=1000.0, kinematic_viscosity=1.0e-6)  # [P] section 5 case (nu: ASSUMPTION 20 degC)
@@ -131,7 +132,6 @@ def test_text_cavity_length():
     """Section 5: L_c = 6.565 m at sigma = 0.02 for the 70 mm disk; tolerance 1.5 % (relative).
 
     L_c is the closure of the composite profile (6)+(7) (cavity_steady.closure_length)."""
-    cavity_steady = pytest.importorskip("supercav_fmu.cavity_steady")
     length = cavity_steady.closure_length(EQUIVALENT_DISK_DIAMETER, math.pi, SIGMA)
     assert float(length) == pytest.approx(6.565, rel=0.015)
 

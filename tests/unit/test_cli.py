@@ -44,7 +44,7 @@ def test_parser_and_help_do_not_import_validation(argv):
 
 def test_margins_forwards_its_words_to_margins_main(monkeypatch):
     # reference: the margins command is validation.linear.margins_main, given the rest of the command line
-    linear = pytest.importorskip("validation.linear")
+    from validation import linear  # in-repo: an ImportError must fail the test, not skip it
     seen = []
     monkeypatch.setattr(linear, "margins_main", lambda argv: seen.append(list(argv)) or 7)
     words = ["--rig", "--speed", "8.5", "--cone-angle", "-40", "--contact=lower", "--pade-order", "4", "--help"]

@@ -22,11 +22,12 @@ import os
 import subprocess
 import sys
 
+import numba  # noqa: F401  pinned in pyproject.toml: a missing install is a collection error, not a skip
 import numpy as np
 import pytest
 
 from supercav_fmu import dynamics as dynamics_module
-from supercav_fmu.fast_paths import JIT_ENABLED, python_function
+from supercav_fmu.fast_paths import python_function
 
 STEPS = 200  # 0.2 s at the default internal step of 1 ms
 
@@ -51,7 +52,8 @@ for _ in range(int(sys.argv[1])):
 json.dump(rows, sys.stdout)
 """
 
-pytestmark = pytest.mark.skipif(not JIT_ENABLED, reason="numba not in use (SUPERCAV_JIT=0 or not installed)")
+pytestmark = pytest.mark.skipif(os.environ.get("SUPERCAV_JIT", "1").strip() == "0",
+                                reason="SUPERCAV_JIT=0: the compiled path is switched off for this session")
 
 
 def _run(jit: bool) -> np.ndarray:

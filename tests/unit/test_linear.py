@@ -23,11 +23,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-control = pytest.importorskip("control")
+import control  # pinned in pyproject.toml: a missing install is a collection error, not a skip
 
-from supercav_fmu.cavitator import lift_slope_zero_sigma  # noqa: E402
-from supercav_fmu.checks import ParameterError  # noqa: E402
-from validation import linear as lin  # noqa: E402
+from supercav_fmu.cavitator import lift_slope_zero_sigma
+from supercav_fmu.checks import ParameterError
+from validation import linear as lin
 
 
 @pytest.fixture(scope="module")

@@ -22,10 +22,10 @@ import math
 import numpy as np
 import pytest
 
-control = pytest.importorskip("control")
+import control  # pinned in pyproject.toml: a missing install is a collection error, not a skip
 
-from supercav_fmu.checks import ParameterError  # noqa: E402
-from validation import linear as lin  # noqa: E402
+from supercav_fmu.checks import ParameterError
+from validation import linear as lin
 
 SPEED, CONE = 8.5, 40.0
 
