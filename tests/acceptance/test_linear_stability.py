@@ -23,12 +23,21 @@ import math
 import numpy as np
 import pytest
 
-control = pytest.importorskip("control")
+import control  # pinned in pyproject.toml: a missing install is a collection error, not a skip
 
-from validation import linear as lin  # noqa: E402
+from validation import linear as lin
 
 #: Table 3 cone angles [deg] (paper section 6).
 CONE_ANGLES = lin.TABLE3_CONE_ANGLES_DEG
+
+
+def analysis(beta):
+    """``lin.cached_analysis(beta)``, which must exist: Table 3 prints a balance at every one of its
+    cone angles (paper section 6), and all eight balance in this model. A missing balance is a failure
+    (an angle expected not to balance would be listed as ``xfail(strict=True)``)."""
+    result = lin.cached_analysis(beta)
+    assert result is not None, f"no balance at {beta} deg (Table 3 has one)"
+    return result
 
 
 @pytest.mark.parametrize("beta", CONE_ANGLES)
@@ -36,9 +45,7 @@ def test_open_loop_is_unstable_in_depth(beta):
     # reference: paper section 7 ("the motion of the balanced SC-vehicle with the cone cavitators in the
     # planing in the cavity regime is also unstable for any beta_n", Fig. 9 a): a depth mode
     # (|s| < DEPTH_MODE_LIMIT) with Re > 0
-    result = lin.cached_analysis(beta)
-    if result is None:
-        pytest.skip(f"no balance at {beta} deg in this model (near beta_cr, paper section 6)")
+    result = analysis(beta)
     assert np.max(result.open_loop_depth_poles.real) > 0.0
 
 
@@ -47,9 +54,7 @@ def test_law_16_17_stabilises_the_depth_modes(beta):
     # reference: paper section 7, Fig. 9 b: law (17) (beta_n < beta_cr) or (16) with k = (2, 5, 10)
     # holds the depth: every depth mode (|s| < DEPTH_MODE_LIMIT) with Re < 0, and the law is the one
     # the paper prescribes for the side of beta_cr
-    result = lin.cached_analysis(beta)
-    if result is None:
-        pytest.skip(f"no balance at {beta} deg in this model (near beta_cr, paper section 6)")
+    result = analysis(beta)
     assert result.trim.stabilizer.law == (17 if beta < 86.85 else 16)
     assert result.closed_loop_depth_poles.size >= 2
     assert np.max(result.closed_loop_depth_poles.real) < 0.0
@@ -58,10 +63,9 @@ def test_law_16_17_stabilises_the_depth_modes(beta):
 def test_depth_and_planing_modes_are_separated():
     # reference: the split of DEPTH_MODE_LIMIT = 20 rad/s (validation.linear): no pole, open or closed
     # loop, in 12-40 rad/s at any Table 3 balance, so the split does not cut through a mode family
+    assert len(CONE_ANGLES) == 8  # Table 3's columns, every one checked (analysis() fails without a balance)
     for beta in CONE_ANGLES:
-        result = lin.cached_analysis(beta)
-        if result is None:
-            continue
+        result = analysis(beta)
         for poles in (result.open_loop_poles, result.closed_loop_poles):
             magnitude = np.abs(poles)
             assert not np.any((magnitude > 12.0) & (magnitude < 40.0)), beta
@@ -73,7 +77,7 @@ def test_closed_loop_law_17_is_stable_at_40_deg():
     # with Re < 0 (measured: rightmost -2.99 +/- 7.61j 1/s). With the default quasi-steady axis
     # deflection of eq. (9) (cavity_axis_lift = 1); with the per-section memory (0) the fast mode is
     # +30.7 +/- 91.4j 1/s (next test; docs/linearisation.md)
-    result = lin.cached_analysis(40.0)
+    result = analysis(40.0)
     assert result.trim.stabilizer.law == 17
     assert result.closed_loop_stable
 
@@ -93,7 +97,7 @@ def test_pade_order_is_converged():
     # closed-loop poles at 40 deg
     trim = lin.cached_trim(40.0)
     table = lin.pade_convergence(trim, orders=(lin.DEFAULT_PADE_ORDER, lin.DEFAULT_PADE_ORDER + 2),
-                                 jacobians=lin.cached_analysis(40.0).jacobians)
+                                 jacobians=analysis(40.0).jacobians)
     for column in ("open_loop_max_real [1/s]", "closed_loop_max_real [1/s]"):
         low, high = table[column]
         assert low == pytest.approx(high, rel=0.01)
@@ -103,9 +107,7 @@ def test_pade_order_is_converged():
 def test_nyquist_count_agrees_with_the_closed_loop_poles(beta):
     # reference: Nyquist criterion Z = N + P (closed-loop RHP poles = clockwise encirclements of -1 +
     # open-loop RHP poles); exact integer agreement
-    result = lin.cached_analysis(beta)
-    if result is None:
-        pytest.skip(f"no balance at {beta} deg")
+    result = analysis(beta)
     response = control.nyquist_response(result.loop, omega_limits=[1e-3, 1e4], omega_num=4000,
                                         warn_encirclements=False, warn_nyquist=False)
     open_rhp = int(np.sum(control.poles(result.loop).real > 0.0))
@@ -115,8 +117,10 @@ def test_nyquist_count_agrees_with_the_closed_loop_poles(beta):
 
 def test_margins_are_finite():
     # reference: ct.stability_margins of the full loop broken at delta_z (law 17, 40 deg): finite numbers,
-    # gain margin > 0 (the full loop is not stable, see the xfail above, so PM > 0 is not required)
-    result = lin.cached_analysis(40.0)
+    # gain margin > 0. PM > 0 is not required: the open loop has right-half-plane poles (3, measured
+    # 2026-12-12; GM = 0.087 is a lower margin, PM = 93.5 deg), so the margins' signs are no stability
+    # criterion; the closed loop's stability is test_closed_loop_law_17_is_stable_at_40_deg's
+    result = analysis(40.0)
     assert math.isfinite(result.gain_margin) and result.gain_margin > 0.0
     assert math.isfinite(result.phase_margin)
     assert result.gain_crossover > 0.0 and result.phase_crossover > 0.0
@@ -126,9 +130,7 @@ def test_margins_are_finite():
 def test_depth_mode_loop_reproduces_the_full_depth_poles(beta):
     # reference: the depth modes (|s| < 20 rad/s) of the full closed loop (all Pade and planing states);
     # tolerance 10 % of |s| for the residualised depth-mode loop (measured <= 6 %)
-    result = lin.cached_analysis(beta)
-    if result is None:
-        pytest.skip(f"no balance at {beta} deg")
+    result = analysis(beta)
     reduced = np.sort_complex(result.depth_closed_loop_poles)
     full = np.sort_complex(result.closed_loop_depth_poles)
     assert reduced.shape == full.shape
@@ -141,7 +143,7 @@ def test_depth_loop_margins_are_positive_and_agree_with_a_pole_scan(beta):
     # gives a finite positive (lower) gain margin equal, within 2 % (the scan's grid), to the smallest
     # stable gain factor of a direct scan of the closed-loop poles, and a positive phase margin
     # (infinite at 40 deg: |L| > 1 at every frequency, no gain crossover)
-    result = lin.cached_analysis(beta)
+    result = analysis(beta)
     assert np.max(result.depth_closed_loop_poles.real) < 0.0
     low, high = result.depth_stable_gains
     assert math.isfinite(result.depth_gain_margin) and result.depth_gain_margin > 0.0
