@@ -33,29 +33,38 @@ def table3():
 # ----------------------------------------------------------------------------------------------
 # Table 3 (section 6)
 # ----------------------------------------------------------------------------------------------
+#: 80 and 90 deg need |delta_z*| > 20 deg, beyond eq. (1)'s validity: the model extrapolates eq. (1) there,
+#: as the paper's own Table 3 does (docs/vehicle.md, Table 3). Measured 2026-12-12: delta_z* 24.66 / -64.95 deg
+#: (-0.13 % / -0.23 %), psi* 0.4446 / 0.4400 deg (-3.4 % / -4.8 %: close to the 5 % edge).
+_EXTRAPOLATED = {80.0: "80-eq1-extrapolated", 90.0: "90-eq1-extrapolated"}
 _PSI_SLOPE = ("the model's psi* falls with beta_n faster than the paper's (+0.7 % at 30 deg, -4.3 % at 120 deg); "
               "docs/vehicle.md 'Table 3 and the inflow angle'")
 
 
-@pytest.mark.parametrize("beta", [30.0, 40.0, 60.0, 120.0,
+@pytest.mark.parametrize("beta", [30.0, 40.0, 60.0,
+                                  *(pytest.param(beta, id=label) for beta, label in _EXTRAPOLATED.items()),
+                                  120.0,
                                   pytest.param(150.0, marks=pytest.mark.xfail(strict=True, reason=(
                                       "measured 0.3638 deg against 0.3891 deg (-6.5 %): " + _PSI_SLOPE))),
                                   pytest.param(180.0, marks=pytest.mark.xfail(strict=True, reason=(
                                       "measured 0.3480 deg against 0.3725 deg (-6.6 %): " + _PSI_SLOPE)))])
 def test_table3_pitch_within_5_percent(table3, beta):
-    """psi*(beta_n), Table 3, within 5 % relative."""
+    """psi*(beta_n), Table 3, within 5 % relative. At 80 and 90 deg the comparison holds beyond eq. (1)'s
+    validity (|delta_z*| > 20 deg), as the paper's own table does; measured 2026-12-12: -3.4 % (80 deg),
+    -4.8 % (90 deg, close to the edge)."""
     reference = ref.TABLE3_PSI_DEG[beta].value
     assert table3.loc[beta, "psi* [deg]"] == pytest.approx(reference, rel=0.05)
 
 
 @pytest.mark.parametrize("beta", [
-    30.0, 40.0, 60.0, 120.0, 150.0,
+    30.0, 40.0, 60.0, *(pytest.param(beta, id=label) for beta, label in _EXTRAPOLATED.items()), 120.0, 150.0,
     pytest.param(180.0, marks=pytest.mark.xfail(strict=True, reason=(
         "measured -6.41 deg against -5.77 deg (+11 %): Table 3's disk column is inconsistent with its cone "
         "columns under one inflow-angle convention, docs/vehicle.md 'Table 3 and the inflow angle'"))),
 ])
 def test_table3_rotary_angle_within_10_percent(table3, beta):
-    """delta_z*(beta_n), Table 3, within 10 % relative."""
+    """delta_z*(beta_n), Table 3, within 10 % relative. At 80 and 90 deg beyond eq. (1)'s validity, as in the
+    paper's table; measured 2026-12-12: -0.13 % (80 deg), -0.23 % (90 deg)."""
     reference = ref.TABLE3_DELTA_Z_DEG[beta].value
     assert table3.loc[beta, "delta_z* [deg]"] == pytest.approx(reference, rel=0.10)
 
