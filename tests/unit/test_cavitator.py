@@ -163,21 +163,30 @@ def test_clip_policy_saturates():
         cav.lift_coefficient(beta, 0.0, 5 * DEG))
 
 
-def test_bad_policy_and_sigma():
-    with pytest.raises(ParameterError, match="on_out_of_range"):
-        cav.lift_coefficient(40 * DEG, 0.02, 0.0, on_out_of_range="ignore")
-    with pytest.raises(ParameterError, match="sigma"):
-        cav.lift_coefficient(40 * DEG, -0.01, 0.0)
+def _set_cone_angle(value):
+    cavitator = cav.Cavitator(0.1, 40 * DEG)
+    cavitator.cone_angle = value
 
 
-def test_cavitator_constructor_checks():
-    with pytest.raises(ParameterError, match="base_diameter"):
-        cav.Cavitator(0.0, 40 * DEG)
-    with pytest.raises(ParameterError, match="friction"):
-        cav.Cavitator(0.1, 40 * DEG, friction="none")
-    c = cav.Cavitator(0.1, 40 * DEG)
-    with pytest.raises(ParameterError, match="Cavitator.cone_angle"):
-        c.cone_angle = 10 * DEG
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda: cav.lift_coefficient(40 * DEG, 0.02, 0.0, on_out_of_range="ignore"),
+                 r"^lift_coefficient: on_out_of_range = 'ignore' is not one of \['raise', 'clip', 'extrapolate'\]$",
+                 id="lift_coefficient-policy"),
+    pytest.param(lambda: cav.lift_coefficient(40 * DEG, -0.01, 0.0),
+                 r"^lift_coefficient: sigma = -0\.01 is outside the valid range \[0, 1\]$", id="lift_coefficient-sigma"),
+    pytest.param(lambda: cav.Cavitator(0.0, 40 * DEG),
+                 r"^Cavitator: base_diameter = 0\.0 is outside the valid range \(0, inf\] m$", id="Cavitator-base_diameter"),
+    pytest.param(lambda: cav.Cavitator(0.1, 40 * DEG, friction="none"),
+                 r"^Cavitator: friction = 'none' is not one of \['prandtl-schlichting', 'ittc-1957', 'blasius'\]$",
+                 id="Cavitator-friction"),
+    pytest.param(lambda: _set_cone_angle(10 * DEG),
+                 r"^Cavitator\.cone_angle: cone_angle = 10\.0 is outside the valid range \[30, 180\] deg$",
+                 id="Cavitator.cone_angle"),
+])
+def test_bad_input_message_names_place_argument_value_and_range(call, pattern):
+    # reference: checks.py's message (the cone angle in deg, as the user knows it)
+    with pytest.raises(ParameterError, match=pattern):
+        call()
 
 
 # ------------------------------------------------------------------------------------------------

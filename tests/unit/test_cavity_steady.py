@@ -259,24 +259,41 @@ def test_eq9_sign_opposite_to_lift_and_momentum_evidence():
 # ---------------------------------------------------------------------------------------------
 # errors
 # ---------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("call, name", [
-    (lambda: cs.section_area(float("nan"), 0.07, DISK, 0.02), "x"),
-    (lambda: cs.section_area(1.0, -0.07, DISK, 0.02), "base_diameter"),
-    (lambda: cs.section_area(1.0, 0.07, math.radians(20.0), 0.02), "cone_angle"),
-    (lambda: cs.section_area(1.0, 0.07, DISK, 0.0), "sigma"),
-    (lambda: cs.section_area(1.0, 0.07, DISK, 0.5), "sigma"),
-    (lambda: cs.closure_length(0.07, DISK, float("nan")), "sigma"),
-    (lambda: cs.cavity_max_diameter(0.07, 0.0, 0.02), "c_x0"),
-    (lambda: cs.cavity_length_eq4(0.0, 0.8, 0.02), "base_diameter"),
-    (lambda: cs.axis_offset_lift(1.0, 0.07, DISK, 0.02, float("inf")), "lift_coefficient"),
-    (lambda: cs.axis_offset_gravity(1.0, -3.0, 0.02), "speed"),
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda: cs.section_area(float("nan"), 0.07, DISK, 0.02),
+                 r"^section_area: x = nan is not finite$", id="section_area-x-nan"),
+    pytest.param(lambda: cs.section_area(1.0, -0.07, DISK, 0.02),
+                 r"^section_area: base_diameter = -0\.07 is outside the valid range \(0, inf\] m$",
+                 id="section_area-base_diameter"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, math.radians(20.0), 0.02),
+                 r"^section_area: cone_angle = 20\.0 is outside the valid range \[30, 180\] deg$",
+                 id="section_area-cone_angle"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, DISK, 0.0),
+                 r"^section_area: sigma = 0\.0 is outside the valid range \(0, 0\.2\]$", id="section_area-sigma-0"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, DISK, 0.5),
+                 r"^section_area: sigma = 0\.5 is outside the valid range \(0, 0\.2\]$", id="section_area-sigma-0.5"),
+    pytest.param(lambda: cs.closure_length(0.07, DISK, float("nan")),
+                 r"^closure_length: sigma = nan is not finite$", id="closure_length-sigma-nan"),
+    pytest.param(lambda: cs.cavity_max_diameter(0.07, 0.0, 0.02),
+                 r"^cavity_max_diameter: c_x0 = 0\.0 is outside the valid range \(0, 2\]$", id="cavity_max_diameter"),
+    pytest.param(lambda: cs.cavity_length_eq4(0.0, 0.8, 0.02),
+                 r"^cavity_length_eq4: base_diameter = 0\.0 is outside the valid range \(0, inf\] m$",
+                 id="cavity_length_eq4"),
+    # the place is the helper that checks (lift_offset_coefficients / gravity_offset_coefficient), not the
+    # public axis_offset_lift / axis_offset_gravity that was called: as the code stands on 2026-12-12
+    pytest.param(lambda: cs.axis_offset_lift(1.0, 0.07, DISK, 0.02, float("inf")),
+                 r"^lift_offset_coefficients: lift_coefficient = inf is not finite$", id="axis_offset_lift"),
+    pytest.param(lambda: cs.axis_offset_gravity(1.0, -3.0, 0.02),
+                 r"^gravity_offset_coefficient: speed = -3\.0 is outside the valid range \(0, inf\] m/s$",
+                 id="axis_offset_gravity"),
 ])
-def test_bad_input_raises_parameter_error(call, name):
-    """Bad input: ParameterError (a ValueError) naming the argument and the place."""
-    with pytest.raises(ParameterError) as info:
+def test_bad_input_raises_parameter_error(call, pattern):
+    """Bad input: ParameterError (a ValueError) whose whole message names the place, the argument, its
+    value and (finite values) the valid range of the function (checks.py's format; non-finite values
+    carry no range, test_checks.py's strict xfail)."""
+    with pytest.raises(ParameterError, match=pattern) as info:
         call()
     assert isinstance(info.value, ValueError)
-    assert name in str(info.value)
 
 
 def test_error_message_names_range_and_place():

@@ -328,19 +328,27 @@ GOOD = dict(dt=DT, cavitator_position=(0.0, -H, 0.0), direction=(1.0, 0.0, 0.0),
             base_diameter=D_N, cone_angle=DISK, cavity_pressure=cavity_pressure(), water=WATER)
 
 
-@pytest.mark.parametrize("name, value", [
-    ("dt", 0.0), ("dt", float("nan")), ("cavitator_position", (0.0, float("nan"), 0.0)),
-    ("cavitator_position", (1.0, 2.0)), ("direction", (0.0, 0.0, 0.0)), ("speed", -1.0),
-    ("speed", 0.0), ("base_diameter", -0.07), ("cone_angle", math.radians(20.0)),
-    ("cone_angle", float("nan")), ("cavity_pressure", -1.0), ("cavity_pressure", float("inf")),
+@pytest.mark.parametrize("name, value, problem", [
+    ("dt", 0.0, r"0\.0 is outside the valid range \(0, inf\] s"), ("dt", float("nan"), r"nan is not finite"),
+    ("cavitator_position", (0.0, float("nan"), 0.0), r"\[ 0\. nan  0\.\] is not finite"),
+    ("cavitator_position", (1.0, 2.0), r"\(1\.0, 2\.0\) is not a 3-vector"),
+    ("direction", (0.0, 0.0, 0.0), r"\[0\.0, 0\.0, 0\.0\] has zero length; a direction is needed"),
+    ("speed", -1.0, r"-1\.0 is outside the valid range \(0, inf\] m/s"),
+    ("speed", 0.0, r"0\.0 is outside the valid range \(0, inf\] m/s"),
+    ("base_diameter", -0.07, r"-0\.07 is outside the valid range \(0, inf\] m"),
+    ("cone_angle", math.radians(20.0), r"20\.0 is outside the valid range \[30, 180\] deg"),
+    ("cone_angle", float("nan"), r"nan is not finite"),
+    ("cavity_pressure", -1.0, r"-1\.0 is outside the valid range \[0, inf\] Pa"),
+    ("cavity_pressure", float("inf"), r"inf is not finite"),
 ])
-def test_advance_bad_input(name, value):
-    """Bad input: ParameterError naming the argument and the place (UnsteadyCavity.advance)."""
+def test_advance_bad_input(name, value, problem):
+    """Bad input: ParameterError whose whole message is 'UnsteadyCavity.advance: <name> = <value> ...'
+    with the valid range for finite values (checks.py's format; the cone angle in deg, as the user knows
+    it; non-finite values carry no range, test_checks.py's strict xfail)."""
     cav = UnsteadyCavity(16)
     kwargs = dict(GOOD, **{name: value})
-    with pytest.raises(ParameterError, match=name) as info:
+    with pytest.raises(ParameterError, match=rf"^UnsteadyCavity\.advance: {name} = {problem}$"):
         cav.advance(**kwargs)
-    assert "UnsteadyCavity.advance" in str(info.value)
 
 
 def test_advance_bad_lift():

@@ -132,19 +132,29 @@ def test_constant_cone_angle_run_stays_steady(model):
     assert row["sigma"] == pytest.approx(float(WATER.cavitation_number(10.0, row["cavity_pressure_Pa"], 120.0)))
 
 
-def test_schedules_and_bad_cases():
+def test_schedules():
     step = cc.step_schedule(1.0, 2.0, 0.5)
     assert step(0.49) == 1.0 and step(0.5) == 2.0
     ramp = cc.ramp_schedule(0.0, 1.0, 1.0, 2.0)
     assert ramp(0.0) == 0.0 and ramp(2.0) == pytest.approx(0.5) and ramp(5.0) == 1.0
-    with pytest.raises(ParameterError, match="duration"):
-        cc.run_cone_control(cc.ConeControlCase(duration=0.0))
-    with pytest.raises(ParameterError, match="wetted_model"):
-        cc.run_cone_control(cc.ConeControlCase(wetted_model="wet"))
-    with pytest.raises(ParameterError, match="cavity_model"):
-        cc.run_cone_control(cc.ConeControlCase(cavity_model="bubble"))
-    with pytest.raises(ParameterError, match="duration"):
-        cc.ramp_schedule(0.0, 1.0, 0.0, -1.0)
+
+
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda: cc.run_cone_control(cc.ConeControlCase(duration=0.0)),
+                 r"^run_cone_control: duration = 0\.0 is outside the valid range \(0, inf\] s$", id="duration"),
+    pytest.param(lambda: cc.run_cone_control(cc.ConeControlCase(wetted_model="wet")),
+                 r"^run_cone_control: wetted_model = 'wet' is outside the valid range "
+                 r"\('behind-closure', 'body-contact'\)$", id="wetted_model"),
+    pytest.param(lambda: cc.run_cone_control(cc.ConeControlCase(cavity_model="bubble")),
+                 r"^run_cone_control: cavity_model = 'bubble' is outside the valid range \('shared', 'straight-run'\)$",
+                 id="cavity_model"),
+    pytest.param(lambda: cc.ramp_schedule(0.0, 1.0, 0.0, -1.0),
+                 r"^ramp_schedule: duration = -1\.0 is outside the valid range \(0, inf\] s$", id="ramp_schedule"),
+])
+def test_bad_cases_name_place_argument_value_and_range(call, pattern):
+    # reference: checks.py's message (the choices as the valid range of a text argument)
+    with pytest.raises(ParameterError, match=pattern):
+        call()
 
 
 def test_response_time_on_a_first_order_signal():

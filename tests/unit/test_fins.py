@@ -207,24 +207,31 @@ def test_moment_about_another_point():
 
 # --- errors ----------------------------------------------------------------------------------------------
 
-def test_bad_input_raises_parameter_error():
-    with pytest.raises(ParameterError, match="fin_normal_force: chord"):
-        fins.fin_normal_force(0.07, 0.0, 0.01, SPEED, 0.02, RHO)
-    with pytest.raises(ParameterError, match="angle_of_attack"):
-        fins.fin_normal_force(0.07, 0.06, 2.0, SPEED, 0.02, RHO)
-    with pytest.raises(ParameterError, match="sigma"):
-        fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, -0.1, RHO)
-    with pytest.raises(ParameterError, match="model"):
-        fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, 0.02, RHO, model="wedge")
-    with pytest.raises(ParameterError, match="reference_area"):
-        fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, 0.02, RHO, model="dzielski-kurdila")
-    with pytest.raises(ParameterError, match="tip_radius"):
-        fins.fin_immersed_span(0.27, 0.17, 0.2)
-    with pytest.raises(ParameterError, match="FinSet"):
-        fins.FinSet(roll_angles=(0.0, math.pi), axial_positions=(-1.0, -1.0, -1.0), root_radii=0.17,
-                    spans=0.1, chords=0.06)
-    with pytest.raises(ParameterError, match="spans"):
-        fins.FinSet(roll_angles=(0.0,), axial_positions=-1.0, root_radii=0.17, spans=0.0, chords=0.06)
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda: fins.fin_normal_force(0.07, 0.0, 0.01, SPEED, 0.02, RHO),
+                 r"^fin_normal_force: chord = 0\.0 is outside the valid range \(0, inf\] m$", id="chord"),
+    pytest.param(lambda: fins.fin_normal_force(0.07, 0.06, 2.0, SPEED, 0.02, RHO),
+                 r"^fin_normal_force: angle_of_attack = 2\.0 is outside the valid range \[-1\.5708, 1\.5708\] rad$",
+                 id="angle_of_attack"),
+    pytest.param(lambda: fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, -0.1, RHO),
+                 r"^fin_normal_force: sigma = -0\.1 is outside the valid range \[0, 1\]$", id="sigma"),
+    pytest.param(lambda: fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, 0.02, RHO, model="wedge"),
+                 r"^fin_normal_force: model = 'wedge' is not one of \('tulin', 'dzielski-kurdila'\)$", id="model"),
+    pytest.param(lambda: fins.fin_normal_force(0.07, 0.06, 0.01, SPEED, 0.02, RHO, model="dzielski-kurdila"),
+                 r"^fin_normal_force: reference_area = None; the dzielski-kurdila model needs the cavitator area",
+                 id="reference_area"),
+    pytest.param(lambda: fins.fin_immersed_span(0.27, 0.17, 0.2),
+                 r"^fin_immersed_span: tip_radius = 0\.17 is below root_radius = 0\.27$", id="tip_radius"),
+    pytest.param(lambda: fins.FinSet(roll_angles=(0.0, math.pi), axial_positions=(-1.0, -1.0, -1.0), root_radii=0.17,
+                                     spans=0.1, chords=0.06),
+                 r"^FinSet: axial_positions has 3 values for 2 fins$", id="FinSet-lengths"),
+    pytest.param(lambda: fins.FinSet(roll_angles=(0.0,), axial_positions=-1.0, root_radii=0.17, spans=0.0, chords=0.06),
+                 r"^FinSet: spans = \[0\.\] is outside the valid range \(0, inf\] m$", id="FinSet-spans"),
+])
+def test_bad_input_raises_parameter_error(call, pattern):
+    # reference: checks.py's message: place, argument, value and valid range (or what is wrong with it)
+    with pytest.raises(ParameterError, match=pattern):
+        call()
 
 
 def test_fin_set_from_station_descriptions():

@@ -50,21 +50,26 @@ def test_out_of_range_raises_with_name_value_range_place(formula):
         assert f"{low:g}" in message and f"{high:g}" in message
 
 
-@pytest.mark.parametrize("bad", [math.nan, math.inf, -1.0])
-def test_non_finite_or_negative_raises(bad):
-    with pytest.raises(ParameterError):
+@pytest.mark.parametrize("bad, problem", [(math.nan, "is not finite"), (math.inf, "is not finite"),
+                                          (-1.0, r"is outside the valid range \[100000, 1e\+09\]")])
+def test_non_finite_or_negative_raises(bad, problem):
+    # reference: checks.py's message, place: name = value, and the Prandtl-Schlichting validity range
+    # 1e5 <= Re <= 1e9 of this module (non-finite values: no range, test_checks.py's strict xfail)
+    with pytest.raises(ParameterError, match=rf"^skin_friction_coefficient: reynolds = {bad!r} {problem}$"):
         skin_friction_coefficient(bad)
 
 
 def test_unknown_formula_raises():
-    with pytest.raises(ParameterError, match="formula"):
+    with pytest.raises(ParameterError, match=r"^skin_friction_coefficient: formula = 'karman' is not one of "
+                                             r"\['prandtl-schlichting', 'ittc-1957', 'blasius'\]$"):
         skin_friction_coefficient(1e7, "karman")
 
 
 def test_extrapolate_evaluates_outside_validity():
     # laminar Blasius at the cavitator Reynolds numbers of Table 2 (shown in the report only)
     assert skin_friction_coefficient(1e7, "blasius", extrapolate=True) == pytest.approx(1.328 / math.sqrt(1e7))
-    with pytest.raises(ParameterError):
+    with pytest.raises(ParameterError, match=r"^skin_friction_coefficient: reynolds = 50\.0 is outside the "
+                                             r"valid range \(100, inf\]$"):
         skin_friction_coefficient(50.0, "ittc-1957", extrapolate=True)  # singular at Re = 100
 
 

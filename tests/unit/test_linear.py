@@ -161,15 +161,23 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
         lin.effectiveness_root([0.0, 1.0], [1.0, 2.0])
 
 
-def test_bad_input_names_argument_and_range(trim40):
-    with pytest.raises(ParameterError, match="cone_angle_deg"):
-        lin.trim_point(20.0)
-    with pytest.raises(ParameterError, match="order"):
-        lin.delay_system(0.04, 0, "cavitator_height")
-    with pytest.raises(ParameterError, match="transit_time"):
-        lin.delay_system(0.0, 2, "cavitator_height")
-    with pytest.raises(ParameterError, match="cone_angle"):
-        lin.control_effectiveness([math.radians(10.0)], trim40)
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda trim: lin.trim_point(20.0),
+                 r"^linear\.trim_point: cone_angle_deg = 20\.0 is outside the valid range \[30, 180\] deg$",
+                 id="trim_point"),
+    pytest.param(lambda trim: lin.delay_system(0.04, 0, "cavitator_height"),
+                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 20\]$", id="delay_system-order"),
+    pytest.param(lambda trim: lin.delay_system(0.0, 2, "cavitator_height"),
+                 r"^linear\.delay_system: transit_time = 0\.0 is outside the valid range \(0, inf\] s$",
+                 id="delay_system-transit_time"),
+    pytest.param(lambda trim: lin.control_effectiveness([math.radians(10.0)], trim),
+                 r"^linear\.control_effectiveness: cone_angle = 0\.1745\d* is outside the valid range "
+                 r"\[0\.523599, 3\.14159\] rad$", id="control_effectiveness"),
+])
+def test_bad_input_names_argument_and_range(trim40, call, pattern):
+    # reference: checks.py's message: place, argument, value and the function's valid range
+    with pytest.raises(ParameterError, match=pattern):
+        call(trim40)
 
 
 def test_margins_main_prints_the_table(capsys):

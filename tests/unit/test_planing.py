@@ -283,7 +283,8 @@ def test_unknown_model_and_bad_vectors_raise():
         planing.planing_incidence(0.0, 0.0, 0.0, 0.0)
     with pytest.raises(ParameterError, match="wetted_length_limit"):
         planing.planing_drag(0.01, 0.02, 0.01, 0.17, 120.0, 1000.0, kinematic_viscosity=1e-6)
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError, match=r"^wall_of_contact: threshold = 0\.0 is outside the valid range "
+                                             r"\(0, 1\]$"):
         planing.wall_of_contact([0, -1, 0], threshold=0.0)
 
 

@@ -136,7 +136,8 @@ def test_trim_cases_start_at_each_trim_and_either_side():
     assert [c.start_pitch_deg for c in lower] == pytest.approx([-1.6, -1.5, -1.4])
     assert [c.start_data for c in lower] == ["lower-wall trim -0.1 deg", "lower-wall trim", "lower-wall trim +0.1 deg"]
     assert all(c.trim_pitch_deg == -1.5 for c in lower)
-    with pytest.raises(ParameterError):
+    with pytest.raises(ParameterError, match=r"^rig\.trim_cases: offset_deg = 0\.0 is outside the valid range "
+                                             r"\(0, inf\] deg$"):
         rig.trim_cases(grid, find, offset_deg=0.0)
 
 

@@ -1,0 +1,111 @@
+"""The shared argument checks, supercav_fmu/checks.py: the one formatter of every ParameterError.
+
+| check                                             | reference                                          | tolerance |
+|---------------------------------------------------|----------------------------------------------------|-----------|
+| out-of-range message: place, name, value, range   | the developers' guide ("name the value, the valid  | exact     |
+|                                                   | range and the place"); checks.py's format          | text      |
+| open / closed brackets, units, infinite bounds    | the ``low_inclusive`` / ``high_inclusive`` flags    | exact     |
+| arrays                                            | numpy.array2string (threshold 6) of the value       | exact     |
+| non-finite values                                 | "is not finite", place, name, value                 | exact     |
+| RangeError (the kernels' error)                   | the same text as check_range                        | exact     |
+| bounds themselves, return value, types            | ``low <= value <= high``; value returned unchanged  | exact     |
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from supercav_fmu.checks import ParameterError, RangeError, check_finite, check_positive, check_range
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(value=5.0, low=0.0, high=1.0, unit="m"), "place: x = 5.0 is outside the valid range [0, 1] m"),
+    (dict(value=-0.5, low=0.0, high=1.0), "place: x = -0.5 is outside the valid range [0, 1]"),
+    (dict(value=0.0, low=0.0, high=1.0, low_inclusive=False), "place: x = 0.0 is outside the valid range (0, 1]"),
+    (dict(value=1.0, low=0.0, high=1.0, high_inclusive=False), "place: x = 1.0 is outside the valid range [0, 1)"),
+    (dict(value=-3, low=0.0, high=math.inf, unit="m/s"), "place: x = -3.0 is outside the valid range [0, inf] m/s"),
+    (dict(value=np.float64(2.5e9), low=1e5, high=1e9), "place: x = 2500000000.0 is outside the valid range "
+                                                       "[100000, 1e+09]"),
+    (dict(value=[0.5, 2.0], low=0.0, high=1.0, unit="rad"), "place: x = [0.5 2. ] is outside the valid range "
+                                                            "[0, 1] rad"),
+    (dict(value=np.arange(10.0), low=0.0, high=5.0), "place: x = [0. 1. 2. ... 7. 8. 9.] is outside the valid "
+                                                     "range [0, 5]"),
+], ids=["closed-unit", "below-no-unit", "open-low", "open-high", "int-inf-bound", "float64-g-format",
+        "array", "long-array-summarised"])
+def test_check_range_message_names_place_name_value_and_range(kwargs, message):
+    with pytest.raises(ParameterError) as raised:
+        check_range("x", where="place", **kwargs)
+    assert str(raised.value) == message
+
+
+def test_check_positive_is_the_open_range_to_infinity():
+    with pytest.raises(ParameterError) as raised:
+        check_positive("speed", 0.0, "place", "m/s")
+    assert str(raised.value) == "place: speed = 0.0 is outside the valid range (0, inf] m/s"
+
+
+@pytest.mark.parametrize("value, described", [(math.nan, "nan"), (math.inf, "inf"), (-math.inf, "-inf"),
+                                              ([1.0, math.nan], "[ 1. nan]")])
+def test_check_finite_message_names_place_name_and_value(value, described):
+    with pytest.raises(ParameterError) as raised:
+        check_finite("x", value, "place")
+    assert str(raised.value) == f"place: x = {described} is not finite"
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, [0.5, math.nan]])
+def test_check_range_of_a_non_finite_value_says_not_finite(value):
+    with pytest.raises(ParameterError, match=r"^place: x = .* is not finite$"):
+        check_range("x", value, 0.0, 1.0, "place", "m")
+
+
+def _raise_range_error():
+    raise RangeError("x", math.nan, 0.0, 1.0, "place", "m")
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "finding of 2026-12-12: check_range / RangeError report a non-finite value as 'place: x = nan is not "
+    "finite' without the valid range, although they know it (the FMU's value_problem says '... is not finite "
+    "(valid range [30, 180] deg)'); the guide asks for the range. Model code, not changed by the test fix"))
+@pytest.mark.parametrize("raise_it", [lambda: check_range("x", math.nan, 0.0, 1.0, "place", "m"), _raise_range_error],
+                         ids=["check_range", "RangeError"])
+def test_non_finite_message_also_names_the_valid_range(raise_it):
+    with pytest.raises(ParameterError) as raised:
+        raise_it()
+    assert "[0, 1] m" in str(raised.value)
+
+
+@pytest.mark.parametrize("value", [2.0, -1.0, 0.25])
+def test_range_error_has_the_text_of_check_range(value):
+    """RangeError (raised by the compiled kernels) formats its pieces with the same code as check_range."""
+    error = RangeError("x", value, 0.0, 1.0, "place", "m")
+    assert isinstance(error, ParameterError) and isinstance(error, ValueError)
+    if value > 1.0 or value < 0.0:
+        with pytest.raises(ParameterError) as raised:
+            check_range("x", value, 0.0, 1.0, "place", "m")
+        assert str(error) == str(raised.value) == f"place: x = {value!r} is outside the valid range [0, 1] m"
+    else:
+        assert check_range("x", value, 0.0, 1.0, "place", "m") == value
+
+
+def test_range_error_of_a_non_finite_value():
+    assert str(RangeError("x", math.inf, 0.0, 1.0, "place", "m")) == "place: x = inf is not finite"
+
+
+@pytest.mark.parametrize("value", [0.0, 1.0, 0, 1, np.float64(0.5), 0.5, [0.0, 0.5, 1.0]])
+def test_closed_bounds_accept_the_bounds_and_return_the_value(value):
+    assert check_range("x", value, 0.0, 1.0, "place") is value
+
+
+@pytest.mark.parametrize("low_inclusive, high_inclusive, value", [(False, True, 0.0), (True, False, 1.0),
+                                                                  (False, True, [0.5, 0.0])])
+def test_open_bounds_reject_the_bound(low_inclusive, high_inclusive, value):
+    with pytest.raises(ParameterError):
+        check_range("x", value, 0.0, 1.0, "place", low_inclusive=low_inclusive, high_inclusive=high_inclusive)
+
+
+@pytest.mark.parametrize("value", [1.0, 3, [1.0, -2.0], np.float64(7.0)])
+def test_check_finite_returns_a_finite_value_unchanged(value):
+    assert check_finite("x", value, "place") is value
