@@ -190,7 +190,10 @@ def test_closure_is_the_zero_of_the_profile(d_n, beta, sigma):
 
 def test_closure_length_paper_case_sharp_cone_is_longer():
     """Documented consequence of eq. (8): the 40 deg cone equivalent to the 70 mm disk closes at
-    6.82 m, longer than the disk's 6.576 m ([derived], docs/physics-cavity.md).  Tolerance 0.01 m."""
+    6.82 m, longer than the disk's 6.576 m. Both are regression values, measured 2026-12-12 (the model's
+    own closure lengths; docs/physics-cavity.md has only "about 6.57 m" for the disk, and the paper's
+    L_c = 6.565 m is test_paper_tables.py's reference); that the cone closes the root of eq. (7) is
+    test_closure_is_the_zero_of_the_profile. Tolerance 0.01 m / 0.001 m."""
     beta = math.radians(40.0)
     assert cs.closure_length(D_DISK * equivalent_disk_ratio(beta), beta, SIGMA_5) == pytest.approx(6.82, abs=0.01)
     assert cs.closure_length(D_DISK, DISK, SIGMA_5) == pytest.approx(6.576, abs=0.001)

@@ -57,7 +57,8 @@ def test_rig_trim_is_an_equilibrium_on_the_upper_wall(trim, core):
 
 def test_no_lower_wall_trim_at_40_deg_raises_with_what_was_found():
     # reference: docs/rig-runs.md section 4 (steady lower-wall planing not found by the nonlinear runs);
-    # the scan of -15..10 deg finds the upper-wall trim only
+    # the scan of -15..10 deg finds the upper-wall trim only. "-6.9x deg" is a regression value, measured
+    # 2026-12-12 (the model's own upper-wall trim, -6.94 deg at 8.5 m/s, 40 deg), not a reference
     with pytest.raises(lin.RigTrimError, match=r"contact 'lower'.*equilibria found: -6\.9\d+ deg \(upper\)"):
         lin.rig_trim_point(SPEED, CONE, "lower")
 
@@ -128,7 +129,8 @@ def test_rig_trim_rejects_out_of_range_input(kwargs, match):
 
 
 def test_margins_rig_cli_prints_trim_and_poles(capsys):
-    # reference: the printed rows of supercav margins --rig; exit code 0, 2 for a speed outside 7-10 m/s
+    # reference: the printed rows of supercav margins --rig; exit code 0, 2 for a speed outside 7-10 m/s.
+    # "-6.9" (the upper-wall trim pitch) is a regression value, measured 2026-12-12, not a reference
     from supercav_fmu.cli import main
 
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40"]) == 0
@@ -167,9 +169,15 @@ def test_rig_numerical_verification_checks_are_tagged_verification(monkeypatch):
         assert report.basis_label(check.note) == "verification", check_id
 
 
-@pytest.mark.parametrize("speed, measured", [(8.5, 0.036), (7.0, 0.054)])
+#: Regression values, measured 2026-12-12 (the model's own output, recorded in docs/linearisation.md
+#: section 6), not references: the linear-vs-nonlinear pitch error over 0.25 s at 40 deg [1] by speed [m/s].
+REGRESSION_2026_12_12 = {8.5: 0.036, 7.0: 0.054}
+
+
+@pytest.mark.parametrize("speed, measured", REGRESSION_2026_12_12.items())
 def test_rig_agreement_through_the_delay_is_the_delay_structure_not_pade_or_amplitude(speed, measured):
-    # reference: docs/linearisation.md section 6, "The agreement through the delay": the error over
+    # regression values (REGRESSION_2026_12_12), recorded in docs/linearisation.md section 6, "The
+    # agreement through the delay"; the reference of the last assertion is the 10 % window: the error over
     # 0.25 s at 40 deg (3.6 % at 8.5 m/s, the checked point; 5.4 % at 7 m/s, the worst of six points),
     # of which the Pade order (6 vs 8) makes 0.43 / 0.69 % of the peak and halving the perturbation
     # < 0.1 point. Tolerances: 1 % of the peak / 0.5 point / 1 point on the table's values; both speeds
