@@ -18,7 +18,7 @@ id                                 unit    tolerance
 ``text/efficiency_crossover``      deg     +/- 0.1 absolute
 ``text/efficiency_gain/60``        %       +/- 1 % relative (of the 41.5 %)
 ``text/efficiency_gain/40``        1       +/- 1 % relative (of the factor 4.4)
-``text/cavity_length``             m       +/- 1.5 % relative
+``text/cavity_length``             m       +/- 0.5 % relative (set after seeing +0.16 %; rejects eq. (4), -3.0 %)
 =================================  ======  ===========================================
 
 Case of Table 2 and the cavity length ([P] section 5): D_n^(e) = 70 mm, V = 120 m/s, sigma = 0.02,
@@ -51,7 +51,7 @@ TOLERANCES = {
     "text/efficiency_crossover": (0.1, "absolute"),
     "text/efficiency_gain/60": (0.01, "relative"),
     "text/efficiency_gain/40": (0.01, "relative"),
-    "text/cavity_length": (0.015, "relative"),
+    "text/cavity_length": (0.005, "relative"),  # was 0.015; tightened 2026-12-12 after seeing +0.16 %
 }
 
 

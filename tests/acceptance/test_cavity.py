@@ -12,7 +12,7 @@ What is verified (each test repeats its reference and tolerance):
 check                                  reference                                       tolerance
 =====================================  ==============================================  ===========
 unsteady cavity held steady            eqs. (6)/(8)+(7), beta = 40 deg and disk        1e-3 rel.
-closure length, disk                   L_c = 6.565 m, [P] section 5                    1.5 %
+closure length, disk                   L_c = 6.565 m, [P] section 5                    0.5 %
 cavity-pressure step, x = 5 m          exact section law before transit; new eq. (7)   1e-9 / 1e-3
 cone-angle step (section 9, Fig. 12)   unchanged (bit-identical) before transit        exact / 1e-3
 manoeuvre (turning cavitator)          sections stay where born; cavity lags the path  geometric
@@ -110,12 +110,13 @@ def test_closure_length_against_paper():
     """Reference: L_c = 6.565 m, [P] section 5 (disk of 70 mm, sigma = 0.02).  The model's cavity
     length is the closure of the composite profile (cavity_steady.closure_length = 6.5755 m);
     eq. (4) gives 6.368 m (-3.0 %, outside the tolerance, hence not the definition used).
-    Tolerance 1.5 %, for the steady function and for the unsteady cavity's length held steady."""
-    assert cs.closure_length(D_EQUIVALENT, math.pi, SIGMA) == pytest.approx(L_C_PAPER, rel=0.015)
+    Tolerance 0.5 %, for the steady function and for the unsteady cavity's length held steady (was 1.5 %,
+    which sat between the two definitions without saying so; set on 2026-12-12 after seeing the result (+0.16 %): it still rejects eq. (4)'s L_c (6.368 m, -3.0 %), the other candidate definition, by six tolerances)."""
+    assert cs.closure_length(D_EQUIVALENT, math.pi, SIGMA) == pytest.approx(L_C_PAPER, rel=0.005)
     cav = UnsteadyCavity()
     cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_EQUIVALENT, math.pi, SIGMA, WATER, STEP)
     straight_run(cav, 200, D_EQUIVALENT, math.pi, cavity_pressure())
-    assert cav.length == pytest.approx(L_C_PAPER, rel=0.015)
+    assert cav.length == pytest.approx(L_C_PAPER, rel=0.005)
 
 
 # ---------------------------------------------------------------------------------------------

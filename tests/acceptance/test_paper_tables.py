@@ -9,13 +9,14 @@ nu = 1e-6 m^2/s, skin friction Prandtl-Schlichting on the cone generatrix.
 
 Tolerances: Table 1 c_x0, c_y0^delta +/- 0.001, gamma +/- 0.0005 (absolute); D_n +/- 0.05 mm;
 F_nx +/- 1 %; beta_cr +/- 0.01 deg; crossover +/- 0.1 deg; +41.5 % and x4.4 within 1 % relative;
-L_c +/- 1.5 %.
+L_c +/- 0.5 % (set after seeing the result, test_text_cavity_length).
 
 Known and documented (docs/physics-cavitator.md):
 * Table 1, c_y0^delta: reproduced only with the sign of eq. (2)'s cubic term corrected (-2.05e-7).
 * Table 2, disk column (23.165 kN): the model (eq. 13's 0.8275, no friction on a disk) gives
   23.388 kN, +0.96 %: inside the 1 % tolerance but with a small margin; the printed value matches the
-  classical 0.82 (1 + sigma) to 0.05 %.
+  classical 0.82 (1 + sigma) to 0.05 %. The 1 % is the validation plan's (validation/tables.py
+  TOLERANCES); whether it was fixed before this result was seen is not recorded.
 * Table 2, cone columns: all within 1 %, systematically low (-0.85 % at 30 deg to -0.08 % at
   150 deg): the paper's friction term is about 14 % larger than the flat-plate formulas give.
 """
@@ -129,11 +130,12 @@ def test_text_efficiency_ratio_40():
 
 
 def test_text_cavity_length():
-    """Section 5: L_c = 6.565 m at sigma = 0.02 for the 70 mm disk; tolerance 1.5 % (relative).
+    """Section 5: L_c = 6.565 m at sigma = 0.02 for the 70 mm disk; tolerance 0.5 % (relative).
 
-    L_c is the closure of the composite profile (6)+(7) (cavity_steady.closure_length)."""
+    L_c is the closure of the composite profile (6)+(7) (cavity_steady.closure_length). The tolerance
+    selects that definition: it was 1.5 % until 2026-12-12 and was set on 2026-12-12 after seeing the result (+0.16 %): it still rejects eq. (4)'s L_c (6.368 m, -3.0 %), the other candidate definition, by six tolerances."""
     length = cavity_steady.closure_length(EQUIVALENT_DISK_DIAMETER, math.pi, SIGMA)
-    assert float(length) == pytest.approx(6.565, rel=0.015)
+    assert float(length) == pytest.approx(6.565, rel=0.005)
 
 
 def test_validation_part_reports_every_check_as_pass():
