@@ -13,7 +13,7 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from supercav_fmu import cli, fmu_driver
+from supercav_fmu import cli, fmu_driver, interface
 from supercav_fmu.checks import ParameterError
 
 from conftest import REAL_OUTPUTS, assert_trajectories_match, run_in_process
@@ -22,7 +22,9 @@ from conftest import REAL_OUTPUTS, assert_trajectories_match, run_in_process
 def test_simulate_stops_at_the_distance_and_matches_the_model(fmu_path):
     frame = fmu_driver.simulate(fmu_path, inputs={"cone_angle": 60.0}, stop_distance=12.0)
     assert isinstance(frame, pd.DataFrame)
-    assert list(frame.columns) == ["time"] + [name for name in frame.columns[1:]]
+    # interface.py's outputs, grouped by type as fmpy's recorder writes them (Real, Integer, Boolean)
+    assert list(frame.columns) == ["time", *(v.name for kind in ("Real", "Integer", "Boolean")
+                                             for v in interface.OUTPUTS if v.type == kind)]
     assert frame["distance"].iloc[-1] >= 12.0
     assert frame["distance"].iloc[-2] < 12.0
     assert frame.attrs["stop_reason"] is None

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from supercav_fmu import cavity_steady as cs
@@ -149,8 +149,7 @@ def test_slope_matches_finite_difference(d_n, beta, sigma, fraction):
     closure = cs.closure_length(d_n, beta, sigma)
     x = fraction * closure
     h = 1e-6 * closure
-    if x < 2 * h or abs(x - d_n) < 2 * h or abs(x - closure) < 2 * h:
-        return
+    assume(x >= 2 * h and abs(x - d_n) >= 2 * h and abs(x - closure) >= 2 * h)
     numeric = (cs.section_area(x + h, d_n, beta, sigma) - cs.section_area(x - h, d_n, beta, sigma)) / (2 * h)
     scale = abs(cs.section_area_slope(d_n * 0.999999, d_n, beta, sigma)) + abs(cs.section_area_slope(closure * 0.999, d_n, beta, sigma))
     assert cs.section_area_slope(x, d_n, beta, sigma) == pytest.approx(numeric, abs=1e-5 * scale)

@@ -81,7 +81,8 @@ def test_section_law_exact_for_any_steps(steps):
 
 def test_initial_rate_reproduces_eq7_slope():
     """dS/dt at birth / V = dS/dx of eq. (7) at x_1 (steady limit, physics-notes section 2).
-    Reference: section_area_slope (eq. (7) differentiated).  Tolerance 1e-12 relative."""
+    Reference: section_area_slope (eq. (7) differentiated), evaluated 1e-7 D_n behind x_1 (where eq. (7)
+    starts).  Tolerances (relative): 1e-5 on the rate, 1e-14 on the birth area, 1e-12 on sigma."""
     cav = UnsteadyCavity(8)
     cav.advance(DT, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, cavity_pressure(), WATER)
     sec = cav.sections()

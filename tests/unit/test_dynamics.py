@@ -190,13 +190,14 @@ def test_time_is_t0_plus_n_h():
 
 
 def test_surface_event_stops_the_run():
-    """A vehicle started 0.3 m below the surface with a climbing command reaches it: 'surface' event."""
+    """A vehicle started 0.3 m below the surface with a climbing command reaches it: 'surface' event
+    (measured 2026-12-12: at t = 0.140 s, 16.8 m; the afterbody is still in the cavity then)."""
     sim = Simulation.from_parameters({"initial_depth": 0.3, "autopilot": False, "internal_step": 1e-3})
     sim.set_inputs({"cone_angle": 40.0})
     sim.initialize()
     sim.set_inputs({"delta_z": 5.0})
     event = sim.run(stop_distance=200.0)
-    assert event in ("surface", "afterbody out of the cavity")
+    assert event == "surface", sim.stop_event.reason
     with pytest.raises(SimulationStop):
         sim.step()
 

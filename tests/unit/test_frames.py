@@ -307,7 +307,9 @@ def test_flow_angles_at_rest_are_zero():
     (lambda: frames.angle_of_attack("abc"), r"angle_of_attack: v_body"),
     (lambda: frames.quaternion_normalize((1e-13, 0, 0, 0)), r"quaternion_normalize: q .* norm"),
     (lambda: frames.quaternion_from_axis_angle((0, 0, 0), 1.0), r"axis .* length"),
-])
+], ids=["rotation_matrix-zero", "rotation_matrix-nan", "body_to_earth-2-vector", "earth_to_body-shape",
+        "body_to_earth-inf", "quaternion_from_euler-nan", "cavitator_axis-text", "angle_of_attack-text",
+        "quaternion_normalize-tiny", "quaternion_from_axis_angle-zero-axis"])
 def test_bad_input_raises_parameter_error_naming_argument(call, pattern):
     with pytest.raises(ParameterError, match=pattern):
         call()

@@ -134,12 +134,13 @@ def test_stabilizer_gain_is_law_17_for_the_40_deg_cone(trim40):
 
 def test_effectiveness_at_the_trim_is_the_jacobian_column(raw40, trim40):
     # reference: dM/d(delta_z) from control_effectiveness at the trim state (cavity frozen) and
-    # I_z B[pitch rate, delta_z] of the Jacobian: the same derivative; tolerance 1e-4 relative
+    # I_z B[pitch rate, delta_z] of the Jacobian: the same derivative; tolerance 1e-4 relative (measured
+    # 2026-12-12: 3e-13 / 6e-13)
     moment, force = lin.control_effectiveness([trim40.cone_angle], trim40, pitch=trim40.pitch)
     # control_effectiveness evaluates at delta_z = 0, the Jacobian at delta_z*: eq. (1) is linear in delta
     inertia, mass = trim40.dynamics.inertia[2, 2], trim40.dynamics.vehicle.mass
-    np.testing.assert_allclose(moment[0], raw40.B[3, 0] * inertia, rtol=1e-3)
-    np.testing.assert_allclose(force[0], raw40.B[1, 0] * mass, rtol=1e-3)
+    np.testing.assert_allclose(moment[0], raw40.B[3, 0] * inertia, rtol=1e-4)
+    np.testing.assert_allclose(force[0], raw40.B[1, 0] * mass, rtol=1e-4)
 
 
 @settings(max_examples=25, deadline=None)

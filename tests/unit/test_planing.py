@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from supercav_fmu import planing
@@ -93,8 +93,7 @@ def test_continuous_at_zero_immersion_with_a_gap(gap, alpha, h):
 def test_increasing_in_immersion_up_to_the_gap(gap, alpha, a, b):
     # d ln F/dh' = 2D'^2/(h'(h'+2D')(h'+D')) - 1/((1+h')(1+2h')) > 0 for 0 < h' <= D' (derived).
     h1, h2 = sorted((a * gap, b * gap))
-    if h2 - h1 < 1e-9 * gap:
-        return
+    assume(h2 - h1 >= 1e-9 * gap)
     assert force(h1, gap, alpha) < force(h2, gap, alpha)
 
 
@@ -107,8 +106,7 @@ def test_formula_decreases_with_immersion_at_zero_gap():
 @given(h=immersions, gap=gaps, a=st.floats(0.0, 1.5), b=st.floats(0.0, 1.5))
 def test_increasing_in_incidence(h, gap, a, b):
     a1, a2 = sorted((a, b))
-    if a2 - a1 < 1e-9:
-        return
+    assume(a2 - a1 >= 1e-9)
     assert force(h, gap, a1) < force(h, gap, a2)
     if a2 <= math.pi / 4:  # sin a cos a increases up to pi/4
         assert force(h, gap, a1, "logvinovich-nonlinear") < force(h, gap, a2, "logvinovich-nonlinear")

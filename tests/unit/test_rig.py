@@ -19,7 +19,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from supercav_fmu.checks import ParameterError
@@ -65,8 +65,7 @@ def test_bad_arguments_name_argument_value_and_range(rig_data):
 @settings(max_examples=50, deadline=None)
 @given(inertia=st.floats(0.05, 5.0), mass=st.floats(0.1, 5.0), offset=st.floats(-0.1, 0.1))
 def test_inertia_about_the_mass_centre_inverts_the_parallel_axes(inertia, mass, offset):
-    if inertia <= mass * offset ** 2 * (1 + 1e-9):
-        return
+    assume(inertia > mass * offset ** 2 * (1 + 1e-9))
     about_cg = rig.inertia_about_mass_centre(inertia, mass, 0.6 - offset, 0.6)
     assert about_cg + mass * offset ** 2 == pytest.approx(inertia, rel=1e-12)
 
