@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from supercav_fmu import cavity_steady as cs
@@ -149,8 +149,7 @@ def test_slope_matches_finite_difference(d_n, beta, sigma, fraction):
     closure = cs.closure_length(d_n, beta, sigma)
     x = fraction * closure
     h = 1e-6 * closure
-    if x < 2 * h or abs(x - d_n) < 2 * h or abs(x - closure) < 2 * h:
-        return
+    assume(x >= 2 * h and abs(x - d_n) >= 2 * h and abs(x - closure) >= 2 * h)
     numeric = (cs.section_area(x + h, d_n, beta, sigma) - cs.section_area(x - h, d_n, beta, sigma)) / (2 * h)
     scale = abs(cs.section_area_slope(d_n * 0.999999, d_n, beta, sigma)) + abs(cs.section_area_slope(closure * 0.999, d_n, beta, sigma))
     assert cs.section_area_slope(x, d_n, beta, sigma) == pytest.approx(numeric, abs=1e-5 * scale)
@@ -190,7 +189,10 @@ def test_closure_is_the_zero_of_the_profile(d_n, beta, sigma):
 
 def test_closure_length_paper_case_sharp_cone_is_longer():
     """Documented consequence of eq. (8): the 40 deg cone equivalent to the 70 mm disk closes at
-    6.82 m, longer than the disk's 6.576 m ([derived], docs/physics-cavity.md).  Tolerance 0.01 m."""
+    6.82 m, longer than the disk's 6.576 m. Both are regression values, measured 2026-12-12 (the model's
+    own closure lengths; docs/physics-cavity.md has only "about 6.57 m" for the disk, and the paper's
+    L_c = 6.565 m is test_paper_tables.py's reference); that the cone closes the root of eq. (7) is
+    test_closure_is_the_zero_of_the_profile. Tolerance 0.01 m / 0.001 m."""
     beta = math.radians(40.0)
     assert cs.closure_length(D_DISK * equivalent_disk_ratio(beta), beta, SIGMA_5) == pytest.approx(6.82, abs=0.01)
     assert cs.closure_length(D_DISK, DISK, SIGMA_5) == pytest.approx(6.576, abs=0.001)
@@ -259,24 +261,41 @@ def test_eq9_sign_opposite_to_lift_and_momentum_evidence():
 # ---------------------------------------------------------------------------------------------
 # errors
 # ---------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("call, name", [
-    (lambda: cs.section_area(float("nan"), 0.07, DISK, 0.02), "x"),
-    (lambda: cs.section_area(1.0, -0.07, DISK, 0.02), "base_diameter"),
-    (lambda: cs.section_area(1.0, 0.07, math.radians(20.0), 0.02), "cone_angle"),
-    (lambda: cs.section_area(1.0, 0.07, DISK, 0.0), "sigma"),
-    (lambda: cs.section_area(1.0, 0.07, DISK, 0.5), "sigma"),
-    (lambda: cs.closure_length(0.07, DISK, float("nan")), "sigma"),
-    (lambda: cs.cavity_max_diameter(0.07, 0.0, 0.02), "c_x0"),
-    (lambda: cs.cavity_length_eq4(0.0, 0.8, 0.02), "base_diameter"),
-    (lambda: cs.axis_offset_lift(1.0, 0.07, DISK, 0.02, float("inf")), "lift_coefficient"),
-    (lambda: cs.axis_offset_gravity(1.0, -3.0, 0.02), "speed"),
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda: cs.section_area(float("nan"), 0.07, DISK, 0.02),
+                 r"^section_area: x = nan is not finite$", id="section_area-x-nan"),
+    pytest.param(lambda: cs.section_area(1.0, -0.07, DISK, 0.02),
+                 r"^section_area: base_diameter = -0\.07 is outside the valid range \(0, inf\] m$",
+                 id="section_area-base_diameter"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, math.radians(20.0), 0.02),
+                 r"^section_area: cone_angle = 20\.0 is outside the valid range \[30, 180\] deg$",
+                 id="section_area-cone_angle"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, DISK, 0.0),
+                 r"^section_area: sigma = 0\.0 is outside the valid range \(0, 0\.2\]$", id="section_area-sigma-0"),
+    pytest.param(lambda: cs.section_area(1.0, 0.07, DISK, 0.5),
+                 r"^section_area: sigma = 0\.5 is outside the valid range \(0, 0\.2\]$", id="section_area-sigma-0.5"),
+    pytest.param(lambda: cs.closure_length(0.07, DISK, float("nan")),
+                 r"^closure_length: sigma = nan is not finite$", id="closure_length-sigma-nan"),
+    pytest.param(lambda: cs.cavity_max_diameter(0.07, 0.0, 0.02),
+                 r"^cavity_max_diameter: c_x0 = 0\.0 is outside the valid range \(0, 2\]$", id="cavity_max_diameter"),
+    pytest.param(lambda: cs.cavity_length_eq4(0.0, 0.8, 0.02),
+                 r"^cavity_length_eq4: base_diameter = 0\.0 is outside the valid range \(0, inf\] m$",
+                 id="cavity_length_eq4"),
+    # the place is the helper that checks (lift_offset_coefficients / gravity_offset_coefficient), not the
+    # public axis_offset_lift / axis_offset_gravity that was called: as the code stands on 2026-12-12
+    pytest.param(lambda: cs.axis_offset_lift(1.0, 0.07, DISK, 0.02, float("inf")),
+                 r"^lift_offset_coefficients: lift_coefficient = inf is not finite$", id="axis_offset_lift"),
+    pytest.param(lambda: cs.axis_offset_gravity(1.0, -3.0, 0.02),
+                 r"^gravity_offset_coefficient: speed = -3\.0 is outside the valid range \(0, inf\] m/s$",
+                 id="axis_offset_gravity"),
 ])
-def test_bad_input_raises_parameter_error(call, name):
-    """Bad input: ParameterError (a ValueError) naming the argument and the place."""
-    with pytest.raises(ParameterError) as info:
+def test_bad_input_raises_parameter_error(call, pattern):
+    """Bad input: ParameterError (a ValueError) whose whole message names the place, the argument, its
+    value and (finite values) the valid range of the function (checks.py's format; non-finite values
+    carry no range, test_checks.py's strict xfail)."""
+    with pytest.raises(ParameterError, match=pattern) as info:
         call()
     assert isinstance(info.value, ValueError)
-    assert name in str(info.value)
 
 
 def test_error_message_names_range_and_place():

@@ -23,11 +23,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-control = pytest.importorskip("control")
+import control  # pinned in pyproject.toml: a missing install is a collection error, not a skip
 
-from supercav_fmu.cavitator import lift_slope_zero_sigma  # noqa: E402
-from supercav_fmu.checks import ParameterError  # noqa: E402
-from validation import linear as lin  # noqa: E402
+from supercav_fmu.cavitator import lift_slope_zero_sigma
+from supercav_fmu.checks import ParameterError
+from validation import linear as lin
 
 
 @pytest.fixture(scope="module")
@@ -134,12 +134,13 @@ def test_stabilizer_gain_is_law_17_for_the_40_deg_cone(trim40):
 
 def test_effectiveness_at_the_trim_is_the_jacobian_column(raw40, trim40):
     # reference: dM/d(delta_z) from control_effectiveness at the trim state (cavity frozen) and
-    # I_z B[pitch rate, delta_z] of the Jacobian: the same derivative; tolerance 1e-4 relative
+    # I_z B[pitch rate, delta_z] of the Jacobian: the same derivative; tolerance 1e-4 relative (measured
+    # 2026-12-12: 3e-13 / 6e-13)
     moment, force = lin.control_effectiveness([trim40.cone_angle], trim40, pitch=trim40.pitch)
     # control_effectiveness evaluates at delta_z = 0, the Jacobian at delta_z*: eq. (1) is linear in delta
     inertia, mass = trim40.dynamics.inertia[2, 2], trim40.dynamics.vehicle.mass
-    np.testing.assert_allclose(moment[0], raw40.B[3, 0] * inertia, rtol=1e-3)
-    np.testing.assert_allclose(force[0], raw40.B[1, 0] * mass, rtol=1e-3)
+    np.testing.assert_allclose(moment[0], raw40.B[3, 0] * inertia, rtol=1e-4)
+    np.testing.assert_allclose(force[0], raw40.B[1, 0] * mass, rtol=1e-4)
 
 
 @settings(max_examples=25, deadline=None)
@@ -161,15 +162,23 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
         lin.effectiveness_root([0.0, 1.0], [1.0, 2.0])
 
 
-def test_bad_input_names_argument_and_range(trim40):
-    with pytest.raises(ParameterError, match="cone_angle_deg"):
-        lin.trim_point(20.0)
-    with pytest.raises(ParameterError, match="order"):
-        lin.delay_system(0.04, 0, "cavitator_height")
-    with pytest.raises(ParameterError, match="transit_time"):
-        lin.delay_system(0.0, 2, "cavitator_height")
-    with pytest.raises(ParameterError, match="cone_angle"):
-        lin.control_effectiveness([math.radians(10.0)], trim40)
+@pytest.mark.parametrize("call, pattern", [
+    pytest.param(lambda trim: lin.trim_point(20.0),
+                 r"^linear\.trim_point: cone_angle_deg = 20\.0 is outside the valid range \[30, 180\] deg$",
+                 id="trim_point"),
+    pytest.param(lambda trim: lin.delay_system(0.04, 0, "cavitator_height"),
+                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 20\]$", id="delay_system-order"),
+    pytest.param(lambda trim: lin.delay_system(0.0, 2, "cavitator_height"),
+                 r"^linear\.delay_system: transit_time = 0\.0 is outside the valid range \(0, inf\] s$",
+                 id="delay_system-transit_time"),
+    pytest.param(lambda trim: lin.control_effectiveness([math.radians(10.0)], trim),
+                 r"^linear\.control_effectiveness: cone_angle = 0\.1745\d* is outside the valid range "
+                 r"\[0\.523599, 3\.14159\] rad$", id="control_effectiveness"),
+])
+def test_bad_input_names_argument_and_range(trim40, call, pattern):
+    # reference: checks.py's message: place, argument, value and the function's valid range
+    with pytest.raises(ParameterError, match=pattern):
+        call(trim40)
 
 
 def test_margins_main_prints_the_table(capsys):
