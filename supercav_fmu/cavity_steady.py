@@ -374,14 +374,14 @@ def closure_length(base_diameter, cone_angle, sigma):
 LIFT_OFFSET_CONSTANT = 0.46
 
 
-def lift_offset_coefficients(base_diameter, cone_angle, sigma, lift_coefficient):
+def lift_offset_coefficients(base_diameter, cone_angle, sigma, lift_coefficient, where="lift_offset_coefficients"):
     """Coefficients (c_0 [m], c_1 [1]) of eq. (9): ``h_f(x) = c_0 + c_1 x`` for ``x >= x_1``.
 
     ``h_f = -gamma c_y R_n (0.46 - sigma + 2 xbar)``, ``xbar = x / L_c`` (L_c of eq. (4)), so
     ``c_0 = -gamma c_y R_n (0.46 - sigma)`` and ``c_1 = -2 gamma c_y R_n / L_c``.
-    See :func:`axis_offset_lift` for the frontal part ``x < x_1``.
+    See :func:`axis_offset_lift` for the frontal part ``x < x_1``. ``where``: the place named in
+    argument errors (the public function that was called).
     """
-    where = "lift_offset_coefficients"
     _check_common(where, base_diameter=base_diameter, cone_angle=cone_angle, sigma=sigma)
     check_finite("lift_coefficient", lift_coefficient, where)
     sigma = np.asarray(sigma, dtype=float)
@@ -438,7 +438,7 @@ def axis_offset_lift(x, base_diameter, cone_angle, sigma, lift_coefficient):
         h_f [m] along the lift direction.
     """
     check_finite("x", x, "axis_offset_lift")
-    c_0, c_1 = lift_offset_coefficients(base_diameter, cone_angle, sigma, lift_coefficient)
+    c_0, c_1 = lift_offset_coefficients(base_diameter, cone_angle, sigma, lift_coefficient, "axis_offset_lift")
     x = np.asarray(x, dtype=float)
     x_1 = np.asarray(base_diameter, dtype=float)
     h_main = c_0 + c_1 * x
@@ -447,9 +447,9 @@ def axis_offset_lift(x, base_diameter, cone_angle, sigma, lift_coefficient):
     return h[()] if np.ndim(h) == 0 else h
 
 
-def gravity_offset_coefficient(speed, sigma, gravity=constants.GRAVITY):
-    """c_g [1/m] with ``h_g(x) = c_g x^2``: ``c_g = (1 + sigma) g / (3 V^2)`` (eq. (10))."""
-    where = "gravity_offset_coefficient"
+def gravity_offset_coefficient(speed, sigma, gravity=constants.GRAVITY, where="gravity_offset_coefficient"):
+    """c_g [1/m] with ``h_g(x) = c_g x^2``: ``c_g = (1 + sigma) g / (3 V^2)`` (eq. (10)). ``where``: the
+    place named in argument errors (the public function that was called)."""
     check_positive("speed", speed, where, "m/s")
     check_range("sigma", sigma, 0.0, SIGMA_MAX, where, "", low_inclusive=False)
     check_positive("gravity", gravity, where, "m/s^2")
@@ -484,7 +484,7 @@ def axis_offset_gravity(x, speed, sigma, gravity=constants.GRAVITY):
         h_g [m], >= 0.
     """
     check_finite("x", x, "axis_offset_gravity")
-    c_g = gravity_offset_coefficient(speed, sigma, gravity)
+    c_g = gravity_offset_coefficient(speed, sigma, gravity, "axis_offset_gravity")
     x = np.maximum(np.asarray(x, dtype=float), 0.0)
     h = c_g * x * x
     return h[()] if np.ndim(h) == 0 else h

@@ -13,11 +13,21 @@ class ParameterError(ValueError):
     """An argument is non-finite or outside its valid range."""
 
 
-def _range_message(where, name, described, low, high, unit, low_inclusive=True, high_inclusive=True) -> str:
+def _range_text(low, high, unit, low_inclusive=True, high_inclusive=True) -> str:
     lb = "[" if low_inclusive else "("
     hb = "]" if high_inclusive else ")"
     unit_text = f" {unit}" if unit else ""
-    return f"{where}: {name} = {described} is outside the valid range {lb}{low:g}, {high:g}{hb}{unit_text}"
+    return f"{lb}{low:g}, {high:g}{hb}{unit_text}"
+
+
+def _range_message(where, name, described, low, high, unit, low_inclusive=True, high_inclusive=True) -> str:
+    return (f"{where}: {name} = {described} is outside the valid range "
+            f"{_range_text(low, high, unit, low_inclusive, high_inclusive)}")
+
+
+def _non_finite_message(where, name, described, low, high, unit, low_inclusive=True, high_inclusive=True) -> str:
+    return (f"{where}: {name} = {described} is not finite (valid range "
+            f"{_range_text(low, high, unit, low_inclusive, high_inclusive)})")
 
 
 class RangeError(ParameterError):
@@ -34,7 +44,7 @@ class RangeError(ParameterError):
         if math.isfinite(value):
             message = _range_message(where, name, repr(value), low, high, unit)
         else:
-            message = f"{where}: {name} = {value!r} is not finite"
+            message = _non_finite_message(where, name, repr(value), low, high, unit)
         super().__init__(message)
 
 
@@ -82,8 +92,10 @@ def check_range(name: str, value, low: float, high: float, where: str, unit: str
         if (math.isfinite(v) and (v >= low if low_inclusive else v > low)
                 and (v <= high if high_inclusive else v < high)):
             return value
-    check_finite(name, value, where)
     arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ParameterError(_non_finite_message(where, name, _describe(value), low, high, unit, low_inclusive,
+                                                 high_inclusive))
     ok_low = arr >= low if low_inclusive else arr > low
     ok_high = arr <= high if high_inclusive else arr < high
     if not (np.all(ok_low) and np.all(ok_high)):

@@ -153,20 +153,15 @@ def text_checks(case: Case = PAPER_CASE, include_cavity_length: bool = True) -> 
                ref.EFFICIENCY_RATIO_40),
     ]
     if include_cavity_length:
-        length = cavity_length(case)
-        if length is not None:
-            checks.append(_check("text/cavity_length", None, length, ref.CAVITY_LENGTH_M,
-                                 note="closure of the composite profile (6)+(7), equivalent disk 70 mm"))
+        checks.append(_check("text/cavity_length", None, cavity_length(case), ref.CAVITY_LENGTH_M,
+                             note="closure of the composite profile (6)+(7), equivalent disk 70 mm"))
     return checks
 
 
-def cavity_length(case: Case = PAPER_CASE):
-    """Reported cavity length L_c [m] of the equivalent disk (cavity_steady.closure_length), or
-    None when that module is not available."""
-    try:
-        from supercav_fmu.cavity_steady import closure_length
-    except ImportError:
-        return None
+def cavity_length(case: Case = PAPER_CASE) -> float:
+    """Reported cavity length L_c [m] of the equivalent disk (cavity_steady.closure_length)."""
+    from supercav_fmu.cavity_steady import closure_length
+
     return float(closure_length(case.equivalent_disk_diameter, math.pi, case.sigma))
 
 
@@ -253,7 +248,5 @@ def run(out_dir=None) -> list[Check]:
     """The ``tables`` part of ``python -m validation``: compute, print, return the checks."""
     print("tables: Table 1 (eqs. 2, 5, 13), Table 2 (eqs. 5, 11), text numbers (sections 3-5)", flush=True)
     checks = all_checks()
-    if not any(check.id == "text/cavity_length" for check in checks):
-        print("tables: supercav_fmu.cavity_steady not available: text/cavity_length left out", flush=True)
     print_comparison(checks)
     return checks

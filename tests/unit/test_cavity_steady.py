@@ -275,18 +275,17 @@ def test_eq9_sign_opposite_to_lift_and_momentum_evidence():
     pytest.param(lambda: cs.section_area(1.0, 0.07, DISK, 0.5),
                  r"^section_area: sigma = 0\.5 is outside the valid range \(0, 0\.2\]$", id="section_area-sigma-0.5"),
     pytest.param(lambda: cs.closure_length(0.07, DISK, float("nan")),
-                 r"^closure_length: sigma = nan is not finite$", id="closure_length-sigma-nan"),
+                 r"^closure_length: sigma = nan is not finite \(valid range \(0, 0\.2\]\)$", id="closure_length-sigma-nan"),
     pytest.param(lambda: cs.cavity_max_diameter(0.07, 0.0, 0.02),
                  r"^cavity_max_diameter: c_x0 = 0\.0 is outside the valid range \(0, 2\]$", id="cavity_max_diameter"),
     pytest.param(lambda: cs.cavity_length_eq4(0.0, 0.8, 0.02),
                  r"^cavity_length_eq4: base_diameter = 0\.0 is outside the valid range \(0, inf\] m$",
                  id="cavity_length_eq4"),
-    # the place is the helper that checks (lift_offset_coefficients / gravity_offset_coefficient), not the
-    # public axis_offset_lift / axis_offset_gravity that was called: as the code stands on 2026-12-12
+    # the place is the public function that was called (mended 2026-12-12: it was the inner helper)
     pytest.param(lambda: cs.axis_offset_lift(1.0, 0.07, DISK, 0.02, float("inf")),
-                 r"^lift_offset_coefficients: lift_coefficient = inf is not finite$", id="axis_offset_lift"),
+                 r"^axis_offset_lift: lift_coefficient = inf is not finite$", id="axis_offset_lift"),
     pytest.param(lambda: cs.axis_offset_gravity(1.0, -3.0, 0.02),
-                 r"^gravity_offset_coefficient: speed = -3\.0 is outside the valid range \(0, inf\] m/s$",
+                 r"^axis_offset_gravity: speed = -3\.0 is outside the valid range \(0, inf\] m/s$",
                  id="axis_offset_gravity"),
 ])
 def test_bad_input_raises_parameter_error(call, pattern):

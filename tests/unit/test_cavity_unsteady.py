@@ -330,7 +330,7 @@ GOOD = dict(dt=DT, cavitator_position=(0.0, -H, 0.0), direction=(1.0, 0.0, 0.0),
 
 
 @pytest.mark.parametrize("name, value, problem", [
-    ("dt", 0.0, r"0\.0 is outside the valid range \(0, inf\] s"), ("dt", float("nan"), r"nan is not finite"),
+    ("dt", 0.0, r"0\.0 is outside the valid range \(0, inf\] s"), ("dt", float("nan"), r"nan is not finite \(valid range \(0, inf\] s\)"),
     ("cavitator_position", (0.0, float("nan"), 0.0), r"\[ 0\. nan  0\.\] is not finite"),
     ("cavitator_position", (1.0, 2.0), r"\(1\.0, 2\.0\) is not a 3-vector"),
     ("direction", (0.0, 0.0, 0.0), r"\[0\.0, 0\.0, 0\.0\] has zero length; a direction is needed"),
@@ -338,14 +338,14 @@ GOOD = dict(dt=DT, cavitator_position=(0.0, -H, 0.0), direction=(1.0, 0.0, 0.0),
     ("speed", 0.0, r"0\.0 is outside the valid range \(0, inf\] m/s"),
     ("base_diameter", -0.07, r"-0\.07 is outside the valid range \(0, inf\] m"),
     ("cone_angle", math.radians(20.0), r"20\.0 is outside the valid range \[30, 180\] deg"),
-    ("cone_angle", float("nan"), r"nan is not finite"),
+    ("cone_angle", float("nan"), r"nan is not finite \(valid range \[30, 180\] deg\)"),
     ("cavity_pressure", -1.0, r"-1\.0 is outside the valid range \[0, inf\] Pa"),
-    ("cavity_pressure", float("inf"), r"inf is not finite"),
+    ("cavity_pressure", float("inf"), r"inf is not finite \(valid range \[0, inf\] Pa\)"),
 ])
 def test_advance_bad_input(name, value, problem):
     """Bad input: ParameterError whose whole message is 'UnsteadyCavity.advance: <name> = <value> ...'
-    with the valid range for finite values (checks.py's format; the cone angle in deg, as the user knows
-    it; non-finite values carry no range, test_checks.py's strict xfail)."""
+    with the valid range (checks.py's format; the cone angle in deg, as the user knows it; a non-finite
+    value of a range check names the range too since 2026-12-12; a 3-vector's finiteness check has none)."""
     cav = UnsteadyCavity(16)
     kwargs = dict(GOOD, **{name: value})
     with pytest.raises(ParameterError, match=rf"^UnsteadyCavity\.advance: {name} = {problem}$"):

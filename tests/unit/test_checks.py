@@ -57,7 +57,7 @@ def test_check_finite_message_names_place_name_and_value(value, described):
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, [0.5, math.nan]])
 def test_check_range_of_a_non_finite_value_says_not_finite(value):
-    with pytest.raises(ParameterError, match=r"^place: x = .* is not finite$"):
+    with pytest.raises(ParameterError, match=r"^place: x = .* is not finite \(valid range \[0, 1\] m\)$"):
         check_range("x", value, 0.0, 1.0, "place", "m")
 
 
@@ -65,16 +65,14 @@ def _raise_range_error():
     raise RangeError("x", math.nan, 0.0, 1.0, "place", "m")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "finding of 2026-12-12: check_range / RangeError report a non-finite value as 'place: x = nan is not "
-    "finite' without the valid range, although they know it (the FMU's value_problem says '... is not finite "
-    "(valid range [30, 180] deg)'); the guide asks for the range. Model code, not changed by the test fix"))
 @pytest.mark.parametrize("raise_it", [lambda: check_range("x", math.nan, 0.0, 1.0, "place", "m"), _raise_range_error],
                          ids=["check_range", "RangeError"])
 def test_non_finite_message_also_names_the_valid_range(raise_it):
+    """A non-finite value of a range check names the place, the value and the valid range (mended
+    2026-12-12 after the test review's finding; check_finite alone has no range to name)."""
     with pytest.raises(ParameterError) as raised:
         raise_it()
-    assert "[0, 1] m" in str(raised.value)
+    assert str(raised.value) == "place: x = nan is not finite (valid range [0, 1] m)"
 
 
 @pytest.mark.parametrize("value", [2.0, -1.0, 0.25])
@@ -91,7 +89,7 @@ def test_range_error_has_the_text_of_check_range(value):
 
 
 def test_range_error_of_a_non_finite_value():
-    assert str(RangeError("x", math.inf, 0.0, 1.0, "place", "m")) == "place: x = inf is not finite"
+    assert str(RangeError("x", math.inf, 0.0, 1.0, "place", "m")) == "place: x = inf is not finite (valid range [0, 1] m)"
 
 
 @pytest.mark.parametrize("value", [0.0, 1.0, 0, 1, np.float64(0.5), 0.5, [0.0, 0.5, 1.0]])
