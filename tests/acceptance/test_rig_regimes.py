@@ -199,10 +199,11 @@ def test_lower_wall_trim_is_an_equilibrium_of_the_rig_run(lower_wall_trim_runs):
 
 @pytest.mark.xfail(strict=True, reason="measured: the lower-wall trim is unstable: started 0.1 deg either side "
                                        "(10 m/s, delta_z +14 deg) max |psi - psi*| over the window is 4.2 / 2.5 "
-                                       "times the starting offset, growing at about 1.5-3 1/s (as the "
-                                       "linearisation's gas-in-equilibrium pitch mode, docs/linearisation.md "
-                                       "section 6); at 8.5 m/s, +7.5 deg the neighbours leave the wall "
-                                       "(undetermined)")
+                                       "times the starting offset, growing at about 1.5-3 1/s while the "
+                                       "cavity's unstable breathing mode swings sigma down to 0 (with the cavity "
+                                       "pressure held the same starts decay, A 0.56-0.57: docs/rig-runs.md "
+                                       "sections 12-13, tests/acceptance/test_rig_lower_wall_pulsation.py); at "
+                                       "8.5 m/s, +7.5 deg the neighbours leave the wall (undetermined)")
 def test_lower_wall_planing_is_steady(lower_wall_trim_runs):
     trim, runs = lower_wall_trim_runs
     for offset in (-TRIM_OFFSET, TRIM_OFFSET):
