@@ -134,6 +134,39 @@ class SupercavVehicle(Fmi2Slave):
             self._register(variable, self._inputs)
         for variable in interface.OUTPUTS:
             self._register_output(variable)
+        mismatch = self._description_mismatch()
+        if mismatch is not None:
+            self._problems.append(mismatch)
+            self._log_error(mismatch)
+
+    def _description_mismatch(self) -> str | None:
+        """Why this FMU's ``modelDescription.xml`` does not declare the variables this slave registered
+        (in value-reference order), or None when it does (or cannot be read: then nothing is claimed).
+
+        It happens when the host process had already imported another version of ``supercav_fmu``
+        than the one packed in this FMU (Python's module cache; docs/fmi.md): the slave then registers
+        that version's interface, and the host's value references would address other variables.
+        """
+        try:
+            import os
+            import re
+
+            path = os.path.join(os.path.dirname(os.path.normpath(str(self.resources))), "modelDescription.xml")
+            with open(path, encoding="utf-8") as handle:
+                declared = re.findall(r'<ScalarVariable[^>]*?\sname="([^"]+)"', handle.read())
+        except Exception:
+            return None
+        registered = [variable.name for variable in self.vars.values()]
+        if declared == registered:
+            return None
+        first = next((i for i, (a, b) in enumerate(zip(declared, registered)) if a != b),
+                     min(len(declared), len(registered)))
+        shown = lambda names: repr(names[first]) if first < len(names) else "none"  # noqa: E731
+        return (f"this FMU's modelDescription.xml declares {len(declared)} variables and the supercav_fmu "
+                f"interface imported in this process {len(registered)} (first difference at value reference "
+                f"{first}: {shown(declared)} against {shown(registered)}): the host process imported another "
+                f"version of supercav_fmu than the one packed in the FMU; rebuild the FMU from that version "
+                f"(supercav build-fmu) or run it in a process that has not imported supercav_fmu")
 
     # ----------------------------------------------------------------------------------------
     # variable declarations
@@ -182,6 +215,26 @@ class SupercavVehicle(Fmi2Slave):
             return [values[slots[vr]] for vr in vrs]
         except Exception:  # not all outputs of this kind
             return None
+
+    # setters: pythonfmu raises for a value reference of another type or an unknown one, which its
+    # wrapper turns into fmi2Fatal and which can corrupt the host later (docs/fmi.md); here such a
+    # call is logged and remembered, and the next do_step discards (like a rejected value)
+    def set_real(self, vrs, values):
+        self._set_checked(super().set_real, "Real", vrs, values)
+
+    def set_integer(self, vrs, values):
+        self._set_checked(super().set_integer, "Integer", vrs, values)
+
+    def set_boolean(self, vrs, values):
+        self._set_checked(super().set_boolean, "Boolean", vrs, values)
+
+    def _set_checked(self, setter, kind, vrs, values) -> None:
+        try:
+            setter(vrs, values)
+        except Exception as error:  # never raise into the FMI wrapper
+            problem = f"fmi2Set{kind} of value references {list(vrs)} failed: {error}"
+            self._problems.append(problem)
+            self._log_error(f"{problem}; the next step is discarded")
 
     # pythonfmu's per-variable path (parameters, inputs, and its errors for a bad reference) is
     # taken only when the request is not made of outputs of the asked type.

@@ -245,3 +245,47 @@ def test_declared_defaults_are_the_interface_defaults(make):
     vehicle = make()
     for variable in interface.PARAMETERS + interface.INPUTS:
         assert vehicle.get(variable.name) == variable.start
+
+
+def test_a_set_call_of_the_wrong_type_discards_instead_of_failing(make):
+    """fmi2SetInteger on a Real's value reference: pythonfmu raises (fmi2Fatal, and a corrupted host
+    later, docs/fmi.md); the slave logs it and the next step is discarded (issue 4 item 4: a non-OK
+    status with a message, never a crash)."""
+    vehicle = make()
+    vehicle.start()
+    vehicle.fmu.setInteger([vehicle.vr["delta_z"]], [3])   # delta_z is Real: no exception here
+    with pytest.raises(FMICallException) as raised:
+        vehicle.step()
+    assert raised.value.status == DISCARD
+    text = "\n".join(vehicle.messages)
+    assert any(f"fmi2SetInteger of value references [{vehicle.vr['delta_z']}] failed" in m
+               and "is not of type Integer" in m for m in vehicle.messages), text
+
+
+def test_an_fmu_built_from_another_interface_says_so(fmu_path, tmp_path):
+    """A host process that imported another supercav_fmu than the FMU packs registers that version's
+    variables (module cache, docs/fmi.md): the slave compares them with its modelDescription.xml and,
+    when they differ, discards every step with a message naming the first difference. Simulated here
+    by renaming one variable in a copy of the FMU's modelDescription.xml."""
+    import shutil
+
+    unzipped = tmp_path / "fmu"
+    shutil.copytree(extract(str(fmu_path)), unzipped)
+    description = unzipped / "modelDescription.xml"
+    text = description.read_text(encoding="utf-8")
+    assert text.count('name="mass"') == 1
+    description.write_text(text.replace('name="mass"', 'name="mass_renamed"'), encoding="utf-8")
+    log = []
+    fmu_driver._LOG_SINK["messages"] = log
+    try:
+        instance = Instance(fmu_path, str(unzipped), "stale", log)
+        instance.start()
+        with pytest.raises(FMICallException) as raised:
+            instance.step()
+        assert raised.value.status == DISCARD
+        joined = "\n".join(instance.messages)
+        assert any("modelDescription.xml declares" in m and "'mass_renamed' against 'mass'" in m
+                   for m in instance.messages), joined
+        instance.close()
+    finally:
+        fmu_driver._LOG_SINK["messages"] = None
