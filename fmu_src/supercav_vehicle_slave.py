@@ -53,46 +53,12 @@ _READ_REALS = (operator.itemgetter(*_OUTPUT_NAMES["Real"]) if len(_OUTPUT_NAMES[
                else lambda outputs: tuple(outputs[name] for name in _OUTPUT_NAMES["Real"]))
 
 
-def _range_text(variable: interface.Variable) -> str:
-    """Human-readable valid range of an interface variable, e.g. ``[30, 180] deg``."""
-    if variable.minimum is None and variable.maximum is None:
-        return "any value"
-    low = "-inf" if variable.minimum is None else f"{variable.minimum:g}"
-    high = "inf" if variable.maximum is None else f"{variable.maximum:g}"
-    unit = f" {variable.unit}" if variable.unit and variable.unit != "1" else ""
-    return f"[{low}, {high}]{unit}"
-
-
 def value_problem(variable: interface.Variable, value) -> str | None:
-    """Why ``value`` is not acceptable for ``variable``, or None when it is.
-
-    Parameters
-    ----------
-    variable : interface.Variable
-        The interface variable being set.
-    value : float, int or bool
-        The value handed over by the FMI host.
-
-    Returns
-    -------
-    str or None
-        A message naming the variable, its value and its valid range; None if the value is valid.
-    """
-    if variable.type == "Boolean":
-        return None
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        return f"{variable.causality} {variable.name} = {value!r} is not a number"
-    if not math.isfinite(number):
-        return (f"{variable.causality} {variable.name} = {number!r} is not finite "
-                f"(valid range {_range_text(variable)})")
-    too_low = variable.minimum is not None and number < variable.minimum
-    too_high = variable.maximum is not None and number > variable.maximum
-    if too_low or too_high:
-        return (f"{variable.causality} {variable.name} = {number!r} is outside the valid range "
-                f"{_range_text(variable)}")
-    return None
+    """Why ``value`` is not acceptable for ``variable`` (:func:`supercav_fmu.interface.value_problem`,
+    prefixed with the causality: ``"input cone_angle = 500.0 is outside the valid range [30, 180] deg"``),
+    or None when it is."""
+    problem = interface.value_problem(variable, value)
+    return None if problem is None else f"{variable.causality} {problem}"
 
 
 class SupercavVehicle(Fmi2Slave):

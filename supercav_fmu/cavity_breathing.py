@@ -47,7 +47,9 @@ model integrates (docs/rig-runs.md section 12, with the comparison against the t
 Limits (unit tests): with no memory, no length term and no leakage derivatives,
 ``F = 0`` gives ``s^2 = -n k L p_g / (rho W)``, the lumped frequency (with p_g for p_c) and zero
 damping. With a leakage that grows with p_c alone (``dQ/dp_c > 0``) the lumped mode is damped at
-``p_g dQ/dp_c / (2 W)`` [1/s]. In the steady cavity of eq. (7) with no leakage the only parameter is
+``n p_g dQ/dp_c / (2 W)`` [1/s] (n = 1 in the unit test). The search for roots
+(:func:`breathing_eigenvalues`) follows oscillatory roots only: a real (non-oscillating) unstable
+root would not be reported (none in the documented cases; a limit). In the steady cavity of eq. (7) with no leakage the only parameter is
 ``Omega^2 = (omega_0 T)^2 = 12 (sigma_v / sigma - 1)`` (:func:`steady_memory_parameter`).
 
 References

@@ -26,6 +26,8 @@ def _range_message(where, name, described, low, high, unit, low_inclusive=True, 
 
 
 def _non_finite_message(where, name, described, low, high, unit, low_inclusive=True, high_inclusive=True) -> str:
+    if low == -math.inf and high == math.inf:
+        return f"{where}: {name} = {described} is not finite (any finite value is valid)"
     return (f"{where}: {name} = {described} is not finite (valid range "
             f"{_range_text(low, high, unit, low_inclusive, high_inclusive)})")
 

@@ -297,9 +297,10 @@ def stale_sources(fmu_path: Path | str, slave_script: Path | str | None = None,
     """The source files whose packed copy in ``fmu_path`` differs from the current one ([] if none).
 
     Compares, byte for byte, the FMU's ``resources/supercav_vehicle_slave.py`` with the slave script
-    (default :func:`slave_script_path`) and its ``resources/supercav_fmu/`` with the package's
-    ``*.py`` files (default :func:`package_dir`): a file changed, added or removed since the build is
-    named. An FMU that cannot be read as a zip archive is named as a whole (rebuild it).
+    (default :func:`slave_script_path`) and its ``resources/supercav_fmu/`` with every file of the
+    package that :func:`build_fmu` packs (default :func:`package_dir`; not ``__pycache__``, ``*.pyc``,
+    ``*.fmu``): a file changed, added or removed since the build is named. An FMU that cannot be read
+    as a zip archive is named as a whole (rebuild it).
     """
     import zipfile
 
@@ -307,12 +308,13 @@ def stale_sources(fmu_path: Path | str, slave_script: Path | str | None = None,
     source = Path(package_source) if package_source is not None else package_dir()
     current = {f"resources/{SLAVE_SCRIPT_NAME}": script}
     current.update({f"resources/supercav_fmu/{path.relative_to(source).as_posix()}": path
-                    for path in sorted(source.rglob("*.py")) if "__pycache__" not in path.parts})
+                    for path in sorted(source.rglob("*")) if path.is_file() and "__pycache__" not in path.parts
+                    and path.suffix not in (".pyc", ".fmu")})
     try:
         with zipfile.ZipFile(fmu_path) as archive:
             packed = {name for name in archive.namelist()
                       if name == f"resources/{SLAVE_SCRIPT_NAME}"
-                      or (name.startswith("resources/supercav_fmu/") and name.endswith(".py"))}
+                      or (name.startswith("resources/supercav_fmu/") and not name.endswith("/"))}
             stale = sorted(name for name in packed ^ set(current))
             stale += sorted(name for name in packed & set(current)
                             if archive.read(name) != current[name].read_bytes())

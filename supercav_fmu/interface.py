@@ -12,6 +12,7 @@ and radians inside. Defaults reproduce the paper's section 5 calculation model w
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -92,11 +93,11 @@ PARAMETERS: tuple[Variable, ...] = (
     _p("speed_mode", "", 0, 0, 1, "0: speed held by thrust along the axis; 1: free (no thrust)", "Integer"),
     _p("ventilated", "", True, None, None, "True: ventilated cavity with gas balance; False: vapour cavity",
        "Boolean"),
-    _p("cavity_pressure_held", "", False, None, None,
-       "True: the cavity pressure is held at its value at the start (the gas equilibrium of the initial supply, "
-       "or the vapour pressure) and the gas balance is not integrated: no breathing mode of the cavity. A "
-       "simplification (constant cavity pressure), not the paper's model (docs/rig-runs.md section 13)",
-       "Boolean"),
+    _p("cavity_pressure_mode", "", 0, 0, 2,
+       "Cavity pressure: 0 the gas balance (the paper's model); 1 held at its value at the start (the gas "
+       "equilibrium of the initial supply); 2 the cavitation number held at its start value at the cavitator's "
+       "current depth and speed. 1 and 2 are simplifications without the gas balance (not integrated, "
+       "gas_supply_rate then ignored; no breathing mode of the cavity; docs/rig-runs.md section 13)", "Integer"),
     _p("planing_model", "", 0, 0, 2, "Planing: 0 Logvinovich (default), 1 sin*cos, 2 unsteady impulse form (docs)",
        "Integer"),
     _p("planing_rate_factor", "1", 1.0, 0.0, 1000.0,
@@ -187,3 +188,37 @@ def default_parameters() -> dict[str, object]:
 def default_inputs() -> dict[str, float]:
     """Default input values keyed by name."""
     return {v.name: v.start for v in INPUTS}
+
+
+def range_text(variable: Variable) -> str:
+    """Human-readable valid range of an interface variable, e.g. ``[30, 180] deg``."""
+    if variable.minimum is None and variable.maximum is None:
+        return "any value"
+    low = "-inf" if variable.minimum is None else f"{variable.minimum:g}"
+    high = "inf" if variable.maximum is None else f"{variable.maximum:g}"
+    unit = f" {variable.unit}" if variable.unit and variable.unit != "1" else ""
+    return f"[{low}, {high}]{unit}"
+
+
+def value_problem(variable: Variable, value) -> str | None:
+    """Why ``value`` is not acceptable for ``variable`` (a number, finite, within its range), or None.
+
+    The one formatter of the interface's value checks (the FMU slave's setters and
+    ``Simulation.from_parameters`` / ``set_inputs``); Booleans and the integer type are checked by the
+    callers. The message names the variable, its value and its valid range, e.g.
+    ``"cone_angle = nan is not finite (valid range [30, 180] deg)"``.
+    """
+    if variable.type == "Boolean":
+        return None
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return f"{variable.name} = {value!r} is not a number"
+    if not math.isfinite(number):
+        return f"{variable.name} = {number!r} is not finite (valid range {range_text(variable)})"
+    too_low = variable.minimum is not None and number < variable.minimum
+    too_high = variable.maximum is not None and number > variable.maximum
+    if too_low or too_high:
+        shown = value if isinstance(value, (int, float)) else number
+        return f"{variable.name} = {shown!r} is outside the valid range {range_text(variable)}"
+    return None

@@ -68,6 +68,11 @@ RESULT_COLUMNS = (
 )
 
 
+#: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
+#: at the start's value at the cavitator's current depth and speed.
+GAS_BALANCE, PRESSURE_HELD, SIGMA_HELD = 0, 1, 2
+
+
 @dataclass
 class SimulationSettings:
     """Model options (all SI/radians; see ``interface`` for the user-facing names)."""
@@ -75,7 +80,7 @@ class SimulationSettings:
     internal_step: float = 1.0e-3
     speed_mode: int = 0
     ventilated: bool = True
-    cavity_pressure_held: bool = False
+    cavity_pressure_mode: int = 0
     planing_model: str = "logvinovich"
     fin_model: str = "tulin"
     start_balanced: bool = True
@@ -124,7 +129,7 @@ class Simulation:
         self.inputs = {k: float(v) for k, v in interface.default_inputs().items()}
         self.initialized = False
         self._rows: list = []
-        self._held_cavity_pressure = None  # [Pa], set by initialize() with settings.cavity_pressure_held
+        self._held_cavity_pressure = None  # [Pa], set by initialize() with cavity_pressure_mode = HELD
 
     # ------------------------------------------------------------------------------------------
     # construction from the interface names
@@ -163,7 +168,7 @@ class Simulation:
             cavitator_diameter=values["cavitator_diameter"], cylinder_start=cylinder_start, fins=fins)
         settings = SimulationSettings(
             internal_step=values["internal_step"], speed_mode=int(values["speed_mode"]),
-            ventilated=bool(values["ventilated"]), cavity_pressure_held=bool(values["cavity_pressure_held"]),
+            ventilated=bool(values["ventilated"]), cavity_pressure_mode=int(values["cavity_pressure_mode"]),
             planing_model=PLANING_MODELS[int(values["planing_model"])],
             fin_model=FIN_MODELS[int(values["fin_model"])], start_balanced=bool(values["start_balanced"]),
             autopilot=bool(values["autopilot"]), k1=values["k1"], k2=values["k2"], k3=values["k3"],
@@ -266,7 +271,7 @@ class Simulation:
         # sigma is referred to the cavitator's depth, as in the balance and in every step
         depth_cavitator = -float(self.dynamics.cavitator_position(self.state)[1])
         self.gas.initialize_for_sigma(sigma0, free, speed, depth_cavitator)
-        if settings.cavity_pressure_held:
+        if settings.cavity_pressure_mode == PRESSURE_HELD:
             # the start's p_c for the whole run; the gas balance is no longer integrated (step)
             self._held_cavity_pressure = self.cavity_pressure()
         self.step_index = 0
@@ -311,11 +316,18 @@ class Simulation:
         return self.t0 + self.step_index * self.settings.internal_step
 
     def cavity_pressure(self) -> float:
-        """p_c [Pa]: the gas model's, or the vapour pressure for a vapour cavity; with
-        ``cavity_pressure_held`` the value at the start (:meth:`initialize`) for the whole run."""
-        held = self._held_cavity_pressure
-        if held is not None:
-            return held
+        """p_c [Pa] by ``cavity_pressure_mode``: the gas model's (or the vapour pressure for a vapour
+        cavity); the value at the start (:meth:`initialize`) for the whole run; or the p_c that holds the
+        start's sigma0 at the cavitator's current depth and speed,
+        ``p_inf(depth) - sigma0 rho V^2 / 2`` (the definition of sigma, :class:`Water`)."""
+        mode = self.settings.cavity_pressure_mode
+        if mode == PRESSURE_HELD and self._held_cavity_pressure is not None:
+            return self._held_cavity_pressure
+        if mode == SIGMA_HELD and self.initialized:
+            state = self.state
+            depth = -float(self.dynamics.cavitator_position(state)[1])
+            speed = math.sqrt(float(state[3:6] @ state[3:6]))
+            return float(self.water.pressure_at_depth(depth)) - self.initial_sigma * float(self.water.dynamic_pressure(speed))
         return self.gas.cavity_pressure if self.settings.ventilated else self.water.vapour_pressure
 
     def _controls(self, state) -> Controls:
@@ -379,7 +391,7 @@ class Simulation:
         cone_angle = _cone(controls.cone_angle, where)
         _, sqrt_cx0, factor, gamma = cavity._cone_parameters(cone_angle)
         gas = self.gas
-        ventilated = self.settings.ventilated and self._held_cavity_pressure is None  # integrate the gas?
+        ventilated = self.settings.ventilated and self.settings.cavity_pressure_mode == GAS_BALANCE  # integrate?
         (start, end, cavity_time, cavity_path, cavity_status, gas_mass, gas_status, free_volume, depth_n,
          speed) = _after_rigid_step(
             cavity._sections, cavity._cavitator, cavity._start, cavity._end, cavity.max_sections, float(cavity.time),
@@ -575,7 +587,9 @@ class Simulation:
         """The whole time-stepping state, JSON-safe (lists, floats)."""
         return {"state": [float(x) for x in self.state], "step_index": int(self.step_index), "t0": float(self.t0),
                 "inputs": dict(self.inputs), "cavity": self.cavity.get_state(), "gas": self.gas.get_state(),
-                "cone_angle": float(self.cavitator.cone_angle), "held_cavity_pressure": self._held_cavity_pressure}
+                "cone_angle": float(self.cavitator.cone_angle),
+                "cavity_pressure_mode": int(self.settings.cavity_pressure_mode),
+                "held_cavity_pressure": self._held_cavity_pressure}
 
     def set_state(self, saved: dict) -> None:
         """Restore a state of :meth:`get_state` (bit-identical replay)."""
@@ -586,6 +600,10 @@ class Simulation:
         self.cavity.set_state(saved["cavity"])
         self.gas.set_state(saved["gas"])
         self.cavitator.cone_angle = float(saved["cone_angle"])
+        mode = int(saved.get("cavity_pressure_mode", GAS_BALANCE))
+        if mode != self.settings.cavity_pressure_mode:
+            raise ParameterError(f"Simulation.set_state: the state was saved with cavity_pressure_mode = {mode}, "
+                                 f"this simulation has {self.settings.cavity_pressure_mode}")
         held = saved.get("held_cavity_pressure")
         self._held_cavity_pressure = None if held is None else float(held)
         self._last_loads = None
@@ -602,22 +620,17 @@ def _checked_value(variable, value, where):
             return bool(value)
         raise ParameterError(f"{where}: {variable.name} = {value!r} is not a Boolean")
     if variable.type == "Integer":
-        if isinstance(value, bool) or not float(value).is_integer():
+        try:
+            integral = not isinstance(value, bool) and float(value).is_integer()
+        except (TypeError, ValueError):
+            integral = False
+        if not integral:
             raise ParameterError(f"{where}: {variable.name} = {value!r} is not an integer")
         value = int(value)
-    else:
-        try:
-            value = float(value)
-        except (TypeError, ValueError):
-            raise ParameterError(f"{where}: {variable.name} = {value!r} is not a number") from None
-        if not math.isfinite(value):
-            raise ParameterError(f"{where}: {variable.name} = {value!r} is not finite")
-    low, high = variable.minimum, variable.maximum
-    if (low is not None and value < low) or (high is not None and value > high):
-        unit = f" {variable.unit}" if variable.unit not in ("", "1") else ""
-        raise ParameterError(f"{where}: {variable.name} = {value!r} is outside the valid range "
-                             f"[{low:g}, {high:g}]{unit}")
-    return value
+    problem = interface.value_problem(variable, value)
+    if problem is not None:
+        raise ParameterError(f"{where}: {problem}")
+    return value if variable.type == "Integer" else float(value)
 
 
 @jitable

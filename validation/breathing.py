@@ -192,7 +192,8 @@ def measure(case: str, internal_step: float, duration: float = 0.6, perturbation
 
 
 def prediction(case: BreathingCase):
-    """(frequency [Hz], growth rate [1/s]) of the breathing eigenvalue from the lumped guess."""
+    """(frequency [Hz], growth rate [1/s]) of the least stable breathing eigenvalue
+    (:func:`supercav_fmu.cavity_breathing.breathing_eigenvalue` without a guess: its root search)."""
     root = cavity_breathing.breathing_eigenvalue(case)
     return root.imag / (2.0 * math.pi), root.real
 

@@ -132,8 +132,8 @@ def pulsation_figure(case, frames_by_treatment, settle_time):
     bottom.set_xlabel("time [s]")
     top.set_title(f"{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n "
                   f"{case.cone_angle_deg:g} deg, delta_z {case.rotary_angle_deg:+g} deg\n"
-                  f"dashed: the starting offset; 'p_c held' (cavity_pressure_held) is a diagnostic, not the shipped "
-                  f"model", fontsize=8)
+                  f"dashed: the starting offset; 'p_c held' / 'sigma held' (cavity_pressure_mode 1 / 2) are "
+                  f"diagnostics, not the shipped model", fontsize=8)
     figure.tight_layout()
     return figure
 
@@ -184,10 +184,11 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None):
         figure = pulsation_figure(case, by_treatment, SETTLE_TIME)
         records.append(report.register_figure(
             out_dir, PART, "pulsation", figure=figure,
-            caption="Why the lower-wall planing is not steady in the model: a start 0.1 deg beside the model's "
-                    "lower-wall trim with the model's gas balance (the cavity's breathing mode is unstable, sigma "
-                    "swings towards 0, the disturbance grows) and, as a diagnostic, with the cavity pressure held "
-                    "at the start's value (no breathing mode; the disturbance decays). Sampled at the 0.01 s "
+            caption="The lower-wall planing and the cavity's gas: a start 0.1 deg beside the model's lower-wall "
+                    "trim with the model's gas balance (the cavity's breathing mode is unstable, sigma swings "
+                    "towards 0, the disturbance grows) and, as diagnostics without the breathing mode, with the "
+                    "cavity pressure held at the start's value (the disturbance decays) and with sigma held at the "
+                    "cavitator's current depth (p_c follows the depth; the disturbance grows). Sampled at the 0.01 s "
                     "communication step: the 26-45 Hz oscillation of sigma is under-resolved (its envelope is not). "
                     "docs/rig-runs.md sections 12-13; table rig_pulsation.csv",
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))

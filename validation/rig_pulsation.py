@@ -1,27 +1,30 @@
-"""What the cavity's breathing-mode pulsation does to the rig's regimes (docs/rig-runs.md section 13).
+"""What the cavity's gas treatment does to the rig's regimes (docs/rig-runs.md section 13).
 
 The model's tank cavity self-oscillates: its breathing mode (gas spring of the free volume against
 the Logvinovich sections' inertia) is linearly unstable at the rig's sigma_v / sigma ~ 135, as
 Paryshev's criterion expects, and the leakage laws hardly damp it (docs/rig-runs.md section 12,
-:mod:`supercav_fmu.cavity_breathing`). This module asks what that pulsation does to the regimes, by
-rerunning rig cases with the cavity pressure **held** at its value at the start (the gas equilibrium
-``Simulation.initialize`` finds; the model option ``cavity_pressure_held``), which removes the
-breathing mode and nothing else: the cavity sections still expand against ``p_inf(depth of their
-birth) - p_c``, the loads, the rig and the classifier are the report's.
+:mod:`supercav_fmu.cavity_breathing`). This module reruns rig cases under the model option
+``cavity_pressure_mode`` (:data:`GAS_TREATMENTS`): the gas balance (the model); the cavity pressure
+held at its value at the start (the gas equilibrium ``Simulation.initialize`` finds); the cavitation
+number held at its start value at the cavitator's current depth (p_c follows the cavitator's depth
+at once). The last two have no breathing mode; they differ in how p_c answers the motion (not at all,
+or through the depth), so together they separate the pulsation from the quasi-static coupling of p_c to
+the pitch motion. Everything else (sections expanding against ``p_inf(birth depth) - p_c``, the loads,
+the rig, the classifier) is the report's.
 
-This is a DIAGNOSTIC: the held pressure is a simplification the model offers, not the paper's model
-(which has the gas balance) nor the shipped default, and no check of the report depends on it. The
-report reruns its lower-wall trim cases so through the FMU and draws one of them (figure
-``rig_pulsation``), so that the reader of the failing lower-wall checks sees the mechanism.
+This is a DIAGNOSTIC: modes 1 and 2 are simplifications the model offers, not the paper's model (which
+has the gas balance) nor the shipped default, and no check of the report depends on them. The report
+reruns its lower-wall trim cases with both through the FMU and draws one of them (figure
+``rig_pulsation``), so that the reader of the failing lower-wall checks sees what they show.
 
 Run: ``python -m validation.rig_pulsation [--whole-map]``: in process, the lower-wall trims of the map
-at the nose-up adapters and their 0.1 deg neighbours under both gas treatments (about 10 s); with
-``--whole-map`` also the regime counts of the 147-case map under both (about 50 s).
+at the nose-up adapters and their 0.1 deg neighbours under the three treatments (about 15 s); with
+``--whole-map`` also the regime counts of the 147-case map under each (about 80 s).
 
 Public API
 ----------
 ``GAS_TREATMENTS``
-    ``("gas balance", "p_c held")``; ``TREATMENT_PARAMETERS`` their interface parameters.
+    ``("gas balance", "p_c held", "sigma held")``; ``TREATMENT_PARAMETERS`` their interface parameters.
 ``lower_trim_cases(grid=None) -> list[MapCase]``
     The map's starts at the model's lower-wall trims and 0.1 deg either side.
 ``pulsation_table(cases, treatments=GAS_TREATMENTS, frames=None, run=rig.run_in_process) -> DataFrame``
@@ -49,8 +52,11 @@ from .tank_data import load_rig_assumptions, load_tank_test
 
 GAS_BALANCE = "gas balance"
 HELD = "p_c held"
-#: The two gas treatments compared: the model's own gas balance, and p_c held at the start's value.
-GAS_TREATMENTS = (GAS_BALANCE, HELD)
+SIGMA_HELD = "sigma held"
+#: The gas treatments compared: the model's own gas balance; p_c held at the start's value; sigma held at
+#: the start's value at the cavitator's current depth (p_c follows the depth at once: the linearisation's
+#: gas-in-equilibrium limit). Neither of the last two has the breathing mode.
+GAS_TREATMENTS = (GAS_BALANCE, HELD, SIGMA_HELD)
 #: Start of the window of the sigma statistics [s] (after the start transient, as the ringing window of
 #: :mod:`validation.rig_convergence`).
 SIGMA_WINDOW_START = 0.3
@@ -65,7 +71,7 @@ COLUMNS = ["start_pitch_deg", "towing_speed_m_s", "cone_angle_deg", "rotary_angl
 
 
 #: The interface parameters of each treatment (on top of :func:`validation.rig.rig_parameters`).
-TREATMENT_PARAMETERS = {GAS_BALANCE: {}, HELD: {"cavity_pressure_held": True}}
+TREATMENT_PARAMETERS = {GAS_BALANCE: {}, HELD: {"cavity_pressure_mode": 1}, SIGMA_HELD: {"cavity_pressure_mode": 2}}
 
 
 def treatment_parameters(treatment: str) -> dict:
@@ -144,14 +150,16 @@ def for_report(cases, table: pd.DataFrame, frames: dict, run):
     model_table = pd.DataFrame([by_key[case.key] for case in lower])
     held_frames: dict = {}
     rows = pd.concat([treatment_rows(lower, model_table, frames, GAS_BALANCE),
-                      pulsation_table(lower, (HELD,), held_frames, run)], ignore_index=True)
+                      pulsation_table(lower, (HELD, SIGMA_HELD), held_frames, run)], ignore_index=True)
     figure_case = next((case for case in lower if case.speed == REPORT_CASE["speed"]
                         and case.rotary_angle_deg == REPORT_CASE["rotary_angle_deg"]
                         and abs(case.start_pitch_deg - case.trim_pitch_deg - REPORT_CASE["offset_deg"]) < 1e-9),
                        None)
     if figure_case is None or figure_case.key not in frames:
         return rows, None
-    return rows, (figure_case, {GAS_BALANCE: frames[figure_case.key], HELD: held_frames[(HELD, figure_case.key)]})
+    by_treatment = {GAS_BALANCE: frames[figure_case.key]}
+    by_treatment.update({treatment: held_frames[(treatment, figure_case.key)] for treatment in (HELD, SIGMA_HELD)})
+    return rows, (figure_case, by_treatment)
 
 
 def diagnostic_note(rows: pd.DataFrame) -> str:
@@ -167,9 +175,10 @@ def diagnostic_note(rows: pd.DataFrame) -> str:
         parts.append(f"{treatment}: {planing} of {len(group)} classified lower-wall planing, amplification "
                      f"{group['amplification'].min():.2f}-{group['amplification'].max():.2f}, sigma "
                      f"{group['sigma_min'].min():.4f}-{group['sigma_max'].max():.4f}")
-    return (f"Diagnostic, not the shipped model (cavity_pressure_held: p_c held at the start's value removes the "
-            f"cavity's unstable breathing mode; figure rig_pulsation, docs/rig-runs.md sections 12-13), the {len(near) // len(parts)} trim "
-            f"neighbours: " + "; ".join(parts) + ".")
+    return (f"Diagnostic, not the shipped model (cavity_pressure_mode 1: p_c held at the start's value; 2: sigma "
+            f"held at the cavitator's current depth; neither has the cavity's unstable breathing mode; figure "
+            f"rig_pulsation, docs/rig-runs.md sections 12-13), the {len(near) // len(parts)} trim neighbours: "
+            + "; ".join(parts) + ".")
 
 
 def report_case_frames() -> tuple[rig.MapCase, dict]:

@@ -201,8 +201,9 @@ def test_lower_wall_trim_is_an_equilibrium_of_the_rig_run(lower_wall_trim_runs):
                                        "(10 m/s, delta_z +14 deg) max |psi - psi*| over the window is 4.2 / 2.5 "
                                        "times the starting offset, growing at about 1.5-3 1/s while the "
                                        "cavity's unstable breathing mode swings sigma down to 0 (with the cavity "
-                                       "pressure held the same starts decay, A 0.56-0.57: docs/rig-runs.md "
-                                       "sections 12-13, tests/acceptance/test_rig_lower_wall_pulsation.py); at "
+                                       "pressure held the same starts decay, A 0.56-0.57; with sigma held at the "
+                                       "cavitator's depth they grow, A 4.0-4.4: docs/rig-runs.md sections 12-13, "
+                                       "tests/acceptance/test_rig_lower_wall_pulsation.py); at "
                                        "8.5 m/s, +7.5 deg the neighbours leave the wall (undetermined)")
 def test_lower_wall_planing_is_steady(lower_wall_trim_runs):
     trim, runs = lower_wall_trim_runs

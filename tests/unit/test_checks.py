@@ -107,3 +107,10 @@ def test_open_bounds_reject_the_bound(low_inclusive, high_inclusive, value):
 @pytest.mark.parametrize("value", [1.0, 3, [1.0, -2.0], np.float64(7.0)])
 def test_check_finite_returns_a_finite_value_unchanged(value):
     assert check_finite("x", value, "place") is value
+
+
+def test_non_finite_message_with_open_bounds_says_any_finite_value():
+    """Bounds (-inf, inf): the message does not print a range that reads as if inf were allowed."""
+    with pytest.raises(ParameterError) as raised:
+        check_range("x", math.nan, -math.inf, math.inf, "place")
+    assert str(raised.value) == "place: x = nan is not finite (any finite value is valid)"

@@ -150,6 +150,12 @@ def test_from_parameters_rejects_bad_values_with_name_value_range():
     sim = Simulation.from_parameters({})
     with pytest.raises(ParameterError, match=r"cone_angle = 20.0 is outside the valid range \[30, 180\] deg"):
         sim.set_inputs({"cone_angle": 20.0})
+    # a non-finite value names the range too (interface.value_problem, shared with the FMU slave)
+    with pytest.raises(ParameterError, match=r"^Simulation.set_inputs: delta_z = nan is not finite \(valid range "
+                                             r"\[-20, 20\] deg\)$"):
+        sim.set_inputs({"delta_z": float("nan")})
+    with pytest.raises(ParameterError, match=r"leakage_law = 'x' is not an integer"):
+        Simulation.from_parameters({"leakage_law": "x"})
 
 
 @pytest.fixture(scope="module")
@@ -273,25 +279,52 @@ def test_loads_of_a_vehicle_at_rest_are_finite_and_the_cavitator_carries_none(ba
     assert loads.cavitator_drag == 0.0 and loads.cavitator_lift == 0.0
 
 
-def test_cavity_pressure_held_keeps_the_start_pressure_and_stops_the_gas_balance():
-    """cavity_pressure_held (interface option, docs/rig-runs.md section 13): the start is the model's own
-    (same gas equilibrium, same p_c), then p_c stays at that value and the gas state is not integrated;
-    the held value survives get_state -> JSON -> set_state; off (the default), p_c moves."""
+def _started(mode):
+    sim = Simulation.from_parameters({"autopilot": True, "cavity_pressure_mode": mode})
+    sim.set_inputs({"cone_angle": 40.0})
+    sim.initialize()
+    return sim
+
+
+def test_cavity_pressure_modes_share_the_start_and_hold_what_they_say():
+    """cavity_pressure_mode (interface; docs/rig-runs.md section 13): the start is the model's own in every
+    mode (same gas equilibrium, same p_c); then mode 0 lets p_c move with the gas balance, mode 1 holds p_c
+    and mode 2 holds sigma at the cavitator (the output sigma stays sigma0 to round-off, 1e-12), and
+    modes 1-2 do not integrate the gas."""
     runs = {}
-    for held in (False, True):
-        sim = Simulation.from_parameters({"autopilot": True, "cavity_pressure_held": held})
-        sim.set_inputs({"cone_angle": 40.0})
-        sim.initialize()
-        start = (sim.cavity_pressure(), sim.gas.gas_mass)
-        sim.advance_to(0.05)
-        saved = json.loads(json.dumps(sim.get_state()))
+    for mode in (0, 1, 2):
+        sim = _started(mode)
+        start = (sim.cavity_pressure(), sim.gas.gas_mass, sim.initial_sigma)
         sim.advance_to(0.1)
-        runs[held] = (start, sim.cavity_pressure(), sim.gas.gas_mass, sim.outputs(), saved, sim)
-    (start_off, p_off, _, _, _, _), (start_on, p_on, mass_on, outputs_on, saved_on, sim_on) = runs[False], runs[True]
-    assert start_on == start_off                       # the same start
-    assert p_on == start_on[0] and mass_on == start_on[1]   # held, and the gas not integrated
-    assert p_off != start_off[0]                       # the model's own p_c moves
-    assert outputs_on["cavity_pressure"] == start_on[0]
-    sim_on.set_state(saved_on)
-    sim_on.advance_to(0.1)
-    assert sim_on.outputs() == outputs_on and sim_on.cavity_pressure() == start_on[0]
+        runs[mode] = (start, sim)
+    (start0, sim0), (start1, sim1), (start2, sim2) = runs[0], runs[1], runs[2]
+    assert start0 == start1 and start0[1:] == start2[1:]
+    assert start2[0] == pytest.approx(start0[0], rel=1e-12)   # mode 2: p_inf(H) - sigma0 q, the same p_c
+    assert sim0.cavity_pressure() != start0[0] and sim0.gas.gas_mass != start0[1]
+    assert sim1.cavity_pressure() == start1[0] and sim1.gas.gas_mass == start1[1]
+    assert sim1.outputs()["cavity_pressure"] == start1[0]
+    assert sim2.outputs()["cavitation_number"] == pytest.approx(start2[2], abs=1e-12)
+    assert sim2.gas.gas_mass == start2[1]
+    depth = -float(sim2.dynamics.cavitator_position(sim2.state)[1])
+    speed = float(np.linalg.norm(sim2.state[3:6]))
+    expected = WATER.pressure_at_depth(depth) - start2[2] * WATER.dynamic_pressure(speed)
+    assert sim2.cavity_pressure() == pytest.approx(float(expected), rel=1e-14)
+
+
+def test_held_cavity_pressure_is_restored_from_the_saved_state():
+    """The held p_c travels with get_state -> JSON -> set_state into a fresh simulation of the same mode
+    (its own held value wiped first, so that only the restore can set it), and a state saved in another
+    mode is refused with both modes named."""
+    held = _started(1)
+    held.advance_to(0.05)
+    saved = json.loads(json.dumps(held.get_state()))
+    held.advance_to(0.1)
+    reference = held.outputs()
+    other = _started(1)
+    other._held_cavity_pressure = math.nan  # a value the restore must replace
+    other.set_state(saved)
+    assert other.cavity_pressure() == saved["held_cavity_pressure"]
+    other.advance_to(0.1)
+    assert other.outputs() == reference
+    with pytest.raises(ParameterError, match=r"saved with cavity_pressure_mode = 1, this simulation has 0"):
+        _started(0).set_state(saved)

@@ -392,6 +392,8 @@ def test_stale_sources_names_changed_added_and_removed_files(tmp_path):
     removed = {k: v for k, v in same.items() if not k.endswith("a.py")}
     assert stale_sources(pack(removed), slave, package) == ["resources/supercav_fmu/a.py",
                                                            "resources/supercav_fmu/c.py"]
+    (package / "data.toml").write_text("x = 1\n")  # not only .py files: everything the build packs
+    assert "resources/supercav_fmu/data.toml" in stale_sources(pack(same), slave, package)
     (tmp_path / "broken.fmu").write_text("not a zip")
     problem = stale_sources(tmp_path / "broken.fmu", slave, package)
     assert len(problem) == 1 and "broken.fmu" in problem[0]

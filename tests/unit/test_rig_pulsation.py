@@ -2,7 +2,7 @@
 
 Unit tests of the harness (no paper number): the treatments' parameters, the rows and the report
 note built from the frames as documented, bad input named. The model option itself
-(``cavity_pressure_held``) is tested in tests/unit/test_dynamics.py.
+(``cavity_pressure_mode``) is tested in tests/unit/test_dynamics.py.
 """
 
 from __future__ import annotations
@@ -20,8 +20,10 @@ from validation import rig, rig_pulsation
 
 def test_treatment_parameters_name_the_treatments():
     assert rig_pulsation.treatment_parameters(rig_pulsation.GAS_BALANCE) == {}
-    assert rig_pulsation.treatment_parameters(rig_pulsation.HELD) == {"cavity_pressure_held": True}
-    with pytest.raises(ParameterError, match=r"treatment = 'frozen' is not one of \['gas balance', 'p_c held'\]"):
+    assert rig_pulsation.treatment_parameters(rig_pulsation.HELD) == {"cavity_pressure_mode": 1}
+    assert rig_pulsation.treatment_parameters(rig_pulsation.SIGMA_HELD) == {"cavity_pressure_mode": 2}
+    with pytest.raises(ParameterError, match=r"treatment = 'frozen' is not one of \['gas balance', 'p_c held', "
+                                             r"'sigma held'\]"):
         rig_pulsation.treatment_parameters("frozen")
 
 
