@@ -109,7 +109,8 @@ def assert_law_holds_depth(beta, closed_loop, law):
     "not reproduced within 500 m: from the 0.01 rad/s seed the open-loop depth error is 0.038 m against "
     "0.0003 m with law (17) (> 10 x), but it is not growing at 500 m (last 100 m / the 100 m before = 0.96): "
     "a slow oscillation first, the divergence after (0.28 m at 800 m; with p_c frozen the same run climbs "
-    "monotonically, +0.20 m at 500 m: the gas balance delays it); with the quasi-steady eq. (9) axis "
+    "monotonically, +0.20 m at 500 m: the gas balance delays it; with sigma held, cavity_pressure_mode 2, "
+    "0.131 m growing 3.0 x); with the quasi-steady eq. (9) axis "
     "deflection (the default) the open loop diverges more slowly than with the per-section memory "
     "(0.189 m, growing 2.1 x); the linear depth mode is unstable (+1.2 1/s); docs/vehicle.md"))
 def test_without_stabilisation_the_balanced_motion_diverges():
