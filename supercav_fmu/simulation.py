@@ -514,10 +514,21 @@ class Simulation:
     # outputs
     # ------------------------------------------------------------------------------------------
     def current_loads(self):
-        """Loads at the current state (cached until the next step)."""
+        """Loads at the current state (cached until the next step).
+
+        Raises
+        ------
+        SimulationStop
+            ``"model range"`` when a load law is outside its validity at this state (as in
+            :meth:`step`: e.g. the fins' sigma > 1 in a pulsating cavity), with the law's message.
+        """
         if self._last_loads is None:
-            self._last_loads = self.dynamics.loads(self.state, self._controls(self.state), self.cavity,
-                                                   self.cavity_pressure())
+            try:
+                self._last_loads = self.dynamics.loads(self.state, self._controls(self.state), self.cavity,
+                                                       self.cavity_pressure())
+            except ParameterError as error:
+                raise SimulationStop("model range", f"Simulation.current_loads at t = {self.time:.4f} s: "
+                                                    f"{error}") from error
         return self._last_loads
 
     def outputs(self) -> dict:

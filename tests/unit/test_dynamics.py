@@ -328,3 +328,21 @@ def test_held_cavity_pressure_is_restored_from_the_saved_state():
     assert other.outputs() == reference
     with pytest.raises(ParameterError, match=r"saved with cavity_pressure_mode = 1, this simulation has 0"):
         _started(0).set_state(saved)
+
+
+def test_a_load_law_out_of_range_in_the_outputs_is_a_stop_with_its_reason(monkeypatch):
+    """As in Simulation.step, a load law's ParameterError when the outputs evaluate the loads (e.g. the
+    fins' sigma > 1 in a pulsating rig cavity, found 2026-12-12 in a 3 s rig run) is a SimulationStop
+    "model range" naming the law's message, not an exception of another kind."""
+    sim = _started(0)
+
+    def out_of_range(*args, **kwargs):
+        raise ParameterError("fin_normal_force: sigma = 2.6 is outside the valid range [0, 1]")
+
+    monkeypatch.setattr(sim.dynamics, "loads", out_of_range)
+    sim._last_loads = None
+    with pytest.raises(SimulationStop) as stopped:
+        sim.outputs()
+    assert stopped.value.event == "model range"
+    assert stopped.value.reason == ("Simulation.current_loads at t = 0.0000 s: fin_normal_force: sigma = 2.6 is "
+                                    "outside the valid range [0, 1]")
