@@ -107,7 +107,8 @@ class SupercavVehicle(Fmi2Slave):
 
     def _description_mismatch(self) -> str | None:
         """Why this FMU's ``modelDescription.xml`` does not declare the variables this slave registered
-        (in value-reference order), or None when it does (or cannot be read: then nothing is claimed).
+        (name, causality and type, in value-reference order), or None when it does (or cannot be read:
+        then nothing is claimed).
 
         It happens when the host process had already imported another version of ``supercav_fmu``
         than the one packed in this FMU (Python's module cache; docs/fmi.md): the slave then registers
@@ -115,24 +116,26 @@ class SupercavVehicle(Fmi2Slave):
         """
         try:
             import os
-            import re
+            import xml.etree.ElementTree as ElementTree
 
             path = os.path.join(os.path.dirname(os.path.normpath(str(self.resources))), "modelDescription.xml")
-            with open(path, encoding="utf-8") as handle:
-                declared = re.findall(r'<ScalarVariable[^>]*?\sname="([^"]+)"', handle.read())
+            declared = [(element.get("name"), element.get("causality", "local"), child.tag)
+                        for element in ElementTree.parse(path).getroot().iter("ScalarVariable")
+                        for child in list(element)[:1]]
         except Exception:
             return None
-        registered = [variable.name for variable in self.vars.values()]
+        registered = [(variable.name, variable.causality.name, type(variable).__name__)
+                      for variable in self.vars.values()]
         if declared == registered:
             return None
         first = next((i for i, (a, b) in enumerate(zip(declared, registered)) if a != b),
                      min(len(declared), len(registered)))
-        shown = lambda names: repr(names[first]) if first < len(names) else "none"  # noqa: E731
+        shown = lambda items: " ".join(items[first]) if first < len(items) else "none"  # noqa: E731
         return (f"this FMU's modelDescription.xml declares {len(declared)} variables and the supercav_fmu "
                 f"interface imported in this process {len(registered)} (first difference at value reference "
-                f"{first}: {shown(declared)} against {shown(registered)}): the host process imported another "
-                f"version of supercav_fmu than the one packed in the FMU; rebuild the FMU from that version "
-                f"(supercav build-fmu) or run it in a process that has not imported supercav_fmu")
+                f"{first}: '{shown(declared)}' against '{shown(registered)}'): the host process imported "
+                f"another version of supercav_fmu than the one packed in the FMU; rebuild the FMU from that "
+                f"version (supercav build-fmu) or run it in a process that has not imported supercav_fmu")
 
     # ----------------------------------------------------------------------------------------
     # variable declarations

@@ -284,7 +284,8 @@ def test_an_fmu_built_from_another_interface_says_so(fmu_path, tmp_path):
             instance.step()
         assert raised.value.status == DISCARD
         joined = "\n".join(instance.messages)
-        assert any("modelDescription.xml declares" in m and "'mass_renamed' against 'mass'" in m
+        assert any("modelDescription.xml declares" in m
+                   and "'mass_renamed parameter Real' against 'mass parameter Real'" in m
                    for m in instance.messages), joined
         instance.close()
     finally:
