@@ -4,8 +4,8 @@ Not a paper number: a verification of the linear analysis (docs/rig-runs.md sect
 on the model's own time loop. validation.breathing.measure runs a case
 twice from its initialised start (laid steady cavity, gas at equilibrium), once with the gas mass
 raised by 1e-6, and takes the modes of the difference of sigma by the matrix pencil; the mode nearest
-the predicted eigenvalue (least stable root of the characteristic function at the t = 0 state) is
-compared with it.
+the predicted eigenvalue (least stable root of the characteristic function at the t = 0 state) must
+be the least stable measured mode, and is compared with it.
 
 Tolerances: frequency 2 % (the delay equation's roots are 1/T apart, 14 % of the frequency at the
 rig, so 2 % identifies the mode; the pencil's frequency error on a 0.6 s record of growing modes is
@@ -37,5 +37,8 @@ def test_breathing_eigenvalue_matches_the_time_loop(case):
     result, linear, _ = breathing.measure(case, INTERNAL_STEP, breathing.DURATIONS[case])
     frequency, rate = breathing.prediction(linear)
     nearest = min(result.modes, key=lambda mode: abs(mode[0] - frequency))
+    # the predicted (least stable) root is the least stable of the measured modes too, not just any mode
+    # near its frequency (review of 2026-12-12)
+    assert nearest == max(result.modes, key=lambda mode: mode[1]), (result.modes, frequency, rate)
     assert nearest[0] == pytest.approx(frequency, rel=0.02), (result.modes, frequency, rate)
     assert nearest[1] == pytest.approx(rate, rel=0.15), (result.modes, frequency, rate)
