@@ -48,7 +48,8 @@ cavity at each pitch; scan + Brent, :func:`rig_trim_point`, :class:`RigTrimError
 the requested wall contact); :class:`RigLinearisation` is the same core with the rig's one degree
 of freedom (states :data:`RIG_STATES`, ``VehicleDynamics.pivot_derivative``), the same delayed
 cavity and Pade delays, and the gas either frozen (p_c held) or in equilibrium (sigma held), the
-two limits that bracket the gas balance (:meth:`TrimLinearisation.cavity_pressure`). The rig is not
+two limits, or the model's gas balance linearised (``gas = "balance"``, :func:`gas_balance_system`;
+the limits do not bracket it, docs/linearisation.md section 6) (:meth:`TrimLinearisation.cavity_pressure`). The rig is not
 controlled (fixed rotary-angle adapters): open-loop poles and the delta_z -> pitch frequency
 response, no loop margins (docs/linearisation.md, section 6).
 
@@ -96,6 +97,17 @@ DELAYED = tuple(f"{name}_delayed" for name in SIGNALS)
 #: The cavitator-lift signals (eq. (9)): not delayed when the cavity axis follows the current lift
 #: (``cavity_axis_lift = 1``, :func:`undelayed`).
 LIFT_SIGNALS = (SIGNALS.index("cavitator_lift_vertical"), SIGNALS.index("cavitator_lift_lateral"))
+
+#: Inputs of the core from the linearised gas balance (``gas = "balance"``, :func:`gas_balance_system`):
+#: the cavity-pressure perturbation dp_c [Pa]; the transom section's area perturbation by the p_c
+#: history, dS_t = (k / rho) E(tau, s) dp_c [m^2]; and its slope along the section age,
+#: d(dS)/da at a = tau, = (k / rho) tau dp_c(t - tau) [m^2/s] (derived here from the section law, module
+#: ``memory_line``; the slope is the planing incidence's wall-slope part).
+GAS_INPUTS = ("cavity_pressure_perturbation", "transom_area_perturbation", "transom_area_slope_perturbation")
+#: Central-difference steps of :data:`GAS_INPUTS` (ASSUMPTION, as :data:`DEFAULT_STEPS`: 1 Pa changes
+#: sigma by 3e-5; 4e-6 m^2 moves the transom radius, ~0.06 m, by 1e-5 m; 1e-4 m^2/s moves the wall
+#: 6e-7 m^2 over the 6 ms from the transom to the fins).
+GAS_STEPS = (1.0, 4e-6, 1e-4)
 
 LONGITUDINAL = {"states": (0, 1, 2, 3), "inputs": (0,), "signals": (0, 1, 2)}
 LATERAL = {"states": (4, 5, 6, 7), "inputs": (1, 2), "signals": (3, 4, 5)}
@@ -257,6 +269,8 @@ class CoreJacobians:
     F: np.ndarray | None = None  # dw/dd: zero (the cavitator does not see the cavity: no algebraic loop)
     #: B with the cavity frozen (before :func:`undelayed` folded signals into it); None: B itself
     B_cavity_frozen: np.ndarray | None = None
+    #: d(dx/dt)/d(:data:`GAS_INPUTS`) (``gas = "balance"``, :meth:`TrimLinearisation.gas_jacobian`); None otherwise
+    gas: np.ndarray | None = None
 
 
 def undelayed(jac: CoreJacobians, signals) -> CoreJacobians:
@@ -275,6 +289,25 @@ def undelayed(jac: CoreJacobians, signals) -> CoreJacobians:
         E[:, k] = 0.0
     frozen = jac.B if jac.B_cavity_frozen is None else jac.B_cavity_frozen
     return dataclasses.replace(jac, A=A, B=B, E=E, B_cavity_frozen=frozen)
+
+
+def _add_transom_area(cavity: UnsteadyCavity, area: float, slope: float, transit_time: float) -> None:
+    """Add the sections' response to the p_c history near the transom to a laid cavity (in place).
+
+    Section j of age a_j gets ``dS_j = area + (a_j - tau) slope`` and ``d(dS/dt)_j = slope``: the
+    first-order Taylor expansion about the transom's age tau of the area perturbation (area [m^2],
+    slope d(dS)/da [m^2/s], :data:`GAS_INPUTS`), with the area rate (the Hermite slope of
+    ``UnsteadyCavity.query``, ``dS/dt = V dS/dx`` in a laid cavity) carrying its age slope, so that the
+    radius at the transom and the wall slope between the transom and the fins follow (derived here).
+    Private access to the cavity's section array (validation code, not the model).
+    """
+    from supercav_fmu.cavity_unsteady import FIELD_NAMES
+
+    block = cavity._sections[:, cavity._start:cavity._end]
+    age = cavity.time - block[FIELD_NAMES.index("birth_time")]
+    block[FIELD_NAMES.index("area")] += area + (age - transit_time) * slope
+    block[FIELD_NAMES.index("area_rate")] += slope
+    cavity._length = None
 
 
 def equilibrium_cavity_pressure(trim, water, depth: float) -> float:
@@ -299,8 +332,10 @@ class TrimLinearisation:
     state_names = STATES
     default_steps = DEFAULT_STEPS
 
-    #: Representations of the gas in the cavity (:meth:`cavity_pressure`).
-    GAS_MODELS = ("frozen", "equilibrium")
+    #: Representations of the gas in the cavity (:meth:`cavity_pressure`): the two limits and the
+    #: model's gas balance linearised (``"balance"``: :data:`GAS_INPUTS` as inputs of the core, closed by
+    #: :func:`gas_balance_system`; rig only).
+    GAS_MODELS = ("frozen", "equilibrium", "balance")
 
     def __init__(self, trim: TrimPoint, gas: str = "frozen"):
         if gas not in self.GAS_MODELS:
@@ -315,6 +350,8 @@ class TrimLinearisation:
         self._cavitator_speed = float(np.linalg.norm(velocity))
         self._path_trim = _path_angles(velocity)
         self.evaluations = 0
+        #: current values of :data:`GAS_INPUTS` (``gas = "balance"``; set by :meth:`evaluate`)
+        self._gas_inputs = np.zeros(len(GAS_INPUTS))
 
     # -- building blocks ---------------------------------------------------------------------
     def rigid_state(self, x) -> np.ndarray:
@@ -364,6 +401,12 @@ class TrimLinearisation:
         if self.gas == "frozen":
             pressure = trim.cavity_pressure
             current_sigma = self._sigma_at(-height, pressure)
+        elif self.gas == "balance":
+            # the frozen layout (each section at its birth depth's sigma against the trim's p_c) plus the
+            # sections' response to the p_c history, added below (:data:`GAS_INPUTS`); the eq. (9)
+            # offsets at the current sigma, against the current p_c
+            pressure = trim.cavity_pressure
+            current_sigma = self._sigma_at(-height, pressure + float(self._gas_inputs[0]))
         else:
             # p_c(t) holds sigma0 at the cavitator's depth at every instant; the sections are laid against
             # the p_c of the transom section's birth (sigma0 there, each other section at its own birth
@@ -382,17 +425,24 @@ class TrimLinearisation:
                                        trim.spacing, lift_coefficient=lift_coefficient,
                                        lift_direction=lift_direction, lift_sigma=lift_sigma,
                                        cavity_pressure=pressure)
+        if self.gas == "balance" and np.any(self._gas_inputs[1:] != 0.0):
+            _add_transom_area(self._cavity, float(self._gas_inputs[1]), float(self._gas_inputs[2]),
+                              trim.transit_time)
         return self._cavity
 
     def _sigma_at(self, depth: float, cavity_pressure: float) -> float:
         """sigma [1] at ``depth`` [m] against ``cavity_pressure`` [Pa] (cavitator speed)."""
         return float(self.dynamics.water.cavitation_number(depth, cavity_pressure, self._cavitator_speed))
 
-    def evaluate(self, x, u, d):
+    def evaluate(self, x, u, d, gas_inputs=None):
         """``(dx/dt (8,), w (6,))`` at deviations ``x``, ``u``, delayed signals ``d``.
 
+        ``gas_inputs``: values of :data:`GAS_INPUTS` (``gas = "balance"`` only; default zero).
         Every call evaluates the model's nonlinear loads once (``VehicleDynamics.loads``).
         """
+        if gas_inputs is not None and self.gas != "balance":
+            raise ParameterError(f"linear.TrimLinearisation.evaluate: gas_inputs need gas = 'balance' (gas = {self.gas!r})")
+        self._gas_inputs = np.zeros(len(GAS_INPUTS)) if gas_inputs is None else np.asarray(gas_inputs, dtype=float)
         dynamics = self.dynamics
         state = self.rigid_state(x)
         controls = self.controls(u)
@@ -409,9 +459,13 @@ class TrimLinearisation:
         section expands at the sigma of its birth depth). ``gas = "equilibrium"``: the gas balance
         in equilibrium at every instant, sigma held at the trim's sigma0 at the cavitator's current
         depth (the fast-gas limit; the steady trim curve of :class:`RigMomentCurve` is this limit).
+        ``gas = "balance"``: the trim's p_c plus the perturbation of :data:`GAS_INPUTS` (the state of
+        :func:`gas_balance_system`).
         """
         if self.gas == "frozen":
             return self.trim.cavity_pressure
+        if self.gas == "balance":
+            return self.trim.cavity_pressure + float(self._gas_inputs[0])
         return equilibrium_cavity_pressure(self.trim, self.dynamics.water,
                                            -float(self.dynamics.cavitator_position(state)[1]))
 
@@ -465,6 +519,31 @@ class TrimLinearisation:
     def _point(self):
         return {"states": np.zeros(len(self.state_names)), "inputs": np.zeros(len(INPUTS)),
                 "delayed": np.zeros(len(SIGNALS))}
+
+    def gas_jacobian(self, jac: CoreJacobians, steps=GAS_STEPS) -> np.ndarray:
+        """d(dx/dt)/d(gas input) (states x :data:`GAS_INPUTS`) by central differences (``gas = "balance"``).
+
+        With the quasi-steady axis (``cavity_axis_lift = 1``) the cavitator-lift signals act undelayed
+        (:func:`undelayed`), so their change with p_c (the cavitator's c_y at the current sigma) is folded
+        in: ``+ E_lift dw_lift/dg`` (``jac`` must be the raw Jacobians for that, ``jacobians(raw=True)``).
+        """
+        if self.gas != "balance":
+            raise ParameterError(f"linear.TrimLinearisation.gas_jacobian: gas = {self.gas!r}, expected 'balance'")
+        point = self._point()
+        columns = []
+        for i, step in enumerate(steps):
+            plus, minus = np.zeros(len(GAS_INPUTS)), np.zeros(len(GAS_INPUTS))
+            plus[i], minus[i] = step, -step
+            f_plus, w_plus = self.evaluate(point["states"], point["inputs"], point["delayed"], plus)
+            f_minus, w_minus = self.evaluate(point["states"], point["inputs"], point["delayed"], minus)
+            column = (f_plus - f_minus) / (2 * step)
+            if getattr(self.trim.dynamics, "cavity_axis_lift", "section") == "current":
+                dw = (w_plus - w_minus) / (2 * step)
+                for k in LIFT_SIGNALS:
+                    column = column + jac.E[:, k] * dw[k]
+            columns.append(column)
+        self._gas_inputs = np.zeros(len(GAS_INPUTS))
+        return np.array(columns).T
 
     def nonlinear_core(self):
         """The core as ``ct.nlsys``: inputs :data:`INPUTS` + :data:`DELAYED`, outputs states + :data:`SIGNALS`.
@@ -944,7 +1023,8 @@ def _prescribed_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pi
     mass centre's velocity is kept on the pivot constraint ``v = v_pivot + omega x d``. ``gas``: the
     cavity pressure of the run, as the linearisation's limits (:meth:`TrimLinearisation.cavity_pressure`):
     ``"frozen"``, the trim's p_c; ``"equilibrium"``, the p_c holding the trim's sigma0 at the cavitator's
-    current depth at every step (the time loop then integrates each section's expansion against it).
+    current depth at every step (the time loop then integrates each section's expansion against it);
+    ``"balance"``: the model's own gas balance (``Simulation.cavity_pressure``, ``cavity_pressure_mode`` 0).
     """
     from supercav_fmu.frames import euler_from_quaternion
     from supercav_fmu.simulation import Simulation
@@ -957,6 +1037,8 @@ def _prescribed_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pi
         """Simulation with p_c prescribed by the gas limit (private hook of this module, not of the model)."""
 
         def cavity_pressure(self):
+            if gas == "balance":
+                return super().cavity_pressure()
             if gas == "frozen":
                 return trim.cavity_pressure
             return equilibrium_cavity_pressure(trim, self.water, -float(self.dynamics.cavitator_position(self.state)[1]))
@@ -1338,10 +1420,126 @@ class RigLinearisation(TrimLinearisation):
         return np.array([float(x[1]), float(self.dynamics.pivot_derivative(state, loads, self.trim.pivot_body)[12])])
 
 
-def rig_system(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: CoreJacobians | None = None):
-    """The rig plant delta_z -> (pitch, pitch_rate), ``ct.StateSpace`` (core + Pade delays)."""
+def rig_system(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: CoreJacobians | None = None,
+               gas_case=None, cell_order: int | None = None, cell_phase: float | None = None):
+    """The rig plant delta_z -> (pitch, pitch_rate), ``ct.StateSpace`` (core + Pade delays).
+
+    With ``jacobians.gas`` (``gas = "balance"``) the core's :data:`GAS_INPUTS` are closed through
+    :func:`gas_balance_system` of ``gas_case`` (a ``cavity_breathing.BreathingCase``, default
+    :func:`rig_breathing_case` of the trim) with its memory-line settings ``cell_order``, ``cell_phase``.
+    """
+    import control as ct
+
     jac = jacobians or RigLinearisation(trim).jacobians()
-    return _subsystem(jac, trim, order, RIG_PITCH, "rig")
+    if jac.gas is None:
+        return _subsystem(jac, trim, order, RIG_PITCH, "rig")
+    gas = gas_balance_system(trim, gas_case or rig_breathing_case(trim), cell_order, cell_phase)
+    s, g = list(RIG_PITCH["states"]), list(RIG_PITCH["signals"])
+    names = list(RIG_STATES)
+    signal_names = [SIGNALS[k] for k in g]
+    A = jac.A[np.ix_(s, s)]
+    B = np.hstack([jac.B[np.ix_(s, [0])], jac.E[np.ix_(s, g)], jac.gas[s, :]])
+    C = np.vstack([np.eye(len(s)), jac.C[np.ix_(g, s)]])
+    D = np.vstack([np.zeros((len(s), B.shape[1])),
+                   np.hstack([jac.D[np.ix_(g, [0])], np.zeros((len(g), len(g) + len(GAS_INPUTS)))])])
+    core = ct.ss(A, B, C, D, states=names, inputs=[INPUTS[0]] + [f"{n}_delayed" for n in signal_names] + list(GAS_INPUTS),
+                 outputs=names + signal_names, name="rig_core")
+    delays = [delay_system(trim.transit_time, order, n) for n in signal_names]
+    return ct.interconnect([core, *delays, gas], inputs=[INPUTS[0]], outputs=names, name="rig")
+
+
+def rig_breathing_case(trim: RigTrimPoint):
+    """``cavity_breathing.BreathingCase`` of the rig's time loop started at the trim (``validation.breathing``).
+
+    The rig ``Simulation`` initialised at psi* (its laid steady cavity and gas equilibrium, as the runs of
+    :func:`rig_perturbation_response` start): closure age T, birth speed, free volume W, p_g, the leakage
+    law's derivatives at the cavitator's sigma, the polytropic exponent.
+    """
+    from .breathing import breathing_case
+
+    sim, _, _ = _rig_simulation(trim.speed, math.degrees(trim.cone_angle), math.degrees(trim.delta_z),
+                                start_pitch_deg=math.degrees(trim.pitch))
+    return breathing_case(sim)
+
+
+def gas_balance_system(trim: TrimPoint, case, cell_order: int | None = None, cell_phase: float | None = None):
+    """The model's gas balance linearised: cavitator height -> :data:`GAS_INPUTS`, ``ct.StateSpace``.
+
+    Derived here from the laws of ``ventilation`` and ``cavity_unsteady`` (the breathing theory of
+    ``cavity_breathing``, docs/rig-runs.md section 12, with the cavitator's depth added). States: the gas
+    content ``M = W dm/m = dW + W dp_c / (n p_g)`` [m^3] (isothermal/polytropic gas, ``ln m = ln W + ln p_g / n``)
+    and two :class:`memory_line.MemoryLine` (ages 0..T, a node at the transom's tau) carrying dp_c and the
+    cavitator height dy:
+
+    * ``dM/dt = -dQ_out = -dQ/dp_c (dp_c + rho g dy) - dQ/dW_c dW`` (supply Q_in constant, referred to
+      the cavity gas; the leakage at the cavitator's sigma = (p_inf(depth) - p_c) / q, so a height change
+      dy acts as ``-rho g dy`` on p_inf, i.e. as ``+rho g dy`` on p_c);
+    * ``dp_c = (n p_g / W) (M - dW)``;
+    * ``dW = G(s) dp_c + V k g integral_0^T (a^2 / 2) dy(t - a) da``: the sections' response to the p_c
+      history (``cavity_breathing.section_volume_response``) and to their birth depth (the section law's
+      forcing ``k g dy_birth`` is constant over a section's life; derived here);
+    * outputs dp_c, ``dS_t = (k / rho) E(tau, s) dp_c`` and ``(k / rho) tau dp_c(t - tau)``.
+
+    Neglected (first order, stated in docs/linearisation.md section 6): the change of the body volume
+    inside the cavity with pitch (the tail's immersion, mm against the 0.12 m body); the moving closure
+    (at S = 0, second order); the section spacing's change with the path angle (second order); the
+    birth depth of a section taken at the cavitator (it is born x_1 = D_n behind it).
+
+    Parameters
+    ----------
+    trim : TrimPoint
+        For tau (the transom section's age) [s].
+    case : cavity_breathing.BreathingCase
+        T, V, W, p_g, leakage derivatives, rho, n (:func:`rig_breathing_case`).
+    cell_order, cell_phase : optional
+        Pade order of each age cell and the largest |s| Delta at the highest frequency resolved,
+        ``max(2.5 omega_0, 3 pi / T)`` (that of ``cavity_breathing.breathing_eigenvalues``)
+        (defaults :data:`memory_line.DEFAULT_CELL_ORDER`, :data:`memory_line.DEFAULT_CELL_PHASE`).
+    """
+    import control as ct
+
+    from supercav_fmu.cavity_breathing import lumped_angular_frequency
+    from supercav_fmu.cavity_steady import SECTION_EXPANSION_CONSTANT
+
+    from . import memory_line
+
+    k, rho, gravity = SECTION_EXPANSION_CONSTANT, case.density, float(trim.dynamics.water.gravity)
+    tau, lifetime = float(trim.transit_time), float(case.lifetime)
+    if not 0.0 < tau < lifetime:
+        raise ParameterError(f"linear.gas_balance_system: tau = {tau!r} s is not inside the cavity's life T = {lifetime!r} s")
+    if case.body_area_at_closure > 0.0:
+        raise ParameterError("linear.gas_balance_system: the cavity closes on the body (the length term of "
+                             "cavity_breathing is not represented here)")
+    highest = max(2.5 * lumped_angular_frequency(case), 3.0 * math.pi / lifetime)
+    nodes = memory_line.cell_nodes((tau, lifetime), highest,
+                                   memory_line.DEFAULT_CELL_PHASE if cell_phase is None else cell_phase)
+    order = memory_line.DEFAULT_CELL_ORDER if cell_order is None else int(cell_order)
+    p_line, y_line = memory_line.MemoryLine(nodes, order), memory_line.MemoryLine(nodes, order)
+    n_p, n_y = p_line.state_count, y_line.state_count
+    n = 1 + n_p + n_y
+    volume_p = np.zeros(n)  # dW = volume_p @ z (strictly proper)
+    volume_p[1:1 + n_p] = (k * case.speed / rho) * p_line.convolution(memory_line.volume_weight(lifetime), lifetime)
+    volume_p[1 + n_p:] = (case.speed * k * gravity) * y_line.convolution(memory_line.birth_depth_weight, lifetime)
+    stiffness = case.polytropic_exponent * case.gas_pressure / case.free_volume  # n p_g / W [Pa/m^3]
+    pressure = -stiffness * volume_p
+    pressure[0] += stiffness  # dp_c = pressure @ z
+    A = np.zeros((n, n))
+    B = np.zeros((n, 1))
+    A[0] = -case.leakage_pressure_derivative * pressure - case.leakage_volume_derivative * volume_p
+    B[0, 0] = -case.leakage_pressure_derivative * rho * gravity
+    A[1:1 + n_p, 1:1 + n_p] = p_line.A
+    A[1:1 + n_p] += np.outer(p_line.B, pressure)
+    A[1 + n_p:, 1 + n_p:] = y_line.A
+    B[1 + n_p:, 0] = y_line.B
+    area = np.zeros(n)
+    area[1:1 + n_p] = (k / rho) * p_line.convolution(memory_line.section_weight, tau)
+    delayed_row, delayed_direct = p_line.delayed(tau)
+    slope = delayed_direct * pressure
+    slope[1:1 + n_p] += delayed_row
+    slope *= k * tau / rho
+    states = ["gas_content"] + [f"pressure_line_{j}" for j in range(n_p)] + [f"height_line_{j}" for j in range(n_y)]
+    return ct.ss(A, B, np.vstack([pressure, area, slope]), np.zeros((3, 1)), states=states,
+                 inputs=[SIGNALS[0]], outputs=list(GAS_INPUTS), name="gas_balance")
 
 
 @dataclass
@@ -1351,10 +1549,10 @@ class RigAnalysis:
     trim: RigTrimPoint
     jacobians: CoreJacobians
     order: int
-    gas: str  # "frozen" or "equilibrium" (TrimLinearisation.cavity_pressure)
+    gas: str  # "frozen", "equilibrium" or "balance" (TrimLinearisation.GAS_MODELS)
     plant: object  # ct.StateSpace delta_z -> (pitch, pitch_rate)
     poles: np.ndarray  # [1/s], plant + Pade states
-    pitch_transfer: object  # ct.TransferFunction delta_z -> pitch [rad/rad]
+    pitch_transfer: object  # ct.TransferFunction delta_z -> pitch [rad/rad]; None with gas = "balance"
 
     @property
     def resolved_poles(self) -> np.ndarray:
@@ -1416,9 +1614,14 @@ def rig_analyse(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, gas: str = 
     """Poles and the delta_z -> pitch transfer function at a rig trim (gas: :meth:`TrimLinearisation.cavity_pressure`)."""
     import control as ct
 
-    jac = RigLinearisation(trim, gas=gas).jacobians()
+    core = RigLinearisation(trim, gas=gas)
+    jac = core.jacobians()
+    if gas == "balance":
+        import dataclasses
+
+        jac = dataclasses.replace(jac, gas=core.gas_jacobian(core.jacobians(raw=True)))
     plant = rig_system(trim, order, jac)
-    pitch_transfer = ct.ss2tf(plant[0, 0])
+    pitch_transfer = ct.ss2tf(plant[0, 0]) if gas != "balance" else None
     return RigAnalysis(trim=trim, jacobians=jac, order=order, gas=gas, plant=plant,
                        poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer)
 
@@ -1472,12 +1675,16 @@ def rig_results_table(points=None):
 
 
 def rig_perturbation_response(speed: float = 8.5, cone_angle_deg: float = 40.0, pitch_rate_perturbation: float = 0.01,
-                              duration: float = 0.1, order: int = DEFAULT_PADE_ORDER, gas: str = "frozen"):
-    """Pitch-rate perturbation at the upper-wall rig trim: the nonlinear rig ``Simulation`` against the linear model.
+                              duration: float = 0.1, order: int = DEFAULT_PADE_ORDER, gas: str = "frozen",
+                              contact: str = "upper", delta_z_deg: float = 0.0, internal_step: float | None = None):
+    """Pitch-rate perturbation at a rig trim: the nonlinear rig ``Simulation`` against the linear model.
 
     As :func:`perturbation_response`: two runs of ``Simulation`` in ``rig_mode`` started at psi*
-    (the true unsteady cavity, p_c frozen at the trim's), one with the pitch rate raised; their
-    difference against the linear model's initial response.
+    (the true unsteady cavity; p_c as ``gas``, :func:`_prescribed_pressure_run`: with ``"balance"`` the
+    plain model, its own gas balance), one with the pitch rate raised; their difference against the
+    linear model's initial response (gas states zero: the trim's gas equilibrium). ``contact``,
+    ``delta_z_deg``: the trim (:func:`rig_trim_point`); ``internal_step`` [s]: the runs' step (default
+    the rig's).
 
     Returns
     -------
@@ -1488,9 +1695,10 @@ def rig_perturbation_response(speed: float = 8.5, cone_angle_deg: float = 40.0, 
     import pandas as pd
 
     check_range("duration", duration, 0.0, 2.0, "linear.rig_perturbation_response", "s", low_inclusive=False)
-    trim = rig_trim_point(speed, cone_angle_deg, "upper")
+    trim = rig_trim_point(speed, cone_angle_deg, contact, delta_z_deg)
+    overrides = None if internal_step is None else {"internal_step": float(internal_step)}
     _, parameters, inputs = _rig_simulation(speed, cone_angle_deg, math.degrees(trim.delta_z),
-                                            start_pitch_deg=math.degrees(trim.pitch))
+                                            start_pitch_deg=math.degrees(trim.pitch), overrides=overrides)
     base, difference, linear = _perturbed_runs(trim, rig_analyse(trim, order, gas).plant, parameters, inputs,
                                                pitch_rate_perturbation, duration, gas)
     return pd.DataFrame({
