@@ -50,10 +50,16 @@ Choices of this module (not from [P]), each with its reason:
   the cavitation number starts to leave sigma0 +/- 0.003 at 0.8-1.5 s for internal steps of
   4e-3 to 5e-4 s, even with the model held level), so longer runs measure the cavity's
   instability, not the rig's regime. 0.5 s settled window = 2.3 periods of 4.6 Hz.
+  Since 2026-12-12 that oscillation is identified: the cavity's breathing mode, linearly unstable in
+  this model (+7.2 1/s at 26 Hz at the upper-wall trim; docs/rig-runs.md section 12), so the 1 s
+  window shows the regimes *before* it has grown from its small seed: continued to 3 s, the
+  upper-wall trim neighbours leave the trim at about 1.3 s and stop at 2.6-2.7 s, while with the
+  cavity pressure held they stay (docs/rig-runs.md section 13; the report's ``rig_persistence.csv``).
 * :data:`INTERNAL_STEP` = 1e-3 s (the interface default): cavity section spacing V h = 9 mm at
-  9 m/s. Measured here: the cavity's ~20 Hz gas/cavity mode, excited by a 0.02 s supply pulse with the
-  model level, grows at about 6 1/s with a 2e-3 s step but is nearly neutral at 1e-3 and 5e-4 s, so
-  2e-3 s would amplify it numerically; the regime verdicts were the same at all three steps.
+  9 m/s. (An earlier measurement here, a 0.02 s supply pulse with the model level, had the cavity mode
+  "nearly neutral" at 1e-3 and 5e-4 s; the breathing-mode analysis of 2026-12-12 measures it growing
+  at +7.6-8.2 1/s at 0.125-0.5 ms, step-converged: it was not neutral.) The regime verdicts of the
+  1 s runs hold at 0.5-0.125 ms (docs/rig-runs.md section 10).
 * :data:`COMMUNICATION_STEP` = 0.01 s: 100 samples/s, twice the paper's 50 frames/s video ([P] §2).
 * The map's cases (:func:`default_grid`, :func:`trim_cases`; docs/rig-runs.md section 8): the
   ``[regime_map]`` grid of ``rig_assumptions.toml`` at the assumed 0 deg adapter, the same pitch x
@@ -742,6 +748,8 @@ STEADY_CHECKS = {
 }
 #: The checks of regime 1 whose note carries the p_c-held diagnostic (:mod:`validation.rig_pulsation`).
 LOWER_WALL_CHECK_IDS = (REGIME_CHECKS[rg.LOWER_WALL_PLANING], STEADY_CHECKS[rg.LOWER_WALL_PLANING])
+#: The checks of regime 2 whose note carries the persistence beyond the 1 s window (:mod:`validation.rig_pulsation`).
+UPPER_WALL_CHECK_IDS = (REGIME_CHECKS[rg.UPPER_WALL_PLANING], STEADY_CHECKS[rg.UPPER_WALL_PLANING])
 
 
 def disturbance_amplification(frame: pd.DataFrame, trim_pitch_deg: float, offset_deg: float,
@@ -954,14 +962,25 @@ def run(out_dir) -> list[Check]:
         table = regime_table(run_case, cases, progress)
         print("[rig] diagnostic: the lower-wall trim starts again with the cavity pressure held", flush=True)
         pulsation_rows, pulsation_case = rig_pulsation.for_report(cases, table, frames, fmu_rig.run)
+        upper_neighbours = [case for case in cases if case.start_data.startswith("upper-wall trim ")
+                            and case.rotary_angle_deg == assumed_rotary_angle_deg(rig)
+                            and case.speed == rig_pulsation.REPORT_CASE["speed"]]
+        print(f"[rig] the {len(upper_neighbours)} upper-wall trim neighbours at "
+              f"{rig_pulsation.REPORT_CASE['speed']:g} m/s continued to {rig_pulsation.PERSISTENCE_DURATION:g} s",
+              flush=True)
+        persistence_rows = rig_pulsation.persistence(upper_neighbours, fmu_rig.run)
     table.to_csv(out_dir / "rig_regime_map.csv", index=False)
     pulsation_rows.to_csv(out_dir / "rig_pulsation.csv", index=False)
+    persistence_rows.to_csv(out_dir / "rig_persistence.csv", index=False)
     diagnostic = rig_pulsation.diagnostic_note(pulsation_rows)
+    persistence = rig_pulsation.persistence_note(persistence_rows)
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
     checks = [dataclasses.replace(check, note=f"{check.note} {diagnostic}")
               if diagnostic and check.id in LOWER_WALL_CHECK_IDS else check for check in checks]
+    checks = [dataclasses.replace(check, note=f"{check.note} {persistence}")
+              if persistence and check.id in UPPER_WALL_CHECK_IDS else check for check in checks]
     frequency_checks, spectrum_case = ricochet_frequency_checks(table, frames, tank, assumed_rotary_angle_deg(rig),
                                                                 note)
     checks += frequency_checks

@@ -181,6 +181,54 @@ def diagnostic_note(rows: pd.DataFrame) -> str:
             + "; ".join(parts) + ".")
 
 
+#: Length of the persistence runs [s] (three times the map's 1 s runs) and the pitch deviation that
+#: counts as having left the trim [deg] (ten times the 0.1 deg start offset).
+PERSISTENCE_DURATION = 3.0
+PERSISTENCE_LIMIT_DEG = 1.0
+
+
+def persistence(cases, run, treatments=(GAS_BALANCE, HELD), duration: float = PERSISTENCE_DURATION) -> pd.DataFrame:
+    """Trim-neighbour ``cases`` continued to ``duration`` s under each treatment: when the pitch first
+    leaves the trim by more than :data:`PERSISTENCE_LIMIT_DEG` (NaN: never), the largest deviation, how
+    far the run got and why it stopped. ``run`` as :func:`pulsation_table`'s."""
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    rows = []
+    for treatment in treatments:
+        for case in cases:
+            parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=case.start_pitch_deg,
+                                            towing_speed=case.speed, **treatment_parameters(treatment))
+            inputs = rig.rig_inputs(assumptions, tank, cone_angle_deg=case.cone_angle_deg,
+                                    rotary_angle_deg=case.rotary_angle_deg)
+            frame = run(parameters, inputs, duration, rig.COMMUNICATION_STEP)
+            deviation = (frame["pitch_deg"] - case.trim_pitch_deg).abs()
+            left = frame.loc[deviation > PERSISTENCE_LIMIT_DEG, "time_s"]
+            rows.append({"start_data": case.start_data, "towing_speed_m_s": case.speed,
+                         "rotary_angle_deg": case.rotary_angle_deg, "gas": treatment,
+                         "left_trim_at_s": float(left.iloc[0]) if len(left) else math.nan,
+                         "max_deviation_deg": float(deviation.max()), "ran_to_s": float(frame["time_s"].iloc[-1]),
+                         "stop_reason": frame.attrs.get("stop_reason", "")})
+    return pd.DataFrame(rows)
+
+
+def persistence_note(rows: pd.DataFrame) -> str:
+    """One sentence on :func:`persistence` rows for the report's regime checks ("" without rows)."""
+    if rows.empty:
+        return ""
+    parts = []
+    for treatment in dict.fromkeys(rows["gas"]):
+        group = rows[rows["gas"] == treatment]
+        left = group["left_trim_at_s"].dropna()
+        stopped = group[group["ran_to_s"] < PERSISTENCE_DURATION - 1e-9]
+        text = (f"{treatment}: {len(left)} of {len(group)} left the trim by more than {PERSISTENCE_LIMIT_DEG:g} deg"
+                + (f" (at {left.min():.2f}-{left.max():.2f} s)" if len(left) else "")
+                + (f", {len(stopped)} stopped by the model at {stopped['ran_to_s'].min():.2f}-"
+                   f"{stopped['ran_to_s'].max():.2f} s" if len(stopped) else "")
+                + f", largest deviation {group['max_deviation_deg'].max():.2f} deg")
+        parts.append(text)
+    return (f"Beyond the 1 s window (the same trim neighbours continued to {PERSISTENCE_DURATION:g} s, "
+            f"rig_persistence.csv; docs/rig-runs.md section 13): " + "; ".join(parts) + ".")
+
+
 def report_case_frames() -> tuple[rig.MapCase, dict]:
     """The :data:`REPORT_CASE` run under both treatments: ``(case, {treatment: frame})``."""
     from . import linear

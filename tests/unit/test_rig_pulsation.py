@@ -56,3 +56,17 @@ def test_rows_and_note_from_frames():
     assert "the 1 trim neighbours" in note and "gas balance: 0 of 1 classified lower-wall planing" in note
     assert "amplification 3.00-3.00" in note and "Diagnostic, not the shipped model" in note
     assert rig_pulsation.diagnostic_note(rows.iloc[[1]]) == ""
+
+
+def test_persistence_note_counts_departures_and_stops():
+    """The report sentence on the runs continued past 1 s: departures (first |psi - psi*| > 1 deg), model
+    stops (ran less than the persistence duration) and the largest deviation, per treatment."""
+    rows = pd.DataFrame([
+        {"gas": "gas balance", "left_trim_at_s": 1.28, "max_deviation_deg": 8.1, "ran_to_s": 2.66},
+        {"gas": "gas balance", "left_trim_at_s": 1.30, "max_deviation_deg": 7.0, "ran_to_s": 3.0},
+        {"gas": "p_c held", "left_trim_at_s": math.nan, "max_deviation_deg": 0.1, "ran_to_s": 3.0}])
+    note = rig_pulsation.persistence_note(rows)
+    assert ("gas balance: 2 of 2 left the trim by more than 1 deg (at 1.28-1.30 s), 1 stopped by the model at "
+            "2.66-2.66 s, largest deviation 8.10 deg") in note
+    assert "p_c held: 0 of 1 left the trim by more than 1 deg, largest deviation 0.10 deg" in note
+    assert rig_pulsation.persistence_note(rows.iloc[0:0]) == ""
