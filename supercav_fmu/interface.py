@@ -96,7 +96,7 @@ PARAMETERS: tuple[Variable, ...] = (
     _p("cavity_pressure_mode", "", 0, 0, 2,
        "Cavity pressure: 0 the gas balance (the paper's model); 1 held at its value at the start (the gas "
        "equilibrium of the initial supply); 2 the cavitation number held at its start value at the cavitator's "
-       "current depth and speed. 1 and 2 are simplifications without the gas balance (not integrated, "
+       "current depth and the vehicle's current speed. 1 and 2 are simplifications without the gas balance (not integrated, "
        "gas_supply_rate then ignored; no breathing mode of the cavity; docs/rig-runs.md section 13)", "Integer"),
     _p("planing_model", "", 0, 0, 2, "Planing: 0 Logvinovich (default), 1 sin*cos, 2 unsteady impulse form (docs)",
        "Integer"),

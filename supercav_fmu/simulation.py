@@ -69,7 +69,7 @@ RESULT_COLUMNS = (
 
 
 #: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
-#: at the start's value at the cavitator's current depth and speed.
+#: at the start's value at the cavitator's current depth and the vehicle's current speed.
 GAS_BALANCE, PRESSURE_HELD, SIGMA_HELD = 0, 1, 2
 
 
@@ -318,8 +318,9 @@ class Simulation:
     def cavity_pressure(self) -> float:
         """p_c [Pa] by ``cavity_pressure_mode``: the gas model's (or the vapour pressure for a vapour
         cavity); the value at the start (:meth:`initialize`) for the whole run; or the p_c that holds the
-        start's sigma0 at the cavitator's current depth and speed,
-        ``p_inf(depth) - sigma0 rho V^2 / 2`` (the definition of sigma, :class:`Water`)."""
+        start's sigma0 at the cavitator's current depth and the vehicle's (mass centre's) speed V,
+        ``p_inf(depth) - sigma0 rho V^2 / 2`` (the definition of sigma, :class:`Water`; the speed of the
+        outputs' sigma, so that it reads sigma0)."""
         mode = self.settings.cavity_pressure_mode
         if mode == PRESSURE_HELD and self._held_cavity_pressure is not None:
             return self._held_cavity_pressure

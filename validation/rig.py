@@ -288,7 +288,10 @@ def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float]
     simulation.set_inputs(dict(inputs))
     simulation.initialize()
     n_steps = int(round(duration / communication_step))
-    values = simulation.outputs()
+    try:
+        values = simulation.outputs()
+    except SimulationStop as stop:  # a load law out of range at the start itself
+        return _frame([], [], f"SimulationStop: {stop.reason}", "in-process")
     times, rows = [0.0], [[values[name] for name in FMU_OUTPUTS]]
     stop_reason = ""
     for k in range(1, n_steps + 1):
@@ -449,7 +452,7 @@ def case_runner(run: RunFunction, rig: RigAssumptions, tank: TankTest, *, durati
         if keep is not None:
             keep[case_key(start_pitch_deg, speed, cone_angle_deg, inputs["delta_z"])] = frame
         if frame.attrs.get("stop_reason"):
-            end = frame["time_s"].iloc[-1]
+            end = frame["time_s"].iloc[-1] if len(frame) else 0.0
             raise RigRunStopped(f"stopped at t = {end:.2f} s: {frame.attrs['stop_reason']}", frame)
         return frame
 

@@ -189,8 +189,9 @@ PERSISTENCE_LIMIT_DEG = 1.0
 
 def persistence(cases, run, treatments=(GAS_BALANCE, HELD), duration: float = PERSISTENCE_DURATION) -> pd.DataFrame:
     """Trim-neighbour ``cases`` continued to ``duration`` s under each treatment: when the pitch first
-    leaves the trim by more than :data:`PERSISTENCE_LIMIT_DEG` (NaN: never), the largest deviation, how
-    far the run got and why it stopped. ``run`` as :func:`pulsation_table`'s."""
+    leaves the trim by more than :data:`PERSISTENCE_LIMIT_DEG` (NaN: never), the largest deviation after
+    the map's 1 s window (:data:`validation.rig.RUN_DURATION`), how far the run got and why it stopped
+    (the model's stop reason; "" if it ran to the end). ``run`` as :func:`pulsation_table`'s."""
     assumptions, tank = load_rig_assumptions(), load_tank_test()
     rows = []
     for treatment in treatments:
@@ -202,10 +203,12 @@ def persistence(cases, run, treatments=(GAS_BALANCE, HELD), duration: float = PE
             frame = run(parameters, inputs, duration, rig.COMMUNICATION_STEP)
             deviation = (frame["pitch_deg"] - case.trim_pitch_deg).abs()
             left = frame.loc[deviation > PERSISTENCE_LIMIT_DEG, "time_s"]
+            after = deviation[frame["time_s"] >= rig.RUN_DURATION]
             rows.append({"start_data": case.start_data, "towing_speed_m_s": case.speed,
                          "rotary_angle_deg": case.rotary_angle_deg, "gas": treatment,
                          "left_trim_at_s": float(left.iloc[0]) if len(left) else math.nan,
-                         "max_deviation_deg": float(deviation.max()), "ran_to_s": float(frame["time_s"].iloc[-1]),
+                         "max_deviation_after_window_deg": float(after.max()) if len(after) else math.nan,
+                         "ran_to_s": float(frame["time_s"].iloc[-1]),
                          "stop_reason": frame.attrs.get("stop_reason", "")})
     return pd.DataFrame(rows)
 
@@ -218,12 +221,13 @@ def persistence_note(rows: pd.DataFrame) -> str:
     for treatment in dict.fromkeys(rows["gas"]):
         group = rows[rows["gas"] == treatment]
         left = group["left_trim_at_s"].dropna()
-        stopped = group[group["ran_to_s"] < PERSISTENCE_DURATION - 1e-9]
+        stopped = group[group["stop_reason"].fillna("").astype(str) != ""]
         text = (f"{treatment}: {len(left)} of {len(group)} left the trim by more than {PERSISTENCE_LIMIT_DEG:g} deg"
                 + (f" (at {left.min():.2f}-{left.max():.2f} s)" if len(left) else "")
                 + (f", {len(stopped)} stopped by the model at {stopped['ran_to_s'].min():.2f}-"
                    f"{stopped['ran_to_s'].max():.2f} s" if len(stopped) else "")
-                + f", largest deviation {group['max_deviation_deg'].max():.2f} deg")
+                + f", largest |psi - psi*| after {rig.RUN_DURATION:g} s "
+                  f"{group['max_deviation_after_window_deg'].max():.3f} deg")
         parts.append(text)
     return (f"Beyond the 1 s window (the same trim neighbours continued to {PERSISTENCE_DURATION:g} s, "
             f"rig_persistence.csv; docs/rig-runs.md section 13): " + "; ".join(parts) + ".")

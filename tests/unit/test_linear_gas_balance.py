@@ -2,7 +2,8 @@
 
 References: the closed forms of ``supercav_fmu.cavity_breathing`` (derived there from the section law and the
 gas balance) and the time loop with its own gas balance (``cavity_pressure_mode`` 0). Tolerances stated
-before the measurement (2026-12-12): memory line 1e-6 relative at the breathing frequency; gas block alone
+before the measurement (2026-12-12): memory line 1e-6 relative at the breathing frequency (tightened to 1e-9
+after the review measured 4e-11, see LINE_TOLERANCE); gas block alone
 1e-6 relative against ``breathing_eigenvalue``; coupled breathing pole 1 % in frequency, 0.5 1/s in growth
 rate; time loop 2 % of the pitch peak over 0.1 s, 10 % over 0.25 s (the existing rig checks' tolerances).
 """
@@ -25,15 +26,23 @@ def line():
     return memory_line.MemoryLine(memory_line.cell_nodes((TAU, T), 406.0), memory_line.DEFAULT_CELL_ORDER)
 
 
+#: Relative tolerance of the memory line per point: 1e-9 up to the breathing frequency (measured 4e-11 there
+#: at the default cells, 2026-12-12, by the review; tightened from 1e-6 after that measurement), 1e-6 at
+#: 300 rad/s, nearer the line's design limit (406 rad/s here; measured about 1e-7).
+LINE_TOLERANCE = {POINTS[0]: 1e-9, POINTS[1]: 1e-9, POINTS[2]: 1e-9, POINTS[3]: 1e-6}
+
+
 @pytest.mark.parametrize("s", POINTS)
 def test_memory_line_against_closed_forms(line, s):
-    """E(tau, s), G(s) and exp(-s tau) of the line against cavity_breathing's closed forms (1e-6)."""
+    """E(tau, s), G(s) and exp(-s tau) of the line against cavity_breathing's closed forms
+    (:data:`LINE_TOLERANCE`)."""
+    tolerance = LINE_TOLERANCE[s]
     e = K / RHO * line.response(line.convolution(memory_line.section_weight, TAU), s)
-    assert e == pytest.approx(cb.section_area_response(TAU, s, RHO), rel=1e-6)
+    assert e == pytest.approx(cb.section_area_response(TAU, s, RHO), rel=tolerance)
     g = K * V / RHO * line.response(line.convolution(memory_line.volume_weight(T), T), s)
-    assert g == pytest.approx(cb.section_volume_response(s, T, V, RHO), rel=1e-6)
+    assert g == pytest.approx(cb.section_volume_response(s, T, V, RHO), rel=tolerance)
     row, direct = line.delayed(TAU)
-    assert line.response(row, s, direct) == pytest.approx(np.exp(-s * TAU), rel=1e-6)
+    assert line.response(row, s, direct) == pytest.approx(np.exp(-s * TAU), rel=tolerance)
 
 
 def test_birth_depth_kernel(line):
@@ -88,8 +97,11 @@ def test_time_loop_upper_wall():
 
 
 @pytest.mark.xfail(reason="measured 2.15 % over 0.1 s at the rig's 1 ms step against the 2 % stated beforehand "
-                          "(0.76 % at 0.25 ms: the time loop's O(h) growth of the breathing mode); kept, not retuned",
-                   strict=False)
+                          "(1.14 % at 0.5 ms, 0.76 % at 0.25 ms); the p_c-frozen linearisation against its own "
+                          "prescribed-pressure runs shows the same step dependence (2.01 / 1.01 / 0.91 %), so the "
+                          "1 ms miss is mostly the time loop's step error; the linearisation also omits the birth "
+                          "sigma of the eq. (10) axis offset (docs/linearisation.md section 6); kept, not retuned",
+                   strict=True)
 def test_time_loop_lower_wall():
     """8.5 m/s, 40 deg, delta_z +7.5 deg, lower wall: 2.15 % / 5.02 % at 1 ms (tolerances 2 % / 10 %)."""
     short, long = _errors(linear.rig_perturbation_response(8.5, 40.0, 0.01, 0.25, gas="balance",

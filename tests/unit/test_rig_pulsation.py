@@ -60,13 +60,35 @@ def test_rows_and_note_from_frames():
 
 def test_persistence_note_counts_departures_and_stops():
     """The report sentence on the runs continued past 1 s: departures (first |psi - psi*| > 1 deg), model
-    stops (ran less than the persistence duration) and the largest deviation, per treatment."""
+    stops (a stop reason) and the largest deviation after the 1 s window, per treatment."""
     rows = pd.DataFrame([
-        {"gas": "gas balance", "left_trim_at_s": 1.28, "max_deviation_deg": 8.1, "ran_to_s": 2.66},
-        {"gas": "gas balance", "left_trim_at_s": 1.30, "max_deviation_deg": 7.0, "ran_to_s": 3.0},
-        {"gas": "p_c held", "left_trim_at_s": math.nan, "max_deviation_deg": 0.1, "ran_to_s": 3.0}])
+        {"gas": "gas balance", "left_trim_at_s": 1.28, "max_deviation_after_window_deg": 8.1, "ran_to_s": 2.66,
+         "stop_reason": "SimulationStop: fin sigma"},
+        {"gas": "gas balance", "left_trim_at_s": 1.30, "max_deviation_after_window_deg": 7.0, "ran_to_s": 3.0,
+         "stop_reason": ""},
+        {"gas": "p_c held", "left_trim_at_s": math.nan, "max_deviation_after_window_deg": 0.036, "ran_to_s": 3.0,
+         "stop_reason": ""}])
     note = rig_pulsation.persistence_note(rows)
     assert ("gas balance: 2 of 2 left the trim by more than 1 deg (at 1.28-1.30 s), 1 stopped by the model at "
-            "2.66-2.66 s, largest deviation 8.10 deg") in note
-    assert "p_c held: 0 of 1 left the trim by more than 1 deg, largest deviation 0.10 deg" in note
+            "2.66-2.66 s, largest |psi - psi*| after 1 s 8.100 deg") in note
+    assert "p_c held: 0 of 1 left the trim by more than 1 deg, largest |psi - psi*| after 1 s 0.036 deg" in note
     assert rig_pulsation.persistence_note(rows.iloc[0:0]) == ""
+
+
+def test_a_run_that_stops_at_its_start_is_an_empty_frame_with_the_reason(monkeypatch):
+    """rig.run_in_process: a SimulationStop from the start's outputs (a load law out of range at t = 0) gives
+    an empty frame carrying the reason, and the case runner reports it as stopped at t = 0 s."""
+    from supercav_fmu import simulation as simulation_module
+    from supercav_fmu.simulation import SimulationStop
+    from validation.tank_data import load_rig_assumptions, load_tank_test
+
+    def stop(self):
+        raise SimulationStop("model range", "fin sigma out of range at the start")
+
+    monkeypatch.setattr(simulation_module.Simulation, "outputs", stop)
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    frame = rig.run_in_process(rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5),
+                               rig.rig_inputs(assumptions, tank), duration=0.05)
+    assert frame.empty and frame.attrs["stop_reason"] == "SimulationStop: fin sigma out of range at the start"
+    with pytest.raises(rig.RigRunStopped, match=r"^stopped at t = 0\.00 s: SimulationStop: fin sigma"):
+        rig.case_runner(rig.run_in_process, assumptions, tank, duration=0.05)(0.0, 8.5, 40.0)
