@@ -598,22 +598,31 @@ def delay_system(transit_time: float, order: int, signal: str):
                     name=f"delay_{signal}")
 
 
-def _subsystem(jac: CoreJacobians, trim: TrimPoint, order: int, part: dict, name: str):
-    """Core block (states, inputs, delayed signals of ``part``) closed through the Pade delays."""
+def _subsystem(jac: CoreJacobians, trim: TrimPoint, order: int, part: dict, name: str,
+               extra_inputs: np.ndarray | None = None, extra_input_names=(), extra_systems=()):
+    """Core block (states, inputs, delayed signals of ``part``) closed through the Pade delays.
+
+    ``extra_inputs`` (columns of the core's state derivative, rows as ``jac.A``), named
+    ``extra_input_names``, are further core inputs, closed by the ``extra_systems`` joined in the same
+    interconnection (the gas balance of the rig: :data:`GAS_INPUTS`, :func:`gas_balance_system`).
+    """
     import control as ct
 
     s, i, g = list(part["states"]), list(part["inputs"]), list(part["signals"])
     state_names = [part.get("state_names", STATES)[k] for k in s]
     input_names = [INPUTS[k] for k in i]
     signal_names = [SIGNALS[k] for k in g]
+    extra = np.zeros((len(s), 0)) if extra_inputs is None else np.asarray(extra_inputs)[s, :]
     A = jac.A[np.ix_(s, s)]
-    B = np.hstack([jac.B[np.ix_(s, i)], jac.E[np.ix_(s, g)]])
+    B = np.hstack([jac.B[np.ix_(s, i)], jac.E[np.ix_(s, g)], extra])
     C = np.vstack([np.eye(len(s)), jac.C[np.ix_(g, s)]])
-    D = np.vstack([np.zeros((len(s), len(i) + len(g))), np.hstack([jac.D[np.ix_(g, i)], np.zeros((len(g), len(g)))])])
-    core = ct.ss(A, B, C, D, states=state_names, inputs=input_names + [f"{n}_delayed" for n in signal_names],
+    D = np.vstack([np.zeros((len(s), B.shape[1])),
+                   np.hstack([jac.D[np.ix_(g, i)], np.zeros((len(g), len(g) + extra.shape[1]))])])
+    core = ct.ss(A, B, C, D, states=state_names,
+                 inputs=input_names + [f"{n}_delayed" for n in signal_names] + list(extra_input_names),
                  outputs=state_names + signal_names, name=f"{name}_core")
     delays = [delay_system(trim.transit_time, order, n) for n in signal_names]
-    return ct.interconnect([core, *delays], inputs=input_names, outputs=state_names, name=name)
+    return ct.interconnect([core, *delays, *extra_systems], inputs=input_names, outputs=state_names, name=name)
 
 
 def longitudinal_system(trim: TrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: CoreJacobians | None = None):
@@ -1428,24 +1437,11 @@ def rig_system(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: C
     :func:`gas_balance_system` of ``gas_case`` (a ``cavity_breathing.BreathingCase``, default
     :func:`rig_breathing_case` of the trim) with its memory-line settings ``cell_order``, ``cell_phase``.
     """
-    import control as ct
-
     jac = jacobians or RigLinearisation(trim).jacobians()
     if jac.gas is None:
         return _subsystem(jac, trim, order, RIG_PITCH, "rig")
     gas = gas_balance_system(trim, gas_case or rig_breathing_case(trim), cell_order, cell_phase)
-    s, g = list(RIG_PITCH["states"]), list(RIG_PITCH["signals"])
-    names = list(RIG_STATES)
-    signal_names = [SIGNALS[k] for k in g]
-    A = jac.A[np.ix_(s, s)]
-    B = np.hstack([jac.B[np.ix_(s, [0])], jac.E[np.ix_(s, g)], jac.gas[s, :]])
-    C = np.vstack([np.eye(len(s)), jac.C[np.ix_(g, s)]])
-    D = np.vstack([np.zeros((len(s), B.shape[1])),
-                   np.hstack([jac.D[np.ix_(g, [0])], np.zeros((len(g), len(g) + len(GAS_INPUTS)))])])
-    core = ct.ss(A, B, C, D, states=names, inputs=[INPUTS[0]] + [f"{n}_delayed" for n in signal_names] + list(GAS_INPUTS),
-                 outputs=names + signal_names, name="rig_core")
-    delays = [delay_system(trim.transit_time, order, n) for n in signal_names]
-    return ct.interconnect([core, *delays, gas], inputs=[INPUTS[0]], outputs=names, name="rig")
+    return _subsystem(jac, trim, order, RIG_PITCH, "rig", jac.gas, GAS_INPUTS, (gas,))
 
 
 def rig_breathing_case(trim: RigTrimPoint):
