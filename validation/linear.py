@@ -102,12 +102,16 @@ LIFT_SIGNALS = (SIGNALS.index("cavitator_lift_vertical"), SIGNALS.index("cavitat
 #: the cavity-pressure perturbation dp_c [Pa]; the transom section's area perturbation by the p_c
 #: history, dS_t = (k / rho) E(tau, s) dp_c [m^2]; and its slope along the section age,
 #: d(dS)/da at a = tau, = (k / rho) tau dp_c(t - tau) [m^2/s] (derived here from the section law, module
-#: ``memory_line``; the slope is the planing incidence's wall-slope part).
-GAS_INPUTS = ("cavity_pressure_perturbation", "transom_area_perturbation", "transom_area_slope_perturbation")
+#: ``memory_line``; the slope is the planing incidence's wall-slope part); the p_c of the transom section's
+#: birth, dp_c(t - tau) [Pa], and its rate d/dt dp_c(t - tau) [Pa/s] (the birth sigma of the sections near
+#: the transom, :func:`_add_birth_sigma`: their eq. (10) offsets, and eq. (9)'s with the per-section axis).
+GAS_INPUTS = ("cavity_pressure_perturbation", "transom_area_perturbation", "transom_area_slope_perturbation",
+              "birth_pressure_perturbation", "birth_pressure_rate_perturbation")
 #: Central-difference steps of :data:`GAS_INPUTS` (ASSUMPTION, as :data:`DEFAULT_STEPS`: 1 Pa changes
 #: sigma by 3e-5; 4e-6 m^2 moves the transom radius, ~0.06 m, by 1e-5 m; 1e-4 m^2/s moves the wall
-#: 6e-7 m^2 over the 6 ms from the transom to the fins).
-GAS_STEPS = (1.0, 4e-6, 1e-4)
+#: 6e-7 m^2 over the 6 ms from the transom to the fins; 1 Pa at birth changes the birth sigma by 3e-5;
+#: 100 Pa/s changes it by 2e-5 at 6 ms from the transom's age; all enter the layout linearly).
+GAS_STEPS = (1.0, 4e-6, 1e-4, 1.0, 100.0)
 
 LONGITUDINAL = {"states": (0, 1, 2, 3), "inputs": (0,), "signals": (0, 1, 2)}
 LATERAL = {"states": (4, 5, 6, 7), "inputs": (1, 2), "signals": (3, 4, 5)}
@@ -310,6 +314,47 @@ def _add_transom_area(cavity: UnsteadyCavity, area: float, slope: float, transit
     cavity._length = None
 
 
+def _add_birth_sigma(cavity: UnsteadyCavity, pressure: float, rate: float, transit_time: float, water,
+                     lift_per_section: bool) -> None:
+    """Add the sections' birth sigma perturbed by the p_c of their birth to a laid cavity (in place).
+
+    Section j of age a_j was born at ``dp_c(t - a_j) = pressure - (a_j - tau) rate`` (first-order Taylor
+    about the transom's age tau; pressure = dp_c(t - tau) [Pa], rate its time derivative [Pa/s],
+    :data:`GAS_INPUTS`), so its birth sigma changes by ``-dp_c(t - a_j) / q_j`` (q_j = rho V_j^2 / 2 of its
+    birth speed), as ``UnsteadyCavity.advance`` computes it against the current p_c at birth. What that
+    sigma sets in the layout at first order: the eq. (10) gravity offset, c_g = (1 + sigma) g / (3 V^2);
+    with the per-section axis (``lift_per_section``, ``cavity_axis_lift = 0``) also eq. (9)'s c_0, c_1
+    (with the quasi-steady axis those take the current sigma, :meth:`TrimLinearisation.delayed_cavity`).
+    The offsets are linear in sigma (inside its clip, :func:`cavity_unsteady._offset_vectors`), so the
+    increments are exact per unit sigma. The section's expansion is not affected (``advance`` ages it against
+    the current p_c, the area inputs of :data:`GAS_INPUTS`). Private access to the cavity's section array
+    (validation code, not the model).
+    """
+    from supercav_fmu import cavity_steady
+    from supercav_fmu.cavity_unsteady import FIELD_NAMES, _offset_vectors
+
+    field = FIELD_NAMES.index
+    block = cavity._sections[:, cavity._start:cavity._end]
+    age = cavity.time - block[field("birth_time")]
+    speed = block[field("speed")]
+    d_sigma = -(pressure - (age - transit_time) * rate) / water.dynamic_pressure(speed)
+    block[field("sigma")] += d_sigma
+    # a laid cavity (``initialize_steady``): every section has the newest one's diameter, speed and lift
+    newest = block[:, -1]
+    _, sqrt_cx0, _, gamma = cavity._cone_parameters(float(newest[field("cone_angle")]))
+    args = (float(newest[field("base_diameter")]), gamma, sqrt_cx0)
+    rest = (float(newest[field("speed")]), float(water.gravity), float(newest[field("lift_coefficient")]),
+            tuple(float(newest[field(f"lift_{c}")]) for c in "xyz"))
+    low, high = 0.25 * cavity_steady.SIGMA_MAX, 0.75 * cavity_steady.SIGMA_MAX  # inside the clip
+    per_sigma = [(np.array(a) - np.array(b)) / (high - low)
+                 for a, b in zip(_offset_vectors(*args, high, *rest), _offset_vectors(*args, low, *rest))]
+    for vector, prefix in zip(per_sigma, ("offset0", "offset1", "offset2")):
+        if prefix == "offset2" or lift_per_section:
+            for k, c in enumerate("xyz"):
+                block[field(f"{prefix}_{c}")] += vector[k] * d_sigma
+    cavity._length = None
+
+
 def equilibrium_cavity_pressure(trim, water, depth: float) -> float:
     """p_c [Pa] that holds the trim's sigma0 at ``depth`` [m]: the gas-in-equilibrium limit
     (``p_inf(depth) - sigma0 rho V^2 / 2``, the definition of sigma, at the trim's speed)."""
@@ -403,8 +448,9 @@ class TrimLinearisation:
             current_sigma = self._sigma_at(-height, pressure)
         elif self.gas == "balance":
             # the frozen layout (each section at its birth depth's sigma against the trim's p_c) plus the
-            # sections' response to the p_c history, added below (:data:`GAS_INPUTS`); the eq. (9)
-            # offsets at the current sigma, against the current p_c
+            # sections' response to the p_c history and their birth sigma against the p_c of their birth,
+            # added below (:data:`GAS_INPUTS`); the eq. (9) offsets of the quasi-steady axis at the current
+            # sigma, against the current p_c
             pressure = trim.cavity_pressure
             current_sigma = self._sigma_at(-height, pressure + float(self._gas_inputs[0]))
         else:
@@ -425,9 +471,12 @@ class TrimLinearisation:
                                        trim.spacing, lift_coefficient=lift_coefficient,
                                        lift_direction=lift_direction, lift_sigma=lift_sigma,
                                        cavity_pressure=pressure)
-        if self.gas == "balance" and np.any(self._gas_inputs[1:] != 0.0):
+        if self.gas == "balance" and np.any(self._gas_inputs[1:3] != 0.0):
             _add_transom_area(self._cavity, float(self._gas_inputs[1]), float(self._gas_inputs[2]),
                               trim.transit_time)
+        if self.gas == "balance" and np.any(self._gas_inputs[3:5] != 0.0):
+            _add_birth_sigma(self._cavity, float(self._gas_inputs[3]), float(self._gas_inputs[4]),
+                             trim.transit_time, water, lift_sigma is None)
         return self._cavity
 
     def _sigma_at(self, depth: float, cavity_pressure: float) -> float:
@@ -1474,7 +1523,10 @@ def gas_balance_system(trim: TrimPoint, case, cell_order: int | None = None, cel
     * ``dW = G(s) dp_c + V k g integral_0^T (a^2 / 2) dy(t - a) da``: the sections' response to the p_c
       history (``cavity_breathing.section_volume_response``) and to their birth depth (the section law's
       forcing ``k g dy_birth`` is constant over a section's life; derived here);
-    * outputs dp_c, ``dS_t = (k / rho) E(tau, s) dp_c`` and ``(k / rho) tau dp_c(t - tau)``.
+    * outputs dp_c, ``dS_t = (k / rho) E(tau, s) dp_c``, ``(k / rho) tau dp_c(t - tau)``, ``dp_c(t - tau)``
+      (the p_c of the transom section's birth: its birth sigma, :func:`_add_birth_sigma`) and its time
+      derivative, ``c (A z + B dy)`` of that output's row ``c`` (the one output with a feedthrough of dy;
+      no algebraic loop, the core's gas inputs act on its state derivative only).
 
     Neglected (first order, stated in docs/linearisation.md section 6): the change of the body volume
     inside the cavity with pitch (the tail's immersion, mm against the 0.12 m body); the moving closure
@@ -1532,10 +1584,14 @@ def gas_balance_system(trim: TrimPoint, case, cell_order: int | None = None, cel
     delayed_row, delayed_direct = p_line.delayed(tau)
     slope = delayed_direct * pressure
     slope[1:1 + n_p] += delayed_row
+    birth = slope.copy()  # dp_c(t - tau)
     slope *= k * tau / rho
+    # d/dt dp_c(t - tau) of the realisation itself: birth (A z + B dy)
     states = ["gas_content"] + [f"pressure_line_{j}" for j in range(n_p)] + [f"height_line_{j}" for j in range(n_y)]
-    return ct.ss(A, B, np.vstack([pressure, area, slope]), np.zeros((3, 1)), states=states,
-                 inputs=[SIGNALS[0]], outputs=list(GAS_INPUTS), name="gas_balance")
+    C = np.vstack([pressure, area, slope, birth, birth @ A])
+    D = np.zeros((len(GAS_INPUTS), 1))
+    D[4, 0] = float(birth @ B[:, 0])
+    return ct.ss(A, B, C, D, states=states, inputs=[SIGNALS[0]], outputs=list(GAS_INPUTS), name="gas_balance")
 
 
 @dataclass

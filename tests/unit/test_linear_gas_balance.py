@@ -90,8 +90,50 @@ def _errors(frame):
     return out
 
 
+def test_birth_pressure_outputs(upper_trim):
+    """The gas block's birth-pressure outputs are dp_c delayed by tau and its rate, exp(-s tau) and
+    s exp(-s tau) times dp_c, to 1e-6 (measured <= 2.4e-8, 2026-12-12)."""
+    gas = linear.gas_balance_system(upper_trim, linear.rig_breathing_case(upper_trim))
+    names = list(linear.GAS_INPUTS)
+    tau = upper_trim.transit_time
+    for s in POINTS[:3]:
+        h = gas.C @ np.linalg.solve(s * np.eye(gas.nstates) - gas.A, gas.B) + gas.D
+        p_c = h[names.index("cavity_pressure_perturbation"), 0]
+        delayed = p_c * np.exp(-s * tau)
+        assert h[names.index("birth_pressure_perturbation"), 0] == pytest.approx(delayed, rel=1e-6)
+        assert h[names.index("birth_pressure_rate_perturbation"), 0] == pytest.approx(s * delayed, rel=1e-6)
+
+
+def test_birth_sigma_in_the_gravity_offset(upper_trim):
+    """The birth-pressure inputs move each section's sigma by -dp_c(t - a) / q (Taylor about tau) and its
+    eq. (10) offset by (g / 3 V^2) d sigma; eq. (9)'s stay at the current sigma (quasi-steady axis)."""
+    from supercav_fmu.cavity_unsteady import FIELD_NAMES
+
+    core = linear.RigLinearisation(upper_trim, gas="balance")
+    point = core._point()
+
+    def block(gas_inputs):
+        core.evaluate(point["states"], point["inputs"], point["delayed"], gas_inputs)
+        cavity = core._cavity
+        return cavity.time, cavity._sections[:, cavity._start:cavity._end].copy()
+
+    _, base = block(None)
+    time, moved = block([0.0, 0.0, 0.0, 10.0, 2000.0])
+    field = FIELD_NAMES.index
+    age = time - base[field("birth_time")]
+    speed = base[field("speed")]
+    d_sigma = -(10.0 - (age - upper_trim.transit_time) * 2000.0) / (0.5 * RHO * speed ** 2)
+    assert np.allclose(moved[field("sigma")] - base[field("sigma")], d_sigma, rtol=1e-9, atol=1e-15)
+    gravity = float(upper_trim.dynamics.water.gravity)
+    assert np.allclose(moved[field("offset2_y")] - base[field("offset2_y")], gravity / (3 * speed ** 2) * d_sigma,
+                       rtol=1e-6, atol=1e-15)
+    assert np.array_equal(moved[field("offset0_y")], base[field("offset0_y")])
+    assert np.array_equal(moved[field("offset1_y")], base[field("offset1_y")])
+
+
 def test_time_loop_upper_wall():
-    """8.5 m/s, 40 deg, upper wall: measured 0.37 % / 4.16 % (tolerances 2 % / 10 %), 1 ms step, ~2 s."""
+    """8.5 m/s, 40 deg, upper wall: measured 0.37 % / 4.14 % (tolerances 2 % / 10 %), 1 ms step, ~2 s
+    (0.37 % / 4.16 % before the birth sigma of the eq. (10) offset was linearised, 2026-12-12)."""
     short, long = _errors(linear.rig_perturbation_response(8.5, 40.0, 0.01, 0.25, gas="balance"))
     assert short < 0.02 and long < 0.10
 
@@ -99,11 +141,13 @@ def test_time_loop_upper_wall():
 @pytest.mark.xfail(reason="measured 2.15 % over 0.1 s at the rig's 1 ms step against the 2 % stated beforehand "
                           "(1.14 % at 0.5 ms, 0.76 % at 0.25 ms); the p_c-frozen linearisation against its own "
                           "prescribed-pressure runs shows the same step dependence (2.01 / 1.01 / 0.91 %), so the "
-                          "1 ms miss is mostly the time loop's step error; the linearisation also omits the birth "
-                          "sigma of the eq. (10) axis offset (docs/linearisation.md section 6); kept, not retuned",
+                          "1 ms miss is mostly the time loop's step error; the birth sigma of the eq. (10) axis "
+                          "offset, now linearised, acts through dp_c(t - tau), tau = 0.14 s, so it cannot change "
+                          "the 0.1 s window (2.152 % before and after); kept, not retuned",
                    strict=True)
 def test_time_loop_lower_wall():
-    """8.5 m/s, 40 deg, delta_z +7.5 deg, lower wall: 2.15 % / 5.02 % at 1 ms (tolerances 2 % / 10 %)."""
+    """8.5 m/s, 40 deg, delta_z +7.5 deg, lower wall: 2.15 % / 5.04 % at 1 ms (tolerances 2 % / 10 %;
+    2.15 % / 5.02 % before the birth sigma of the eq. (10) offset was linearised, 2026-12-12)."""
     short, long = _errors(linear.rig_perturbation_response(8.5, 40.0, 0.01, 0.25, gas="balance",
                                                            contact="lower", delta_z_deg=7.5))
     assert short < 0.02 and long < 0.10
