@@ -425,7 +425,7 @@ class VehicleDynamics:
         velocity = self.cavitator_velocity(state)
         speed = math.sqrt(float(velocity @ velocity))
         direction = velocity / speed
-        cavity_pressure = float(water.pressure_at_depth(-point[1])) - sigma * float(water.dynamic_pressure(speed))
+        cavity_pressure = water.cavity_pressure_for_sigma(-point[1], sigma, speed)
         lift_coefficient, lift_direction = 0.0, (0.0, 1.0, 0.0)
         for _ in range(iterations):
             cavity.initialize_steady(0.0, point, direction, speed, self.cavitator.base_diameter,

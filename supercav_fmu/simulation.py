@@ -328,7 +328,7 @@ class Simulation:
             state = self.state
             depth = -float(self.dynamics.cavitator_position(state)[1])
             speed = math.sqrt(float(state[3:6] @ state[3:6]))
-            return float(self.water.pressure_at_depth(depth)) - self.initial_sigma * float(self.water.dynamic_pressure(speed))
+            return self.water.cavity_pressure_for_sigma(depth, self.initial_sigma, speed)
         return self.gas.cavity_pressure if self.settings.ventilated else self.water.vapour_pressure
 
     def _controls(self, state) -> Controls:

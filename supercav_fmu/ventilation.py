@@ -446,7 +446,7 @@ def calibrate_leakage_constant(case: CalibrationCase = PAPER_SECTION5_CASE, wate
     if case.sigma >= sigma_v:
         raise ParameterError(f"calibrate_leakage_constant: sigma = {case.sigma!r} is outside the valid "
                              f"range (0, {sigma_v:g}) (must be below the vapour cavitation number)")
-    p_c = float(water.pressure_at_depth(case.depth)) - case.sigma * float(water.dynamic_pressure(case.speed))
+    p_c = water.cavity_pressure_for_sigma(case.depth, case.sigma, case.speed)
     p_g = p_c - water.vapour_pressure
     q_in = supply_volume_at_cavity(case.supply_rate, supply_pressure, p_g)
     area = _steady_mid_section_area(case, case.sigma)
@@ -618,7 +618,7 @@ class VentilatedCavityGas:
             return
         sigma_v = vapour_cavitation_number(speed, depth, self.water)
         check_range("sigma", sigma, 0.0, sigma_v, where, low_inclusive=False)
-        p_c = float(self.water.pressure_at_depth(depth)) - sigma * float(self.water.dynamic_pressure(speed))
+        p_c = self.water.cavity_pressure_for_sigma(depth, sigma, speed)
         p_g = p_c - self.water.vapour_pressure
         density = p_g / (self.gas_constant * self.temperature)
         self.reference_density = density if self.polytropic_exponent != 1.0 else None

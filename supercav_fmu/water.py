@@ -57,6 +57,12 @@ class Water:
         """q = rho V^2 / 2 [Pa]."""
         return dynamic_pressure_kernel(self.density, np.asarray(speed, dtype=float))
 
+    def cavity_pressure_for_sigma(self, depth: float, sigma: float, speed: float) -> float:
+        """p_c = p_inf(H) - sigma rho V^2 / 2 [Pa]: the cavity pressure of cavitation number ``sigma`` [1]
+        at depth ``depth`` [m] and speed ``speed`` [m/s] (the definition of sigma, the inverse of
+        :meth:`cavitation_number`; floats)."""
+        return float(self.pressure_at_depth(depth)) - sigma * float(self.dynamic_pressure(speed))
+
 
 @jitable
 def cavitation_number_kernel(atmospheric_pressure, density, gravity, depth, cavity_pressure, speed):

@@ -358,7 +358,7 @@ def _add_birth_sigma(cavity: UnsteadyCavity, pressure: float, rate: float, trans
 def equilibrium_cavity_pressure(trim, water, depth: float) -> float:
     """p_c [Pa] that holds the trim's sigma0 at ``depth`` [m]: the gas-in-equilibrium limit
     (``p_inf(depth) - sigma0 rho V^2 / 2``, the definition of sigma, at the trim's speed)."""
-    return float(water.pressure_at_depth(depth)) - trim.sigma * float(water.dynamic_pressure(trim.speed))
+    return water.cavity_pressure_for_sigma(depth, trim.sigma, trim.speed)
 
 
 class TrimLinearisation:
@@ -1071,6 +1071,10 @@ def _perturbed_runs(trim: TrimPoint, system, parameters: dict, inputs: dict, pit
     return base, perturbed - base, linear
 
 
+#: The ``cavity_pressure_mode`` (interface, ``supercav_fmu.simulation``) of each gas treatment's nonlinear run.
+RUN_PRESSURE_MODES = {"balance": 0, "frozen": 1, "equilibrium": 2}
+
+
 def _prescribed_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pitch_rate_perturbation: float,
                              duration: float, gas: str = "frozen"):
     """Rows (time, height deviation, pitch deviation, dpsi/dt, planing force) of one nonlinear run.
@@ -1079,29 +1083,20 @@ def _prescribed_pressure_run(trim: TrimPoint, parameters: dict, inputs: dict, pi
     balance, or the rig at its initial pitch), the pitch rate raised by ``pitch_rate_perturbation``
     [rad/s]; with the autopilot off and a balance, delta_z is held at delta_z*. On the rig the
     mass centre's velocity is kept on the pivot constraint ``v = v_pivot + omega x d``. ``gas``: the
-    cavity pressure of the run, as the linearisation's limits (:meth:`TrimLinearisation.cavity_pressure`):
-    ``"frozen"``, the trim's p_c; ``"equilibrium"``, the p_c holding the trim's sigma0 at the cavitator's
-    current depth at every step (the time loop then integrates each section's expansion against it);
-    ``"balance"``: the model's own gas balance (``Simulation.cavity_pressure``, ``cavity_pressure_mode`` 0).
+    cavity pressure of the run, as the linearisation's limits (:meth:`TrimLinearisation.cavity_pressure`),
+    through the model option ``cavity_pressure_mode`` (:data:`RUN_PRESSURE_MODES`): ``"frozen"``, p_c held at
+    the run's start (the trim's p_c: identical on the rig, to 1e-10 relative for the vehicle, whose balance
+    lays its p_c at the same sigma0 and depth); ``"equilibrium"``, the p_c holding sigma0 at the
+    cavitator's current depth at every step (the time loop then integrates each section's expansion
+    against it); ``"balance"``: the model's own gas balance.
     """
     from supercav_fmu.frames import euler_from_quaternion
     from supercav_fmu.simulation import Simulation
 
-    if gas not in TrimLinearisation.GAS_MODELS:
+    if gas not in RUN_PRESSURE_MODES:
         raise ParameterError(f"linear._prescribed_pressure_run: gas = {gas!r} is not one of "
                              f"{list(TrimLinearisation.GAS_MODELS)}")
-
-    class PrescribedPressureSimulation(Simulation):
-        """Simulation with p_c prescribed by the gas limit (private hook of this module, not of the model)."""
-
-        def cavity_pressure(self):
-            if gas == "balance":
-                return super().cavity_pressure()
-            if gas == "frozen":
-                return trim.cavity_pressure
-            return equilibrium_cavity_pressure(trim, self.water, -float(self.dynamics.cavitator_position(self.state)[1]))
-
-    sim = PrescribedPressureSimulation.from_parameters(parameters)
+    sim = Simulation.from_parameters({**parameters, "cavity_pressure_mode": RUN_PRESSURE_MODES[gas]})
     sim.set_inputs(inputs)
     sim.initialize()
     if not sim.settings.autopilot and sim.balance is not None:

@@ -195,12 +195,12 @@ def persistence(cases, run, treatments=(GAS_BALANCE, HELD), duration: float = PE
     assumptions, tank = load_rig_assumptions(), load_tank_test()
     rows = []
     for treatment in treatments:
+        run_case = rig.case_runner(run, assumptions, tank, duration=duration, **treatment_parameters(treatment))
         for case in cases:
-            parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=case.start_pitch_deg,
-                                            towing_speed=case.speed, **treatment_parameters(treatment))
-            inputs = rig.rig_inputs(assumptions, tank, cone_angle_deg=case.cone_angle_deg,
-                                    rotary_angle_deg=case.rotary_angle_deg)
-            frame = run(parameters, inputs, duration, rig.COMMUNICATION_STEP)
+            try:
+                frame = run_case(case.start_pitch_deg, case.speed, case.cone_angle_deg, case.rotary_angle_deg)
+            except rig.RigRunStopped as stopped:  # a stop is a result here: keep its rows and reason
+                frame = stopped.frame
             deviation = (frame["pitch_deg"] - case.trim_pitch_deg).abs()
             left = frame.loc[deviation > PERSISTENCE_LIMIT_DEG, "time_s"]
             after = deviation[frame["time_s"] >= rig.RUN_DURATION]
