@@ -39,27 +39,32 @@ _SERIES_UNITS = {"time_s": "s", "pitch_deg": "deg", "wall_contact": "1", "cavita
 
 @pytest.fixture
 def listed_series(tmp_path):
-    """``make(regime, name, frame, header_lines=(), time_offset=0.0) -> path of tank_test.toml``: a copy of
-    ``tank_data/`` in ``tmp_path`` whose regime ``regime`` lists ``series/<name>.csv``, written from the run frame
-    ``frame`` (columns time_s, pitch_deg, wall_contact, cavitation_number, 17 digits) in the recorded-series schema
-    with :data:`FIXTURE_SOURCE` as its source line and ``header_lines`` after the required ones; a second call
+    """``make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None) -> path of tank_test.toml``:
+    a copy of ``tank_data/`` in ``tmp_path`` whose regime ``regime`` lists ``series/<name>.csv``, written from the
+    run frame ``frame`` (columns time_s, pitch_deg, wall_contact, cavitation_number, 17 digits) in the
+    recorded-series schema with :data:`FIXTURE_SOURCE` as its source line and ``header_lines`` after the required
+    ones, or, given ``text``, holding ``text`` as it is (a malformed file for the loader's tests); a second call
     for the same regime adds to its list. Nothing is written into ``tank_data/`` (tests of
-    :mod:`validation.recorded_runs`)."""
+    :mod:`validation.recorded_runs` and of the loader)."""
     from validation.tank_data import TANK_DATA_DIR
 
     folder = tmp_path / "tank_data"
     shutil.copytree(TANK_DATA_DIR, folder)
     toml = folder / "tank_test.toml"
 
-    def make(regime, name, frame, header_lines=(), time_offset=0.0):
-        columns = list(_SERIES_UNITS)
-        lines = [f"# source: {FIXTURE_SOURCE}", "# recorded: true",
-                 "# units: " + ", ".join(f"{c}={u}" for c, u in _SERIES_UNITS.items()), *header_lines, ",".join(columns)]
-        for row in frame[columns].itertuples(index=False):
-            values = list(row)
-            values[0] += time_offset
-            lines.append(",".join(f"{value:.17g}" for value in values))
-        (folder / "series" / f"{name}.csv").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    def make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None):
+        assert (frame is None) != (text is None), "listed_series: give a run frame or the file's text"
+        if text is None:
+            columns = list(_SERIES_UNITS)
+            lines = [f"# source: {FIXTURE_SOURCE}", "# recorded: true",
+                     "# units: " + ", ".join(f"{c}={u}" for c, u in _SERIES_UNITS.items()), *header_lines,
+                     ",".join(columns)]
+            for row in frame[columns].itertuples(index=False):
+                values = list(row)
+                values[0] += time_offset
+                lines.append(",".join(f"{value:.17g}" for value in values))
+            text = "\n".join(lines) + "\n"
+        (folder / "series" / f"{name}.csv").write_text(text, encoding="utf-8")
         blocks = toml.read_text(encoding="utf-8").split("[[regimes]]")
         listed = 0
         for index, block in enumerate(blocks[1:], start=1):

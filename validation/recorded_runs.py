@@ -187,8 +187,9 @@ def classify_recorded(frame: pd.DataFrame) -> tuple[str, str]:
     missing = sorted({"pitch_deg", "wall_contact"} - set(frame.columns))
     if missing:
         return "", f"no {' / '.join(missing)} column for the classifier"
-    if len(frame) < 2 or float(frame["time_s"].iloc[-1]) <= rig.SETTLE_TIME:
-        return "", f"shorter than the classifier's settled window (from {rig.SETTLE_TIME:g} s)"
+    too_short = rg.ends_before_window(frame, rig.SETTLE_TIME)
+    if too_short:
+        return "", too_short
     try:
         diagnostics = rg.classify_run(frame, settle_time=rig.SETTLE_TIME)
     except ParameterError as error:

@@ -372,6 +372,17 @@ def classify_run(frame: pd.DataFrame, **kwargs) -> RegimeDiagnostics:
     return regime_diagnostics(time, pitch, contact, **kwargs)
 
 
+def ends_before_window(frame: pd.DataFrame, settle_time: float) -> str:
+    """Why a run frame cannot be classified over the window from ``settle_time`` [s]: it has fewer than two
+    samples or its last ``time_s`` is not after ``settle_time``; ``""`` when it can (then classify it with
+    :func:`classify_run` and ``settle_time``). Shared by the rig's command line, the recorded-series
+    comparison and the ricochet scan, so that all three refuse the same runs with the same words."""
+    check_range("settle_time", settle_time, -math.inf, math.inf, "ends_before_window", "s")
+    if len(frame) < 2 or float(frame["time_s"].iloc[-1]) <= settle_time:
+        return f"the run ends before the classifier's settled window starts at {settle_time:g} s"
+    return ""
+
+
 # --------------------------------------------------------------------------------------------
 # Frequency
 # --------------------------------------------------------------------------------------------

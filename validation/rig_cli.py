@@ -184,9 +184,9 @@ def summary(frame, duration: float) -> list[str]:
     end = float(frame["time_s"].iloc[-1]) if len(frame) else 0.0
     stop = frame.attrs.get("stop_reason", "")
     lines.append(f"run: {end:.2f} of {duration:g} s" + (f", stopped by the model: {stop}" if stop else ""))
-    if len(frame) < 2 or end <= rig.SETTLE_TIME:
-        lines.append(f"regime: not classified (the run ended before the settled window starts at "
-                     f"{rig.SETTLE_TIME:g} s)")
+    too_short = rg.ends_before_window(frame, rig.SETTLE_TIME)
+    if too_short:
+        lines.append(f"regime: not classified ({too_short})")
         return lines
     diagnostics = rg.classify_run(frame, settle_time=rig.SETTLE_TIME)
     lines.append(f"regime over {rig.SETTLE_TIME:g}-{end:.2f} s: {diagnostics.regime}"

@@ -237,7 +237,7 @@ def _verdict(frame: pd.DataFrame, end: float, complete: bool) -> tuple[str, int]
     """The classifier's regime and changes over ``SETTLE_TIME .. end`` of ``frame``; undetermined (with the
     changes of what ran) when the run did not reach ``end``."""
     part = frame[frame["time_s"] <= end + 1e-9]
-    if len(part) < 2 or float(part["time_s"].iloc[-1]) <= rig.SETTLE_TIME:
+    if rg.ends_before_window(part, rig.SETTLE_TIME):
         return rg.UNDETERMINED, 0
     diagnostics = rg.classify_run(part, settle_time=rig.SETTLE_TIME)
     return (diagnostics.regime if complete else rg.UNDETERMINED), diagnostics.wall_alternations

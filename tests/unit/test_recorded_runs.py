@@ -216,8 +216,8 @@ def test_a_short_record_says_why_it_is_not_classified(listed_series, simulated_u
     (comparison,) = recorded_runs.comparisons(load_tank_test(toml), rig.run_in_process, ASSUMED)
     (check,) = recorded_runs.checks(comparison)
     assert check.status == "fail"
-    assert "shorter than the classifier's settled window (from 0.5 s)" in check.note
-    assert "the recorded series is not classified (shorter than" in check.note
+    assert "the run ends before the classifier's settled window starts at 0.5 s" in check.note
+    assert "the recorded series is not classified (the run ends before" in check.note
 
 
 def test_a_failing_comparison_is_a_failing_check_not_a_lost_part(listed_series, simulated_upper):

@@ -458,3 +458,28 @@ def test_frequency_comparison_reads_the_paper_value_and_states_its_status():
         rg.compare_ricochet_frequency(4.6, status="calibrated")
     with pytest.raises(ParameterError, match="calibrated, not predicted"):
         rg.compare_ricochet_frequency(4.6, status="predicted", calibrated_parameters=["fin_span"])
+
+
+@pytest.mark.parametrize("times, expected_short", [
+    ((), True),                      # no sample
+    ((0.0,), True),                  # one sample
+    ((0.0, 0.25, 0.5), True),        # last sample exactly at the window's start: nothing after it
+    ((0.0, 0.5, 0.5001), False),     # one sample after the start: classifiable (then "undetermined" by count)
+])
+def test_ends_before_window_refuses_runs_without_a_settled_window(times, expected_short):
+    """The guard shared by the rig CLI, the recorded-series comparison and the scan: a run is refused when it
+    has fewer than two samples or its last time is not after the settle time (0.5 s here); the reason names
+    the settle time."""
+    frame = pd.DataFrame({"time_s": list(times), "pitch_deg": [0.0] * len(times),
+                          "wall_contact": [1] * len(times)})
+    reason = rg.ends_before_window(frame, 0.5)
+    assert bool(reason) is expected_short
+    if expected_short:
+        assert "0.5 s" in reason
+    else:
+        assert rg.classify_run(frame, settle_time=0.5).regime == rg.UNDETERMINED
+
+
+def test_ends_before_window_names_a_nan_settle_time():
+    with pytest.raises(ParameterError, match="ends_before_window: settle_time = nan"):
+        rg.ends_before_window(pd.DataFrame({"time_s": [0.0, 1.0]}), math.nan)

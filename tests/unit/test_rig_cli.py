@@ -39,7 +39,7 @@ def test_a_run_stopped_at_its_start_is_reported_not_classified(tmp_path, capsys)
     assert status == 0
     out = capsys.readouterr().out
     assert "stopped by the model" in out and "into the cavity wall" in out
-    assert "regime: not classified (the run ended before the settled window starts at 0.5 s)" in out
+    assert "regime: not classified (the run ends before the classifier's settled window starts at 0.5 s)" in out
     assert not (tmp_path / "rig_run.png").exists()
 
 

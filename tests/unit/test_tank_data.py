@@ -386,30 +386,21 @@ def test_compare_series_refuses_frames_without_overlap():
 # ------------------------------------------------------------------------------------------
 
 RECORDED = HEADER.replace("# recorded: false", "# recorded: true")
-REGIME_SERIES = 'series = []\n\n[[regimes]]\nname = "upper_wall_planing"'  # the lower-wall regime's list
 
 
-def _listed(tmp_path: Path, csv_text: str) -> Path:
-    """A copy of tank_test.toml whose first regime lists ``series/run12.csv`` holding ``csv_text``."""
-    (tmp_path / "series").mkdir()
-    _write(tmp_path / "series", csv_text, "run12.csv")
-    return _modified_copy(tmp_path, td.TANK_TEST_FILE, REGIME_SERIES,
-                          REGIME_SERIES.replace("series = []", 'series = ["series/run12.csv"]'))
-
-
-def test_a_listed_series_is_loaded_and_checked_with_the_tank_test(tmp_path):
+def test_a_listed_series_is_loaded_and_checked_with_the_tank_test(tmp_path, listed_series):
     # reference: the README's schema; before, only the file's existence was checked at load
-    tank = td.load_tank_test(_listed(tmp_path, RECORDED + GOOD_ROWS))
-    assert tank.regimes[0].series == ((tmp_path / "series" / "run12.csv").resolve(),)
+    tank = td.load_tank_test(listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS))
+    assert tank.regimes[0].series == ((tmp_path / "tank_data" / "series" / "run12.csv").resolve(),)
 
 
 @pytest.mark.parametrize("text, field_name, words", [
     (RECORDED + GOOD_ROWS.replace("0.02,1.5,0", "0.02,nan,0"), "pitch_deg", "not finite"),
     (HEADER + GOOD_ROWS, "regimes[0].series", "says '# recorded: false'"),
 ])
-def test_a_listed_series_that_is_malformed_or_simulated_is_refused_at_load(tmp_path, text, field_name, words):
+def test_a_listed_series_that_is_malformed_or_simulated_is_refused_at_load(listed_series, text, field_name, words):
     with pytest.raises(TankDataError) as info:
-        td.load_tank_test(_listed(tmp_path, text))
+        td.load_tank_test(listed_series("lower_wall_planing", "run12", text=text))
     assert info.value.field == field_name and words in str(info.value)
 
 
