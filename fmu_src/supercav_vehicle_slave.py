@@ -56,6 +56,12 @@ _READ_REALS = (operator.itemgetter(*_OUTPUT_NAMES["Real"]) if len(_OUTPUT_NAMES[
                else lambda outputs: tuple(outputs[name] for name in _OUTPUT_NAMES["Real"]))
 
 
+#: How far a step's currentCommunicationPoint may lie from the end of the last step [s], as
+#: TIME_TOLERANCE * max(1, |t|): round-off of a host that computes its time points as n * h instead of
+#: adding h (2e-10 relative after 1e6 steps); a thousand times below the model's 1 ms internal step.
+TIME_TOLERANCE = 1e-9
+
+
 def value_problem(variable: interface.Variable, value) -> str | None:
     """Why ``value`` is not acceptable for ``variable`` (:func:`supercav_fmu.interface.value_problem`,
     prefixed with the causality: ``"input cone_angle = 500.0 is outside the valid range [30, 180] deg"``),
@@ -97,6 +103,8 @@ class SupercavVehicle(Fmi2Slave):
         self._problems: list[str] = []   # rejected values, reported by the next do_step
         self._stop_reason: str | None = None
         self._start_time = 0.0
+        # the host's end of the last step made [s]: where the next fmi2DoStep must start
+        self._communication_time = 0.0
         for variable in interface.PARAMETERS:
             self._register(variable, self._parameters)
         for variable in interface.INPUTS:
@@ -293,6 +301,7 @@ class SupercavVehicle(Fmi2Slave):
             self._problems.append(problem)
             self._log_error(f"{problem}; the next step is discarded")
             self._start_time = 0.0
+        self._communication_time = self._start_time
 
     def exit_initialization_mode(self):
         """Build, size, balance and initialise the model from the parameters and inputs."""
@@ -334,12 +343,20 @@ class SupercavVehicle(Fmi2Slave):
                 return self._discard(f"fmi2DoStep: currentCommunicationPoint = {current_time!r} s, "
                                      f"communicationStepSize = {step_size!r} s (both must be finite, "
                                      f"the step size in [0, inf) s); step not made")
+            expected = self._communication_time
+            if abs(current_time - expected) > TIME_TOLERANCE * max(1.0, abs(expected)):
+                # FMI 2.0 section 4.2.2: a step starts where the last one ended (or at a restored FMU
+                # state); as in the Modelica Reference-FMUs, another point is refused, this step only
+                return self._discard(f"fmi2DoStep: currentCommunicationPoint = {current_time!r} s, but the FMU is "
+                                     f"at {expected!r} s (where its last step ended; to go back, restore an FMU "
+                                     f"state or call fmi2Reset); step not made")
             if self._inputs_dirty:
                 self._simulation.set_inputs(dict(self._inputs))
                 self._inputs_dirty = False
             self._simulation.advance_to(current_time + step_size - self._start_time)
             if not self._accept_outputs(self._simulation.outputs()):
                 return self._stop(self._stop_reason or "non-finite output")
+            self._communication_time = current_time + step_size
             return True
         except Exception as error:  # SimulationStop (reason), ParameterError, or a bug
             return self._stop(f"{type(error).__name__}: {error}")
@@ -386,6 +403,7 @@ class SupercavVehicle(Fmi2Slave):
                 "problems": list(self._problems),
                 "stop_reason": self._stop_reason,
                 "start_time": self._start_time,
+                "communication_time": self._communication_time,
                 "simulation": None if self._simulation is None else self._simulation.get_state(),
             }
         except Exception as error:
@@ -405,6 +423,7 @@ class SupercavVehicle(Fmi2Slave):
             self._problems = list(state["problems"])
             self._stop_reason = state["stop_reason"]
             self._start_time = float(state["start_time"])
+            self._communication_time = float(state["communication_time"])
             self._initial_inputs_of_simulation = self._initial_inputs
             self._initial_inputs = None if state["initial_inputs"] is None else dict(state["initial_inputs"])
             if state["simulation"] is None:

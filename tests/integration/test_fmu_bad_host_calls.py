@@ -11,6 +11,9 @@
 |                                                              | them; the instance steps on afterwards      |           |
 | fmi2SetupExperiment(startTime = nan)                         | the first step is discarded, named          | text      |
 | fmi2DoStep after fmi2Terminate                               | FMI 2.0's state machine: no step after it   | discard   |
+| fmi2DoStep at a point other than the last step's end (behind, | FMI 2.0 section 4.2.2; the Reference-FMUs   | discard,  |
+| ahead, 1e-6 s off); within round-off, and from a restored     | refuse it too; the slave's TIME_TOLERANCE   | text; ok  |
+| FMU state, it steps                                           | (1e-9 x max(1, |t|) s)                      |           |
 """
 
 from __future__ import annotations
@@ -84,6 +87,19 @@ result["step arguments"] = record
 fmu.terminate()
 fmu.freeInstance()
 
+fmu, record = instance("points", start_time=2.0), []
+for label, point in (("first step", 2.0), ("point behind", 2.0), ("point ahead", 2.05), ("point off by 1e-6 s", 2.010001),
+                     ("point within round-off", 2.01 + 1e-12), ("from the restored state", None)):
+    if point is None:                        # back to the state after the first step, then on from there
+        fmu.setFMUstate(saved)
+        point = 2.01
+    call(record, label, lambda: fmu.doStep(point, 0.01))
+    if label == "first step":
+        saved = fmu.getFMUstate()
+result["communication points"] = record
+fmu.terminate()
+fmu.freeInstance()
+
 fmu, record = instance("terminated"), []
 call(record, "step", lambda: fmu.doStep(0.0, 0.01))
 fmu.terminate()
@@ -129,6 +145,14 @@ def test_bad_host_calls_are_answered_logged_and_survived(fmu_path, fmu_workdir):
                          (nan_point, "currentCommunicationPoint = nan s")):
         assert record["status"] == DISCARD and any(text in m and "step not made" in m for m in record["log"]), record
     assert good["status"] == "ok", good           # the host's bad arguments did not stop the instance
+    first, behind, ahead, off, round_off, restored = result["communication points"]
+    assert first["status"] == "ok", first
+    for record in (behind, ahead, off):       # FMI 2.0 section 4.2.2: a step starts where the last ended
+        assert record["status"] == DISCARD, record
+        assert any("but the FMU is at 2.01 s" in m and "step not made" in m for m in record["log"]), record
+    assert any("currentCommunicationPoint = 2.05 s" in m for m in ahead["log"]), ahead
+    assert round_off["status"] == "ok", round_off   # within TIME_TOLERANCE (1e-9 x max(1, |t|) s)
+    assert restored["status"] == "ok", restored     # a restored state sets where the next step starts
     step, after = result["after terminate"]
     assert step["status"] == "ok" and after["status"] == DISCARD, result["after terminate"]
     assert any("fmi2DoStep after fmi2Terminate" in m for m in after["log"]), after
