@@ -253,8 +253,15 @@ class SupercavVehicle(Fmi2Slave):
         """Setter of a parameter or input: accept a valid value, log and remember a bad one."""
         try:
             if variable.causality == "parameter" and self._simulation is not None:
-                self._log_error(f"parameter {variable.name} cannot change after initialisation "
-                                f"(value {value!r} ignored; use fmi2Reset)")
+                # fixed parameters (FMI 2.0): a host may set one again to its value; another value is a
+                # bad call like a rejected input (logged, the next step discarded), not a silent no-op
+                held = store[variable.name]
+                if not (isinstance(value, (int, float)) and value == held):
+                    problem = (f"parameter {variable.name} = {value!r} cannot change after initialisation "
+                               f"(the model was built with {held!r}; set it before fmi2ExitInitializationMode "
+                               f"or after fmi2Reset)")
+                    self._problems.append(problem)
+                    self._log_error(f"{problem}; value rejected, the next step is discarded")
                 return
             problem = value_problem(variable, value)
             if problem is not None:

@@ -9,6 +9,7 @@
 | out-of-range / non-finite input        | interface.py range, issue 4 item 4         | status discard   |
 | its log message                        | name, value, interface.py range, instance  | text             |
 | communication step independence        | 0.01 s steps vs 0.05 s steps               | 1e-9 (1 + |v|)  |
+| a parameter changed after initialisation | FMI 2.0 (fixed variability)              | status discard  |
 """
 
 from __future__ import annotations
@@ -226,6 +227,27 @@ def test_bad_parameter_gives_discard_and_a_message(make):
         vehicle.step()
     assert raised.value.status == DISCARD
     assert_logged(vehicle, "mass", -5.0, "[0.01, 1e+06] kg")      # interface.py: mass in [0.01, 1e6] kg
+
+
+def test_a_parameter_changed_after_initialisation_discards_the_next_step(make):
+    """FMI 2.0: a fixed parameter cannot change after initialisation. Setting one to its own value is
+    accepted (a host may re-send its parameters); another value is refused like a bad input: logged with the
+    value the model was built with, and the next step discarded (before, it was logged and ignored, and the
+    run went on as if nothing had been asked)."""
+    same, changed = make("same"), make("changed")
+    for vehicle in (same, changed):
+        vehicle.start({"mass": 600.0})
+        vehicle.run(1)
+    same.set("mass", 600.0)
+    same.step()                                    # no error: the value did not change
+    assert not any("mass" in m for m in same.messages), same.messages
+    changed.set("mass", 700.0)                     # a setter never fails: OK status
+    with pytest.raises(FMICallException) as raised:
+        changed.step()
+    assert raised.value.status == DISCARD
+    problem = "parameter mass = 700.0 cannot change after initialisation (the model was built with 600.0"
+    assert any(problem in m for m in changed.messages), changed.messages
+    assert any(m.startswith("changed: step discarded: ") and problem in m for m in changed.messages), changed.messages
 
 
 def test_communication_step_does_not_change_the_answer(make):
