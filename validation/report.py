@@ -418,6 +418,29 @@ def format_deviation(value, reference) -> str:
     return f"{deviation:+.3g} ({100.0 * deviation / abs(reference):+.3g} %)"
 
 
+#: Longest excerpt of a note in the summary's list of checks that did not pass [characters].
+SUMMARY_NOTE_LENGTH = 200
+
+
+def problem_summary(record: Mapping) -> str:
+    """One line on a check that did not pass, for the summary. A comparison within a tolerance gives its
+    numbers ("computed 290.379 m, reference 416 m ± 10 % of |reference|; deviation -126 (-30.2 %)"); a
+    check without a value, or with tolerance 0 (a yes/no check, a criterion its note states), the start
+    of its note without the tag, cut at :data:`SUMMARY_NOTE_LENGTH` characters."""
+    unit = record.get("unit", "")
+    value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
+    finite = lambda number: isinstance(number, (int, float)) and math.isfinite(number)  # noqa: E731
+    if finite(value) and finite(reference) and finite(tolerance) and tolerance > 0:
+        shown = lambda number: f"{format_number(number)} {unit}".rstrip()  # noqa: E731
+        return (f"computed {shown(value)}, reference {shown(reference)} "
+                f"{format_tolerance(tolerance, record.get('tolerance_kind', 'absolute'), unit)}; "
+                f"deviation {format_deviation(value, reference)}")
+    note = record.get("note", "") or ""
+    match = _TAG_PATTERN.match(note)
+    text = (note[match.end():] if match and note_tag(note) else note).strip() or "see its row"
+    return text if len(text) <= SUMMARY_NOTE_LENGTH else text[:SUMMARY_NOTE_LENGTH - 1].rstrip() + "…"
+
+
 def count_outcomes(records: Iterable[Mapping]) -> dict[str, int]:
     """Number of checks per outcome, plus ``"total"``."""
     counts = {outcome: 0 for outcome in OUTCOMES}
@@ -663,7 +686,8 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
         lines.append("<p><b>Checks that did not pass:</b></p><ul>")
         for record in problems:
             lines.append(f'<li class="{_css_class(check_outcome(record))}"><a href="#{row_anchor[record["id"]]}">'
-                         f"<code>{_e(record['id'])}</code></a>: {_e(check_outcome(record))}</li>")
+                         f"<code>{_e(record['id'])}</code></a>: {_e(check_outcome(record))} "
+                         f'<span class="muted">({_e(problem_summary(record))})</span></li>')
         lines.append("</ul>")
 
     outcome_by_name = {o.name: o for o in outcomes}

@@ -273,6 +273,22 @@ def test_page_summary_rows_and_labels(fake_run):
     assert check_rows["fake/fitted"][7] == "calibrated"
     assert check_rows["fake/fitted"][5] == "± 1 % of |reference|"
     assert check_rows["fake/pass"][8] == "fake source"
+    # the summary's list of checks that did not pass gives each one's numbers, not only its id
+    assert "fake/fail</code></a>: fail <span class=\"muted\">(computed 2 m, reference 1 m ± 0.1 m; deviation " \
+           "+1 (+100 %))</span>" in html.unescape(text)
+    assert "fake/known</code></a>: not reproduced <span class=\"muted\">(computed 3 m, reference 1 m" in html.unescape(text)
+
+
+def test_problem_summary_without_a_tolerance_comparison_gives_the_note():
+    """A check without a value, or a yes/no check (tolerance 0), is summarised by its note, tag removed, cut
+    at SUMMARY_NOTE_LENGTH characters with an ellipsis."""
+    missing = {"id": "x", "value": None, "reference": 1.0, "unit": "m", "tolerance": 0.1,
+               "note": "[not reproduced] the part raised"}
+    assert report.problem_summary(missing) == "the part raised"
+    yes_no = {"id": "y", "value": 0.0, "reference": 1.0, "unit": "1", "tolerance": 0.0, "note": "[predicted] " + "w" * 300}
+    summary = report.problem_summary(yes_no)
+    assert len(summary) == report.SUMMARY_NOTE_LENGTH and summary == "w" * (report.SUMMARY_NOTE_LENGTH - 1) + "…"
+    assert report.problem_summary({"id": "z", "value": 0.0, "reference": 1.0, "tolerance": 0.0}) == "see its row"
 
 
 def test_page_links_resolve_and_figures_are_pngs(fake_run):
