@@ -753,16 +753,16 @@ class TrimAnalysis:
     loop: object
     gain_margin: float
     phase_margin: float  # [deg], as ct.stability_margins returns it
-    gain_crossover: float  # [rad/s] (where |L| = 1, the phase-margin frequency)
-    phase_crossover: float  # [rad/s] (where arg L = -180 deg, the gain-margin frequency)
+    gain_crossover: float  # [rad/s] (where |L| = 1, the phase-margin frequency; nan: no such crossover)
+    phase_crossover: float  # [rad/s] (where arg L = -180 deg, the gain-margin frequency; nan: none)
     moment_effectiveness: float  # dM_z/d(delta_z) at the trim [N m/rad]
     force_effectiveness: float  # dF_y/d(delta_z) at the trim [N/rad]
     depth_loop: object = None  # L = -K G of the depth-mode plant (depth_mode_plant)
     depth_closed_loop_poles: np.ndarray = None  # [1/s]
     depth_gain_margin: float = math.nan  # [1]
     depth_phase_margin: float = math.nan  # [deg]
-    depth_gain_crossover: float = math.nan  # [rad/s]
-    depth_phase_crossover: float = math.nan  # [rad/s]
+    depth_gain_crossover: float = math.nan  # [rad/s] (nan: |L| never 1)
+    depth_phase_crossover: float = math.nan  # [rad/s] (nan: arg L never -180 deg)
     depth_stable_gains: tuple = (math.nan, math.nan)  # factors of K that keep the depth loop stable [1]
 
     @property
@@ -878,20 +878,20 @@ def analyse(trim: TrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: CoreJac
     lateral = lateral_system(trim, order, jac)
     gain = stabilizer_gain(trim)
     loop = loop_transfer(plant, gain)
-    gm, pm, wcg, wcp = loop_margins(loop)
+    gm, pm, wpc, wgc = loop_margins(loop)
     mass, inertia = trim.dynamics.vehicle.mass, trim.dynamics.inertia[2, 2]
     frozen_b = jac.B if jac.B_cavity_frozen is None else jac.B_cavity_frozen  # effectiveness: cavity frozen
     depth_plant = depth_mode_plant(plant)
     depth_loop = loop_transfer(depth_plant, gain)
-    dgm, dpm, dwcg, dwcp = loop_margins(depth_loop)
+    dgm, dpm, dwpc, dwgc = loop_margins(depth_loop)
     return TrimAnalysis(
         trim=trim, jacobians=jac, order=order, longitudinal=plant, lateral=lateral, gain=gain,
         open_loop_poles=np.sort_complex(ct.poles(plant)), closed_loop_poles=np.sort_complex(ct.poles(closed_loop(plant, gain))),
         lateral_poles=np.sort_complex(ct.poles(lateral)), loop=loop, gain_margin=float(gm), phase_margin=float(pm),
-        gain_crossover=float(wcp), phase_crossover=float(wcg),
+        gain_crossover=wgc, phase_crossover=wpc,
         moment_effectiveness=float(frozen_b[3, 0] * inertia), force_effectiveness=float(frozen_b[1, 0] * mass),
         depth_loop=depth_loop, depth_closed_loop_poles=np.sort_complex(ct.poles(closed_loop(depth_plant, gain))),
-        depth_gain_margin=dgm, depth_phase_margin=dpm, depth_gain_crossover=dwcp, depth_phase_crossover=dwcg,
+        depth_gain_margin=dgm, depth_phase_margin=dpm, depth_gain_crossover=dwgc, depth_phase_crossover=dwpc,
         depth_stable_gains=stable_gain_range(depth_plant, gain))
 
 
@@ -900,23 +900,30 @@ MARGIN_FREQUENCIES = np.logspace(-3, 4, 20001)
 
 
 def loop_margins(loop):
-    """``(gain margin [1], phase margin [deg], phase-crossover [rad/s], gain-crossover [rad/s])``.
+    """``(gain margin [1], phase margin [deg], phase crossover [rad/s], gain crossover [rad/s])``.
 
-    ``ct.stability_margins`` (its polynomial method); when that fails numerically (high Pade
+    ``ct.stability_margins`` (its polynomial method), which returns ``gm, pm, sm, wpc, wgc, wms``:
+    the gain margin is read at the phase crossover ``wpc`` (arg L = -180 deg), the phase margin at the
+    gain crossover ``wgc`` (|L| = 1). A margin without its crossover is infinite and its frequency nan
+    (no gain crossover: |L| > 1 or < 1 at every frequency; no phase crossover). When the polynomial
+    method fails numerically (a nan margin, or a nan frequency beside a finite margin: high Pade
     orders make the polynomial ill-conditioned) the margins of the frequency response on
     :data:`MARGIN_FREQUENCIES` (``ct.frd``).
     """
     import control as ct
 
+    def consistent(gm, pm, wpc, wgc):
+        return (not (np.isnan(gm) or np.isnan(pm))
+                and (np.isfinite(wpc) or np.isinf(gm)) and (np.isfinite(wgc) or np.isinf(pm)))
+
     try:
         with np.errstate(all="ignore"):
-            margins = ct.stability_margins(loop)
-        if not all(np.isfinite(m) or np.isinf(m) for m in margins[:4]) or np.isnan(margins[0]):
+            gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
+        if not consistent(gm, pm, wpc, wgc):
             raise ValueError("non-finite margins")
     except (np.linalg.LinAlgError, ValueError):
-        margins = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
-    gm, pm, wcg, wcp = (float(m) for m in margins[:4])
-    return gm, pm, wcg, wcp
+        gm, pm, _, wpc, wgc, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
+    return float(gm), float(pm), float(wpc), float(wgc)
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1786,9 +1793,54 @@ def _pole_text(poles) -> str:
 
 
 def _gain_margin_text(margin: float) -> str:
+    """The gain margin as a ratio [1] with its dB value; ``inf`` spelled out (no phase crossover)."""
     if math.isfinite(margin) and margin > 0.0:
         return f"{margin:.4g} ({20.0 * math.log10(margin):+.2f} dB)"
+    if math.isinf(margin):
+        return "inf (no phase crossover)"
     return f"{margin}"
+
+
+def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover: float, gain_crossover: float,
+                 closed_loop_stable: bool, transit_time: float, order: int) -> list:
+    """The rows (name, value, unit) of one loop's margins in ``supercav margins``.
+
+    Parameters
+    ----------
+    loop : ct.StateSpace
+        L = -K G (:func:`loop_transfer`), to tell "no gain crossover" as |L| > 1 or < 1 everywhere.
+    gain_margin, phase_margin : float
+        [1] (a ratio; dB printed beside it), [deg] (:func:`loop_margins`).
+    phase_crossover, gain_crossover : float
+        [rad/s]; nan where the loop has no such crossover.
+    closed_loop_stable : bool
+        The verdict of the poles; margins of an unstable closed loop are said to be no stability margins.
+    transit_time : float
+        tau [s]; a crossover with omega tau > ``order`` lies beyond the Pade approximant's range.
+    order : int
+        Pade order [1].
+    """
+    if not closed_loop_stable:
+        kind = "closed loop unstable: not a stability margin"
+    elif gain_margin < 1.0:
+        kind = "lower margin: K may be scaled down to this factor"
+    else:
+        kind = "upper margin: K may be scaled up to this factor"
+
+    def frequency(omega: float, what: str) -> tuple[str, str]:
+        if math.isnan(omega):
+            if what == "gain":
+                side = ">" if abs(complex(loop(1j))) > 1.0 else "<"
+                return "none", f"(no gain crossover: |L| {side} 1 at every frequency)"
+            return "none", "(arg L never -180 deg)"
+        note = f"rad/s (omega tau = {omega * transit_time:.3g}"
+        return f"{omega:.4g}", note + (f" > {order}: beyond the Pade order's range)" if omega * transit_time > order
+                                       else ")")
+
+    return [("  gain margin", _gain_margin_text(gain_margin), f"1 ({kind})"),
+            ("    at (phase crossover)", *frequency(phase_crossover, "phase")),
+            ("  phase margin", f"{phase_margin:.3f}", "deg"),
+            ("    at (gain crossover)", *frequency(gain_crossover, "gain"))]
 
 
 def _format_poles(poles) -> str:
@@ -1950,20 +2002,16 @@ def margins_main(argv=None) -> int:
         (f"  law ({trim.stabilizer.law})", _pole_text(result.closed_loop_depth_poles), "1/s"),
         ("depth-mode loop (fast modes residualised):", "", ""),
         ("  closed-loop poles", _pole_text(result.depth_closed_loop_poles), "1/s"),
-        ("  gain margin", _gain_margin_text(result.depth_gain_margin), "1 (lower margin: open loop unstable)"),
-        ("    at (phase crossover)", f"{result.depth_phase_crossover:.4g}", "rad/s"),
-        ("  phase margin", f"{result.depth_phase_margin:.3f}", "deg"),
-        ("    at (gain crossover)", f"{result.depth_gain_crossover:.4g}", "rad/s"
-         + (" (no crossover: |L| > 1 at every frequency)" if math.isinf(result.depth_phase_margin) else "")),
+        *_margin_rows(result.depth_loop, result.depth_gain_margin, result.depth_phase_margin,
+                      result.depth_phase_crossover, result.depth_gain_crossover,
+                      bool(np.max(result.depth_closed_loop_poles.real) < 0.0), trim.transit_time, result.order),
         ("  stable for K times", "%.4g ... %.4g" % result.depth_stable_gains, "(pole scan)"),
         ("full loop (all modes, planing-delay modes included):", "", ""),
         ("  open loop", "unstable" if result.open_loop_unstable else "stable", ""),
         (f"  closed loop law ({trim.stabilizer.law})", "stable" if result.closed_loop_stable else "UNSTABLE", ""),
         ("  unstable resolved closed-loop modes", _pole_text(resolved_closed[resolved_closed.real > 0.0]), "1/s"),
-        ("  gain margin", _gain_margin_text(result.gain_margin), "1"),
-        ("    at (phase crossover)", f"{result.phase_crossover:.4g}", "rad/s"),
-        ("  phase margin", f"{result.phase_margin:.3f}", "deg"),
-        ("    at (gain crossover)", f"{result.gain_crossover:.4g}", "rad/s"),
+        *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
+                      result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order),
     ]
     width = max(len(name) for name, _, _ in rows)
     for name, value, unit in rows:

@@ -248,3 +248,37 @@ def test_gas_models_are_the_run_pressure_modes_and_their_codes_the_models():
                                       "balance": simulation.GAS_BALANCE}
     mode = interface.by_name()["cavity_pressure_mode"]
     assert sorted(lin.RUN_PRESSURE_MODES.values()) == list(range(int(mode.minimum), int(mode.maximum) + 1))
+
+
+@pytest.mark.parametrize("loop_name", ["loop", "depth_loop"])
+def test_margin_crossovers_are_where_the_loop_crosses(loop_name):
+    """The crossover frequencies of TrimAnalysis (40 deg, law 17) are those of their margins: at the
+    phase crossover arg L = -180 deg and GM = 1 / |L|; at the gain crossover |L| = 1 and PM = 180 deg +
+    arg L (the definitions, Skogestad & Postlethwaite, Multivariable Feedback Control, 2nd ed., section
+    2.4.3). A loop without gain crossover (the depth loop: PM infinite) has nan there. Tolerance 1e-6
+    relative on |L| and GM, 1e-6 deg on the phase. (Before the fix the printed "phase crossover" was
+    ct.stability_margins' stability margin sm = 1.65 [1] and the "gain crossover" its phase crossover.)"""
+    result = lin.cached_analysis(40.0)
+    prefix = "depth_" if loop_name == "depth_loop" else ""
+    loop = getattr(result, loop_name)
+    gm, pm = getattr(result, f"{prefix}gain_margin"), getattr(result, f"{prefix}phase_margin")
+    wpc, wgc = getattr(result, f"{prefix}phase_crossover"), getattr(result, f"{prefix}gain_crossover")
+    at_wpc = complex(loop(1j * wpc))
+    assert abs(at_wpc.imag) <= 1e-6 * abs(at_wpc) and at_wpc.real < 0.0  # arg L = -180 deg
+    assert 1.0 / abs(at_wpc) == pytest.approx(gm, rel=1e-6)
+    if math.isinf(pm):
+        assert math.isnan(wgc)
+        return
+    at_wgc = complex(loop(1j * wgc))
+    assert abs(at_wgc) == pytest.approx(1.0, rel=1e-6)
+    phase = math.degrees(np.angle(at_wgc))
+    assert (180.0 + phase - pm + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-6)
+
+
+def test_margins_main_says_none_for_a_missing_crossover(capsys):
+    """The 40 deg depth-mode loop has |L| > 1 at every frequency (docs/linearisation.md section 3 item 4):
+    its gain crossover is printed as none with the reason, not as a number. Exact text."""
+    assert lin.margins_main(["--cone-angle", "40"]) == 0
+    text = capsys.readouterr().out
+    assert "none  (no gain crossover: |L| > 1 at every frequency)" in text
+    assert "lower margin: K may be scaled down to this factor" in text
