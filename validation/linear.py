@@ -82,10 +82,11 @@ TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
 #: Order of the Pade approximation of the transit delay (convergence shown by
 #: :func:`pade_convergence`, docs/linearisation.md).
 DEFAULT_PADE_ORDER = 6
-#: Valid Pade orders [1] of the transit delay: any linearisation (``delay_system``), and the rig's
-#: (``supercav margins --rig``).
-PADE_ORDERS = (1, 20)
-RIG_PADE_ORDERS = (1, 10)
+#: Valid Pade orders [1] of the transit delay: any linearisation (``delay_system``), ``supercav margins``
+#: with and without ``--rig``. With the time-scaled realisation of :func:`delay_system` the loop's frequency
+#: response is the Pade transfer function's to 1e-12 up to order 11 and wrong at 12 (measured 2026-12-13,
+#: 40 deg; test_linear.py); 10 keeps a margin.
+PADE_ORDERS = (1, 10)
 #: Towing speed of ``supercav margins --rig`` when ``--speed`` is not given [m/s].
 RIG_DEFAULT_SPEED = 8.5
 
@@ -652,14 +653,31 @@ def _path_angles(velocity):
 # python-control systems
 # ------------------------------------------------------------------------------------------------
 def delay_system(transit_time: float, order: int, signal: str):
-    """Pade approximation (``ct.pade``) of ``exp(-tau s)`` from ``signal`` to ``signal_delayed``."""
+    """Pade approximation (``ct.pade``) of ``exp(-tau s)`` from ``signal`` to ``signal_delayed``.
+
+    Realised in normalised time: the approximant of ``exp(-s')`` (``ct.pade(1, n)``, ``ct.tf2ss``) with
+    ``s' = tau s``, i.e. its A and B divided by tau. The same transfer function as ``ct.tf2ss`` of
+    ``ct.pade(tau, n)``, whose companion matrix carries tau^n in its coefficients (condition number
+    1e14 at order 6 and tau = 42 ms, 8e5 here) and whose interconnected loop's frequency response was
+    wrong from order 8 (docs/linearisation.md, "The cavity memory").
+
+    Parameters
+    ----------
+    transit_time : float
+        tau [s], > 0.
+    order : int
+        Pade order n [1], within :data:`PADE_ORDERS`.
+    signal : str
+        Name of the input; the output is ``signal + "_delayed"``.
+    """
     import control as ct
 
     check_range("transit_time", transit_time, 0.0, math.inf, "linear.delay_system", "s", low_inclusive=False)
     check_range("order", order, *PADE_ORDERS, "linear.delay_system", "")
-    numerator, denominator = ct.pade(transit_time, int(order))
-    return ct.tf2ss(ct.tf(numerator, denominator), inputs=[signal], outputs=[f"{signal}_delayed"],
-                    name=f"delay_{signal}")
+    numerator, denominator = ct.pade(1.0, int(order))
+    unit = ct.tf2ss(ct.tf(numerator, denominator))
+    return ct.ss(np.asarray(unit.A) / transit_time, np.asarray(unit.B) / transit_time, unit.C, unit.D,
+                 inputs=[signal], outputs=[f"{signal}_delayed"], name=f"delay_{signal}")
 
 
 def _subsystem(jac: CoreJacobians, trim: TrimPoint, order: int, part: dict, name: str,
@@ -924,6 +942,37 @@ def loop_margins(loop):
     except (np.linalg.LinAlgError, ValueError):
         gm, pm, _, wpc, wgc, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
     return float(gm), float(pm), float(wpc), float(wgc)
+
+
+def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
+    """L(j omega) = -K G(j omega) of the longitudinal loop with the transit delay taken exactly [1].
+
+    ``G(s) = (s I - A - z(s) E C)^-1 (B + z(s) E D)`` from the Jacobians of ``result`` (the longitudinal
+    block; the undelayed lift signals are in A and B already), with ``z(s) = exp(-tau s)`` or ``delay(s)``
+    (e.g. a Pade approximant evaluated as a ratio of polynomials, for the tests). No state-space
+    realisation of the delay is involved: the reference of the Pade loop's frequency response and of
+    its margins (``ct.stability_margins(ct.frd(delay_loop_response(...), omega))``).
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+    omega : array_like
+        Frequencies [rad/s].
+    delay : callable, optional
+        z(s) [1]; default the exact delay ``exp(-tau s)``.
+    """
+    jac, tau = result.jacobians, result.trim.transit_time
+    s_, i_, g_ = (list(LONGITUDINAL[key]) for key in ("states", "inputs", "signals"))
+    a, b = jac.A[np.ix_(s_, s_)], jac.B[np.ix_(s_, i_)]
+    e, c, d = jac.E[np.ix_(s_, g_)], jac.C[np.ix_(g_, s_)], jac.D[np.ix_(g_, i_)]
+    delay = (lambda s: np.exp(-tau * s)) if delay is None else delay
+    response = []
+    for w in np.atleast_1d(np.asarray(omega, dtype=float)):
+        s = 1j * w
+        z = delay(s)
+        plant = np.linalg.solve(s * np.eye(len(s_)) - a - z * e @ c, b + z * e @ d)
+        response.append(complex(-(result.gain @ plant)[0, 0]))
+    return np.array(response)
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1900,7 +1949,7 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
     Returns the exit code (0; 2 when the input is out of range or no trim with that contact exists).
     """
     try:
-        check_range("pade_order", order, *RIG_PADE_ORDERS, "linear.rig_margins_main", "")
+        check_range("pade_order", order, *PADE_ORDERS, "linear.rig_margins_main", "")
         trim = rig_trim_point(speed, cone_angle_deg, contact)
     except (ParameterError, RigTrimError) as error:
         print(f"supercav margins --rig: {error}")
@@ -1964,7 +2013,7 @@ def margins_main(argv=None) -> int:
     parser.add_argument("--cone-angle", type=float, default=40.0, help="cone angle beta_n [deg], 30-180 (default 40)")
     parser.add_argument("--pade-order", type=int, default=DEFAULT_PADE_ORDER,
                         help=f"order of the Pade approximation of the transit delay, {PADE_ORDERS[0]}-{PADE_ORDERS[1]} "
-                             f"({RIG_PADE_ORDERS[0]}-{RIG_PADE_ORDERS[1]} with --rig; default {DEFAULT_PADE_ORDER})")
+                             f"(default {DEFAULT_PADE_ORDER})")
     add_rig_arguments(parser)
     args = parser.parse_args(argv)
     if args.rig:

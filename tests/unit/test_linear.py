@@ -168,7 +168,7 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
                  r"^linear\.trim_point: cone_angle_deg = 20\.0 is outside the valid range \[30, 180\] deg$",
                  id="trim_point"),
     pytest.param(lambda trim: lin.delay_system(0.04, 0, "cavitator_height"),
-                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 20\]$", id="delay_system-order"),
+                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 10\]$", id="delay_system-order"),
     pytest.param(lambda trim: lin.delay_system(0.0, 2, "cavitator_height"),
                  r"^linear\.delay_system: transit_time = 0\.0 is outside the valid range \(0, inf\] s$",
                  id="delay_system-transit_time"),
@@ -205,12 +205,14 @@ def test_margins_main_reports_bad_cone_angle(capsys):
     assert "cone_angle_deg" in text and "20" in text and "[30, 180]" in text
 
 
-@pytest.mark.parametrize("order", ["0", "21"])
+@pytest.mark.parametrize("order", ["0", "11", "20"])
 def test_margins_main_reports_a_pade_order_out_of_range(order, capsys):
-    # reference: the error policy; delay_system's valid orders 1-20 (it raised a traceback before)
+    # reference: the error policy; delay_system's valid orders 1-10 (lin.PADE_ORDERS: beyond 11 the loop's
+    # frequency response is wrong, test_loop_frequency_response_is_the_pade_transfer_function; 11-20 were
+    # accepted and printed noise as margins; a traceback before that)
     assert lin.margins_main(["--pade-order", order]) == 2
     assert (f"supercav margins: linear.margins_main: pade_order = {float(order)!r} is outside the valid range "
-            "[1, 20]") in capsys.readouterr().out
+            "[1, 10]") in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("words", [["--speed", "9"], ["--contact", "lower"]])
@@ -282,3 +284,38 @@ def test_margins_main_says_none_for_a_missing_crossover(capsys):
     text = capsys.readouterr().out
     assert "none  (no gain crossover: |L| > 1 at every frequency)" in text
     assert "lower margin: K may be scaled down to this factor" in text
+
+
+@pytest.mark.parametrize("order", [lin.DEFAULT_PADE_ORDER, 8, lin.PADE_ORDERS[1]])
+def test_loop_frequency_response_is_the_pade_transfer_function(order):
+    """The state-space loop L = -K G (40 deg, law 17) at Pade order n has the frequency response of the
+    Jacobians closed through the Pade transfer function itself, ct.pade(tau, n) evaluated as a ratio of
+    polynomials (lin.delay_loop_response, no realisation of the delay). Tolerance 1e-8 relative over
+    1e-2 ... 1e4 rad/s (measured 2026-12-13: <= 2e-12 up to order 11). Before the time-scaled realisation of
+    delay_system the order-8 response was wrong by a factor 25 (the supercav margins of orders 10-20 were
+    GM ~ 1.00, PM ~ 0 deg, noise), and orders up to 20 were accepted."""
+    result = lin.cached_analysis(40.0)
+    plant = lin.longitudinal_system(result.trim, order, result.jacobians)
+    loop = lin.loop_transfer(plant, result.gain)
+    numerator, denominator = control.pade(result.trim.transit_time, order)
+    omega = np.logspace(-2, 4, 300)
+    reference = lin.delay_loop_response(result, omega,
+                                        lambda s: np.polyval(numerator, s) / np.polyval(denominator, s))
+    response = np.array([complex(loop(1j * w)) for w in omega])
+    np.testing.assert_allclose(response, reference, rtol=1e-8)
+
+
+@pytest.mark.parametrize("order", [lin.DEFAULT_PADE_ORDER, 8, lin.PADE_ORDERS[1]])
+def test_margins_agree_with_the_exact_delay(order):
+    """The effect of the Pade order on the full loop's margins (40 deg, law 17): against the margins of
+    the frequency response with exp(-tau s) itself (lin.delay_loop_response on 1e-3 ... 1e4 rad/s,
+    40001 points; measured 2026-12-13: GM 0.0874 at 67.7 rad/s, PM 92.26 deg at 768 rad/s). GM within
+    1 % (its crossover, omega tau = 2.8, is inside every order's range); PM within 3 deg (measured 93.52,
+    91.56, 94.19 deg at orders 6, 8, 10: its crossover, omega tau ~ 31, is beyond every order's range)."""
+    result = lin.cached_analysis(40.0)
+    omega = np.logspace(-3, 4, 40001)
+    exact_gm, exact_pm, *_ = control.stability_margins(control.frd(lin.delay_loop_response(result, omega), omega))
+    plant = lin.longitudinal_system(result.trim, order, result.jacobians)
+    gm, pm, _, _ = lin.loop_margins(lin.loop_transfer(plant, result.gain))
+    assert gm == pytest.approx(exact_gm, rel=0.01)
+    assert pm == pytest.approx(exact_pm, abs=3.0)
