@@ -62,7 +62,7 @@ import argparse
 import math
 import sys
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -783,10 +783,20 @@ class TrimAnalysis:
     depth_phase_crossover: float = math.nan  # [rad/s] (nan: arg L never -180 deg)
     depth_stable_gains: tuple = (math.nan, math.nan)  # factors of K that keep the depth loop stable [1]
 
+    @cached_property
+    def open_loop_roots(self) -> np.ndarray:
+        """Open-loop Pade poles confirmed as roots with the exact delay, the roots themselves (:func:`delay_roots`) [1/s]."""
+        return delay_roots(self, self.open_loop_poles, closed=False)
+
+    @cached_property
+    def closed_loop_roots(self) -> np.ndarray:
+        """Closed-loop (law 16/17) Pade poles confirmed as roots with the exact delay (:func:`delay_roots`) [1/s]."""
+        return delay_roots(self, self.closed_loop_poles, closed=True)
+
     @property
     def open_loop_unstable(self) -> bool:
-        """A resolved open-loop pole (:func:`resolved_poles`) with Re > 0."""
-        return bool(_max_real(resolved_poles(self.open_loop_poles, self.trim.transit_time, self.order)) > 0.0)
+        """An open-loop mode (:attr:`open_loop_roots`) with Re > 0."""
+        return bool(_max_real(self.open_loop_roots) > 0.0)
 
     @property
     def open_loop_depth_poles(self) -> np.ndarray:
@@ -800,8 +810,9 @@ class TrimAnalysis:
 
     @property
     def closed_loop_stable(self) -> bool:
-        """Every resolved closed-loop pole (:func:`resolved_poles`) with Re < 0."""
-        return bool(_max_real(resolved_poles(self.closed_loop_poles, self.trim.transit_time, self.order)) < 0.0)
+        """Every closed-loop mode (:attr:`closed_loop_roots`, the Pade poles confirmed with the exact delay,
+        whatever their |s| tau; before 2026-12-13 the poles with |s| tau <= order) with Re < 0."""
+        return bool(_max_real(self.closed_loop_roots) < 0.0)
 
 
 def depth_mode_plant(plant, limit: float = DEPTH_MODE_LIMIT):
@@ -961,18 +972,68 @@ def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
     delay : callable, optional
         z(s) [1]; default the exact delay ``exp(-tau s)``.
     """
-    jac, tau = result.jacobians, result.trim.transit_time
-    s_, i_, g_ = (list(LONGITUDINAL[key]) for key in ("states", "inputs", "signals"))
-    a, b = jac.A[np.ix_(s_, s_)], jac.B[np.ix_(s_, i_)]
-    e, c, d = jac.E[np.ix_(s_, g_)], jac.C[np.ix_(g_, s_)], jac.D[np.ix_(g_, i_)]
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
     delay = (lambda s: np.exp(-tau * s)) if delay is None else delay
     response = []
     for w in np.atleast_1d(np.asarray(omega, dtype=float)):
         s = 1j * w
         z = delay(s)
-        plant = np.linalg.solve(s * np.eye(len(s_)) - a - z * e @ c, b + z * e @ d)
+        plant = np.linalg.solve(s * np.eye(a.shape[0]) - a - z * e @ c, b + z * e @ d)
         response.append(complex(-(result.gain @ plant)[0, 0]))
     return np.array(response)
+
+
+def _longitudinal_blocks(jac: CoreJacobians):
+    """(A, B, E, C, D) of the longitudinal block (:data:`LONGITUDINAL`) of the core Jacobians."""
+    s, i, g = (list(LONGITUDINAL[key]) for key in ("states", "inputs", "signals"))
+    return (jac.A[np.ix_(s, s)], jac.B[np.ix_(s, i)], jac.E[np.ix_(s, g)], jac.C[np.ix_(g, s)],
+            jac.D[np.ix_(g, i)])
+
+
+#: A Pade pole counts as a mode of the linearised model when Newton's method on the characteristic
+#: equation with the exact delay (:func:`delay_root`), started from it, converges within this fraction of
+#: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-13, every Table 3 balance, order 6: the poles with
+#: |s| tau <= 6 move by <= 1e-7; the 160-190 rad/s family, |s| tau = 6.8-8.3, by 4e-4 ... 6.5e-3).
+DELAY_ROOT_TOLERANCE = 0.01
+
+
+def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
+    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+
+    ``det M(s) = 0``, ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law
+    16/17, ``closed``) or 0 (open loop); Newton's method from ``pole`` with the step
+    ``1 / tr(M^-1 dM/ds)``, ``dM/ds = I + tau z (E C + E D K')`` (the derivative of log det M). No Pade
+    approximation is involved. Returns nan+nanj when it does not converge (relative step 1e-12).
+    """
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    gain = result.gain if closed else np.zeros_like(result.gain)
+    s = complex(pole)
+    for _ in range(iterations):
+        z = np.exp(-tau * s)
+        matrix = s * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
+        derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
+        try:
+            step = 1.0 / np.trace(np.linalg.solve(matrix, derivative))
+        except (np.linalg.LinAlgError, ZeroDivisionError):
+            return s  # M(s) singular: s is a root
+        s -= step
+        if abs(step) <= 1e-12 * max(1.0, abs(s)):
+            return s
+    return complex(math.nan, math.nan)
+
+
+def delay_roots(result: TrimAnalysis, poles, closed: bool) -> np.ndarray:
+    """The exact-delay roots (:func:`delay_root`) of those Pade ``poles`` that lie within
+    :data:`DELAY_ROOT_TOLERANCE` of one: the modes of the linearised model that the Pade model resolves,
+    whatever their |s| tau (sorted; one per pole, conjugates included)."""
+    roots = []
+    for pole in np.asarray(poles):
+        root = delay_root(result, pole, closed)
+        if np.isfinite(root) and abs(root - pole) <= DELAY_ROOT_TOLERANCE * max(abs(pole), 1e-9):
+            roots.append(root)
+    return np.sort_complex(np.array(roots, dtype=complex))
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1284,10 +1345,8 @@ def results_table(analyses: dict):
             "law": trim.stabilizer.law, "tau [ms]": 1e3 * trim.transit_time,
             "depth modes open loop [1/s]": _pole_text(result.open_loop_depth_poles),
             "depth modes closed loop [1/s]": _pole_text(result.closed_loop_depth_poles),
-            "open-loop max Re, resolved [1/s]": _max_real(resolved_poles(result.open_loop_poles, trim.transit_time,
-                                                                          result.order)),
-            "closed-loop max Re, resolved [1/s]": _max_real(resolved_poles(result.closed_loop_poles,
-                                                                            trim.transit_time, result.order)),
+            "open-loop max Re, exact-delay roots [1/s]": _max_real(result.open_loop_roots),
+            "closed-loop max Re, exact-delay roots [1/s]": _max_real(result.closed_loop_roots),
             "gain margin [1]": result.gain_margin, "phase margin [deg]": result.phase_margin,
             "depth-loop gain margin [1]": result.depth_gain_margin,
             "depth-loop phase margin [deg]": result.depth_phase_margin,
@@ -2035,13 +2094,14 @@ def margins_main(argv=None) -> int:
     result = analyse(trim, args.pade_order)
     print(f"Linearised stability at the balanced point, beta_n = {args.cone_angle:g} deg "
           f"(paper section 6 balance, section 7 law ({trim.stabilizer.law}), k = {PAPER_GAINS})")
-    resolved_closed = resolved_poles(result.closed_loop_poles, trim.transit_time, result.order)
+    roots_closed = result.closed_loop_roots
     rows = [
         ("delta_z*", f"{math.degrees(trim.delta_z):.4f}", "deg" + (" (eq. 1 extrapolated)" if trim.extrapolated else "")),
         ("psi*", f"{math.degrees(trim.pitch):.4f}", "deg"),
         ("sigma", f"{trim.sigma:.5f}", "1"),
         ("transit delay tau", f"{1e3 * trim.transit_time:.3f}", "ms"),
-        ("Pade order", f"{args.pade_order}", f"(poles with |s| tau > {args.pade_order} not resolved)"),
+        ("Pade order", f"{args.pade_order}", "(the verdicts count the Pade poles confirmed as roots with the exact "
+                                              "delay, delay_root)"),
         ("law gains K (y, v_y, psi, dpsi/dt)", " ".join(f"{g:+.5g}" for g in result.gain[0]),
          "rad/m, rad s/m, 1, s"),
         ("dM_z/d(delta_z)", f"{1e-3 * result.moment_effectiveness:.3f}", "kN m/rad"),
@@ -2058,7 +2118,8 @@ def margins_main(argv=None) -> int:
         ("full loop (all modes, planing-delay modes included):", "", ""),
         ("  open loop", "unstable" if result.open_loop_unstable else "stable", ""),
         (f"  closed loop law ({trim.stabilizer.law})", "stable" if result.closed_loop_stable else "UNSTABLE", ""),
-        ("  unstable resolved closed-loop modes", _pole_text(resolved_closed[resolved_closed.real > 0.0]), "1/s"),
+        ("  unstable closed-loop modes", _pole_text(roots_closed[roots_closed.real > 0.0]),
+         "1/s (Pade poles confirmed as roots with the exact delay)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
                       result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order),
     ]
@@ -2144,7 +2205,8 @@ def _plot_pole_map(analyses):
     for ax, title in zip(axes, ("open loop", "closed loop, law (16)/(17), k = (2, 5, 10)")):
         if limits:
             ax.plot(min(limits) * np.cos(angle), min(limits) * np.sin(angle), color="0.6", lw=0.8, ls=":",
-                    label=f"|s| tau = {DEFAULT_PADE_ORDER} (outside: not resolved by the Pade order)")
+                    label=f"|s| tau = {DEFAULT_PADE_ORDER} (beyond: outside the Pade order's range; the verdicts "
+                          f"count the poles confirmed with the exact delay)")
         ax.axvline(0.0, color="k", lw=0.6)
         ax.axhline(0.0, color="k", lw=0.6)
         ax.set_xlabel("Re [1/s]")
@@ -2366,9 +2428,10 @@ def run(out_dir) -> list:
                               0.0, f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the depth",
                               note=tagged_note("predicted", f"1 = every depth mode with Re < 0: "
                                                             f"{_pole_text(closed_depth)} 1/s")))
-        resolved = resolved_poles(result.closed_loop_poles, result.trim.transit_time, result.order)
-        unstable = resolved[resolved.real > 0.0]
-        text = (f"1 = every closed-loop pole with Re < 0; unstable resolved poles (|s| tau <= {result.order}): "
+        roots = result.closed_loop_roots
+        unstable = roots[roots.real > 0.0]
+        text = (f"1 = every closed-loop mode with Re < 0; unstable modes (Pade poles confirmed as roots with the "
+                f"exact delay, delay_root): "
                 f"{_pole_text(unstable)} 1/s: the fast delay-planing "
                 f"modes (|s| > {DEPTH_MODE_LIMIT:g} rad/s) of continuous planing; the nonlinear model turns them "
                 f"into a bounded contact/no-contact cycle; docs/linearisation.md")

@@ -5,7 +5,8 @@
 | open loop unstable in depth at every balanced beta_n of Table 3 | "unstable for any beta_n" | paper section 7, Fig. 9 a | a depth mode (|s| < 20 rad/s) with Re > 0 |
 | law (16)/(17), k = (2, 5, 10), stabilises the depth modes | Fig. 9 b | paper section 7 | every depth mode Re < 0 |
 | depth and planing modes separated | no pole in 12-40 rad/s | the split itself | exact |
-| closed loop of law (17) stable in all modes at 40 deg | Fig. 9 b | paper section 7 | every resolved pole Re < 0 (with the default quasi-steady eq. (9) axis deflection) |
+| closed loop of law (17) stable in all modes at 40 deg | Fig. 9 b | paper section 7 | every mode Re < 0 (Pade poles confirmed with the exact delay; with the default quasi-steady eq. (9) axis deflection) |
+| the 80 deg closed loop has an unstable mode at |s| tau = 7.2 | +1.819 +/- 173.381j 1/s | exact-delay characteristic equation | 1e-3 relative |
 | effectiveness changes sign at beta_cr | 86.85 deg | paper section 3, eq. (2) | +/- 0.05 deg |
 | Pade order converged | order 8 | numerical | 1 % on the rightmost closed-loop pole |
 | Nyquist count consistent with the closed-loop poles | Z = N + P | Nyquist criterion | exact |
@@ -73,13 +74,31 @@ def test_depth_and_planing_modes_are_separated():
 
 def test_closed_loop_law_17_is_stable_at_40_deg():
     # reference: paper section 7, Fig. 9 b: law (17), k1 = 2, k2 = 5, k3 = 10 holds beta_n = 40 deg;
-    # here: every resolved closed-loop pole (|s| tau <= Pade order), the fast planing modes included,
+    # here: every closed-loop mode (the Pade poles confirmed as roots with the exact delay), the fast planing modes included,
     # with Re < 0 (measured: rightmost -2.99 +/- 7.62j 1/s). With the default quasi-steady axis
     # deflection of eq. (9) (cavity_axis_lift = 1); with the per-section memory (0) the fast mode is
     # +30.7 +/- 91.4j 1/s (next test; docs/linearisation.md)
     result = analysis(40.0)
     assert result.trim.stabilizer.law == 17
     assert result.closed_loop_stable
+
+
+def test_closed_loop_at_80_deg_has_an_unstable_mode_beyond_the_pade_range():
+    # reference: the root of the linearised model's characteristic equation with the exact delay
+    # exp(-tau s) (lin.delay_root; no Pade approximation), +1.819 +/- 173.381j 1/s (measured 2026-12-13),
+    # |s| tau = 7.2 > 6; the Pade poles of orders 6 and 8 agree with it within 0.1 % of |s|. Until
+    # 2026-12-13 the verdict counted only the poles with |s| tau <= 6 and called the 80 deg closed loop
+    # stable. Tolerance: 1e-3 relative on the root; the verdict exact.
+    result = analysis(80.0)
+    unstable = result.closed_loop_roots[(result.closed_loop_roots.real > 0.0) & (result.closed_loop_roots.imag > 0)]
+    assert unstable.size == 1
+    assert unstable[0] == pytest.approx(1.819 + 173.381j, rel=1e-3)
+    assert abs(unstable[0]) * result.trim.transit_time > lin.DEFAULT_PADE_ORDER
+    for order in (lin.DEFAULT_PADE_ORDER, lin.DEFAULT_PADE_ORDER + 2):
+        poles = control.poles(lin.closed_loop(lin.longitudinal_system(result.trim, order, result.jacobians),
+                                              result.gain))
+        assert np.min(np.abs(poles - unstable[0])) <= 1e-3 * abs(unstable[0]), order
+    assert not result.closed_loop_stable
 
 
 def test_control_effectiveness_changes_sign_at_beta_cr():

@@ -319,3 +319,19 @@ def test_margins_agree_with_the_exact_delay(order):
     gm, pm, _, _ = lin.loop_margins(lin.loop_transfer(plant, result.gain))
     assert gm == pytest.approx(exact_gm, rel=0.01)
     assert pm == pytest.approx(exact_pm, abs=3.0)
+
+
+def test_delay_root_solves_the_characteristic_equation_with_the_exact_delay():
+    """lin.delay_root (Newton on det(s I - A - z E C - (B + z E D) K) = 0, z = exp(-tau s)) from the 40 deg
+    closed-loop Pade poles: the depth mode (|s| tau = 0.3) is found within 1e-6 relative of the order-6
+    pole (the Pade error there is (|s| tau)^13-small), and every confirmed root makes M(s) singular:
+    smallest / largest singular value <= 1e-10 (reference: the characteristic equation itself)."""
+    result = lin.cached_analysis(40.0)
+    depth = result.closed_loop_depth_poles[0]
+    assert lin.delay_root(result, depth) == pytest.approx(depth, rel=1e-6)
+    a, b, e, c, d = lin._longitudinal_blocks(result.jacobians)
+    for root in result.closed_loop_roots:
+        z = np.exp(-result.trim.transit_time * root)
+        matrix = root * np.eye(4) - a - z * e @ c - (b + z * e @ d) @ result.gain
+        singular = np.linalg.svd(matrix, compute_uv=False)
+        assert singular[-1] <= 1e-10 * singular[0], root
