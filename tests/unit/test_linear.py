@@ -92,9 +92,12 @@ def test_jacobian_matches_independent_forward_differences(core40, raw40):
         assert np.max(np.abs(central - forward)) <= 1e-3 * scale, name
 
 
-def test_jacobian_does_not_depend_on_the_difference_steps(core40, jac40):
-    # reference: the Jacobian with all steps halved; tolerance 1e-3 of the largest entry per block
-    steps = {key: tuple(0.5 * s for s in value) for key, value in lin.DEFAULT_STEPS.items()}
+@pytest.mark.parametrize("factor", [0.5, 2.0])
+def test_jacobian_does_not_depend_on_the_difference_steps(core40, jac40, factor):
+    # reference: the Jacobian with all steps halved and doubled (DEFAULT_STEPS says both); tolerance 1e-3
+    # of the largest entry per block (measured 2026-12-13, entry by entry in the longitudinal block:
+    # <= 3.5e-5 relative for factors 0.01-2; 0.35 at 10, where the height step reaches the 1-2 mm immersion)
+    steps = {key: tuple(factor * s for s in value) for key, value in lin.DEFAULT_STEPS.items()}
     halved = core40.jacobians(steps)
     for name in ("A", "B", "E", "C", "D"):
         a, b = getattr(jac40, name), getattr(halved, name)
