@@ -62,7 +62,7 @@ import argparse
 import math
 import sys
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -82,10 +82,11 @@ TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
 #: Order of the Pade approximation of the transit delay (convergence shown by
 #: :func:`pade_convergence`, docs/linearisation.md).
 DEFAULT_PADE_ORDER = 6
-#: Valid Pade orders [1] of the transit delay: any linearisation (``delay_system``), and the rig's
-#: (``supercav margins --rig``).
-PADE_ORDERS = (1, 20)
-RIG_PADE_ORDERS = (1, 10)
+#: Valid Pade orders [1] of the transit delay: any linearisation (``delay_system``), ``supercav margins``
+#: with and without ``--rig``. With the time-scaled realisation of :func:`delay_system` the loop's frequency
+#: response is the Pade transfer function's to 1e-12 up to order 11 and wrong at 12 (measured 2026-12-13,
+#: 40 deg; test_linear.py); 10 keeps a margin.
+PADE_ORDERS = (1, 10)
 #: Towing speed of ``supercav margins --rig`` when ``--speed`` is not given [m/s].
 RIG_DEFAULT_SPEED = 8.5
 
@@ -652,14 +653,31 @@ def _path_angles(velocity):
 # python-control systems
 # ------------------------------------------------------------------------------------------------
 def delay_system(transit_time: float, order: int, signal: str):
-    """Pade approximation (``ct.pade``) of ``exp(-tau s)`` from ``signal`` to ``signal_delayed``."""
+    """Pade approximation (``ct.pade``) of ``exp(-tau s)`` from ``signal`` to ``signal_delayed``.
+
+    Realised in normalised time: the approximant of ``exp(-s')`` (``ct.pade(1, n)``, ``ct.tf2ss``) with
+    ``s' = tau s``, i.e. its A and B divided by tau. The same transfer function as ``ct.tf2ss`` of
+    ``ct.pade(tau, n)``, whose companion matrix carries tau^n in its coefficients (condition number
+    1e14 at order 6 and tau = 42 ms, 8e5 here) and whose interconnected loop's frequency response was
+    wrong from order 8 (docs/linearisation.md, "The cavity memory").
+
+    Parameters
+    ----------
+    transit_time : float
+        tau [s], > 0.
+    order : int
+        Pade order n [1], within :data:`PADE_ORDERS`.
+    signal : str
+        Name of the input; the output is ``signal + "_delayed"``.
+    """
     import control as ct
 
     check_range("transit_time", transit_time, 0.0, math.inf, "linear.delay_system", "s", low_inclusive=False)
     check_range("order", order, *PADE_ORDERS, "linear.delay_system", "")
-    numerator, denominator = ct.pade(transit_time, int(order))
-    return ct.tf2ss(ct.tf(numerator, denominator), inputs=[signal], outputs=[f"{signal}_delayed"],
-                    name=f"delay_{signal}")
+    numerator, denominator = ct.pade(1.0, int(order))
+    unit = ct.tf2ss(ct.tf(numerator, denominator))
+    return ct.ss(np.asarray(unit.A) / transit_time, np.asarray(unit.B) / transit_time, unit.C, unit.D,
+                 inputs=[signal], outputs=[f"{signal}_delayed"], name=f"delay_{signal}")
 
 
 def _subsystem(jac: CoreJacobians, trim: TrimPoint, order: int, part: dict, name: str,
@@ -753,22 +771,32 @@ class TrimAnalysis:
     loop: object
     gain_margin: float
     phase_margin: float  # [deg], as ct.stability_margins returns it
-    gain_crossover: float  # [rad/s] (where |L| = 1, the phase-margin frequency)
-    phase_crossover: float  # [rad/s] (where arg L = -180 deg, the gain-margin frequency)
+    gain_crossover: float  # [rad/s] (where |L| = 1, the phase-margin frequency; nan: no such crossover)
+    phase_crossover: float  # [rad/s] (where arg L = -180 deg, the gain-margin frequency; nan: none)
     moment_effectiveness: float  # dM_z/d(delta_z) at the trim [N m/rad]
     force_effectiveness: float  # dF_y/d(delta_z) at the trim [N/rad]
     depth_loop: object = None  # L = -K G of the depth-mode plant (depth_mode_plant)
     depth_closed_loop_poles: np.ndarray = None  # [1/s]
     depth_gain_margin: float = math.nan  # [1]
     depth_phase_margin: float = math.nan  # [deg]
-    depth_gain_crossover: float = math.nan  # [rad/s]
-    depth_phase_crossover: float = math.nan  # [rad/s]
+    depth_gain_crossover: float = math.nan  # [rad/s] (nan: |L| never 1)
+    depth_phase_crossover: float = math.nan  # [rad/s] (nan: arg L never -180 deg)
     depth_stable_gains: tuple = (math.nan, math.nan)  # factors of K that keep the depth loop stable [1]
+
+    @cached_property
+    def open_loop_roots(self) -> np.ndarray:
+        """Open-loop Pade poles confirmed as roots with the exact delay, the roots themselves (:func:`delay_roots`) [1/s]."""
+        return delay_roots(self, self.open_loop_poles, closed=False)
+
+    @cached_property
+    def closed_loop_roots(self) -> np.ndarray:
+        """Closed-loop (law 16/17) Pade poles confirmed as roots with the exact delay (:func:`delay_roots`) [1/s]."""
+        return delay_roots(self, self.closed_loop_poles, closed=True)
 
     @property
     def open_loop_unstable(self) -> bool:
-        """A resolved open-loop pole (:func:`resolved_poles`) with Re > 0."""
-        return bool(_max_real(resolved_poles(self.open_loop_poles, self.trim.transit_time, self.order)) > 0.0)
+        """An open-loop mode (:attr:`open_loop_roots`) with Re > 0."""
+        return bool(_max_real(self.open_loop_roots) > 0.0)
 
     @property
     def open_loop_depth_poles(self) -> np.ndarray:
@@ -782,8 +810,9 @@ class TrimAnalysis:
 
     @property
     def closed_loop_stable(self) -> bool:
-        """Every resolved closed-loop pole (:func:`resolved_poles`) with Re < 0."""
-        return bool(_max_real(resolved_poles(self.closed_loop_poles, self.trim.transit_time, self.order)) < 0.0)
+        """Every closed-loop mode (:attr:`closed_loop_roots`, the Pade poles confirmed with the exact delay,
+        whatever their |s| tau; before 2026-12-13 the poles with |s| tau <= order) with Re < 0."""
+        return bool(_max_real(self.closed_loop_roots) < 0.0)
 
 
 def depth_mode_plant(plant, limit: float = DEPTH_MODE_LIMIT):
@@ -878,20 +907,20 @@ def analyse(trim: TrimPoint, order: int = DEFAULT_PADE_ORDER, jacobians: CoreJac
     lateral = lateral_system(trim, order, jac)
     gain = stabilizer_gain(trim)
     loop = loop_transfer(plant, gain)
-    gm, pm, wcg, wcp = loop_margins(loop)
+    gm, pm, wpc, wgc = loop_margins(loop)
     mass, inertia = trim.dynamics.vehicle.mass, trim.dynamics.inertia[2, 2]
     frozen_b = jac.B if jac.B_cavity_frozen is None else jac.B_cavity_frozen  # effectiveness: cavity frozen
     depth_plant = depth_mode_plant(plant)
     depth_loop = loop_transfer(depth_plant, gain)
-    dgm, dpm, dwcg, dwcp = loop_margins(depth_loop)
+    dgm, dpm, dwpc, dwgc = loop_margins(depth_loop)
     return TrimAnalysis(
         trim=trim, jacobians=jac, order=order, longitudinal=plant, lateral=lateral, gain=gain,
         open_loop_poles=np.sort_complex(ct.poles(plant)), closed_loop_poles=np.sort_complex(ct.poles(closed_loop(plant, gain))),
         lateral_poles=np.sort_complex(ct.poles(lateral)), loop=loop, gain_margin=float(gm), phase_margin=float(pm),
-        gain_crossover=float(wcp), phase_crossover=float(wcg),
+        gain_crossover=wgc, phase_crossover=wpc,
         moment_effectiveness=float(frozen_b[3, 0] * inertia), force_effectiveness=float(frozen_b[1, 0] * mass),
         depth_loop=depth_loop, depth_closed_loop_poles=np.sort_complex(ct.poles(closed_loop(depth_plant, gain))),
-        depth_gain_margin=dgm, depth_phase_margin=dpm, depth_gain_crossover=dwcp, depth_phase_crossover=dwcg,
+        depth_gain_margin=dgm, depth_phase_margin=dpm, depth_gain_crossover=dwgc, depth_phase_crossover=dwpc,
         depth_stable_gains=stable_gain_range(depth_plant, gain))
 
 
@@ -900,23 +929,111 @@ MARGIN_FREQUENCIES = np.logspace(-3, 4, 20001)
 
 
 def loop_margins(loop):
-    """``(gain margin [1], phase margin [deg], phase-crossover [rad/s], gain-crossover [rad/s])``.
+    """``(gain margin [1], phase margin [deg], phase crossover [rad/s], gain crossover [rad/s])``.
 
-    ``ct.stability_margins`` (its polynomial method); when that fails numerically (high Pade
+    ``ct.stability_margins`` (its polynomial method), which returns ``gm, pm, sm, wpc, wgc, wms``:
+    the gain margin is read at the phase crossover ``wpc`` (arg L = -180 deg), the phase margin at the
+    gain crossover ``wgc`` (|L| = 1). A margin without its crossover is infinite and its frequency nan
+    (no gain crossover: |L| > 1 or < 1 at every frequency; no phase crossover). When the polynomial
+    method fails numerically (a nan margin, or a nan frequency beside a finite margin: high Pade
     orders make the polynomial ill-conditioned) the margins of the frequency response on
     :data:`MARGIN_FREQUENCIES` (``ct.frd``).
     """
     import control as ct
 
+    def consistent(gm, pm, wpc, wgc):
+        return (not (np.isnan(gm) or np.isnan(pm))
+                and (np.isfinite(wpc) or np.isinf(gm)) and (np.isfinite(wgc) or np.isinf(pm)))
+
     try:
         with np.errstate(all="ignore"):
-            margins = ct.stability_margins(loop)
-        if not all(np.isfinite(m) or np.isinf(m) for m in margins[:4]) or np.isnan(margins[0]):
+            gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
+        if not consistent(gm, pm, wpc, wgc):
             raise ValueError("non-finite margins")
     except (np.linalg.LinAlgError, ValueError):
-        margins = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
-    gm, pm, wcg, wcp = (float(m) for m in margins[:4])
-    return gm, pm, wcg, wcp
+        gm, pm, _, wpc, wgc, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
+    return float(gm), float(pm), float(wpc), float(wgc)
+
+
+def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
+    """L(j omega) = -K G(j omega) of the longitudinal loop with the transit delay taken exactly [1].
+
+    ``G(s) = (s I - A - z(s) E C)^-1 (B + z(s) E D)`` from the Jacobians of ``result`` (the longitudinal
+    block; the undelayed lift signals are in A and B already), with ``z(s) = exp(-tau s)`` or ``delay(s)``
+    (e.g. a Pade approximant evaluated as a ratio of polynomials, for the tests). No state-space
+    realisation of the delay is involved: the reference of the Pade loop's frequency response and of
+    its margins (``ct.stability_margins(ct.frd(delay_loop_response(...), omega))``).
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+    omega : array_like
+        Frequencies [rad/s].
+    delay : callable, optional
+        z(s) [1]; default the exact delay ``exp(-tau s)``.
+    """
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    delay = (lambda s: np.exp(-tau * s)) if delay is None else delay
+    response = []
+    for w in np.atleast_1d(np.asarray(omega, dtype=float)):
+        s = 1j * w
+        z = delay(s)
+        plant = np.linalg.solve(s * np.eye(a.shape[0]) - a - z * e @ c, b + z * e @ d)
+        response.append(complex(-(result.gain @ plant)[0, 0]))
+    return np.array(response)
+
+
+def _longitudinal_blocks(jac: CoreJacobians):
+    """(A, B, E, C, D) of the longitudinal block (:data:`LONGITUDINAL`) of the core Jacobians."""
+    s, i, g = (list(LONGITUDINAL[key]) for key in ("states", "inputs", "signals"))
+    return (jac.A[np.ix_(s, s)], jac.B[np.ix_(s, i)], jac.E[np.ix_(s, g)], jac.C[np.ix_(g, s)],
+            jac.D[np.ix_(g, i)])
+
+
+#: A Pade pole counts as a mode of the linearised model when Newton's method on the characteristic
+#: equation with the exact delay (:func:`delay_root`), started from it, converges within this fraction of
+#: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-13, every Table 3 balance, order 6: the poles with
+#: |s| tau <= 6 move by <= 1e-7; the 160-190 rad/s family, |s| tau = 6.8-8.3, by 4e-4 ... 6.5e-3).
+DELAY_ROOT_TOLERANCE = 0.01
+
+
+def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
+    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+
+    ``det M(s) = 0``, ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law
+    16/17, ``closed``) or 0 (open loop); Newton's method from ``pole`` with the step
+    ``1 / tr(M^-1 dM/ds)``, ``dM/ds = I + tau z (E C + E D K')`` (the derivative of log det M). No Pade
+    approximation is involved. Returns nan+nanj when it does not converge (relative step 1e-12).
+    """
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    gain = result.gain if closed else np.zeros_like(result.gain)
+    s = complex(pole)
+    for _ in range(iterations):
+        z = np.exp(-tau * s)
+        matrix = s * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
+        derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
+        try:
+            step = 1.0 / np.trace(np.linalg.solve(matrix, derivative))
+        except (np.linalg.LinAlgError, ZeroDivisionError):
+            return s  # M(s) singular: s is a root
+        s -= step
+        if abs(step) <= 1e-12 * max(1.0, abs(s)):
+            return s
+    return complex(math.nan, math.nan)
+
+
+def delay_roots(result: TrimAnalysis, poles, closed: bool) -> np.ndarray:
+    """The exact-delay roots (:func:`delay_root`) of those Pade ``poles`` that lie within
+    :data:`DELAY_ROOT_TOLERANCE` of one: the modes of the linearised model that the Pade model resolves,
+    whatever their |s| tau (sorted; one per pole, conjugates included)."""
+    roots = []
+    for pole in np.asarray(poles):
+        root = delay_root(result, pole, closed)
+        if np.isfinite(root) and abs(root - pole) <= DELAY_ROOT_TOLERANCE * max(abs(pole), 1e-9):
+            roots.append(root)
+    return np.sort_complex(np.array(roots, dtype=complex))
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1228,10 +1345,8 @@ def results_table(analyses: dict):
             "law": trim.stabilizer.law, "tau [ms]": 1e3 * trim.transit_time,
             "depth modes open loop [1/s]": _pole_text(result.open_loop_depth_poles),
             "depth modes closed loop [1/s]": _pole_text(result.closed_loop_depth_poles),
-            "open-loop max Re, resolved [1/s]": _max_real(resolved_poles(result.open_loop_poles, trim.transit_time,
-                                                                          result.order)),
-            "closed-loop max Re, resolved [1/s]": _max_real(resolved_poles(result.closed_loop_poles,
-                                                                            trim.transit_time, result.order)),
+            "open-loop max Re, exact-delay roots [1/s]": _max_real(result.open_loop_roots),
+            "closed-loop max Re, exact-delay roots [1/s]": _max_real(result.closed_loop_roots),
             "gain margin [1]": result.gain_margin, "phase margin [deg]": result.phase_margin,
             "depth-loop gain margin [1]": result.depth_gain_margin,
             "depth-loop phase margin [deg]": result.depth_phase_margin,
@@ -1786,9 +1901,54 @@ def _pole_text(poles) -> str:
 
 
 def _gain_margin_text(margin: float) -> str:
+    """The gain margin as a ratio [1] with its dB value; ``inf`` spelled out (no phase crossover)."""
     if math.isfinite(margin) and margin > 0.0:
         return f"{margin:.4g} ({20.0 * math.log10(margin):+.2f} dB)"
+    if math.isinf(margin):
+        return "inf (no phase crossover)"
     return f"{margin}"
+
+
+def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover: float, gain_crossover: float,
+                 closed_loop_stable: bool, transit_time: float, order: int) -> list:
+    """The rows (name, value, unit) of one loop's margins in ``supercav margins``.
+
+    Parameters
+    ----------
+    loop : ct.StateSpace
+        L = -K G (:func:`loop_transfer`), to tell "no gain crossover" as |L| > 1 or < 1 everywhere.
+    gain_margin, phase_margin : float
+        [1] (a ratio; dB printed beside it), [deg] (:func:`loop_margins`).
+    phase_crossover, gain_crossover : float
+        [rad/s]; nan where the loop has no such crossover.
+    closed_loop_stable : bool
+        The verdict of the poles; margins of an unstable closed loop are said to be no stability margins.
+    transit_time : float
+        tau [s]; a crossover with omega tau > ``order`` lies beyond the Pade approximant's range.
+    order : int
+        Pade order [1].
+    """
+    if not closed_loop_stable:
+        kind = "closed loop unstable: not a stability margin"
+    elif gain_margin < 1.0:
+        kind = "lower margin: K may be scaled down to this factor"
+    else:
+        kind = "upper margin: K may be scaled up to this factor"
+
+    def frequency(omega: float, what: str) -> tuple[str, str]:
+        if math.isnan(omega):
+            if what == "gain":
+                side = ">" if abs(complex(loop(1j))) > 1.0 else "<"
+                return "none", f"(no gain crossover: |L| {side} 1 at every frequency)"
+            return "none", "(arg L never -180 deg)"
+        note = f"rad/s (omega tau = {omega * transit_time:.3g}"
+        return f"{omega:.4g}", note + (f" > {order}: beyond the Pade order's range)" if omega * transit_time > order
+                                       else ")")
+
+    return [("  gain margin", _gain_margin_text(gain_margin), f"1 ({kind})"),
+            ("    at (phase crossover)", *frequency(phase_crossover, "phase")),
+            ("  phase margin", f"{phase_margin:.3f}", "deg"),
+            ("    at (gain crossover)", *frequency(gain_crossover, "gain"))]
 
 
 def _format_poles(poles) -> str:
@@ -1848,7 +2008,7 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
     Returns the exit code (0; 2 when the input is out of range or no trim with that contact exists).
     """
     try:
-        check_range("pade_order", order, *RIG_PADE_ORDERS, "linear.rig_margins_main", "")
+        check_range("pade_order", order, *PADE_ORDERS, "linear.rig_margins_main", "")
         trim = rig_trim_point(speed, cone_angle_deg, contact)
     except (ParameterError, RigTrimError) as error:
         print(f"supercav margins --rig: {error}")
@@ -1912,7 +2072,7 @@ def margins_main(argv=None) -> int:
     parser.add_argument("--cone-angle", type=float, default=40.0, help="cone angle beta_n [deg], 30-180 (default 40)")
     parser.add_argument("--pade-order", type=int, default=DEFAULT_PADE_ORDER,
                         help=f"order of the Pade approximation of the transit delay, {PADE_ORDERS[0]}-{PADE_ORDERS[1]} "
-                             f"({RIG_PADE_ORDERS[0]}-{RIG_PADE_ORDERS[1]} with --rig; default {DEFAULT_PADE_ORDER})")
+                             f"(default {DEFAULT_PADE_ORDER})")
     add_rig_arguments(parser)
     args = parser.parse_args(argv)
     if args.rig:
@@ -1934,13 +2094,14 @@ def margins_main(argv=None) -> int:
     result = analyse(trim, args.pade_order)
     print(f"Linearised stability at the balanced point, beta_n = {args.cone_angle:g} deg "
           f"(paper section 6 balance, section 7 law ({trim.stabilizer.law}), k = {PAPER_GAINS})")
-    resolved_closed = resolved_poles(result.closed_loop_poles, trim.transit_time, result.order)
+    roots_closed = result.closed_loop_roots
     rows = [
         ("delta_z*", f"{math.degrees(trim.delta_z):.4f}", "deg" + (" (eq. 1 extrapolated)" if trim.extrapolated else "")),
         ("psi*", f"{math.degrees(trim.pitch):.4f}", "deg"),
         ("sigma", f"{trim.sigma:.5f}", "1"),
         ("transit delay tau", f"{1e3 * trim.transit_time:.3f}", "ms"),
-        ("Pade order", f"{args.pade_order}", f"(poles with |s| tau > {args.pade_order} not resolved)"),
+        ("Pade order", f"{args.pade_order}", "(the verdicts count the Pade poles confirmed as roots with the exact "
+                                              "delay, delay_root)"),
         ("law gains K (y, v_y, psi, dpsi/dt)", " ".join(f"{g:+.5g}" for g in result.gain[0]),
          "rad/m, rad s/m, 1, s"),
         ("dM_z/d(delta_z)", f"{1e-3 * result.moment_effectiveness:.3f}", "kN m/rad"),
@@ -1950,20 +2111,17 @@ def margins_main(argv=None) -> int:
         (f"  law ({trim.stabilizer.law})", _pole_text(result.closed_loop_depth_poles), "1/s"),
         ("depth-mode loop (fast modes residualised):", "", ""),
         ("  closed-loop poles", _pole_text(result.depth_closed_loop_poles), "1/s"),
-        ("  gain margin", _gain_margin_text(result.depth_gain_margin), "1 (lower margin: open loop unstable)"),
-        ("    at (phase crossover)", f"{result.depth_phase_crossover:.4g}", "rad/s"),
-        ("  phase margin", f"{result.depth_phase_margin:.3f}", "deg"),
-        ("    at (gain crossover)", f"{result.depth_gain_crossover:.4g}", "rad/s"
-         + (" (no crossover: |L| > 1 at every frequency)" if math.isinf(result.depth_phase_margin) else "")),
+        *_margin_rows(result.depth_loop, result.depth_gain_margin, result.depth_phase_margin,
+                      result.depth_phase_crossover, result.depth_gain_crossover,
+                      bool(np.max(result.depth_closed_loop_poles.real) < 0.0), trim.transit_time, result.order),
         ("  stable for K times", "%.4g ... %.4g" % result.depth_stable_gains, "(pole scan)"),
         ("full loop (all modes, planing-delay modes included):", "", ""),
         ("  open loop", "unstable" if result.open_loop_unstable else "stable", ""),
         (f"  closed loop law ({trim.stabilizer.law})", "stable" if result.closed_loop_stable else "UNSTABLE", ""),
-        ("  unstable resolved closed-loop modes", _pole_text(resolved_closed[resolved_closed.real > 0.0]), "1/s"),
-        ("  gain margin", _gain_margin_text(result.gain_margin), "1"),
-        ("    at (phase crossover)", f"{result.phase_crossover:.4g}", "rad/s"),
-        ("  phase margin", f"{result.phase_margin:.3f}", "deg"),
-        ("    at (gain crossover)", f"{result.gain_crossover:.4g}", "rad/s"),
+        ("  unstable closed-loop modes", _pole_text(roots_closed[roots_closed.real > 0.0]),
+         "1/s (Pade poles confirmed as roots with the exact delay)"),
+        *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
+                      result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order),
     ]
     width = max(len(name) for name, _, _ in rows)
     for name, value, unit in rows:
@@ -2047,7 +2205,8 @@ def _plot_pole_map(analyses):
     for ax, title in zip(axes, ("open loop", "closed loop, law (16)/(17), k = (2, 5, 10)")):
         if limits:
             ax.plot(min(limits) * np.cos(angle), min(limits) * np.sin(angle), color="0.6", lw=0.8, ls=":",
-                    label=f"|s| tau = {DEFAULT_PADE_ORDER} (outside: not resolved by the Pade order)")
+                    label=f"|s| tau = {DEFAULT_PADE_ORDER} (beyond: outside the Pade order's range; the verdicts "
+                          f"count the poles confirmed with the exact delay)")
         ax.axvline(0.0, color="k", lw=0.6)
         ax.axhline(0.0, color="k", lw=0.6)
         ax.set_xlabel("Re [1/s]")
@@ -2269,9 +2428,10 @@ def run(out_dir) -> list:
                               0.0, f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the depth",
                               note=tagged_note("predicted", f"1 = every depth mode with Re < 0: "
                                                             f"{_pole_text(closed_depth)} 1/s")))
-        resolved = resolved_poles(result.closed_loop_poles, result.trim.transit_time, result.order)
-        unstable = resolved[resolved.real > 0.0]
-        text = (f"1 = every closed-loop pole with Re < 0; unstable resolved poles (|s| tau <= {result.order}): "
+        roots = result.closed_loop_roots
+        unstable = roots[roots.real > 0.0]
+        text = (f"1 = every closed-loop mode with Re < 0; unstable modes (Pade poles confirmed as roots with the "
+                f"exact delay, delay_root): "
                 f"{_pole_text(unstable)} 1/s: the fast delay-planing "
                 f"modes (|s| > {DEPTH_MODE_LIMIT:g} rad/s) of continuous planing; the nonlinear model turns them "
                 f"into a bounded contact/no-contact cycle; docs/linearisation.md")

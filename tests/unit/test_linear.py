@@ -92,9 +92,12 @@ def test_jacobian_matches_independent_forward_differences(core40, raw40):
         assert np.max(np.abs(central - forward)) <= 1e-3 * scale, name
 
 
-def test_jacobian_does_not_depend_on_the_difference_steps(core40, jac40):
-    # reference: the Jacobian with all steps halved; tolerance 1e-3 of the largest entry per block
-    steps = {key: tuple(0.5 * s for s in value) for key, value in lin.DEFAULT_STEPS.items()}
+@pytest.mark.parametrize("factor", [0.5, 2.0])
+def test_jacobian_does_not_depend_on_the_difference_steps(core40, jac40, factor):
+    # reference: the Jacobian with all steps halved and doubled (DEFAULT_STEPS says both); tolerance 1e-3
+    # of the largest entry per block (measured 2026-12-13, entry by entry in the longitudinal block:
+    # <= 3.5e-5 relative for factors 0.01-2; 0.35 at 10, where the height step reaches the 1-2 mm immersion)
+    steps = {key: tuple(factor * s for s in value) for key, value in lin.DEFAULT_STEPS.items()}
     halved = core40.jacobians(steps)
     for name in ("A", "B", "E", "C", "D"):
         a, b = getattr(jac40, name), getattr(halved, name)
@@ -168,7 +171,7 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
                  r"^linear\.trim_point: cone_angle_deg = 20\.0 is outside the valid range \[30, 180\] deg$",
                  id="trim_point"),
     pytest.param(lambda trim: lin.delay_system(0.04, 0, "cavitator_height"),
-                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 20\]$", id="delay_system-order"),
+                 r"^linear\.delay_system: order = 0\.0 is outside the valid range \[1, 10\]$", id="delay_system-order"),
     pytest.param(lambda trim: lin.delay_system(0.0, 2, "cavitator_height"),
                  r"^linear\.delay_system: transit_time = 0\.0 is outside the valid range \(0, inf\] s$",
                  id="delay_system-transit_time"),
@@ -205,12 +208,14 @@ def test_margins_main_reports_bad_cone_angle(capsys):
     assert "cone_angle_deg" in text and "20" in text and "[30, 180]" in text
 
 
-@pytest.mark.parametrize("order", ["0", "21"])
+@pytest.mark.parametrize("order", ["0", "11", "20"])
 def test_margins_main_reports_a_pade_order_out_of_range(order, capsys):
-    # reference: the error policy; delay_system's valid orders 1-20 (it raised a traceback before)
+    # reference: the error policy; delay_system's valid orders 1-10 (lin.PADE_ORDERS: beyond 11 the loop's
+    # frequency response is wrong, test_loop_frequency_response_is_the_pade_transfer_function; 11-20 were
+    # accepted and printed noise as margins; a traceback before that)
     assert lin.margins_main(["--pade-order", order]) == 2
     assert (f"supercav margins: linear.margins_main: pade_order = {float(order)!r} is outside the valid range "
-            "[1, 20]") in capsys.readouterr().out
+            "[1, 10]") in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("words", [["--speed", "9"], ["--contact", "lower"]])
@@ -248,3 +253,88 @@ def test_gas_models_are_the_run_pressure_modes_and_their_codes_the_models():
                                       "balance": simulation.GAS_BALANCE}
     mode = interface.by_name()["cavity_pressure_mode"]
     assert sorted(lin.RUN_PRESSURE_MODES.values()) == list(range(int(mode.minimum), int(mode.maximum) + 1))
+
+
+@pytest.mark.parametrize("loop_name", ["loop", "depth_loop"])
+def test_margin_crossovers_are_where_the_loop_crosses(loop_name):
+    """The crossover frequencies of TrimAnalysis (40 deg, law 17) are those of their margins: at the
+    phase crossover arg L = -180 deg and GM = 1 / |L|; at the gain crossover |L| = 1 and PM = 180 deg +
+    arg L (the definitions, Skogestad & Postlethwaite, Multivariable Feedback Control, 2nd ed., section
+    2.4.3). A loop without gain crossover (the depth loop: PM infinite) has nan there. Tolerance 1e-6
+    relative on |L| and GM, 1e-6 deg on the phase. (Before the fix the printed "phase crossover" was
+    ct.stability_margins' stability margin sm = 1.65 [1] and the "gain crossover" its phase crossover.)"""
+    result = lin.cached_analysis(40.0)
+    prefix = "depth_" if loop_name == "depth_loop" else ""
+    loop = getattr(result, loop_name)
+    gm, pm = getattr(result, f"{prefix}gain_margin"), getattr(result, f"{prefix}phase_margin")
+    wpc, wgc = getattr(result, f"{prefix}phase_crossover"), getattr(result, f"{prefix}gain_crossover")
+    at_wpc = complex(loop(1j * wpc))
+    assert abs(at_wpc.imag) <= 1e-6 * abs(at_wpc) and at_wpc.real < 0.0  # arg L = -180 deg
+    assert 1.0 / abs(at_wpc) == pytest.approx(gm, rel=1e-6)
+    if math.isinf(pm):
+        assert math.isnan(wgc)
+        return
+    at_wgc = complex(loop(1j * wgc))
+    assert abs(at_wgc) == pytest.approx(1.0, rel=1e-6)
+    phase = math.degrees(np.angle(at_wgc))
+    assert (180.0 + phase - pm + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-6)
+
+
+def test_margins_main_says_none_for_a_missing_crossover(capsys):
+    """The 40 deg depth-mode loop has |L| > 1 at every frequency (docs/linearisation.md section 3 item 4):
+    its gain crossover is printed as none with the reason, not as a number. Exact text."""
+    assert lin.margins_main(["--cone-angle", "40"]) == 0
+    text = capsys.readouterr().out
+    assert "none  (no gain crossover: |L| > 1 at every frequency)" in text
+    assert "lower margin: K may be scaled down to this factor" in text
+
+
+@pytest.mark.parametrize("order", [lin.DEFAULT_PADE_ORDER, 8, lin.PADE_ORDERS[1]])
+def test_loop_frequency_response_is_the_pade_transfer_function(order):
+    """The state-space loop L = -K G (40 deg, law 17) at Pade order n has the frequency response of the
+    Jacobians closed through the Pade transfer function itself, ct.pade(tau, n) evaluated as a ratio of
+    polynomials (lin.delay_loop_response, no realisation of the delay). Tolerance 1e-8 relative over
+    1e-2 ... 1e4 rad/s (measured 2026-12-13: <= 2e-12 up to order 11). Before the time-scaled realisation of
+    delay_system the order-8 response was wrong by a factor 25 (the supercav margins of orders 10-20 were
+    GM ~ 1.00, PM ~ 0 deg, noise), and orders up to 20 were accepted."""
+    result = lin.cached_analysis(40.0)
+    plant = lin.longitudinal_system(result.trim, order, result.jacobians)
+    loop = lin.loop_transfer(plant, result.gain)
+    numerator, denominator = control.pade(result.trim.transit_time, order)
+    omega = np.logspace(-2, 4, 300)
+    reference = lin.delay_loop_response(result, omega,
+                                        lambda s: np.polyval(numerator, s) / np.polyval(denominator, s))
+    response = np.array([complex(loop(1j * w)) for w in omega])
+    np.testing.assert_allclose(response, reference, rtol=1e-8)
+
+
+@pytest.mark.parametrize("order", [lin.DEFAULT_PADE_ORDER, 8, lin.PADE_ORDERS[1]])
+def test_margins_agree_with_the_exact_delay(order):
+    """The effect of the Pade order on the full loop's margins (40 deg, law 17): against the margins of
+    the frequency response with exp(-tau s) itself (lin.delay_loop_response on 1e-3 ... 1e4 rad/s,
+    40001 points; measured 2026-12-13: GM 0.0874 at 67.7 rad/s, PM 92.26 deg at 768 rad/s). GM within
+    1 % (its crossover, omega tau = 2.8, is inside every order's range); PM within 3 deg (measured 93.52,
+    91.56, 94.19 deg at orders 6, 8, 10: its crossover, omega tau ~ 31, is beyond every order's range)."""
+    result = lin.cached_analysis(40.0)
+    omega = np.logspace(-3, 4, 40001)
+    exact_gm, exact_pm, *_ = control.stability_margins(control.frd(lin.delay_loop_response(result, omega), omega))
+    plant = lin.longitudinal_system(result.trim, order, result.jacobians)
+    gm, pm, _, _ = lin.loop_margins(lin.loop_transfer(plant, result.gain))
+    assert gm == pytest.approx(exact_gm, rel=0.01)
+    assert pm == pytest.approx(exact_pm, abs=3.0)
+
+
+def test_delay_root_solves_the_characteristic_equation_with_the_exact_delay():
+    """lin.delay_root (Newton on det(s I - A - z E C - (B + z E D) K) = 0, z = exp(-tau s)) from the 40 deg
+    closed-loop Pade poles: the depth mode (|s| tau = 0.3) is found within 1e-6 relative of the order-6
+    pole (the Pade error there is (|s| tau)^13-small), and every confirmed root makes M(s) singular:
+    smallest / largest singular value <= 1e-10 (reference: the characteristic equation itself)."""
+    result = lin.cached_analysis(40.0)
+    depth = result.closed_loop_depth_poles[0]
+    assert lin.delay_root(result, depth) == pytest.approx(depth, rel=1e-6)
+    a, b, e, c, d = lin._longitudinal_blocks(result.jacobians)
+    for root in result.closed_loop_roots:
+        z = np.exp(-result.trim.transit_time * root)
+        matrix = root * np.eye(4) - a - z * e @ c - (b + z * e @ d) @ result.gain
+        singular = np.linalg.svd(matrix, compute_uv=False)
+        assert singular[-1] <= 1e-10 * singular[0], root
