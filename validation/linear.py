@@ -84,7 +84,7 @@ TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
 DEFAULT_PADE_ORDER = 6
 #: Valid Pade orders [1] of the transit delay: any linearisation (``delay_system``), ``supercav margins``
 #: with and without ``--rig``. With the time-scaled realisation of :func:`delay_system` the loop's frequency
-#: response is the Pade transfer function's to 1e-12 up to order 11 and wrong at 12 (measured 2026-12-13,
+#: response is the Pade transfer function's to 1e-12 up to order 11 and wrong at 12 (measured 2026-12-12,
 #: 40 deg; test_linear.py); 10 keeps a margin.
 PADE_ORDERS = (1, 10)
 #: Towing speed of ``supercav margins --rig`` when ``--speed`` is not given [m/s].
@@ -811,7 +811,7 @@ class TrimAnalysis:
     @property
     def closed_loop_stable(self) -> bool:
         """Every closed-loop mode (:attr:`closed_loop_roots`, the Pade poles confirmed with the exact delay,
-        whatever their |s| tau; before 2026-12-13 the poles with |s| tau <= order) with Re < 0."""
+        whatever their |s| tau; before 2026-12-12 the poles with |s| tau <= order) with Re < 0."""
         return bool(_max_real(self.closed_loop_roots) < 0.0)
 
 
@@ -993,7 +993,7 @@ def _longitudinal_blocks(jac: CoreJacobians):
 
 #: A Pade pole counts as a mode of the linearised model when Newton's method on the characteristic
 #: equation with the exact delay (:func:`delay_root`), started from it, converges within this fraction of
-#: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-13, every Table 3 balance, order 6: the poles with
+#: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-12, every Table 3 balance, order 6: the poles with
 #: |s| tau <= 6 move by <= 1e-7; the 160-190 rad/s family, |s| tau = 6.8-8.3, by 4e-4 ... 6.5e-3).
 DELAY_ROOT_TOLERANCE = 0.01
 

@@ -85,9 +85,9 @@ def test_closed_loop_law_17_is_stable_at_40_deg():
 
 def test_closed_loop_at_80_deg_has_an_unstable_mode_beyond_the_pade_range():
     # reference: the root of the linearised model's characteristic equation with the exact delay
-    # exp(-tau s) (lin.delay_root; no Pade approximation), +1.819 +/- 173.381j 1/s (measured 2026-12-13),
+    # exp(-tau s) (lin.delay_root; no Pade approximation), +1.819 +/- 173.381j 1/s (measured 2026-12-12),
     # |s| tau = 7.2 > 6; the Pade poles of orders 6 and 8 agree with it within 0.1 % of |s|. Until
-    # 2026-12-13 the verdict counted only the poles with |s| tau <= 6 and called the 80 deg closed loop
+    # 2026-12-12 the verdict counted only the poles with |s| tau <= 6 and called the 80 deg closed loop
     # stable. Tolerance: 1e-3 relative on the root; the verdict exact.
     result = analysis(80.0)
     unstable = result.closed_loop_roots[(result.closed_loop_roots.real > 0.0) & (result.closed_loop_roots.imag > 0)]

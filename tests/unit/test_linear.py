@@ -95,7 +95,7 @@ def test_jacobian_matches_independent_forward_differences(core40, raw40):
 @pytest.mark.parametrize("factor", [0.5, 2.0])
 def test_jacobian_does_not_depend_on_the_difference_steps(core40, jac40, factor):
     # reference: the Jacobian with all steps halved and doubled (DEFAULT_STEPS says both); tolerance 1e-3
-    # of the largest entry per block (measured 2026-12-13, entry by entry in the longitudinal block:
+    # of the largest entry per block (measured 2026-12-12, entry by entry in the longitudinal block:
     # <= 3.5e-5 relative for factors 0.01-2; 0.35 at 10, where the height step reaches the 1-2 mm immersion)
     steps = {key: tuple(factor * s for s in value) for key, value in lin.DEFAULT_STEPS.items()}
     halved = core40.jacobians(steps)
@@ -294,7 +294,7 @@ def test_loop_frequency_response_is_the_pade_transfer_function(order):
     """The state-space loop L = -K G (40 deg, law 17) at Pade order n has the frequency response of the
     Jacobians closed through the Pade transfer function itself, ct.pade(tau, n) evaluated as a ratio of
     polynomials (lin.delay_loop_response, no realisation of the delay). Tolerance 1e-8 relative over
-    1e-2 ... 1e4 rad/s (measured 2026-12-13: <= 2e-12 up to order 11). Before the time-scaled realisation of
+    1e-2 ... 1e4 rad/s (measured 2026-12-12: <= 2e-12 up to order 11). Before the time-scaled realisation of
     delay_system the order-8 response was wrong by a factor 25 (the supercav margins of orders 10-20 were
     GM ~ 1.00, PM ~ 0 deg, noise), and orders up to 20 were accepted."""
     result = lin.cached_analysis(40.0)
@@ -312,7 +312,7 @@ def test_loop_frequency_response_is_the_pade_transfer_function(order):
 def test_margins_agree_with_the_exact_delay(order):
     """The effect of the Pade order on the full loop's margins (40 deg, law 17): against the margins of
     the frequency response with exp(-tau s) itself (lin.delay_loop_response on 1e-3 ... 1e4 rad/s,
-    40001 points; measured 2026-12-13: GM 0.0874 at 67.7 rad/s, PM 92.26 deg at 768 rad/s). GM within
+    40001 points; measured 2026-12-12: GM 0.0874 at 67.7 rad/s, PM 92.26 deg at 768 rad/s). GM within
     1 % (its crossover, omega tau = 2.8, is inside every order's range); PM within 3 deg (measured 93.52,
     91.56, 94.19 deg at orders 6, 8, 10: its crossover, omega tau ~ 31, is beyond every order's range)."""
     result = lin.cached_analysis(40.0)
