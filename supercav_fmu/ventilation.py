@@ -236,9 +236,13 @@ def vapour_cavitation_number(speed, depth, water: Water = Water()):
 
 
 def froude_number(speed, length, gravity=constants.GRAVITY):
-    """Fr = V / sqrt(g l) [1] (Fr_d with l = D_n, [P] section 2)."""
+    """Fr = V / sqrt(g l) [1] (Fr_d with l = D_n, [P] section 2).
+
+    ``speed`` V [m/s], > 0; ``length`` l [m], > 0; ``gravity`` g [m/s^2], > 0.
+    """
     check_positive("speed", speed, "froude_number", "m/s")
     check_positive("length", length, "froude_number", "m")
+    check_positive("gravity", gravity, "froude_number", "m/s^2")
     return speed / math.sqrt(gravity * length)
 
 
@@ -260,12 +264,15 @@ def reentrant_jet_leakage(speed, mid_section_area, sigma, vapour_sigma, leakage_
 
     Q_out = gamma V S_c (sigma_v / sigma - 1) for sigma < sigma_v, 0 for sigma >= sigma_v.
 
+    A collapsed cavity, ``S_c = 0``, leaks nothing: Q_out = 0 (the law's own value; DECISION of the
+    degenerate-input review, 2026-12-12, see :func:`leakage_rate`).
+
     Parameters
     ----------
     speed : float
         V [m/s], > 0.
     mid_section_area : float
-        S_c = pi D_c^2 / 4, the cavity mid-section area [m^2], >= 0.
+        S_c = pi D_c^2 / 4, the cavity mid-section area [m^2], >= 0 (0: collapsed cavity, Q_out = 0).
     sigma : float
         Cavitation number of the ventilated cavity [1], > 0.
     vapour_sigma : float
@@ -306,12 +313,16 @@ def twin_vortex_leakage(speed, cavity_volume, vortex_spacing, sigma, leakage_con
     gas convected at V; after the twin-vortex picture of [CC1956], [CH1958], whose own forms were
     not verified. ``k_tv`` is CALIBRATED (:func:`calibrate_twin_vortex_constant`).
 
+    ``W_c = 0`` gives Q_out = 0 (no buoyancy, no vortex pair to carry it). ``b = 0`` is an error: the
+    circulation ``g W_c / (V b)`` of the lift argument has no meaning without two vortices (for a collapsed
+    cavity, D_c = 0 and W_c = 0, :func:`leakage_rate` gives 0).
+
     Parameters
     ----------
     speed : float
         V [m/s], > 0.
     cavity_volume : float
-        W_c, the cavity volume whose buoyancy the vortices carry [m^3], >= 0.
+        W_c, the cavity volume whose buoyancy the vortices carry [m^3], >= 0 (0: Q_out = 0).
     vortex_spacing : float
         b, distance between the two vortices [m], > 0 (D_c by default).
     sigma : float
@@ -484,15 +495,54 @@ def leakage_rate(law, *, speed, sigma, vapour_sigma, max_diameter, cavity_volume
 
     ``max_diameter`` gives S_c = pi D_c^2/4 (re-entrant jet) and the vortex spacing b = D_c
     (twin vortex). For sigma >= sigma_v (gas pressure <= 0) every law gives 0.
+
+    Collapsed cavity (DECISION of the degenerate-input review, 2026-12-12): ``D_c = 0`` is a cavity that
+    has shrunk to nothing, and it leaks nothing, Q_out = 0: the re-entrant-jet law's own value (S_c = 0),
+    and for the twin-vortex law the limit of W_c^2 / D_c^2 as a cavity of volume W_c ~ D_c^2 L_c shrinks,
+    so that law needs ``cavity_volume = 0`` with it. ``D_c = 0`` with ``W_c > 0`` under the twin-vortex
+    law is no cavity (a volume without a diameter; the law would give an infinite leakage, which emptied
+    the cavity in one step before this review): :class:`ParameterError`.
+
+    Parameters
+    ----------
+    law : str
+        One of :data:`LEAKAGE_LAWS`.
+    speed : float
+        V [m/s], > 0.
+    sigma : float
+        Cavitation number of the cavity [1], > 0.
+    vapour_sigma : float
+        sigma_v [1], > 0.
+    max_diameter : float
+        D_c [m], >= 0 (0: collapsed cavity, see above).
+    cavity_volume : float
+        W_c [m^3], >= 0 (used by the twin-vortex law only).
+    leakage_constant : float
+        gamma or k_tv [1], >= 0.
+    gravity : float
+        g [m/s^2], > 0.
+
+    Returns
+    -------
+    float
+        Q_out [m^3/s] at cavity state, >= 0.
     """
+    where = "leakage_rate"
     if law not in LEAKAGE_LAWS:
-        raise ParameterError(f"leakage_rate: law = {law!r} is outside the valid range {LEAKAGE_LAWS}")
-    if law == "none" or sigma >= vapour_sigma:
-        return 0.0
-    if law == "re-entrant-jet":
-        return reentrant_jet_leakage(speed, math.pi * max_diameter ** 2 / 4.0, sigma, vapour_sigma,
-                                     leakage_constant)
-    return twin_vortex_leakage(speed, cavity_volume, max_diameter, sigma, leakage_constant, gravity)
+        raise ParameterError(f"{where}: law = {law!r} is outside the valid range {LEAKAGE_LAWS}")
+    check_positive("speed", speed, where, "m/s")
+    check_positive("sigma", sigma, where)
+    check_positive("vapour_sigma", vapour_sigma, where)
+    check_range("max_diameter", max_diameter, 0.0, math.inf, where, "m")
+    check_range("cavity_volume", cavity_volume, 0.0, math.inf, where, "m^3")
+    check_range("leakage_constant", leakage_constant, 0.0, math.inf, where)
+    check_positive("gravity", gravity, where, "m/s^2")
+    if law == "twin-vortex" and max_diameter == 0.0 and cavity_volume > 0.0:
+        raise ParameterError(f"{where}: max_diameter = {max_diameter!r} is outside the valid range (0, inf] m "
+                             f"for cavity_volume = {cavity_volume!r} m^3 > 0 (twin-vortex law: a cavity with a "
+                             "volume has a diameter; D_c = 0 only with cavity_volume = 0, a collapsed cavity)")
+    return _leakage_kernel(law, float(speed), float(sigma), float(vapour_sigma), float(max_diameter),
+                           float(cavity_volume), float(leakage_constant), float(gravity))
 
 
 @jitable
@@ -503,8 +553,8 @@ def _leakage_kernel(law, speed, sigma, vapour_sigma, max_diameter, cavity_volume
     if law == "re-entrant-jet":
         return _reentrant_kernel(speed, math.pi * max_diameter ** 2 / 4.0, sigma, vapour_sigma,
                                  leakage_constant)
-    if max_diameter <= 0.0:
-        return math.inf
+    if max_diameter <= 0.0:  # collapsed (W_c = 0: 0); D_c = 0 with W_c > 0 is rejected by the public checks
+        return 0.0 if cavity_volume <= 0.0 else math.inf
     return _twin_vortex_kernel(speed, cavity_volume, max_diameter, sigma, leakage_constant, gravity)
 
 
@@ -603,8 +653,13 @@ class VentilatedCavityGas:
         return self.gas_pressure + self.water.vapour_pressure
 
     def cavitation_number(self, speed, depth) -> float:
-        """sigma = 2 (p_inf(H) - p_c) / (rho V^2) from the cavity pressure (not prescribed) [1]."""
+        """sigma = 2 (p_inf(H) - p_c) / (rho V^2) from the cavity pressure (not prescribed) [1].
+
+        ``speed`` V [m/s], > 0; ``depth`` H [m], >= 0 (a depth above the surface, or nan, is an error: it
+        gave a negative or nan sigma before the review of 2026-12-12).
+        """
         check_positive("speed", speed, "VentilatedCavityGas.cavitation_number", "m/s")
+        check_range("depth", depth, 0.0, math.inf, "VentilatedCavityGas.cavitation_number", "m")
         return float(self.water.cavitation_number(depth, self.cavity_pressure, speed))
 
     # ---- initialisation --------------------------------------------------------------------------
@@ -635,18 +690,27 @@ class VentilatedCavityGas:
         Parameters
         ----------
         supply_rate : float
-            Q_in [m^3/s] (referred as set by ``supply_pressure``).
+            Q_in [m^3/s], > 0 (referred as set by ``supply_pressure``).
         speed, depth : float
-            V [m/s], H [m].
+            V [m/s], > 0, and H [m], >= 0.
         max_diameter : float or callable
-            D_c [m], or a function D_c(sigma) (e.g. eq. 4 for the steady cavity).
+            D_c [m], > 0, or a function D_c(sigma) [m] with values > 0 (e.g. eq. 4 for the steady cavity).
         cavity_volume : float or callable, optional
-            W_c [m^3] or W_c(sigma) (twin-vortex law only).
+            W_c [m^3] or W_c(sigma); required, and > 0, by the twin-vortex law (ignored by the re-entrant
+            jet, but checked, >= 0, when given).
 
         Returns
         -------
         float
             sigma in (0, sigma_v).
+
+        Raises
+        ------
+        ParameterError
+            For an argument outside its range; a collapsed cavity (``D_c = 0``, or ``W_c = 0`` or no
+            ``cavity_volume`` for the twin-vortex law) leaks nothing (:func:`leakage_rate`), so no supply
+            can be balanced: the error names ``max_diameter`` / ``cavity_volume``, not the supply (before
+            the review of 2026-12-12 it blamed ``supply_rate``, and a negative D_c was taken as |D_c|).
         """
         where = "VentilatedCavityGas.equilibrium_sigma"
         check_positive("supply_rate", supply_rate, where, "m^3/s")
@@ -654,8 +718,34 @@ class VentilatedCavityGas:
         if self.leakage_law == "none":
             raise ParameterError(f"{where}: leakage_law = 'none' is outside the valid range "
                                  "('re-entrant-jet', 'twin-vortex') (no equilibrium without leakage)")
-        diameter = max_diameter if callable(max_diameter) else (lambda s: max_diameter)
-        volume = cavity_volume if callable(cavity_volume) else (lambda s: cavity_volume)
+        twin_vortex = self.leakage_law == "twin-vortex"
+        if cavity_volume is None and twin_vortex:
+            raise ParameterError(f"{where}: cavity_volume = None is outside the valid range (0, inf] m^3 "
+                                 "(the twin-vortex law needs the cavity volume)")
+
+        def checked(name, value, unit, positive):
+            """``value`` [unit] as a float, > 0 (``positive``) or >= 0, else the error naming ``name``."""
+            value = float(value)
+            if not ((value > 0.0 if positive else value >= 0.0) and value < math.inf):
+                check_range(name, value, 0.0, math.inf, where, unit, low_inclusive=not positive)
+            return value
+
+        def diameter(sigma):
+            if callable(max_diameter):
+                return checked(f"max_diameter({sigma!r})", max_diameter(sigma), "m", True)
+            return max_diameter
+
+        def volume(sigma):
+            if cavity_volume is None:
+                return 0.0
+            if callable(cavity_volume):
+                return checked(f"cavity_volume({sigma!r})", cavity_volume(sigma), "m^3", twin_vortex)
+            return cavity_volume
+
+        if not callable(max_diameter):
+            max_diameter = checked("max_diameter", max_diameter, "m", True)
+        if cavity_volume is not None and not callable(cavity_volume):
+            cavity_volume = checked("cavity_volume", cavity_volume, "m^3", twin_vortex)
         q_dyn = float(self.water.dynamic_pressure(speed))
         p_inf = float(self.water.pressure_at_depth(depth))
 
@@ -663,8 +753,7 @@ class VentilatedCavityGas:
             p_g = p_inf - sigma * q_dyn - self.water.vapour_pressure
             q_in = supply_volume_at_cavity(supply_rate, self.supply_pressure, p_g)
             q_out = leakage_rate(self.leakage_law, speed=speed, sigma=sigma, vapour_sigma=sigma_v,
-                                 max_diameter=float(diameter(sigma)),
-                                 cavity_volume=float(volume(sigma)) if volume(sigma) is not None else 0.0,
+                                 max_diameter=diameter(sigma), cavity_volume=volume(sigma),
                                  leakage_constant=self.leakage_constant, gravity=self.water.gravity)
             return q_out - q_in
 
@@ -689,7 +778,13 @@ class VentilatedCavityGas:
 
     # ---- time stepping ---------------------------------------------------------------------------
     def mass_rates(self, gas_mass, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter):
-        """Supply and leakage mass rates (mdot_in, mdot_out) [kg/s] at gas mass ``gas_mass``."""
+        """Supply and leakage mass rates (mdot_in, mdot_out) [kg/s] at gas mass ``gas_mass`` [kg], >= 0.
+
+        The other arguments as :meth:`advance` (same checks: D_c > 0, W_c > 0 for the twin-vortex law).
+        """
+        where = "VentilatedCavityGas.mass_rates"
+        check_range("gas_mass", gas_mass, 0.0, math.inf, where, "kg")
+        self._check_step_inputs(where, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter)
         return _mass_rates_kernel(gas_mass, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter,
                                   self._kernel_values())
 
@@ -704,12 +799,20 @@ class VentilatedCavityGas:
                          water.density, water.gravity, water.vapour_pressure), dtype=float)
 
     def _check_step_inputs(self, where, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter):
+        """The checks of :meth:`advance`, :meth:`derivative` and :meth:`mass_rates`.
+
+        The gas fills ``free_volume > 0``, part of the cavity, so the cavity has not collapsed: D_c > 0, and
+        the twin-vortex law (which uses it) needs W_c > 0. DECISION of the degenerate-input review
+        (2026-12-12): before it, D_c = 0 was accepted and the twin-vortex kernel's infinite leakage emptied
+        the cavity in one step (p_c -> p_v), while the re-entrant jet silently stopped leaking.
+        """
         check_range("supply_rate", supply_rate, 0.0, math.inf, where, "m^3/s")
-        check_range("cavity_volume", cavity_volume, 0.0, math.inf, where, "m^3")
+        check_range("cavity_volume", cavity_volume, 0.0, math.inf, where, "m^3",
+                    low_inclusive=self.leakage_law != "twin-vortex")
         check_positive("free_volume", free_volume, where, "m^3")
         check_positive("speed", speed, where, "m/s")
         check_range("depth", depth, 0.0, math.inf, where, "m")
-        check_range("max_diameter", max_diameter, 0.0, math.inf, where, "m")
+        check_positive("max_diameter", max_diameter, where, "m")
 
     def derivative(self, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter):
         """dm_g/dt = mdot_in - rho_g Q_out [kg/s] at the current gas mass (0 for a vapour cavity)."""
@@ -717,8 +820,8 @@ class VentilatedCavityGas:
                                 speed, depth, max_diameter)
         if not self.ventilated:
             return 0.0
-        mdot_in, mdot_out = self.mass_rates(self.gas_mass, supply_rate, cavity_volume, free_volume, speed,
-                                            depth, max_diameter)
+        mdot_in, mdot_out = _mass_rates_kernel(self.gas_mass, supply_rate, cavity_volume, free_volume, speed, depth,
+                                               max_diameter, self._kernel_values())
         return mdot_in - mdot_out
 
     def advance(self, dt, supply_rate, cavity_volume, free_volume, speed, depth, max_diameter):
@@ -731,13 +834,13 @@ class VentilatedCavityGas:
         supply_rate : float
             Q_in [m^3/s] over the step (referred as set by ``supply_pressure``).
         cavity_volume : float
-            W_c, whole cavity volume [m^3] (twin-vortex law).
+            W_c, whole cavity volume [m^3], >= 0 (> 0 for the twin-vortex law, which uses it).
         free_volume : float
-            W, volume the gas fills at the end of the step [m^3].
+            W, volume the gas fills at the end of the step [m^3], > 0.
         speed, depth : float
-            V [m/s] and the depth H [m] that sets p_inf for sigma.
+            V [m/s], > 0, and the depth H [m], >= 0, that sets p_inf for sigma.
         max_diameter : float
-            D_c [m].
+            D_c [m], > 0 (a cavity that holds gas has not collapsed; :meth:`_check_step_inputs`).
 
         Returns
         -------

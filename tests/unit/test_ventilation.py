@@ -273,3 +273,120 @@ def test_cavity_breathing_frequency_formula():
     assert cavity_breathing_frequency(2.0, 0.02, 1.0e5, 1000.0, 1.4) == pytest.approx(f * math.sqrt(1.4), rel=1e-12)
     with pytest.raises(ParameterError, match="free_volume"):
         cavity_breathing_frequency(2.0, 0.0, 1.0e5)
+
+
+# ---- degenerate inputs: a collapsed cavity (review of 2026-12-12) ---------------------------------
+# DECISION (ventilation.leakage_rate): D_c = 0 is a collapsed cavity and leaks nothing; the gas balance
+# (gas in a free volume > 0) needs a cavity that has not collapsed, so there D_c = 0 is an error.
+_TANK = dict(speed=9.0, depth=0.15, supply=6.8e-3, max_diameter=0.2, cavity_volume=0.01)
+
+
+def test_collapsed_cavity_leaks_nothing_by_either_law():
+    # D_c = 0 (and W_c = 0 for the twin-vortex law, whose volume goes with D_c^2): Q_out = 0 exactly,
+    # the re-entrant jet's own value (S_c = 0) and the limit of W_c^2 / D_c^2 for a shrinking cavity.
+    # Before the review the twin-vortex law raised for D_c = 0 even with W_c = 0.
+    for law in ("re-entrant-jet", "twin-vortex"):
+        q = vent.leakage_rate(law, speed=9.0, sigma=0.03, vapour_sigma=0.05, max_diameter=0.0, cavity_volume=0.0,
+                              leakage_constant=1.0)
+        assert q == 0.0
+
+
+def test_twin_vortex_volume_without_diameter_is_an_error():
+    # D_c = 0 with W_c > 0 is no cavity; the law's kernel gives an infinite leakage.
+    with pytest.raises(ParameterError, match=r"^leakage_rate: max_diameter = 0.0 is outside the valid range"):
+        vent.leakage_rate("twin-vortex", speed=9.0, sigma=0.03, vapour_sigma=0.05, max_diameter=0.0,
+                          cavity_volume=0.01, leakage_constant=1.0)
+
+
+@pytest.mark.parametrize("name, value", [("max_diameter", -0.3), ("max_diameter", math.nan),
+                                         ("cavity_volume", -1.0), ("speed", math.nan), ("vapour_sigma", math.nan)])
+@pytest.mark.parametrize("law", vent.LEAKAGE_LAWS)
+def test_leakage_rate_checks_its_own_arguments(law, name, value):
+    # Before the review a negative D_c gave the re-entrant leakage of |D_c| (S_c = pi D_c^2 / 4), the law
+    # "none" returned 0 for any input, a nan vapour_sigma passed the twin-vortex law, and the errors named
+    # the inner law's arguments (mid_section_area, vortex_spacing), not those the caller passed.
+    arguments = dict(speed=120.0, sigma=0.02, vapour_sigma=0.027, max_diameter=0.3, cavity_volume=0.3,
+                     leakage_constant=0.01)
+    arguments[name] = value
+    with pytest.raises(ParameterError, match=rf"^leakage_rate: {name} = "):
+        vent.leakage_rate(law, **arguments)
+
+
+@pytest.mark.parametrize("law", ["re-entrant-jet", "twin-vortex"])
+@pytest.mark.parametrize("max_diameter", [0.0, -0.2, math.nan, lambda sigma: 0.0])
+def test_equilibrium_of_a_collapsed_cavity_names_the_diameter(law, max_diameter):
+    # A collapsed cavity leaks nothing, so no supply is balanced: the error names max_diameter (before the
+    # review: "supply_rate ... outside the valid range" for 0, the equilibrium of |D_c| for a negative
+    # D_c, vortex_spacing of twin_vortex_leakage for the twin-vortex law).
+    gas = vent.VentilatedCavityGas(leakage_law=law)
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.equilibrium_sigma: max_diameter(\(.*\))? = "):
+        gas.equilibrium_sigma(_TANK["supply"], _TANK["speed"], _TANK["depth"], max_diameter, _TANK["cavity_volume"])
+    with pytest.raises(ParameterError, match="max_diameter"):
+        gas.initialize_for_supply(_TANK["supply"], 0.009, _TANK["speed"], _TANK["depth"], max_diameter,
+                                  _TANK["cavity_volume"])
+
+
+@pytest.mark.parametrize("cavity_volume", [None, 0.0, math.nan, lambda sigma: 0.0])
+def test_twin_vortex_equilibrium_needs_a_cavity_volume(cavity_volume):
+    # W_c = 0 (or none given) gives no twin-vortex leakage: before the review the error blamed supply_rate.
+    gas = vent.VentilatedCavityGas(leakage_law="twin-vortex")
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.equilibrium_sigma: cavity_volume(\(.*\))? = "):
+        gas.equilibrium_sigma(_TANK["supply"], _TANK["speed"], _TANK["depth"], _TANK["max_diameter"], cavity_volume)
+
+
+@pytest.mark.parametrize("law", ["re-entrant-jet", "twin-vortex"])
+def test_advance_of_a_collapsed_cavity_is_an_error_and_keeps_the_gas(law):
+    # The gas fills a free volume > 0, so its cavity has not collapsed: D_c = 0 is an error, and the
+    # state is untouched. Before the review the twin-vortex law's infinite leakage emptied the cavity
+    # in one 1 ms step (gas mass 0, p_c = p_v) and the re-entrant jet silently stopped leaking.
+    gas = vent.VentilatedCavityGas(leakage_law=law, supply_pressure=constants.ATMOSPHERIC_PRESSURE)
+    gas.initialize_for_supply(_TANK["supply"], 0.009, _TANK["speed"], _TANK["depth"], _TANK["max_diameter"],
+                              _TANK["cavity_volume"])
+    before = gas.get_state()
+    for method in ("advance", "derivative", "mass_rates"):
+        with pytest.raises(ParameterError, match=rf"^VentilatedCavityGas.{method}: max_diameter = 0.0 is outside"):
+            if method == "advance":
+                gas.advance(1e-3, _TANK["supply"], _TANK["cavity_volume"], 0.009, _TANK["speed"], _TANK["depth"], 0.0)
+            elif method == "derivative":
+                gas.derivative(_TANK["supply"], _TANK["cavity_volume"], 0.009, _TANK["speed"], _TANK["depth"], 0.0)
+            else:
+                gas.mass_rates(gas.gas_mass, _TANK["supply"], _TANK["cavity_volume"], 0.009, _TANK["speed"],
+                               _TANK["depth"], 0.0)
+    assert gas.get_state() == before
+
+
+def test_twin_vortex_advance_needs_a_cavity_volume():
+    # W_c = 0 under the twin-vortex law: no leakage while gas fills 0.009 m^3 (before the review the
+    # step raised "supply_rate ... the gas pressure would exceed the ambient pressure").
+    gas = vent.VentilatedCavityGas(leakage_law="twin-vortex", supply_pressure=constants.ATMOSPHERIC_PRESSURE)
+    gas.initialize_for_supply(_TANK["supply"], 0.009, _TANK["speed"], _TANK["depth"], _TANK["max_diameter"],
+                              _TANK["cavity_volume"])
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.advance: cavity_volume = 0.0 is outside the "
+                                             r"valid range \(0, inf\] m\^3"):
+        gas.advance(1e-3, _TANK["supply"], 0.0, 0.009, _TANK["speed"], _TANK["depth"], _TANK["max_diameter"])
+
+
+def test_mass_rates_checks_the_gas_mass():
+    # mass_rates had no checks: a nan D_c gave a nan leakage.
+    gas = vent.VentilatedCavityGas()
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.mass_rates: gas_mass = nan is not finite"):
+        gas.mass_rates(math.nan, 0.07, 0.6, 0.6, 120.0, 10.0, 0.4)
+
+
+@pytest.mark.parametrize("depth, text", [(-5.0, "is outside the valid range [0, inf] m"), (math.nan, "is not finite")])
+def test_cavitation_number_rejects_a_depth_above_the_surface(depth, text):
+    # Before the review: depth -5 m gave sigma = -0.00044 and nan gave nan, silently.
+    gas = vent.VentilatedCavityGas()
+    gas.initialize_for_sigma(0.02, 0.6, 120.0, 10.0)
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.cavitation_number: depth = "):
+        gas.cavitation_number(120.0, depth)
+    with pytest.raises(ParameterError) as info:
+        gas.cavitation_number(120.0, depth)
+    assert text in str(info.value)
+
+
+@pytest.mark.parametrize("gravity", [0.0, math.nan])
+def test_froude_number_checks_gravity(gravity):
+    # Before the review: gravity 0 raised a bare ZeroDivisionError, nan returned nan.
+    with pytest.raises(ParameterError, match=r"^froude_number: gravity = "):
+        vent.froude_number(9.0, 0.05, gravity)
