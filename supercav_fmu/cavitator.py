@@ -40,7 +40,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import brentq
 
-from . import constants
+from . import constants, frames
 from .checks import ParameterError, RangeError, check_finite, check_positive, check_range
 from .fast_paths import finite_vector, jitable
 from .frames import cavitator_axis_components
@@ -427,9 +427,25 @@ def cavitator_axis(delta_z, delta_y):
     """Unit vector of the cavitator axis in body axes, e_n = R_y(delta_y) R_z(delta_z) x_b.
 
     docs/architecture.md: delta_z > 0 turns the cavitator nose up (+y_b), delta_y > 0 turns it to
-    port (-z_b). Same kernel as :func:`supercav_fmu.frames.cavitator_axis` (which also checks).
+    port (-z_b). Same kernel and checks as :func:`supercav_fmu.frames.cavitator_axis`.
+
+    Parameters
+    ----------
+    delta_z, delta_y : float
+        Rotary angles [rad], finite.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        e_n in body axes [1], unit length.
+
+    Raises
+    ------
+    ParameterError
+        For a nan, an infinite or a non-scalar angle (before the review of 2026-12-12: a nan gave a nan axis,
+        an inf "math domain error", an array a TypeError).
     """
-    return np.array(cavitator_axis_components(float(delta_z), float(delta_y)))
+    return frames.cavitator_axis(delta_z, delta_y)
 
 
 @dataclass(frozen=True)

@@ -937,7 +937,13 @@ class UnsteadyCavity:
         sections, ``h (S_a + S_b) / 2 + h^2 (m_a - m_b) / 12`` (trapezoid + slope correction,
         ``m = (dS/dt) / V_birth``, a newer, b older; exact for the parabola (7)).  Closure: the
         triangle from the oldest living section to the interpolated closure point.
+
+        0 for an empty cavity (before :meth:`initialize_steady` or :meth:`advance`), as :attr:`length` and
+        :attr:`max_diameter` (it was nan, 0/0 of the frontal integral with D_n = 0, before the review of
+        2026-12-12).
         """
+        if self._cavitator[-1] == 0.0:  # no cavitator stored yet (the flag of :meth:`query`)
+            return 0.0
         return self._frontal_volume() + float(_sections_volume(self._sections, self._start, self._end))
 
     @property

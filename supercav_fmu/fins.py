@@ -196,9 +196,33 @@ def tulin_normal_force_coefficient(angle_of_attack, sigma, aspect_ratio=None):
     """C_N = (pi/2)(1 + sigma) alpha [1], [T53] with the (1 + sigma) correction (module docstring).
 
     With ``aspect_ratio`` (AR = s/c > 0) the slope is Prandtl's lifting-line a0/(1 + a0/(pi AR)).
+
+    Parameters
+    ----------
+    angle_of_attack : float or array_like
+        alpha [rad], in [-pi/2, pi/2] (:data:`ANGLE_OF_ATTACK_MAX`, as :func:`fin_normal_force`).
+    sigma : float or array_like
+        Cavitation number [1], in [0, :data:`SIGMA_MAX`].
+    aspect_ratio : float or array_like, optional
+        AR = s/c [1], >= 0; AR = 0 (no span) gives C_N = 0, the lifting-line limit.
+
+    Returns
+    -------
+    float or ndarray
+        C_N [1].
+
+    Raises
+    ------
+    ParameterError
+        Outside those ranges (before the review of 2026-12-12 there were no checks: a nan gave nan, a
+        negative sigma or a nan aspect ratio C_N = 0).
     """
+    where = "tulin_normal_force_coefficient"
+    check_range("angle_of_attack", angle_of_attack, -ANGLE_OF_ATTACK_MAX, ANGLE_OF_ATTACK_MAX, where, "rad")
+    check_range("sigma", sigma, 0.0, SIGMA_MAX, where)
     if aspect_ratio is None:
         return apply_kernel(_tulin_coefficient, angle_of_attack, sigma)
+    check_range("aspect_ratio", aspect_ratio, 0.0, math.inf, where)
     return apply_kernel(_tulin_coefficient_with_aspect, angle_of_attack, sigma, aspect_ratio)
 
 

@@ -198,11 +198,16 @@ def gap_factor(relative_immersion, relative_gap):
     relative_gap : float or array_like
         Delta' = (R_c - R) / R [1].
 
+    Both finite (a nan or inf gave nan, or 1 for -inf, before the review of 2026-12-12): otherwise
+    :class:`ParameterError`.
+
     Returns
     -------
     float or ndarray
         Factor in [0, 1].
     """
+    check_finite("relative_immersion", relative_immersion, "gap_factor")
+    check_finite("relative_gap", relative_gap, "gap_factor")
     return apply_kernel(gap_factor_kernel, relative_immersion, relative_gap)
 
 
@@ -214,7 +219,20 @@ def immersion_factor_kernel(relative_immersion):
 
 
 def immersion_factor(relative_immersion):
-    """Logvinovich immersion factor (1 + h')/(1 + 2 h') [1], [DK03]; 1 at h' = 0, 1/2 as h' -> inf."""
+    """Logvinovich immersion factor (1 + h')/(1 + 2 h') [1], [DK03]; 1 at h' = 0, 1/2 as h' -> inf.
+
+    Parameters
+    ----------
+    relative_immersion : float or array_like
+        h' = h / R [1], finite (h' <= 0 counts as 0; a nan or inf gave nan before the review of
+        2026-12-12, now :class:`ParameterError`).
+
+    Returns
+    -------
+    float or ndarray
+        Factor in [1/2, 1].
+    """
+    check_finite("relative_immersion", relative_immersion, "immersion_factor")
     return apply_kernel(immersion_factor_kernel, relative_immersion)
 
 
@@ -738,7 +756,31 @@ def wetted_half_angle(immersion, gap, body_radius):
     R_c = R + Delta) lies outside the cavity where cos(phi) > (R_c^2 - d^2 - R^2)/(2 d R), phi measured
     from the contact direction. 0 out of contact, pi when the whole section is wetted.
     Pure geometry (no literature needed); used only by the optional friction estimate.
+
+    Parameters
+    ----------
+    immersion : float or array_like
+        h [m], finite (<= 0: out of contact).
+    gap : float or array_like
+        Delta = R_c - R [m], finite.
+    body_radius : float or array_like
+        R [m], > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Half-angle [rad] in [0, pi].
+
+    Raises
+    ------
+    ParameterError
+        For a nan or infinite argument or R <= 0 (before the review of 2026-12-12 a nan gave 0, "out of
+        contact", an inf a numpy warning and nan, R = 0 a division by zero).
     """
+    where = "wetted_half_angle"
+    check_finite("immersion", immersion, where)
+    check_finite("gap", gap, where)
+    check_positive("body_radius", body_radius, where, "m")
     h = np.asarray(immersion, dtype=float)
     radius = np.asarray(body_radius, dtype=float)
     cavity = radius + np.asarray(gap, dtype=float)

@@ -367,3 +367,17 @@ def test_force_over_q_s_is_the_coefficient_without_friction_dependence_on_area(b
     reynolds = cav.generatrix_reynolds(diameter, beta, 100.0, 1e-6)
     assert loads.drag / q_area == pytest.approx(cav.drag_coefficient(beta, sigma, delta, reynolds), rel=1e-12)
     assert loads.force[1] / q_area == pytest.approx(cav.lift_coefficient(beta, sigma, delta), rel=1e-9, abs=1e-12)
+
+
+# ---- degenerate inputs (review of 2026-12-12) -------------------------------------------------------
+@pytest.mark.parametrize("delta_z, delta_y, text", [
+    (math.nan, 0.0, "cavitator_axis: delta_z = nan is not finite"),
+    (0.0, math.inf, "cavitator_axis: delta_y = inf is not finite"),
+    (np.array([0.0, math.nan]), 0.0, "cavitator_axis: delta_z = array([ 0., nan]) is not a number"),
+])
+def test_cavitator_axis_rejects_non_finite_angles(delta_z, delta_y, text):
+    # Before the review cavitator.cavitator_axis had no checks: a nan gave a nan axis, an inf raised
+    # "math domain error" and an array a TypeError. Now the checks of frames.cavitator_axis.
+    with pytest.raises(ParameterError) as info:
+        cav.cavitator_axis(delta_z, delta_y)
+    assert str(info.value).startswith(text)

@@ -519,3 +519,10 @@ def test_length_cache_follows_every_change_of_the_cavity():
     assert other.length == lengths[-1]  # the copy is independent
     cav.initialize_steady(0.0, (0.0, -H, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, 2.0 * SIGMA, WATER, V * DT)
     assert cav.length == fresh(cav) < developed
+
+
+def test_empty_cavity_has_zero_volume():
+    # Before initialize_steady / advance the cavity is empty: length 0 and max_diameter 0, and now volume 0
+    # (review of 2026-12-12: it was nan, 0/0 of the frontal integral with the stored D_n = 0).
+    empty = UnsteadyCavity()
+    assert empty.volume == 0.0 and empty.length == 0.0 and empty.max_diameter == 0.0

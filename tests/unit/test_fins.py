@@ -272,3 +272,27 @@ def test_top_fin_in_sideslip_at_a_hand_value():
     expected = np.cross([-1.95, 0.235, 0.0], [-chordwise, 0.0, normal])
     np.testing.assert_allclose(loads.moment_B, expected, rtol=1e-9)
     np.testing.assert_allclose(expected, [-189.80, -1574.94, 22.60], atol=0.01)   # the review's, to its digits
+
+
+# ---- degenerate inputs (review of 2026-12-12) -------------------------------------------------------
+@pytest.mark.parametrize("arguments, text", [
+    ((math.nan, 0.02), "tulin_normal_force_coefficient: angle_of_attack = nan is not finite"),
+    ((math.inf, 0.02), "tulin_normal_force_coefficient: angle_of_attack = inf is not finite"),
+    ((2.0, 0.02), "tulin_normal_force_coefficient: angle_of_attack = 2.0 is outside the valid range"),
+    ((np.array([0.05, math.nan]), 0.02), "tulin_normal_force_coefficient: angle_of_attack = [0.05  nan]"),
+    ((0.05, -1.0), "tulin_normal_force_coefficient: sigma = -1.0 is outside the valid range [0, 1]"),
+    ((0.05, math.nan), "tulin_normal_force_coefficient: sigma = nan is not finite"),
+    ((0.05, 0.02, math.nan), "tulin_normal_force_coefficient: aspect_ratio = nan is not finite"),
+    ((0.05, 0.02, -2.0), "tulin_normal_force_coefficient: aspect_ratio = -2.0 is outside the valid range [0, inf]"),
+])
+def test_tulin_coefficient_rejects_bad_input(arguments, text):
+    # Before the review the function had no checks: a nan angle or sigma gave nan, an inf angle inf, a
+    # negative sigma and a nan or negative aspect ratio gave C_N = 0 silently. Ranges as fin_normal_force.
+    with pytest.raises(ParameterError) as info:
+        fins.tulin_normal_force_coefficient(*arguments)
+    assert str(info.value).startswith(text)
+
+
+def test_tulin_coefficient_of_zero_aspect_ratio_is_zero():
+    # AR = 0 (no span): the lifting-line slope a0 / (1 + a0 / (pi AR)) -> 0, kept as the documented limit.
+    assert fins.tulin_normal_force_coefficient(0.05, 0.02, 0.0) == 0.0

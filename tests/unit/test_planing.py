@@ -433,3 +433,34 @@ def test_unsteady_bad_input_names_the_argument(kwargs, name):
     arguments.update(kwargs)
     with pytest.raises(ParameterError, match=name):
         planing.unsteady_planing_normal_force(**arguments)
+
+
+# ---- degenerate inputs (review of 2026-12-12) -------------------------------------------------------
+# Before the review these three public functions had no checks: a nan gave nan (gap_factor,
+# immersion_factor) or 0.0, "out of contact" (wetted_half_angle, also for one nan in an array), an inf a
+# numpy warning and nan, a zero body radius a division by zero. Now: ParameterError naming the value.
+@pytest.mark.parametrize("call, text", [
+    (lambda: planing.gap_factor(math.nan, 0.1), "gap_factor: relative_immersion = nan is not finite"),
+    (lambda: planing.gap_factor(0.5, math.inf), "gap_factor: relative_gap = inf is not finite"),
+    (lambda: planing.gap_factor(np.array([0.5, math.nan]), 0.1), "gap_factor: relative_immersion = [0.5 nan]"),
+    (lambda: planing.immersion_factor(math.inf), "immersion_factor: relative_immersion = inf is not finite"),
+    (lambda: planing.immersion_factor(np.array([0.1, math.nan])), "immersion_factor: relative_immersion = [0.1 nan]"),
+    (lambda: planing.wetted_half_angle(math.nan, 0.03, RADIUS), "wetted_half_angle: immersion = nan is not finite"),
+    (lambda: planing.wetted_half_angle(np.array([0.01, math.nan]), 0.03, RADIUS),
+     "wetted_half_angle: immersion = [0.01  nan] is not finite"),
+    (lambda: planing.wetted_half_angle(0.01, math.inf, RADIUS), "wetted_half_angle: gap = inf is not finite"),
+    (lambda: planing.wetted_half_angle(0.01, 0.03, 0.0),
+     "wetted_half_angle: body_radius = 0.0 is outside the valid range (0, inf] m"),
+])
+def test_factor_and_geometry_functions_reject_non_finite_input(call, text):
+    with pytest.raises(ParameterError) as info:
+        call()
+    assert str(info.value).startswith(text)
+
+
+def test_factor_functions_keep_their_values_for_valid_input():
+    # Hand values of the formulas (module docstring, [DK03]): h' = 0.5, Delta' = 0.1:
+    # 1 - (0.1 / 0.6)^2 = 35/36; (1 + 0.5)/(1 + 1) = 0.75. A negative immersion still gives 0 and 1.
+    assert planing.gap_factor(0.5, 0.1) == pytest.approx(35.0 / 36.0, rel=1e-15)
+    assert planing.immersion_factor(0.5) == pytest.approx(0.75, rel=1e-15)
+    assert planing.gap_factor(-0.1, 0.1) == 0.0 and planing.immersion_factor(-0.1) == 1.0
