@@ -41,7 +41,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import constants, frames
-from .checks import ParameterError, RangeError, check_finite, check_positive, check_range
+from .checks import ParameterError, RangeError, check_finite, check_positive, check_range, check_scalars
 from .fast_paths import finite_vector, jitable
 from .frames import cavitator_axis_components
 from .friction import FORMULAS, VALID_REYNOLDS, formula_kernel, skin_friction_coefficient
@@ -410,6 +410,7 @@ def cavitator_drag_zero_rotation(base_diameter, cone_angle, speed, sigma, water,
         (total, pressure, friction) [N].
     """
     where = "cavitator_drag_zero_rotation"
+    check_scalars(where, base_diameter=base_diameter, cone_angle=cone_angle, speed=speed, sigma=sigma)
     check_positive("speed", speed, where, "m/s")
     check_positive("base_diameter", base_diameter, where, "m")
     dynamic_pressure_times_area = water.dynamic_pressure(speed) * 0.25 * math.pi * base_diameter ** 2

@@ -109,3 +109,24 @@ def check_range(name: str, value, low: float, high: float, where: str, unit: str
 def check_positive(name: str, value, where: str, unit: str = ""):
     """Raise :class:`ParameterError` unless ``value > 0`` (element-wise)."""
     return check_range(name, value, 0.0, math.inf, where, unit, low_inclusive=False)
+
+
+def check_scalar(name: str, value, where: str):
+    """Raise :class:`ParameterError` unless ``value`` is one real number (a Python or numpy scalar or a
+    0-d array), for the functions that take scalars only (an array gave numpy's "truth value of an array
+    is ambiguous" or "only 0-dimensional arrays can be converted" instead).
+
+    Returns ``value`` unchanged so that the check can be used inline; its range is checked apart.
+    """
+    if type(value) is float or type(value) is int:  # fast path
+        return value
+    if np.ndim(value) != 0:
+        raise ParameterError(f"{where}: {name} = {_describe(value)} is not a scalar "
+                             f"(shape {np.shape(value)}; one number is needed)")
+    return value
+
+
+def check_scalars(where: str, **values):
+    """:func:`check_scalar` for each named value, ``check_scalars("place", speed=speed, depth=depth)``."""
+    for name, value in values.items():
+        check_scalar(name, value, where)

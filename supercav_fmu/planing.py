@@ -140,7 +140,7 @@ import math
 import numpy as np
 
 from . import friction
-from .checks import ParameterError, check_finite, check_positive, check_range
+from .checks import ParameterError, check_finite, check_positive, check_range, check_scalars
 from .fast_paths import apply_kernel, finite_vector, jitable, stack_components
 
 #: Planing normal-force models (see the module docstring). Index = the FMU parameter ``planing_model``.
@@ -486,7 +486,8 @@ def unsteady_planing_normal_force(immersion, gap, geometric_incidence, immersion
     if wetted_length_limit is not None:
         check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     for name, value in (("immersion", immersion), ("gap", gap), ("geometric_incidence", geometric_incidence),
-                        ("immersion_rate", immersion_rate), ("body_radius", body_radius), ("speed", speed)):
+                        ("immersion_rate", immersion_rate), ("body_radius", body_radius), ("speed", speed),
+                        ("density", density), ("wetted_length_limit", wetted_length_limit)):
         if np.ndim(value):
             raise ParameterError(f"{where}: {name} must be a scalar, got shape {np.shape(value)}")
     return unsteady_normal_force_kernel(float(immersion), float(gap), float(geometric_incidence),
@@ -803,6 +804,8 @@ def planing_wetted_area(immersion, gap, incidence, body_radius, wetted_length_li
     Scalar arguments only.
     """
     where = "planing_wetted_area"
+    check_scalars(where, immersion=immersion, gap=gap, incidence=incidence, body_radius=body_radius,
+                  wetted_length_limit=wetted_length_limit)
     check_positive("body_radius", body_radius, where, "m")
     check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     check_finite("immersion", immersion, where)
@@ -878,6 +881,8 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
         raise ParameterError(f"{where}: wetted_length_limit = None; it is required with kinematic_viscosity")
     if np.ndim(immersion) or np.ndim(incidence) or np.ndim(speed):
         raise ParameterError(f"{where}: the friction term takes scalar immersion, incidence and speed")
+    check_scalars(where, gap=gap, body_radius=body_radius, density=density, kinematic_viscosity=kinematic_viscosity,
+                  wetted_length_limit=wetted_length_limit)
     if immersion <= 0.0 or speed == 0.0:
         return float(drag)
     area = planing_wetted_area(immersion, gap, incidence, body_radius, wetted_length_limit)

@@ -71,7 +71,7 @@ from scipy.optimize import brentq
 
 from . import constants
 from .cavity_steady import SECTION_EXPANSION_CONSTANT, cavity_length_eq4, cavity_max_diameter
-from .checks import ParameterError, check_finite, check_positive, check_range
+from .checks import ParameterError, check_finite, check_positive, check_range, check_scalar, check_scalars
 from .fast_paths import ROOT_CONVERGED, ROOT_NAN, brent_root, jit, jitable
 from .water import Water, dynamic_pressure_kernel, hydrostatic_pressure_kernel
 
@@ -229,7 +229,11 @@ def cavity_pressure_from_gas(gas_pressure_value, vapour_pressure=constants.VAPOU
 
 
 def vapour_cavitation_number(speed, depth, water: Water = Water()):
-    """sigma_v = 2 (p_inf(H) - p_v) / (rho V^2) [1]: the cavitation number of a vapour cavity."""
+    """sigma_v = 2 (p_inf(H) - p_v) / (rho V^2) [1]: the cavitation number of a vapour cavity.
+
+    ``speed`` V [m/s], > 0, and ``depth`` H [m], >= 0: scalars.
+    """
+    check_scalars("vapour_cavitation_number", speed=speed, depth=depth)
     check_positive("speed", speed, "vapour_cavitation_number", "m/s")
     check_range("depth", depth, 0.0, math.inf, "vapour_cavitation_number", "m")
     return float(water.cavitation_number(depth, water.vapour_pressure, speed))
@@ -238,8 +242,9 @@ def vapour_cavitation_number(speed, depth, water: Water = Water()):
 def froude_number(speed, length, gravity=constants.GRAVITY):
     """Fr = V / sqrt(g l) [1] (Fr_d with l = D_n, [P] section 2).
 
-    ``speed`` V [m/s], > 0; ``length`` l [m], > 0; ``gravity`` g [m/s^2], > 0.
+    ``speed`` V [m/s], > 0; ``length`` l [m], > 0; ``gravity`` g [m/s^2], > 0: scalars.
     """
+    check_scalars("froude_number", speed=speed, length=length, gravity=gravity)
     check_positive("speed", speed, "froude_number", "m/s")
     check_positive("length", length, "froude_number", "m")
     check_positive("gravity", gravity, "froude_number", "m/s^2")
@@ -253,7 +258,10 @@ def closure_regime(sigma, froude_d):
     -------
     str
         ``"twin-vortex"`` if sigma Fr_d < 1 (gravity dominated), else ``"re-entrant-jet"``.
+
+    ``sigma`` [1] and ``froude_d`` [1], > 0: scalars.
     """
+    check_scalars("closure_regime", sigma=sigma, froude_d=froude_d)
     check_positive("sigma", sigma, "closure_regime")
     check_positive("froude_d", froude_d, "closure_regime")
     return "twin-vortex" if sigma * froude_d < TWIN_VORTEX_CRITERION else "re-entrant-jet"
@@ -286,6 +294,8 @@ def reentrant_jet_leakage(speed, mid_section_area, sigma, vapour_sigma, leakage_
         Q_out [m^3/s].
     """
     where = "reentrant_jet_leakage"
+    check_scalars(where, speed=speed, mid_section_area=mid_section_area, sigma=sigma, vapour_sigma=vapour_sigma,
+                   leakage_constant=leakage_constant)
     check_positive("speed", speed, where, "m/s")
     check_range("mid_section_area", mid_section_area, 0.0, math.inf, where, "m^2")
     check_positive("sigma", sigma, where)
@@ -409,6 +419,7 @@ def cavity_breathing_frequency(cavity_length, free_volume, cavity_pressure, dens
     for name, value in (("cavity_length", cavity_length), ("free_volume", free_volume),
                         ("cavity_pressure", cavity_pressure), ("density", density),
                         ("polytropic_exponent", polytropic_exponent)):
+        check_scalar(name, value, where)
         check_positive(name, value, where)
     stiffness = polytropic_exponent * SECTION_EXPANSION_CONSTANT * cavity_length * cavity_pressure / (
         density * free_volume)
@@ -530,6 +541,8 @@ def leakage_rate(law, *, speed, sigma, vapour_sigma, max_diameter, cavity_volume
     where = "leakage_rate"
     if law not in LEAKAGE_LAWS:
         raise ParameterError(f"{where}: law = {law!r} is outside the valid range {LEAKAGE_LAWS}")
+    check_scalars(where, speed=speed, sigma=sigma, vapour_sigma=vapour_sigma, max_diameter=max_diameter,
+                   cavity_volume=cavity_volume, leakage_constant=leakage_constant, gravity=gravity)
     check_positive("speed", speed, where, "m/s")
     check_positive("sigma", sigma, where)
     check_positive("vapour_sigma", vapour_sigma, where)

@@ -9,6 +9,7 @@
 | non-finite values                                 | "is not finite", place, name, value                 | exact     |
 | RangeError (the kernels' error)                   | the same text as check_range                        | exact     |
 | bounds themselves, return value, types            | ``low <= value <= high``; value returned unchanged  | exact     |
+| check_scalar: an array where one number is needed | the place, name, value and shape in the message     | exact     |
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ import math
 import numpy as np
 import pytest
 
-from supercav_fmu.checks import ParameterError, RangeError, check_finite, check_positive, check_range
+from supercav_fmu.checks import (ParameterError, RangeError, check_finite, check_positive, check_range,
+                                 check_scalar)
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -114,3 +116,44 @@ def test_non_finite_message_with_open_bounds_says_any_finite_value():
     with pytest.raises(ParameterError) as raised:
         check_range("x", math.nan, -math.inf, math.inf, "place")
     assert str(raised.value) == "place: x = nan is not finite (any finite value is valid)"
+
+
+# ---- check_scalar (review of 2026-12-12) ------------------------------------------------------------
+def test_check_scalar_passes_numbers_and_names_an_array():
+    for value in (1.5, 2, np.float64(0.5), np.array(3.0)):
+        assert check_scalar("x", value, "place") is value
+    with pytest.raises(ParameterError) as info:
+        check_scalar("x", np.array([1.0, 2.0]), "place")
+    assert str(info.value) == "place: x = [1. 2.] is not a scalar (shape (2,); one number is needed)"
+
+
+def _scalar_only_calls():
+    from supercav_fmu import cavitator, planing, ventilation
+    from supercav_fmu.water import Water
+    pair = np.array([1.0, 1.1])
+    return [
+        ("vapour_cavitation_number", "depth", lambda: ventilation.vapour_cavitation_number(120.0, 10.0 * pair)),
+        ("froude_number", "length", lambda: ventilation.froude_number(9.0, 0.05 * pair)),
+        ("closure_regime", "sigma", lambda: ventilation.closure_regime(0.03 * pair, 12.0)),
+        ("reentrant_jet_leakage", "sigma",
+         lambda: ventilation.reentrant_jet_leakage(120.0, 0.07, 0.02 * pair, 0.027, 0.01)),
+        ("leakage_rate", "sigma", lambda: ventilation.leakage_rate(
+            "re-entrant-jet", speed=120.0, sigma=0.02 * pair, vapour_sigma=0.027, max_diameter=0.3, cavity_volume=0.3,
+            leakage_constant=0.01)),
+        ("cavity_breathing_frequency", "free_volume",
+         lambda: ventilation.cavity_breathing_frequency(6.0, 0.2 * pair, 1e5)),
+        ("cavitator_drag_zero_rotation", "speed", lambda: cavitator.cavitator_drag_zero_rotation(
+            0.07, math.pi, 120.0 * pair, 0.02, Water())),
+        ("planing_wetted_area", "immersion", lambda: planing.planing_wetted_area(0.005 * pair, 0.003, 0.01, 0.1, 1.0)),
+        ("planing_drag", "density", lambda: planing.planing_drag(0.005, 0.003, 0.01, 0.1, 120.0, 1000.0 * pair,
+                                                                 kinematic_viscosity=1e-6, wetted_length_limit=1.0)),
+    ]
+
+
+@pytest.mark.parametrize("where, name, call", _scalar_only_calls(), ids=lambda v: v if isinstance(v, str) else "")
+def test_scalar_only_functions_name_an_array_argument(where, name, call):
+    # These functions take scalars only. Before the review an array of valid values raised numpy's "The
+    # truth value of an array ... is ambiguous", "only 0-dimensional arrays can be converted to Python
+    # scalars" or "operands could not be broadcast", naming neither the argument nor the function.
+    with pytest.raises(ParameterError, match=rf"^{where}: {name} = \[.*\] is not a scalar \(shape \(2,\)"):
+        call()
