@@ -182,6 +182,7 @@ def equivalent_disk_ratio(cone_angle):
     The base diameter of the cone equivalent to a disk of diameter D_n^(e) is D_n = gamma D_n^(e)
     (cavities of equal main dimensions when D_n sqrt(c_x0) = const, [P] section 3).
     """
+    _cone_angle_deg(cone_angle, "equivalent_disk_ratio")
     return _scalar(np.sqrt(constants.DISK_DRAG_COEFFICIENT_ZERO_SIGMA / drag_coefficient_zero_sigma(cone_angle)))
 
 
@@ -197,6 +198,7 @@ def base_diameter_for_equivalent_disk(equivalent_disk_diameter, cone_angle):
     """
     check_positive("equivalent_disk_diameter", equivalent_disk_diameter,
                    "base_diameter_for_equivalent_disk", "m")
+    _cone_angle_deg(cone_angle, "base_diameter_for_equivalent_disk")
     return _scalar(np.asarray(equivalent_disk_diameter, dtype=float) * equivalent_disk_ratio(cone_angle))
 
 
@@ -221,6 +223,7 @@ def efficiency(cone_angle):
 
     Eq. (14): for cones equivalent to one disk, the lift per rotary angle is proportional to mu.
     """
+    _cone_angle_deg(cone_angle, "efficiency")
     return _scalar(lift_slope_zero_sigma(cone_angle) / drag_coefficient_zero_sigma(cone_angle))
 
 
@@ -228,6 +231,7 @@ def efficiency_relative_to_disk(cone_angle):
     """|mu(beta_n)| / |mu(pi)|: the control efficiency of a cone against the equivalent disk,
     eqs. (14)-(15) [1]. [P] section 4 prints 1.415 at 60 deg ("+41.5 %") and 4.4 at 40 deg; these
     formulas give 1.41378 and 4.39618 (tests/acceptance, docs/physics-cavitator.md section 5)."""
+    _cone_angle_deg(cone_angle, "efficiency_relative_to_disk")
     return _scalar(np.abs(efficiency(cone_angle)) / abs(efficiency(math.pi)))
 
 
@@ -280,6 +284,7 @@ def lift_coefficient(cone_angle, sigma, delta, on_out_of_range="raise"):
         c_y [1], referred to the base area pi D_n^2 / 4 and q = rho V^2 / 2.
     """
     where = "lift_coefficient"
+    _cone_angle_deg(cone_angle, where)
     delta = _rotary_angle(delta, where, on_out_of_range)
     sigma = _sigma(sigma, where, on_out_of_range)
     return _scalar(lift_slope_zero_sigma(cone_angle) * (1.0 + sigma) * delta)
@@ -288,6 +293,7 @@ def lift_coefficient(cone_angle, sigma, delta, on_out_of_range="raise"):
 def pressure_drag_coefficient(cone_angle, sigma, on_out_of_range="raise"):
     """Cavitation (pressure) drag coefficient at delta = 0, c_x1 = c_x0 (1 + sigma), eq. (12)
     (Reichardt's law) [1]."""
+    _cone_angle_deg(cone_angle, "pressure_drag_coefficient")
     sigma = _sigma(sigma, "pressure_drag_coefficient", on_out_of_range)
     return _scalar(drag_coefficient_zero_sigma(cone_angle) * (1.0 + sigma))
 
@@ -317,6 +323,8 @@ def friction_drag_coefficient(cone_angle, reynolds, friction=DEFAULT_FRICTION, o
     check_finite("reynolds", reynolds, where)
     if on_out_of_range in ("clip", "extrapolate"):
         reynolds = np.clip(np.asarray(reynolds, dtype=float), *VALID_REYNOLDS[friction])
+    else:
+        check_range("reynolds", reynolds, *VALID_REYNOLDS[friction], where)
     c_f = skin_friction_coefficient(reynolds, friction)
     half = 0.5 * np.asarray(cone_angle, dtype=float)
     return _scalar(np.where(_is_disk(cone_angle), 0.0, c_f / np.sin(half)))
@@ -354,17 +362,23 @@ def drag_coefficient(cone_angle, sigma, delta, reynolds=None, friction=DEFAULT_F
         c_x [1], referred to pi D_n^2 / 4 and rho V^2 / 2; even in delta.
     """
     where = "drag_coefficient"
+    _cone_angle_deg(cone_angle, where)
     delta = _rotary_angle(delta, where, on_out_of_range)
     sigma = _sigma(sigma, where, on_out_of_range)
     c_y = lift_slope_zero_sigma(cone_angle) * (1.0 + sigma) * delta
     c_x = pressure_drag_coefficient(cone_angle, sigma) + c_y * np.sin(delta)
     if reynolds is not None:
+        if on_out_of_range == "raise":  # the range error names this function (it named the inner one)
+            check_finite("reynolds", reynolds, where)
+            check_range("reynolds", reynolds, *VALID_REYNOLDS.get(friction, (-math.inf, math.inf)), where)
         c_x = c_x + friction_drag_coefficient(cone_angle, reynolds, friction, on_out_of_range)
     return _scalar(c_x)
 
 
 def generatrix_reynolds(base_diameter, cone_angle, speed, kinematic_viscosity):
     """Reynolds number on the cone generatrix, Re = V l / nu, l = R_n / sin(beta_n/2) ([P] eq. 11) [1]."""
+    check_positive("base_diameter", base_diameter, "generatrix_reynolds", "m")
+    _cone_angle_deg(cone_angle, "generatrix_reynolds")
     check_range("speed", speed, 0.0, math.inf, "generatrix_reynolds", "m/s")
     check_positive("kinematic_viscosity", kinematic_viscosity, "generatrix_reynolds", "m^2/s")
     return _scalar(np.asarray(speed, dtype=float) * generatrix_length(base_diameter, cone_angle)
@@ -413,6 +427,8 @@ def cavitator_drag_zero_rotation(base_diameter, cone_angle, speed, sigma, water,
     check_scalars(where, base_diameter=base_diameter, cone_angle=cone_angle, speed=speed, sigma=sigma)
     check_positive("speed", speed, where, "m/s")
     check_positive("base_diameter", base_diameter, where, "m")
+    _cone_angle_deg(cone_angle, where)
+    _sigma(sigma, where, "raise")
     dynamic_pressure_times_area = water.dynamic_pressure(speed) * 0.25 * math.pi * base_diameter ** 2
     reynolds = generatrix_reynolds(base_diameter, cone_angle, speed, water.kinematic_viscosity)
     pressure = float(dynamic_pressure_times_area * pressure_drag_coefficient(cone_angle, sigma))

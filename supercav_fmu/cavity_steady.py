@@ -326,7 +326,11 @@ def section_area_slope(x, base_diameter, cone_angle, sigma):
 
 
 def section_radius(x, base_diameter, cone_angle, sigma):
-    """Cavity radius sqrt(S(x)/pi) of the composite profile [m] (see :func:`section_area`)."""
+    """Cavity radius sqrt(S(x)/pi) of the composite profile [m] (see :func:`section_area`; the same arguments,
+    checked here so that an error names this function)."""
+    where = "section_radius"
+    check_finite("x", x, where)
+    _check_common(where, base_diameter=base_diameter, cone_angle=cone_angle, sigma=sigma)
     return np.sqrt(section_area(x, base_diameter, cone_angle, sigma) / math.pi)
 
 

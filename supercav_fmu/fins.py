@@ -364,6 +364,10 @@ def fin_drag(immersed_span, chord, angle_of_attack, speed, sigma, density, model
     :func:`fin_chordwise_force` (friction of the wetted face and section cavity drag). Extra keyword
     arguments go to :func:`fin_normal_force`.
     """
+    where = "fin_drag"  # the shared arguments checked here, so that an error names this function
+    _check_common(where, immersed_span, chord, angle_of_attack, speed, sigma, density)
+    check_positive("kinematic_viscosity", kinematic_viscosity, where, "m^2/s")
+    check_range("thickness_drag_coefficient", thickness_drag_coefficient, 0.0, math.inf, where)
     normal = fin_normal_force(immersed_span, chord, angle_of_attack, speed, sigma, density, model,
                               **normal_force_options)
     chordwise = fin_chordwise_force(immersed_span, chord, speed, sigma, density, kinematic_viscosity,

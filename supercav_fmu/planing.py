@@ -871,7 +871,7 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
         [N].
     """
     where = "planing_drag"
-    _check_normal_force_arguments("planing_normal_force", immersion, gap, incidence, body_radius, speed, density,
+    _check_normal_force_arguments(where, immersion, gap, incidence, body_radius, speed, density,
                                   model)
     drag = apply_kernel(pressure_drag_kernel, immersion, gap, incidence, body_radius, speed, density, model=model)
     if kinematic_viscosity is None:
@@ -879,6 +879,7 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
     check_positive("kinematic_viscosity", kinematic_viscosity, where, "m^2/s")
     if wetted_length_limit is None:
         raise ParameterError(f"{where}: wetted_length_limit = None; it is required with kinematic_viscosity")
+    check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     if np.ndim(immersion) or np.ndim(incidence) or np.ndim(speed):
         raise ParameterError(f"{where}: the friction term takes scalar immersion, incidence and speed")
     check_scalars(where, gap=gap, body_radius=body_radius, density=density, kinematic_viscosity=kinematic_viscosity,

@@ -223,7 +223,7 @@ def _gas_pressure_kernel(gas_mass, free_volume, temperature, gas_constant, polyt
 
 def cavity_pressure_from_gas(gas_pressure_value, vapour_pressure=constants.VAPOUR_PRESSURE):
     """p_c = p_g + p_v [Pa] (gas saturated with vapour, Dalton's law) [literature: physics-notes section 3]."""
-    check_range("gas_pressure", gas_pressure_value, 0.0, math.inf, "cavity_pressure_from_gas", "Pa")
+    check_range("gas_pressure_value", gas_pressure_value, 0.0, math.inf, "cavity_pressure_from_gas", "Pa")
     check_range("vapour_pressure", vapour_pressure, 0.0, math.inf, "cavity_pressure_from_gas", "Pa")
     return gas_pressure_value + vapour_pressure
 

@@ -381,3 +381,34 @@ def test_cavitator_axis_rejects_non_finite_angles(delta_z, delta_y, text):
     with pytest.raises(ParameterError) as info:
         cav.cavitator_axis(delta_z, delta_y)
     assert str(info.value).startswith(text)
+
+
+@pytest.mark.parametrize("where, call", [
+    ("equivalent_disk_ratio", lambda beta: cav.equivalent_disk_ratio(beta)),
+    ("base_diameter_for_equivalent_disk", lambda beta: cav.base_diameter_for_equivalent_disk(0.07, beta)),
+    ("efficiency", lambda beta: cav.efficiency(beta)),
+    ("efficiency_relative_to_disk", lambda beta: cav.efficiency_relative_to_disk(beta)),
+    ("lift_coefficient", lambda beta: cav.lift_coefficient(beta, 0.02, 0.05)),
+    ("pressure_drag_coefficient", lambda beta: cav.pressure_drag_coefficient(beta, 0.02)),
+    ("drag_coefficient", lambda beta: cav.drag_coefficient(beta, 0.02, 0.05)),
+    ("generatrix_reynolds", lambda beta: cav.generatrix_reynolds(0.07, beta, 120.0, 1e-6)),
+    ("cavitator_drag_zero_rotation", lambda beta: cav.cavitator_drag_zero_rotation(0.07, beta, 120.0, 0.02, WATER)),
+])
+@pytest.mark.parametrize("cone_angle", [math.nan, 0.1])
+def test_cone_angle_error_names_the_function_called(where, call, cone_angle):
+    # Review of 2026-12-12: these errors named an inner function the caller never called
+    # (drag_coefficient_zero_sigma, lift_slope_zero_sigma, generatrix_length); the value and range are
+    # those of eq. (13)'s validity, 30-180 deg.
+    with pytest.raises(ParameterError, match=rf"^{where}: cone_angle = .* \[30, 180\] deg"):
+        call(cone_angle)
+
+
+@pytest.mark.parametrize("where, call", [
+    ("cavitator_drag_zero_rotation", lambda: cav.cavitator_drag_zero_rotation(0.07, math.pi, 120.0, math.nan, WATER)),
+    ("friction_drag_coefficient", lambda: cav.friction_drag_coefficient(math.radians(40.0), -1.0)),
+    ("drag_coefficient", lambda: cav.drag_coefficient(math.radians(40.0), 0.02, 0.05, reynolds=0.0)),
+])
+def test_sigma_and_reynolds_errors_name_the_function_called(where, call):
+    # They named pressure_drag_coefficient and skin_friction_coefficient before the review.
+    with pytest.raises(ParameterError, match=rf"^{where}: (sigma|reynolds) = "):
+        call()

@@ -310,3 +310,11 @@ def test_cone_angle_bounds_accept_round_off():
     assert cs.closure_length(0.1, beta, 0.03) > 0.0
     with pytest.raises(ParameterError, match="cone_angle"):
         cs.section_area(0.05, 0.1, math.radians(29.99), 0.03)
+
+
+def test_section_radius_error_names_section_radius():
+    # Review of 2026-12-12: the error named section_area, which the caller never called.
+    with pytest.raises(ParameterError, match=r"^section_radius: sigma = 0.0 is outside the valid range \(0, 0.2\]"):
+        cs.section_radius(1.0, 0.07, math.pi, 0.0)
+    with pytest.raises(ParameterError, match=r"^section_radius: x = nan is not finite"):
+        cs.section_radius(math.nan, 0.07, math.pi, 0.02)

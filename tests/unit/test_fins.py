@@ -296,3 +296,17 @@ def test_tulin_coefficient_rejects_bad_input(arguments, text):
 def test_tulin_coefficient_of_zero_aspect_ratio_is_zero():
     # AR = 0 (no span): the lifting-line slope a0 / (1 + a0 / (pi AR)) -> 0, kept as the documented limit.
     assert fins.tulin_normal_force_coefficient(0.05, 0.02, 0.0) == 0.0
+
+
+@pytest.mark.parametrize("arguments, text", [
+    (dict(chord=0.0), "fin_drag: chord = 0.0 is outside the valid range (0, inf] m"),
+    (dict(angle_of_attack=math.nan), "fin_drag: angle_of_attack = nan is not finite"),
+    (dict(kinematic_viscosity=0.0), "fin_drag: kinematic_viscosity = 0.0 is outside the valid range (0, inf] m^2/s"),
+])
+def test_fin_drag_errors_name_fin_drag(arguments, text):
+    # Review of 2026-12-12: they named fin_normal_force and fin_chordwise_force.
+    values = dict(immersed_span=0.05, chord=0.05, angle_of_attack=0.05, speed=120.0, sigma=0.02, density=1000.0)
+    values.update(arguments)
+    with pytest.raises(ParameterError) as info:
+        fins.fin_drag(**values)
+    assert str(info.value).startswith(text)

@@ -464,3 +464,18 @@ def test_factor_functions_keep_their_values_for_valid_input():
     assert planing.gap_factor(0.5, 0.1) == pytest.approx(35.0 / 36.0, rel=1e-15)
     assert planing.immersion_factor(0.5) == pytest.approx(0.75, rel=1e-15)
     assert planing.gap_factor(-0.1, 0.1) == 0.0 and planing.immersion_factor(-0.1) == 1.0
+
+
+@pytest.mark.parametrize("arguments, text", [
+    (dict(immersion=math.nan), "planing_drag: immersion = nan is not finite"),
+    (dict(density=0.0), "planing_drag: density = 0.0 is outside the valid range (0, inf] kg/m^3"),
+    (dict(wetted_length_limit=0.0), "planing_drag: wetted_length_limit = 0.0 is outside the valid range (0, inf] m"),
+])
+def test_planing_drag_errors_name_planing_drag(arguments, text):
+    # Review of 2026-12-12: they named planing_normal_force and planing_wetted_area.
+    values = dict(immersion=0.005, gap=0.003, incidence=0.01, body_radius=RADIUS, speed=120.0, density=1000.0,
+                  kinematic_viscosity=1e-6, wetted_length_limit=1.0)
+    values.update(arguments)
+    with pytest.raises(ParameterError) as info:
+        planing.planing_drag(**values)
+    assert str(info.value).startswith(text)

@@ -390,3 +390,9 @@ def test_froude_number_checks_gravity(gravity):
     # Before the review: gravity 0 raised a bare ZeroDivisionError, nan returned nan.
     with pytest.raises(ParameterError, match=r"^froude_number: gravity = "):
         vent.froude_number(9.0, 0.05, gravity)
+
+
+def test_cavity_pressure_from_gas_names_its_argument():
+    # The argument is gas_pressure_value; the message said gas_pressure (review of 2026-12-12).
+    with pytest.raises(ParameterError, match=r"^cavity_pressure_from_gas: gas_pressure_value = -1.0 is outside"):
+        vent.cavity_pressure_from_gas(-1.0)
