@@ -140,7 +140,7 @@ import math
 import numpy as np
 
 from . import friction
-from .checks import ParameterError, check_finite, check_positive, check_range
+from .checks import ParameterError, check_finite, check_positive, check_range, check_scalars
 from .fast_paths import apply_kernel, finite_vector, jitable, stack_components
 
 #: Planing normal-force models (see the module docstring). Index = the FMU parameter ``planing_model``.
@@ -198,11 +198,16 @@ def gap_factor(relative_immersion, relative_gap):
     relative_gap : float or array_like
         Delta' = (R_c - R) / R [1].
 
+    Both finite (a nan or inf gave nan, or 1 for -inf, before the review of 2026-12-12): otherwise
+    :class:`ParameterError`.
+
     Returns
     -------
     float or ndarray
         Factor in [0, 1].
     """
+    check_finite("relative_immersion", relative_immersion, "gap_factor")
+    check_finite("relative_gap", relative_gap, "gap_factor")
     return apply_kernel(gap_factor_kernel, relative_immersion, relative_gap)
 
 
@@ -214,7 +219,20 @@ def immersion_factor_kernel(relative_immersion):
 
 
 def immersion_factor(relative_immersion):
-    """Logvinovich immersion factor (1 + h')/(1 + 2 h') [1], [DK03]; 1 at h' = 0, 1/2 as h' -> inf."""
+    """Logvinovich immersion factor (1 + h')/(1 + 2 h') [1], [DK03]; 1 at h' = 0, 1/2 as h' -> inf.
+
+    Parameters
+    ----------
+    relative_immersion : float or array_like
+        h' = h / R [1], finite (h' <= 0 counts as 0; a nan or inf gave nan before the review of
+        2026-12-12, now :class:`ParameterError`).
+
+    Returns
+    -------
+    float or ndarray
+        Factor in [1/2, 1].
+    """
+    check_finite("relative_immersion", relative_immersion, "immersion_factor")
     return apply_kernel(immersion_factor_kernel, relative_immersion)
 
 
@@ -468,7 +486,8 @@ def unsteady_planing_normal_force(immersion, gap, geometric_incidence, immersion
     if wetted_length_limit is not None:
         check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     for name, value in (("immersion", immersion), ("gap", gap), ("geometric_incidence", geometric_incidence),
-                        ("immersion_rate", immersion_rate), ("body_radius", body_radius), ("speed", speed)):
+                        ("immersion_rate", immersion_rate), ("body_radius", body_radius), ("speed", speed),
+                        ("density", density), ("wetted_length_limit", wetted_length_limit)):
         if np.ndim(value):
             raise ParameterError(f"{where}: {name} must be a scalar, got shape {np.shape(value)}")
     return unsteady_normal_force_kernel(float(immersion), float(gap), float(geometric_incidence),
@@ -738,7 +757,31 @@ def wetted_half_angle(immersion, gap, body_radius):
     R_c = R + Delta) lies outside the cavity where cos(phi) > (R_c^2 - d^2 - R^2)/(2 d R), phi measured
     from the contact direction. 0 out of contact, pi when the whole section is wetted.
     Pure geometry (no literature needed); used only by the optional friction estimate.
+
+    Parameters
+    ----------
+    immersion : float or array_like
+        h [m], finite (<= 0: out of contact).
+    gap : float or array_like
+        Delta = R_c - R [m], finite.
+    body_radius : float or array_like
+        R [m], > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Half-angle [rad] in [0, pi].
+
+    Raises
+    ------
+    ParameterError
+        For a nan or infinite argument or R <= 0 (before the review of 2026-12-12 a nan gave 0, "out of
+        contact", an inf a numpy warning and nan, R = 0 a division by zero).
     """
+    where = "wetted_half_angle"
+    check_finite("immersion", immersion, where)
+    check_finite("gap", gap, where)
+    check_positive("body_radius", body_radius, where, "m")
     h = np.asarray(immersion, dtype=float)
     radius = np.asarray(body_radius, dtype=float)
     cavity = radius + np.asarray(gap, dtype=float)
@@ -761,6 +804,8 @@ def planing_wetted_area(immersion, gap, incidence, body_radius, wetted_length_li
     Scalar arguments only.
     """
     where = "planing_wetted_area"
+    check_scalars(where, immersion=immersion, gap=gap, incidence=incidence, body_radius=body_radius,
+                  wetted_length_limit=wetted_length_limit)
     check_positive("body_radius", body_radius, where, "m")
     check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     check_finite("immersion", immersion, where)
@@ -826,7 +871,7 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
         [N].
     """
     where = "planing_drag"
-    _check_normal_force_arguments("planing_normal_force", immersion, gap, incidence, body_radius, speed, density,
+    _check_normal_force_arguments(where, immersion, gap, incidence, body_radius, speed, density,
                                   model)
     drag = apply_kernel(pressure_drag_kernel, immersion, gap, incidence, body_radius, speed, density, model=model)
     if kinematic_viscosity is None:
@@ -834,8 +879,11 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
     check_positive("kinematic_viscosity", kinematic_viscosity, where, "m^2/s")
     if wetted_length_limit is None:
         raise ParameterError(f"{where}: wetted_length_limit = None; it is required with kinematic_viscosity")
+    check_positive("wetted_length_limit", wetted_length_limit, where, "m")
     if np.ndim(immersion) or np.ndim(incidence) or np.ndim(speed):
         raise ParameterError(f"{where}: the friction term takes scalar immersion, incidence and speed")
+    check_scalars(where, gap=gap, body_radius=body_radius, density=density, kinematic_viscosity=kinematic_viscosity,
+                  wetted_length_limit=wetted_length_limit)
     if immersion <= 0.0 or speed == 0.0:
         return float(drag)
     area = planing_wetted_area(immersion, gap, incidence, body_radius, wetted_length_limit)
