@@ -788,6 +788,9 @@ REGIME_STYLE = {
     NO_CONTACT: ("o", "tab:green"),
     UNDETERMINED: ("x", "tab:gray"),
 }
+#: Marker, colour and legend label of the map's cases whose run failed or was stopped by the model (a
+#: non-empty ``error``; classified "undetermined", drawn apart from the runs that ran and matched no rule).
+STOPPED_STYLE = ("s", "black", "stopped by the model or failed (see the table's error column)")
 
 
 #: Horizontal shift of a trim start's neighbours in :func:`plot_regime_map` [share of the speed range].
@@ -850,11 +853,16 @@ def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitc
         if "trim_pitch_deg" in part:  # neighbours of a trim start drawn beside it (below: left, above: right)
             offset = (part["start_pitch_deg"] - part["trim_pitch_deg"]).fillna(0.0).to_numpy(dtype=float)
             x = x + shift * np.sign(np.round(offset, 9))
+        stopped = (part["error"].fillna("").astype(str) != "") if "error" in part else pd.Series(False, part.index)
         for regime, (marker, colour) in REGIME_STYLE.items():
-            cases = part["regime"] == regime
+            cases = (part["regime"] == regime) & ~stopped
             if cases.any():
                 ax.scatter(x[cases], part.loc[cases, "start_pitch_deg"], marker=marker,
                            color=colour, s=60, label=regime.replace("_", " "), zorder=3)
+        if stopped.any():
+            marker, colour, label = STOPPED_STYLE
+            ax.scatter(x[stopped], part.loc[stopped, "start_pitch_deg"], marker=marker, s=28, facecolors="none",
+                       edgecolors=colour, linewidths=1.0, label=label, zorder=3)
         if "start_data" in part:
             derived = part["start_data"] != "grid"
             if derived.any():

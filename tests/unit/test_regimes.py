@@ -423,6 +423,26 @@ def test_regime_map_figure_is_a_png(tmp_path):
     plt.close(fig)
 
 
+def test_regime_map_figure_draws_stopped_runs_apart_from_undetermined_ones():
+    """A case whose run the model stopped (non-empty ``error``, regime "undetermined") gets the STOPPED_STYLE
+    marker and legend entry; a run that ran and matched no rule keeps the "undetermined" one."""
+    def rig(pitch0, speed, cone):
+        if pitch0 > 0.0:
+            raise RuntimeError("SimulationStop: transom more than a body diameter into the wall")
+        return fake_rig(pitch0, speed, cone)
+
+    table = rg.regime_map(rig, [-4.0, 4.0], [8.0], [40.0], on_error="record")
+    fig = rg.plot_regime_map(table)
+    labels = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert rg.STOPPED_STYLE[2] in labels
+    stopped = [c for c in fig.axes[0].collections if c.get_label() == rg.STOPPED_STYLE[2]]
+    assert len(stopped) == 1 and stopped[0].get_offsets().tolist() == [[8.0, 4.0]]
+    undetermined = [c for c in fig.axes[0].collections if c.get_label() == "undetermined"]
+    assert all([8.0, 4.0] not in c.get_offsets().tolist() for c in undetermined)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
 def test_regime_map_figure_has_a_panel_per_cone_and_rotary_angle():
     """The rig part's map over the tank's adapters (column rotary_angle_deg): one panel per pair."""
     table = rg.regime_map(fake_rig, [-4.0, 0.0], [8.0, 10.0], [40.0, 60.0])
