@@ -998,42 +998,110 @@ def _longitudinal_blocks(jac: CoreJacobians):
 DELAY_ROOT_TOLERANCE = 0.01
 
 
-def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
-    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+def characteristic_root(matrix, guess: complex, iterations: int = 60) -> complex:
+    """A root of ``det M(s) = 0`` by Newton's method on ``log det M`` from ``guess`` [1/s].
 
-    ``det M(s) = 0``, ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law
-    16/17, ``closed``) or 0 (open loop); Newton's method from ``pole`` with the step
-    ``1 / tr(M^-1 dM/ds)``, ``dM/ds = I + tau z (E C + E D K')`` (the derivative of log det M). No Pade
-    approximation is involved. Returns nan+nanj when it does not converge (relative step 1e-12).
+    The step is ``1 / tr(M^-1 dM/ds)`` (the derivative of log det M). Shared by the vehicle
+    (:func:`delay_root`) and the rig (:func:`rig_delay_root`).
+
+    Parameters
+    ----------
+    matrix : callable
+        ``matrix(s) -> (M, dM/ds)``, complex square arrays of the characteristic matrix at ``s`` [1/s]
+        (entire in s: no Pade approximation).
+    guess : complex
+        Start [1/s], e.g. a pole of the Pade model.
+    iterations : int
+        Largest number of Newton steps.
+
+    Returns
+    -------
+    complex
+        The root [1/s] (relative step <= 1e-12), or nan+nanj when Newton does not converge.
     """
-    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
-    tau = result.trim.transit_time
-    gain = result.gain if closed else np.zeros_like(result.gain)
-    s = complex(pole)
+    s = complex(guess)
     for _ in range(iterations):
-        z = np.exp(-tau * s)
-        matrix = s * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
-        derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
-        try:
-            step = 1.0 / np.trace(np.linalg.solve(matrix, derivative))
-        except (np.linalg.LinAlgError, ZeroDivisionError):
-            return s  # M(s) singular: s is a root
+        with np.errstate(over="ignore", invalid="ignore"):  # far in the left half plane exp(-tau s) overflows
+            value, derivative = matrix(s)
+            if not (np.all(np.isfinite(value)) and np.all(np.isfinite(derivative))):
+                return complex(math.nan, math.nan)
+            try:
+                step = 1.0 / np.trace(np.linalg.solve(value, derivative))
+            except (np.linalg.LinAlgError, ZeroDivisionError):
+                return s  # M(s) singular: s is a root
+        if not np.isfinite(step):
+            return complex(math.nan, math.nan)
         s -= step
         if abs(step) <= 1e-12 * max(1.0, abs(s)):
             return s
     return complex(math.nan, math.nan)
 
 
+def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
+    """The Pade ``poles`` that lie within ``tolerance`` of a root of ``det M(s) = 0``, and those roots.
+
+    Newton (:func:`characteristic_root`) from each pole; a pole counts when it converges within
+    ``tolerance`` x |pole| of it. Roots reached from two poles are kept once (the first pole).
+
+    Parameters
+    ----------
+    poles : array_like
+        Poles of the Pade model [1/s].
+    matrix : callable
+        ``matrix(s) -> (M, dM/ds)`` of the exact-delay characteristic equation.
+    tolerance : float
+        Relative distance [1] (:data:`DELAY_ROOT_TOLERANCE`).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        The confirmed poles and their roots [1/s], sorted by the root (``np.sort_complex``).
+    """
+    kept, roots = [], []
+    for pole in np.asarray(poles, dtype=complex):
+        root = characteristic_root(matrix, pole)
+        if not (np.isfinite(root) and abs(root - pole) <= tolerance * max(abs(pole), 1e-9)):
+            continue
+        if any(abs(root - other) <= 1e-9 * max(abs(root), 1.0) for other in roots):
+            continue
+        kept.append(complex(pole))
+        roots.append(root)
+    roots_array, kept_array = np.array(roots, dtype=complex), np.array(kept, dtype=complex)
+    order = np.lexsort((roots_array.imag, roots_array.real))  # the order of np.sort_complex
+    return kept_array[order], roots_array[order]
+
+
+def vehicle_characteristic_matrix(result: TrimAnalysis, s: complex, closed: bool = True):
+    """``(M(s), dM/ds)`` of the longitudinal loop with the exact delay (2 x 4 x 4 complex arrays).
+
+    ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law 16/17, ``closed``) or
+    0 (open loop); ``dM/ds = I + tau z (E C + E D K')``. Jacobians: the longitudinal block of ``result``
+    (the undelayed lift signals in A and B already). ``s`` [1/s]; M [1/s], dM/ds [1].
+    """
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    gain = result.gain if closed else np.zeros_like(result.gain)
+    z = np.exp(-tau * complex(s))
+    value = complex(s) * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
+    derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
+    return value, derivative
+
+
+def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
+    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+
+    ``det M(s) = 0`` of :func:`vehicle_characteristic_matrix` (``closed``: law 16/17, else open loop),
+    Newton's method from ``pole`` (:func:`characteristic_root`). No Pade approximation is involved.
+    Returns nan+nanj when it does not converge (relative step 1e-12).
+    """
+    return characteristic_root(lambda s: vehicle_characteristic_matrix(result, s, closed), pole, iterations)
+
+
 def delay_roots(result: TrimAnalysis, poles, closed: bool) -> np.ndarray:
     """The exact-delay roots (:func:`delay_root`) of those Pade ``poles`` that lie within
     :data:`DELAY_ROOT_TOLERANCE` of one: the modes of the linearised model that the Pade model resolves,
-    whatever their |s| tau (sorted; one per pole, conjugates included)."""
-    roots = []
-    for pole in np.asarray(poles):
-        root = delay_root(result, pole, closed)
-        if np.isfinite(root) and abs(root - pole) <= DELAY_ROOT_TOLERANCE * max(abs(pole), 1e-9):
-            roots.append(root)
-    return np.sort_complex(np.array(roots, dtype=complex))
+    whatever their |s| tau (sorted; one per root, conjugates included; :func:`confirmed_roots`)."""
+    return confirmed_roots(poles, lambda s: vehicle_characteristic_matrix(result, s, closed))[1]
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1715,6 +1783,114 @@ def gas_balance_system(trim: TrimPoint, case, cell_order: int | None = None, cel
     return ct.ss(A, B, C, D, states=states, inputs=[SIGNALS[0]], outputs=list(GAS_INPUTS), name="gas_balance")
 
 
+#: |s a| below which :func:`age_moments` sums the power series (above it: the upward recursion, whose
+#: error grows by at most k / |s a| <= 4 per step there; the series' 40 terms are exact to round-off below 1).
+AGE_MOMENT_SERIES_LIMIT = 1.0
+
+
+def age_moments(s: complex, age: float, count: int = 5) -> np.ndarray:
+    """``I_k(s) = integral_0^age r^k exp(-s r) dr``, k = 0 .. count - 1 [s^(k+1)] (derived here).
+
+    The exact kernels of the memory line (:mod:`validation.memory_line`: its weights are polynomials of
+    degree <= 2 in the age r), and their s-derivatives, ``dI_k/ds = -I_(k+1)``. Power series
+    ``I_k = age^(k+1) sum_j (-z)^j / (j! (k + j + 1))``, ``z = s age``, for ``|z| <`` :data:`AGE_MOMENT_SERIES_LIMIT`;
+    otherwise ``I_0 = (1 - exp(-z)) / s``, ``I_k = (k I_(k-1) - age^k exp(-z)) / s``.
+
+    Parameters
+    ----------
+    s : complex
+        Laplace variable [1/s].
+    age : float
+        Upper end of the age interval [s], > 0.
+    count : int
+        Number of moments.
+    """
+    s = complex(s)
+    z = s * age
+    moments = np.zeros(count, dtype=complex)
+    if abs(z) < AGE_MOMENT_SERIES_LIMIT:
+        j = np.arange(40)
+        terms = (-z) ** j / np.cumprod(np.concatenate([[1.0], np.arange(1.0, 40.0)]))
+        for k in range(count):
+            moments[k] = age ** (k + 1) * np.sum(terms / (k + j + 1))
+        return moments
+    decay = np.exp(-z)
+    moments[0] = (1.0 - decay) / s
+    for k in range(1, count):
+        moments[k] = (k * moments[k - 1] - age ** k * decay) / s
+    return moments
+
+
+@dataclass(frozen=True)
+class GasBalanceResponse:
+    """The linearised gas balance at one s, exactly (no memory line): ``dp_c = (numerator / denominator) dy``.
+
+    ``denominator dp_c = numerator dy`` is the gas balance of :func:`gas_balance_system` with its
+    convolutions taken exactly (:func:`age_moments`), dy the cavitator height [m]; ``outputs dp_c`` are the
+    core's :data:`GAS_INPUTS`. Each with its derivative in s (``d_...``) for Newton's method.
+
+    Attributes
+    ----------
+    outputs, d_outputs : ndarray (5,)
+        :data:`GAS_INPUTS` per dp_c: ``(1, (k/rho) E(tau, s), (k/rho) tau exp(-s tau), exp(-s tau),
+        s exp(-s tau))`` [1, m^2/Pa, m^2/(Pa s), 1, 1/s]; their s-derivatives [times s].
+    numerator, d_numerator : complex
+        ``-((s + dQ/dW) V k g Y(s) + dQ/dp_c rho g)``, ``Y(s) = integral_0^T (a^2/2) exp(-s a) da`` [m^2/s];
+        its s-derivative [m^2].
+    denominator, d_denominator : complex
+        ``s / (n p_g / W) + (s + dQ/dW) G(s) + dQ/dp_c`` [m^3/(Pa s)] (``G`` =
+        ``cavity_breathing.section_volume_response``; its zeros are the breathing eigenvalues of
+        ``cavity_breathing.characteristic_function``); its s-derivative [m^3/Pa].
+    """
+
+    outputs: np.ndarray
+    d_outputs: np.ndarray
+    numerator: complex
+    d_numerator: complex
+    denominator: complex
+    d_denominator: complex
+
+
+def gas_balance_response(trim: TrimPoint, case, s: complex) -> GasBalanceResponse:
+    """The exact transfer of :func:`gas_balance_system` at ``s`` [1/s] (its memory lines replaced by the
+    kernels they approximate; derivation in :func:`gas_balance_system`).
+
+    From ``dM/dt = -dQ/dp_c (dp_c + rho g dy) - dQ/dW dW``, ``dp_c = (n p_g / W)(M - dW)`` and
+    ``dW = G(s) dp_c + V k g Y(s) dy``: ``(s / (n p_g / W) + (s + dQ/dW) G + dQ/dp_c) dp_c =
+    -((s + dQ/dW) V k g Y + dQ/dp_c rho g) dy``; the outputs: ``dS_t = (k / rho) E(tau, s) dp_c`` with
+    ``E(tau, s) = integral_0^tau a exp(-s a) da``, and ``dp_c(t - tau) = exp(-s tau) dp_c``.
+
+    Parameters
+    ----------
+    trim : TrimPoint
+        For tau [s] and g [m/s^2].
+    case : cavity_breathing.BreathingCase
+        The case of :func:`gas_balance_system` (:func:`rig_breathing_case`).
+    s : complex
+        [1/s].
+    """
+    from supercav_fmu.cavity_steady import SECTION_EXPANSION_CONSTANT
+
+    s = complex(s)
+    k, rho, gravity = SECTION_EXPANSION_CONSTANT, case.density, float(trim.dynamics.water.gravity)
+    tau, lifetime, speed = float(trim.transit_time), float(case.lifetime), float(case.speed)
+    life, transom = age_moments(s, lifetime), age_moments(s, tau)
+    volume = k * speed / rho * (lifetime * life[1] - life[2])  # G(s) [m^3/Pa]
+    d_volume = k * speed / rho * (-lifetime * life[2] + life[3])
+    birth, d_birth = 0.5 * life[2], -0.5 * life[3]  # Y(s) [s^3]
+    q_p, q_w = case.leakage_pressure_derivative, case.leakage_volume_derivative
+    stiffness = case.polytropic_exponent * case.gas_pressure / case.free_volume  # n p_g / W [Pa/m^3]
+    forcing = speed * k * gravity
+    z = np.exp(-s * tau)
+    return GasBalanceResponse(
+        outputs=np.array([1.0, k / rho * transom[1], k / rho * tau * z, z, s * z]),
+        d_outputs=np.array([0.0, -k / rho * transom[2], -k / rho * tau * tau * z, -tau * z, z - tau * s * z]),
+        numerator=-((s + q_w) * forcing * birth + q_p * rho * gravity),
+        d_numerator=-(forcing * birth + (s + q_w) * forcing * d_birth),
+        denominator=s / stiffness + (s + q_w) * volume + q_p,
+        d_denominator=1.0 / stiffness + volume + (s + q_w) * d_volume)
+
+
 @dataclass
 class RigAnalysis:
     """Linearised results at one rig trim (SI/radians)."""
@@ -1726,16 +1902,32 @@ class RigAnalysis:
     plant: object  # ct.StateSpace delta_z -> (pitch, pitch_rate)
     poles: np.ndarray  # [1/s], plant + Pade states
     pitch_transfer: object  # ct.TransferFunction delta_z -> pitch [rad/rad]; None with gas = "balance"
+    gas_case: object = None  # cavity_breathing.BreathingCase of the gas balance (gas = "balance")
 
     @property
     def resolved_poles(self) -> np.ndarray:
-        """Poles with |s| tau <= order (:func:`resolved_poles`)."""
+        """Poles with |s| tau <= order (:func:`resolved_poles`; the rig's criterion until 2026-12-12)."""
         return resolved_poles(self.poles, self.trim.transit_time, self.order)
+
+    @cached_property
+    def _confirmation(self):
+        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s))
+
+    @property
+    def confirmed_poles(self) -> np.ndarray:
+        """The Pade poles confirmed as roots with the exact delay (:func:`confirmed_roots`) [1/s]."""
+        return self._confirmation[0]
+
+    @property
+    def roots(self) -> np.ndarray:
+        """The modes: the exact-delay roots (:func:`rig_characteristic_matrix`) of :attr:`confirmed_poles`,
+        whatever their |s| tau [1/s]."""
+        return self._confirmation[1]
 
     @property
     def oscillatory_pole(self) -> complex:
-        """The resolved pole with Im > 0 of the lowest frequency (the pitch mode on the wall) [1/s]."""
-        upper = self.resolved_poles[self.resolved_poles.imag > 1e-9]
+        """The confirmed Pade pole with Im > 0 of the lowest frequency (the pitch mode on the wall) [1/s]."""
+        upper = self.confirmed_poles[self.confirmed_poles.imag > 1e-9]
         if not upper.size:
             return complex(math.nan, math.nan)
         return complex(upper[np.argmin(np.abs(upper))])
@@ -1753,8 +1945,9 @@ class RigAnalysis:
 
     @property
     def stable(self) -> bool:
-        """Every resolved pole with Re < 0."""
-        return bool(_max_real(self.resolved_poles) < 0.0)
+        """Every mode (:attr:`roots`, the Pade poles confirmed with the exact delay, whatever their |s| tau;
+        until 2026-12-12 the poles with |s| tau <= order) with Re < 0."""
+        return bool(_max_real(self.roots) < 0.0)
 
     @property
     def moment_effectiveness(self) -> float:
@@ -1789,14 +1982,57 @@ def rig_analyse(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, gas: str = 
 
     core = RigLinearisation(trim, gas=gas)
     jac = core.jacobians()
+    case = None
     if gas == "balance":
         import dataclasses
 
         jac = dataclasses.replace(jac, gas=core.gas_jacobian(core.jacobians(raw=True)))
-    plant = rig_system(trim, order, jac)
+        case = rig_breathing_case(trim)
+    plant = rig_system(trim, order, jac, gas_case=case)
     pitch_transfer = ct.ss2tf(plant[0, 0]) if gas != "balance" else None
     return RigAnalysis(trim=trim, jacobians=jac, order=order, gas=gas, plant=plant,
-                       poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer)
+                       poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer, gas_case=case)
+
+
+def rig_characteristic_matrix(result: RigAnalysis, s: complex):
+    """``(M(s), dM/ds)`` of the rig's characteristic equation with the exact delay (complex arrays).
+
+    p_c frozen or in equilibrium (2 x 2, the core's states psi, dpsi/dt): ``M = s I - A - z E C``,
+    ``z = exp(-tau s)``, ``dM/ds = I + tau z E C`` (the rig is not controlled: no K). With the gas balance
+    (``result.gas == "balance"``, 3 x 3): the gas states reduced exactly to one unknown, the cavity pressure
+    dp_c (:func:`gas_balance_response`, no memory line)::
+
+        M = [[s I - A - z E C, -J h(s)],
+             [-N(s) C_h,        D(s)  ]]
+
+    with J = ``jacobians.gas`` (d(dx/dt)/d :data:`GAS_INPUTS`), h the gas inputs per dp_c, C_h the current
+    cavitator height's row of C, ``D dp_c = N dy``; ``det M = D det(s I - A - z E C - J h (N / D) C_h)``,
+    entire in s (its zeros are the coupled modes, the breathing ones included). ``s`` [1/s].
+    """
+    jac, tau = result.jacobians, result.trim.transit_time
+    s = complex(s)
+    signals = list(RIG_PITCH["signals"])
+    e, c = jac.E[:, signals], jac.C[signals, :]
+    z = np.exp(-tau * s)
+    n = jac.A.shape[0]
+    core = s * np.eye(n) - jac.A - z * e @ c
+    d_core = np.eye(n) + tau * z * e @ c
+    if result.gas != "balance":
+        return core, d_core
+    gas = gas_balance_response(result.trim, result.gas_case, s)
+    height = jac.C[SIGNALS.index("cavitator_height"), :]
+    value, derivative = np.zeros((n + 1, n + 1), dtype=complex), np.zeros((n + 1, n + 1), dtype=complex)
+    value[:n, :n], derivative[:n, :n] = core, d_core
+    value[:n, n], derivative[:n, n] = -jac.gas @ gas.outputs, -jac.gas @ gas.d_outputs
+    value[n, :n], derivative[n, :n] = -gas.numerator * height, -gas.d_numerator * height
+    value[n, n], derivative[n, n] = gas.denominator, gas.d_denominator
+    return value, derivative
+
+
+def rig_delay_root(result: RigAnalysis, pole: complex, iterations: int = 60) -> complex:
+    """The root of the rig's exact-delay characteristic equation (:func:`rig_characteristic_matrix`) that
+    Newton's method reaches from ``pole`` [1/s] (:func:`characteristic_root`; nan+nanj: no convergence)."""
+    return characteristic_root(lambda s: rig_characteristic_matrix(result, s), pole, iterations)
 
 
 @lru_cache(maxsize=None)
@@ -1836,7 +2072,7 @@ def rig_results_table(points=None):
         rows.append({
             "speed [m/s]": speed, "beta_n [deg]": cone, "contact": trim.contact,
             "psi* [deg]": math.degrees(trim.pitch), "sigma0 [1]": trim.sigma, "tau [ms]": 1e3 * trim.transit_time,
-            "resolved poles, p_c frozen [1/s]": _pole_text(result.resolved_poles),
+            "modes (exact-delay roots), p_c frozen [1/s]": _pole_text(result.roots),
             "f [Hz]": result.frequency, "zeta [1]": result.damping,
             "f, gas in equilibrium [Hz]": fast_gas.frequency, "zeta, gas in equilibrium [1]": fast_gas.damping,
             "f / 4.6 Hz - 1 [1]": result.frequency / reference - 1.0,
@@ -1995,6 +2231,24 @@ def _pole_table(poles) -> str:
     return "\n".join(lines)
 
 
+def _listed_modes(roots, transit_time: float, order: int):
+    """The modes ``supercav margins --rig`` lists: those with |s| tau <= ``order`` and the growing ones
+    beyond (the gas balance has some 80 pairs, mostly its damped breathing ladder); and how many are left out.
+
+    Parameters
+    ----------
+    roots : array_like
+        Modes [1/s] (:attr:`RigAnalysis.roots`).
+    transit_time : float
+        tau [s].
+    order : int
+        Pade order [1].
+    """
+    roots = np.asarray(roots, dtype=complex)
+    listed = (np.abs(roots) * transit_time <= order) | (roots.real > 0.0)
+    return roots[listed], int(np.sum(~listed & (roots.imag >= 0.0)))
+
+
 #: The heading of each gas model's poles in ``supercav margins --rig`` (keys: ``TrimLinearisation.GAS_MODELS``).
 RIG_GAS_LABELS = {"frozen": "p_c frozen at the trim's (as for the vehicle)",
                   "equilibrium": "gas in equilibrium: sigma held at sigma0 (the other limit)",
@@ -2025,7 +2279,8 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
         ("static stiffness d(domega/dt)/dpsi", f"{trim.stiffness:.2f}", "1/s^2 (steady cavity; < 0 restoring)"),
         ("pivot inertia", f"{trim.pivot_inertia:.4g}", "kg m^2"),
         ("transit delay tau", f"{1e3 * trim.transit_time:.2f}", "ms"),
-        ("Pade order", f"{order}", f"(poles with |s| tau > {order} not resolved)"),
+        ("Pade order", f"{order}", "(the modes are the Pade poles confirmed as roots with the exact delay, "
+                                   "rig_delay_root)"),
         ("dM_pivot/d(delta_z), cavity frozen", f"{main.moment_effectiveness:.4g}", "N m/rad"),
         ("trim slope dpsi*/d(delta_z)", f"{results['equilibrium'].static_gain:.4g}",
          "rad/rad (gas in equilibrium; DC gain with p_c frozen: " + f"{main.static_gain:.4g})"),
@@ -2035,8 +2290,11 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
         print(f"  {name:<{width}}  {value:>12}  {unit}")
     for gas, result in results.items():
         label = RIG_GAS_LABELS[gas]
-        print(f"  resolved poles [1/s], {label}:")
-        print(_pole_table(result.resolved_poles))
+        listed, left_out = _listed_modes(result.roots, trim.transit_time, order)
+        print(f"  modes [1/s], {label}:")
+        print(_pole_table(listed))
+        if left_out:
+            print(f"    (+{left_out} damped modes with |s| tau > {order} not listed)")
     print(f"  pitch mode against the tank's ricochet, {reference.value:g} Hz ({reference.source}): "
           f"{main.frequency:.3f} Hz (p_c frozen), {results['equilibrium'].frequency:.3f} Hz (gas in equilibrium), "
           f"{100.0 * (main.frequency / reference.value - 1.0):+.0f} %. A prediction: nothing of the rig was "
@@ -2292,7 +2550,7 @@ def _plot_rig(analyses, reference_hz):
 
     figure, axes = plt.subplots(1, 3, figsize=(15, 4.8))
     for k, ((speed, cone), result) in enumerate(sorted(analyses.items())):
-        poles = result.resolved_poles
+        poles = result.roots
         marker = {40.0: "x", 60.0: "+", 120.0: "^"}.get(cone, "o")
         axes[0].plot(poles.real, poles.imag / (2.0 * math.pi), marker, color=f"C{RIG_SPEEDS.index(speed)}",
                      label=f"{speed:g} m/s, {cone:g} deg ({result.trim.contact})")
@@ -2301,7 +2559,8 @@ def _plot_rig(analyses, reference_hz):
     axes[0].set_xlabel("Re s [1/s]")
     axes[0].set_ylabel("Im s / 2 pi [Hz]")
     axes[0].set_ylim(-1.0, 8.0)
-    axes[0].set_title("resolved rig poles (p_c frozen, Pade order %d)" % DEFAULT_PADE_ORDER, fontsize=9)
+    axes[0].set_title("rig modes (p_c frozen; Pade order %d poles confirmed with the exact delay)"
+                      % DEFAULT_PADE_ORDER, fontsize=9)
     axes[0].legend(fontsize=6)
     hertz = np.logspace(-1, 1.3, 400)
     for speed in RIG_SPEEDS:
@@ -2350,12 +2609,13 @@ def _rig_checks(analyses, reference) -> list:
     for (speed, cone), result in sorted(analyses.items()):
         point = f"linear/rig/{speed:g}/{cone:g}"
         fast_gas = cached_rig_analysis(speed, cone, result.trim.contact, result.order, "equilibrium")
-        poles = f"{_pole_text(result.resolved_poles)} 1/s (p_c frozen), {_pole_text(fast_gas.resolved_poles)} 1/s " \
+        poles = f"{_pole_text(result.roots)} 1/s (p_c frozen), {_pole_text(fast_gas.roots)} 1/s " \
                 f"(gas in equilibrium)"
         if result.trim.contact == "upper":
             checks.append(compare(f"{point}/upper_wall_trim_stable", float(result.stable and fast_gas.stable), 1.0,
                                   "1", 0.0, "paper section 10: steady planing on the upper wall recorded",
-                                  note=tagged_note("predicted", f"1 = every resolved pole Re < 0 at psi* = "
+                                  note=tagged_note("predicted", f"1 = every mode (Pade poles confirmed as roots with the "
+                                                                f"exact delay) Re < 0 at psi* = "
                                                                 f"{math.degrees(result.trim.pitch):.3f} deg: {poles}")))
         if cone == 40.0:
             checks.append(compare(

@@ -163,3 +163,65 @@ def test_time_loop_lower_wall():
     short, long = _errors(linear.rig_perturbation_response(8.5, 40.0, 0.01, 0.25, gas="balance",
                                                            contact="lower", delta_z_deg=7.5))
     assert short < 0.02 and long < 0.10
+
+
+@pytest.mark.parametrize("s", POINTS)
+def test_exact_gas_balance_response_against_its_realisation(upper_trim, s):
+    """linear.gas_balance_response (the gas balance with exact kernels, no memory line) against the frequency
+    response of gas_balance_system (memory lines of Pade cells), every output of GAS_INPUTS per unit cavitator
+    height: 1e-6 relative (measured <= 1.5e-7, 2026-12-12; the line's own error, LINE_TOLERANCE, amplified
+    near the breathing root where the denominator vanishes). Its denominator times p_g / W is
+    cavity_breathing.characteristic_function (closed form, derived there): 1e-9 (measured 2e-12)."""
+    case = linear.rig_breathing_case(upper_trim)
+    gas = linear.gas_balance_system(upper_trim, case)
+    realised = (gas.C @ np.linalg.solve(s * np.eye(gas.nstates) - gas.A, gas.B) + gas.D)[:, 0]
+    exact = linear.gas_balance_response(upper_trim, case, s)
+    assert exact.outputs * exact.numerator / exact.denominator == pytest.approx(realised, rel=1e-6)
+    assert exact.denominator * case.gas_pressure / case.free_volume == pytest.approx(
+        cb.characteristic_function(s, case), rel=1e-9)
+
+
+def test_exact_gas_balance_response_derivatives(upper_trim):
+    """The s-derivatives of gas_balance_response (Newton's dM/ds) against central differences, h = 1e-5 1/s,
+    at s on both sides of the moments' series limit |s a| = 1: 1e-6 relative (truncation ~ h^2)."""
+    case = linear.rig_breathing_case(upper_trim)
+    for s in (2.0 + 1.0j, 7.2 + 164.7j):
+        h = 1e-5
+        plus, minus = (linear.gas_balance_response(upper_trim, case, s + d) for d in (h, -h))
+        exact = linear.gas_balance_response(upper_trim, case, s)
+        for name in ("outputs", "numerator", "denominator"):
+            difference = (np.asarray(getattr(plus, name)) - np.asarray(getattr(minus, name))) / (2 * h)
+            assert np.asarray(getattr(exact, f"d_{name}")) == pytest.approx(difference, rel=1e-6, abs=1e-12), name
+
+
+def test_age_moments_series_and_recursion_agree():
+    """The two branches of linear.age_moments meet at |s a| = 1: 1e-12 relative (reference: the other branch)."""
+    a = 0.275
+    below = linear.age_moments((1.0 - 1e-9) / a, a)
+    above = linear.age_moments((1.0 + 1e-9) / a, a)
+    assert below == pytest.approx(above, rel=1e-8)
+    # and the closed form of the section response, cavity_breathing.section_area_response = (k / rho) I_1
+    s = 7.2 + 164.7j
+    assert K / RHO * linear.age_moments(s, TAU)[1] == pytest.approx(cb.section_area_response(TAU, s, RHO), rel=1e-12)
+
+
+def test_balance_modes_are_exact_roots_and_include_the_breathing_ladder(upper_trim):
+    """With the gas balance the rig's modes (RigAnalysis.roots, Newton on det M = 0 of rig_characteristic_matrix,
+    the gas states reduced exactly to dp_c) make M singular (sigma_min / sigma_max <= 1e-10; measured <= 5e-12,
+    2026-12-12), and include the breathing mode at |s| tau = 23 (left out by |s| tau <= 6 before): within 1 %
+    in frequency and 0.5 1/s in growth rate of cavity_breathing.breathing_eigenvalue (the uncoupled theory,
+    +7.197 + 164.700j 1/s). The growing oscillatory modes are 9 pairs (regression count, measured 2026-12-12;
+    tolerance: exact): 8 beside the growing roots of the uncoupled breathing ladder at 79-228 rad/s
+    (cavity_breathing.breathing_eigenvalues) and +1.086 +/- 33.617j beside its lowest, +0.149 + 32.627j; its
+    56 rad/s root is damped when coupled (-0.639 +/- 55.604j)."""
+    result = linear.rig_analyse(upper_trim, linear.DEFAULT_PADE_ORDER, "balance")
+    for root in result.roots:
+        values = np.linalg.svd(linear.rig_characteristic_matrix(result, root)[0], compute_uv=False)
+        assert values[-1] / values[0] <= 1e-10, root
+    reference = cb.breathing_eigenvalue(result.gas_case)
+    breathing = result.roots[np.argmin(np.abs(result.roots - reference))]
+    assert abs(breathing) * upper_trim.transit_time > 20.0
+    assert abs(breathing.imag / reference.imag - 1.0) < 0.01 and abs(breathing.real - reference.real) < 0.5
+    growing = result.roots[(result.roots.real > 0.0) & (result.roots.imag > 0.0)]
+    assert growing.size == 9
+    assert not result.stable

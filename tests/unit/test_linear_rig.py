@@ -135,11 +135,13 @@ def test_margins_rig_cli_prints_trim_and_poles(capsys):
 
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40"]) == 0
     out = capsys.readouterr().out
-    for text in ("trim pitch psi*", "-6.9", "resolved poles", "Hz", "4.6 Hz", "A prediction", "no loop margins"):
+    for text in ("trim pitch psi*", "-6.9", "modes [1/s]", "Hz", "4.6 Hz", "A prediction", "no loop margins"):
         assert text in out, text
     # one heading per gas model (the balance's poles were headed as the equilibrium's)
-    headings = [line.strip() for line in out.splitlines() if line.strip().startswith("resolved poles")]
-    assert headings == [f"resolved poles [1/s], {lin.RIG_GAS_LABELS[gas]}:" for gas in lin.TrimLinearisation.GAS_MODELS]
+    headings = [line.strip() for line in out.splitlines() if line.strip().startswith("modes [1/s]")]
+    assert headings == [f"modes [1/s], {lin.RIG_GAS_LABELS[gas]}:" for gas in lin.TrimLinearisation.GAS_MODELS]
+    # the gas balance's breathing mode (+7.25 + 164.80j 1/s, |s| tau = 23) is listed as a growing mode
+    assert "+164.80" in out
     assert len(set(headings)) == 3
     assert main(["margins", "--rig", "--speed", "12"]) == 2
     assert "outside the valid range [7, 10] m/s" in capsys.readouterr().out
@@ -216,3 +218,64 @@ def test_rig_gas_equilibrium_limit_against_the_time_loop_with_that_pressure():
 
     assert error(0.1) < 0.02
     assert error(0.25) < 0.10
+
+
+def _exact_singularity(result, root):
+    """sigma_min / sigma_max of the exact-delay characteristic matrix at ``root`` [1] (0: singular)."""
+    singular_values = np.linalg.svd(lin.rig_characteristic_matrix(result, root)[0], compute_uv=False)
+    return singular_values[-1] / singular_values[0]
+
+
+def _right_half_plane_root_count(result, top=4000.0, step=0.01):
+    """Zeros of det M(s) (p_c frozen or in equilibrium, 2 x 2) with Re s > 0, by the argument principle.
+
+    det M = s^2 (1 + O(1/s)) in the closed right half plane (|exp(-tau s)| <= 1 there), so along the
+    D-contour of radius ``top`` [rad/s] the count is ``1 - (arg det M(j top) - arg det M(0)) / pi``
+    (conjugate symmetry); the grid ``step`` [rad/s] must keep every increment of the argument small (asserted).
+    """
+    jac, tau = result.jacobians, result.trim.transit_time
+    signals = list(lin.RIG_PITCH["signals"])
+    a, ec = jac.A, jac.E[:, signals] @ jac.C[signals, :]
+    s = 1j * np.arange(0.0, top + step, step)
+    z = np.exp(-tau * s)
+    m11, m12 = s - a[0, 0] - z * ec[0, 0], -a[0, 1] - z * ec[0, 1]
+    m21, m22 = -a[1, 0] - z * ec[1, 0], s - a[1, 1] - z * ec[1, 1]
+    det = m11 * m22 - m12 * m21
+    increments = np.angle(det[1:] / det[:-1])
+    assert np.max(np.abs(increments)) < 0.5  # the grid resolves the argument
+    assert abs(det[-1] / s[-1] ** 2 - 1.0) < 0.05  # the leading term dominates at the radius
+    return int(round(1.0 - np.sum(increments) / math.pi))
+
+
+@pytest.mark.parametrize("speed, cone, gas", [(8.5, 40.0, "frozen"), (8.5, 40.0, "equilibrium"),
+                                              (7.0, 120.0, "frozen"), (7.0, 120.0, "equilibrium")])
+def test_rig_modes_are_the_roots_of_the_exact_delay_characteristic_equation(speed, cone, gas):
+    """The rig's modes (RigAnalysis.roots: Pade poles confirmed by Newton on det(s I - A - exp(-tau s) E C) = 0,
+    lin.rig_characteristic_matrix; no Pade approximation) make the exact characteristic matrix singular:
+    sigma_min / sigma_max <= 1e-10 (measured <= 2e-13, 2026-12-12). Reference for the stability verdict:
+    the argument principle on the same det M along the imaginary axis (independent of any pole): the number
+    of exact roots with Re > 0 equals the number of modes with Re > 0, so the verdict misses none. Tolerance:
+    exact (integer counts)."""
+    trim = lin.cached_rig_trim(speed, cone, "upper") or lin.cached_rig_trim(speed, cone, "lower")
+    result = lin.rig_analyse(trim, gas=gas)
+    assert result.roots.size >= 2
+    for root in result.roots:
+        assert _exact_singularity(result, root) <= 1e-10, root
+    assert _right_half_plane_root_count(result) == int(np.sum(result.roots.real > 0.0))
+    assert result.stable == bool(np.max(result.roots.real) < 0.0)
+
+
+def test_rig_mode_beyond_the_pade_range_is_counted():
+    """7 m/s, 120 deg, lower wall, gas in equilibrium: a growing mode at +2.170 +/- 37.480j 1/s with
+    |s| tau = 6.43 > 6 (regression value, measured 2026-12-12; tolerance 0.01 1/s) is an exact-delay root
+    (singular to 1e-10) and is among the modes; the old criterion |s| tau <= order (resolved_poles) left
+    it out. Newton from the order-6 and order-8 Pade poles reaches the same root (1e-9)."""
+    trim = lin.cached_rig_trim(7.0, 120.0, "lower")
+    result = lin.rig_analyse(trim, gas="equilibrium")
+    beyond = [r for r in result.roots if abs(r) * trim.transit_time > result.order and r.imag > 0.0]
+    assert len(beyond) == 1
+    assert beyond[0] == pytest.approx(2.170 + 37.480j, abs=0.01)
+    assert _exact_singularity(result, beyond[0]) <= 1e-10
+    assert not np.any(np.isclose(result.resolved_poles, beyond[0], rtol=0.01))
+    order8 = lin.rig_analyse(trim, order=8, gas="equilibrium")
+    assert np.min(np.abs(order8.roots - beyond[0])) <= 1e-9 * abs(beyond[0])
