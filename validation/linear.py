@@ -2331,9 +2331,15 @@ def margins_main(argv=None) -> int:
     parser.add_argument("--pade-order", type=int, default=DEFAULT_PADE_ORDER,
                         help=f"order of the Pade approximation of the transit delay, {PADE_ORDERS[0]}-{PADE_ORDERS[1]} "
                              f"(default {DEFAULT_PADE_ORDER})")
+    parser.add_argument("--figures", default=None, metavar="DIR",
+                        help="also write the Bode and Nyquist figures of the loops, with the margins and the Pade "
+                             "limit marked, as DIR/linear_bode_<beta>.png and DIR/linear_nyquist_<beta>.png")
     add_rig_arguments(parser)
     args = parser.parse_args(argv)
     if args.rig:
+        if args.figures is not None:
+            parser.error("--figures draws the loops of a vehicle balance; the rig has no loop (use the report's "
+                         "linear_rig.png)")
         return rig_margins_main(RIG_DEFAULT_SPEED if args.speed is None else args.speed, args.cone_angle,
                                 "upper" if args.contact is None else args.contact, args.pade_order)
     ignored = [flag for flag, value in (("--speed", args.speed), ("--contact", args.contact)) if value is not None]
@@ -2390,7 +2396,30 @@ def margins_main(argv=None) -> int:
     print(_format_poles(result.closed_loop_poles))
     print("  lateral open-loop poles [1/s]:")
     print(_format_poles(result.lateral_poles))
+    if args.figures is not None:
+        _write_margin_figures(result, args.cone_angle, args.figures)
     return 0
+
+
+def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir) -> None:
+    """``supercav margins --figures DIR``: the report's Bode and Nyquist figures of this trim (PNG)."""
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for name, draw in (("bode", _plot_bode), ("nyquist", _plot_nyquist)):
+        figure = draw(result, beta)
+        try:
+            path = out_dir / f"linear_{name}_{beta:g}.png"
+            figure.savefig(path, dpi=120)
+            print(f"  figure: {path}")
+        finally:
+            plt.close(figure)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -2480,64 +2509,196 @@ def _plot_pole_map(analyses):
     return figure
 
 
+@dataclass(frozen=True)
+class MarginMarks:
+    """Where the printed margins of one loop sit in its Bode and Nyquist plots (:func:`margin_marks`).
+
+    Attributes
+    ----------
+    name : str
+        "full" or "depth" (the loop of :attr:`TrimAnalysis.loop` / :attr:`TrimAnalysis.depth_loop`).
+    gain_margin : float
+        [1] (inf: no phase crossover), as ``supercav margins`` prints it.
+    phase_margin : float
+        [deg] (inf: no gain crossover).
+    phase_crossover, gain_crossover : float
+        [rad/s] (arg L = -180 deg; |L| = 1); nan where there is none.
+    phase_crossover_value, gain_crossover_value : complex
+        L(j omega) at the crossovers [1] (nan where there is none): about -1 / GM, and on the unit circle
+        at the angle -180 deg + PM.
+    pade_limit : float
+        order / tau [rad/s]: beyond it (omega tau > order) the Pade approximation of the delay is not
+        trusted, the rule of :func:`_margin_rows`.
+    """
+
+    name: str
+    gain_margin: float
+    phase_margin: float
+    phase_crossover: float
+    gain_crossover: float
+    phase_crossover_value: complex
+    gain_crossover_value: complex
+    pade_limit: float
+
+    def gain_margin_label(self) -> str:
+        """Legend text of the gain-margin mark: the value and its crossover, as printed."""
+        if math.isnan(self.phase_crossover):
+            return f"{self.name} loop: GM {_gain_margin_text(self.gain_margin)}"
+        return (f"{self.name} loop: GM {_gain_margin_text(self.gain_margin)} at {self.phase_crossover:.4g} rad/s"
+                f"{self._beyond(self.phase_crossover)}")
+
+    def phase_margin_label(self) -> str:
+        """Legend text of the phase-margin mark: the value and its crossover, as printed."""
+        if math.isnan(self.gain_crossover):
+            return f"{self.name} loop: PM {self.phase_margin:.3f} deg (no gain crossover)"
+        return (f"{self.name} loop: PM {self.phase_margin:.3f} deg at {self.gain_crossover:.4g} rad/s"
+                f"{self._beyond(self.gain_crossover)}")
+
+    def _beyond(self, omega: float) -> str:
+        return " (beyond the Pade range)" if omega > self.pade_limit else ""
+
+
+def margin_marks(result: TrimAnalysis, loop: str = "full") -> MarginMarks:
+    """The margins of :func:`analyse` (``loop_margins``: the numbers ``supercav margins`` prints) with the
+    loop's value at each crossover and the Pade limit ``order / tau`` [rad/s], for the figures.
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+    loop : str
+        "full" (all modes) or "depth" (the depth-mode loop, fast modes residualised).
+    """
+    if loop == "full":
+        system, margins = result.loop, (result.gain_margin, result.phase_margin, result.phase_crossover,
+                                        result.gain_crossover)
+    elif loop == "depth":
+        system, margins = result.depth_loop, (result.depth_gain_margin, result.depth_phase_margin,
+                                              result.depth_phase_crossover, result.depth_gain_crossover)
+    else:
+        raise ParameterError(f"linear.margin_marks: loop = {loop!r} is not 'full' or 'depth'")
+    gm, pm, wpc, wgc = (float(value) for value in margins)
+
+    def value(omega: float) -> complex:
+        return complex(math.nan, math.nan) if math.isnan(omega) else complex(system(1j * omega))
+
+    return MarginMarks(name=loop, gain_margin=gm, phase_margin=pm, phase_crossover=wpc, gain_crossover=wgc,
+                       phase_crossover_value=value(wpc), gain_crossover_value=value(wgc),
+                       pade_limit=result.order / result.trim.transit_time)
+
+
+#: Frequencies of the Bode plot [rad/s] (the gain crossovers of the full loop, 730-770 rad/s, inside).
+BODE_FREQUENCIES = np.logspace(-1, 3, 800)
+#: Frequencies of the Nyquist plot [rad/s].
+NYQUIST_FREQUENCIES = np.logspace(-2, 3.5, 3000)
+
+
 def _plot_bode(result, beta):
+    """Bode plot of the full and depth-mode loops with the margins marked at their crossovers and the band
+    omega tau > order shaded. Artists carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``,
+    ``pade_untrusted``) for the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    omega = np.logspace(-1, 3, 800)
-    figure, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for loop, label, style in ((result.loop, f"full loop: GM {result.gain_margin:.3g}, PM {result.phase_margin:.1f} deg", "-"),
-                               (result.depth_loop, f"depth-mode loop: GM {result.depth_gain_margin:.3g}, "
-                                                   f"PM {result.depth_phase_margin:.1f} deg", "--")):
+    omega = BODE_FREQUENCIES
+    figure, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for loop, name, style, color in ((result.loop, "full", "-", "C0"), (result.depth_loop, "depth", "--", "C1")):
+        marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
-        axes[0].loglog(omega, np.abs(response), style, label=label)
-        axes[1].semilogx(omega, np.degrees(np.unwrap(np.angle(response))), style)
+        phase = np.degrees(np.unwrap(np.angle(response)))
+        axes[0].loglog(omega, np.abs(response), style, color=color, label=f"{name} loop")
+        axes[1].semilogx(omega, phase, style, color=color)
+        if not math.isnan(marks.phase_crossover):  # GM: |L| at arg L = -180 deg
+            inside = marks.phase_crossover >= omega[0]  # a crossover at DC is marked at the left edge
+            axes[0].plot([marks.phase_crossover if inside else omega[0]], [abs(marks.phase_crossover_value)],
+                         "v" if inside else "<", color=color, ms=8, gid=f"gain_margin:{name}",
+                         label=marks.gain_margin_label() + ("" if inside else " (marked at the left edge)"))
+            if inside:
+                axes[1].axvline(marks.phase_crossover, color=color, ls=":", lw=0.8)
+        if not math.isnan(marks.gain_crossover):  # PM: arg L at |L| = 1, read on the plotted (unwrapped) phase
+            index = int(np.argmin(np.abs(omega - marks.gain_crossover)))
+            shift = 360.0 * round((phase[index] - math.degrees(np.angle(marks.gain_crossover_value))) / 360.0)
+            axes[1].plot([marks.gain_crossover], [math.degrees(np.angle(marks.gain_crossover_value)) + shift], "o",
+                         color=color, ms=7, mfc="none", gid=f"phase_margin:{name}", label=marks.phase_margin_label())
+            axes[0].axvline(marks.gain_crossover, color=color, ls=":", lw=0.8)
+        else:
+            axes[1].plot([], [], " ", label=marks.phase_margin_label())
+    limit = margin_marks(result).pade_limit
+    for k, ax in enumerate(axes):
+        ax.axvspan(limit, omega[-1], color="0.85", zorder=0, gid="pade_untrusted" if k == 0 else None,
+                   label=(f"omega tau > {result.order} (omega > {limit:.4g} rad/s): Pade approximation of the delay "
+                          f"not trusted") if k == 0 else None)
     axes[0].axhline(1.0, color="k", lw=0.6)
     axes[0].set_ylabel("|L(j omega)| [1]")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=7, loc="lower left")
     for line in (-180.0, 180.0):
         axes[1].axhline(line, color="k", lw=0.6)
     axes[1].set_ylabel("arg L [deg]")
     axes[1].set_xlabel("omega [rad/s]")
+    axes[1].legend(fontsize=7, loc="lower left")
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     figure.suptitle(f"Loop broken at delta_z, L = -K G, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), "
-                    f"k = (2, 5, 10)", fontsize=9)
+                    f"k = (2, 5, 10), Pade order {result.order}\nmargins of ct.stability_margins as printed by "
+                    f"supercav margins (v: GM at the phase crossover, o: PM at the gain crossover)", fontsize=8)
     figure.tight_layout()
     return figure
 
 
 def _plot_nyquist(result, beta):
+    """Nyquist plots of the full and depth-mode loops: the crossover points with the margins, the unit
+    circle, and the part of the curve with omega tau > order drawn apart. Artists carry gids
+    (``gain_margin:<loop>``, ``phase_margin:<loop>``, ``pade_untrusted:<loop>``) for the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    omega = np.logspace(-2, 3.5, 3000)
-    figure, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    omega = NYQUIST_FREQUENCIES
+    figure, axes = plt.subplots(1, 2, figsize=(12, 5.8))
     largest = 0.0
-    for ax, loop, poles, title in (
-            (axes[0], result.loop, result.closed_loop_poles, "full loop (planing-delay modes included)"),
-            (axes[1], result.depth_loop, result.depth_closed_loop_poles, "depth-mode loop (fast modes residualised)")):
+    circle = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, 400))
+    for ax, loop, poles, name, title in (
+            (axes[0], result.loop, result.closed_loop_poles, "full", "full loop (planing-delay modes included)"),
+            (axes[1], result.depth_loop, result.depth_closed_loop_poles, "depth",
+             "depth-mode loop (fast modes residualised)")):
+        marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
         largest = max(largest, float(np.max(np.abs(response))))
-        ax.plot(response.real, response.imag, color="C0", label="omega > 0")
-        ax.plot(response.real, -response.imag, color="C0", ls="--", label="omega < 0")
+        trusted = omega <= marks.pade_limit
+        ax.plot(response.real[trusted], response.imag[trusted], color="C0", label="omega > 0")
+        ax.plot(response.real[trusted], -response.imag[trusted], color="C0", ls="--", label="omega < 0")
+        ax.plot(response.real[~trusted], response.imag[~trusted], color="0.6", lw=0.8, gid=f"pade_untrusted:{name}",
+                label=f"omega tau > {result.order} (omega > {marks.pade_limit:.4g} rad/s): Pade not trusted")
+        ax.plot(response.real[~trusted], -response.imag[~trusted], color="0.6", lw=0.8, ls="--")
+        ax.plot(circle.real, circle.imag, color="k", lw=0.5, ls=":")
         ax.plot([-1.0], [0.0], "r+", ms=12, label="-1")
+        shown = [5.0]
+        if not math.isnan(marks.phase_crossover):
+            point = marks.phase_crossover_value
+            ax.plot([point.real], [point.imag], "v", color="C3", ms=8, gid=f"gain_margin:{name}",
+                    label=marks.gain_margin_label())
+            shown.append(1.2 * abs(point))
+        if not math.isnan(marks.gain_crossover):
+            point = marks.gain_crossover_value
+            ax.plot([point.real], [point.imag], "o", color="C2", ms=7, mfc="none", gid=f"phase_margin:{name}",
+                    label=marks.phase_margin_label())
+        else:
+            ax.plot([], [], " ", label=marks.phase_margin_label())
         open_rhp = int(np.sum(np.real(np.linalg.eigvals(np.asarray(loop.A))) > 0.0))
         closed_rhp = int(np.sum(np.real(poles) > 0.0))
         ax.set_title(f"{title}\n{open_rhp} open-loop, {closed_rhp} closed-loop RHP pole(s)", fontsize=9)
-        limit = 5.0
+        limit = max(shown)
         ax.set_xlim(-limit, limit)
         ax.set_ylim(-limit, limit)
         ax.set_xlabel("Re L")
         ax.set_ylabel("Im L")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    figure.suptitle(f"Nyquist plots, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), k = (2, 5, 10) "
-                    f"(axes cut at +/-5; |L| reaches {largest:.3g} over the plotted band)", fontsize=9)
+        ax.legend(fontsize=6, loc="upper right")
+    figure.suptitle(f"Nyquist plots, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), k = (2, 5, 10), Pade "
+                    f"order {result.order}; margins as printed by supercav margins\n(axes cut at 5 or 1.2 x the "
+                    f"gain-margin point; |L| reaches {largest:.3g} over the plotted band)", fontsize=8)
     figure.tight_layout()
     return figure
 

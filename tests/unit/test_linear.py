@@ -185,13 +185,15 @@ def test_bad_input_names_argument_and_range(trim40, call, pattern):
         call(trim40)
 
 
-def test_margins_main_prints_the_table(capsys):
-    # reference: the printed rows of margins_main; exit code 0 at a balanced cone angle
-    assert lin.margins_main(["--cone-angle", "40"]) == 0
+def test_margins_main_prints_the_table(capsys, tmp_path):
+    # reference: the printed rows of margins_main; exit code 0 at a balanced cone angle; --figures writes the
+    # report's two margin figures of that cone angle
+    assert lin.margins_main(["--cone-angle", "40", "--figures", str(tmp_path)]) == 0
     text = capsys.readouterr().out
     for row in ("delta_z*", "open loop", "closed loop law (17)", "gain margin", "phase margin",
                 "longitudinal open-loop poles", "lateral open-loop poles"):
         assert row in text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["linear_bode_40.png", "linear_nyquist_40.png"]
 
 
 def test_resolved_poles_keep_those_within_the_pade_range():
@@ -338,3 +340,75 @@ def test_delay_root_solves_the_characteristic_equation_with_the_exact_delay():
         matrix = root * np.eye(4) - a - z * e @ c - (b + z * e @ d) @ result.gain
         singular = np.linalg.svd(matrix, compute_uv=False)
         assert singular[-1] <= 1e-10 * singular[0], root
+
+
+def _artist(figure, gid):
+    found = [a for ax in figure.axes for a in ax.get_children() if a.get_gid() == gid]
+    assert len(found) == 1, gid
+    return found[0]
+
+
+def test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit():
+    """The Bode and Nyquist figures of the 40 deg loops carry the margins where ct.stability_margins read them.
+
+    Reference: the margins of analyse (loop_margins, ct.stability_margins; printed by supercav margins) and the
+    rule of the printed flag, omega tau > order. Bode: the GM mark (gid gain_margin:full) sits at the phase
+    crossover, its height |L(j w_pc)| = 1 / GM; the PM mark (phase_margin:full) at the gain crossover, its phase
+    -180 deg + PM (mod 360); the shaded band (pade_untrusted) starts at order / tau. Nyquist: the marks are
+    L(j w_pc) = -1 / GM and L(j w_gc) on the unit circle; the grey part of the curve (pade_untrusted:full) starts
+    at the first plotted omega > order / tau. The legends state the printed values. Tolerances: 1e-9 relative
+    for frequencies and values taken from the same numbers; 1e-6 for 1 / GM and |L| = 1 (the margin solver's
+    accuracy); 1e-6 deg for the phase."""
+    import matplotlib.pyplot as plt
+
+    result = lin.cached_analysis(40.0)
+    limit = result.order / result.trim.transit_time
+    bode = lin._plot_bode(result, 40.0)
+    try:
+        gm = _artist(bode, "gain_margin:full")
+        assert gm.get_xdata()[0] == pytest.approx(result.phase_crossover, rel=1e-9)
+        assert gm.get_ydata()[0] == pytest.approx(1.0 / result.gain_margin, rel=1e-6)
+        pm = _artist(bode, "phase_margin:full")
+        assert pm.get_xdata()[0] == pytest.approx(result.gain_crossover, rel=1e-9)
+        assert (pm.get_ydata()[0] + 180.0 - result.phase_margin) % 360.0 == pytest.approx(0.0, abs=1e-6)
+        span = _artist(bode, "pade_untrusted")
+        left = span.get_x() if hasattr(span, "get_x") else np.min(span.get_xy()[:, 0])  # Rectangle or Polygon
+        assert left == pytest.approx(limit, rel=1e-9)
+        labels = [t.get_text() for ax in bode.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+        assert any(f"GM {result.gain_margin:.4g}" in t and f"{result.phase_crossover:.4g} rad/s" in t for t in labels)
+        assert any(f"PM {result.phase_margin:.3f} deg at {result.gain_crossover:.4g} rad/s (beyond the Pade range)" in t
+                   for t in labels)
+        assert any(f"omega tau > {result.order}" in t for t in labels)
+        assert any("depth loop: PM inf deg (no gain crossover)" in t for t in labels)  # 40 deg: |L| > 1 everywhere
+    finally:
+        plt.close(bode)
+    nyquist = lin._plot_nyquist(result, 40.0)
+    try:
+        gm = _artist(nyquist, "gain_margin:full")
+        assert gm.get_xdata()[0] == pytest.approx(-1.0 / result.gain_margin, rel=1e-6)
+        assert abs(gm.get_ydata()[0]) <= 1e-6 / result.gain_margin
+        pm = _artist(nyquist, "phase_margin:full")
+        point = complex(pm.get_xdata()[0], pm.get_ydata()[0])
+        assert abs(point) == pytest.approx(1.0, rel=1e-6)
+        assert math.degrees(np.angle(-point)) == pytest.approx(result.phase_margin, abs=1e-6)  # PM = 180 + arg L
+        grey = _artist(nyquist, "pade_untrusted:full")
+        first = lin.NYQUIST_FREQUENCIES[lin.NYQUIST_FREQUENCIES > limit][0]
+        assert complex(grey.get_xdata()[0], grey.get_ydata()[0]) == pytest.approx(complex(result.loop(1j * first)),
+                                                                                 rel=1e-9)
+    finally:
+        plt.close(nyquist)
+
+
+def test_margin_marks_are_the_analysis_margins():
+    """lin.margin_marks returns analyse's margins unchanged (the printed ones) and L at each crossover:
+    |L(j w_pc)| = 1 / GM, |L(j w_gc)| = 1 (1e-6: ct.stability_margins' accuracy); nan without a crossover."""
+    result = lin.cached_analysis(40.0)
+    full, depth = lin.margin_marks(result), lin.margin_marks(result, "depth")
+    assert (full.gain_margin, full.phase_margin, full.phase_crossover, full.gain_crossover) == (
+        result.gain_margin, result.phase_margin, result.phase_crossover, result.gain_crossover)
+    assert abs(full.phase_crossover_value) == pytest.approx(1.0 / full.gain_margin, rel=1e-6)
+    assert abs(full.gain_crossover_value) == pytest.approx(1.0, rel=1e-6)
+    assert math.isnan(depth.gain_crossover) and np.isnan(depth.gain_crossover_value)
+    assert full.pade_limit == pytest.approx(result.order / result.trim.transit_time, rel=1e-12)
+    with pytest.raises(ParameterError, match="loop = 'lateral'"):
+        lin.margin_marks(result, "lateral")
