@@ -998,42 +998,110 @@ def _longitudinal_blocks(jac: CoreJacobians):
 DELAY_ROOT_TOLERANCE = 0.01
 
 
-def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
-    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+def characteristic_root(matrix, guess: complex, iterations: int = 60) -> complex:
+    """A root of ``det M(s) = 0`` by Newton's method on ``log det M`` from ``guess`` [1/s].
 
-    ``det M(s) = 0``, ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law
-    16/17, ``closed``) or 0 (open loop); Newton's method from ``pole`` with the step
-    ``1 / tr(M^-1 dM/ds)``, ``dM/ds = I + tau z (E C + E D K')`` (the derivative of log det M). No Pade
-    approximation is involved. Returns nan+nanj when it does not converge (relative step 1e-12).
+    The step is ``1 / tr(M^-1 dM/ds)`` (the derivative of log det M). Shared by the vehicle
+    (:func:`delay_root`) and the rig (:func:`rig_delay_root`).
+
+    Parameters
+    ----------
+    matrix : callable
+        ``matrix(s) -> (M, dM/ds)``, complex square arrays of the characteristic matrix at ``s`` [1/s]
+        (entire in s: no Pade approximation).
+    guess : complex
+        Start [1/s], e.g. a pole of the Pade model.
+    iterations : int
+        Largest number of Newton steps.
+
+    Returns
+    -------
+    complex
+        The root [1/s] (relative step <= 1e-12), or nan+nanj when Newton does not converge.
     """
-    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
-    tau = result.trim.transit_time
-    gain = result.gain if closed else np.zeros_like(result.gain)
-    s = complex(pole)
+    s = complex(guess)
     for _ in range(iterations):
-        z = np.exp(-tau * s)
-        matrix = s * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
-        derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
-        try:
-            step = 1.0 / np.trace(np.linalg.solve(matrix, derivative))
-        except (np.linalg.LinAlgError, ZeroDivisionError):
-            return s  # M(s) singular: s is a root
+        with np.errstate(over="ignore", invalid="ignore"):  # far in the left half plane exp(-tau s) overflows
+            value, derivative = matrix(s)
+            if not (np.all(np.isfinite(value)) and np.all(np.isfinite(derivative))):
+                return complex(math.nan, math.nan)
+            try:
+                step = 1.0 / np.trace(np.linalg.solve(value, derivative))
+            except (np.linalg.LinAlgError, ZeroDivisionError):
+                return s  # M(s) singular: s is a root
+        if not np.isfinite(step):
+            return complex(math.nan, math.nan)
         s -= step
         if abs(step) <= 1e-12 * max(1.0, abs(s)):
             return s
     return complex(math.nan, math.nan)
 
 
+def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
+    """The Pade ``poles`` that lie within ``tolerance`` of a root of ``det M(s) = 0``, and those roots.
+
+    Newton (:func:`characteristic_root`) from each pole; a pole counts when it converges within
+    ``tolerance`` x |pole| of it. Roots reached from two poles are kept once (the first pole).
+
+    Parameters
+    ----------
+    poles : array_like
+        Poles of the Pade model [1/s].
+    matrix : callable
+        ``matrix(s) -> (M, dM/ds)`` of the exact-delay characteristic equation.
+    tolerance : float
+        Relative distance [1] (:data:`DELAY_ROOT_TOLERANCE`).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        The confirmed poles and their roots [1/s], sorted by the root (``np.sort_complex``).
+    """
+    kept, roots = [], []
+    for pole in np.asarray(poles, dtype=complex):
+        root = characteristic_root(matrix, pole)
+        if not (np.isfinite(root) and abs(root - pole) <= tolerance * max(abs(pole), 1e-9)):
+            continue
+        if any(abs(root - other) <= 1e-9 * max(abs(root), 1.0) for other in roots):
+            continue
+        kept.append(complex(pole))
+        roots.append(root)
+    roots_array, kept_array = np.array(roots, dtype=complex), np.array(kept, dtype=complex)
+    order = np.lexsort((roots_array.imag, roots_array.real))  # the order of np.sort_complex
+    return kept_array[order], roots_array[order]
+
+
+def vehicle_characteristic_matrix(result: TrimAnalysis, s: complex, closed: bool = True):
+    """``(M(s), dM/ds)`` of the longitudinal loop with the exact delay (2 x 4 x 4 complex arrays).
+
+    ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law 16/17, ``closed``) or
+    0 (open loop); ``dM/ds = I + tau z (E C + E D K')``. Jacobians: the longitudinal block of ``result``
+    (the undelayed lift signals in A and B already). ``s`` [1/s]; M [1/s], dM/ds [1].
+    """
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    gain = result.gain if closed else np.zeros_like(result.gain)
+    z = np.exp(-tau * complex(s))
+    value = complex(s) * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
+    derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
+    return value, derivative
+
+
+def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
+    """The root of the longitudinal characteristic equation with the exact delay nearest ``pole`` [1/s].
+
+    ``det M(s) = 0`` of :func:`vehicle_characteristic_matrix` (``closed``: law 16/17, else open loop),
+    Newton's method from ``pole`` (:func:`characteristic_root`). No Pade approximation is involved.
+    Returns nan+nanj when it does not converge (relative step 1e-12).
+    """
+    return characteristic_root(lambda s: vehicle_characteristic_matrix(result, s, closed), pole, iterations)
+
+
 def delay_roots(result: TrimAnalysis, poles, closed: bool) -> np.ndarray:
     """The exact-delay roots (:func:`delay_root`) of those Pade ``poles`` that lie within
     :data:`DELAY_ROOT_TOLERANCE` of one: the modes of the linearised model that the Pade model resolves,
-    whatever their |s| tau (sorted; one per pole, conjugates included)."""
-    roots = []
-    for pole in np.asarray(poles):
-        root = delay_root(result, pole, closed)
-        if np.isfinite(root) and abs(root - pole) <= DELAY_ROOT_TOLERANCE * max(abs(pole), 1e-9):
-            roots.append(root)
-    return np.sort_complex(np.array(roots, dtype=complex))
+    whatever their |s| tau (sorted; one per root, conjugates included; :func:`confirmed_roots`)."""
+    return confirmed_roots(poles, lambda s: vehicle_characteristic_matrix(result, s, closed))[1]
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1715,6 +1783,114 @@ def gas_balance_system(trim: TrimPoint, case, cell_order: int | None = None, cel
     return ct.ss(A, B, C, D, states=states, inputs=[SIGNALS[0]], outputs=list(GAS_INPUTS), name="gas_balance")
 
 
+#: |s a| below which :func:`age_moments` sums the power series (above it: the upward recursion, whose
+#: error grows by at most k / |s a| <= 4 per step there; the series' 40 terms are exact to round-off below 1).
+AGE_MOMENT_SERIES_LIMIT = 1.0
+
+
+def age_moments(s: complex, age: float, count: int = 5) -> np.ndarray:
+    """``I_k(s) = integral_0^age r^k exp(-s r) dr``, k = 0 .. count - 1 [s^(k+1)] (derived here).
+
+    The exact kernels of the memory line (:mod:`validation.memory_line`: its weights are polynomials of
+    degree <= 2 in the age r), and their s-derivatives, ``dI_k/ds = -I_(k+1)``. Power series
+    ``I_k = age^(k+1) sum_j (-z)^j / (j! (k + j + 1))``, ``z = s age``, for ``|z| <`` :data:`AGE_MOMENT_SERIES_LIMIT`;
+    otherwise ``I_0 = (1 - exp(-z)) / s``, ``I_k = (k I_(k-1) - age^k exp(-z)) / s``.
+
+    Parameters
+    ----------
+    s : complex
+        Laplace variable [1/s].
+    age : float
+        Upper end of the age interval [s], > 0.
+    count : int
+        Number of moments.
+    """
+    s = complex(s)
+    z = s * age
+    moments = np.zeros(count, dtype=complex)
+    if abs(z) < AGE_MOMENT_SERIES_LIMIT:
+        j = np.arange(40)
+        terms = (-z) ** j / np.cumprod(np.concatenate([[1.0], np.arange(1.0, 40.0)]))
+        for k in range(count):
+            moments[k] = age ** (k + 1) * np.sum(terms / (k + j + 1))
+        return moments
+    decay = np.exp(-z)
+    moments[0] = (1.0 - decay) / s
+    for k in range(1, count):
+        moments[k] = (k * moments[k - 1] - age ** k * decay) / s
+    return moments
+
+
+@dataclass(frozen=True)
+class GasBalanceResponse:
+    """The linearised gas balance at one s, exactly (no memory line): ``dp_c = (numerator / denominator) dy``.
+
+    ``denominator dp_c = numerator dy`` is the gas balance of :func:`gas_balance_system` with its
+    convolutions taken exactly (:func:`age_moments`), dy the cavitator height [m]; ``outputs dp_c`` are the
+    core's :data:`GAS_INPUTS`. Each with its derivative in s (``d_...``) for Newton's method.
+
+    Attributes
+    ----------
+    outputs, d_outputs : ndarray (5,)
+        :data:`GAS_INPUTS` per dp_c: ``(1, (k/rho) E(tau, s), (k/rho) tau exp(-s tau), exp(-s tau),
+        s exp(-s tau))`` [1, m^2/Pa, m^2/(Pa s), 1, 1/s]; their s-derivatives [times s].
+    numerator, d_numerator : complex
+        ``-((s + dQ/dW) V k g Y(s) + dQ/dp_c rho g)``, ``Y(s) = integral_0^T (a^2/2) exp(-s a) da`` [m^2/s];
+        its s-derivative [m^2].
+    denominator, d_denominator : complex
+        ``s / (n p_g / W) + (s + dQ/dW) G(s) + dQ/dp_c`` [m^3/(Pa s)] (``G`` =
+        ``cavity_breathing.section_volume_response``; its zeros are the breathing eigenvalues of
+        ``cavity_breathing.characteristic_function``); its s-derivative [m^3/Pa].
+    """
+
+    outputs: np.ndarray
+    d_outputs: np.ndarray
+    numerator: complex
+    d_numerator: complex
+    denominator: complex
+    d_denominator: complex
+
+
+def gas_balance_response(trim: TrimPoint, case, s: complex) -> GasBalanceResponse:
+    """The exact transfer of :func:`gas_balance_system` at ``s`` [1/s] (its memory lines replaced by the
+    kernels they approximate; derivation in :func:`gas_balance_system`).
+
+    From ``dM/dt = -dQ/dp_c (dp_c + rho g dy) - dQ/dW dW``, ``dp_c = (n p_g / W)(M - dW)`` and
+    ``dW = G(s) dp_c + V k g Y(s) dy``: ``(s / (n p_g / W) + (s + dQ/dW) G + dQ/dp_c) dp_c =
+    -((s + dQ/dW) V k g Y + dQ/dp_c rho g) dy``; the outputs: ``dS_t = (k / rho) E(tau, s) dp_c`` with
+    ``E(tau, s) = integral_0^tau a exp(-s a) da``, and ``dp_c(t - tau) = exp(-s tau) dp_c``.
+
+    Parameters
+    ----------
+    trim : TrimPoint
+        For tau [s] and g [m/s^2].
+    case : cavity_breathing.BreathingCase
+        The case of :func:`gas_balance_system` (:func:`rig_breathing_case`).
+    s : complex
+        [1/s].
+    """
+    from supercav_fmu.cavity_steady import SECTION_EXPANSION_CONSTANT
+
+    s = complex(s)
+    k, rho, gravity = SECTION_EXPANSION_CONSTANT, case.density, float(trim.dynamics.water.gravity)
+    tau, lifetime, speed = float(trim.transit_time), float(case.lifetime), float(case.speed)
+    life, transom = age_moments(s, lifetime), age_moments(s, tau)
+    volume = k * speed / rho * (lifetime * life[1] - life[2])  # G(s) [m^3/Pa]
+    d_volume = k * speed / rho * (-lifetime * life[2] + life[3])
+    birth, d_birth = 0.5 * life[2], -0.5 * life[3]  # Y(s) [s^3]
+    q_p, q_w = case.leakage_pressure_derivative, case.leakage_volume_derivative
+    stiffness = case.polytropic_exponent * case.gas_pressure / case.free_volume  # n p_g / W [Pa/m^3]
+    forcing = speed * k * gravity
+    z = np.exp(-s * tau)
+    return GasBalanceResponse(
+        outputs=np.array([1.0, k / rho * transom[1], k / rho * tau * z, z, s * z]),
+        d_outputs=np.array([0.0, -k / rho * transom[2], -k / rho * tau * tau * z, -tau * z, z - tau * s * z]),
+        numerator=-((s + q_w) * forcing * birth + q_p * rho * gravity),
+        d_numerator=-(forcing * birth + (s + q_w) * forcing * d_birth),
+        denominator=s / stiffness + (s + q_w) * volume + q_p,
+        d_denominator=1.0 / stiffness + volume + (s + q_w) * d_volume)
+
+
 @dataclass
 class RigAnalysis:
     """Linearised results at one rig trim (SI/radians)."""
@@ -1726,16 +1902,32 @@ class RigAnalysis:
     plant: object  # ct.StateSpace delta_z -> (pitch, pitch_rate)
     poles: np.ndarray  # [1/s], plant + Pade states
     pitch_transfer: object  # ct.TransferFunction delta_z -> pitch [rad/rad]; None with gas = "balance"
+    gas_case: object = None  # cavity_breathing.BreathingCase of the gas balance (gas = "balance")
 
     @property
     def resolved_poles(self) -> np.ndarray:
-        """Poles with |s| tau <= order (:func:`resolved_poles`)."""
+        """Poles with |s| tau <= order (:func:`resolved_poles`; the rig's criterion until 2026-12-12)."""
         return resolved_poles(self.poles, self.trim.transit_time, self.order)
+
+    @cached_property
+    def _confirmation(self):
+        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s))
+
+    @property
+    def confirmed_poles(self) -> np.ndarray:
+        """The Pade poles confirmed as roots with the exact delay (:func:`confirmed_roots`) [1/s]."""
+        return self._confirmation[0]
+
+    @property
+    def roots(self) -> np.ndarray:
+        """The modes: the exact-delay roots (:func:`rig_characteristic_matrix`) of :attr:`confirmed_poles`,
+        whatever their |s| tau [1/s]."""
+        return self._confirmation[1]
 
     @property
     def oscillatory_pole(self) -> complex:
-        """The resolved pole with Im > 0 of the lowest frequency (the pitch mode on the wall) [1/s]."""
-        upper = self.resolved_poles[self.resolved_poles.imag > 1e-9]
+        """The confirmed Pade pole with Im > 0 of the lowest frequency (the pitch mode on the wall) [1/s]."""
+        upper = self.confirmed_poles[self.confirmed_poles.imag > 1e-9]
         if not upper.size:
             return complex(math.nan, math.nan)
         return complex(upper[np.argmin(np.abs(upper))])
@@ -1753,8 +1945,9 @@ class RigAnalysis:
 
     @property
     def stable(self) -> bool:
-        """Every resolved pole with Re < 0."""
-        return bool(_max_real(self.resolved_poles) < 0.0)
+        """Every mode (:attr:`roots`, the Pade poles confirmed with the exact delay, whatever their |s| tau;
+        until 2026-12-12 the poles with |s| tau <= order) with Re < 0."""
+        return bool(_max_real(self.roots) < 0.0)
 
     @property
     def moment_effectiveness(self) -> float:
@@ -1789,14 +1982,57 @@ def rig_analyse(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, gas: str = 
 
     core = RigLinearisation(trim, gas=gas)
     jac = core.jacobians()
+    case = None
     if gas == "balance":
         import dataclasses
 
         jac = dataclasses.replace(jac, gas=core.gas_jacobian(core.jacobians(raw=True)))
-    plant = rig_system(trim, order, jac)
+        case = rig_breathing_case(trim)
+    plant = rig_system(trim, order, jac, gas_case=case)
     pitch_transfer = ct.ss2tf(plant[0, 0]) if gas != "balance" else None
     return RigAnalysis(trim=trim, jacobians=jac, order=order, gas=gas, plant=plant,
-                       poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer)
+                       poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer, gas_case=case)
+
+
+def rig_characteristic_matrix(result: RigAnalysis, s: complex):
+    """``(M(s), dM/ds)`` of the rig's characteristic equation with the exact delay (complex arrays).
+
+    p_c frozen or in equilibrium (2 x 2, the core's states psi, dpsi/dt): ``M = s I - A - z E C``,
+    ``z = exp(-tau s)``, ``dM/ds = I + tau z E C`` (the rig is not controlled: no K). With the gas balance
+    (``result.gas == "balance"``, 3 x 3): the gas states reduced exactly to one unknown, the cavity pressure
+    dp_c (:func:`gas_balance_response`, no memory line)::
+
+        M = [[s I - A - z E C, -J h(s)],
+             [-N(s) C_h,        D(s)  ]]
+
+    with J = ``jacobians.gas`` (d(dx/dt)/d :data:`GAS_INPUTS`), h the gas inputs per dp_c, C_h the current
+    cavitator height's row of C, ``D dp_c = N dy``; ``det M = D det(s I - A - z E C - J h (N / D) C_h)``,
+    entire in s (its zeros are the coupled modes, the breathing ones included). ``s`` [1/s].
+    """
+    jac, tau = result.jacobians, result.trim.transit_time
+    s = complex(s)
+    signals = list(RIG_PITCH["signals"])
+    e, c = jac.E[:, signals], jac.C[signals, :]
+    z = np.exp(-tau * s)
+    n = jac.A.shape[0]
+    core = s * np.eye(n) - jac.A - z * e @ c
+    d_core = np.eye(n) + tau * z * e @ c
+    if result.gas != "balance":
+        return core, d_core
+    gas = gas_balance_response(result.trim, result.gas_case, s)
+    height = jac.C[SIGNALS.index("cavitator_height"), :]
+    value, derivative = np.zeros((n + 1, n + 1), dtype=complex), np.zeros((n + 1, n + 1), dtype=complex)
+    value[:n, :n], derivative[:n, :n] = core, d_core
+    value[:n, n], derivative[:n, n] = -jac.gas @ gas.outputs, -jac.gas @ gas.d_outputs
+    value[n, :n], derivative[n, :n] = -gas.numerator * height, -gas.d_numerator * height
+    value[n, n], derivative[n, n] = gas.denominator, gas.d_denominator
+    return value, derivative
+
+
+def rig_delay_root(result: RigAnalysis, pole: complex, iterations: int = 60) -> complex:
+    """The root of the rig's exact-delay characteristic equation (:func:`rig_characteristic_matrix`) that
+    Newton's method reaches from ``pole`` [1/s] (:func:`characteristic_root`; nan+nanj: no convergence)."""
+    return characteristic_root(lambda s: rig_characteristic_matrix(result, s), pole, iterations)
 
 
 @lru_cache(maxsize=None)
@@ -1836,7 +2072,7 @@ def rig_results_table(points=None):
         rows.append({
             "speed [m/s]": speed, "beta_n [deg]": cone, "contact": trim.contact,
             "psi* [deg]": math.degrees(trim.pitch), "sigma0 [1]": trim.sigma, "tau [ms]": 1e3 * trim.transit_time,
-            "resolved poles, p_c frozen [1/s]": _pole_text(result.resolved_poles),
+            "modes (exact-delay roots), p_c frozen [1/s]": _pole_text(result.roots),
             "f [Hz]": result.frequency, "zeta [1]": result.damping,
             "f, gas in equilibrium [Hz]": fast_gas.frequency, "zeta, gas in equilibrium [1]": fast_gas.damping,
             "f / 4.6 Hz - 1 [1]": result.frequency / reference - 1.0,
@@ -1995,6 +2231,24 @@ def _pole_table(poles) -> str:
     return "\n".join(lines)
 
 
+def _listed_modes(roots, transit_time: float, order: int):
+    """The modes ``supercav margins --rig`` lists: those with |s| tau <= ``order`` and the growing ones
+    beyond (the gas balance has some 80 pairs, mostly its damped breathing ladder); and how many are left out.
+
+    Parameters
+    ----------
+    roots : array_like
+        Modes [1/s] (:attr:`RigAnalysis.roots`).
+    transit_time : float
+        tau [s].
+    order : int
+        Pade order [1].
+    """
+    roots = np.asarray(roots, dtype=complex)
+    listed = (np.abs(roots) * transit_time <= order) | (roots.real > 0.0)
+    return roots[listed], int(np.sum(~listed & (roots.imag >= 0.0)))
+
+
 #: The heading of each gas model's poles in ``supercav margins --rig`` (keys: ``TrimLinearisation.GAS_MODELS``).
 RIG_GAS_LABELS = {"frozen": "p_c frozen at the trim's (as for the vehicle)",
                   "equilibrium": "gas in equilibrium: sigma held at sigma0 (the other limit)",
@@ -2025,7 +2279,8 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
         ("static stiffness d(domega/dt)/dpsi", f"{trim.stiffness:.2f}", "1/s^2 (steady cavity; < 0 restoring)"),
         ("pivot inertia", f"{trim.pivot_inertia:.4g}", "kg m^2"),
         ("transit delay tau", f"{1e3 * trim.transit_time:.2f}", "ms"),
-        ("Pade order", f"{order}", f"(poles with |s| tau > {order} not resolved)"),
+        ("Pade order", f"{order}", "(the modes are the Pade poles confirmed as roots with the exact delay, "
+                                   "rig_delay_root)"),
         ("dM_pivot/d(delta_z), cavity frozen", f"{main.moment_effectiveness:.4g}", "N m/rad"),
         ("trim slope dpsi*/d(delta_z)", f"{results['equilibrium'].static_gain:.4g}",
          "rad/rad (gas in equilibrium; DC gain with p_c frozen: " + f"{main.static_gain:.4g})"),
@@ -2035,8 +2290,11 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
         print(f"  {name:<{width}}  {value:>12}  {unit}")
     for gas, result in results.items():
         label = RIG_GAS_LABELS[gas]
-        print(f"  resolved poles [1/s], {label}:")
-        print(_pole_table(result.resolved_poles))
+        listed, left_out = _listed_modes(result.roots, trim.transit_time, order)
+        print(f"  modes [1/s], {label}:")
+        print(_pole_table(listed))
+        if left_out:
+            print(f"    (+{left_out} damped modes with |s| tau > {order} not listed)")
     print(f"  pitch mode against the tank's ricochet, {reference.value:g} Hz ({reference.source}): "
           f"{main.frequency:.3f} Hz (p_c frozen), {results['equilibrium'].frequency:.3f} Hz (gas in equilibrium), "
           f"{100.0 * (main.frequency / reference.value - 1.0):+.0f} %. A prediction: nothing of the rig was "
@@ -2073,9 +2331,15 @@ def margins_main(argv=None) -> int:
     parser.add_argument("--pade-order", type=int, default=DEFAULT_PADE_ORDER,
                         help=f"order of the Pade approximation of the transit delay, {PADE_ORDERS[0]}-{PADE_ORDERS[1]} "
                              f"(default {DEFAULT_PADE_ORDER})")
+    parser.add_argument("--figures", default=None, metavar="DIR",
+                        help="also write the Bode and Nyquist figures of the loops, with the margins and the Pade "
+                             "limit marked, as DIR/linear_bode_<beta>.png and DIR/linear_nyquist_<beta>.png")
     add_rig_arguments(parser)
     args = parser.parse_args(argv)
     if args.rig:
+        if args.figures is not None:
+            parser.error("--figures draws the loops of a vehicle balance; the rig has no loop (use the report's "
+                         "linear_rig.png)")
         return rig_margins_main(RIG_DEFAULT_SPEED if args.speed is None else args.speed, args.cone_angle,
                                 "upper" if args.contact is None else args.contact, args.pade_order)
     ignored = [flag for flag, value in (("--speed", args.speed), ("--contact", args.contact)) if value is not None]
@@ -2132,7 +2396,30 @@ def margins_main(argv=None) -> int:
     print(_format_poles(result.closed_loop_poles))
     print("  lateral open-loop poles [1/s]:")
     print(_format_poles(result.lateral_poles))
+    if args.figures is not None:
+        _write_margin_figures(result, args.cone_angle, args.figures)
     return 0
+
+
+def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir) -> None:
+    """``supercav margins --figures DIR``: the report's Bode and Nyquist figures of this trim (PNG)."""
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for name, draw in (("bode", _plot_bode), ("nyquist", _plot_nyquist)):
+        figure = draw(result, beta)
+        try:
+            path = out_dir / f"linear_{name}_{beta:g}.png"
+            figure.savefig(path, dpi=120)
+            print(f"  figure: {path}")
+        finally:
+            plt.close(figure)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -2222,64 +2509,196 @@ def _plot_pole_map(analyses):
     return figure
 
 
+@dataclass(frozen=True)
+class MarginMarks:
+    """Where the printed margins of one loop sit in its Bode and Nyquist plots (:func:`margin_marks`).
+
+    Attributes
+    ----------
+    name : str
+        "full" or "depth" (the loop of :attr:`TrimAnalysis.loop` / :attr:`TrimAnalysis.depth_loop`).
+    gain_margin : float
+        [1] (inf: no phase crossover), as ``supercav margins`` prints it.
+    phase_margin : float
+        [deg] (inf: no gain crossover).
+    phase_crossover, gain_crossover : float
+        [rad/s] (arg L = -180 deg; |L| = 1); nan where there is none.
+    phase_crossover_value, gain_crossover_value : complex
+        L(j omega) at the crossovers [1] (nan where there is none): about -1 / GM, and on the unit circle
+        at the angle -180 deg + PM.
+    pade_limit : float
+        order / tau [rad/s]: beyond it (omega tau > order) the Pade approximation of the delay is not
+        trusted, the rule of :func:`_margin_rows`.
+    """
+
+    name: str
+    gain_margin: float
+    phase_margin: float
+    phase_crossover: float
+    gain_crossover: float
+    phase_crossover_value: complex
+    gain_crossover_value: complex
+    pade_limit: float
+
+    def gain_margin_label(self) -> str:
+        """Legend text of the gain-margin mark: the value and its crossover, as printed."""
+        if math.isnan(self.phase_crossover):
+            return f"{self.name} loop: GM {_gain_margin_text(self.gain_margin)}"
+        return (f"{self.name} loop: GM {_gain_margin_text(self.gain_margin)} at {self.phase_crossover:.4g} rad/s"
+                f"{self._beyond(self.phase_crossover)}")
+
+    def phase_margin_label(self) -> str:
+        """Legend text of the phase-margin mark: the value and its crossover, as printed."""
+        if math.isnan(self.gain_crossover):
+            return f"{self.name} loop: PM {self.phase_margin:.3f} deg (no gain crossover)"
+        return (f"{self.name} loop: PM {self.phase_margin:.3f} deg at {self.gain_crossover:.4g} rad/s"
+                f"{self._beyond(self.gain_crossover)}")
+
+    def _beyond(self, omega: float) -> str:
+        return " (beyond the Pade range)" if omega > self.pade_limit else ""
+
+
+def margin_marks(result: TrimAnalysis, loop: str = "full") -> MarginMarks:
+    """The margins of :func:`analyse` (``loop_margins``: the numbers ``supercav margins`` prints) with the
+    loop's value at each crossover and the Pade limit ``order / tau`` [rad/s], for the figures.
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+    loop : str
+        "full" (all modes) or "depth" (the depth-mode loop, fast modes residualised).
+    """
+    if loop == "full":
+        system, margins = result.loop, (result.gain_margin, result.phase_margin, result.phase_crossover,
+                                        result.gain_crossover)
+    elif loop == "depth":
+        system, margins = result.depth_loop, (result.depth_gain_margin, result.depth_phase_margin,
+                                              result.depth_phase_crossover, result.depth_gain_crossover)
+    else:
+        raise ParameterError(f"linear.margin_marks: loop = {loop!r} is not 'full' or 'depth'")
+    gm, pm, wpc, wgc = (float(value) for value in margins)
+
+    def value(omega: float) -> complex:
+        return complex(math.nan, math.nan) if math.isnan(omega) else complex(system(1j * omega))
+
+    return MarginMarks(name=loop, gain_margin=gm, phase_margin=pm, phase_crossover=wpc, gain_crossover=wgc,
+                       phase_crossover_value=value(wpc), gain_crossover_value=value(wgc),
+                       pade_limit=result.order / result.trim.transit_time)
+
+
+#: Frequencies of the Bode plot [rad/s] (the gain crossovers of the full loop, 730-770 rad/s, inside).
+BODE_FREQUENCIES = np.logspace(-1, 3, 800)
+#: Frequencies of the Nyquist plot [rad/s].
+NYQUIST_FREQUENCIES = np.logspace(-2, 3.5, 3000)
+
+
 def _plot_bode(result, beta):
+    """Bode plot of the full and depth-mode loops with the margins marked at their crossovers and the band
+    omega tau > order shaded. Artists carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``,
+    ``pade_untrusted``) for the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    omega = np.logspace(-1, 3, 800)
-    figure, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for loop, label, style in ((result.loop, f"full loop: GM {result.gain_margin:.3g}, PM {result.phase_margin:.1f} deg", "-"),
-                               (result.depth_loop, f"depth-mode loop: GM {result.depth_gain_margin:.3g}, "
-                                                   f"PM {result.depth_phase_margin:.1f} deg", "--")):
+    omega = BODE_FREQUENCIES
+    figure, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for loop, name, style, color in ((result.loop, "full", "-", "C0"), (result.depth_loop, "depth", "--", "C1")):
+        marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
-        axes[0].loglog(omega, np.abs(response), style, label=label)
-        axes[1].semilogx(omega, np.degrees(np.unwrap(np.angle(response))), style)
+        phase = np.degrees(np.unwrap(np.angle(response)))
+        axes[0].loglog(omega, np.abs(response), style, color=color, label=f"{name} loop")
+        axes[1].semilogx(omega, phase, style, color=color)
+        if not math.isnan(marks.phase_crossover):  # GM: |L| at arg L = -180 deg
+            inside = marks.phase_crossover >= omega[0]  # a crossover at DC is marked at the left edge
+            axes[0].plot([marks.phase_crossover if inside else omega[0]], [abs(marks.phase_crossover_value)],
+                         "v" if inside else "<", color=color, ms=8, gid=f"gain_margin:{name}",
+                         label=marks.gain_margin_label() + ("" if inside else " (marked at the left edge)"))
+            if inside:
+                axes[1].axvline(marks.phase_crossover, color=color, ls=":", lw=0.8)
+        if not math.isnan(marks.gain_crossover):  # PM: arg L at |L| = 1, read on the plotted (unwrapped) phase
+            index = int(np.argmin(np.abs(omega - marks.gain_crossover)))
+            shift = 360.0 * round((phase[index] - math.degrees(np.angle(marks.gain_crossover_value))) / 360.0)
+            axes[1].plot([marks.gain_crossover], [math.degrees(np.angle(marks.gain_crossover_value)) + shift], "o",
+                         color=color, ms=7, mfc="none", gid=f"phase_margin:{name}", label=marks.phase_margin_label())
+            axes[0].axvline(marks.gain_crossover, color=color, ls=":", lw=0.8)
+        else:
+            axes[1].plot([], [], " ", label=marks.phase_margin_label())
+    limit = margin_marks(result).pade_limit
+    for k, ax in enumerate(axes):
+        ax.axvspan(limit, omega[-1], color="0.85", zorder=0, gid="pade_untrusted" if k == 0 else None,
+                   label=(f"omega tau > {result.order} (omega > {limit:.4g} rad/s): Pade approximation of the delay "
+                          f"not trusted") if k == 0 else None)
     axes[0].axhline(1.0, color="k", lw=0.6)
     axes[0].set_ylabel("|L(j omega)| [1]")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=7, loc="lower left")
     for line in (-180.0, 180.0):
         axes[1].axhline(line, color="k", lw=0.6)
     axes[1].set_ylabel("arg L [deg]")
     axes[1].set_xlabel("omega [rad/s]")
+    axes[1].legend(fontsize=7, loc="lower left")
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     figure.suptitle(f"Loop broken at delta_z, L = -K G, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), "
-                    f"k = (2, 5, 10)", fontsize=9)
+                    f"k = (2, 5, 10), Pade order {result.order}\nmargins of ct.stability_margins as printed by "
+                    f"supercav margins (v: GM at the phase crossover, o: PM at the gain crossover)", fontsize=8)
     figure.tight_layout()
     return figure
 
 
 def _plot_nyquist(result, beta):
+    """Nyquist plots of the full and depth-mode loops: the crossover points with the margins, the unit
+    circle, and the part of the curve with omega tau > order drawn apart. Artists carry gids
+    (``gain_margin:<loop>``, ``phase_margin:<loop>``, ``pade_untrusted:<loop>``) for the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    omega = np.logspace(-2, 3.5, 3000)
-    figure, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    omega = NYQUIST_FREQUENCIES
+    figure, axes = plt.subplots(1, 2, figsize=(12, 5.8))
     largest = 0.0
-    for ax, loop, poles, title in (
-            (axes[0], result.loop, result.closed_loop_poles, "full loop (planing-delay modes included)"),
-            (axes[1], result.depth_loop, result.depth_closed_loop_poles, "depth-mode loop (fast modes residualised)")):
+    circle = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, 400))
+    for ax, loop, poles, name, title in (
+            (axes[0], result.loop, result.closed_loop_poles, "full", "full loop (planing-delay modes included)"),
+            (axes[1], result.depth_loop, result.depth_closed_loop_poles, "depth",
+             "depth-mode loop (fast modes residualised)")):
+        marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
         largest = max(largest, float(np.max(np.abs(response))))
-        ax.plot(response.real, response.imag, color="C0", label="omega > 0")
-        ax.plot(response.real, -response.imag, color="C0", ls="--", label="omega < 0")
+        trusted = omega <= marks.pade_limit
+        ax.plot(response.real[trusted], response.imag[trusted], color="C0", label="omega > 0")
+        ax.plot(response.real[trusted], -response.imag[trusted], color="C0", ls="--", label="omega < 0")
+        ax.plot(response.real[~trusted], response.imag[~trusted], color="0.6", lw=0.8, gid=f"pade_untrusted:{name}",
+                label=f"omega tau > {result.order} (omega > {marks.pade_limit:.4g} rad/s): Pade not trusted")
+        ax.plot(response.real[~trusted], -response.imag[~trusted], color="0.6", lw=0.8, ls="--")
+        ax.plot(circle.real, circle.imag, color="k", lw=0.5, ls=":")
         ax.plot([-1.0], [0.0], "r+", ms=12, label="-1")
+        shown = [5.0]
+        if not math.isnan(marks.phase_crossover):
+            point = marks.phase_crossover_value
+            ax.plot([point.real], [point.imag], "v", color="C3", ms=8, gid=f"gain_margin:{name}",
+                    label=marks.gain_margin_label())
+            shown.append(1.2 * abs(point))
+        if not math.isnan(marks.gain_crossover):
+            point = marks.gain_crossover_value
+            ax.plot([point.real], [point.imag], "o", color="C2", ms=7, mfc="none", gid=f"phase_margin:{name}",
+                    label=marks.phase_margin_label())
+        else:
+            ax.plot([], [], " ", label=marks.phase_margin_label())
         open_rhp = int(np.sum(np.real(np.linalg.eigvals(np.asarray(loop.A))) > 0.0))
         closed_rhp = int(np.sum(np.real(poles) > 0.0))
         ax.set_title(f"{title}\n{open_rhp} open-loop, {closed_rhp} closed-loop RHP pole(s)", fontsize=9)
-        limit = 5.0
+        limit = max(shown)
         ax.set_xlim(-limit, limit)
         ax.set_ylim(-limit, limit)
         ax.set_xlabel("Re L")
         ax.set_ylabel("Im L")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    figure.suptitle(f"Nyquist plots, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), k = (2, 5, 10) "
-                    f"(axes cut at +/-5; |L| reaches {largest:.3g} over the plotted band)", fontsize=9)
+        ax.legend(fontsize=6, loc="upper right")
+    figure.suptitle(f"Nyquist plots, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), k = (2, 5, 10), Pade "
+                    f"order {result.order}; margins as printed by supercav margins\n(axes cut at 5 or 1.2 x the "
+                    f"gain-margin point; |L| reaches {largest:.3g} over the plotted band)", fontsize=8)
     figure.tight_layout()
     return figure
 
@@ -2292,7 +2711,7 @@ def _plot_rig(analyses, reference_hz):
 
     figure, axes = plt.subplots(1, 3, figsize=(15, 4.8))
     for k, ((speed, cone), result) in enumerate(sorted(analyses.items())):
-        poles = result.resolved_poles
+        poles = result.roots
         marker = {40.0: "x", 60.0: "+", 120.0: "^"}.get(cone, "o")
         axes[0].plot(poles.real, poles.imag / (2.0 * math.pi), marker, color=f"C{RIG_SPEEDS.index(speed)}",
                      label=f"{speed:g} m/s, {cone:g} deg ({result.trim.contact})")
@@ -2301,7 +2720,8 @@ def _plot_rig(analyses, reference_hz):
     axes[0].set_xlabel("Re s [1/s]")
     axes[0].set_ylabel("Im s / 2 pi [Hz]")
     axes[0].set_ylim(-1.0, 8.0)
-    axes[0].set_title("resolved rig poles (p_c frozen, Pade order %d)" % DEFAULT_PADE_ORDER, fontsize=9)
+    axes[0].set_title("rig modes (p_c frozen; Pade order %d poles confirmed with the exact delay)"
+                      % DEFAULT_PADE_ORDER, fontsize=9)
     axes[0].legend(fontsize=6)
     hertz = np.logspace(-1, 1.3, 400)
     for speed in RIG_SPEEDS:
@@ -2350,12 +2770,13 @@ def _rig_checks(analyses, reference) -> list:
     for (speed, cone), result in sorted(analyses.items()):
         point = f"linear/rig/{speed:g}/{cone:g}"
         fast_gas = cached_rig_analysis(speed, cone, result.trim.contact, result.order, "equilibrium")
-        poles = f"{_pole_text(result.resolved_poles)} 1/s (p_c frozen), {_pole_text(fast_gas.resolved_poles)} 1/s " \
+        poles = f"{_pole_text(result.roots)} 1/s (p_c frozen), {_pole_text(fast_gas.roots)} 1/s " \
                 f"(gas in equilibrium)"
         if result.trim.contact == "upper":
             checks.append(compare(f"{point}/upper_wall_trim_stable", float(result.stable and fast_gas.stable), 1.0,
                                   "1", 0.0, "paper section 10: steady planing on the upper wall recorded",
-                                  note=tagged_note("predicted", f"1 = every resolved pole Re < 0 at psi* = "
+                                  note=tagged_note("predicted", f"1 = every mode (Pade poles confirmed as roots with the "
+                                                                f"exact delay) Re < 0 at psi* = "
                                                                 f"{math.degrees(result.trim.pitch):.3f} deg: {poles}")))
         if cone == 40.0:
             checks.append(compare(
