@@ -63,6 +63,23 @@ def test_rotary_angles_and_conditions_are_the_papers(tank_test):
     assert math.isclose(tank_test.suspension.pipe_outer_diameter.value, 0.030)
 
 
+def test_sources_cite_the_place_and_the_form_the_paper_prints(tank_test):
+    # Paper section 2 prints the test conditions as approximate ranges "a ÷ b" (sigma ≈ 0.03 ÷ 0.04,
+    # Fr_d ≈ 11.5 ÷ 14.3, Q_in ≈ 0.0064 ÷ 0.0072 m^3/s); the sources quote that form (they printed
+    # "0.03 / 0.04", which reads as two values). The disk as beta_n = 180 deg is stated in section 2
+    # (the Fig. 5 paragraph: "the cone degenerates into a disk ... when beta_n -> 180"), not in
+    # section 3 as the source said. Exact string checks (provenance, no tolerance).
+    c = tank_test.conditions
+    assert "0.03 ÷ 0.04" in c.cavitation_number.source
+    assert "11.5 ÷ 14.3" in c.froude_number_diameter.source
+    assert "0.0064 ÷ 0.0072" in c.air_supply_rate.source
+    assert all("approximate range" in q.source
+               for q in (c.cavitation_number, c.froude_number_diameter, c.air_supply_rate))
+    disk = tank_test.cavitator("disk").cone_angle.source
+    assert "section 2" in disk and "Fig. 5 paragraph" in disk and "section 3" not in disk
+    assert "not stated" in tank_test.rotary_angles.source   # the viewing side of "clockwise"
+
+
 def test_video_and_sensors_are_the_papers(tank_test):
     # Section 2: 50 frames/s, 1920 x 1080; MPXV5004DP pressure sensor; AWM720P1 air-flow sensor.
     assert tank_test.video.frame_rate.value == 50.0
