@@ -182,6 +182,26 @@ def test_rig_assumptions_are_self_consistent(rig):
     assert rig.pitch_inertia_about_pivot == pytest.approx(0.06 * rig.mass * rig.model_length ** 2, rel=0.02)
 
 
+def test_assumed_mass_says_which_density_it_uses_and_that_the_inertia_depends_on_it(rig):
+    # Paper section 5: m = 600 kg, L = 5.0 m, D_b = 340 mm, no body volume. The assumed 15.4 kg is
+    # m / (pi/4 D_b^2 L) = 1321.7 kg/m^3 (the circumscribing cylinder) x the model's body volume; the
+    # entry called it "the mean density of the section 5 vehicle", which in the model's own shape of that
+    # vehicle (supercav_fmu.vehicle.Vehicle.volume, 0.374-0.389 m^3) is 1541-1602 kg/m^3. And the inertia
+    # is derived from the mass (0.060 m L^2), which "affects" did not say. Density to 0.5 kg/m^3.
+    from supercav_fmu.vehicle import Vehicle
+    from supercav_fmu import cavitator as cav
+
+    assert 600.0 / (math.pi / 4 * 0.340 ** 2 * 5.0) == pytest.approx(1322.0, abs=0.5)
+    vehicle = Vehicle()
+    volumes = [vehicle.volume(0.5 * cav.base_diameter_for_equivalent_disk(0.070, math.radians(beta)))
+               for beta in (180.0, 40.0)]
+    assert [600.0 / v for v in volumes] == pytest.approx([1602.4, 1541.2], abs=0.5)
+    entry = rig.entries["mass"]
+    assert "circumscribing cylinder" in entry.reason and "1541-1602 kg/m^3" in entry.reason
+    assert "mean density of the section 5 vehicle applied" not in entry.reason
+    assert "inertia" in entry.affects and "frequency" in entry.affects
+
+
 def test_default_map_grid_is_read_from_the_assumptions_file(rig):
     assert len(rig.map_start_pitch) >= 3 and len(rig.map_towing_speed) >= 2
     assert np.degrees(rig.map_cone_angle) == pytest.approx([40.0, 60.0, 120.0])
