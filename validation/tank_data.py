@@ -590,7 +590,8 @@ def _load_regime(ctx: _TomlContext, data: dict, dotted: str, base: Path) -> Reco
     for item in series_raw:
         path = (base / item).resolve()
         if not path.is_file():
-            raise ctx.error(f"{dotted}.series", f"time-series file {item!r} not found in {base}")
+            raise ctx.error(f"{dotted}.series", f"time-series file {item!r} not found in {base} (a series path is "
+                                                f"relative to the folder of this file, e.g. 'series/<name>.csv')")
         # the series itself, in its schema (a malformed one raises naming its own file, line and column)
         if not load_time_series(path).attrs["recorded"]:
             raise ctx.error(f"{dotted}.series", f"{item!r} says '# recorded: false': a regime lists only "
@@ -746,16 +747,22 @@ RIG_MAP_FIELDS: dict[str, tuple[str, float, float]] = {
 }
 
 
+#: First word of every ``reason`` in rig_assumptions.toml.
+ASSUMED_TAG = "ASSUMED"
+
+
 def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
     """Load the ASSUMED rig quantities (``tank_data/rig_assumptions.toml`` by default).
 
-    Each entry of ``[assumed.<name>]`` must give ``value``, ``unit``, ``reason`` and ``affects``
-    (optional ``basis``: the arithmetic behind the value); ``[regime_map]`` gives the default grid.
+    Each entry of ``[assumed.<name>]`` must give ``value``, ``unit``, ``reason`` (starting with
+    ``ASSUMED``) and ``affects`` (optional ``basis``: the arithmetic behind the value);
+    ``[regime_map]`` gives the default grid.
 
     Raises
     ------
     TankDataError
-        As :func:`load_tank_test`; also when an entry has no reason or no "affects".
+        As :func:`load_tank_test`; also when an entry has no reason, a reason that does not start with
+        ``ASSUMED``, or no "affects".
     """
     path = Path(path) if path is not None else RIG_ASSUMPTIONS_FILE
     data, lines = _read_toml(path)
@@ -774,6 +781,10 @@ def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
         spec = ctx.table(assumed[key], dotted, {"value", "unit", "reason", "affects"}, {"basis"})
         q = ctx.quantity({k: spec[k] for k in ("value", "unit", "reason")}, dotted, dimension,
                          low, high, source_key="reason")
+        if not q.source.lstrip().startswith(ASSUMED_TAG):
+            raise ctx.error(f"{dotted}.reason", f"must start with {ASSUMED_TAG!r} (the paper gives none of these "
+                                                f"values; a value fitted on the tank is reported as calibrated by "
+                                                f"the rig module, not stored here)")
         affects = ctx.text(spec, dotted, "affects")
         basis = ctx.text(spec, dotted, "basis", required=False)
         entries[key] = AssumedValue(key, q.value, q.unit, q.given, q.source, affects, basis)

@@ -280,6 +280,10 @@ RIG_CASES = [
      "assumed.pitch_inertia_about_pivot.unit", 'unit = "kg m"', "not a unit of inertia"),
     ("station beyond the model", 'value = 1.1925', 'value = 1.5', "assumed.fin_station.value",
      "value = 1.5", "beyond the model length"),
+    # the README: every reason starts with "ASSUMED"; the loader did not check it (a reason "measured on
+    # the rig" would have loaded as an assumption)
+    ("reason not marked ASSUMED", 'reason = "ASSUMED: a horizontal pair', 'reason = "measured: a horizontal pair',
+     "assumed.fin_count.reason", 'reason = "measured: a horizontal pair', "must start with 'ASSUMED'"),
 ]
 
 
@@ -439,6 +443,24 @@ def test_a_listed_series_that_is_malformed_or_simulated_is_refused_at_load(liste
     with pytest.raises(TankDataError) as info:
         td.load_tank_test(listed_series("lower_wall_planing", "run12", text=text))
     assert info.value.field == field_name and words in str(info.value)
+
+
+@pytest.mark.parametrize("written", ["tank_data/series/run12.csv", "run12.csv"])
+def test_a_series_listed_by_another_path_than_the_readmes_is_refused_with_the_form_to_use(listed_series, written):
+    # reference: tank_data/README.md, "To add a recorded run": the path relative to tank_data/,
+    # series = ["series/run12.csv"]. The repository-root path (the one `supercav rig --recorded` takes) and
+    # the bare file name are the two natural misreadings; the error now says which form is meant.
+    toml = listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS)
+    toml.write_text(toml.read_text(encoding="utf-8").replace('"series/run12.csv"', f'"{written}"'), encoding="utf-8")
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(toml)
+    assert info.value.field == "regimes[0].series" and "e.g. 'series/<name>.csv'" in str(info.value)
+
+
+def test_the_readme_gives_the_series_path_in_the_form_the_loader_takes():
+    # The README's procedure is followed literally only if it shows the form (relative to tank_data/).
+    for readme in (td.TANK_DATA_DIR / "README.md", td.SERIES_DIR / "README.md"):
+        assert 'series = ["series/' in readme.read_text(encoding="utf-8"), readme
 
 
 def test_a_series_saved_by_a_spreadsheet_with_a_byte_order_mark_loads(tmp_path):
