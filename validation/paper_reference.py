@@ -47,9 +47,12 @@ TABLE1_C_X0 = _row((0.1428, 0.2100, 0.3353, 0.4482, 0.5000, 0.6369, 0.7461, 0.82
 TABLE1_C_Y0_DELTA = _row((1.119, 0.874, 0.449, 0.102, -0.044, -0.393, -0.631, -0.783), "1/rad",
                          "Table 1, c_y0^delta (eq. 2)")
 
-#: Table 2: base diameter D_n (eq. 4/5) and total drag F_nx (eq. 11) at the section 5 case.
+#: Table 2: base diameter D_n and total drag F_nx (eq. 11) at the section 5 case. The text attributes D_n
+#: to "formula (4)" (sections 4 and 5: "Table 2 shows values of the diameters D_n (4)"); eq. (4) gives the
+#: cavity's D_c and L_c, and the printed D_n are eq. (5), D_n = gamma D_n^(e) with D_n^(e) = 70 mm
+#: (docs/physics-cavitator.md section 5).
 TABLE2_BASE_DIAMETER_MM = _row((168.52, 138.95, 109.97, 95.12, 90.05, 79.79, 73.72, 70.00), "mm",
-                               "Table 2, D_n")
+                               "Table 2, D_n = gamma D_n^(e), D_n^(e) = 70 mm (eq. 5; the text says 'D_n (4)')")
 TABLE2_DRAG_KN = _row((25.113, 24.346, 23.840, 23.672, 23.622, 23.550, 23.515, 23.165), "kN",
                       "Table 2, F_nx (eq. 11)")
 
@@ -74,4 +77,6 @@ GAS_SUPPLY_L_PER_S = Reference(72.125, "l/s", "section 5, Q_in = 72.125 l/s")
 #: Section 8 and section 10.
 SURFACE_DISTANCE_40_M = Reference(416.0, "m", "section 8, beta_n = 40 deg, delta_z = 1.2 deg: surface at 416 m")
 SURFACE_DISTANCE_60_M = Reference(474.0, "m", "section 8, beta_n = 60 deg, delta_z = 4.3 deg: surface at 474 m")
+#: The rig's frequency check reads the same number from tank_data/tank_test.toml (regimes.ricochet.frequency);
+#: tests/acceptance/test_paper_tables.py holds the two equal.
 RICOCHET_FREQUENCY_HZ = Reference(4.6, "Hz", "section 10, ricochet oscillation f = 4.6 Hz")

@@ -150,3 +150,68 @@ def test_validation_part_reports_every_check_as_pass():
             assert f"{prefix}/{beta:g}" in ids
     failed = [f"{c.id}: {c.value:.6g} vs {c.reference:.6g} {c.unit}" for c in checks if not c.passed]
     assert not failed, "\n".join(failed)
+
+
+# Table 3 of [P] (section 6): balanced delta_z*, psi* [deg]; and the numbers of the text with their places.
+TABLE3_DELTA_Z_DEG = (0.1008, 0.8356, 3.8168, 24.6956, -65.1021, -9.7079, -7.1789, -5.7742)
+TABLE3_PSI_DEG = (0.6282, 0.5377, 0.4734, 0.4601, 0.4621, 0.4083, 0.3891, 0.3725)
+TEXT_NUMBERS = {  # name in validation.paper_reference: (printed value, unit, place that must be named)
+    "CRITICAL_CONE_ANGLE_DEG": (86.85, "deg", "section 3"),
+    "WEDGE_CRITICAL_ANGLE_DEG": (101.17, "deg", "section 3"),
+    "DISK_EFFICIENCY": (0.946, "1/rad", "section 4"),
+    "EFFICIENCY_CROSSOVER_DEG": (65.4, "deg", "section 4"),
+    "EFFICIENCY_GAIN_60_PERCENT": (41.5, "%", "section 4"),
+    "EFFICIENCY_RATIO_40": (4.4, "1", "section 4"),
+    "CAVITY_LENGTH_M": (6.565, "m", "section 5"),
+    "GAS_SUPPLY_L_PER_S": (72.125, "l/s", "section 5"),
+    "SURFACE_DISTANCE_40_M": (416.0, "m", "section 8"),
+    "SURFACE_DISTANCE_60_M": (474.0, "m", "section 8"),
+    "RICOCHET_FREQUENCY_HZ": (4.6, "Hz", "section 10"),
+}
+
+
+@pytest.mark.parametrize("name, printed, place", [
+    ("TABLE1_GAMMA", TABLE1_GAMMA, "Table 1"), ("TABLE1_C_X0", TABLE1_C_X0, "Table 1"),
+    ("TABLE1_C_Y0_DELTA", TABLE1_C_Y0_DELTA, "Table 1"), ("TABLE2_BASE_DIAMETER_MM", TABLE2_D_N_MM, "Table 2"),
+    ("TABLE2_DRAG_KN", TABLE2_F_NX_KN, "Table 2"), ("TABLE3_DELTA_Z_DEG", TABLE3_DELTA_Z_DEG, "Table 3"),
+    ("TABLE3_PSI_DEG", TABLE3_PSI_DEG, "Table 3")])
+def test_the_report_references_are_the_printed_tables(name, printed, place):
+    """validation.paper_reference (what the report compares with) against Tables 1-3 typed here from the
+    paper; exact (the values are typed as printed); each source names its table."""
+    from validation import paper_reference as ref
+
+    row = getattr(ref, name)
+    assert tuple(row) == BETAS
+    assert tuple(row[beta].value for beta in BETAS) == printed
+    assert all(place in row[beta].source for beta in BETAS)
+
+
+def test_the_report_reference_for_table2_d_n_names_eq5():
+    """Table 2's D_n are eq. (5), D_n = gamma D_n^(e) (2.40743 x 70 mm = 168.52 mm at 30 deg); the text's
+    "D_n (4)" (sections 4-5) names the cavity formula. The source said only "Table 2, D_n"."""
+    from validation import paper_reference as ref
+
+    assert "eq. 5" in ref.TABLE2_BASE_DIAMETER_MM[30.0].source
+    gamma = math.sqrt(0.8275 / cav.drag_coefficient_zero_sigma(math.radians(30.0)))
+    assert gamma * 70.0 == pytest.approx(168.52, abs=0.005)
+
+
+@pytest.mark.parametrize("name", sorted(TEXT_NUMBERS))
+def test_the_report_references_are_the_printed_text_numbers(name):
+    """validation.paper_reference's text numbers against the paper: value exact, unit, and the section named."""
+    from validation import paper_reference as ref
+
+    printed, unit, place = TEXT_NUMBERS[name]
+    reference = getattr(ref, name)
+    assert (reference.value, reference.unit) == (printed, unit)
+    assert reference.source.startswith(place + ",") or reference.source.startswith(place + " ")
+
+
+def test_the_ricochet_frequency_is_one_number_in_both_places():
+    """Section 10: f = 4.6 Hz. The rig's check reads tank_data/tank_test.toml, the report's reference module
+    has its own copy: they must agree (exact)."""
+    from validation import paper_reference as ref
+    from validation import tank_data as td
+
+    frequency = td.load_tank_test().regime("ricochet").frequency
+    assert frequency.value == ref.RICOCHET_FREQUENCY_HZ.value == 4.6 and "section 10" in frequency.source
