@@ -66,8 +66,9 @@ Choices of this module (not from [P]), each with its reason:
 * :data:`COMMUNICATION_STEP` = 0.01 s: 100 samples/s, twice the paper's 50 frames/s video ([P] §2).
 * The map's cases (:func:`default_grid`, :func:`trim_cases`; docs/rig-runs.md section 8): the
   ``[regime_map]`` grid of ``rig_assumptions.toml`` at the assumed 0 deg adapter, the same pitch x
-  speed grid of the assumed cone at the tank's other adapters (-14, -7.5, +7.5, +14 deg, recorded
-  test conditions of [P] section 2, ``tank_test.toml``), and starts at the model's own wall trims and
+  speed grid of the assumed cone at the tank's other adapters (-14, -7.5, +7.5, +14 deg: the adapters
+  of [P] section 2's cavitator-force tests, ``tank_test.toml``; their use on the section 10 pitch-free
+  model is an ASSUMPTION, section 10 gives no rotary angle), and starts at the model's own wall trims and
   :data:`TRIM_START_OFFSET_DEG` = 0.1 deg either side (the grid's 2 deg step cannot hit an
   equilibrium; the neighbours ask whether the planing there is steady): 147 runs, about 2 min.
 * :data:`FREQUENCY_TOLERANCE` = 9 % relative: one video frame (0.02 s) in one 0.217 s period of
