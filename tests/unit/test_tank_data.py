@@ -63,6 +63,23 @@ def test_rotary_angles_and_conditions_are_the_papers(tank_test):
     assert math.isclose(tank_test.suspension.pipe_outer_diameter.value, 0.030)
 
 
+def test_sources_cite_the_place_and_the_form_the_paper_prints(tank_test):
+    # Paper section 2 prints the test conditions as approximate ranges "a ÷ b" (sigma ≈ 0.03 ÷ 0.04,
+    # Fr_d ≈ 11.5 ÷ 14.3, Q_in ≈ 0.0064 ÷ 0.0072 m^3/s); the sources quote that form (they printed
+    # "0.03 / 0.04", which reads as two values). The disk as beta_n = 180 deg is stated in section 2
+    # (the Fig. 5 paragraph: "the cone degenerates into a disk ... when beta_n -> 180"), not in
+    # section 3 as the source said. Exact string checks (provenance, no tolerance).
+    c = tank_test.conditions
+    assert "0.03 ÷ 0.04" in c.cavitation_number.source
+    assert "11.5 ÷ 14.3" in c.froude_number_diameter.source
+    assert "0.0064 ÷ 0.0072" in c.air_supply_rate.source
+    assert all("approximate range" in q.source
+               for q in (c.cavitation_number, c.froude_number_diameter, c.air_supply_rate))
+    disk = tank_test.cavitator("disk").cone_angle.source
+    assert "section 2" in disk and "Fig. 5 paragraph" in disk and "section 3" not in disk
+    assert "not stated" in tank_test.rotary_angles.source   # the viewing side of "clockwise"
+
+
 def test_video_and_sensors_are_the_papers(tank_test):
     # Section 2: 50 frames/s, 1920 x 1080; MPXV5004DP pressure sensor; AWM720P1 air-flow sensor.
     assert tank_test.video.frame_rate.value == 50.0
@@ -165,6 +182,26 @@ def test_rig_assumptions_are_self_consistent(rig):
     assert rig.pitch_inertia_about_pivot == pytest.approx(0.06 * rig.mass * rig.model_length ** 2, rel=0.02)
 
 
+def test_assumed_mass_says_which_density_it_uses_and_that_the_inertia_depends_on_it(rig):
+    # Paper section 5: m = 600 kg, L = 5.0 m, D_b = 340 mm, no body volume. The assumed 15.4 kg is
+    # m / (pi/4 D_b^2 L) = 1321.7 kg/m^3 (the circumscribing cylinder) x the model's body volume; the
+    # entry called it "the mean density of the section 5 vehicle", which in the model's own shape of that
+    # vehicle (supercav_fmu.vehicle.Vehicle.volume, 0.374-0.389 m^3) is 1541-1602 kg/m^3. And the inertia
+    # is derived from the mass (0.060 m L^2), which "affects" did not say. Density to 0.5 kg/m^3.
+    from supercav_fmu.vehicle import Vehicle
+    from supercav_fmu import cavitator as cav
+
+    assert 600.0 / (math.pi / 4 * 0.340 ** 2 * 5.0) == pytest.approx(1322.0, abs=0.5)
+    vehicle = Vehicle()
+    volumes = [vehicle.volume(0.5 * cav.base_diameter_for_equivalent_disk(0.070, math.radians(beta)))
+               for beta in (180.0, 40.0)]
+    assert [600.0 / v for v in volumes] == pytest.approx([1602.4, 1541.2], abs=0.5)
+    entry = rig.entries["mass"]
+    assert "circumscribing cylinder" in entry.reason and "1541-1602 kg/m^3" in entry.reason
+    assert "mean density of the section 5 vehicle applied" not in entry.reason
+    assert "inertia" in entry.affects and "frequency" in entry.affects
+
+
 def test_default_map_grid_is_read_from_the_assumptions_file(rig):
     assert len(rig.map_start_pitch) >= 3 and len(rig.map_towing_speed) >= 2
     assert np.degrees(rig.map_cone_angle) == pytest.approx([40.0, 60.0, 120.0])
@@ -243,6 +280,10 @@ RIG_CASES = [
      "assumed.pitch_inertia_about_pivot.unit", 'unit = "kg m"', "not a unit of inertia"),
     ("station beyond the model", 'value = 1.1925', 'value = 1.5', "assumed.fin_station.value",
      "value = 1.5", "beyond the model length"),
+    # the README: every reason starts with "ASSUMED"; the loader did not check it (a reason "measured on
+    # the rig" would have loaded as an assumption)
+    ("reason not marked ASSUMED", 'reason = "ASSUMED: a horizontal pair', 'reason = "measured: a horizontal pair',
+     "assumed.fin_count.reason", 'reason = "measured: a horizontal pair', "must start with 'ASSUMED'"),
 ]
 
 
@@ -402,6 +443,24 @@ def test_a_listed_series_that_is_malformed_or_simulated_is_refused_at_load(liste
     with pytest.raises(TankDataError) as info:
         td.load_tank_test(listed_series("lower_wall_planing", "run12", text=text))
     assert info.value.field == field_name and words in str(info.value)
+
+
+@pytest.mark.parametrize("written", ["tank_data/series/run12.csv", "run12.csv"])
+def test_a_series_listed_by_another_path_than_the_readmes_is_refused_with_the_form_to_use(listed_series, written):
+    # reference: tank_data/README.md, "To add a recorded run": the path relative to tank_data/,
+    # series = ["series/run12.csv"]. The repository-root path (the one `supercav rig --recorded` takes) and
+    # the bare file name are the two natural misreadings; the error now says which form is meant.
+    toml = listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS)
+    toml.write_text(toml.read_text(encoding="utf-8").replace('"series/run12.csv"', f'"{written}"'), encoding="utf-8")
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(toml)
+    assert info.value.field == "regimes[0].series" and "e.g. 'series/<name>.csv'" in str(info.value)
+
+
+def test_the_readme_gives_the_series_path_in_the_form_the_loader_takes():
+    # The README's procedure is followed literally only if it shows the form (relative to tank_data/).
+    for readme in (td.TANK_DATA_DIR / "README.md", td.SERIES_DIR / "README.md"):
+        assert 'series = ["series/' in readme.read_text(encoding="utf-8"), readme
 
 
 def test_a_series_saved_by_a_spreadsheet_with_a_byte_order_mark_loads(tmp_path):
