@@ -7,6 +7,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from . import paper_reference as ref  # noqa: E402
+
 PAPER = "paper"
 
 
@@ -17,23 +19,96 @@ def _save(figure, path):
     return path
 
 
-def table3_figure(frame, path):
-    """delta_z*, psi* against beta_n, computed (line) and Table 3 (points), with the tolerance bands."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+#: Shown range of the delta_z* panel [deg]; a value outside it is drawn at the edge as an arrow with its number.
+TABLE3_DELTA_RANGE = (-20.0, 30.0)
+
+
+def _split_at(beta, value, critical):
+    """``value`` against ``beta`` [deg] as two pieces, either side of ``critical`` [deg].
+
+    Returns
+    -------
+    list of (pandas.Series, pandas.Series)
+        (beta, value) below and above ``critical``: Table 3's delta_z* jumps there (section 6), so the
+        computed points are not joined across it.
+    """
+    below = beta < critical
+    return [(beta[below], value[below]), (beta[~below], value[~below])]
+
+
+def _mark_off_scale(axis, frame, column, low, high):
+    """Mark the cone angles at which the simulated or the paper's ``column`` [deg] lies outside
+    [``low``, ``high``] [deg]: an arrow at the axis edge with both values written beside it.
+
+    Returns
+    -------
+    int
+        The number of cone angles marked.
+    """
     beta = frame["cone_angle [deg]"]
-    for axis, column, tol, label in ((top, "delta_z*", 0.10, "delta_z* [deg]"), (bottom, "psi*", 0.05, "psi* [deg]")):
-        paper = frame[f"{column} paper [deg]"]
-        axis.plot(beta, frame[f"{column} [deg]"], "o-", label="supercav (prediction)")
-        axis.errorbar(beta, paper, yerr=tol * paper.abs(), fmt="s", mfc="none", capsize=3,
-                      label=f"Table 3 (+/-{tol:.0%})")
-        axis.axvline(86.85, color="grey", ls=":", label="beta_cr = 86.85 deg")
-        axis.set_ylabel(label)
-        axis.grid(alpha=0.3)
-    top.set_ylim(-20, 30)
-    top.legend(fontsize=8)
+    computed, paper = frame[f"{column} [deg]"], frame[f"{column} paper [deg]"]
+    outside = (computed < low) | (computed > high) | (paper < low) | (paper > high)
+    for b, c, p in zip(beta[outside], computed[outside], paper[outside]):
+        below = min(c, p) < low
+        edge = low if below else high
+        text = f"off scale at {b:g} deg:\nsupercav {c:.1f}, paper {p:.1f}"
+        axis.annotate(text, xy=(b, edge), xytext=(b + 3.0, edge + (0.25 if below else -0.25) * (high - low)),
+                      fontsize=7, ha="left", arrowprops=dict(arrowstyle="->", color="k"))
+    return int(outside.sum())
+
+
+def _table3_panel(axis, frame, column, tolerance, sign_only, critical, checked_label):
+    """One quantity of Table 3 [deg]: computed line (broken at ``critical``), the paper's points with the
+    relative ``tolerance`` band where a tolerance is checked, open points where ``sign_only`` (or nothing)
+    is checked."""
+    beta = frame["cone_angle [deg]"]
+    computed, paper = frame[f"{column} [deg]"], frame[f"{column} paper [deg]"]
+    for index, (b, v) in enumerate(_split_at(beta, computed, critical)):
+        axis.plot(b, v, "o-", color="C0", label="supercav (simulated balance)" if index == 0 else None)
+    checked = ~beta.isin(sign_only)
+    axis.errorbar(beta[checked], paper[checked], yerr=tolerance * paper[checked].abs(), fmt="s", mfc="none",
+                  color="C1", capsize=3, label=f"paper Table 3 (+/-{tolerance:.0%} checked)")
+    axis.plot(beta[~checked], paper[~checked], "D", mfc="none", color="C2", label=checked_label)
+    axis.axvline(critical, color="grey", ls=":", label=f"beta_cr = {critical:g} deg (paper)")
+    axis.grid(alpha=0.3)
+
+
+def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_DEG.value):
+    """Figure of Table 3: delta_z*, psi* [deg] against beta_n [deg], simulated and the paper's.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`validation.vehicle.table3_frame` (columns ``cone_angle [deg]``, ``delta_z* [deg]``,
+        ``delta_z* paper [deg]``, ``psi* [deg]``, ``psi* paper [deg]``).
+    sign_only : tuple of float
+        Cone angles [deg] at which the report checks only the sign of delta_z* (and not psi*): drawn
+        without a tolerance band.
+    critical : float
+        beta_cr [deg] (paper section 3), where the computed line is broken.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True)
+    _table3_panel(top, frame, "delta_z*", 0.10, sign_only, critical, "paper Table 3 (sign checked)")
+    _table3_panel(bottom, frame, "psi*", 0.05, sign_only, critical, "paper Table 3 (not checked)")
+    low, high = TABLE3_DELTA_RANGE
+    top.set_ylim(low, high)
+    _mark_off_scale(top, frame, "delta_z*", low, high)
+    top.set_ylabel("delta_z* [deg]")
+    bottom.set_ylabel("psi* [deg]")
+    top.legend(fontsize=7, loc="upper left")
+    bottom.legend(fontsize=7, loc="upper right")
     bottom.set_xlabel("cone angle beta_n [deg]")
-    top.set_title("Balanced motion (paper section 6, Table 3)")
-    return _save(figure, path)
+    top.set_title("Balanced motion: supercav vs paper Table 3 (section 6)")
+    return figure
+
+
+def table3_figure(frame, path, sign_only=(80.0, 90.0)):
+    """Save :func:`draw_table3` to ``path`` (PNG); return ``path``."""
+    return _save(draw_table3(frame, sign_only), path)
 
 
 def fig9_figure(open_loop, closed_loop, path):

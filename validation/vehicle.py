@@ -68,6 +68,9 @@ RUN_DISTANCE = 500.0
 TABLE3_TOLERANCE_DELTA = 0.10  # relative, issue 3 acceptance
 TABLE3_TOLERANCE_PSI = 0.05  # relative, issue 3 acceptance
 SURFACE_TOLERANCE = 0.10  # relative, issue 3 acceptance
+#: Cone angles [deg] either side of beta_cr at which Table 3 is checked by the sign of delta_z* only
+#: (psi* not checked there): their balances need eq. (1) beyond its 20 deg.
+TABLE3_SIGN_ONLY_DEG = (80.0, 90.0)
 #: Pitch-rate seed [rad/s] of both Fig. 9 runs (ASSUMPTION, module doc; the value of the linear
 #: part's perturbation test, validation.linear.perturbation_response).
 FIG9_PITCH_RATE_SEED = 0.01
@@ -127,7 +130,7 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
     for _, row in frame.iterrows():
         beta = row["cone_angle [deg]"]
         key = f"{beta:g}"
-        if beta in (80.0, 90.0):
+        if beta in TABLE3_SIGN_ONLY_DEG:
             value = math.copysign(1.0, row["delta_z* [deg]"]) if math.isfinite(row["delta_z* [deg]"]) else math.nan
             reference = math.copysign(1.0, row["delta_z* paper [deg]"])
             checks.append(compare(f"table3/sign/{key}", value, reference, "1", 0.0,
@@ -533,9 +536,10 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
     out.mkdir(parents=True, exist_ok=True)
     frame.to_csv(out / "table3.csv", index=False)
     figures = (
-        ("table3", lambda path: figures_vehicle.table3_figure(frame, path),
-         "Balanced rotary angle and pitch against the cone angle (section 6)",
-         "Table 3", "delta_z* 10 %, psi* 5 % (relative)", "Table 3"),
+        ("table3", lambda path: figures_vehicle.table3_figure(frame, path, TABLE3_SIGN_ONLY_DEG),
+         "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
+         "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
+         "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
         ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path),
          "Pitch and depth over 500 m from the balanced start (both runs seeded with a 0.01 rad/s pitch rate), "
          "without stabilisation and with law (17)",
