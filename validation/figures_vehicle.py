@@ -12,8 +12,10 @@ from . import paper_reference as ref  # noqa: E402
 PAPER = "paper"
 
 
-def _save(figure, path):
-    figure.tight_layout()
+def _save(figure, path, layout=True):
+    """Save ``figure`` as PNG to ``path`` (after ``tight_layout`` when ``layout``), close it, return ``path``."""
+    if layout:
+        figure.tight_layout()
     figure.savefig(path, dpi=110)
     plt.close(figure)
     return path
@@ -111,28 +113,66 @@ def table3_figure(frame, path, sign_only=(80.0, 90.0)):
     return _save(draw_table3(frame, sign_only), path)
 
 
-def fig9_figure(open_loop, closed_loop, path):
-    """Pitch and depth against distance without (a) and with (b) stabilisation (17)."""
-    figure, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
+def deflection(frame, length):
+    """Dimensionless deflection y / L of the mass centre from its starting height, up + [1] (the
+    paper's Fig. 9 ordinate; ``frame`` has ``depth [m]``, ``length`` is L [m])."""
+    depth = frame["depth [m]"]
+    return -(depth - depth.iloc[0]) / length
+
+
+def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0):
+    """Fig. 9: pitch psi [deg] and deflection y / L [1] against distance [m], simulated.
+
+    Parameters
+    ----------
+    open_loop : dict
+        :class:`validation.vehicle.Run` without stabilisation by cone angle [deg] (panel a).
+    closed_loop : Run
+        The run with law (17) at ``paper_case`` (panel b).
+    length : float
+        Vehicle length L [m] that makes the deflection dimensionless.
+    closed_loop_limit : float
+        Band [m] on |H - H0| that the report's closed-loop check holds the stabilised run to; drawn
+        in panel b as +/- ``closed_loop_limit / length``.
+    paper_case : float
+        Cone angle [deg] of the paper's Fig. 9.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     for beta, run in open_loop.items():
         frame = run.frame
-        axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=f"beta_n = {beta:g} deg")
-        axes[1, 0].plot(frame["distance [m]"], frame["depth [m]"] - frame["depth [m]"].iloc[0])
+        label = f"beta_n = {beta:g} deg" + (" (the paper's case)" if beta == paper_case else "")
+        axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=label)
+        axes[1, 0].plot(frame["distance [m]"], deflection(frame, length))
     frame = closed_loop.frame
     axes[0, 1].plot(frame["distance [m]"], frame["pitch [deg]"], color="C0")
-    axes[1, 1].plot(frame["distance [m]"], frame["depth [m]"] - frame["depth [m]"].iloc[0], color="C0")
-    axes[0, 0].set_title("(a) without stabilisation")
-    axes[0, 1].set_title("(b) law (17), k = (2, 5, 10), beta_n = 40 deg")
-    axes[0, 0].legend(fontsize=8)
+    axes[1, 1].plot(frame["distance [m]"], deflection(frame, length), color="C0")
+    band = closed_loop_limit / length
+    axes[1, 1].axhspan(-band, band, color="C2", alpha=0.12,
+                       label=f"check: |H - H0| < {closed_loop_limit:g} m (y / L within +/-{band:g})")
+    axes[1, 1].legend(fontsize=8, loc="upper right")
+    axes[0, 0].set_title("(a) supercav, without stabilisation")
+    axes[0, 1].set_title(f"(b) supercav, law (17), k = (2, 5, 10), {paper_case:g} deg")
     for axis in axes[0]:
         axis.set_ylabel("pitch psi [deg]")
     for axis in axes[1]:
-        axis.set_ylabel("H - H0 [m] (down +)")
+        axis.set_ylabel("deflection y / L [1] (up +)")
         axis.set_xlabel("distance s [m]")
     for axis in axes.flat:
         axis.grid(alpha=0.3)
-    figure.suptitle("Paper section 7, Fig. 9: qualitative comparison (the paper prints no numbers)")
-    return _save(figure, path)
+    figure.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower left", ncol=3, fontsize=8,
+                  title="panel (a)", title_fontsize=8)
+    figure.suptitle("Simulated Fig. 9 cases (paper section 7); the paper shows curves only, no numbers")
+    figure.tight_layout(rect=(0, 0.07, 1, 1))
+    return figure
+
+
+def fig9_figure(open_loop, closed_loop, path, length=5.0, closed_loop_limit=0.01):
+    """Save :func:`draw_fig9` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig9(open_loop, closed_loop, length, closed_loop_limit), path, layout=False)
 
 
 def departure_figure(runs, limit, figure_distance, path):

@@ -540,10 +540,12 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
          "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
          "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
-        ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path),
-         "Pitch and depth over 500 m from the balanced start (both runs seeded with a 0.01 rad/s pitch rate), "
-         "without stabilisation and with law (17)",
-         "Fig. 9 (qualitative: the paper prints no numbers)",
+        ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path,
+                                                          Vehicle().length, CLOSED_LOOP_LIMIT),
+         "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
+         f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
+         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case)",
+         "Fig. 9 (qualitative: the paper shows curves only); panel b draws the closed-loop band",
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "
          f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < {CLOSED_LOOP_LIMIT:g} m",
          "section 7, Fig. 9"),

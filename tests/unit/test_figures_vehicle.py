@@ -31,6 +31,16 @@ def _table3_frame():
                          "psi* [deg]": psi, "psi* paper [deg]": psi})
 
 
+def _span_limits(patch, along="y"):
+    """(low, high) in data units of an axhspan (``along="y"``) or axvspan (``"x"``) patch: a Rectangle
+    from matplotlib 3.9 on, a Polygon before."""
+    if hasattr(patch, "get_xy") and not hasattr(patch, "get_height"):
+        values = patch.get_xy()[:, 1 if along == "y" else 0]
+        return float(min(values)), float(max(values))
+    start, size = (patch.get_y(), patch.get_height()) if along == "y" else (patch.get_x(), patch.get_width())
+    return float(start), float(start + size)
+
+
 def _legend_texts(axis):
     legend = axis.get_legend()
     return [] if legend is None else [text.get_text() for text in legend.get_texts()]
@@ -70,3 +80,39 @@ def test_table3_off_scale_points_are_written_out():
     texts = [text.get_text() for text in top.texts]
     assert ref.TABLE3_DELTA_Z_DEG[90.0].value < low
     assert any("90 deg" in text and "-65.1" in text for text in texts)
+
+
+# -- Fig. 9 --------------------------------------------------------------------------------------
+def _run(frame, event=None):
+    """A stand-in for validation.vehicle.Run: the figures read ``frame`` (and ``event``) only."""
+    from types import SimpleNamespace
+
+    return SimpleNamespace(frame=frame, event=event)
+
+
+def _path_frame(depth_end=10.5, lateral_end=0.0, n=51):
+    distance = np.linspace(0.0, 500.0, n)
+    return pd.DataFrame({"distance [m]": distance, "depth [m]": np.linspace(10.0, depth_end, n),
+                         "lateral_offset [m]": np.linspace(0.0, lateral_end, n),
+                         "pitch [deg]": np.full(n, 0.5)})
+
+
+def test_fig9_plots_the_papers_dimensionless_deflection_up_positive():
+    open_loop = {40.0: _run(_path_frame(depth_end=10.5)), 180.0: _run(_path_frame(depth_end=9.0))}
+    figure = fv.draw_fig9(open_loop, _run(_path_frame(depth_end=10.001)), length=5.0, closed_loop_limit=0.01)
+    lower_left = figure.axes[2]
+    assert "y / L" in lower_left.get_ylabel() and "up +" in lower_left.get_ylabel()
+    ends = sorted(line.get_ydata()[-1] for line in lower_left.get_lines())
+    assert ends == pytest.approx([-0.1, 0.2])  # 0.5 m deeper = -0.1 L; 1 m higher = +0.2 L
+
+
+def test_fig9_closed_loop_panel_draws_the_checked_band_and_the_legend_leaves_the_data():
+    figure = fv.draw_fig9({40.0: _run(_path_frame())}, _run(_path_frame(depth_end=10.001)), length=5.0,
+                          closed_loop_limit=0.01)
+    open_pitch, closed_pitch, _, closed_depth = figure.axes
+    (band,) = closed_depth.patches
+    assert _span_limits(band) == pytest.approx((-0.002, 0.002))
+    assert any("0.01 m" in text for text in _legend_texts(closed_depth))
+    assert open_pitch.get_legend() is None and len(figure.legends) == 1
+    assert "paper's case" in figure.legends[0].get_texts()[0].get_text()
+    assert "supercav" in open_pitch.get_title() and "supercav" in closed_pitch.get_title()
