@@ -175,56 +175,129 @@ def fig9_figure(open_loop, closed_loop, path, length=5.0, closed_loop_limit=0.01
     return _save(draw_fig9(open_loop, closed_loop, length, closed_loop_limit), path, layout=False)
 
 
-def departure_figure(runs, limit, figure_distance, path):
-    """|H - H0| of long open-loop runs on a log scale, with the departure threshold and Fig. 9 a's extent."""
-    figure, axis = plt.subplots(figsize=(8, 4.5))
+#: Lowest |H - H0| shown on the departure figure, as a fraction of the departure threshold [1] (three
+#: decades: below, the log scale spends its height on the notches where H - H0 changes sign).
+DEPARTURE_FLOOR = 1.0e-3
+
+
+def draw_departure(runs, limit, figure_distance, horizon):
+    """|H - H0| [m] of the long open-loop runs against distance [m] on a log scale.
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    limit : float
+        Departure threshold [m] of the check.
+    figure_distance : float
+        Length [m] of the paper's Fig. 9 a.
+    horizon : float
+        Distance [m] within which the check asks for the departure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, axis = plt.subplots(figsize=(10, 4.5))
     for beta, run in runs.items():
         frame = run.frame
         error = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).abs()
-        axis.semilogy(frame["distance [m]"], error.clip(lower=1e-6), label=f"beta_n = {beta:g} deg")
-    axis.axhline(limit, color="k", ls="--", lw=1, label=f"departure threshold {limit:g} m")
-    axis.axvline(figure_distance, color="0.4", ls=":", lw=1, label=f"end of Fig. 9 a ({figure_distance:g} m)")
-    axis.set_ylim(1e-5, None)
+        axis.semilogy(frame["distance [m]"], error.clip(lower=1e-6), label=f"supercav, beta_n = {beta:g} deg")
+    axis.axhline(limit, color="k", ls="--", lw=1, label=f"check: departure threshold {limit:g} m")
+    axis.axvline(horizon, color="k", ls="-.", lw=1, label=f"check: within {horizon:g} m")
+    axis.axvline(figure_distance, color="0.4", ls=":", lw=1, label=f"end of paper Fig. 9 a ({figure_distance:g} m)")
+    axis.set_ylim(DEPARTURE_FLOOR * limit, None)
+    axis.set_xlim(0.0, 1.03 * horizon)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("|H - H0| [m]")
-    axis.set_title("Section 7: open loop from the seeded balance (0.01 rad/s pitch rate)")
-    axis.legend(fontsize=8, ncol=2)
+    axis.set_title("Section 7, simulated open loop from the seeded balance (0.01 rad/s pitch rate);\n"
+                   "the paper shows no curve beyond Fig. 9 a", fontsize=10)
+    axis.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: the curves fill the axes
     axis.grid(alpha=0.3, which="both")
-    return _save(figure, path)
+    return figure
 
 
-def fig10_figure(runs, cases, path):
-    """Paths of the mass centre at delta-control, with the paper's surface distances marked."""
+def departure_figure(runs, limit, figure_distance, path, horizon=1500.0):
+    """Save :func:`draw_departure` to ``path`` (PNG); return ``path``."""
+    return _save(draw_departure(runs, limit, figure_distance, horizon), path)
+
+
+def draw_fig10(runs, cases, tolerance=0.10):
+    """Fig. 10: height [m] of the mass centre against distance [m], simulated, with the paper's
+    distances to the surface and their relative ``tolerance`` band.
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    cases : dict
+        Cone angle [deg] -> (delta_z [deg], :class:`validation.paper_reference.Reference` [m]).
+    tolerance : float
+        Relative tolerance [1] of the check.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     figure, axis = plt.subplots(figsize=(8, 4))
     for beta, run in runs.items():
         frame = run.frame
         line, = axis.plot(frame["distance [m]"], -frame["depth [m]"],
-                          label=f"beta_n = {beta:g} deg, delta_z = {cases[beta][0]} deg")
+                          label=f"supercav: beta_n = {beta:g} deg, delta_z = {cases[beta][0]} deg")
         reference = cases[beta][1].value
-        axis.axvspan(0.9 * reference, 1.1 * reference, color=line.get_color(), alpha=0.12)
+        axis.axvspan((1 - tolerance) * reference, (1 + tolerance) * reference, color=line.get_color(), alpha=0.12)
         axis.axvline(reference, color=line.get_color(), ls="--", lw=1,
-                     label=f"paper: surface at {reference:g} m (+/-10 %)")
+                     label=f"paper: surface at {reference:g} m (+/-{tolerance:.0%} checked)")
     axis.axhline(0.0, color="k", lw=1)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("height of the mass centre [m]")
-    axis.set_title("Paper section 8, Fig. 10: delta-control in depth")
+    axis.set_title("Paper section 8, Fig. 10: simulated delta-control in depth (autopilot off)")
     axis.legend(fontsize=8)
     axis.grid(alpha=0.3)
-    return _save(figure, path)
+    return figure
 
 
-def fig11_figure(runs, path):
-    """Horizontal paths at delta_y-control with depth stabilisation on."""
+def fig10_figure(runs, cases, path, tolerance=0.10):
+    """Save :func:`draw_fig10` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig10(runs, cases, tolerance), path)
+
+
+def draw_fig11(runs, delta_y_deg):
+    """Fig. 11: lateral offset [m] against distance [m], simulated, with |offset| at the end written
+    (the quantity whose order the report checks).
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    delta_y_deg : float
+        Rotary angle in the horizontal plane [deg] (chosen by this project: the paper gives none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     figure, axis = plt.subplots(figsize=(8, 4))
     for beta, run in runs.items():
         frame = run.frame
-        axis.plot(frame["distance [m]"], frame["lateral_offset [m]"], label=f"beta_n = {beta:g} deg")
+        end = float(frame["lateral_offset [m]"].iloc[-1])
+        line, = axis.plot(frame["distance [m]"], frame["lateral_offset [m]"],
+                          label=f"supercav: beta_n = {beta:g} deg" + (" (disk)" if beta == 180.0 else ""))
+        axis.annotate(f"|z| = {abs(end):.1f} m", xy=(float(frame["distance [m]"].iloc[-1]), end),
+                      xytext=(4, 0), textcoords="offset points", va="center", fontsize=8, color=line.get_color())
+    axis.margins(x=0.12)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("lateral offset z [m] (starboard +)")
-    axis.set_title("Paper section 8, Fig. 11: course manoeuvre, delta_y = 0.3 deg, stabilisation on")
-    axis.legend(fontsize=8)
+    axis.set_title(f"Paper section 8, Fig. 11: simulated course manoeuvre, stabilisation on,\n"
+                   f"delta_y = {delta_y_deg:g} deg (chosen here; the paper gives no value)", fontsize=10)
+    axis.legend(fontsize=8, title="check: |z| at the end, 40 > 60 deg > disk", title_fontsize=8)
     axis.grid(alpha=0.3)
-    return _save(figure, path)
+    return figure
+
+
+def fig11_figure(runs, path, delta_y_deg=0.3):
+    """Save :func:`draw_fig11` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig11(runs, delta_y_deg), path)
 
 
 def fig12_figure(frame, step_time, path):

@@ -396,7 +396,11 @@ def fig10_checks(runs: dict) -> list[Check]:
     return checks
 
 
-def fig11_runs(delta_y_deg: float = 0.3, cone_angles=(40.0, 60.0, 180.0)) -> dict:
+#: Rotary angle in the horizontal plane [deg] of the Fig. 11 runs (ASSUMPTION: the paper gives none).
+FIG11_DELTA_Y_DEG = 0.3
+
+
+def fig11_runs(delta_y_deg: float = FIG11_DELTA_Y_DEG, cone_angles=(40.0, 60.0, 180.0)) -> dict:
     """Fig. 11: course manoeuvre by delta_y with depth stabilisation (17)/(16) on."""
     return {beta: run_case(beta, autopilot=True, delta_y_deg=delta_y_deg) for beta in cone_angles}
 
@@ -549,20 +553,23 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "
          f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < {CLOSED_LOOP_LIMIT:g} m",
          "section 7, Fig. 9"),
-        ("fig10", lambda path: figures_vehicle.fig10_figure(depth_runs, FIG10_CASES, path),
+        ("fig10", lambda path: figures_vehicle.fig10_figure(depth_runs, FIG10_CASES, path, SURFACE_TOLERANCE),
          "Paths of the mass centre at delta-control in depth (autopilot off)",
          "distance to the surface, section 8 (416 m, 474 m)", "10 % (relative)", "section 8, Fig. 10"),
-        ("fig11", lambda path: figures_vehicle.fig11_figure(course_runs, path),
-         "Horizontal paths at delta_y-control with depth stabilisation on",
-         "order of turning 40 deg > 60 deg > disk", "ordering", "section 8, Figs. 10-11"),
+        ("fig11", lambda path: figures_vehicle.fig11_figure(course_runs, path, FIG11_DELTA_Y_DEG),
+         f"Simulated horizontal paths at delta_y = {FIG11_DELTA_Y_DEG:g} deg (ASSUMPTION: the paper gives no value) "
+         "with depth stabilisation on",
+         "section 8: order of |lateral offset| at the end of the run, 40 deg > 60 deg > disk (the paper shows "
+         "curves only)", "ordering", "section 8, Figs. 10-11"),
     )
     if long_runs is not None:
         figures += (
             ("departure", lambda path: figures_vehicle.departure_figure(long_runs, DEPARTURE_LIMIT, RUN_DISTANCE,
-                                                                         path),
-             f"Depth error |H - H0| without stabilisation over {DEPARTURE_DISTANCE:g} m from the seeded balance, "
-             "every cone angle with a defined law (log scale)",
-             f"section 7 'unstable for any beta_n': |H - H0| > {DEPARTURE_LIMIT:g} m", "threshold",
+                                                                         path, DEPARTURE_DISTANCE),
+             f"Simulated depth error |H - H0| without stabilisation from the seeded balance, every cone angle "
+             f"with a defined law, each run until it left the {DEPARTURE_LIMIT:g} m band (log scale)",
+             f"section 7 'unstable for any beta_n' (the paper shows no curve): |H - H0| > {DEPARTURE_LIMIT:g} m "
+             f"within {DEPARTURE_DISTANCE:g} m", f"threshold {DEPARTURE_LIMIT:g} m, horizon {DEPARTURE_DISTANCE:g} m",
              "section 7 (beyond Fig. 9 a's 500 m)"),
         )
     if cone_frame is not None:

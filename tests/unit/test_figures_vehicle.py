@@ -116,3 +116,35 @@ def test_fig9_closed_loop_panel_draws_the_checked_band_and_the_legend_leaves_the
     assert open_pitch.get_legend() is None and len(figure.legends) == 1
     assert "paper's case" in figure.legends[0].get_texts()[0].get_text()
     assert "supercav" in open_pitch.get_title() and "supercav" in closed_pitch.get_title()
+
+
+# -- section 7 beyond Fig. 9, Figs. 10-11 --------------------------------------------------------
+def test_departure_draws_the_checks_horizon_and_keeps_the_legend_outside():
+    runs = {40.0: _run(_path_frame(depth_end=11.2)), 180.0: _run(_path_frame(depth_end=8.5))}
+    figure = fv.draw_departure(runs, limit=1.0, figure_distance=500.0, horizon=1500.0)
+    axis = figure.axes[0]
+    assert [line.get_xdata()[0] for line in axis.get_lines() if line.get_linestyle() == "-."] == [1500.0]
+    assert axis.get_xlim()[1] >= 1500.0
+    assert axis.get_ylim()[0] == pytest.approx(1.0e-3)
+    anchor = axis.get_legend().get_bbox_to_anchor().transformed(axis.transAxes.inverted())
+    assert anchor.x0 > 1.0
+    assert all(text.startswith(("supercav", "check", "end of paper")) for text in _legend_texts(axis))
+
+
+def test_fig10_labels_simulated_and_papers_lines_with_the_checked_band():
+    from validation.paper_reference import Reference
+
+    cases = {40.0: (1.2, Reference(416.0, "m", "s. 8"))}
+    figure = fv.draw_fig10({40.0: _run(_path_frame(depth_end=0.0))}, cases, tolerance=0.10)
+    axis = figure.axes[0]
+    texts = _legend_texts(axis)
+    assert texts[0].startswith("supercav:") and texts[1].startswith("paper:") and "10%" in texts[1]
+    assert _span_limits(axis.patches[0], along="x") == pytest.approx((374.4, 457.6))
+
+
+def test_fig11_names_the_chosen_delta_y_and_writes_the_checked_end_offsets():
+    runs = {40.0: _run(_path_frame(lateral_end=-25.0)), 180.0: _run(_path_frame(lateral_end=4.0))}
+    axis = fv.draw_fig11(runs, delta_y_deg=0.3).axes[0]
+    assert "0.3 deg" in axis.get_title() and "paper gives no value" in axis.get_title()
+    assert sorted(text.get_text() for text in axis.texts) == ["|z| = 25.0 m", "|z| = 4.0 m"]
+    assert all(text.startswith("supercav:") for text in _legend_texts(axis))
