@@ -300,39 +300,93 @@ def fig11_figure(runs, path, delta_y_deg=0.3):
     return _save(draw_fig11(runs, delta_y_deg), path)
 
 
-def fig12_figure(frame, step_time, path):
-    """Fig. 12 a (L_c / L, p_c', beta_n) and b (c_nx, c_bx, c_x) against time."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+def _joint_legend(axis, twin, **options):
+    """One legend in ``axis`` for the lines of ``axis`` and of its twin axis ``twin`` (two legends of
+    twin axes are placed independently and can cover each other)."""
+    handles, labels = axis.get_legend_handles_labels()
+    more_handles, more_labels = twin.get_legend_handles_labels()
+    return axis.legend(handles + more_handles, labels + more_labels, **options)
+
+
+def draw_fig12(frame, step_time):
+    """Fig. 12, simulated: (a) L_c / L [1], beta_n [rad] and p_c' [1], (b) c_nx, c_bx, c_x [1] against time [s].
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`supercav_fmu.cone_control.run_cone_control` (columns ``time_s``, ``cavity_length_ratio``,
+        ``cone_angle_rad``, ``cavity_pressure_ratio``, ``c_nx``, ``c_bx``, ``c_x``).
+    step_time : float
+        Time [s] of the beta_n step.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
     time = frame["time_s"]
     top.plot(time, frame["cavity_length_ratio"], label="L_c / L")
     top.plot(time, frame["cone_angle_rad"], "-.", label="beta_n [rad]")
     right = top.twinx()
-    right.plot(time, frame["cavity_pressure_ratio"], color="C3", label="p_c' = 2 p_c / (rho V^2) (right axis)")
-    right.set_ylabel("p_c'")
-    right.legend(fontsize=8, loc="lower right")
+    right.plot(time, frame["cavity_pressure_ratio"], color="C3", label="p_c' = 2 p_c / (rho V0^2) (right axis)")
+    top.set_ylabel("L_c / L [1], beta_n [rad]")
+    right.set_ylabel("p_c' [1]")
     bottom.plot(time, frame["c_nx"], label="c_nx (cavitator)")
     bottom.plot(time, frame["c_bx"], label="c_bx (wetted body)")
     bottom.plot(time, frame["c_x"], label="c_x (total)")
+    bottom.set_ylabel("drag coefficients, eq. (18) [1]")
     for axis in (top, bottom):
-        axis.axvline(step_time, color="grey", ls=":")
-        axis.legend(fontsize=8)
+        axis.axvline(step_time, color="grey", ls=":", label=f"beta_n step, t = {step_time:g} s")
         axis.grid(alpha=0.3)
+    _joint_legend(top, right, fontsize=8, ncol=2, loc="lower left", bbox_to_anchor=(0.0, 1.01))  # above: no data
+    bottom.legend(fontsize=8, loc="upper right")
     bottom.set_xlabel("time [s]")
-    top.set_title("Paper section 9, Fig. 12 (qualitative; D_n = 50 mm ASSUMPTION)")
-    return _save(figure, path)
+    figure.suptitle("Paper section 9, Fig. 12, simulated (the paper shows curves only; D_n = 50 mm ASSUMPTION)",
+                    fontsize=10)
+    return figure
+
+
+def fig12_figure(frame, step_time, path):
+    """Save :func:`draw_fig12` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig12(frame, step_time), path)
+
+
+def draw_fig13(runs):
+    """Fig. 13, simulated: cavity length [m], total drag coefficient [1], and the schedules H(t) [m],
+    beta_n(t) [rad] that the paper plots with them, against time [s].
+
+    Parameters
+    ----------
+    runs : dict
+        Label -> :func:`supercav_fmu.cone_control.run_cone_control` frame (columns ``time_s``,
+        ``cavity_length_m``, ``c_x``, ``depth_m``, ``cone_angle_rad``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, middle, depth, cone) = plt.subplots(4, 1, figsize=(8, 8.5), sharex=True,
+                                                      gridspec_kw={"height_ratios": (3, 3, 1.5, 1.5)})
+    for index, (label, frame) in enumerate(runs.items()):
+        color = f"C{index}"
+        top.plot(frame["time_s"], frame["cavity_length_m"], color=color, label=f"supercav, {label}")
+        middle.plot(frame["time_s"], frame["c_x"], color=color, label=f"supercav, {label}")
+        cone.plot(frame["time_s"], frame["cone_angle_rad"], color=color, label=label)
+    first = next(iter(runs.values()))
+    depth.plot(first["time_s"], first["depth_m"], "k-.", label="depth H (input, both runs)")
+    top.set_ylabel("cavity length L_c [m]")
+    middle.set_ylabel("total drag c_x [1]")
+    depth.set_ylabel("H [m]")
+    cone.set_ylabel("beta_n [rad]")
+    cone.set_xlabel("time [s]")
+    for axis in (top, middle, depth, cone):
+        axis.legend(fontsize=7, loc="upper right" if axis in (top, middle) else "center right")
+        axis.grid(alpha=0.3)
+    top.set_title("Paper section 9, Fig. 13, simulated: depth step 5 -> 10 m (the paper shows curves only)",
+                  fontsize=10)
+    return figure
 
 
 def fig13_figure(runs, path):
-    """Fig. 13: cavity length and drag after the depth step, with and without the beta_n step."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for label, frame in runs.items():
-        top.plot(frame["time_s"], frame["cavity_length_m"], label=label)
-        bottom.plot(frame["time_s"], frame["c_x"], label=label)
-    top.set_ylabel("cavity length L_c [m]")
-    bottom.set_ylabel("total drag coefficient c_x")
-    bottom.set_xlabel("time [s]")
-    for axis in (top, bottom):
-        axis.legend(fontsize=8)
-        axis.grid(alpha=0.3)
-    top.set_title("Paper section 9, Fig. 13: depth 5 -> 10 m at t = 1 s")
-    return _save(figure, path)
+    """Save :func:`draw_fig13` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig13(runs), path)

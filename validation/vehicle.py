@@ -575,10 +575,12 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
     if cone_frame is not None:
         figures += (
             ("fig12", lambda path: figures_vehicle.fig12_figure(cone_frame, FIG12_STEP_TIME, path),
-             "Cavity length, pressure and drag coefficients after a step of beta_n from 60 to 90 deg at fixed D_n",
+             "Simulated cavity length, pressure and drag coefficients after a step of beta_n from 60 to 90 deg "
+             "at fixed D_n",
              "the section 9 statements (qualitative)", "signs", "section 9, Fig. 12"),
             ("fig13", lambda path: figures_vehicle.fig13_figure(depth_step, path),
-             "Depth step 5 -> 10 m with and without the compensating beta_n step 60 -> 89 deg",
+             "Simulated depth step 5 -> 10 m with and without the compensating beta_n step 60 -> 89 deg (both "
+             "steps at t = 1 s, ASSUMPTION), with the H(t) and beta_n(t) schedules the paper plots",
              "the section 9 statement (qualitative)", "sign", "section 9, Fig. 13"),
         )
     for name, draw, caption, compared_with, tolerance, source in figures:

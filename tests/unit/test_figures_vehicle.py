@@ -148,3 +148,33 @@ def test_fig11_names_the_chosen_delta_y_and_writes_the_checked_end_offsets():
     assert "0.3 deg" in axis.get_title() and "paper gives no value" in axis.get_title()
     assert sorted(text.get_text() for text in axis.texts) == ["|z| = 25.0 m", "|z| = 4.0 m"]
     assert all(text.startswith("supercav:") for text in _legend_texts(axis))
+
+
+# -- Figs. 12-13 ---------------------------------------------------------------------------------
+def _cone_frame(n=11):
+    time = np.linspace(0.0, 2.0, n)
+    return pd.DataFrame({"time_s": time, "cavity_length_ratio": np.full(n, 0.9),
+                         "cone_angle_rad": np.where(time < 1.0, 1.05, 1.55), "cavity_pressure_ratio": np.full(n, 0.012),
+                         "c_nx": np.full(n, 0.3), "c_bx": np.full(n, 0.5), "c_x": np.full(n, 0.8),
+                         "cavity_length_m": np.full(n, 4.6), "depth_m": np.where(time < 1.0, 5.0, 10.0)})
+
+
+def test_fig12_has_y_labels_and_one_legend_above_the_twin_axes():
+    figure = fv.draw_fig12(_cone_frame(), step_time=1.0)
+    top, bottom, right = figure.axes
+    assert top.get_ylabel() and bottom.get_ylabel() and right.get_ylabel() == "p_c' [1]"
+    assert right.get_legend() is None
+    texts = _legend_texts(top)
+    assert "beta_n [rad]" in texts and any(text.startswith("p_c'") for text in texts)
+    anchor = top.get_legend().get_bbox_to_anchor().transformed(top.transAxes.inverted())
+    assert anchor.y0 > 1.0
+
+
+def test_fig13_plots_the_depth_and_cone_angle_schedules():
+    runs = {"with beta_n control": _cone_frame(), "beta_n held at 60 deg": _cone_frame()}
+    figure = fv.draw_fig13(runs)
+    assert len(figure.axes) == 4
+    _, _, depth, cone = figure.axes
+    assert depth.get_ylabel() == "H [m]" and list(depth.get_lines()[0].get_ydata()[[0, -1]]) == [5.0, 10.0]
+    assert cone.get_ylabel() == "beta_n [rad]" and len(cone.get_lines()) == 2
+    assert all(text.startswith("supercav") for text in _legend_texts(figure.axes[0]))
