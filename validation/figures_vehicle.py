@@ -7,144 +7,386 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from . import paper_reference as ref  # noqa: E402
+
 PAPER = "paper"
 
 
-def _save(figure, path):
-    figure.tight_layout()
+def _save(figure, path, layout=True):
+    """Save ``figure`` as PNG to ``path`` (after ``tight_layout`` when ``layout``), close it, return ``path``."""
+    if layout:
+        figure.tight_layout()
     figure.savefig(path, dpi=110)
     plt.close(figure)
     return path
 
 
-def table3_figure(frame, path):
-    """delta_z*, psi* against beta_n, computed (line) and Table 3 (points), with the tolerance bands."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+#: Shown range of the delta_z* panel [deg]; a value outside it is drawn at the edge as an arrow with its number.
+TABLE3_DELTA_RANGE = (-20.0, 30.0)
+
+
+def _split_at(beta, value, critical):
+    """``value`` against ``beta`` [deg] as two pieces, either side of ``critical`` [deg].
+
+    Returns
+    -------
+    list of (pandas.Series, pandas.Series)
+        (beta, value) below and above ``critical``: Table 3's delta_z* jumps there (section 6), so the
+        computed points are not joined across it.
+    """
+    below = beta < critical
+    return [(beta[below], value[below]), (beta[~below], value[~below])]
+
+
+def _mark_off_scale(axis, frame, column, low, high):
+    """Mark the cone angles at which the simulated or the paper's ``column`` [deg] lies outside
+    [``low``, ``high``] [deg]: an arrow at the axis edge with both values written beside it.
+
+    Returns
+    -------
+    int
+        The number of cone angles marked.
+    """
     beta = frame["cone_angle [deg]"]
-    for axis, column, tol, label in ((top, "delta_z*", 0.10, "delta_z* [deg]"), (bottom, "psi*", 0.05, "psi* [deg]")):
-        paper = frame[f"{column} paper [deg]"]
-        axis.plot(beta, frame[f"{column} [deg]"], "o-", label="supercav (prediction)")
-        axis.errorbar(beta, paper, yerr=tol * paper.abs(), fmt="s", mfc="none", capsize=3,
-                      label=f"Table 3 (+/-{tol:.0%})")
-        axis.axvline(86.85, color="grey", ls=":", label="beta_cr = 86.85 deg")
-        axis.set_ylabel(label)
-        axis.grid(alpha=0.3)
-    top.set_ylim(-20, 30)
-    top.legend(fontsize=8)
+    computed, paper = frame[f"{column} [deg]"], frame[f"{column} paper [deg]"]
+    outside = (computed < low) | (computed > high) | (paper < low) | (paper > high)
+    for b, c, p in zip(beta[outside], computed[outside], paper[outside]):
+        below = min(c, p) < low
+        edge = low if below else high
+        text = f"off scale at {b:g} deg:\nsupercav {c:.1f}, paper {p:.1f}"
+        axis.annotate(text, xy=(b, edge), xytext=(b + 3.0, edge + (0.25 if below else -0.25) * (high - low)),
+                      fontsize=7, ha="left", arrowprops=dict(arrowstyle="->", color="k"))
+    return int(outside.sum())
+
+
+def _table3_panel(axis, frame, column, tolerance, sign_only, critical, checked_label):
+    """One quantity of Table 3 [deg]: computed line (broken at ``critical``), the paper's points with the
+    relative ``tolerance`` band where a tolerance is checked, open points where ``sign_only`` (or nothing)
+    is checked."""
+    beta = frame["cone_angle [deg]"]
+    computed, paper = frame[f"{column} [deg]"], frame[f"{column} paper [deg]"]
+    for index, (b, v) in enumerate(_split_at(beta, computed, critical)):
+        axis.plot(b, v, "o-", color="C0", label="supercav (simulated balance)" if index == 0 else None)
+    checked = ~beta.isin(sign_only)
+    axis.errorbar(beta[checked], paper[checked], yerr=tolerance * paper[checked].abs(), fmt="s", mfc="none",
+                  color="C1", capsize=3, label=f"paper Table 3 (+/-{tolerance:.0%} checked)")
+    axis.plot(beta[~checked], paper[~checked], "D", mfc="none", color="C2", label=checked_label)
+    axis.axvline(critical, color="grey", ls=":", label=f"beta_cr = {critical:g} deg (paper)")
+    axis.grid(alpha=0.3)
+
+
+def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_DEG.value):
+    """Figure of Table 3: delta_z*, psi* [deg] against beta_n [deg], simulated and the paper's.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`validation.vehicle.table3_frame` (columns ``cone_angle [deg]``, ``delta_z* [deg]``,
+        ``delta_z* paper [deg]``, ``psi* [deg]``, ``psi* paper [deg]``).
+    sign_only : tuple of float
+        Cone angles [deg] at which the report checks only the sign of delta_z* (and not psi*): drawn
+        without a tolerance band.
+    critical : float
+        beta_cr [deg] (paper section 3), where the computed line is broken.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True)
+    _table3_panel(top, frame, "delta_z*", 0.10, sign_only, critical, "paper Table 3 (sign checked)")
+    _table3_panel(bottom, frame, "psi*", 0.05, sign_only, critical, "paper Table 3 (not checked)")
+    low, high = TABLE3_DELTA_RANGE
+    top.set_ylim(low, high)
+    _mark_off_scale(top, frame, "delta_z*", low, high)
+    top.set_ylabel("delta_z* [deg]")
+    bottom.set_ylabel("psi* [deg]")
+    top.legend(fontsize=7, loc="upper left")
+    bottom.legend(fontsize=7, loc="upper right")
     bottom.set_xlabel("cone angle beta_n [deg]")
-    top.set_title("Balanced motion (paper section 6, Table 3)")
-    return _save(figure, path)
+    top.set_title("Balanced motion: supercav vs paper Table 3 (section 6)")
+    return figure
 
 
-def fig9_figure(open_loop, closed_loop, path):
-    """Pitch and depth against distance without (a) and with (b) stabilisation (17)."""
-    figure, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
+def table3_figure(frame, path, sign_only=(80.0, 90.0)):
+    """Save :func:`draw_table3` to ``path`` (PNG); return ``path``."""
+    return _save(draw_table3(frame, sign_only), path)
+
+
+def deflection(frame, length):
+    """Dimensionless deflection y / L of the mass centre from its starting height, up + [1] (the
+    paper's Fig. 9 ordinate; ``frame`` has ``depth [m]``, ``length`` is L [m])."""
+    depth = frame["depth [m]"]
+    return -(depth - depth.iloc[0]) / length
+
+
+def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0):
+    """Fig. 9: pitch psi [deg] and deflection y / L [1] against distance [m], simulated.
+
+    Parameters
+    ----------
+    open_loop : dict
+        :class:`validation.vehicle.Run` without stabilisation by cone angle [deg] (panel a).
+    closed_loop : Run
+        The run with law (17) at ``paper_case`` (panel b).
+    length : float
+        Vehicle length L [m] that makes the deflection dimensionless.
+    closed_loop_limit : float
+        Band [m] on |H - H0| that the report's closed-loop check holds the stabilised run to; drawn
+        in panel b as +/- ``closed_loop_limit / length``.
+    paper_case : float
+        Cone angle [deg] of the paper's Fig. 9.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     for beta, run in open_loop.items():
         frame = run.frame
-        axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=f"beta_n = {beta:g} deg")
-        axes[1, 0].plot(frame["distance [m]"], frame["depth [m]"] - frame["depth [m]"].iloc[0])
+        label = f"beta_n = {beta:g} deg" + (" (the paper's case)" if beta == paper_case else "")
+        axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=label)
+        axes[1, 0].plot(frame["distance [m]"], deflection(frame, length))
     frame = closed_loop.frame
     axes[0, 1].plot(frame["distance [m]"], frame["pitch [deg]"], color="C0")
-    axes[1, 1].plot(frame["distance [m]"], frame["depth [m]"] - frame["depth [m]"].iloc[0], color="C0")
-    axes[0, 0].set_title("(a) without stabilisation")
-    axes[0, 1].set_title("(b) law (17), k = (2, 5, 10), beta_n = 40 deg")
-    axes[0, 0].legend(fontsize=8)
+    axes[1, 1].plot(frame["distance [m]"], deflection(frame, length), color="C0")
+    band = closed_loop_limit / length
+    axes[1, 1].axhspan(-band, band, color="C2", alpha=0.12,
+                       label=f"check: |H - H0| < {closed_loop_limit:g} m (y / L within +/-{band:g})")
+    axes[1, 1].legend(fontsize=8, loc="upper right")
+    axes[0, 0].set_title("(a) supercav, without stabilisation")
+    axes[0, 1].set_title(f"(b) supercav, law (17), k = (2, 5, 10), {paper_case:g} deg")
     for axis in axes[0]:
         axis.set_ylabel("pitch psi [deg]")
     for axis in axes[1]:
-        axis.set_ylabel("H - H0 [m] (down +)")
+        axis.set_ylabel("deflection y / L [1] (up +)")
         axis.set_xlabel("distance s [m]")
     for axis in axes.flat:
         axis.grid(alpha=0.3)
-    figure.suptitle("Paper section 7, Fig. 9: qualitative comparison (the paper prints no numbers)")
-    return _save(figure, path)
+    figure.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower left", ncol=3, fontsize=8,
+                  title="panel (a)", title_fontsize=8)
+    figure.suptitle("Simulated Fig. 9 cases (paper section 7); the paper shows curves only, no numbers")
+    figure.tight_layout(rect=(0, 0.07, 1, 1))
+    return figure
 
 
-def departure_figure(runs, limit, figure_distance, path):
-    """|H - H0| of long open-loop runs on a log scale, with the departure threshold and Fig. 9 a's extent."""
-    figure, axis = plt.subplots(figsize=(8, 4.5))
+def fig9_figure(open_loop, closed_loop, path, length=5.0, closed_loop_limit=0.01):
+    """Save :func:`draw_fig9` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig9(open_loop, closed_loop, length, closed_loop_limit), path, layout=False)
+
+
+#: Lowest |H - H0| shown on the departure figure, as a fraction of the departure threshold [1] (three
+#: decades: below, the log scale spends its height on the notches where H - H0 changes sign).
+DEPARTURE_FLOOR = 1.0e-3
+
+
+def draw_departure(runs, limit, figure_distance, horizon):
+    """|H - H0| [m] of the long open-loop runs against distance [m] on a log scale.
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    limit : float
+        Departure threshold [m] of the check.
+    figure_distance : float
+        Length [m] of the paper's Fig. 9 a.
+    horizon : float
+        Distance [m] within which the check asks for the departure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, axis = plt.subplots(figsize=(10, 4.5))
     for beta, run in runs.items():
         frame = run.frame
         error = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).abs()
-        axis.semilogy(frame["distance [m]"], error.clip(lower=1e-6), label=f"beta_n = {beta:g} deg")
-    axis.axhline(limit, color="k", ls="--", lw=1, label=f"departure threshold {limit:g} m")
-    axis.axvline(figure_distance, color="0.4", ls=":", lw=1, label=f"end of Fig. 9 a ({figure_distance:g} m)")
-    axis.set_ylim(1e-5, None)
+        axis.semilogy(frame["distance [m]"], error.clip(lower=1e-6), label=f"supercav, beta_n = {beta:g} deg")
+    axis.axhline(limit, color="k", ls="--", lw=1, label=f"check: departure threshold {limit:g} m")
+    axis.axvline(horizon, color="k", ls="-.", lw=1, label=f"check: within {horizon:g} m")
+    axis.axvline(figure_distance, color="0.4", ls=":", lw=1, label=f"end of paper Fig. 9 a ({figure_distance:g} m)")
+    axis.set_ylim(DEPARTURE_FLOOR * limit, None)
+    axis.set_xlim(0.0, 1.03 * horizon)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("|H - H0| [m]")
-    axis.set_title("Section 7: open loop from the seeded balance (0.01 rad/s pitch rate)")
-    axis.legend(fontsize=8, ncol=2)
+    axis.set_title("Section 7, simulated open loop from the seeded balance (0.01 rad/s pitch rate);\n"
+                   "the paper shows no curve beyond Fig. 9 a", fontsize=10)
+    axis.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: the curves fill the axes
     axis.grid(alpha=0.3, which="both")
-    return _save(figure, path)
+    return figure
 
 
-def fig10_figure(runs, cases, path):
-    """Paths of the mass centre at delta-control, with the paper's surface distances marked."""
+def departure_figure(runs, limit, figure_distance, path, horizon=1500.0):
+    """Save :func:`draw_departure` to ``path`` (PNG); return ``path``."""
+    return _save(draw_departure(runs, limit, figure_distance, horizon), path)
+
+
+def draw_fig10(runs, cases, tolerance=0.10):
+    """Fig. 10: height [m] of the mass centre against distance [m], simulated, with the paper's
+    distances to the surface and their relative ``tolerance`` band.
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    cases : dict
+        Cone angle [deg] -> (delta_z [deg], :class:`validation.paper_reference.Reference` [m]).
+    tolerance : float
+        Relative tolerance [1] of the check.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     figure, axis = plt.subplots(figsize=(8, 4))
     for beta, run in runs.items():
         frame = run.frame
         line, = axis.plot(frame["distance [m]"], -frame["depth [m]"],
-                          label=f"beta_n = {beta:g} deg, delta_z = {cases[beta][0]} deg")
+                          label=f"supercav: beta_n = {beta:g} deg, delta_z = {cases[beta][0]} deg")
         reference = cases[beta][1].value
-        axis.axvspan(0.9 * reference, 1.1 * reference, color=line.get_color(), alpha=0.12)
+        axis.axvspan((1 - tolerance) * reference, (1 + tolerance) * reference, color=line.get_color(), alpha=0.12)
         axis.axvline(reference, color=line.get_color(), ls="--", lw=1,
-                     label=f"paper: surface at {reference:g} m (+/-10 %)")
+                     label=f"paper: surface at {reference:g} m (+/-{tolerance:.0%} checked)")
     axis.axhline(0.0, color="k", lw=1)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("height of the mass centre [m]")
-    axis.set_title("Paper section 8, Fig. 10: delta-control in depth")
+    axis.set_title("Paper section 8, Fig. 10: simulated delta-control in depth (autopilot off)")
     axis.legend(fontsize=8)
     axis.grid(alpha=0.3)
-    return _save(figure, path)
+    return figure
 
 
-def fig11_figure(runs, path):
-    """Horizontal paths at delta_y-control with depth stabilisation on."""
+def fig10_figure(runs, cases, path, tolerance=0.10):
+    """Save :func:`draw_fig10` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig10(runs, cases, tolerance), path)
+
+
+def draw_fig11(runs, delta_y_deg):
+    """Fig. 11: lateral offset [m] against distance [m], simulated, with |offset| at the end written
+    (the quantity whose order the report checks).
+
+    Parameters
+    ----------
+    runs : dict
+        :class:`validation.vehicle.Run` by cone angle [deg].
+    delta_y_deg : float
+        Rotary angle in the horizontal plane [deg] (chosen by this project: the paper gives none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     figure, axis = plt.subplots(figsize=(8, 4))
     for beta, run in runs.items():
         frame = run.frame
-        axis.plot(frame["distance [m]"], frame["lateral_offset [m]"], label=f"beta_n = {beta:g} deg")
+        end = float(frame["lateral_offset [m]"].iloc[-1])
+        line, = axis.plot(frame["distance [m]"], frame["lateral_offset [m]"],
+                          label=f"supercav: beta_n = {beta:g} deg" + (" (disk)" if beta == 180.0 else ""))
+        axis.annotate(f"|z| = {abs(end):.1f} m", xy=(float(frame["distance [m]"].iloc[-1]), end),
+                      xytext=(4, 0), textcoords="offset points", va="center", fontsize=8, color=line.get_color())
+    axis.margins(x=0.12)
     axis.set_xlabel("distance s [m]")
     axis.set_ylabel("lateral offset z [m] (starboard +)")
-    axis.set_title("Paper section 8, Fig. 11: course manoeuvre, delta_y = 0.3 deg, stabilisation on")
-    axis.legend(fontsize=8)
+    axis.set_title(f"Paper section 8, Fig. 11: simulated course manoeuvre, stabilisation on,\n"
+                   f"delta_y = {delta_y_deg:g} deg (chosen here; the paper gives no value)", fontsize=10)
+    axis.legend(fontsize=8, title="check: |z| at the end, 40 > 60 deg > disk", title_fontsize=8)
     axis.grid(alpha=0.3)
-    return _save(figure, path)
+    return figure
 
 
-def fig12_figure(frame, step_time, path):
-    """Fig. 12 a (L_c / L, p_c', beta_n) and b (c_nx, c_bx, c_x) against time."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+def fig11_figure(runs, path, delta_y_deg=0.3):
+    """Save :func:`draw_fig11` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig11(runs, delta_y_deg), path)
+
+
+def _joint_legend(axis, twin, **options):
+    """One legend in ``axis`` for the lines of ``axis`` and of its twin axis ``twin`` (two legends of
+    twin axes are placed independently and can cover each other)."""
+    handles, labels = axis.get_legend_handles_labels()
+    more_handles, more_labels = twin.get_legend_handles_labels()
+    return axis.legend(handles + more_handles, labels + more_labels, **options)
+
+
+def draw_fig12(frame, step_time):
+    """Fig. 12, simulated: (a) L_c / L [1], beta_n [rad] and p_c' [1], (b) c_nx, c_bx, c_x [1] against time [s].
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`supercav_fmu.cone_control.run_cone_control` (columns ``time_s``, ``cavity_length_ratio``,
+        ``cone_angle_rad``, ``cavity_pressure_ratio``, ``c_nx``, ``c_bx``, ``c_x``).
+    step_time : float
+        Time [s] of the beta_n step.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
     time = frame["time_s"]
     top.plot(time, frame["cavity_length_ratio"], label="L_c / L")
     top.plot(time, frame["cone_angle_rad"], "-.", label="beta_n [rad]")
     right = top.twinx()
-    right.plot(time, frame["cavity_pressure_ratio"], color="C3", label="p_c' = 2 p_c / (rho V^2) (right axis)")
-    right.set_ylabel("p_c'")
-    right.legend(fontsize=8, loc="lower right")
+    right.plot(time, frame["cavity_pressure_ratio"], color="C3", label="p_c' = 2 p_c / (rho V0^2) (right axis)")
+    top.set_ylabel("L_c / L [1], beta_n [rad]")
+    right.set_ylabel("p_c' [1]")
     bottom.plot(time, frame["c_nx"], label="c_nx (cavitator)")
     bottom.plot(time, frame["c_bx"], label="c_bx (wetted body)")
     bottom.plot(time, frame["c_x"], label="c_x (total)")
+    bottom.set_ylabel("drag coefficients, eq. (18) [1]")
     for axis in (top, bottom):
-        axis.axvline(step_time, color="grey", ls=":")
-        axis.legend(fontsize=8)
+        axis.axvline(step_time, color="grey", ls=":", label=f"beta_n step, t = {step_time:g} s")
         axis.grid(alpha=0.3)
+    _joint_legend(top, right, fontsize=8, ncol=2, loc="lower left", bbox_to_anchor=(0.0, 1.01))  # above: no data
+    bottom.legend(fontsize=8, loc="upper right")
     bottom.set_xlabel("time [s]")
-    top.set_title("Paper section 9, Fig. 12 (qualitative; D_n = 50 mm ASSUMPTION)")
-    return _save(figure, path)
+    figure.suptitle("Paper section 9, Fig. 12, simulated (the paper shows curves only; D_n = 50 mm ASSUMPTION)",
+                    fontsize=10)
+    return figure
+
+
+def fig12_figure(frame, step_time, path):
+    """Save :func:`draw_fig12` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig12(frame, step_time), path)
+
+
+def draw_fig13(runs):
+    """Fig. 13, simulated: cavity length [m], total drag coefficient [1], and the schedules H(t) [m],
+    beta_n(t) [rad] that the paper plots with them, against time [s].
+
+    Parameters
+    ----------
+    runs : dict
+        Label -> :func:`supercav_fmu.cone_control.run_cone_control` frame (columns ``time_s``,
+        ``cavity_length_m``, ``c_x``, ``depth_m``, ``cone_angle_rad``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, (top, middle, depth, cone) = plt.subplots(4, 1, figsize=(8, 8.5), sharex=True,
+                                                      gridspec_kw={"height_ratios": (3, 3, 1.5, 1.5)})
+    for index, (label, frame) in enumerate(runs.items()):
+        color = f"C{index}"
+        top.plot(frame["time_s"], frame["cavity_length_m"], color=color, label=f"supercav, {label}")
+        middle.plot(frame["time_s"], frame["c_x"], color=color, label=f"supercav, {label}")
+        cone.plot(frame["time_s"], frame["cone_angle_rad"], color=color, label=label)
+    first = next(iter(runs.values()))
+    depth.plot(first["time_s"], first["depth_m"], "k-.", label="depth H (input, both runs)")
+    top.set_ylabel("cavity length L_c [m]")
+    middle.set_ylabel("total drag c_x [1]")
+    depth.set_ylabel("H [m]")
+    cone.set_ylabel("beta_n [rad]")
+    cone.set_xlabel("time [s]")
+    for axis in (top, middle, depth, cone):
+        axis.legend(fontsize=7, loc="upper right" if axis in (top, middle) else "center right")
+        axis.grid(alpha=0.3)
+    top.set_title("Paper section 9, Fig. 13, simulated: depth step 5 -> 10 m (the paper shows curves only)",
+                  fontsize=10)
+    return figure
 
 
 def fig13_figure(runs, path):
-    """Fig. 13: cavity length and drag after the depth step, with and without the beta_n step."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for label, frame in runs.items():
-        top.plot(frame["time_s"], frame["cavity_length_m"], label=label)
-        bottom.plot(frame["time_s"], frame["c_x"], label=label)
-    top.set_ylabel("cavity length L_c [m]")
-    bottom.set_ylabel("total drag coefficient c_x")
-    bottom.set_xlabel("time [s]")
-    for axis in (top, bottom):
-        axis.legend(fontsize=8)
-        axis.grid(alpha=0.3)
-    top.set_title("Paper section 9, Fig. 13: depth 5 -> 10 m at t = 1 s")
-    return _save(figure, path)
+    """Save :func:`draw_fig13` to ``path`` (PNG); return ``path``."""
+    return _save(draw_fig13(runs), path)

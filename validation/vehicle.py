@@ -68,6 +68,9 @@ RUN_DISTANCE = 500.0
 TABLE3_TOLERANCE_DELTA = 0.10  # relative, issue 3 acceptance
 TABLE3_TOLERANCE_PSI = 0.05  # relative, issue 3 acceptance
 SURFACE_TOLERANCE = 0.10  # relative, issue 3 acceptance
+#: Cone angles [deg] either side of beta_cr at which Table 3 is checked by the sign of delta_z* only
+#: (psi* not checked there): their balances need eq. (1) beyond its 20 deg.
+TABLE3_SIGN_ONLY_DEG = (80.0, 90.0)
 #: Pitch-rate seed [rad/s] of both Fig. 9 runs (ASSUMPTION, module doc; the value of the linear
 #: part's perturbation test, validation.linear.perturbation_response).
 FIG9_PITCH_RATE_SEED = 0.01
@@ -127,7 +130,7 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
     for _, row in frame.iterrows():
         beta = row["cone_angle [deg]"]
         key = f"{beta:g}"
-        if beta in (80.0, 90.0):
+        if beta in TABLE3_SIGN_ONLY_DEG:
             value = math.copysign(1.0, row["delta_z* [deg]"]) if math.isfinite(row["delta_z* [deg]"]) else math.nan
             reference = math.copysign(1.0, row["delta_z* paper [deg]"])
             checks.append(compare(f"table3/sign/{key}", value, reference, "1", 0.0,
@@ -393,7 +396,11 @@ def fig10_checks(runs: dict) -> list[Check]:
     return checks
 
 
-def fig11_runs(delta_y_deg: float = 0.3, cone_angles=(40.0, 60.0, 180.0)) -> dict:
+#: Rotary angle in the horizontal plane [deg] of the Fig. 11 runs (ASSUMPTION: the paper gives none).
+FIG11_DELTA_Y_DEG = 0.3
+
+
+def fig11_runs(delta_y_deg: float = FIG11_DELTA_Y_DEG, cone_angles=(40.0, 60.0, 180.0)) -> dict:
     """Fig. 11: course manoeuvre by delta_y with depth stabilisation (17)/(16) on."""
     return {beta: run_case(beta, autopilot=True, delta_y_deg=delta_y_deg) for beta in cone_angles}
 
@@ -533,39 +540,47 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
     out.mkdir(parents=True, exist_ok=True)
     frame.to_csv(out / "table3.csv", index=False)
     figures = (
-        ("table3", lambda path: figures_vehicle.table3_figure(frame, path),
-         "Balanced rotary angle and pitch against the cone angle (section 6)",
-         "Table 3", "delta_z* 10 %, psi* 5 % (relative)", "Table 3"),
-        ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path),
-         "Pitch and depth over 500 m from the balanced start (both runs seeded with a 0.01 rad/s pitch rate), "
-         "without stabilisation and with law (17)",
-         "Fig. 9 (qualitative: the paper prints no numbers)",
+        ("table3", lambda path: figures_vehicle.table3_figure(frame, path, TABLE3_SIGN_ONLY_DEG),
+         "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
+         "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
+         "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
+        ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path,
+                                                          Vehicle().length, CLOSED_LOOP_LIMIT),
+         "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
+         f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
+         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case)",
+         "Fig. 9 (qualitative: the paper shows curves only); panel b draws the closed-loop band",
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "
          f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < {CLOSED_LOOP_LIMIT:g} m",
          "section 7, Fig. 9"),
-        ("fig10", lambda path: figures_vehicle.fig10_figure(depth_runs, FIG10_CASES, path),
+        ("fig10", lambda path: figures_vehicle.fig10_figure(depth_runs, FIG10_CASES, path, SURFACE_TOLERANCE),
          "Paths of the mass centre at delta-control in depth (autopilot off)",
          "distance to the surface, section 8 (416 m, 474 m)", "10 % (relative)", "section 8, Fig. 10"),
-        ("fig11", lambda path: figures_vehicle.fig11_figure(course_runs, path),
-         "Horizontal paths at delta_y-control with depth stabilisation on",
-         "order of turning 40 deg > 60 deg > disk", "ordering", "section 8, Figs. 10-11"),
+        ("fig11", lambda path: figures_vehicle.fig11_figure(course_runs, path, FIG11_DELTA_Y_DEG),
+         f"Simulated horizontal paths at delta_y = {FIG11_DELTA_Y_DEG:g} deg (ASSUMPTION: the paper gives no value) "
+         "with depth stabilisation on",
+         "section 8: order of |lateral offset| at the end of the run, 40 deg > 60 deg > disk (the paper shows "
+         "curves only)", "ordering", "section 8, Figs. 10-11"),
     )
     if long_runs is not None:
         figures += (
             ("departure", lambda path: figures_vehicle.departure_figure(long_runs, DEPARTURE_LIMIT, RUN_DISTANCE,
-                                                                         path),
-             f"Depth error |H - H0| without stabilisation over {DEPARTURE_DISTANCE:g} m from the seeded balance, "
-             "every cone angle with a defined law (log scale)",
-             f"section 7 'unstable for any beta_n': |H - H0| > {DEPARTURE_LIMIT:g} m", "threshold",
+                                                                         path, DEPARTURE_DISTANCE),
+             f"Simulated depth error |H - H0| without stabilisation from the seeded balance, every cone angle "
+             f"with a defined law, each run until it left the {DEPARTURE_LIMIT:g} m band (log scale)",
+             f"section 7 'unstable for any beta_n' (the paper shows no curve): |H - H0| > {DEPARTURE_LIMIT:g} m "
+             f"within {DEPARTURE_DISTANCE:g} m", f"threshold {DEPARTURE_LIMIT:g} m, horizon {DEPARTURE_DISTANCE:g} m",
              "section 7 (beyond Fig. 9 a's 500 m)"),
         )
     if cone_frame is not None:
         figures += (
             ("fig12", lambda path: figures_vehicle.fig12_figure(cone_frame, FIG12_STEP_TIME, path),
-             "Cavity length, pressure and drag coefficients after a step of beta_n from 60 to 90 deg at fixed D_n",
+             "Simulated cavity length, pressure and drag coefficients after a step of beta_n from 60 to 90 deg "
+             "at fixed D_n",
              "the section 9 statements (qualitative)", "signs", "section 9, Fig. 12"),
             ("fig13", lambda path: figures_vehicle.fig13_figure(depth_step, path),
-             "Depth step 5 -> 10 m with and without the compensating beta_n step 60 -> 89 deg",
+             "Simulated depth step 5 -> 10 m with and without the compensating beta_n step 60 -> 89 deg (both "
+             "steps at t = 1 s, ASSUMPTION), with the H(t) and beta_n(t) schedules the paper plots",
              "the section 9 statement (qualitative)", "sign", "section 9, Fig. 13"),
         )
     for name, draw, caption, compared_with, tolerance, source in figures:

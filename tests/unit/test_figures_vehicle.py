@@ -1,0 +1,180 @@
+"""Figures of the vehicle part (validation.figures_vehicle): what each figure draws, read off its artists.
+
+The data are small synthetic frames with the columns of the real runs (no simulation is run), so
+each test checks the drawing only: labels, which reference is drawn where, and the ranges.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+from matplotlib.container import ErrorbarContainer
+
+from validation import figures_vehicle as fv
+from validation import paper_reference as ref
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def _table3_frame():
+    """Table 3 itself as the 'computed' column (the drawing does not care what the numbers are)."""
+    beta = list(ref.TABLE_CONE_ANGLES_DEG)
+    delta = [ref.TABLE3_DELTA_Z_DEG[b].value for b in beta]
+    psi = [ref.TABLE3_PSI_DEG[b].value for b in beta]
+    return pd.DataFrame({"cone_angle [deg]": beta, "delta_z* [deg]": delta, "delta_z* paper [deg]": delta,
+                         "psi* [deg]": psi, "psi* paper [deg]": psi})
+
+
+def _span_limits(patch, along="y"):
+    """(low, high) in data units of an axhspan (``along="y"``) or axvspan (``"x"``) patch: a Rectangle
+    from matplotlib 3.9 on, a Polygon before."""
+    if hasattr(patch, "get_xy") and not hasattr(patch, "get_height"):
+        values = patch.get_xy()[:, 1 if along == "y" else 0]
+        return float(min(values)), float(max(values))
+    start, size = (patch.get_y(), patch.get_height()) if along == "y" else (patch.get_x(), patch.get_width())
+    return float(start), float(start + size)
+
+
+def _legend_texts(axis):
+    legend = axis.get_legend()
+    return [] if legend is None else [text.get_text() for text in legend.get_texts()]
+
+
+# -- Table 3 -------------------------------------------------------------------------------------
+def test_table3_tolerance_bars_only_where_a_tolerance_is_checked():
+    figure = fv.draw_table3(_table3_frame(), sign_only=(80.0, 90.0))
+    for axis in figure.axes:
+        bars = [c for c in axis.containers if isinstance(c, ErrorbarContainer)]
+        assert len(bars) == 1
+        x = bars[0].lines[0].get_xdata()
+        assert 80.0 not in x and 90.0 not in x and 30.0 in x and 180.0 in x
+
+
+def test_table3_each_panel_has_its_own_legend_with_its_tolerance():
+    top, bottom = fv.draw_table3(_table3_frame()).axes
+    assert any("10%" in text for text in _legend_texts(top))
+    assert any("5%" in text for text in _legend_texts(bottom))
+    assert any("not checked" in text for text in _legend_texts(bottom))
+    assert any("sign checked" in text for text in _legend_texts(top))
+
+
+def test_table3_simulated_line_is_not_joined_across_beta_cr():
+    critical = ref.CRITICAL_CONE_ANGLE_DEG.value
+    for axis in fv.draw_table3(_table3_frame()).axes:
+        simulated = [line for line in axis.get_lines() if line.get_color() == "C0"]
+        assert len(simulated) == 2
+        for line in simulated:
+            x = np.asarray(line.get_xdata())
+            assert (x < critical).all() or (x > critical).all()
+
+
+def test_table3_off_scale_points_are_written_out():
+    top = fv.draw_table3(_table3_frame()).axes[0]
+    low, high = top.get_ylim()
+    texts = [text.get_text() for text in top.texts]
+    assert ref.TABLE3_DELTA_Z_DEG[90.0].value < low
+    assert any("90 deg" in text and "-65.1" in text for text in texts)
+
+
+# -- Fig. 9 --------------------------------------------------------------------------------------
+def _run(frame, event=None):
+    """A stand-in for validation.vehicle.Run: the figures read ``frame`` (and ``event``) only."""
+    from types import SimpleNamespace
+
+    return SimpleNamespace(frame=frame, event=event)
+
+
+def _path_frame(depth_end=10.5, lateral_end=0.0, n=51):
+    distance = np.linspace(0.0, 500.0, n)
+    return pd.DataFrame({"distance [m]": distance, "depth [m]": np.linspace(10.0, depth_end, n),
+                         "lateral_offset [m]": np.linspace(0.0, lateral_end, n),
+                         "pitch [deg]": np.full(n, 0.5)})
+
+
+def test_fig9_plots_the_papers_dimensionless_deflection_up_positive():
+    open_loop = {40.0: _run(_path_frame(depth_end=10.5)), 180.0: _run(_path_frame(depth_end=9.0))}
+    figure = fv.draw_fig9(open_loop, _run(_path_frame(depth_end=10.001)), length=5.0, closed_loop_limit=0.01)
+    lower_left = figure.axes[2]
+    assert "y / L" in lower_left.get_ylabel() and "up +" in lower_left.get_ylabel()
+    ends = sorted(line.get_ydata()[-1] for line in lower_left.get_lines())
+    assert ends == pytest.approx([-0.1, 0.2])  # 0.5 m deeper = -0.1 L; 1 m higher = +0.2 L
+
+
+def test_fig9_closed_loop_panel_draws_the_checked_band_and_the_legend_leaves_the_data():
+    figure = fv.draw_fig9({40.0: _run(_path_frame())}, _run(_path_frame(depth_end=10.001)), length=5.0,
+                          closed_loop_limit=0.01)
+    open_pitch, closed_pitch, _, closed_depth = figure.axes
+    (band,) = closed_depth.patches
+    assert _span_limits(band) == pytest.approx((-0.002, 0.002))
+    assert any("0.01 m" in text for text in _legend_texts(closed_depth))
+    assert open_pitch.get_legend() is None and len(figure.legends) == 1
+    assert "paper's case" in figure.legends[0].get_texts()[0].get_text()
+    assert "supercav" in open_pitch.get_title() and "supercav" in closed_pitch.get_title()
+
+
+# -- section 7 beyond Fig. 9, Figs. 10-11 --------------------------------------------------------
+def test_departure_draws_the_checks_horizon_and_keeps_the_legend_outside():
+    runs = {40.0: _run(_path_frame(depth_end=11.2)), 180.0: _run(_path_frame(depth_end=8.5))}
+    figure = fv.draw_departure(runs, limit=1.0, figure_distance=500.0, horizon=1500.0)
+    axis = figure.axes[0]
+    assert [line.get_xdata()[0] for line in axis.get_lines() if line.get_linestyle() == "-."] == [1500.0]
+    assert axis.get_xlim()[1] >= 1500.0
+    assert axis.get_ylim()[0] == pytest.approx(1.0e-3)
+    anchor = axis.get_legend().get_bbox_to_anchor().transformed(axis.transAxes.inverted())
+    assert anchor.x0 > 1.0
+    assert all(text.startswith(("supercav", "check", "end of paper")) for text in _legend_texts(axis))
+
+
+def test_fig10_labels_simulated_and_papers_lines_with_the_checked_band():
+    from validation.paper_reference import Reference
+
+    cases = {40.0: (1.2, Reference(416.0, "m", "s. 8"))}
+    figure = fv.draw_fig10({40.0: _run(_path_frame(depth_end=0.0))}, cases, tolerance=0.10)
+    axis = figure.axes[0]
+    texts = _legend_texts(axis)
+    assert texts[0].startswith("supercav:") and texts[1].startswith("paper:") and "10%" in texts[1]
+    assert _span_limits(axis.patches[0], along="x") == pytest.approx((374.4, 457.6))
+
+
+def test_fig11_names_the_chosen_delta_y_and_writes_the_checked_end_offsets():
+    runs = {40.0: _run(_path_frame(lateral_end=-25.0)), 180.0: _run(_path_frame(lateral_end=4.0))}
+    axis = fv.draw_fig11(runs, delta_y_deg=0.3).axes[0]
+    assert "0.3 deg" in axis.get_title() and "paper gives no value" in axis.get_title()
+    assert sorted(text.get_text() for text in axis.texts) == ["|z| = 25.0 m", "|z| = 4.0 m"]
+    assert all(text.startswith("supercav:") for text in _legend_texts(axis))
+
+
+# -- Figs. 12-13 ---------------------------------------------------------------------------------
+def _cone_frame(n=11):
+    time = np.linspace(0.0, 2.0, n)
+    return pd.DataFrame({"time_s": time, "cavity_length_ratio": np.full(n, 0.9),
+                         "cone_angle_rad": np.where(time < 1.0, 1.05, 1.55), "cavity_pressure_ratio": np.full(n, 0.012),
+                         "c_nx": np.full(n, 0.3), "c_bx": np.full(n, 0.5), "c_x": np.full(n, 0.8),
+                         "cavity_length_m": np.full(n, 4.6), "depth_m": np.where(time < 1.0, 5.0, 10.0)})
+
+
+def test_fig12_has_y_labels_and_one_legend_above_the_twin_axes():
+    figure = fv.draw_fig12(_cone_frame(), step_time=1.0)
+    top, bottom, right = figure.axes
+    assert top.get_ylabel() and bottom.get_ylabel() and right.get_ylabel() == "p_c' [1]"
+    assert right.get_legend() is None
+    texts = _legend_texts(top)
+    assert "beta_n [rad]" in texts and any(text.startswith("p_c'") for text in texts)
+    anchor = top.get_legend().get_bbox_to_anchor().transformed(top.transAxes.inverted())
+    assert anchor.y0 > 1.0
+
+
+def test_fig13_plots_the_depth_and_cone_angle_schedules():
+    runs = {"with beta_n control": _cone_frame(), "beta_n held at 60 deg": _cone_frame()}
+    figure = fv.draw_fig13(runs)
+    assert len(figure.axes) == 4
+    _, _, depth, cone = figure.axes
+    assert depth.get_ylabel() == "H [m]" and list(depth.get_lines()[0].get_ydata()[[0, -1]]) == [5.0, 10.0]
+    assert cone.get_ylabel() == "beta_n [rad]" and len(cone.get_lines()) == 2
+    assert all(text.startswith("supercav") for text in _legend_texts(figure.axes[0]))
