@@ -87,7 +87,8 @@ def _check(prefix, key, value, reference: ref.Reference, unit=None, note=""):
 
 #: Note of the checks that hold by construction: the model's disk lift slope is the published -0.783
 #: (cavitator.DISK_LIFT_SLOPE_ZERO_SIGMA; eq. (2) itself gives -0.79036 at 180 deg), so these are not predictions.
-BY_CONSTRUCTION = "by construction (the disk value is taken from Table 1, docs/physics-cavitator.md)"
+BY_CONSTRUCTION = ("by construction (the model's disk c_y0^delta is the section 2 value -0.783 of [P]'s ref. [1], "
+                   "which Table 1 also prints; docs/physics-cavitator.md section 3)")
 
 
 def table1_checks() -> list[Check]:
