@@ -77,7 +77,7 @@ def test_every_referenced_file_exists_and_every_image_is_a_valid_png(tables_repo
     page = (out_dir / report.REPORT_FILE).read_text(encoding="utf-8")
     targets = report.referenced_files(page)
     images = re.findall(r'<img src="([^"]+)"', page)
-    assert len(images) >= 2, "the tables part draws two figures (validation/figures_tables.py)"
+    assert len(images) >= 4, "the tables part draws four figures (validation/figures_tables.py)"
     for target in targets:
         assert (out_dir / target).is_file(), f"{target} is referenced by index.html but missing"
     for image in images:
