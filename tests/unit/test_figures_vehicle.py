@@ -2,6 +2,10 @@
 
 The data are small synthetic frames with the columns of the real runs (no simulation is run), so
 each test checks the drawing only: labels, which reference is drawn where, and the ranges.
+Reference: the synthetic frames' own numbers (the "computed" columns differ from the paper's, so a
+figure that draws one in place of the other fails), the paper's values in validation.paper_reference and
+the checks' tolerances in validation.vehicle. Tolerance: exact for labels, point sets and values taken
+unchanged from the frames; 1e-12 relative where the figure scales them (tolerance bars, y / L).
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ from matplotlib.container import ErrorbarContainer
 
 from validation import figures_vehicle as fv
 from validation import paper_reference as ref
+from validation import vehicle
 
 
 @pytest.fixture(autouse=True)
@@ -22,13 +27,19 @@ def _close_figures():
     plt.close("all")
 
 
+#: The synthetic "computed" Table 3 columns are the paper's times this factor, so that they differ from them.
+COMPUTED_FACTOR = 1.03
+
+
 def _table3_frame():
-    """Table 3 itself as the 'computed' column (the drawing does not care what the numbers are)."""
+    """Table 3 as the paper column and 1.03 x Table 3 as the 'computed' one (the drawing does not care what
+    the numbers are, but the two must differ for the figure's choice of column to be tested)."""
     beta = list(ref.TABLE_CONE_ANGLES_DEG)
     delta = [ref.TABLE3_DELTA_Z_DEG[b].value for b in beta]
     psi = [ref.TABLE3_PSI_DEG[b].value for b in beta]
-    return pd.DataFrame({"cone_angle [deg]": beta, "delta_z* [deg]": delta, "delta_z* paper [deg]": delta,
-                         "psi* [deg]": psi, "psi* paper [deg]": psi})
+    return pd.DataFrame({"cone_angle [deg]": beta, "delta_z* [deg]": [COMPUTED_FACTOR * v for v in delta],
+                         "delta_z* paper [deg]": delta, "psi* [deg]": [COMPUTED_FACTOR * v for v in psi],
+                         "psi* paper [deg]": psi})
 
 
 def _span_limits(patch, along="y"):
@@ -48,38 +59,59 @@ def _legend_texts(axis):
 
 # -- Table 3 -------------------------------------------------------------------------------------
 def test_table3_tolerance_bars_only_where_a_tolerance_is_checked():
-    figure = fv.draw_table3(_table3_frame(), sign_only=(80.0, 90.0))
-    for axis in figure.axes:
+    # reference: the report's Table 3 checks (validation.vehicle): delta_z* within TABLE3_TOLERANCE_DELTA
+    # (10 %) and psi* within TABLE3_TOLERANCE_PSI (5 %) of the paper's value, except at 80 and 90 deg (sign
+    # only); each bar is paper +/- tolerance x |paper| (1e-12 relative), centred on the paper's point (exact)
+    frame = _table3_frame()
+    checked = frame[~frame["cone_angle [deg]"].isin((80.0, 90.0))]
+    figure = fv.draw_table3(frame, sign_only=(80.0, 90.0))
+    for axis, column, tolerance in zip(figure.axes, ("delta_z*", "psi*"),
+                                       (vehicle.TABLE3_TOLERANCE_DELTA, vehicle.TABLE3_TOLERANCE_PSI)):
         bars = [c for c in axis.containers if isinstance(c, ErrorbarContainer)]
         assert len(bars) == 1
-        x = bars[0].lines[0].get_xdata()
-        assert 80.0 not in x and 90.0 not in x and 30.0 in x and 180.0 in x
+        data_line, _, (bar_lines,) = bars[0].lines
+        assert list(data_line.get_xdata()) == list(checked["cone_angle [deg]"])
+        assert list(data_line.get_ydata()) == list(checked[f"{column} paper [deg]"])
+        paper = checked[f"{column} paper [deg]"].to_numpy()
+        segments = np.array(bar_lines.get_segments())            # (point, end, xy)
+        np.testing.assert_allclose(segments[:, :, 1].min(axis=1), paper - tolerance * np.abs(paper), rtol=1e-12)
+        np.testing.assert_allclose(segments[:, :, 1].max(axis=1), paper + tolerance * np.abs(paper), rtol=1e-12)
 
 
 def test_table3_each_panel_has_its_own_legend_with_its_tolerance():
+    # reference: the checks' tolerances (validation.vehicle.TABLE3_TOLERANCE_DELTA, _PSI), written as printed
     top, bottom = fv.draw_table3(_table3_frame()).axes
-    assert any("10%" in text for text in _legend_texts(top))
-    assert any("5%" in text for text in _legend_texts(bottom))
+    assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_DELTA:.0%} checked)" in _legend_texts(top)
+    assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_PSI:.0%} checked)" in _legend_texts(bottom)
     assert any("not checked" in text for text in _legend_texts(bottom))
     assert any("sign checked" in text for text in _legend_texts(top))
 
 
 def test_table3_simulated_line_is_not_joined_across_beta_cr():
+    # reference: beta_cr = 86.85 deg (paper section 3), where delta_z* changes sign; the two pieces together
+    # are the frame's computed column (not the paper's), point for point (exact)
     critical = ref.CRITICAL_CONE_ANGLE_DEG.value
-    for axis in fv.draw_table3(_table3_frame()).axes:
+    frame = _table3_frame()
+    for axis, column in zip(fv.draw_table3(frame).axes, ("delta_z*", "psi*")):
         simulated = [line for line in axis.get_lines() if line.get_color() == "C0"]
         assert len(simulated) == 2
         for line in simulated:
             x = np.asarray(line.get_xdata())
             assert (x < critical).all() or (x > critical).all()
+        assert [x for line in simulated for x in line.get_xdata()] == list(frame["cone_angle [deg]"])
+        assert [y for line in simulated for y in line.get_ydata()] == list(frame[f"{column} [deg]"])
 
 
 def test_table3_off_scale_points_are_written_out():
+    # reference: Table 3, delta_z* = -65.1021 deg at 90 deg, below the shown range TABLE3_DELTA_RANGE; the only
+    # off-scale angle, written with both values to 0.1 deg (exact text)
     top = fv.draw_table3(_table3_frame()).axes[0]
     low, high = top.get_ylim()
+    assert (low, high) == fv.TABLE3_DELTA_RANGE
     texts = [text.get_text() for text in top.texts]
     assert ref.TABLE3_DELTA_Z_DEG[90.0].value < low
-    assert any("90 deg" in text and "-65.1" in text for text in texts)
+    computed = COMPUTED_FACTOR * ref.TABLE3_DELTA_Z_DEG[90.0].value
+    assert texts == [f"off scale at 90 deg:\nsupercav {computed:.1f}, paper -65.1"]
 
 
 # -- Fig. 9 --------------------------------------------------------------------------------------
@@ -160,9 +192,19 @@ def _cone_frame(n=11):
 
 
 def test_fig12_has_y_labels_and_one_legend_above_the_twin_axes():
-    figure = fv.draw_fig12(_cone_frame(), step_time=1.0)
+    # reference: Fig. 12 of the paper (section 9): (a) L_c / L, beta_n [rad] and p_c' (right axis), (b) the drag
+    # coefficients of eq. (18); each curve is its frame column unchanged (exact), the step at step_time
+    frame = _cone_frame()
+    figure = fv.draw_fig12(frame, step_time=1.0)
     top, bottom, right = figure.axes
-    assert top.get_ylabel() and bottom.get_ylabel() and right.get_ylabel() == "p_c' [1]"
+    assert top.get_ylabel() == "L_c / L [1], beta_n [rad]"
+    assert bottom.get_ylabel() == "drag coefficients, eq. (18) [1]" and right.get_ylabel() == "p_c' [1]"
+    curves = {line.get_label(): list(line.get_ydata()) for axis in (top, bottom, right) for line in axis.get_lines()}
+    for label, column in (("L_c / L", "cavity_length_ratio"), ("beta_n [rad]", "cone_angle_rad"),
+                          ("p_c' = 2 p_c / (rho V0^2) (right axis)", "cavity_pressure_ratio"),
+                          ("c_nx (cavitator)", "c_nx"), ("c_bx (wetted body)", "c_bx"), ("c_x (total)", "c_x")):
+        assert curves[label] == list(frame[column]), label
+    assert [line.get_xdata()[0] for line in top.get_lines() if line.get_linestyle() == ":"] == [1.0]
     assert right.get_legend() is None
     texts = _legend_texts(top)
     assert "beta_n [rad]" in texts and any(text.startswith("p_c'") for text in texts)
@@ -171,10 +213,15 @@ def test_fig12_has_y_labels_and_one_legend_above_the_twin_axes():
 
 
 def test_fig13_plots_the_depth_and_cone_angle_schedules():
-    runs = {"with beta_n control": _cone_frame(), "beta_n held at 60 deg": _cone_frame()}
+    # reference: Fig. 13 of the paper (section 9) plots H(t) and beta_n(t) with L_c and c_x; each curve is its
+    # run's column unchanged (exact; the held run's beta_n is a constant 60 deg = 1.0472 rad, unlike the other)
+    held = _cone_frame().assign(cone_angle_rad=np.radians(60.0), cavity_length_m=4.0, c_x=0.7)
+    runs = {"with beta_n control": _cone_frame(), "beta_n held at 60 deg": held}
     figure = fv.draw_fig13(runs)
     assert len(figure.axes) == 4
-    _, _, depth, cone = figure.axes
-    assert depth.get_ylabel() == "H [m]" and list(depth.get_lines()[0].get_ydata()[[0, -1]]) == [5.0, 10.0]
+    top, middle, depth, cone = figure.axes
+    assert depth.get_ylabel() == "H [m]" and list(depth.get_lines()[0].get_ydata()) == list(_cone_frame()["depth_m"])
     assert cone.get_ylabel() == "beta_n [rad]" and len(cone.get_lines()) == 2
+    for axis, column in ((top, "cavity_length_m"), (middle, "c_x"), (cone, "cone_angle_rad")):
+        assert [list(line.get_ydata()) for line in axis.get_lines()] == [list(f[column]) for f in runs.values()], column
     assert all(text.startswith("supercav") for text in _legend_texts(figure.axes[0]))

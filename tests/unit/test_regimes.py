@@ -425,20 +425,33 @@ def test_regime_map_figure_is_a_png(tmp_path):
 
 def test_regime_map_figure_draws_stopped_runs_apart_from_undetermined_ones():
     """A case whose run the model stopped (non-empty ``error``, regime "undetermined") gets the STOPPED_STYLE
-    marker and legend entry; a run that ran and matched no rule keeps the "undetermined" one."""
+    marker and legend entry; a run that ran and matched no rule keeps the "undetermined" one.
+
+    Reference: plot_regime_map's rule (commit 51044db), by construction of the three runs: start pitch +4 deg
+    stopped (SimulationStop), 0 deg ran and is undetermined (lower wall, pitch drifting 3 deg/s: "not
+    steady", as test_undetermined_when_planing_is_not_steady), -4 deg upper-wall planing. Exact: each
+    marker's points are the (speed, start pitch) of its cases and no other."""
     def rig(pitch0, speed, cone):
         if pitch0 > 0.0:
             raise RuntimeError("SimulationStop: transom more than a body diameter into the wall")
+        if pitch0 == 0.0:
+            t = np.linspace(0.0, 2.0, 401)
+            return pd.DataFrame({"time_s": t, "pitch_deg": 3.0 * t, "wall_contact": np.full(t.size, rg.LOWER_WALL)})
         return fake_rig(pitch0, speed, cone)
 
-    table = rg.regime_map(rig, [-4.0, 4.0], [8.0], [40.0], on_error="record")
+    table = rg.regime_map(rig, [-4.0, 0.0, 4.0], [8.0], [40.0], on_error="record")
+    assert table.set_index("start_pitch_deg").loc[0.0, "regime"] == rg.UNDETERMINED
+    assert table.set_index("start_pitch_deg").loc[4.0, "regime"] == rg.UNDETERMINED
     fig = rg.plot_regime_map(table)
     labels = [text.get_text() for text in fig.legends[0].get_texts()]
-    assert rg.STOPPED_STYLE[2] in labels
-    stopped = [c for c in fig.axes[0].collections if c.get_label() == rg.STOPPED_STYLE[2]]
-    assert len(stopped) == 1 and stopped[0].get_offsets().tolist() == [[8.0, 4.0]]
-    undetermined = [c for c in fig.axes[0].collections if c.get_label() == "undetermined"]
-    assert all([8.0, 4.0] not in c.get_offsets().tolist() for c in undetermined)
+    assert rg.STOPPED_STYLE[2] in labels and "undetermined" in labels
+    def offsets(label):
+        found = [c for c in fig.axes[0].collections if c.get_label() == label]
+        assert len(found) == 1, label
+        return found[0].get_offsets().tolist()
+    assert offsets(rg.STOPPED_STYLE[2]) == [[8.0, 4.0]]
+    assert offsets("undetermined") == [[8.0, 0.0]]
+    assert offsets("upper wall planing") == [[8.0, -4.0]]
     import matplotlib.pyplot as plt
     plt.close(fig)
 
