@@ -7,6 +7,7 @@ tests/acceptance/test_paper_tables.py.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -403,12 +404,15 @@ def test_cone_angle_error_names_the_function_called(where, call, cone_angle):
         call(cone_angle)
 
 
-@pytest.mark.parametrize("where, call", [
-    ("cavitator_drag_zero_rotation", lambda: cav.cavitator_drag_zero_rotation(0.07, math.pi, 120.0, math.nan, WATER)),
-    ("friction_drag_coefficient", lambda: cav.friction_drag_coefficient(math.radians(40.0), -1.0)),
-    ("drag_coefficient", lambda: cav.drag_coefficient(math.radians(40.0), 0.02, 0.05, reynolds=0.0)),
+@pytest.mark.parametrize("where, name, value, call", [
+    ("cavitator_drag_zero_rotation", "sigma", "nan",
+     lambda: cav.cavitator_drag_zero_rotation(0.07, math.pi, 120.0, math.nan, WATER)),
+    ("friction_drag_coefficient", "reynolds", "-1.0", lambda: cav.friction_drag_coefficient(math.radians(40.0), -1.0)),
+    ("drag_coefficient", "reynolds", "0.0", lambda: cav.drag_coefficient(math.radians(40.0), 0.02, 0.05, reynolds=0.0)),
 ])
-def test_sigma_and_reynolds_errors_name_the_function_called(where, call):
-    # They named pressure_drag_coefficient and skin_friction_coefficient before the review.
-    with pytest.raises(ParameterError, match=rf"^{where}: (sigma|reynolds) = "):
+def test_sigma_and_reynolds_errors_name_the_function_called(where, name, value, call):
+    # They named pressure_drag_coefficient and skin_friction_coefficient before the review. Reference: the
+    # error policy (the function called, the argument passed and its value); the argument of each case exact
+    # (the pattern accepted either name for every case before).
+    with pytest.raises(ParameterError, match=rf"^{where}: {name} = {re.escape(value)} "):
         call()

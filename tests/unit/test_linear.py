@@ -194,6 +194,23 @@ def test_margins_main_prints_the_table(capsys, tmp_path):
                 "longitudinal open-loop poles", "lateral open-loop poles"):
         assert row in text
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linear_bode_40.png", "linear_nyquist_40.png"]
+    # and they are those figures (whose content test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit
+    # checks): the files are, byte for byte, _plot_bode and _plot_nyquist of the 40 deg analysis saved at the
+    # CLI's 120 dpi (exact; a file that merely exists, or the same figure twice, fails), and each is printed
+    import io
+
+    import matplotlib.pyplot as plt
+
+    for name, draw in (("bode", lin._plot_bode), ("nyquist", lin._plot_nyquist)):
+        path = tmp_path / f"linear_{name}_40.png"
+        assert f"  figure: {path}" in text.splitlines()
+        figure = draw(lin.cached_analysis(40.0), 40.0)
+        try:
+            expected = io.BytesIO()
+            figure.savefig(expected, dpi=120, format="png")
+        finally:
+            plt.close(figure)
+        assert path.read_bytes() == expected.getvalue(), name
 
 
 def test_resolved_poles_keep_those_within_the_pade_range():

@@ -194,13 +194,23 @@ def test_exact_gas_balance_response_derivatives(upper_trim):
             assert np.asarray(getattr(exact, f"d_{name}")) == pytest.approx(difference, rel=1e-6, abs=1e-12), name
 
 
-def test_age_moments_series_and_recursion_agree():
-    """The two branches of linear.age_moments meet at |s a| = 1: 1e-12 relative (reference: the other branch)."""
+@pytest.mark.parametrize("z", [1.0, 1j, -1.0, complex(math.cos(0.7), math.sin(0.7)), 0.999])
+def test_age_moments_series_and_recursion_agree(monkeypatch, z):
+    """The two branches of linear.age_moments at the same s on their border |s a| = 1 (and just inside it),
+    each forced through linear.AGE_MOMENT_SERIES_LIMIT: 1e-12 relative (reference: the other branch;
+    measured <= 4e-14, 2026-12-12). (Compared before at s a = 1 -/+ 1e-9, where the moments themselves
+    differ by 1.6e-9, so the 1e-8 it asserted measured the step in s, not the branches.)"""
     a = 0.275
-    below = linear.age_moments((1.0 - 1e-9) / a, a)
-    above = linear.age_moments((1.0 + 1e-9) / a, a)
-    assert below == pytest.approx(above, rel=1e-8)
-    # and the closed form of the section response, cavity_breathing.section_area_response = (k / rho) I_1
+    monkeypatch.setattr(linear, "AGE_MOMENT_SERIES_LIMIT", math.inf)
+    series = linear.age_moments(z / a, a)
+    monkeypatch.setattr(linear, "AGE_MOMENT_SERIES_LIMIT", 0.0)
+    recursion = linear.age_moments(z / a, a)
+    assert series == pytest.approx(recursion, rel=1e-12)
+
+
+def test_age_moments_section_response():
+    """The closed form of the section response, cavity_breathing.section_area_response = (k / rho) I_1, at the
+    breathing root's s (recursion branch): 1e-12 relative (reference: that closed form)."""
     s = 7.2 + 164.7j
     assert K / RHO * linear.age_moments(s, TAU)[1] == pytest.approx(cb.section_area_response(TAU, s, RHO), rel=1e-12)
 

@@ -191,13 +191,22 @@ def test_assumed_mass_says_which_density_it_uses_and_that_the_inertia_depends_on
     from supercav_fmu.vehicle import Vehicle
     from supercav_fmu import cavitator as cav
 
-    assert 600.0 / (math.pi / 4 * 0.340 ** 2 * 5.0) == pytest.approx(1322.0, abs=0.5)
+    # The densities are computed here and must be the ones the entry prints (its basis and reason), and the
+    # assumed mass must be the cylinder density x the model's body volume to the printed 0.1 kg.
+    from validation.rig_geometry import model_volume
+
+    cylinder = 600.0 / (math.pi / 4 * 0.340 ** 2 * 5.0)
+    assert cylinder == pytest.approx(1322.0, abs=0.5)
     vehicle = Vehicle()
     volumes = [vehicle.volume(0.5 * cav.base_diameter_for_equivalent_disk(0.070, math.radians(beta)))
                for beta in (180.0, 40.0)]
-    assert [600.0 / v for v in volumes] == pytest.approx([1602.4, 1541.2], abs=0.5)
+    shaped = [600.0 / v for v in volumes]
+    assert shaped == pytest.approx([1602.4, 1541.2], abs=0.5)
     entry = rig.entries["mass"]
-    assert "circumscribing cylinder" in entry.reason and "1541-1602 kg/m^3" in entry.reason
+    assert rig.mass == pytest.approx(cylinder * model_volume(rig), abs=0.05)
+    assert f"= {cylinder:.0f} kg/m^3" in entry.basis and f"{cylinder:.0f} x {model_volume(rig):.5f}" in entry.basis
+    assert "circumscribing cylinder" in entry.reason
+    assert f"{min(volumes):.3f}-{max(volumes):.3f} m^3, i.e. {min(shaped):.0f}-{max(shaped):.0f} kg/m^3" in entry.reason
     assert "mean density of the section 5 vehicle applied" not in entry.reason
     assert "inertia" in entry.affects and "frequency" in entry.affects
 
