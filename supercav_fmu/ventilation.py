@@ -725,7 +725,11 @@ class VentilatedCavityGas:
             can be balanced: the error names ``max_diameter`` / ``cavity_volume``, not the supply (before
             the review of 2026-12-12 it blamed ``supply_rate``, and a negative D_c was taken as |D_c|).
         """
-        where = "VentilatedCavityGas.equilibrium_sigma"
+        return self._equilibrium_sigma("VentilatedCavityGas.equilibrium_sigma", supply_rate, speed, depth,
+                                       max_diameter, cavity_volume)
+
+    def _equilibrium_sigma(self, where, supply_rate, speed, depth, max_diameter, cavity_volume):
+        """:meth:`equilibrium_sigma`, its errors naming ``where`` (the public method the caller called)."""
         check_positive("supply_rate", supply_rate, where, "m^3/s")
         sigma_v = vapour_cavitation_number(speed, depth, self.water)
         if self.leakage_law == "none":
@@ -785,7 +789,8 @@ class VentilatedCavityGas:
         float
             The equilibrium sigma [1].
         """
-        sigma = self.equilibrium_sigma(supply_rate, speed, depth, max_diameter, cavity_volume)
+        sigma = self._equilibrium_sigma("VentilatedCavityGas.initialize_for_supply", supply_rate, speed, depth,
+                                        max_diameter, cavity_volume)
         self.initialize_for_sigma(sigma, free_volume, speed, depth)
         return sigma
 

@@ -183,7 +183,9 @@ def test_exact_gas_balance_response_against_its_realisation(upper_trim, s):
 
 def test_exact_gas_balance_response_derivatives(upper_trim):
     """The s-derivatives of gas_balance_response (Newton's dM/ds) against central differences, h = 1e-5 1/s,
-    at s on both sides of the moments' series limit |s a| = 1: 1e-6 relative (truncation ~ h^2)."""
+    at s on both sides of the moments' series limit |s a| = 1: 1e-6 relative (truncation ~ h^2); the absolute
+    1e-18 only lets through the derivative of the first output, identically 0 (its output is the constant 1).
+    (The absolute 1e-12 of before was 7e-6 of the smallest derivative, 1.4e-7, and 4.5e-7 of d_denominator.)"""
     case = linear.rig_breathing_case(upper_trim)
     for s in (2.0 + 1.0j, 7.2 + 164.7j):
         h = 1e-5
@@ -191,7 +193,7 @@ def test_exact_gas_balance_response_derivatives(upper_trim):
         exact = linear.gas_balance_response(upper_trim, case, s)
         for name in ("outputs", "numerator", "denominator"):
             difference = (np.asarray(getattr(plus, name)) - np.asarray(getattr(minus, name))) / (2 * h)
-            assert np.asarray(getattr(exact, f"d_{name}")) == pytest.approx(difference, rel=1e-6, abs=1e-12), name
+            assert np.asarray(getattr(exact, f"d_{name}")) == pytest.approx(difference, rel=1e-6, abs=1e-18), name
 
 
 @pytest.mark.parametrize("z", [1.0, 1j, -1.0, complex(math.cos(0.7), math.sin(0.7)), 0.999])

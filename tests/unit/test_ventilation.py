@@ -321,7 +321,9 @@ def test_equilibrium_of_a_collapsed_cavity_names_the_diameter(law, max_diameter)
     gas = vent.VentilatedCavityGas(leakage_law=law)
     with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.equilibrium_sigma: max_diameter(\(.*\))? = "):
         gas.equilibrium_sigma(_TANK["supply"], _TANK["speed"], _TANK["depth"], max_diameter, _TANK["cavity_volume"])
-    with pytest.raises(ParameterError, match="max_diameter"):
+    # and initialize_for_supply names itself, not equilibrium_sigma, which it calls (the error policy; the
+    # pattern here was "max_diameter" alone, and the message named equilibrium_sigma until 2026-12-12)
+    with pytest.raises(ParameterError, match=r"^VentilatedCavityGas.initialize_for_supply: max_diameter(\(.*\))? = "):
         gas.initialize_for_supply(_TANK["supply"], 0.009, _TANK["speed"], _TANK["depth"], max_diameter,
                                   _TANK["cavity_volume"])
 
