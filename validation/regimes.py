@@ -809,9 +809,41 @@ def map_panels(table: pd.DataFrame) -> list[tuple[float, float | None]]:
     return sorted(pairs)
 
 
+def _speed_limits(speeds: np.ndarray, shift: float) -> tuple[float, float]:
+    """Common towing-speed range of the map's panels [m/s]: every speed of the table, trim neighbours
+    (drawn ``shift`` [m/s] beside their trim) included, with a margin (0.5 m/s for a single speed)."""
+    low, high = float(np.min(speeds)), float(np.max(speeds))
+    margin = max(0.1 * (high - low), 2.0 * shift) if high > low else 0.5
+    return low - margin, high + margin
+
+
+def _map_legend_handles(axes) -> dict:
+    """Legend entries of :func:`plot_regime_map`, label -> handle, in the order of :data:`REGIME_STYLE`, then
+    the others; a recorded regime ([P] section 10) that no case shows is listed as "<regime>: no case"
+    with its marker, so that its absence is read off the legend."""
+    from matplotlib.lines import Line2D
+
+    found = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            found.setdefault(label, handle)
+    handles = {}
+    for regime, (marker, colour) in REGIME_STYLE.items():
+        name = regime.replace("_", " ")
+        if name in found:
+            handles[name] = found.pop(name)
+        elif regime in RECORDED_REGIMES:
+            handles[f"{name}: no case"] = Line2D([], [], marker=marker, color=colour, ls="none", markersize=7)
+    handles.update(found)
+    return handles
+
+
 def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitch-free rig (simulated)",
                     reference_frequency: float | None = None, columns: int = 4):
     """Figure of a regime map: one panel per cone angle (and rotary angle), towing speed x starting pitch.
+
+    The panels share the map's towing-speed range; the legend lists every recorded regime ([P] section 10),
+    one no case shows as "<regime>: no case".
 
     Parameters
     ----------
@@ -882,10 +914,10 @@ def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitc
         ax.set_visible(False)
     for row in axes:
         row[0].set_ylabel("starting pitch [deg]")
-    handles = {}
-    for ax in flat:
-        for handle, label in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(label, handle)
+    low, high = _speed_limits(speeds, shift)
+    for ax in flat[:len(panels)]:
+        ax.set_xlim(low, high)
+    handles = _map_legend_handles(flat)
     fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles), fontsize=8)
     caption = title
     if reference_frequency is not None:

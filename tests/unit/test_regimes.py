@@ -503,3 +503,26 @@ def test_ends_before_window_refuses_runs_without_a_settled_window(times, expecte
 def test_ends_before_window_names_a_nan_settle_time():
     with pytest.raises(ParameterError, match="ends_before_window: settle_time = nan"):
         rg.ends_before_window(pd.DataFrame({"time_s": [0.0, 1.0]}), math.nan)
+
+
+def test_regime_map_legend_lists_every_recorded_regime_and_panels_share_the_speed_range():
+    """A recorded regime ([P] section 10) no case shows is in the legend as 'no case' (its absence is read off
+    the figure, not guessed from a missing entry); a panel with one speed keeps the map's speed range."""
+    import matplotlib.pyplot as plt
+
+    table = rg.regime_map(fake_rig, [-4.0, 0.0], [8.0, 10.0], [40.0])
+    table = pd.concat([table, rg.regime_map(fake_rig, [-4.0], [9.0], [60.0])], ignore_index=True)
+    table = table[table["regime"] != rg.RICOCHET]
+    fig = rg.plot_regime_map(table)
+    labels = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert "ricochet: no case" in labels
+    recorded = [label for label in labels if label.split(":")[0] in ("lower wall planing", "upper wall planing",
+                                                                      "ricochet")]
+    assert len(recorded) == 3
+    assert labels.index(recorded[0]) < labels.index(recorded[1]) < labels.index(recorded[2])
+    limits = {ax.get_xlim() for ax in fig.axes if ax.get_visible()}
+    assert len(limits) == 1
+    (low, high), = limits
+    assert low < 8.0 and high > 10.0
+    plt.close(fig)
+
