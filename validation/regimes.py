@@ -495,6 +495,75 @@ def spectral_peak_frequency(time, values, *, min_frequency: float | None = None,
     return float((k + offset) * (freqs[1] - freqs[0]))
 
 
+def _settled_uniform(where: str, time, values, name: str, settle_time: float | None):
+    """``(time [s], values)`` checked (same length, at least 8 samples), cut to ``time >= settle_time`` when
+    given and put on a uniform grid (:func:`_uniform`); ``name`` is the values' name in the messages."""
+    time = _as_series("time", time, where)
+    values = _as_series(name, values, where)
+    _same_length(where, **{"time": time, name: values})
+    if settle_time is not None:
+        keep = time >= settle_time
+        time, values = time[keep], values[keep]
+    _check_time(time, where, minimum=8)
+    return _uniform(time, values)
+
+
+@dataclass(frozen=True)
+class AmplitudeSpectrum:
+    """Single-sided amplitude spectrum of a signal, as :func:`spectral_peak_frequency` searches it.
+
+    Attributes
+    ----------
+    frequency : numpy.ndarray
+        Bin frequencies [Hz] of the zero-padded FFT.
+    amplitude : numpy.ndarray
+        Amplitude of a sine at that frequency (unit of the signal): the Hann-windowed magnitude
+        times 2 / (sum of the window).
+    search_floor : float
+        The lowest frequency :func:`spectral_peak_frequency` searches by default, 1.5 / duration [Hz].
+    duration : float
+        Length of the analysed record, samples x step [s].
+    """
+
+    frequency: np.ndarray
+    amplitude: np.ndarray
+    search_floor: float
+    duration: float
+
+
+def amplitude_spectrum(time, values, *, settle_time: float | None = None,
+                       zero_padding: int = 16) -> AmplitudeSpectrum:
+    """The detrended, Hann-windowed, zero-padded spectrum of :func:`spectral_peak_frequency`, scaled to amplitude.
+
+    For figures: the same window, detrending and padding as the frequency estimate, so that its peak is
+    where the estimate is (the estimate itself is :func:`spectral_peak_frequency`).
+
+    Parameters
+    ----------
+    time : array_like
+        Strictly increasing sample times [s] (non-uniform samples are interpolated onto the median step).
+    values : array_like
+        The signal (any unit; the amplitude is in the same unit).
+    settle_time : float, optional
+        Analyse only ``time >= settle_time`` [s].
+    zero_padding : int
+        Minimum padding factor [1].
+
+    Returns
+    -------
+    AmplitudeSpectrum
+    """
+    time, values = _settled_uniform("amplitude_spectrum", time, values, "values", settle_time)
+    step = time[1] - time[0]
+    n = values.size
+    window = np.hanning(n)
+    nfft = 1 << int(math.ceil(math.log2(max(n * zero_padding, 2 * n))))
+    magnitude = np.abs(np.fft.rfft(sps.detrend(values, type="linear") * window, nfft))
+    duration = float(n * step)
+    return AmplitudeSpectrum(np.fft.rfftfreq(nfft, step), magnitude * 2.0 / window.sum(), 1.5 / duration,
+                             duration)
+
+
 def _low_pass(time: np.ndarray, values: np.ndarray, cutoff: float) -> np.ndarray:
     """Zero-phase 4th-order Butterworth low-pass at ``cutoff`` [Hz] of uniform samples.
 
@@ -583,15 +652,8 @@ def oscillation_frequency(time, signal, *, settle_time: float | None = None,
     FrequencyEstimate
     """
     where = "oscillation_frequency"
-    time = _as_series("time", time, where)
-    values = _as_series("signal", signal, where)
-    _same_length(where, time=time, signal=values)
     check_range("tolerance", tolerance, 0.0, 1.0, where, "1")
-    if settle_time is not None:
-        keep = time >= settle_time
-        time, values = time[keep], values[keep]
-    _check_time(time, where, minimum=8)
-    time, values = _uniform(time, values)
+    time, values = _settled_uniform(where, time, signal, "signal", settle_time)
     spectral = spectral_peak_frequency(time, values, min_frequency=min_frequency,
                                        max_frequency=max_frequency)
     crossing_signal = _low_pass(time, values, smoothing * spectral) if smoothing else values

@@ -526,3 +526,14 @@ def test_regime_map_legend_lists_every_recorded_regime_and_panels_share_the_spee
     assert low < 8.0 and high > 10.0
     plt.close(fig)
 
+
+def test_amplitude_spectrum_peaks_where_the_estimate_is_with_the_sine_amplitude():
+    # A 4.6 Hz sine of 2 deg over 3 s at 100 Hz: the figure's spectrum peaks at the estimate, height ~2 deg.
+    t = np.arange(0.0, 3.0, 0.01)
+    pitch = 2.0 * np.sin(2 * np.pi * 4.6 * t)
+    spectrum = rg.amplitude_spectrum(t, pitch, settle_time=0.5)
+    peak = spectrum.frequency[np.argmax(spectrum.amplitude)]
+    estimate = rg.spectral_peak_frequency(t[t >= 0.5], pitch[t >= 0.5])
+    assert peak == pytest.approx(estimate, abs=spectrum.frequency[1])
+    assert spectrum.amplitude.max() == pytest.approx(2.0, rel=0.02)
+    assert spectrum.duration == pytest.approx(2.5) and spectrum.search_floor == pytest.approx(1.5 / 2.5)
