@@ -4,26 +4,28 @@
   no case of the map was classified so, the closest case, labelled with its own verdict.
 * ``rig_regime_map``: :func:`validation.regimes.plot_regime_map` of the map.
 * ``rig_spectrum``: pitch spectrum of the ricochet run (or of the closest candidate, labelled), with
-  the paper's 4.6 Hz and the tolerance band.
+  the paper's 4.6 Hz and the tolerance band, the band the estimate does not search and, for a ricochet, the
+  checked estimate (:func:`draw_spectrum`; the spectrum is :func:`validation.regimes.amplitude_spectrum`).
 * ``rig_pulsation``: one lower-wall trim neighbour with the model's gas balance and with the cavity
   pressure held (:mod:`validation.rig_pulsation`, a diagnostic): pitch and sigma against time.
 * ``rig_mass_balance``: lower- and upper-wall planing among the grid starts against the mass centre's
   offset aft of the pivot, per adapter (:mod:`validation.rig_mass_balance`, a sensitivity).
 * ``rig_long_runs``: pitch and wall contact of every run the 2 s diagnostic classified a ricochet
-  (:func:`validation.rig_pulsation.long_runs`).
+  (:func:`validation.rig_pulsation.long_runs`), its frequencies and one period of the paper's 4.6 Hz.
 * ``rig_recorded_<name>``: a recorded series of ``tank_data`` and the simulated run from its starting data
   (:mod:`validation.recorded_runs`; only when a user has listed one: [P] prints none).
+
+Every figure says its runs are simulated, on an ASSUMED rig (:data:`ASSUMED_RIG`, :data:`ASSUMED_CAPTION`).
 """
 
 from __future__ import annotations
 
-import math
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 from . import regimes as rg  # noqa: E402
 from . import report  # noqa: E402
@@ -31,6 +33,15 @@ from . import report  # noqa: E402
 PART = "rig"
 SOURCE = "paper section 10 (regimes, f = 4.6 Hz); section 2 (tank conditions)"
 CONTACT_LABELS = {0: "none", 1: "lower", 2: "upper", 3: "side"}
+#: What the figures say of the rig (every quantity [P] does not give is in tank_data/rig_assumptions.toml).
+ASSUMED_RIG = "rig ASSUMED (length, body, mass, inertia, pivot, fins: tank_data/rig_assumptions.toml)"
+#: The same for a caption.
+ASSUMED_CAPTION = ("All runs simulated on an ASSUMED rig: [P] gives no model length, body, mass, inertia, pivot or "
+                   "fins; tank_data/rig_assumptions.toml, docs/tank-rig.md section 3.")
+#: Characters per line of a figure's wrapped title.
+TITLE_WIDTH = 95
+#: Characters per inch of figure width of a wrapped 9 pt suptitle (about 13.5 fit).
+SUPTITLE_CHARACTERS_PER_INCH = 12
 
 
 def representative_cases(table, frames):
@@ -89,8 +100,8 @@ def time_series_figure(table, frames, settle_time):
         if frame.attrs.get("stop_reason", ""):
             title += "\n(stopped by the model)"
         _pitch_and_contact(top, bottom, frame, settle_time, title)
-    return _finish_columns(figure, axes, "Pitch-free rig through the FMU (simulated; the paper prints no time "
-                                         "series). Dotted: start of the classified window",
+    return _finish_columns(figure, axes, f"Simulated runs of the pitch-free rig through the FMU (the paper prints no "
+                                         f"time series); {ASSUMED_RIG}. Dotted: start of the classified window",
                            "pitch psi [deg] (+ nose up)", "wall contact (FMU code)")
 
 
@@ -98,97 +109,217 @@ def _finish_columns(figure, axes, title, pitch_label="pitch psi [deg]", contact_
     """Label the first column of a pitch / contact grid (:func:`_pitch_and_contact` columns), title it, lay out."""
     axes[0][0].set_ylabel(pitch_label)
     axes[1][0].set_ylabel(contact_label)
-    figure.suptitle(title, fontsize=9)
+    figure.suptitle(textwrap.fill(title, int(SUPTITLE_CHARACTERS_PER_INCH * figure.get_figwidth())), fontsize=9)
     figure.tight_layout()
     return figure
 
 
-def spectrum_figure(frame, settle_time, reference, tolerance, label):
-    """Hann-windowed amplitude spectrum of the pitch after ``settle_time``, 4.6 Hz and its band."""
-    keep = frame["time_s"].to_numpy() >= settle_time
-    time = frame["time_s"].to_numpy()[keep]
-    pitch = frame["pitch_deg"].to_numpy()[keep]
-    figure, axis = plt.subplots(figsize=(7, 4))
-    if time.size >= 8:
-        step = float(np.median(np.diff(time)))
-        detrended = pitch - np.polyval(np.polyfit(time, pitch, 1), time)
-        n = 1 << int(math.ceil(math.log2(16 * time.size)))
-        amplitude = np.abs(np.fft.rfft(detrended * np.hanning(time.size), n)) * 2.0 / np.hanning(time.size).sum()
-        frequency = np.fft.rfftfreq(n, step)
-        axis.plot(frequency, amplitude, color="C0", label=f"pitch, t >= {settle_time:g} s")
+def draw_spectrum(spectrum, reference, tolerance, title, estimate=None):
+    """Amplitude spectrum of a simulated pitch record against the paper's ricochet frequency.
+
+    Parameters
+    ----------
+    spectrum : validation.regimes.AmplitudeSpectrum or None
+        Of the pitch [deg] over the settled window (:func:`validation.regimes.amplitude_spectrum`); None when
+        the window holds too few samples (only the reference is drawn).
+    reference : float
+        The paper's ricochet frequency [Hz] (4.6 Hz, [P] section 10), drawn dashed with its band.
+    tolerance : float
+        Relative tolerance of the check [1], drawn as the band ``reference * (1 +/- tolerance)``.
+    title : str
+        Figure title (wrapped to :data:`TITLE_WIDTH` characters a line).
+    estimate : float, optional
+        The check's spectral estimate [Hz] (:func:`validation.rig.settled_frequency`), drawn as a solid line;
+        None when no check reads this run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    figure, axis = plt.subplots(figsize=(7.5, 4.4))
+    if spectrum is not None:
+        axis.plot(spectrum.frequency, spectrum.amplitude, color="C0",
+                  label=f"simulated pitch, {spectrum.duration:.2f} s window")
+        axis.axvspan(0.0, spectrum.search_floor, color="grey", alpha=0.15,
+                     label=f"below {spectrum.search_floor:.2f} Hz (1.5 / window): not searched by the estimate")
     axis.axvline(reference, color="C3", ls="--", label=f"paper {reference:g} Hz (section 10)")
     axis.axvspan(reference * (1 - tolerance), reference * (1 + tolerance), color="C3", alpha=0.15,
-                 label=f"tolerance +/-{tolerance:.0%}")
+                 label=f"tolerance +/-{tolerance:.1%}")
+    if estimate is not None:
+        axis.axvline(estimate, color="C0", lw=1.5, label=f"simulated estimate {estimate:.2f} Hz (checked)")
     axis.set_xlim(0.0, 20.0)
     axis.set_xlabel("frequency [Hz]")
     axis.set_ylabel("pitch amplitude [deg]")
-    axis.set_title(label, fontsize=9)
+    axis.set_title(textwrap.fill(title, TITLE_WIDTH), fontsize=8)
     axis.grid(alpha=0.3)
-    axis.legend(fontsize=8)
+    axis.legend(fontsize=7)
     figure.tight_layout()
     return figure
 
 
-def pulsation_figure(case, frames_by_treatment, settle_time):
-    """Pitch deviation from the trim [deg] and cavitation number of one rig case under each gas
-    treatment of :mod:`validation.rig_pulsation` (``{treatment: frame}``)."""
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+def spectrum_figure(frame, settle_time, reference, tolerance, label, estimate=None):
+    """:func:`draw_spectrum` of the pitch [deg] of a run ``frame`` after ``settle_time`` [s]."""
+    settled = int((frame["time_s"] >= settle_time).sum())
+    spectrum = (rg.amplitude_spectrum(frame["time_s"], frame["pitch_deg"], settle_time=settle_time)
+                if settled >= 8 else None)
+    return draw_spectrum(spectrum, reference, tolerance, label, estimate)
+
+
+def pulsation_figure(case, frames_by_treatment, settle_time, tank_sigma=None):
+    """Pitch deviation from the trim and cavitation number of one rig case under each gas treatment.
+
+    Parameters
+    ----------
+    case : validation.rig.MapCase
+        The start beside a trim (its ``trim_pitch_deg`` [deg] is written in the title).
+    frames_by_treatment : dict
+        ``{treatment: run frame}`` of :mod:`validation.rig_pulsation`; the treatment
+        :data:`validation.rig_pulsation.GAS_BALANCE` is labelled as the shipped model.
+    settle_time : float
+        Start of the classified window [s], dotted.
+    tank_sigma : (float, float), optional
+        The cavitation-number range of the tank tests [1] ([P] section 2: 0.03-0.04), drawn as a band.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .rig_pulsation import GAS_BALANCE
+
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5.8), sharex=True)
     for index, (treatment, frame) in enumerate(frames_by_treatment.items()):
-        style = {"color": f"C{index}", "lw": 1.2 if index else 0.9}
-        top.plot(frame["time_s"], frame["pitch_deg"] - case.trim_pitch_deg, label=treatment, **style)
-        bottom.plot(frame["time_s"], frame["cavitation_number"], label=treatment, **style)
+        label = f"{treatment} (shipped model)" if treatment == GAS_BALANCE else f"{treatment} (diagnostic)"
+        style = {"color": f"C{index}", "lw": 1.2 if index else 0.9, "label": label}
+        top.plot(frame["time_s"], frame["pitch_deg"] - case.trim_pitch_deg, **style)
+        bottom.plot(frame["time_s"], frame["cavitation_number"], **style)
     offset = case.start_pitch_deg - case.trim_pitch_deg
     for sign in (-1.0, 1.0):
         top.axhline(sign * abs(offset), color="grey", ls="--", lw=0.8)
+    if tank_sigma is not None:
+        bottom.axhspan(*tank_sigma, color="grey", alpha=0.2,
+                       label=f"tank tests {tank_sigma[0]:g}-{tank_sigma[1]:g} ([P] section 2)")
     for axis in (top, bottom):
         axis.axvline(settle_time, color="grey", ls=":", lw=1)
         axis.grid(alpha=0.3)
-        axis.legend(fontsize=8)
+        axis.legend(fontsize=7)
     top.set_ylabel("psi - psi* [deg]")
-    bottom.set_ylabel("cavitation number sigma")
+    bottom.set_ylabel("cavitation number sigma [1]")
     bottom.set_xlabel("time [s]")
-    top.set_title(f"{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n "
-                  f"{case.cone_angle_deg:g} deg, delta_z {case.rotary_angle_deg:+g} deg\n"
-                  f"dashed: the starting offset; 'p_c held' / 'sigma held' (cavity_pressure_mode 1 / 2) are "
-                  f"diagnostics, not the shipped model", fontsize=8)
+    top.set_title(f"Simulated, {ASSUMED_RIG}\n{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, psi* (the "
+                  f"model's trim) {case.trim_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n {case.cone_angle_deg:g} "
+                  f"deg, delta_z {case.rotary_angle_deg:+g} deg\ndashed: the starting offset; 'p_c held' / "
+                  f"'sigma held' (cavity_pressure_mode 1 / 2) are diagnostics, not the shipped model", fontsize=8)
     figure.tight_layout()
     return figure
+
+
+#: Horizontal spacing of the adapters' points at one offset in ``rig_mass_balance`` [share of the offset range]:
+#: equal counts would otherwise hide one another.
+MASS_BALANCE_DODGE = 0.04
+
+
+def _dodged(offsets, index, count):
+    """``offsets`` [m] shifted for the ``index``-th of ``count`` lines by :data:`MASS_BALANCE_DODGE`, centred."""
+    span = (max(offsets) - min(offsets)) or 1.0
+    return [offset + (index - 0.5 * (count - 1)) * MASS_BALANCE_DODGE * span for offset in offsets]
 
 
 def mass_balance_figure(rows):
-    """Number of grid starts classified lower- (left) and upper-wall planing (right) against the mass centre's
-    offset aft of the pivot [m], one line per rotary-angle adapter (rows of
-    :func:`validation.rig_mass_balance.balance_table`)."""
+    """Grid starts classified lower- (left) and upper-wall planing (right) against the mass centre's offset.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        :func:`validation.rig_mass_balance.balance_table` rows (``mass_centre_offset_m`` [m],
+        ``rotary_angle_deg`` [deg], ``regime``). One line per rotary-angle adapter; the adapters' points at one
+        offset are drawn side by side (:func:`_dodged`), so that equal counts stay visible.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     figure, axes = plt.subplots(1, 2, figsize=(9, 3.8), sharey=True)
     offsets = sorted(set(rows["mass_centre_offset_m"]))
+    groups = list(rows.groupby("rotary_angle_deg"))
+    markers = "osD^v<>p"
     for axis, regime in zip(axes, (rg.LOWER_WALL_PLANING, rg.UPPER_WALL_PLANING)):
-        for index, (rotary, group) in enumerate(rows.groupby("rotary_angle_deg")):
+        for index, (rotary, group) in enumerate(groups):
             counts = [int(((group["mass_centre_offset_m"] == offset) & (group["regime"] == regime)).sum())
                       for offset in offsets]
             total = int((group["mass_centre_offset_m"] == offsets[0]).sum())
-            axis.plot(offsets, counts, "o-", color=f"C{index}", label=f"delta_z {rotary:+g} deg (of {total})")
-        axis.set_title(regime.replace("_", " "), fontsize=9)
+            axis.plot(_dodged(offsets, index, len(groups)), counts, marker=markers[index % len(markers)], ms=5, ls="-",
+                      color=f"C{index}", label=f"delta_z {rotary:+g} deg (of {total})")
+        axis.set_title(f"{regime.replace('_', ' ')} (simulated)", fontsize=9)
         axis.set_xlabel("mass centre aft of the pivot d [m]")
+        axis.set_xticks(offsets)
         axis.grid(alpha=0.3)
     axes[0].set_ylabel("grid starts classified")
     axes[1].legend(fontsize=7)
-    figure.suptitle("Sensitivity (not adopted): the rig with a gravity moment m g d about its pivot, the model's "
-                    "gas balance; d = 0 is the report's rig", fontsize=8)
+    figure.suptitle("Sensitivity (not adopted): the ASSUMED rig with a gravity moment m g d about its pivot, the "
+                    "model's gas balance; d = 0 is the report's rig.\nThe adapters' points at one d are drawn side "
+                    "by side", fontsize=8)
     figure.tight_layout()
     return figure
 
 
-def long_run_figure(ricochets, settle_time):
-    """Pitch [deg] (top) and wall contact (bottom) of each ``(treatment, case key) -> frame`` of ``ricochets``
-    (the 2 s runs :func:`validation.rig_pulsation.long_runs` classified a ricochet), one column each."""
+def long_run_frequencies(rows):
+    """``{(treatment, case key): (spectral [Hz], crossings [Hz])}`` of the ricochet rows of
+    :func:`validation.rig_pulsation.long_runs` (the keys of its ``frames``)."""
+    from .rig import row_key
+
+    ricochets = rows[rows["regime"] == rg.RICOCHET]
+    return {(row["gas"], row_key(row)): (float(row["frequency_Hz"]), float(row["frequency_crossings_Hz"]))
+            for _, row in ricochets.iterrows()}
+
+
+def _period_bar(axis, start, reference):
+    """A bar one period of the paper's ``reference`` frequency [Hz] long, from ``start`` [s], above the data."""
+    low, high = axis.get_ylim()
+    level = high + 0.08 * (high - low)
+    label = f"one period at {reference:g} Hz (paper section 10)"
+    axis.plot([start, start + 1.0 / reference], [level, level], color="k", lw=3, solid_capstyle="butt", label=label)
+    axis.annotate(label, (start + 1.0 / reference, level), xytext=(4, 0), textcoords="offset points",
+                  va="center", fontsize=7)
+    axis.set_ylim(low, high + 0.2 * (high - low))
+
+
+def long_run_figure(ricochets, settle_time, frequencies=None, reference=None):
+    """Pitch (top) and wall contact (bottom) of the 2 s runs classified a ricochet, one column each.
+
+    Parameters
+    ----------
+    ricochets : dict
+        ``(treatment, case key) -> run frame`` (:func:`validation.rig_pulsation.long_runs`).
+    settle_time : float
+        Start of the classified window [s], dotted.
+    frequencies : dict, optional
+        ``(treatment, case key) -> (spectral, crossings)`` [Hz] (:func:`long_run_frequencies`), written in the
+        column titles against ``reference``.
+    reference : float, optional
+        The paper's ricochet frequency [Hz]; drawn as a bar one period long on each pitch panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     count = len(ricochets)
-    figure, axes = plt.subplots(2, count, figsize=(4.2 * count, 5), sharex=True, squeeze=False)
+    frequencies = frequencies or {}
+    figure, axes = plt.subplots(2, count, figsize=(4.2 * count, 5.4), sharex=True, squeeze=False)
     for column, ((treatment, key), frame) in enumerate(ricochets.items()):
-        _pitch_and_contact(axes[0][column], axes[1][column], frame, settle_time,
-                           f"{treatment}: psi0 {key[0]:+g} deg, V {key[1]:g} m/s,\nbeta_n {key[2]:g} deg, "
-                           f"delta_z {key[3]:+g} deg")
-    return _finish_columns(figure, axes, "2 s runs classified a ricochet over 0.5-2 s (a diagnostic outside the "
-                                         "checks; 'p_c held' is not the shipped model)")
+        title = (f"{treatment}: psi0 {key[0]:+g} deg, V {key[1]:g} m/s,\nbeta_n {key[2]:g} deg, "
+                 f"delta_z {key[3]:+g} deg")
+        if (treatment, key) in frequencies:
+            spectral, crossings = frequencies[(treatment, key)]
+            title += f"\nsimulated f = {spectral:.2f} / {crossings:.2f} Hz (spectral / crossings)"
+            if reference:
+                title += f",\n{100.0 * (spectral / reference - 1.0):+.0f} % against {reference:g} Hz"
+        _pitch_and_contact(axes[0][column], axes[1][column], frame, settle_time, title)
+        if reference:
+            _period_bar(axes[0][column], settle_time, reference)
+    end = max(float(frame["time_s"].iloc[-1]) for frame in ricochets.values())
+    return _finish_columns(figure, axes, f"Simulated {end:g} s runs classified a ricochet over {settle_time:g}-{end:g} s (a "
+                                         f"diagnostic outside the checks; 'p_c held' is not the shipped model); "
+                                         f"{ASSUMED_RIG}. Dotted: start of the classified window")
 
 
 def recorded_run_figure(comparison, settle_time):
@@ -236,14 +367,38 @@ def write_recorded_figures(out_dir, found):
     return records
 
 
+def _case_title(key) -> str:
+    """``psi0 .. deg, V .. m/s, beta_n .. deg, delta_z .. deg`` of a case key (:func:`validation.rig.row_key`)."""
+    return f"psi0 {key[0]:.4g} deg, V {key[1]:g} m/s, beta_n {key[2]:g} deg, delta_z {key[3]:+g} deg"
+
+
+def _spectrum_inputs(table, frames, spectrum_case):
+    """(frame, case key, title, estimate [Hz] or None) of the ``rig_spectrum`` figure: the main ricochet check's
+    run with the check's estimate, else the closest case (None when there is none)."""
+    from .rig import settled_frequency
+
+    if spectrum_case is not None:
+        key = spectrum_case
+        return (frames[key], key, f"Ricochet run ({_case_title(key)}): pitch spectrum (simulated) vs 4.6 Hz",
+                settled_frequency(frames[key]).spectral)
+    chosen = representative_cases(table, frames).get(rg.RICOCHET)
+    if not chosen:
+        return None
+    key = chosen[0]
+    return (frames[key], key, f"NO ricochet found: pitch spectrum of the closest case ({_case_title(key)}; most wall "
+                              f"alternations, then largest pitch range); not a ricochet, 0.5 s window: resolution "
+                              f"2 Hz", None)
+
+
 def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, mass_balance=None,
-                  long_ricochets=None):
+                  long_ricochets=None, long_rows=None):
     """Draw and register the rig figures; returns the :class:`validation.report.FigureRecord` list.
 
     ``pulsation``: ``(case, {treatment: frame})`` of :mod:`validation.rig_pulsation` for the figure
     ``rig_pulsation``; ``mass_balance``: the rows of :func:`validation.rig_mass_balance.for_report` for the
     figure ``rig_mass_balance``; ``long_ricochets``: the frames :func:`validation.rig_pulsation.long_runs`
-    kept for the figure ``rig_long_runs`` (None or empty: not drawn)."""
+    kept for the figure ``rig_long_runs`` (None or empty: not drawn), ``long_rows`` its table (the frequencies
+    written in that figure)."""
     from .rig import FREQUENCY_TOLERANCE, SETTLE_TIME
 
     reference = tank.regime(rg.RICOCHET).frequency.value
@@ -251,38 +406,42 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
     figure = time_series_figure(table, frames, SETTLE_TIME)
     records.append(report.register_figure(
         out_dir, PART, "time_series", figure=figure,
-        caption="Pitch and wall contact of one simulated rig run per recorded regime (or the closest case "
-                "when the regime was not found, labelled NOT FOUND)",
+        caption="Pitch and wall contact of one simulated rig run per recorded regime: a run that counts as "
+                "evidence of it, else one classified so but started on or beside the model's own trim (labelled "
+                "'not evidence'), else the closest case (labelled NOT FOUND). " + ASSUMED_CAPTION,
         compared_with="the three regimes named in the paper (no recorded series exists)", tolerance="",
         source=SOURCE))
     plt.close(figure)
-    figure = rg.plot_regime_map(table, title="Regime map of the pitch-free rig (simulated through the FMU)",
-                                reference_frequency=reference)
+    figure = rg.plot_regime_map(table, title="Regime map of the pitch-free rig (simulated through the FMU, "
+                                             "rig ASSUMED)", reference_frequency=reference)
     records.append(report.register_figure(
         out_dir, PART, "regime_map", figure=figure,
         caption="Regime of every case of the map (starting pitch x towing speed, one panel per cone angle and "
-                "rotary-angle adapter delta_z of the tank, paper section 2); circled: starts at the model's own "
-                "wall trim (centre) and 0.1 deg below / above it (drawn left / right of it); runs stopped by the "
-                "model are 'undetermined'",
+                "rotary-angle adapter delta_z: the tank's adapters of paper section 2, their use on the section 10 "
+                "rig ASSUMED); circled: starts at the model's own wall trim (centre) and 0.1 deg below / above it "
+                "(drawn left / right of it); runs stopped by the model (classified 'undetermined' in the table) "
+                "drawn as open squares; a recorded regime no case shows is listed in the legend as 'no case'. "
+                + ASSUMED_CAPTION,
         compared_with="the paper's three regimes", tolerance="", source=SOURCE))
     plt.close(figure)
-    if spectrum_case is not None:
-        frame, label = frames[spectrum_case], "Ricochet run: pitch spectrum (simulated) vs 4.6 Hz"
-    else:
-        chosen = representative_cases(table, frames).get(rg.RICOCHET)
-        frame = frames[chosen[0]] if chosen else None
-        label = ("NO ricochet found: pitch spectrum of the closest case (most wall alternations, then largest "
-                 "pitch range); not a ricochet, 0.5 s window: resolution 2 Hz")
-    if frame is not None:
-        figure = spectrum_figure(frame, SETTLE_TIME, reference, FREQUENCY_TOLERANCE, label)
+    spectrum = _spectrum_inputs(table, frames, spectrum_case)
+    if spectrum is not None:
+        frame, key, label, estimate = spectrum
+        figure = spectrum_figure(frame, SETTLE_TIME, reference, FREQUENCY_TOLERANCE, label, estimate)
+        checked = ("the check tank/ricochet_frequency reads the spectral peak above 1.5 / window of the same "
+                   "window (marked)" if estimate is not None else
+                   "no check reads this spectrum (tank/ricochet_frequency has no ricochet run)")
         records.append(report.register_figure(
-            out_dir, PART, "spectrum", figure=figure, caption=label,
+            out_dir, PART, "spectrum", figure=figure,
+            caption=f"{label}. Hann-windowed amplitude spectrum of the pitch over t >= {SETTLE_TIME:g} s; {checked}. "
+                    + ASSUMED_CAPTION,
             compared_with="paper ricochet frequency 4.6 Hz",
-            tolerance=f"+/-{FREQUENCY_TOLERANCE:.0%} (one 50 frame/s video frame per cycle)", source=SOURCE))
+            tolerance=f"+/-{FREQUENCY_TOLERANCE:.1%} (one 50 frame/s video frame per cycle)", source=SOURCE))
         plt.close(figure)
     if pulsation is not None:
         case, by_treatment = pulsation
-        figure = pulsation_figure(case, by_treatment, SETTLE_TIME)
+        sigma = tank.conditions.cavitation_number
+        figure = pulsation_figure(case, by_treatment, SETTLE_TIME, (sigma.low, sigma.high))
         records.append(report.register_figure(
             out_dir, PART, "pulsation", figure=figure,
             caption="The lower-wall planing and the cavity's gas: a start 0.1 deg beside the model's lower-wall "
@@ -291,7 +450,8 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
                     "cavity pressure held at the start's value (the disturbance decays) and with sigma held at the "
                     "cavitator's current depth (p_c follows the depth; the disturbance grows). Sampled at the 0.01 s "
                     "communication step: the 26-45 Hz oscillation of sigma is under-resolved (its envelope is not). "
-                    "docs/rig-runs.md sections 12-13; table rig_pulsation.csv",
+                    "Grey band: the tank tests' sigma range (paper section 2), for scale. "
+                    "docs/rig-runs.md sections 12-13; table rig_pulsation.csv. " + ASSUMED_CAPTION,
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
         plt.close(figure)
     if mass_balance is not None and len(mass_balance):
@@ -300,21 +460,26 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
             out_dir, PART, "mass_balance", figure=figure,
             caption="The regimes and the rig's mass balance (a sensitivity, not adopted): the grid starts of the "
                     "40 deg cone with the mass centre moved aft of the pivot (gravity moment m g d; the pivot, body, "
-                    "fins, cavitator and the model's gas balance unchanged), 1 s runs through the FMU. The report's "
+                    "fins, cavitator and the model's gas balance unchanged), 1 s runs through the FMU; the adapters' "
+                    "points at one offset are drawn side by side. The report's "
                     "rig is balanced (d = 0). [P] gives neither pivot nor mass centre. docs/rig-runs.md section 14; "
                     "table rig_mass_balance.csv",
             compared_with="", tolerance="", source="paper section 10 (regimes 1 and 2), Fig. 14 (no dimensions)"))
         plt.close(figure)
     if long_ricochets:
-        figure = long_run_figure(long_ricochets, SETTLE_TIME)
+        frequencies = long_run_frequencies(long_rows) if long_rows is not None else {}
+        figure = long_run_figure(long_ricochets, SETTLE_TIME, frequencies, reference)
+        in_map = ("where none is" if not (table["regime"] == rg.RICOCHET).any() else
+                  "which has ricochets of its own")
         records.append(report.register_figure(
             out_dir, PART, "long_runs", figure=figure,
             caption="The runs of the 2 s diagnostic classified a ricochet (the map's count of lower/upper changes "
-                    "over 0.5-2 s, which admits cycles down to about 1.3 Hz; the report's checks use the 1 s map, "
-                    "where none is). Where the contact flickers from sample to sample, the count rests on the "
-                    "episodes of at least 39 ms between the flickers. Frequencies in the ricochet checks' notes; "
-                    "docs/rig-runs.md section 16; table rig_long_runs.csv",
-            compared_with="the tank's ricochet at 4.6 Hz (paper section 10)", tolerance="",
+                    f"over 0.5-2 s, which admits cycles down to about 1.3 Hz; the report's checks use the 1 s map, "
+                    f"{in_map}). Where the contact flickers from sample to sample, the count rests on the "
+                    "episodes of at least 39 ms between the flickers. Simulated frequencies (spectral / crossings, "
+                    "rig_long_runs.csv) in the column titles; black bar: one period of the paper's 4.6 Hz. "
+                    "docs/rig-runs.md section 16. " + ASSUMED_CAPTION,
+            compared_with="the tank's ricochet at 4.6 Hz (paper section 10)", tolerance="not checked",
             source="paper section 10 (regime 3)"))
         plt.close(figure)
     return records

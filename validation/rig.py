@@ -942,6 +942,12 @@ def ricochet_choices(table: pd.DataFrame, assumed_rotary_angle: float) -> list[R
             for n, (rotary, row) in enumerate(ricochet_cases(table, assumed_rotary_angle).items())]
 
 
+def settled_frequency(frame: pd.DataFrame) -> rg.FrequencyEstimate:
+    """The pitch frequency the ricochet checks read: :func:`validation.regimes.oscillation_frequency` of a run
+    frame's pitch over ``time >= SETTLE_TIME``."""
+    return rg.oscillation_frequency(frame["time_s"], np.radians(frame["pitch_deg"]), settle_time=SETTLE_TIME)
+
+
 def ricochet_frequency_checks(table: pd.DataFrame, frames: dict, tank: TankTest, assumed_rotary_angle: float,
                               note: str) -> tuple[list[Check], tuple | None]:
     """The ricochet frequency against 4.6 Hz at the runs of :func:`ricochet_choices`, spectral estimate
@@ -951,9 +957,7 @@ def ricochet_frequency_checks(table: pd.DataFrame, frames: dict, tank: TankTest,
     checks, spectrum_case = [], None
     for choice in ricochet_choices(table, assumed_rotary_angle):
         key = row_key(choice.row)
-        frame = frames[key]
-        estimate = rg.oscillation_frequency(frame["time_s"], np.radians(frame["pitch_deg"]),
-                                            settle_time=SETTLE_TIME)
+        estimate = settled_frequency(frames[key])
         spectrum_case = key if choice.check_id == MAIN_FREQUENCY_CHECK else spectrum_case
         checks.append(frequency_check(estimate, tank, choice.provenance, note, choice.check_id))
     if not checks:
@@ -1030,5 +1034,5 @@ def run(out_dir) -> list[Check]:
     from . import figures_rig
 
     figures_rig.write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=pulsation_case,
-                              mass_balance=balance_rows, long_ricochets=long_ricochets)
+                              mass_balance=balance_rows, long_ricochets=long_ricochets, long_rows=long_rows)
     return checks + recorded_checks
