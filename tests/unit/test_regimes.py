@@ -516,3 +516,37 @@ def test_ends_before_window_refuses_runs_without_a_settled_window(times, expecte
 def test_ends_before_window_names_a_nan_settle_time():
     with pytest.raises(ParameterError, match="ends_before_window: settle_time = nan"):
         rg.ends_before_window(pd.DataFrame({"time_s": [0.0, 1.0]}), math.nan)
+
+
+def test_regime_map_legend_lists_every_recorded_regime_and_panels_share_the_speed_range():
+    """A recorded regime ([P] section 10) no case shows is in the legend as 'no case' (its absence is read off
+    the figure, not guessed from a missing entry); a panel with one speed keeps the map's speed range."""
+    import matplotlib.pyplot as plt
+
+    table = rg.regime_map(fake_rig, [-4.0, 0.0], [8.0, 10.0], [40.0])
+    table = pd.concat([table, rg.regime_map(fake_rig, [-4.0], [9.0], [60.0])], ignore_index=True)
+    table = table[table["regime"] != rg.RICOCHET]
+    fig = rg.plot_regime_map(table)
+    labels = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert "ricochet: no case" in labels
+    recorded = [label for label in labels if label.split(":")[0] in ("lower wall planing", "upper wall planing",
+                                                                      "ricochet")]
+    assert len(recorded) == 3
+    assert labels.index(recorded[0]) < labels.index(recorded[1]) < labels.index(recorded[2])
+    limits = {ax.get_xlim() for ax in fig.axes if ax.get_visible()}
+    assert len(limits) == 1
+    (low, high), = limits
+    assert low < 8.0 and high > 10.0
+    plt.close(fig)
+
+
+def test_amplitude_spectrum_peaks_where_the_estimate_is_with_the_sine_amplitude():
+    # A 4.6 Hz sine of 2 deg over 3 s at 100 Hz: the figure's spectrum peaks at the estimate, height ~2 deg.
+    t = np.arange(0.0, 3.0, 0.01)
+    pitch = 2.0 * np.sin(2 * np.pi * 4.6 * t)
+    spectrum = rg.amplitude_spectrum(t, pitch, settle_time=0.5)
+    peak = spectrum.frequency[np.argmax(spectrum.amplitude)]
+    estimate = rg.spectral_peak_frequency(t[t >= 0.5], pitch[t >= 0.5])
+    assert peak == pytest.approx(estimate, abs=spectrum.frequency[1])
+    assert spectrum.amplitude.max() == pytest.approx(2.0, rel=0.02)
+    assert spectrum.duration == pytest.approx(2.5) and spectrum.search_floor == pytest.approx(1.5 / 2.5)
