@@ -2430,81 +2430,167 @@ def _loop_response(loop, omega) -> np.ndarray:
     return np.array([complex(loop(1j * w)) for w in omega])
 
 
-def _plot_effectiveness(grid_deg, moment, force, root_deg):
+#: Half-width [deg] of the window around beta_cr of the zoomed panels of the effectiveness figure.
+EFFECTIVENESS_ZOOM_DEG = 1.0
+
+
+def _plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, tolerance_deg=0.05,
+                        reference_deg=40.0):
+    """dM_z/d(delta_z) [N m/rad] and dF_y/d(delta_z) [N/rad] against beta_n (left) and zoomed on beta_cr (right),
+    each with its own computed root (``roots_deg``: (moment root, force root) [deg], the checks'
+    ``linear/effectiveness_root/*``) and the paper's beta_cr with the checks' tolerance band. Artists carry
+    gids (``root:<moment|force>``, ``critical``, ``tolerance``) for the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    axes[0].plot(grid_deg, 1e-3 * moment, color="C0")
-    axes[0].set_ylabel("dM_z/d(delta_z) [kN m/rad]")
-    axes[1].plot(grid_deg, 1e-3 * force, color="C1")
-    axes[1].set_ylabel("dF_y/d(delta_z) [kN/rad]")
-    for ax in axes:
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.axvline(86.85, color="r", ls="--", lw=0.8, label="beta_cr = 86.85 deg (paper section 3)")
-        ax.axvline(root_deg, color="g", ls=":", lw=1.2, label=f"computed root {root_deg:.3f} deg")
-        ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=8)
-    axes[1].set_xlabel("cone angle beta_n [deg]")
-    figure.suptitle("Control effectiveness of delta_z (cavity frozen), level state, trim sigma")
+    from .paper_reference import CRITICAL_CONE_ANGLE_DEG
+
+    critical_deg = CRITICAL_CONE_ANGLE_DEG.value if critical_deg is None else critical_deg
+    figure, axes = plt.subplots(2, 2, figsize=(11, 6.5), sharex="col", gridspec_kw={"width_ratios": (2.2, 1)})
+    grid_deg = np.asarray(grid_deg, dtype=float)
+    near = np.abs(grid_deg - critical_deg) <= EFFECTIVENESS_ZOOM_DEG + 0.5
+    for row, (values, root, name, ylabel, color) in enumerate((
+            (moment, roots_deg[0], "moment", "dM_z/d(delta_z) [kN m/rad]", "C0"),
+            (force, roots_deg[1], "force", "dF_y/d(delta_z) [kN/rad]", "C1"))):
+        values = 1e-3 * np.asarray(values, dtype=float)
+        for column, ax in enumerate(axes[row]):
+            ax.plot(grid_deg[near] if column else grid_deg, values[near] if column else values, "-",
+                    marker="." if column else None, color=color, label="computed on the grid")
+            ax.axhline(0.0, color="k", lw=0.6)
+            ax.axvspan(critical_deg - tolerance_deg, critical_deg + tolerance_deg, color="r", alpha=0.15,
+                       gid="tolerance" if column else None,
+                       label=f"check tolerance +/- {tolerance_deg:g} deg" if column else None)
+            ax.axvline(critical_deg, color="r", ls="--", lw=0.8, gid="critical" if column else None,
+                       label=f"paper: beta_cr = {critical_deg:g} deg (section 3, eq. 2)")
+            ax.axvline(root, color="g", ls=":", lw=1.2, gid=f"root:{name}" if column else None,
+                       label=f"computed root of d{'M_z' if name == 'moment' else 'F_y'}/d(delta_z): {root:.3f} deg")
+            ax.grid(True, alpha=0.3)
+        for ax in axes[row]:
+            ax.set_ylabel(ylabel)
+        axes[row, 1].set_xlim(critical_deg - EFFECTIVENESS_ZOOM_DEG, critical_deg + EFFECTIVENESS_ZOOM_DEG)
+        window = values[np.abs(grid_deg - critical_deg) <= EFFECTIVENESS_ZOOM_DEG]
+        if window.size:
+            span = 1.1 * max(float(np.max(np.abs(window))), 1e-9)
+            axes[row, 1].set_ylim(-span, span)
+        axes[row, 1].legend(fontsize=7, loc="upper right")
+    axes[0, 0].set_title("30-180 deg", fontsize=9)
+    axes[0, 1].set_title(f"zoom: beta_cr +/- {EFFECTIVENESS_ZOOM_DEG:g} deg", fontsize=9)
+    for ax in axes[1]:
+        ax.set_xlabel("cone angle beta_n [deg]")
+    figure.suptitle(f"Control effectiveness of the rotary angle delta_z, cavity frozen (laid at each beta_n), "
+                    f"level state at the {reference_deg:g} deg balance's speed, depth, sigma and psi*, delta_z = 0",
+                    fontsize=9)
     figure.tight_layout()
     return figure
 
 
-def _plot_perturbation(frame):
+def _plot_perturbation(frame, agreement=None, duration=PERTURBATION_DURATION, step=PERTURBATION_STEP,
+                       order=DEFAULT_PADE_ORDER, cone_angle_deg=40.0):
+    """Height and pitch deviations after a pitch-rate perturbation, open loop: the difference of two
+    nonlinear runs and the linear model. ``agreement``: ``{quantity: (measured, tolerance)}`` [1] of the
+    checks ``linear/nonlinear_agreement/<quantity>``, written in each panel (gid ``agreement:<quantity>``)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    agreement = agreement or {}
+    figure, axes = plt.subplots(2, 1, figsize=(7, 6.4), sharex=True)
     time = 1e3 * frame["time [s]"]
     for ax, quantity, unit, scale in ((axes[0], "height", "m", 1e3), (axes[1], "pitch", "rad", 1e3)):
-        ax.plot(time, scale * frame[f"nonlinear {quantity} [{unit}]"], label="nonlinear Simulation (difference)")
-        ax.plot(time, scale * frame[f"linear {quantity} [{unit}]"], "--", label="linear model")
+        ax.plot(time, scale * frame[f"nonlinear {quantity} [{unit}]"],
+                label="nonlinear Simulation: perturbed - unperturbed run (unsteady cavity, p_c frozen)")
+        ax.plot(time, scale * frame[f"linear {quantity} [{unit}]"], "--",
+                label=f"linear model (Pade order {order}, p_c frozen)")
         ax.set_ylabel(f"{quantity} deviation [m{unit}]")
         ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=8)
+        if quantity in agreement:
+            measured, tolerance = agreement[quantity]
+            ax.text(0.98, 0.04, f"max |nonlinear - linear| / max |nonlinear| = {100 * measured:.2f} % "
+                                f"(check tolerance {100 * tolerance:g} %)", transform=ax.transAxes, ha="right",
+                    va="bottom", fontsize=8, gid=f"agreement:{quantity}",
+                    bbox=dict(facecolor="white", edgecolor="0.7", alpha=0.9))
+    axes[0].legend(fontsize=7, loc="upper left")
     axes[1].set_xlabel("time [ms]")
-    figure.suptitle("Pitch-rate perturbation 0.01 rad/s at the 40 deg balance, delta_z held", fontsize=9)
+    figure.suptitle(f"Pitch-rate perturbation 0.01 rad/s at the {cone_angle_deg:g} deg balance, open loop (delta_z "
+                    f"held at delta_z*, law off)\n{duration:g} s, internal step {step:g} s", fontsize=9)
     figure.tight_layout()
     return figure
+
+
+def _rightmost_text(poles) -> str:
+    """Re of the rightmost of ``poles`` [1/s] for a legend ("none" for an empty set)."""
+    return "none" if not np.size(poles) else f"{float(np.max(np.real(poles))):+.3f} 1/s"
 
 
 def _plot_pole_map(analyses):
+    """Longitudinal Pade poles of the balances, open loop (delta_z held) and closed loop (law (16)/(17)).
+
+    Upper row: the poles up to the Pade range of the delay (the far-left Pade poles are cut; how many,
+    the suptitle says); lower row: the depth modes (|s| < :data:`DEPTH_MODE_LIMIT`), those of the checks
+    ``linear/depth_mode_open_loop_unstable`` and ``..._closed_loop_stable`` (paper section 7), with each
+    balance's rightmost depth mode in the legend and the right half-plane shaded. Legends sit outside the
+    axes. Artists carry gids (``poles:<open|closed>:<beta>``, ``depth:<open|closed>:<beta>``, ``rhp``) for
+    the tests."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(1, 2, figsize=(11, 4.8))
-    for k, (beta, result) in enumerate(sorted(analyses.items())):
-        if result is None:
-            continue
-        color = f"C{k % 10}"
-        axes[0].plot(result.open_loop_poles.real, result.open_loop_poles.imag, "x", color=color, label=f"{beta:g} deg")
-        axes[1].plot(result.closed_loop_poles.real, result.closed_loop_poles.imag, "o", mfc="none", color=color,
-                     label=f"{beta:g} deg, law ({result.trim.stabilizer.law})")
-    limits = [DEFAULT_PADE_ORDER / result.trim.transit_time for result in analyses.values() if result is not None]
+    figure, axes = plt.subplots(2, 2, figsize=(13, 9.5))
+    shown = [(beta, result) for beta, result in sorted(analyses.items()) if result is not None]
+    full_window = (-150.0, 40.0, 250.0)  # Re from, Re to, |Im| [1/s]
+    depth = {kind: [depth_poles(getattr(result, f"{kind}_loop_poles")) for _, result in shown]
+             for kind in ("open", "closed")}
+    every_depth = np.concatenate([np.ravel(p) for p in depth["open"] + depth["closed"]] + [np.zeros(1)])
+    re_span = 1.2 * max(float(np.max(np.abs(every_depth.real))), 0.5)
+    im_span = 1.2 * max(float(np.max(np.abs(every_depth.imag))), 0.5)
+    cut = {}
+    for column, kind, marker in ((0, "open", "x"), (1, "closed", "o")):
+        cut[kind] = 0
+        for k, (beta, result) in enumerate(shown):
+            color = f"C{k % 10}"
+            poles = getattr(result, f"{kind}_loop_poles")
+            label = f"{beta:g} deg" + (f", law ({result.trim.stabilizer.law})" if kind == "closed" else "")
+            style = dict(color=color, mfc="none") if marker == "o" else dict(color=color)
+            axes[0, column].plot(poles.real, poles.imag, marker, gid=f"poles:{kind}:{beta:g}", label=label, **style)
+            cut[kind] += int(np.sum((poles.real < full_window[0]) | (poles.real > full_window[1])
+                                    | (np.abs(poles.imag) > full_window[2])))
+            slow = depth[kind][k]
+            axes[1, column].plot(slow.real, slow.imag, marker, ms=8, gid=f"depth:{kind}:{beta:g}",
+                                 label=f"{label}: rightmost {_rightmost_text(slow)}", **style)
+    limits = [DEFAULT_PADE_ORDER / result.trim.transit_time for _, result in shown]
     angle = np.linspace(0.0, 2.0 * np.pi, 400)
-    for ax, title in zip(axes, ("open loop", "closed loop, law (16)/(17), k = (2, 5, 10)")):
+    law_text = "law (17) below beta_cr = 86.85 deg, (16) above, k = (2, 5, 10)"
+    depth_text = f"depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s)"
+    titles = (("open loop (delta_z held at delta_z*)", f"closed loop, {law_text}"),
+              (f"open loop, {depth_text}\npaper section 7, Fig. 9 a: unstable for any beta_n",
+               f"closed loop, {depth_text}\npaper section 7, Fig. 9 b: the law stabilises"))
+    for column in (0, 1):
+        top, bottom = axes[0, column], axes[1, column]
         if limits:
-            ax.plot(min(limits) * np.cos(angle), min(limits) * np.sin(angle), color="0.6", lw=0.8, ls=":",
-                    label=f"|s| tau = {DEFAULT_PADE_ORDER} (beyond: outside the Pade order's range; the verdicts "
-                          f"count the poles confirmed with the exact delay)")
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.set_xlabel("Re [1/s]")
-        ax.set_ylabel("Im [rad/s]")
-        ax.set_title(title)
-        ax.set_xlim(-150, 40)
-        ax.set_ylim(-250, 250)
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    figure.suptitle("Longitudinal poles at the balanced points (Pade order %d); Pade poles far left are cut"
-                    % DEFAULT_PADE_ORDER, fontsize=9)
+            top.plot(min(limits) * np.cos(angle), min(limits) * np.sin(angle), color="0.6", lw=0.8, ls=":",
+                     label=f"|s| tau = {DEFAULT_PADE_ORDER} (Pade range)")
+        top.set_xlim(full_window[0], full_window[1])
+        top.set_ylim(-full_window[2], full_window[2])
+        bottom.set_xlim(-re_span, re_span)
+        bottom.set_ylim(-im_span, im_span)
+        bottom.axvspan(0.0, re_span, color="r", alpha=0.07, zorder=0, gid="rhp", label="Re s > 0: unstable")
+        for row, ax in enumerate((top, bottom)):
+            ax.axvline(0.0, color="k", lw=0.6)
+            ax.axhline(0.0, color="k", lw=0.6)
+            ax.set_xlabel("Re s [1/s]")
+            ax.set_ylabel("Im s [rad/s]")
+            ax.set_title(titles[row][column], fontsize=9)
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    figure.suptitle(f"Longitudinal poles at the balanced points: linear model, cavity transit delay as Pade order "
+                    f"{DEFAULT_PADE_ORDER}, p_c frozen (x open loop, o closed loop)\nupper row: {cut['open']} open- "
+                    f"and {cut['closed']} closed-loop Pade poles lie outside the window (far left); beyond |s| tau = "
+                    f"{DEFAULT_PADE_ORDER} the Pade poles are not trusted\n(the all-mode verdicts count the roots "
+                    f"confirmed with the exact delay)", fontsize=9)
     figure.tight_layout()
     return figure
 
@@ -2739,7 +2825,7 @@ def _plot_rig(analyses, reference_hz):
     axes[1].set_ylabel("|psi / delta_z| [rad/rad]")
     axes[1].legend(fontsize=7)
     axes[2].set_ylabel("arg(psi / delta_z) [deg]")
-    axes[1].set_title("Bode: delta_z -> pitch (open loop; the rig is not controlled)", fontsize=9)
+    axes[1].set_title("Bode: delta_z -> pitch (open loop; the rig is not controlled; p_c frozen)", fontsize=9)
     figure.suptitle("Towing-tank rig linearised about its trims (ASSUMED rig, tank_data/rig_assumptions.toml); "
                     "red: the tank's 4.6 Hz, compared as a prediction", fontsize=9)
     figure.tight_layout()
@@ -2874,9 +2960,11 @@ def run(out_dir) -> list:
     print(study.head(5).to_string(index=False), flush=True)
 
     response = perturbation_response(40.0, duration=PERTURBATION_DURATION, internal_step=PERTURBATION_STEP)
+    agreement = {}
     for quantity, unit, tolerance in (("height", "m", 0.02), ("pitch", "rad", 0.10)):
         nonlinear, linear = response[f"nonlinear {quantity} [{unit}]"], response[f"linear {quantity} [{unit}]"]
         error = float(np.max(np.abs(nonlinear - linear)) / np.max(np.abs(nonlinear)))
+        agreement[quantity] = (error, tolerance)
         checks.append(compare(f"linear/nonlinear_agreement/{quantity}/40", error, 0.0, "1", tolerance,
                               "difference of two nonlinear Simulation runs (pitch-rate perturbation 0.01 rad/s, "
                               f"{PERTURBATION_DURATION:g} s, step {PERTURBATION_STEP:g} s, p_c frozen) vs the "
@@ -2896,15 +2984,22 @@ def run(out_dir) -> list:
                           note=tagged_note("predicted", "sign change of dF_y/d(delta_z) on a 0.5 deg grid")))
 
     figures = [
-        ("effectiveness", _plot_effectiveness(np.degrees(grid), moment, force, root),
-         "Control effectiveness dM_z/d(delta_z), dF_y/d(delta_z) against beta_n (cavity frozen)",
+        ("effectiveness", _plot_effectiveness(np.degrees(grid), moment, force, (root, root_force)),
+         "Control effectiveness dM_z/d(delta_z), dF_y/d(delta_z) against beta_n (cavity frozen, at the 40 deg "
+         "balance's speed, depth, sigma and psi*), each with its own root, and zoomed on beta_cr with the checks' "
+         "band",
          "beta_cr = 86.85 deg", "+/- 0.05 deg", "paper section 3, eq. (2)"),
-        ("poles", _plot_pole_map(analyses), "Open- and closed-loop longitudinal poles at the Table 3 balances",
-         "", "", "paper section 7 (open loop unstable, law (17) stabilises)"),
+        ("poles", _plot_pole_map(analyses),
+         "Open-loop (delta_z held) and closed-loop (law (17) below beta_cr, (16) above, k = (2, 5, 10)) "
+         f"longitudinal Pade poles (order {DEFAULT_PADE_ORDER}, p_c frozen) at the Table 3 balances; lower row: "
+         f"the depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s) the section 7 checks read",
+         "section 7: depth modes open loop unstable (Re > 0), closed loop stable (Re < 0)", "sign of Re",
+         "paper section 7, Fig. 9 (open loop unstable for any beta_n, law (16)/(17) stabilises)"),
     ]
-    figures.append(("perturbation", _plot_perturbation(response),
-                    "Response to a pitch-rate perturbation of 0.01 rad/s, beta_n = 40 deg, open loop: linear "
-                    "model vs the nonlinear Simulation (true unsteady cavity)",
+    figures.append(("perturbation", _plot_perturbation(response, agreement),
+                    "Response to a pitch-rate perturbation of 0.01 rad/s, beta_n = 40 deg, open loop (delta_z held "
+                    f"at delta_z*): linear model (Pade order {DEFAULT_PADE_ORDER}) vs the difference of two nonlinear "
+                    "Simulation runs (true unsteady cavity), both with p_c frozen at the trim",
                     "difference of two nonlinear runs", "2 % (height), 10 % (pitch) of the peak",
                     "supercav_fmu.simulation (the model itself)"))
     for beta in (40.0, 180.0):
