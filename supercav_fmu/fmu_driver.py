@@ -239,6 +239,7 @@ def simulate(fmu_path: Path | str, parameters: Mapping[str, object] | None = Non
     frame.attrs["messages"] = messages
     discards = [m for m in messages if "step discarded" in m]
     frame.attrs["stop_reason"] = discards[-1] if discards else None
+    frame.attrs["stop"] = {"distance": stop_distance, "time": stop_time}
     return frame
 
 
@@ -254,35 +255,91 @@ def write_csv(frame, path: Path | str) -> Path:
     return path
 
 
-def plot_run(frame, path: Path | str, title: str = "SupercavVehicle FMU run (fmpy)") -> Path:
-    """Plot depth, pitch, rotary angle and cavity length against distance into a PNG file."""
+def stop_text(frame) -> str:
+    """Why and where the run ended, for the plot's title: the model's stop reason (``frame.attrs``), else the
+    requested stop distance or time (``frame.attrs["stop"]``, set by :func:`simulate`)."""
+    end = f"t = {frame['time'].iloc[-1]:.4g} s, distance = {frame['distance'].iloc[-1]:.4g} m"
+    reason = frame.attrs.get("stop_reason")
+    if reason:
+        return f"ended early by the model at {end}: {reason}"
+    stop = frame.attrs.get("stop") or {}
+    if stop.get("distance") is not None and frame["distance"].iloc[-1] >= stop["distance"]:
+        return f"ended at the stop distance {stop['distance']:g} m ({end})"
+    if stop.get("time") is not None:
+        return f"ended at the stop time {stop['time']:g} s ({end})"
+    return f"ended at {end}"
+
+
+def draw_run(frame, title: str = "SupercavVehicle FMU run (fmpy)"):
+    """Figure of a run against distance: depth, pitch and rotary angle with their balanced values, cavity
+    length, cavity pressure with the cavitation number, planing force; the title adds :func:`stop_text`.
+    Artists carry gids (``depth``, ``pitch``, ``pitch_balanced``, ``delta_z_applied``, ``delta_z_balanced``,
+    ``cavity_length``, ``cavity_pressure``, ``cavitation_number``, ``planing_force``) for the tests."""
     import matplotlib
     matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import ScalarFormatter
+
+    figure, axes = plt.subplots(5, 1, figsize=(8, 11), sharex=True)
+    x = frame["distance"]
+    axes[0].plot(x, frame["depth"], gid="depth")
+    axes[0].invert_yaxis()
+    axes[0].set_ylabel("depth [m]")
+    for column, label, color in (("pitch", "pitch psi", "C0"), ("delta_z_applied", "rotary angle delta_z applied",
+                                                                "C1")):
+        axes[1].plot(x, frame[column], color=color, gid=column, label=label)
+    for column, label, color in (("pitch_balanced", "psi* (balanced)", "C0"),
+                                 ("delta_z_balanced", "delta_z* (balanced)", "C1")):
+        if column in frame:
+            axes[1].plot(x, frame[column], color=color, ls="--", lw=0.9, gid=column, label=label)
+    axes[1].set_ylabel("angle [deg]")
+    axes[1].legend(loc="best", fontsize=8)
+    axes[2].plot(x, frame["cavity_length"], gid="cavity_length")
+    axes[2].set_ylabel("cavity length [m]")
+    axes[3].plot(x, frame["cavity_pressure"] / 1000.0, color="C0", gid="cavity_pressure")
+    axes[3].set_ylabel("cavity pressure [kPa]", color="C0")
+    if "cavitation_number" in frame:
+        sigma = axes[3].twinx()
+        sigma.plot(x, frame["cavitation_number"], color="C2", ls="--", gid="cavitation_number")
+        sigma.set_ylabel("cavitation number sigma [1]", color="C2")
+        sigma.yaxis.set_major_formatter(ScalarFormatter(useOffset=False))
+    axes[4].plot(x, frame["planing_force"] / 1000.0, gid="planing_force")
+    axes[4].set_ylabel("planing force [kN]")
+    axes[4].set_xlabel("distance [m]")
+    for axis in axes:
+        axis.grid(True, alpha=0.3)
+        axis.yaxis.set_major_formatter(ScalarFormatter(useOffset=False))  # the values, not "+1e1" and deviations
+    figure.suptitle(f"{title}\n{stop_text(frame)}", fontsize=10)
+    figure.tight_layout()
+    return figure
+
+
+def plot_run(frame, path: Path | str, title: str = "SupercavVehicle FMU run (fmpy)") -> Path:
+    """Save :func:`draw_run` of the run into a PNG file; returns the path."""
     import matplotlib.pyplot as plt
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    figure, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    x = frame["distance"]
-    axes[0].plot(x, frame["depth"])
-    axes[0].invert_yaxis()
-    axes[0].set_ylabel("depth [m]")
-    axes[1].plot(x, frame["pitch"], label="pitch")
-    axes[1].plot(x, frame["delta_z_applied"], label="delta_z applied")
-    axes[1].set_ylabel("angle [deg]")
-    axes[1].legend(loc="best")
-    axes[2].plot(x, frame["cavity_length"])
-    axes[2].set_ylabel("cavity length [m]")
-    axes[3].plot(x, frame["planing_force"] / 1000.0)
-    axes[3].set_ylabel("planing force [kN]")
-    axes[3].set_xlabel("distance [m]")
-    for axis in axes:
-        axis.grid(True, alpha=0.3)
-    figure.suptitle(title)
-    figure.tight_layout()
-    figure.savefig(path, dpi=120)
-    plt.close(figure)
+    figure = draw_run(frame, title)
+    try:
+        figure.savefig(path, dpi=120)
+    finally:
+        plt.close(figure)
     return path
+
+
+def run_title(assignments: Mapping[str, object]) -> str:
+    """Title of ``supercav simulate``'s plot: the cone angle and whether law (16)/(17) runs (the interface's
+    defaults where not set)."""
+    table = interface.by_name()
+    cone = float(assignments.get("cone_angle", table["cone_angle"].start))
+    autopilot = bool(assignments.get("autopilot", table["autopilot"].start))
+    if autopilot:
+        from supercav_fmu.autopilot import law_for_cone_angle
+        control = f"autopilot on, law ({law_for_cone_angle(math.radians(cone))})"
+    else:
+        control = "autopilot off, delta_z as set"
+    return f"SupercavVehicle FMU run (fmpy): beta_n = {cone:g} deg, {control}"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -374,7 +431,7 @@ def run_cli(args) -> int:
     print(f"wrote {csv_path} ({len(frame)} rows, t = {frame['time'].iloc[-1]:.4g} s, "
           f"distance = {frame['distance'].iloc[-1]:.4g} m)")
     if not args.no_plot:
-        print(f"wrote {plot_run(frame, Path(args.out) / 'run.png')}")
+        print(f"wrote {plot_run(frame, Path(args.out) / 'run.png', run_title(assignments))}")
     reason = frame.attrs["stop_reason"]
     if reason and INITIALISATION_FAILED in reason:
         # No run was made (e.g. no balance near beta_cr, paper section 6): a failure of the command.

@@ -1,0 +1,92 @@
+"""The plot of ``supercav simulate`` (supercav_fmu.fmu_driver.draw_run / plot_run / run_title): what it draws,
+read off its artists.
+
+The frame is synthetic, with the output names of supercav_fmu.interface (no FMU is run). References: the
+frame's own numbers (depth about 10 m varying by 1e-4 m, as a stabilised 500 m run at 40 deg does, so that an
+axis offset "+1e1" would hide the depth), the stop reason the slave reports (frame.attrs["stop_reason"]) or the
+stop distance requested, and the law of supercav_fmu.autopilot.law_for_cone_angle (paper section 7: law (17)
+below beta_cr = 86.85 deg, (16) above). Tolerance: exact (values taken unchanged or scaled by 1/1000).
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+
+from supercav_fmu import fmu_driver
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def _frame(stop_reason=None):
+    distance = np.linspace(0.0, 500.4, 11)
+    frame = pd.DataFrame({"time": distance / 120.0, "distance": distance, "depth": 10.0 + 4.5e-7 * distance,
+                          "pitch": np.full(11, 0.5433), "pitch_balanced": np.full(11, 0.5433),
+                          "delta_z_applied": np.full(11, 0.8314), "delta_z_balanced": np.full(11, 0.8314),
+                          "cavity_length": np.linspace(6.8189, 6.8216, 11),
+                          "cavity_pressure": np.linspace(55146.0, 55208.0, 11),
+                          "cavitation_number": np.linspace(0.02, 0.0199915, 11),
+                          "planing_force": np.linspace(845.0, 839.8, 11)})
+    frame.attrs["stop_reason"] = stop_reason
+    frame.attrs["stop"] = {"distance": 500.0, "time": 12.5}
+    return frame
+
+
+def _line(figure, gid):
+    found = [line for ax in figure.axes for line in ax.get_lines() if line.get_gid() == gid]
+    assert len(found) == 1, gid
+    return found[0]
+
+
+def test_depth_is_labelled_with_its_value_not_an_offset():
+    # reference: run.png of `supercav simulate --cone-angle 40` (2026-12-12) labelled the depth axis
+    # "+1e1" with ticks 0.00000-0.00020, so the depth (10 m) could not be read
+    figure = fmu_driver.draw_run(_frame())
+    figure.canvas.draw()
+    depth = _line(figure, "depth")
+    assert depth.axes.get_ylabel() == "depth [m]"
+    assert depth.axes.yaxis.get_offset_text().get_text() == ""
+    ticks = [text.get_text() for text in depth.axes.get_yticklabels() if text.get_text()]
+    assert ticks and all(abs(float(tick.replace("\u2212", "-")) - 10.0) < 1e-3 for tick in ticks), ticks
+    assert depth.axes.yaxis_inverted()
+
+
+def test_cavity_pressure_cavitation_number_and_balanced_values_are_drawn():
+    # reference: the frame's cavity_pressure [Pa] (drawn in kPa), cavitation_number [1], pitch_balanced and
+    # delta_z_balanced [deg]; the plot drew cavity length only and no balanced values
+    frame = _frame()
+    figure = fmu_driver.draw_run(frame)
+    pressure = _line(figure, "cavity_pressure")
+    np.testing.assert_array_equal(pressure.get_ydata(), frame["cavity_pressure"] / 1000.0)
+    assert pressure.axes.get_ylabel() == "cavity pressure [kPa]"
+    sigma = _line(figure, "cavitation_number")
+    np.testing.assert_array_equal(sigma.get_ydata(), frame["cavitation_number"])
+    assert sigma.axes.get_ylabel() == "cavitation number sigma [1]"
+    for column in ("pitch_balanced", "delta_z_balanced"):
+        line = _line(figure, column)
+        np.testing.assert_array_equal(line.get_ydata(), frame[column])
+        assert line.axes.get_ylabel() == "angle [deg]"
+
+
+@pytest.mark.parametrize("reason, expected", [
+    (None, "ended at the stop distance 500 m (t = 4.17 s, distance = 500.4 m)"),
+    ("step discarded: the vehicle broke the surface", "ended early by the model at t = 4.17 s, distance = 500.4 m: "
+                                                       "step discarded: the vehicle broke the surface")])
+def test_title_says_why_the_run_ended(reason, expected):
+    # reference: frame.attrs["stop_reason"] (the slave's message) and the requested stop distance; the plot's
+    # title was a fixed "SupercavVehicle FMU run (fmpy)"
+    figure = fmu_driver.draw_run(_frame(reason))
+    assert expected in figure._suptitle.get_text()
+
+
+def test_run_title_names_the_cone_angle_and_the_law():
+    # reference: interface defaults (cone_angle 40 deg, autopilot on); law (17) below beta_cr, (16) above
+    assert fmu_driver.run_title({}) == "SupercavVehicle FMU run (fmpy): beta_n = 40 deg, autopilot on, law (17)"
+    assert fmu_driver.run_title({"cone_angle": 120.0}).endswith("beta_n = 120 deg, autopilot on, law (16)")
+    assert fmu_driver.run_title({"autopilot": False}).endswith("autopilot off, delta_z as set")
