@@ -254,7 +254,8 @@ class SupercavVehicle(Fmi2Slave):
         try:
             if variable.causality == "parameter" and self._simulation is not None:
                 # fixed parameters (FMI 2.0): a host may set one again to its value; another value is a
-                # bad call like a rejected input (logged, the next step discarded), not a silent no-op
+                # bad call like a rejected input (logged; the next step discarded, and with it the instance
+                # stopped until fmi2Reset, as do_step stops on any problem), not a silent no-op
                 held = store[variable.name]
                 if not (isinstance(value, (int, float)) and value == held):
                     problem = (f"parameter {variable.name} = {value!r} cannot change after initialisation "
