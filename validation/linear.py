@@ -994,7 +994,7 @@ def _longitudinal_blocks(jac: CoreJacobians):
 #: A Pade pole counts as a mode of the linearised model when Newton's method on the characteristic
 #: equation with the exact delay (:func:`delay_root`), started from it, converges within this fraction of
 #: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-12, every Table 3 balance, order 6: the poles with
-#: |s| tau <= 6 move by <= 1e-7; the 160-190 rad/s family, |s| tau = 6.8-8.3, by 4e-4 ... 6.5e-3).
+#: |s| tau <= 6 move by <= 1e-7; the 160-200 rad/s family, |s| tau = 6.8-8.4, by 4e-4 ... 6.5e-3).
 DELAY_ROOT_TOLERANCE = 0.01
 
 
