@@ -217,7 +217,7 @@ class SupercavVehicle(Fmi2Slave):
         except Exception as error:  # never raise into the FMI wrapper
             problem = f"fmi2Set{kind} of value references {list(vrs)} failed: {error}"
             self._problems.append(problem)
-            self._log_error(f"{problem}; the next step is discarded")
+            self._log_error(f"{problem}; every step is discarded until fmi2Reset")
 
     # pythonfmu's per-variable path (parameters, inputs, and its errors for a bad reference) is
     # taken only when the request is not made of outputs of the asked type. Its errors (an unknown
@@ -246,7 +246,7 @@ class SupercavVehicle(Fmi2Slave):
             problem = f"fmi2Get{kind} of value references {list(vrs)} failed: {error!r}"
             self._problems.append(problem)
             self._log_error(f"{problem}; placeholder values returned ({_PLACEHOLDERS[kind]!r}), "
-                            f"the next step is discarded")
+                            f"every step is discarded until fmi2Reset")
             return [_PLACEHOLDERS[kind]] * len(vrs)
 
     def _set_value(self, variable: interface.Variable, store: dict, value) -> None:
@@ -262,12 +262,12 @@ class SupercavVehicle(Fmi2Slave):
                                f"(the model was built with {held!r}; set it before fmi2ExitInitializationMode "
                                f"or after fmi2Reset)")
                     self._problems.append(problem)
-                    self._log_error(f"{problem}; value rejected, the next step is discarded")
+                    self._log_error(f"{problem}; value rejected, every step is discarded until fmi2Reset")
                 return
             problem = value_problem(variable, value)
             if problem is not None:
                 self._problems.append(problem)
-                self._log_error(f"{problem}; value rejected, the next step is discarded")
+                self._log_error(f"{problem}; value rejected, every step is discarded until fmi2Reset")
                 return
             store[variable.name] = _PYTHON_TYPES[variable.type](value)
             if variable.causality == "input":
@@ -307,7 +307,7 @@ class SupercavVehicle(Fmi2Slave):
         if not math.isfinite(self._start_time):  # a model time of nan: no step could be made
             problem = f"fmi2SetupExperiment: startTime = {start_time!r} s is not finite"
             self._problems.append(problem)
-            self._log_error(f"{problem}; the next step is discarded")
+            self._log_error(f"{problem}; every step is discarded until fmi2Reset")
             self._start_time = 0.0
         self._communication_time = self._start_time
 

@@ -6,7 +6,7 @@
 | fmi2SetString, fmi2DeSerializeFMUstate of garbage, in 5      | corrupts the host (measured: segfault, exit |           |
 | instances with garbage collection between: the child lives   | 139, after 2-3 instances)                   |           |
 | each such call answers (no FMICallException) and is logged;  | docs/fmu-interface.md: a bad call gives a   | text      |
-| the next step is discarded and names it                      | discard with a log message                  |           |
+| every later step is discarded and names it                   | discard with a log message                  |           |
 | doStep with a nan or negative step, or a nan point           | fmi2DoStep's arguments; the message names   | text      |
 |                                                              | them; the instance steps on afterwards      |           |
 | fmi2SetupExperiment(startTime = nan)                         | the first step is discarded, named          | text      |

@@ -196,7 +196,8 @@ def assert_logged(instance, name, value, valid_range):
     and the discarded step's message repeats it."""
     problem = f"{name} = {value!r} "
     text = "\n".join(instance.messages)
-    assert any(problem in m and f"valid range {valid_range}" in m for m in instance.messages), text
+    assert any(problem in m and f"valid range {valid_range}" in m and "every step is discarded until fmi2Reset" in m
+               for m in instance.messages), text
     assert any(m.startswith(f"{instance.name}: step discarded: ") and problem in m for m in instance.messages), text
 
 
@@ -218,6 +219,9 @@ def test_bad_input_gives_discard_finite_outputs_and_a_message(make, name, value,
     assert all(math.isfinite(x) for x in after)
     assert after == before
     assert_logged(vehicle, name, value, valid_range)
+    with pytest.raises(FMICallException) as again:  # the rejected value stops the instance until fmi2Reset
+        vehicle.step()
+    assert again.value.status == DISCARD
 
 
 def test_bad_parameter_gives_discard_and_a_message(make):
@@ -271,7 +275,7 @@ def test_declared_defaults_are_the_interface_defaults(make):
 
 def test_a_set_call_of_the_wrong_type_discards_instead_of_failing(make):
     """fmi2SetInteger on a Real's value reference: pythonfmu raises (fmi2Fatal, and a corrupted host
-    later, docs/fmi.md); the slave logs it and the next step is discarded (issue 4 item 4: a non-OK
+    later, docs/fmi.md); the slave logs it and every step is discarded until fmi2Reset (issue 4 item 4: a non-OK
     status with a message, never a crash)."""
     vehicle = make()
     vehicle.start()
