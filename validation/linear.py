@@ -955,6 +955,27 @@ def loop_margins(loop):
     return float(gm), float(pm), float(wpc), float(wgc)
 
 
+def phase_crossovers(loop) -> list[tuple[float, float]]:
+    """Every phase crossover of ``loop`` as ``(gain margin [1], frequency [rad/s])``, by frequency.
+
+    ``ct.stability_margins(..., returnall=True)`` (polynomial method; its frequency-response fallback on
+    :data:`MARGIN_FREQUENCIES` as in :func:`loop_margins`, which cannot see a crossover at 0 rad/s). A loop
+    with several (40 deg, law (17): 0.00885 at 0 rad/s and 0.0874 at 67.7 rad/s) is stable only between
+    limits; :func:`loop_margins` reports the one closest to 1, the binding one. Empty when arg L never
+    reaches -180 deg.
+    """
+    import control as ct
+
+    try:
+        with np.errstate(all="ignore"):
+            margins, _, _, frequencies, _, _ = ct.stability_margins(loop, returnall=True)
+        if np.any(np.isnan(margins)) or np.any(np.isnan(frequencies)):
+            raise ValueError("non-finite crossovers")
+    except (np.linalg.LinAlgError, ValueError):
+        margins, _, _, frequencies, _, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES), returnall=True)
+    return sorted((float(g), float(w)) for g, w in zip(np.atleast_1d(margins), np.atleast_1d(frequencies)))
+
+
 def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
     """L(j omega) = -K G(j omega) of the longitudinal loop with the transit delay taken exactly [1].
 
@@ -2181,10 +2202,14 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
         return f"{omega:.4g}", note + (f" > {order}: beyond the Pade order's range)" if omega * transit_time > order
                                        else ")")
 
-    return [("  gain margin", _gain_margin_text(gain_margin), f"1 ({kind})"),
-            ("    at (phase crossover)", *frequency(phase_crossover, "phase")),
-            ("  phase margin", f"{phase_margin:.3f}", "deg"),
-            ("    at (gain crossover)", *frequency(gain_crossover, "gain"))]
+    rows = [("  gain margin", _gain_margin_text(gain_margin), f"1 ({kind})"),
+            ("    at (phase crossover)", *frequency(phase_crossover, "phase"))]
+    crossovers = phase_crossovers(loop)
+    if len(crossovers) > 1:
+        rows.append(("    every phase crossover", "; ".join(f"{g:.4g} at {w:.4g}" for g, w in crossovers),
+                     "1 at rad/s (the gain margin above is the one closest to 1)"))
+    return rows + [("  phase margin", f"{phase_margin:.3f}", "deg"),
+                   ("    at (gain crossover)", *frequency(gain_crossover, "gain"))]
 
 
 def _format_poles(poles) -> str:

@@ -299,6 +299,25 @@ def test_margin_crossovers_are_where_the_loop_crosses(loop_name):
     assert (180.0 + phase - pm + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-6)
 
 
+def test_every_phase_crossover_is_listed_where_the_loop_has_several(capsys):
+    """The 40 deg full loop (law 17) reaches arg L = -180 deg twice: at 0 rad/s (|L| = 113, GM 0.00885) and at
+    67.7 rad/s (GM 0.0874, the one ct.stability_margins reports, closest to 1). Each listed crossover is one of
+    the loop (arg L = -180 deg to 1e-6 relative, GM = 1 / |L| to 1e-6 relative), the reported margin is among
+    them, and supercav margins prints the list; the depth loop, with one crossover, prints none."""
+    result = lin.cached_analysis(40.0)
+    crossovers = lin.phase_crossovers(result.loop)
+    assert len(crossovers) == 2 and [w for _, w in crossovers] == sorted(w for _, w in crossovers)
+    for margin, omega in crossovers:
+        value = complex(result.loop(1j * omega))
+        assert abs(value.imag) <= 1e-6 * abs(value) and value.real < 0.0
+        assert 1.0 / abs(value) == pytest.approx(margin, rel=1e-6)
+    assert any(margin == pytest.approx(result.gain_margin, rel=1e-9) for margin, _ in crossovers)
+    assert len(lin.phase_crossovers(result.depth_loop)) == 1
+    assert lin.margins_main(["--cone-angle", "40"]) == 0
+    lines = [line for line in capsys.readouterr().out.splitlines() if "every phase crossover" in line]
+    assert len(lines) == 1 and "0.008849 at 0; 0.08738 at 67.7" in lines[0], lines
+
+
 def test_margins_main_says_none_for_a_missing_crossover(capsys):
     """The 40 deg depth-mode loop has |L| > 1 at every frequency (docs/linearisation.md section 3 item 4):
     its gain crossover is printed as none with the reason, not as a number. Exact text."""
