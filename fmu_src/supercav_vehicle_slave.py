@@ -46,7 +46,7 @@ from supercav_fmu.fmu_experiment import DEFAULT_COMMUNICATION_STEP, default_stop
 
 _FMI_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean}
 _PYTHON_TYPES = {"Real": float, "Integer": int, "Boolean": bool}
-# what a get of a bad value reference answers (with an error logged and the next step discarded)
+# what a get of a bad value reference answers (with an error logged; every later step is discarded)
 _PLACEHOLDERS = {"Real": math.nan, "Integer": 0, "Boolean": False, "String": ""}
 # Output names per FMI type, in interface order: the order of the slave's output value lists.
 _OUTPUT_NAMES = {kind: tuple(v.name for v in interface.OUTPUTS if v.type == kind)
@@ -100,7 +100,7 @@ class SupercavVehicle(Fmi2Slave):
         self._initial_inputs = None      # inputs at initialisation (they size the cavitator)
         self._built_parameters = None    # parameters the current Simulation was built from
         self._inputs_dirty = True
-        self._problems: list[str] = []   # rejected values, reported by the next do_step
+        self._problems: list[str] = []   # rejected values and bad calls: do_step stops on any (until fmi2Reset)
         self._stop_reason: str | None = None
         self._start_time = 0.0
         # the host's end of the last step made [s]: where the next fmi2DoStep must start
@@ -198,7 +198,7 @@ class SupercavVehicle(Fmi2Slave):
 
     # setters: pythonfmu raises for a value reference of another type or an unknown one, which its
     # wrapper turns into fmi2Fatal and which can corrupt the host later (docs/fmi.md); here such a
-    # call is logged and remembered, and the next do_step discards (like a rejected value)
+    # call is logged and remembered, and do_step discards from then on (like a rejected value)
     def set_real(self, vrs, values):
         self._set_checked(super().set_real, "Real", vrs, values)
 
@@ -216,14 +216,13 @@ class SupercavVehicle(Fmi2Slave):
             setter(vrs, values)
         except Exception as error:  # never raise into the FMI wrapper
             problem = f"fmi2Set{kind} of value references {list(vrs)} failed: {error}"
-            self._problems.append(problem)
-            self._log_error(f"{problem}; every step is discarded until fmi2Reset")
+            self._record_problem(problem)
 
     # pythonfmu's per-variable path (parameters, inputs, and its errors for a bad reference) is
     # taken only when the request is not made of outputs of the asked type. Its errors (an unknown
     # reference, one of another type) raised into the wrapper: fmi2Fatal, then a segfault of the
     # host a few instances later (measured); here they are logged and remembered, the values are
-    # placeholders (_PLACEHOLDERS) and the next do_step discards, as for a bad set.
+    # placeholders (_PLACEHOLDERS) and do_step discards from then on, as for a bad set.
     def get_real(self, vrs):
         values = self._get_outputs("Real", vrs)
         return self._get_checked(super().get_real, "Real", vrs) if values is None else values
@@ -244,9 +243,7 @@ class SupercavVehicle(Fmi2Slave):
             return getter(vrs)
         except Exception as error:  # never raise into the FMI wrapper
             problem = f"fmi2Get{kind} of value references {list(vrs)} failed: {error!r}"
-            self._problems.append(problem)
-            self._log_error(f"{problem}; placeholder values returned ({_PLACEHOLDERS[kind]!r}), "
-                            f"every step is discarded until fmi2Reset")
+            self._record_problem(problem, f"placeholder values returned ({_PLACEHOLDERS[kind]!r}), ")
             return [_PLACEHOLDERS[kind]] * len(vrs)
 
     def _set_value(self, variable: interface.Variable, store: dict, value) -> None:
@@ -261,13 +258,11 @@ class SupercavVehicle(Fmi2Slave):
                     problem = (f"parameter {variable.name} = {value!r} cannot change after initialisation "
                                f"(the model was built with {held!r}; set it before fmi2ExitInitializationMode "
                                f"or after fmi2Reset)")
-                    self._problems.append(problem)
-                    self._log_error(f"{problem}; value rejected, every step is discarded until fmi2Reset")
+                    self._record_problem(problem, "value rejected, ")
                 return
             problem = value_problem(variable, value)
             if problem is not None:
-                self._problems.append(problem)
-                self._log_error(f"{problem}; value rejected, every step is discarded until fmi2Reset")
+                self._record_problem(problem, "value rejected, ")
                 return
             store[variable.name] = _PYTHON_TYPES[variable.type](value)
             if variable.causality == "input":
@@ -277,6 +272,12 @@ class SupercavVehicle(Fmi2Slave):
 
     # ----------------------------------------------------------------------------------------
     # logging
+    def _record_problem(self, problem: str, action: str = "") -> None:
+        """Remember a bad call or value (do_step then stops the instance until fmi2Reset) and log it, with
+        ``action`` (what was done instead, e.g. "value rejected, ") before the consequence."""
+        self._problems.append(problem)
+        self._log_error(f"{problem}; {action}every step is discarded until fmi2Reset")
+
     def _log_error(self, message: str) -> None:
         try:
             self.log(f"{self.instance_name}: {message}", Fmi2Status.error)
@@ -306,8 +307,7 @@ class SupercavVehicle(Fmi2Slave):
             self._start_time = math.nan
         if not math.isfinite(self._start_time):  # a model time of nan: no step could be made
             problem = f"fmi2SetupExperiment: startTime = {start_time!r} s is not finite"
-            self._problems.append(problem)
-            self._log_error(f"{problem}; every step is discarded until fmi2Reset")
+            self._record_problem(problem)
             self._start_time = 0.0
         self._communication_time = self._start_time
 

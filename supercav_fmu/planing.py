@@ -485,11 +485,9 @@ def unsteady_planing_normal_force(immersion, gap, geometric_incidence, immersion
     check_finite("immersion_rate", immersion_rate, where)
     if wetted_length_limit is not None:
         check_positive("wetted_length_limit", wetted_length_limit, where, "m")
-    for name, value in (("immersion", immersion), ("gap", gap), ("geometric_incidence", geometric_incidence),
-                        ("immersion_rate", immersion_rate), ("body_radius", body_radius), ("speed", speed),
-                        ("density", density), ("wetted_length_limit", wetted_length_limit)):
-        if np.ndim(value):
-            raise ParameterError(f"{where}: {name} must be a scalar, got shape {np.shape(value)}")
+    check_scalars(where, immersion=immersion, gap=gap, geometric_incidence=geometric_incidence,
+                  immersion_rate=immersion_rate, body_radius=body_radius, speed=speed, density=density,
+                  wetted_length_limit=wetted_length_limit)
     return unsteady_normal_force_kernel(float(immersion), float(gap), float(geometric_incidence),
                                         float(immersion_rate), float(body_radius), float(speed), float(density),
                                         wetted_length_limit, bool(exit_separation))
@@ -880,10 +878,8 @@ def planing_drag(immersion, gap, incidence, body_radius, speed, density, model=D
     if wetted_length_limit is None:
         raise ParameterError(f"{where}: wetted_length_limit = None; it is required with kinematic_viscosity")
     check_positive("wetted_length_limit", wetted_length_limit, where, "m")
-    if np.ndim(immersion) or np.ndim(incidence) or np.ndim(speed):
-        raise ParameterError(f"{where}: the friction term takes scalar immersion, incidence and speed")
-    check_scalars(where, gap=gap, body_radius=body_radius, density=density, kinematic_viscosity=kinematic_viscosity,
-                  wetted_length_limit=wetted_length_limit)
+    check_scalars(where, immersion=immersion, incidence=incidence, speed=speed, gap=gap, body_radius=body_radius,
+                  density=density, kinematic_viscosity=kinematic_viscosity, wetted_length_limit=wetted_length_limit)
     if immersion <= 0.0 or speed == 0.0:
         return float(drag)
     area = planing_wetted_area(immersion, gap, incidence, body_radius, wetted_length_limit)
