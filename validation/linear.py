@@ -939,20 +939,29 @@ def loop_margins(loop):
     orders make the polynomial ill-conditioned) the margins of the frequency response on
     :data:`MARGIN_FREQUENCIES` (``ct.frd``).
     """
-    import control as ct
-
-    def consistent(gm, pm, wpc, wgc):
+    def consistent(margins):
+        gm, pm, _, wpc, wgc, _ = margins
         return (not (np.isnan(gm) or np.isnan(pm))
                 and (np.isfinite(wpc) or np.isinf(gm)) and (np.isfinite(wgc) or np.isinf(pm)))
 
+    gm, pm, _, wpc, wgc, _ = _stability_margins(loop, False, consistent)
+    return float(gm), float(pm), float(wpc), float(wgc)
+
+
+def _stability_margins(loop, returnall: bool, usable):
+    """``ct.stability_margins(loop, returnall)`` by its polynomial method, or, when that fails numerically
+    (``usable(margins)`` false, or a linear-algebra error: high Pade orders make the polynomial
+    ill-conditioned), of the frequency response on :data:`MARGIN_FREQUENCIES` (``ct.frd``)."""
+    import control as ct
+
     try:
         with np.errstate(all="ignore"):
-            gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
-        if not consistent(gm, pm, wpc, wgc):
+            margins = ct.stability_margins(loop, returnall=returnall)
+        if not usable(margins):
             raise ValueError("non-finite margins")
     except (np.linalg.LinAlgError, ValueError):
-        gm, pm, _, wpc, wgc, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES))
-    return float(gm), float(pm), float(wpc), float(wgc)
+        margins = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES), returnall=returnall)
+    return margins
 
 
 def phase_crossovers(loop) -> list[tuple[float, float]]:
@@ -964,15 +973,8 @@ def phase_crossovers(loop) -> list[tuple[float, float]]:
     limits; :func:`loop_margins` reports the one closest to 1, the binding one. Empty when arg L never
     reaches -180 deg.
     """
-    import control as ct
-
-    try:
-        with np.errstate(all="ignore"):
-            margins, _, _, frequencies, _, _ = ct.stability_margins(loop, returnall=True)
-        if np.any(np.isnan(margins)) or np.any(np.isnan(frequencies)):
-            raise ValueError("non-finite crossovers")
-    except (np.linalg.LinAlgError, ValueError):
-        margins, _, _, frequencies, _, _ = ct.stability_margins(ct.frd(loop, MARGIN_FREQUENCIES), returnall=True)
+    margins, _, _, frequencies, _, _ = _stability_margins(
+        loop, True, lambda found: not (np.any(np.isnan(found[0])) or np.any(np.isnan(found[3]))))
     return sorted((float(g), float(w)) for g, w in zip(np.atleast_1d(margins), np.atleast_1d(frequencies)))
 
 
