@@ -255,17 +255,66 @@ def write_csv(frame, path: Path | str) -> Path:
     return path
 
 
+def end_of_run(frame) -> dict:
+    """How the run ended, as data: ``how`` is ``"model"`` (the FMU discarded a step: surface, cavity
+    collapse, a refused value, a failed initialisation), ``"stop_distance"``, ``"stop_time"`` or
+    ``"end"``; ``reason`` the model's message (None unless ``how == "model"``); ``time`` [s] and
+    ``distance`` [m] of the last row."""
+    end = {"time": float(frame["time"].iloc[-1]), "distance": float(frame["distance"].iloc[-1])}
+    reason = frame.attrs.get("stop_reason")
+    stop = frame.attrs.get("stop") or {}
+    if reason:
+        how = "model"
+    elif stop.get("distance") is not None and end["distance"] >= stop["distance"]:
+        how = "stop_distance"
+    elif stop.get("time") is not None:
+        how = "stop_time"
+    else:
+        how = "end"
+    return {"how": how, "reason": reason or None, **end}
+
+
+def write_run_metadata(frame, path: Path | str, parameters: Mapping | None = None,
+                       inputs: Mapping | None = None, fmu_path: Path | str | None = None) -> Path:
+    """Write what the CSV cannot hold beside it, as JSON: how and why the run ended
+    (:func:`end_of_run`, with :func:`stop_text`'s sentence), the stop requested, the values set (interface
+    names and units), the column units and the FMU's log messages; returns the path.
+
+    A run the model stopped (e.g. at the surface, paper section 8) and one that reached its stop distance
+    give CSVs of the same shape: this file is where a script reads which it was."""
+    import json
+
+    from supercav_fmu import __version__
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    table = interface.by_name()
+    values = {**dict(parameters or {}), **dict(inputs or {})}
+    metadata = {
+        "supercav_version": __version__,
+        "fmu": None if fmu_path is None else str(fmu_path),
+        "ended": {**end_of_run(frame), "text": stop_text(frame)},
+        "stop_requested": frame.attrs.get("stop") or {},
+        "values_set": {name: {"value": value, "unit": table[name].unit or None, "causality": table[name].causality}
+                       for name, value in values.items()},
+        "units": frame.attrs.get("units", {}),
+        "fmu_messages": list(frame.attrs.get("messages", [])),
+    }
+    path.write_text(json.dumps(metadata, indent=2, allow_nan=False) + "\n")
+    return path
+
+
 def stop_text(frame) -> str:
     """Why and where the run ended, for the plot's title: the model's stop reason (``frame.attrs``), else the
     requested stop distance or time (``frame.attrs["stop"]``, set by :func:`simulate`)."""
-    end = f"t = {frame['time'].iloc[-1]:.4g} s, distance = {frame['distance'].iloc[-1]:.4g} m"
-    reason = frame.attrs.get("stop_reason")
-    if reason:
-        return f"ended early by the model at {end}: {reason}"
+    ended = end_of_run(frame)
+    end = f"t = {ended['time']:.4g} s, distance = {ended['distance']:.4g} m"
     stop = frame.attrs.get("stop") or {}
-    if stop.get("distance") is not None and frame["distance"].iloc[-1] >= stop["distance"]:
+    if ended["how"] == "model":
+        return f"ended early by the model at {end}: {ended['reason']}"
+    if ended["how"] == "stop_distance":
         return f"ended at the stop distance {stop['distance']:g} m ({end})"
-    if stop.get("time") is not None:
+    if ended["how"] == "stop_time":
         return f"ended at the stop time {stop['time']:g} s ({end})"
     return f"ended at {end}"
 
@@ -377,7 +426,7 @@ def add_cli_arguments(parser) -> None:
     parser.add_argument("--fmu", type=Path, default=None,
                         help="SupercavVehicle.fmu to run (default: build one into OUT)")
     parser.add_argument("--out", type=Path, default=Path("supercav_run"),
-                        help="folder for run.csv and run.png (default ./supercav_run)")
+                        help="folder for run.csv, run.json and run.png (default ./supercav_run)")
     parser.add_argument("--cone-angle", type=float, default=None, help="cone angle beta_n [deg]")
     parser.add_argument("--stop-distance", type=float, default=PAPER_RUN_DISTANCE,
                         help="stop at this horizontal distance [m] (default 500, the paper's run)")
@@ -396,7 +445,7 @@ INITIALISATION_FAILED = "initialisation failed:"
 
 
 def run_cli(args) -> int:
-    """``supercav simulate``: run the FMU, write ``OUT/run.csv`` and ``OUT/run.png``.
+    """``supercav simulate``: run the FMU, write ``OUT/run.csv``, ``OUT/run.json`` (how it ended) and ``OUT/run.png``.
 
     Exit status: 0 when the run was made (also when the model ended it early, e.g. at the surface); 1 when
     the FMU could not initialise it (e.g. no balance near beta_cr; the one-row CSV is still written); 2 for
@@ -430,6 +479,8 @@ def run_cli(args) -> int:
     csv_path = write_csv(frame, Path(args.out) / "run.csv")
     print(f"wrote {csv_path} ({len(frame)} rows, t = {frame['time'].iloc[-1]:.4g} s, "
           f"distance = {frame['distance'].iloc[-1]:.4g} m)")
+    print(f"wrote {write_run_metadata(frame, Path(args.out) / 'run.json', parameters, inputs, fmu_path)} "
+          f"(how the run ended, the values set, the FMU's messages)")
     if not args.no_plot:
         print(f"wrote {plot_run(frame, Path(args.out) / 'run.png', run_title(assignments))}")
     reason = frame.attrs["stop_reason"]

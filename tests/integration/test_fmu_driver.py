@@ -5,12 +5,14 @@
 | simulate() stops at the requested distance       | stop_distance                       | one step (V dt)|
 | simulate() == in-process model                   | Simulation in this process          | 1e-9 (1+|v|)   |
 | bad input ends the run with a message            | interface.py range of cone_angle    | text           |
-| CLI writes CSV + PNG, CSV round-trips the frame  | the DataFrame                       | exact          |
+| CLI writes CSV + PNG + JSON (how the run ended)  | the DataFrame, the stop request     | exact          |
 | CLI exits 1 when the FMU cannot initialise        | no balance at 85 deg (section 6)    | exit status    |
 | ``supercav rig`` through the FMU = in process    | the same run in process             | 1e-9 (1+|v|)   |
 """
 
 from __future__ import annotations
+
+import json
 
 import pandas as pd
 import pytest
@@ -64,6 +66,8 @@ def test_cli_simulate_writes_csv_and_plot(fmu_path, tmp_path):
     assert "depth [m]" in table.columns and "pitch [deg]" in table.columns
     assert table["distance [m]"].iloc[-1] >= 6.0
     assert (tmp_path / "run.png").stat().st_size > 10_000
+    ended = json.loads((tmp_path / "run.json").read_text())["ended"]
+    assert ended["how"] == "stop_distance" and ended["reason"] is None and ended["distance"] >= 6.0
 
 
 def test_cli_simulate_exits_1_when_the_fmu_cannot_initialise(fmu_path, tmp_path, capsys):
@@ -74,6 +78,8 @@ def test_cli_simulate_exits_1_when_the_fmu_cannot_initialise(fmu_path, tmp_path,
     assert status == 1
     error = capsys.readouterr().err
     assert "could not initialise the run: " in error and "BalanceError" in error, error
+    ended = json.loads((tmp_path / "run.json").read_text())["ended"]  # the one-row run says why it ended
+    assert ended["how"] == "model" and "BalanceError" in ended["reason"], ended
 
 
 def test_cli_set_rejects_malformed_assignments():

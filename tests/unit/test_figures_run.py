@@ -90,3 +90,34 @@ def test_run_title_names_the_cone_angle_and_the_law():
     assert fmu_driver.run_title({}) == "SupercavVehicle FMU run (fmpy): beta_n = 40 deg, autopilot on, law (17)"
     assert fmu_driver.run_title({"cone_angle": 120.0}).endswith("beta_n = 120 deg, autopilot on, law (16)")
     assert fmu_driver.run_title({"autopilot": False}).endswith("autopilot off, delta_z as set")
+
+
+@pytest.mark.parametrize("reason, stop, how", [
+    (None, {"distance": 500.0, "time": 12.5}, "stop_distance"),
+    ("step discarded: the vehicle broke the surface", {"distance": 500.0, "time": 12.5}, "model"),
+    (None, {"distance": None, "time": 4.17}, "stop_time"),
+    (None, {"distance": 800.0, "time": 4.17}, "stop_time")])
+def test_run_json_says_how_the_run_ended(tmp_path, reason, stop, how):
+    # reference: frame.attrs["stop_reason"] (the slave's fmi2Discard message) and frame.attrs["stop"] (the request);
+    # run.csv of `supercav simulate` had no stop reason: a surfacing and a run to the stop distance gave CSVs of the
+    # same shape (review leftover, 2026-12-12). Tolerance: exact.
+    import json
+
+    frame = _frame(reason)
+    frame.attrs["stop"] = stop
+    frame.attrs["units"] = {"time": "s", "distance": "m", "depth": "m"}
+    frame.attrs["messages"] = ["a log line"] + ([reason] if reason else [])
+    path = fmu_driver.write_run_metadata(frame, tmp_path / "run.json", parameters={"initial_speed": 120.0, "autopilot": False},
+                                         inputs={"cone_angle": 60.0, "delta_z": 4.3})
+    metadata = json.loads(path.read_text())
+    ended = metadata["ended"]
+    assert ended["how"] == how
+    assert ended["reason"] == reason
+    assert ended["distance"] == pytest.approx(500.4) and ended["time"] == pytest.approx(500.4 / 120.0)
+    assert ended["text"] == fmu_driver.stop_text(frame)
+    assert metadata["stop_requested"] == stop
+    # the interface's units and causalities (supercav_fmu/interface.py)
+    assert metadata["values_set"]["cone_angle"] == {"value": 60.0, "unit": "deg", "causality": "input"}
+    assert metadata["values_set"]["initial_speed"] == {"value": 120.0, "unit": "m/s", "causality": "parameter"}
+    assert metadata["values_set"]["autopilot"] == {"value": False, "unit": None, "causality": "parameter"}
+    assert metadata["units"]["depth"] == "m" and metadata["fmu_messages"] == frame.attrs["messages"]
