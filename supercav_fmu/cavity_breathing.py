@@ -83,7 +83,7 @@ from scipy.optimize import brentq, newton
 
 from . import constants
 from .cavity_steady import SECTION_EXPANSION_CONSTANT
-from .checks import ParameterError, check_positive, check_range
+from .checks import ParameterError, check_positive, check_range, check_scalars
 
 #: |s T| below which the kernels use their Taylor series (the closed forms cancel catastrophically).
 _SERIES_LIMIT = 1.0e-2
@@ -413,6 +413,16 @@ def self_oscillation_ratio(mode=1) -> float:
 # --------------------------------------------------------------------------------------------------
 # Leakage partial derivatives of the model's laws (ventilation.py), at constant speed and depth
 # --------------------------------------------------------------------------------------------------
+def _check_leakage_and_sigma(where, leakage, sigma):
+    """Q_out >= 0 [m^3/s] and sigma > 0 [1], scalars, for the leakage derivatives below: sigma <= 0 is a
+    cavity pressure at or above the ambient one, where both laws are undefined (``ventilation.leakage_rate``
+    refuses it; before the review of 2026-12-12 these functions divided by zero at sigma = 0 (re-entrant
+    jet) or -1 (twin vortex) and returned values of the wrong sign between)."""
+    check_scalars(where, leakage=leakage, sigma=sigma)
+    check_range("leakage", leakage, 0.0, math.inf, where, "m^3/s")
+    check_positive("sigma", sigma, where)
+
+
 def twin_vortex_derivatives(leakage, sigma, cavity_volume, dynamic_pressure, sigma_clip=0.2):
     """(dQ/dp_c [m^3/(s Pa)], dQ/dW_c [1/s]) of the twin-vortex law as the time loop evaluates it.
 
@@ -421,8 +431,9 @@ def twin_vortex_derivatives(leakage, sigma, cavity_volume, dynamic_pressure, sig
     (``simulation._after_rigid_step``: sigma clipped to ``sigma_clip`` for D_c). So
     ``Q ~ W_c^2 / (1 + sigma)`` below the clip (derived here): ``dQ/dsigma = -Q / (1 + sigma)``,
     ``dQ/dp_c = -dQ/dsigma / q``, ``dQ/dW_c = 2 Q / W_c``. Above the clip b is constant and
-    ``dQ/dsigma = -Q / sigma``.
+    ``dQ/dsigma = -Q / sigma``. ``leakage`` Q [m^3/s] >= 0 and ``sigma`` [1] > 0, scalars.
     """
+    _check_leakage_and_sigma("twin_vortex_derivatives", leakage, sigma)
     check_positive("dynamic_pressure", dynamic_pressure, "twin_vortex_derivatives", "Pa")
     check_positive("cavity_volume", cavity_volume, "twin_vortex_derivatives", "m^3")
     d_sigma = -leakage / (1.0 + sigma) if sigma < sigma_clip else -leakage / sigma
@@ -435,8 +446,9 @@ def reentrant_jet_derivatives(leakage, sigma, vapour_sigma, dynamic_pressure, si
     ``Q = gamma V (pi/4) D_c^2 (sigma_v / sigma - 1)`` (``ventilation.reentrant_jet_leakage``) with
     ``D_c^2 ~ (1 + sigma) / sigma`` (eq. (4), sigma clipped to ``sigma_clip``): ``d ln Q / d sigma =
     1 / (1 + sigma) - 1 / sigma - 1 / (sigma_v - sigma) - 1 / sigma`` (derived here),
-    ``dQ/dp_c = -dQ/dsigma / q``.
+    ``dQ/dp_c = -dQ/dsigma / q``. ``leakage`` Q [m^3/s] >= 0 and ``sigma`` [1] > 0, scalars.
     """
+    _check_leakage_and_sigma("reentrant_jet_derivatives", leakage, sigma)
     check_positive("dynamic_pressure", dynamic_pressure, "reentrant_jet_derivatives", "Pa")
     check_range("vapour_sigma", vapour_sigma, sigma, math.inf, "reentrant_jet_derivatives", low_inclusive=False)
     d_log = -1.0 / sigma - 1.0 / (vapour_sigma - sigma)

@@ -139,6 +139,25 @@ def _vector3(name, value, where):
     return a, b, c
 
 
+def _submerged(position, where):
+    """``position`` (the checked cavitator base centre, earth frame [m]) unchanged; :class:`ParameterError`
+    when it is above the free surface.
+
+    The cavitator depth ``H = -y_E`` (docs/architecture.md) sets ``p_inf = p_atm + rho g H``, the
+    hydrostatic pressure of the water, at the section born there (its sigma of eqs. (9)-(10) and its
+    expansion): above the surface (H < 0) there is no water and the formula gives a pressure below the
+    atmospheric one. The surface itself (H = 0, p_inf = p_atm) is valid, as for the gas balance
+    (``ventilation``: depth in [0, inf) m). Before the review of 2026-12-12 such a position was accepted
+    silently.
+    """
+    depth = -position[1]
+    if not depth >= 0.0:
+        raise ParameterError(f"{where}: cavitator_position = {list(position)} m is above the free surface "
+                             f"y_E = 0: the cavitator depth -cavitator_position[1] = {depth!r} is outside the "
+                             f"valid range [0, inf] m")
+    return position
+
+
 def _unit3(name, value, where):
     a, b, c = _vector3(name, value, where)
     if not math.sqrt(a * a + b * b + c * c) > 0.0:
@@ -591,7 +610,8 @@ class UnsteadyCavity:
         time : float
             Current time [s].
         cavitator_position : array_like (3,)
-            Cavitator base centre in the earth frame [m].
+            Cavitator base centre in the earth frame [m], at or below the free surface (depth
+            ``-cavitator_position[1]`` in [0, inf) m; above it :class:`ParameterError`).
         direction : array_like (3,)
             Direction of motion (normalised here) [1].
         speed : float
@@ -625,7 +645,7 @@ class UnsteadyCavity:
         """
         where = "UnsteadyCavity.initialize_steady"
         time = _scalar_finite("time", time, where)
-        position = _vector3("cavitator_position", cavitator_position, where)
+        position = _submerged(_vector3("cavitator_position", cavitator_position, where), where)
         direction = _unit3("direction", direction, where)
         speed = _scalar_positive("speed", speed, where, "m/s")
         base_diameter = _scalar_positive("base_diameter", base_diameter, where, "m")
@@ -789,7 +809,8 @@ class UnsteadyCavity:
         dt : float
             Time step [s], > 0.
         cavitator_position : array_like (3,)
-            Cavitator base centre at the end of the step, earth frame [m].
+            Cavitator base centre at the end of the step, earth frame [m], at or below the free surface
+            (depth ``-cavitator_position[1]`` in [0, inf) m; above it :class:`ParameterError`).
         direction : array_like (3,)
             Direction of motion of the cavitator relative to the water (normalised here).
         speed : float
@@ -799,7 +820,9 @@ class UnsteadyCavity:
         cone_angle : float
             beta_n [rad], 30-180 deg.
         cavity_pressure : float
-            p_c [Pa], >= 0 (absolute), held over the step.
+            p_c [Pa], >= 0 (absolute), held over the step. Not bounded by p_inf: a cavity pressure at or
+            above the ambient one (sigma <= 0) is a documented extrapolation, not an error: the sections
+            then grow, and :func:`_offset_vectors` clips sigma for eqs. (9)-(10).
         water : supercav_fmu.water.Water
             density, gravity, atmospheric pressure.
         lift_coefficient : float
@@ -809,7 +832,7 @@ class UnsteadyCavity:
         """
         where = "UnsteadyCavity.advance"
         dt = _scalar_positive("dt", dt, where, "s")
-        position = _vector3("cavitator_position", cavitator_position, where)
+        position = _submerged(_vector3("cavitator_position", cavitator_position, where), where)
         direction = _unit3("direction", direction, where)
         speed = _scalar_positive("speed", speed, where, "m/s")
         base_diameter = _scalar_positive("base_diameter", base_diameter, where, "m")

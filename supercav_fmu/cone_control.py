@@ -312,14 +312,18 @@ class SharedCavityRun:
         return (self.cavity.path, -depth, 0.0)
 
     def initialize_steady(self, cone_angle, speed, sigma, spacing, depth=0.0):
-        """Steady history at ``sigma`` (see ``UnsteadyCavity.initialize_steady``)."""
+        """Steady history at ``sigma`` (see ``UnsteadyCavity.initialize_steady``) with the cavitator at
+        ``depth`` [m], in [0, inf) (above the surface: :class:`ParameterError`, as in ``UnsteadyCavity``)."""
+        check_range("depth", depth, 0.0, math.inf, "SharedCavityRun.initialize_steady", "m")
         self.cone_angle, self.depth = float(cone_angle), float(depth)
         self.cavity.initialize_steady(0.0, (0.0, -depth, 0.0), (1.0, 0.0, 0.0), speed, self.base_diameter,
                                       cone_angle, sigma, self.water, spacing)
         self._profile = None
 
     def advance(self, dt, speed, cone_angle, cavity_pressure, depth):
-        """One step at ``cavity_pressure`` p_c [Pa] (absolute) with the cavitator at ``depth`` [m]."""
+        """One step at ``cavity_pressure`` p_c [Pa] (absolute) with the cavitator at ``depth`` [m], in
+        [0, inf) (above the surface: :class:`ParameterError`, as in ``UnsteadyCavity``)."""
+        check_range("depth", depth, 0.0, math.inf, "SharedCavityRun.advance", "m")
         self.cone_angle, self.depth = float(cone_angle), float(depth)
         position = (self.cavity.path + speed * dt, -depth, 0.0)
         self.cavity.advance(dt, position, (1.0, 0.0, 0.0), speed, self.base_diameter, cone_angle,

@@ -233,10 +233,19 @@ def vapour_cavitation_number(speed, depth, water: Water = Water()):
 
     ``speed`` V [m/s], > 0, and ``depth`` H [m], >= 0: scalars.
     """
-    check_scalars("vapour_cavitation_number", speed=speed, depth=depth)
-    check_positive("speed", speed, "vapour_cavitation_number", "m/s")
-    check_range("depth", depth, 0.0, math.inf, "vapour_cavitation_number", "m")
+    _check_speed_and_depth("vapour_cavitation_number", speed, depth)
     return float(water.cavitation_number(depth, water.vapour_pressure, speed))
+
+
+def _check_speed_and_depth(where, speed, depth, names=("speed", "depth")):
+    """The checks of :func:`vapour_cavitation_number` (V > 0 m/s, H in [0, inf) m, scalars), named ``names``
+    and placed at ``where``: a public function that calls it checks first, so that an error names the
+    function the caller called (before the review of 2026-12-12 a depth above the surface given to
+    ``VentilatedCavityGas.equilibrium_sigma`` was reported by ``vapour_cavitation_number``)."""
+    speed_name, depth_name = names
+    check_scalars(where, **{speed_name: speed, depth_name: depth})
+    check_positive(speed_name, speed, where, "m/s")
+    check_range(depth_name, depth, 0.0, math.inf, where, "m")
 
 
 def froude_number(speed, length, gravity=constants.GRAVITY):
@@ -469,6 +478,7 @@ def calibrate_leakage_constant(case: CalibrationCase = PAPER_SECTION5_CASE, wate
     float
         gamma [1].
     """
+    _check_speed_and_depth("calibrate_leakage_constant", case.speed, case.depth, ("case.speed", "case.depth"))
     sigma_v = vapour_cavitation_number(case.speed, case.depth, water)
     if case.sigma >= sigma_v:
         raise ParameterError(f"calibrate_leakage_constant: sigma = {case.sigma!r} is outside the valid "
@@ -731,6 +741,7 @@ class VentilatedCavityGas:
     def _equilibrium_sigma(self, where, supply_rate, speed, depth, max_diameter, cavity_volume):
         """:meth:`equilibrium_sigma`, its errors naming ``where`` (the public method the caller called)."""
         check_positive("supply_rate", supply_rate, where, "m^3/s")
+        _check_speed_and_depth(where, speed, depth)
         sigma_v = vapour_cavitation_number(speed, depth, self.water)
         if self.leakage_law == "none":
             raise ParameterError(f"{where}: leakage_law = 'none' is outside the valid range "

@@ -10,6 +10,7 @@
 | its log message                        | name, value, interface.py range, instance  | text             |
 | communication step independence        | 0.01 s steps vs 0.05 s steps               | 1e-9 (1 + |v|)  |
 | a parameter changed after initialisation | FMI 2.0 (fixed variability)              | status discard  |
+| a start with the cavitator above the surface | cavity_unsteady's depth range [0, inf) m | discard, text   |
 """
 
 from __future__ import annotations
@@ -231,6 +232,27 @@ def test_bad_parameter_gives_discard_and_a_message(make):
         vehicle.step()
     assert raised.value.status == DISCARD
     assert_logged(vehicle, "mass", -5.0, "[0.01, 1e+06] kg")      # interface.py: mass in [0.01, 1e6] kg
+
+
+def test_a_start_with_the_cavitator_above_the_surface_is_refused_with_a_message(make):
+    """initial_depth = 0 (inside its interface range [0, 1000] m) with the balanced start: the nose-up trim
+    lifts the cavitator above the free surface, which the cavity refuses (UnsteadyCavity, review of
+    2026-12-12). The FMU does not raise into the host: initialisation fails with a logged message naming the
+    cavitator depth and its valid range, every step is discarded, and a second instance in the same process
+    runs normally."""
+    shallow, normal = make("shallow"), make("normal")
+    shallow.start({"initial_depth": 0.0})
+    with pytest.raises(FMICallException) as raised:
+        shallow.step()
+    assert raised.value.status == DISCARD
+    problem = "is above the free surface y_E = 0: the cavitator depth -cavitator_position[1] = -"
+    text = "\n".join(shallow.messages)
+    assert any(m.startswith("shallow: initialisation failed: ParameterError: UnsteadyCavity.initialize_steady: ")
+               and problem in m and "outside the valid range [0, inf] m" in m for m in shallow.messages), text
+    assert any(m.startswith("shallow: step discarded: ") and problem in m for m in shallow.messages), text
+    normal.start()
+    rows = normal.run(2)
+    assert all(math.isfinite(x) for x in rows[-1])
 
 
 def test_a_parameter_changed_after_initialisation_discards_the_next_step(make):

@@ -341,6 +341,9 @@ GOOD = dict(dt=DT, cavitator_position=(0.0, -H, 0.0), direction=(1.0, 0.0, 0.0),
     ("cone_angle", float("nan"), r"nan is not finite \(valid range \[30, 180\] deg\)"),
     ("cavity_pressure", -1.0, r"-1\.0 is outside the valid range \[0, inf\] Pa"),
     ("cavity_pressure", float("inf"), r"inf is not finite \(valid range \[0, inf\] Pa\)"),
+    ("cavitator_position", (0.0, 0.25, 0.0), r"\[0\.0, 0\.25, 0\.0\] m is above the free surface y_E = 0: the "
+                                             r"cavitator depth -cavitator_position\[1\] = -0\.25 is outside the "
+                                             r"valid range \[0, inf\] m"),
 ])
 def test_advance_bad_input(name, value, problem):
     """Bad input: ParameterError whose whole message is 'UnsteadyCavity.advance: <name> = <value> ...'
@@ -350,6 +353,36 @@ def test_advance_bad_input(name, value, problem):
     kwargs = dict(GOOD, **{name: value})
     with pytest.raises(ParameterError, match=rf"^UnsteadyCavity\.advance: {name} = {problem}$"):
         cav.advance(**kwargs)
+
+
+@pytest.mark.parametrize("method", ["advance", "initialize_steady", "initialize_steady with cavity_pressure"])
+def test_cavitator_above_the_free_surface_is_refused_and_the_surface_itself_is_not(method):
+    """A cavitator above the free surface (depth H = -y_E < 0, docs/architecture.md) has no water around it:
+    p_inf = p_atm + rho g H would be below the atmospheric pressure. Every entry that takes the cavitator's
+    position refuses it with the value, the valid depth range [0, inf) m and its own name (it was accepted
+    silently before the review of 2026-12-12: advance stored a section with sigma from that p_inf), and
+    leaves the cavity as it was; 1e-9 m above is refused, the surface itself (H = 0, p_inf = p_atm, the
+    gas balance's bound too) is accepted."""
+    where = method.split()[0]
+
+    def call(cav, y):
+        if method == "advance":
+            cav.advance(**dict(GOOD, cavitator_position=(V * DT, y, 0.0)))
+        else:
+            extra = {"cavity_pressure": WATER.vapour_pressure} if "cavity_pressure" in method else {}
+            cav.initialize_steady(0.0, (0.0, y, 0.0), (1.0, 0.0, 0.0), V, D_N, DISK, SIGMA, WATER, V * DT,
+                                  **extra)
+
+    cav = steady_cavity()
+    before = json.dumps(cav.get_state())
+    pattern = (rf"^UnsteadyCavity\.{where}: cavitator_position = \[.*, 1e-09, 0\.0\] m is above the free surface "
+               r"y_E = 0: the cavitator depth -cavitator_position\[1\] = -1e-09 is outside the valid range "
+               r"\[0, inf\] m$")
+    with pytest.raises(ParameterError, match=pattern):
+        call(cav, 1e-9)
+    assert json.dumps(cav.get_state()) == before
+    call(cav, 0.0)
+    assert cav.length > 0.0
 
 
 def test_advance_bad_lift():

@@ -208,6 +208,32 @@ def test_surface_event_stops_the_run():
         sim.step()
 
 
+def test_surface_event_ends_the_run_although_the_cavitator_leaves_the_water_first():
+    """The public cavity API refuses a cavitator above the free surface (UnsteadyCavity.advance, review of
+    2026-12-12). The time loop does not go through it (its compiled step, simulation._after_rigid_step): a
+    vehicle whose cavitator breaks the surface before its mass centre runs on to the 'surface' event with its
+    reason, as before (the report's section 8 distances are those of the mass centre). Measured 2026-12-12
+    with the start of test_surface_event_stops_the_run: the cavitator above the surface from step 88 (of 1 ms),
+    the event at step 140."""
+    sim = Simulation.from_parameters({"initial_depth": 0.3, "autopilot": False, "internal_step": 1e-3})
+    sim.set_inputs({"cone_angle": 40.0})
+    sim.initialize()
+    sim.set_inputs({"delta_z": 5.0})
+    steps_above = 0
+    with pytest.raises(SimulationStop) as stop:
+        for _ in range(1000):
+            sim.step()
+            steps_above += float(sim.dynamics.cavitator_position(sim.state)[1]) > 0.0
+    assert stop.value.event == "surface", stop.value.reason
+    assert stop.value.reason.startswith("the mass centre reached the water surface at t = 0.1400 s")
+    assert steps_above > 10
+    velocity = sim.dynamics.cavitator_velocity(sim.state)
+    speed = float(np.linalg.norm(velocity))
+    with pytest.raises(ParameterError, match=r"^UnsteadyCavity\.advance: cavitator_position = .* is above the free "):
+        sim.cavity.advance(1e-3, sim.dynamics.cavitator_position(sim.state), velocity / speed, speed,
+                           sim.cavitator.base_diameter, sim.cavitator.cone_angle, sim.cavity_pressure(), sim.water)
+
+
 def test_program_path_controller_turns_towards_the_commanded_course():
     """End of section 8: with program-path control, a course command of 2 deg to port turns the vehicle to
     port (lateral offset < 0, course path angle > 0) within 200 m while the depth stays within 5 cm."""

@@ -151,6 +151,23 @@ def test_bad_input_names_the_argument(call, name):
         call()
 
 
+@pytest.mark.parametrize("call, where, name", [
+    (lambda: vent.VentilatedCavityGas().equilibrium_sigma(0.07, 120.0, -0.5, 0.4),
+     "VentilatedCavityGas.equilibrium_sigma", "depth"),
+    (lambda: vent.VentilatedCavityGas().initialize_for_supply(0.07, 1.0, 120.0, -0.5, 0.4),
+     "VentilatedCavityGas.initialize_for_supply", "depth"),
+    (lambda: vent.calibrate_leakage_constant(vent.CalibrationCase(120.0, -0.5, 0.02, 0.07, 0.07, math.pi, "test")),
+     "calibrate_leakage_constant", "case.depth"),
+    (lambda: vent.vapour_cavitation_number(120.0, -0.5), "vapour_cavitation_number", "depth"),
+])
+def test_a_depth_above_the_surface_is_refused_by_the_function_called(call, where, name):
+    """A depth above the free surface (H < 0) is refused with the value and the valid range [0, inf] m by the
+    public function the caller called (checks.py's format; until the review of 2026-12-12 the first three
+    were reported by the inner vapour_cavitation_number)."""
+    with pytest.raises(ParameterError, match=rf"^{where}: {name} = -0\.5 is outside the valid range \[0, inf\] m$"):
+        call()
+
+
 def test_error_message_has_value_range_and_place():
     with pytest.raises(ValueError) as info:
         vent.gas_pressure(1.0, -2.0)
