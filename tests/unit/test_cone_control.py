@@ -139,13 +139,6 @@ def test_schedules():
     assert ramp(0.0) == 0.0 and ramp(2.0) == pytest.approx(0.5) and ramp(5.0) == 1.0
 
 
-def _shared_run_at(depth):
-    """A SharedCavityRun laid steady (beta 60 deg, 30 m/s, sigma 0.05) with the cavitator at ``depth`` [m]."""
-    run = cc.SharedCavityRun(0.05)
-    run.initialize_steady(math.radians(60.0), 30.0, 0.05, 0.03, depth)
-    return run
-
-
 @pytest.mark.parametrize("call, pattern", [
     pytest.param(lambda: cc.run_cone_control(cc.ConeControlCase(duration=0.0)),
                  r"^run_cone_control: duration = 0\.0 is outside the valid range \(0, inf\] s$", id="duration"),
@@ -157,17 +150,27 @@ def _shared_run_at(depth):
                  id="cavity_model"),
     pytest.param(lambda: cc.ramp_schedule(0.0, 1.0, 0.0, -1.0),
                  r"^ramp_schedule: duration = -1\.0 is outside the valid range \(0, inf\] s$", id="ramp_schedule"),
-    pytest.param(lambda: cc.SharedCavityRun(0.05).initialize_steady(math.radians(60.0), 30.0, 0.05, 0.03, -0.1),
-                 r"^SharedCavityRun\.initialize_steady: depth = -0\.1 is outside the valid range \[0, inf\] m$",
-                 id="shared_initialize_above_surface"),
-    pytest.param(lambda: _shared_run_at(1.0).advance(1e-3, 30.0, math.radians(60.0), 5.0e4, -0.1),
-                 r"^SharedCavityRun\.advance: depth = -0\.1 is outside the valid range \[0, inf\] m$",
-                 id="shared_advance_above_surface"),
 ])
 def test_bad_cases_name_place_argument_value_and_range(call, pattern):
     # reference: checks.py's message (the choices as the valid range of a text argument)
     with pytest.raises(ParameterError, match=pattern):
         call()
+
+
+@pytest.mark.parametrize("method", ["initialize_steady", "advance"])
+def test_shared_cavity_run_refuses_a_cavitator_above_the_surface(method):
+    """depth < 0 is above the free surface (UnsteadyCavity refuses such a cavitator position): each method
+    names itself, the depth and its range [0, inf] m (checks.py's format), not the inner UnsteadyCavity call;
+    the surface itself, depth 0 (the default of initialize_steady), is valid."""
+    run = cc.SharedCavityRun(0.05)
+    beta = math.radians(60.0)
+    run.initialize_steady(beta, 30.0, 0.05, 0.03)
+    pattern = rf"^SharedCavityRun\.{method}: depth = -0\.1 is outside the valid range \[0, inf\] m$"
+    with pytest.raises(ParameterError, match=pattern):
+        if method == "advance":
+            run.advance(1e-3, 30.0, beta, 5.0e4, -0.1)
+        else:
+            run.initialize_steady(beta, 30.0, 0.05, 0.03, -0.1)
 
 
 def test_response_time_on_a_first_order_signal():
