@@ -19,6 +19,7 @@ import sys
 
 import pytest
 
+from cli_bad_arguments import assert_refused, cases
 from supercav_fmu import cli
 
 _PROBE = """
@@ -62,25 +63,10 @@ def test_other_subcommands_still_reject_unknown_words(capsys):
     assert "unrecognized arguments: --no-such-option" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("words, message", [
-    # interface.value_problem's message; before, the FMU ran, discarded its first step, the CLI wrote a
-    # 2-row CSV and exited 0
-    (["--set", "mass=-1"], "supercav simulate: parameter mass = -1.0 is outside the valid range [0.01, 1e+06] kg"),
-    (["--cone-angle", "nan"], "supercav simulate: input cone_angle = nan is not finite (valid range [30, 180] deg)"),
-    # the end of the run: with nan or inf fmpy's loop to stop_time never ended (measured: killed after 60 s),
-    # with -1 the CLI wrote a 1-row CSV and exited 0
-    (["--stop-time", "nan"], "fmu_driver.simulate: stop_time = nan is not finite (valid range (0, inf) s)"),
-    (["--stop-time", "-1"], "fmu_driver.simulate: stop_time = -1.0 is outside the valid range (0, inf) s"),
-    (["--stop-distance", "inf"], "fmu_driver.simulate: stop_distance = inf is not finite (valid range (0, inf) m)"),
-    # the cone angle given twice with two values: the flag won silently
-    (["--set", "cone_angle=50", "--cone-angle", "60"],
-     "supercav simulate: --cone-angle 60 and --set cone_angle=50 disagree; give the cone angle once"),
-])
+@pytest.mark.parametrize("words, message", cases("simulate"))
 def test_simulate_refuses_a_bad_value_before_running_the_fmu(words, message, tmp_path, capsys):
-    status = cli.run(["simulate", "--fmu", str(tmp_path / "none.fmu"), "--out", str(tmp_path), "--quiet", *words])
-    assert status == 2
-    assert message in capsys.readouterr().err
-    assert not (tmp_path / "run.csv").exists()
+    # the cases, their history and the check: tests/cli_bad_arguments.py
+    assert_refused("simulate", words, message, tmp_path, capsys)
 
 
 def test_simulate_names_a_file_that_is_not_an_fmu(tmp_path, capsys):

@@ -11,6 +11,7 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
+from cli_bad_arguments import assert_refused, cases
 from supercav_fmu import cli
 from validation import report, rig, rig_cli
 
@@ -43,18 +44,10 @@ def test_a_run_stopped_at_its_start_is_reported_not_classified(tmp_path, capsys)
     assert not (tmp_path / "rig_run.png").exists()
 
 
-@pytest.mark.parametrize("words, message", [
-    (["--speed", "-1"], "towing_speed = -1.0 is outside the valid range [1, 400] m/s"),
-    # beyond the model's initial_speed range: it used to pass this check and end an FMU run at 0 s with
-    # exit 0 (the FMU discarded the step), while the same run in process exited 2
-    (["--speed", "1e6"], "towing_speed = 1000000.0 is outside the valid range [1, 400] m/s"),
-    (["--cone-angle", "20"], "cone_angle_deg = 20.0 is outside the valid range [30, 180] deg"),
-    (["--mass-centre-offset", "0.9"], "offset = 0.9 is outside the valid range [-0.6, 0.6] m"),
-    (["--duration", "0"], "duration = 0.0 is outside the valid range"),
-])
+@pytest.mark.parametrize("words, message", cases("rig"))
 def test_bad_arguments_exit_2_with_the_range(words, message, tmp_path, capsys):
-    assert rig_cli.main([*words, "--in-process", "--out", str(tmp_path)]) == 2
-    assert message in capsys.readouterr().out
+    # the cases, their history and the check: tests/cli_bad_arguments.py
+    assert_refused("rig", words, message, tmp_path, capsys)
 
 
 def test_the_fmu_path_checks_the_speed_before_it_runs_the_fmu(tmp_path, capsys):
