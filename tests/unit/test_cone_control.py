@@ -157,6 +157,22 @@ def test_bad_cases_name_place_argument_value_and_range(call, pattern):
         call()
 
 
+@pytest.mark.parametrize("method", ["initialize_steady", "advance"])
+def test_shared_cavity_run_refuses_a_cavitator_above_the_surface(method):
+    """depth < 0 is above the free surface (UnsteadyCavity refuses such a cavitator position): each method
+    names itself, the depth and its range [0, inf] m (checks.py's format), not the inner UnsteadyCavity call;
+    the surface itself, depth 0 (the default of initialize_steady), is valid."""
+    run = cc.SharedCavityRun(0.05)
+    beta = math.radians(60.0)
+    run.initialize_steady(beta, 30.0, 0.05, 0.03)
+    pattern = rf"^SharedCavityRun\.{method}: depth = -0\.1 is outside the valid range \[0, inf\] m$"
+    with pytest.raises(ParameterError, match=pattern):
+        if method == "advance":
+            run.advance(1e-3, 30.0, beta, 5.0e4, -0.1)
+        else:
+            run.initialize_steady(beta, 30.0, 0.05, 0.03, -0.1)
+
+
 def test_response_time_on_a_first_order_signal():
     # y = 1 - exp(-(t - 1)/tau) after a step at t = 1 s: 90 % settling time = tau ln 10 (tolerance:
     # one sample of 1 ms).
