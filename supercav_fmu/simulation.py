@@ -245,7 +245,10 @@ class Simulation:
 
         # balance (paper section 6) or the level start at the input rotary angle
         if settings.start_balanced:
-            self.balance: Balance | None = balance(self.dynamics, cone_angle, speed, depth, sigma0, self.spacing)
+            try:
+                self.balance: Balance | None = balance(self.dynamics, cone_angle, speed, depth, sigma0, self.spacing)
+            except ParameterError as error:  # e.g. a trial pitch lifts the cavitator above the surface
+                raise self._start_error(error) from error
             pitch, delta_z = self.balance.pitch, self.balance.delta_z
         else:
             self.balance = None
@@ -266,11 +269,14 @@ class Simulation:
         self.reference_height = -depth
         # the developed cavity of the motion before t = 0: at the balanced (or input) rotary angle
         controls = Controls(delta_z=delta_z, cone_angle=cone_angle)
-        self.cavity, pressure = self.dynamics.steady_cavity(self.state, controls, sigma0, self.spacing)
-        free = self._free_volume()
-        # sigma is referred to the cavitator's depth, as in the balance and in every step
-        depth_cavitator = -float(self.dynamics.cavitator_position(self.state)[1])
-        self.gas.initialize_for_sigma(sigma0, free, speed, depth_cavitator)
+        try:
+            self.cavity, pressure = self.dynamics.steady_cavity(self.state, controls, sigma0, self.spacing)
+            free = self._free_volume()
+            # sigma is referred to the cavitator's depth, as in the balance and in every step
+            depth_cavitator = -float(self.dynamics.cavitator_position(self.state)[1])
+            self.gas.initialize_for_sigma(sigma0, free, speed, depth_cavitator)
+        except ParameterError as error:
+            raise self._start_error(error) from error
         if settings.cavity_pressure_mode == PRESSURE_HELD:
             # the start's p_c for the whole run; the gas balance is no longer integrated (step)
             self._held_cavity_pressure = self.cavity_pressure()
@@ -281,6 +287,14 @@ class Simulation:
         self._rows = []
         if self.record:
             self._record()
+
+    def _start_error(self, error: ParameterError) -> ParameterError:
+        """``error`` of a layer below (cavity, gas balance) raised while :meth:`initialize` set up the start,
+        with the start's own values in front: the layer's message names its inner quantity (e.g. the
+        cavitator position of a trial pitch), the user set ``initial_depth``, ``initial_speed`` and the cone angle."""
+        return ParameterError(f"Simulation.initialize: no start at initial_depth = {self.initial_depth:g} m, "
+                              f"initial_speed = {self.initial_speed:g} m/s, cone angle "
+                              f"{self.inputs['cone_angle']:g} deg: {error}")
 
     def seed_pitch_rate(self, pitch_rate: float) -> None:
         """Raise the initialised start's body pitch rate omega_z by ``pitch_rate`` [rad/s].

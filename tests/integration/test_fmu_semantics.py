@@ -237,8 +237,8 @@ def test_bad_parameter_gives_discard_and_a_message(make):
 def test_a_start_with_the_cavitator_above_the_surface_is_refused_with_a_message(make):
     """initial_depth = 0 (inside its interface range [0, 1000] m) with the balanced start: the nose-up trim
     lifts the cavitator above the free surface, which the cavity refuses (UnsteadyCavity, review of
-    2026-12-12). The FMU does not raise into the host: initialisation fails with a logged message naming the
-    cavitator depth and its valid range, every step is discarded, and a second instance in the same process
+    2026-12-12). The FMU does not raise into the host: initialisation fails with a logged message naming
+    initial_depth, then the cavitator depth and its valid range, every step is discarded, and a second instance in the same process
     runs normally."""
     shallow, normal = make("shallow"), make("normal")
     shallow.start({"initial_depth": 0.0})
@@ -247,7 +247,8 @@ def test_a_start_with_the_cavitator_above_the_surface_is_refused_with_a_message(
     assert raised.value.status == DISCARD
     problem = "is above the free surface y_E = 0: the cavitator depth -cavitator_position[1] = -"
     text = "\n".join(shallow.messages)
-    assert any(m.startswith("shallow: initialisation failed: ParameterError: UnsteadyCavity.initialize_steady: ")
+    assert any(m.startswith("shallow: initialisation failed: ParameterError: Simulation.initialize: no start at "
+                            "initial_depth = 0 m, ")
                and problem in m and "outside the valid range [0, inf] m" in m for m in shallow.messages), text
     assert any(m.startswith("shallow: step discarded: ") and problem in m for m in shallow.messages), text
     normal.start()

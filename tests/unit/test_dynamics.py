@@ -208,6 +208,22 @@ def test_surface_event_stops_the_run():
         sim.step()
 
 
+@pytest.mark.parametrize("depth", [0.0, 0.01])
+def test_a_start_too_shallow_for_the_cavitator_names_initial_depth(depth):
+    """A balanced start whose trim pitch puts the cavitator above the free surface (inside initial_depth's
+    interface range [0, 1000] m; measured 2026-12-12: at 0 and 0.01 m the balance's trial pitch lifts it 2.6 mm
+    and 0.5 mm out) is refused under Simulation.initialize with the start's own values, then the cavity's
+    reason; it named only the cavitator position of a trial pitch the user never set. Tolerance: text."""
+    sim = Simulation.from_parameters({"initial_depth": depth})
+    with pytest.raises(ParameterError) as refused:
+        sim.initialize()
+    message = str(refused.value)
+    assert message.startswith(f"Simulation.initialize: no start at initial_depth = {depth:g} m, initial_speed = "
+                              f"120 m/s, cone angle 40 deg: "), message
+    assert "is above the free surface" in message
+    assert not sim.initialized
+
+
 def test_surface_event_ends_the_run_although_the_cavitator_leaves_the_water_first():
     """The public cavity API refuses a cavitator above the free surface (UnsteadyCavity.advance, review of
     2026-12-12). The time loop does not go through it (its compiled step, simulation._after_rigid_step): a
