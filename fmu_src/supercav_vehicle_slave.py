@@ -18,7 +18,9 @@ Rules that this file keeps (measured on pythonfmu 0.7.0, see ``docs/fmi.md``):
   is reported by a log message (variable, value, valid range) and an ``fmi2Discard`` from the next
   ``do_step``; the instance then stays stopped until ``fmi2Reset``.
 * Outputs are never non-finite with an OK status: a step that would produce a non-finite output is
-  discarded and the outputs keep their last finite values.
+  discarded and the outputs keep their last finite values. The Boolean output ``model_running`` says
+  whether the model steps (false before a successful initialisation, after a failed one, once stopped),
+  so a host that runs with logging off (fmpy's default) sees why the other outputs are 0 or frozen.
 * The whole model state (including the cavity history) goes through ``Simulation.get_state`` /
   ``set_state`` (JSON-safe), so ``fmi2GetFMUstate`` / ``fmi2SerializeFMUstate`` replay
   bit-identically.
@@ -51,6 +53,9 @@ _PLACEHOLDERS = {"Real": math.nan, "Integer": 0, "Boolean": False, "String": ""}
 # Output names per FMI type, in interface order: the order of the slave's output value lists.
 _OUTPUT_NAMES = {kind: tuple(v.name for v in interface.OUTPUTS if v.type == kind)
                  for kind in ("Real", "Integer", "Boolean")}
+# where the slave's own status output sits in the Boolean value list (interface.SLAVE_OUTPUTS)
+_RUNNING_INDEX = (_OUTPUT_NAMES["Boolean"].index("model_running") if "model_running" in _OUTPUT_NAMES["Boolean"]
+                  else None)
 # the Real outputs of a Simulation.outputs() dict as a tuple, in that order
 _READ_REALS = (operator.itemgetter(*_OUTPUT_NAMES["Real"]) if len(_OUTPUT_NAMES["Real"]) > 1
                else lambda outputs: tuple(outputs[name] for name in _OUTPUT_NAMES["Real"]))
@@ -232,6 +237,7 @@ class SupercavVehicle(Fmi2Slave):
         return self._get_checked(super().get_integer, "Integer", vrs) if values is None else values
 
     def get_boolean(self, vrs):
+        self._refresh_status()
         values = self._get_outputs("Boolean", vrs)
         return self._get_checked(super().get_boolean, "Boolean", vrs) if values is None else values
 
@@ -378,9 +384,20 @@ class SupercavVehicle(Fmi2Slave):
                     self._stop_reason = f"output {name} = {value!r} is not finite"
                     return False
         integers = [int(outputs[name]) for name in _OUTPUT_NAMES["Integer"]]
-        booleans = [bool(outputs[name]) for name in _OUTPUT_NAMES["Boolean"]]
+        booleans = [False if name in interface.SLAVE_OUTPUTS else bool(outputs[name])
+                    for name in _OUTPUT_NAMES["Boolean"]]  # model_running: set on each read (_refresh_status)
         self._output_values = {"Real": reals, "Integer": integers, "Boolean": booleans}
         return True
+
+    def _running(self) -> bool:
+        """Whether the next step can be made: initialised, not stopped, no rejected value or bad call."""
+        return self._simulation is not None and self._stop_reason is None and not self._problems
+
+    def _refresh_status(self) -> None:
+        """Write the ``model_running`` output from the instance's status (read when it is read: every way
+        of stopping, rejecting or restoring changes the status, so it is not kept up to date by each)."""
+        if _RUNNING_INDEX is not None:
+            self._output_values["Boolean"][_RUNNING_INDEX] = self._running()
 
     def _outputs_by_name(self) -> dict:
         """The current output values by interface name, in interface order (for the FMU state)."""

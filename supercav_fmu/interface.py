@@ -170,7 +170,13 @@ OUTPUTS: tuple[Variable, ...] = (
     _o("delta_z_applied", "deg", "Rotary angle delta_z applied to the cavitator"),
     _o("delta_z_balanced", "deg", "Balanced delta_z* (computed at initialisation)"),
     _o("pitch_balanced", "deg", "Balanced pitch psi* (computed at initialisation)"),
+    _o("model_running", "", "True while the model steps; false before a successful initialisation, after a failed "
+                            "one and once the FMU stopped the run (fmi2Discard; the reason is in the log). The other "
+                            "outputs are 0 when it was never true", "Boolean"),
 )
+
+#: The outputs the FMU slave computes itself (its own status), not :meth:`Simulation.outputs`.
+SLAVE_OUTPUTS: tuple[str, ...] = ("model_running",)
 
 ALL_VARIABLES: tuple[Variable, ...] = PARAMETERS + INPUTS + OUTPUTS
 

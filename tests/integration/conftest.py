@@ -81,7 +81,8 @@ def run_in_process(parameters: dict, inputs: dict, step: float, n_steps: int,
     times, columns = [], {name: [] for name in outputs}
     for k in range(n_steps):
         simulation.advance_to((k + 1) * step)
-        values = simulation.outputs()
+        # the FMU's own status output (interface.SLAVE_OUTPUTS) is true at every step the model made
+        values = {**simulation.outputs(), "model_running": True}
         times.append((k + 1) * step)
         for name in outputs:
             columns[name].append(values[name])

@@ -64,7 +64,8 @@ def run_libcosim(spec):
                "Boolean": execution.boolean_initial_value}
     for name, value in values.items():
         setters[types[name]](slave, vr[name], value)
-    getters = {"Real": observer.last_real_values, "Integer": observer.last_integer_values}
+    getters = {"Real": observer.last_real_values, "Integer": observer.last_integer_values,
+               "Boolean": observer.last_boolean_values}
     times, rows = [], []
     for k in range(spec["n_steps"]):
         if not execution.step():
@@ -89,7 +90,7 @@ def run_ecos(spec):
     simulation = EcosSimulation(structure=structure, step_size=spec["step"])
     if not simulation.init(parameter_set="initial" if typed else None):
         raise RuntimeError("ecos: initialisation failed")
-    getters = {"Real": simulation.get_real, "Integer": simulation.get_integer}
+    getters = {"Real": simulation.get_real, "Integer": simulation.get_integer, "Boolean": simulation.get_bool}
     times, rows = [], []
     for _ in range(spec["n_steps"]):
         times.append(simulation.step())

@@ -11,6 +11,7 @@
 | communication step independence        | 0.01 s steps vs 0.05 s steps               | 1e-9 (1 + |v|)  |
 | a parameter changed after initialisation | FMI 2.0 (fixed variability)              | status discard  |
 | a start with the cavitator above the surface | cavity_unsteady's depth range [0, inf) m | discard, text   |
+| model_running output                   | the slave's status (initialised, stopped)  | exact (Boolean)  |
 """
 
 from __future__ import annotations
@@ -339,3 +340,52 @@ def test_an_fmu_built_from_another_interface_says_so(fmu_path, tmp_path):
         instance.close()
     finally:
         fmu_driver._LOG_SINK["messages"] = None
+
+
+def test_model_running_says_whether_the_model_steps(make):
+    """The Boolean output model_running (interface.SLAVE_OUTPUTS): a host running with logging off (fmpy's
+    default) read rows of zeros after a refused start value, with an OK status and no message (new-user review,
+    2026-12-12). Reference: the slave's status: true after a good initialisation and while it steps; false after
+    a refused value, at the step the model stops at (the surface, paper section 8), and again true once an FMU
+    state from before the stop is restored. Tolerance: exact (a Boolean)."""
+    good, refused, surfacing = make("good"), make("refused"), make("surfacing")
+    good.start()
+    assert good.get("model_running")
+    good.run(3)
+    assert good.get("model_running")
+    good.fmu.terminate()  # FMI 2.0: no step after fmi2Terminate (until fmi2Reset)
+    assert not good.get("model_running")
+
+    refused.start({"cone_angle": 500.0})  # outside [30, 180] deg: rejected, initialisation not made
+    assert not refused.get("model_running")
+    assert refused.get("depth") == 0.0  # the outputs were never set: model_running says why
+    with pytest.raises(FMICallException):
+        refused.step()
+    assert not refused.get("model_running")
+
+    # 0.3 m below the surface with a climbing command (tests/unit/test_dynamics.py: surface at t = 0.140 s)
+    surfacing.start({"initial_depth": 0.3, "autopilot": False, "internal_step": 1e-3})
+    surfacing.set("delta_z", 5.0)
+    state = surfacing.fmu.getFMUstate()  # fmi2Boolean reads as an int (1 / 0)
+    with pytest.raises(FMICallException):
+        for _ in range(100):
+            surfacing.step()
+            assert surfacing.get("model_running")
+    assert not surfacing.get("model_running")
+    assert surfacing.time == pytest.approx(0.13)  # the step from 0.13 s was discarded: it reaches t = 0.140 s
+    surfacing.fmu.setFMUstate(state)
+    surfacing.time = 0.0
+    assert surfacing.get("model_running")
+    surfacing.step()
+
+
+def test_model_running_is_in_fmpys_result_of_a_refused_start(fmu_path):
+    """fmpy.simulate_fmu with logging off (its default) of a refused start value: the result rows are zeros (no
+    model output was ever set) and model_running is false in every row, which is what tells them from a result."""
+    import fmpy
+
+    result = fmpy.simulate_fmu(str(fmu_path), start_values={"cone_angle": 500.0}, stop_time=0.05,
+                               output_interval=0.01)
+    assert len(result) >= 1
+    assert not result["model_running"].any()
+    assert (result["depth"] == 0.0).all()
