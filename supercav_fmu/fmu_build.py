@@ -21,6 +21,7 @@ import math
 import os
 import shutil
 import subprocess
+import stat
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
@@ -217,6 +218,7 @@ def rewrite_model_description(xml_text: str | bytes) -> bytes:
 def rewrite_fmu_model_description(fmu_path: Path) -> None:
     """Replace ``modelDescription.xml`` inside the archive by :func:`rewrite_model_description`."""
     fmu_path = Path(fmu_path)
+    mode = stat.S_IMODE(fmu_path.stat().st_mode)  # pythonfmu's archive has the umask's mode (e.g. 0644)
     with tempfile.NamedTemporaryFile(dir=fmu_path.parent, suffix=".fmu.tmp", delete=False) as handle:
         temporary = Path(handle.name)
     try:
@@ -226,6 +228,9 @@ def rewrite_fmu_model_description(fmu_path: Path) -> None:
                 if item.filename == MODEL_DESCRIPTION:
                     data = rewrite_model_description(data)
                 target.writestr(item, data)
+        # NamedTemporaryFile creates 0600: without this the FMU became unreadable to a toolchain running
+        # as another user (new-user review, 2026-12-12)
+        os.chmod(temporary, mode)
         os.replace(temporary, fmu_path)
     finally:
         if temporary.exists():

@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import shutil
+import stat
 import subprocess
 import sys
 import textwrap
@@ -268,6 +270,18 @@ def test_model_description_carries_the_interface(test_double_fmu):
 def test_fmu_validates(test_double_fmu):
     """fmpy.validation.validate_fmu finds no problem (docs/fmi.md: needs initial=exact outputs)."""
     assert fmu_build.validate(test_double_fmu) == []
+
+
+@pytest.mark.parametrize("mode", [0o644, 0o640])
+def test_rewriting_the_description_keeps_the_archive_mode(test_double_fmu, tmp_path, mode):
+    """The rewritten FMU keeps the mode pythonfmu gave the archive (the umask's); it became 0600 (the temporary
+    file's), unreadable to a toolchain running as another user (new-user review, 2026-12-12). Exact."""
+    copy = tmp_path / "SupercavVehicle.fmu"
+    shutil.copyfile(test_double_fmu, copy)
+    os.chmod(copy, mode)
+    fmu_build.rewrite_fmu_model_description(copy)
+    assert stat.S_IMODE(copy.stat().st_mode) == mode
+    assert not list(tmp_path.glob("*.tmp"))
 
 
 def test_degree_unit_converts_to_radians():
