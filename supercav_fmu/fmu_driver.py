@@ -170,8 +170,8 @@ def simulate(fmu_path: Path | str, parameters: Mapping[str, object] | None = Non
     Returns
     -------
     pandas.DataFrame
-        Columns ``time`` and every output, by interface name, in interface units
-        (``df.attrs["units"]``). ``df.attrs["messages"]`` holds the FMU's log messages and
+        Columns ``time`` (strictly increasing: of fmpy's two rows at a discarded step's time the later is
+        kept) and every output, by interface name, in interface units (``df.attrs["units"]``). ``df.attrs["messages"]`` holds the FMU's log messages and
         ``df.attrs["stop_reason"]`` the reason when the FMU stopped the run (fmi2Discard), else None.
 
     Raises
@@ -235,6 +235,10 @@ def simulate(fmu_path: Path | str, parameters: Mapping[str, object] | None = Non
         finally:
             shutil.rmtree(unzipped, ignore_errors=True)
     frame = pd.DataFrame({name: result[name] for name in result.dtype.names})
+    # fmpy records the time of a discarded step twice (the last good row, then the same values at the same
+    # time); a repeated time stamp breaks interpolation of the run (new-user review, 2026-12-12): keep the later
+    # row, whose model_running says the run stopped there
+    frame = frame[frame["time"].diff(-1).ne(0.0)].reset_index(drop=True)
     frame.attrs["units"] = {"time": "s", **{v.name: v.unit for v in interface.OUTPUTS}}
     frame.attrs["messages"] = messages
     discards = [m for m in messages if "step discarded" in m]

@@ -44,6 +44,20 @@ def test_bad_input_ends_the_run_with_a_message_naming_value_and_range(fmu_path):
     reason = frame.attrs["stop_reason"]
     assert reason is not None
     assert "cone_angle" in reason and "500" in reason and "[30, 180]" in reason
+    # no run was made: one row at t = 0 (fmpy records two), flagged by the FMU's model_running
+    assert frame["time"].tolist() == [0.0] and not frame["model_running"].any()
+
+
+def test_a_run_the_model_stops_has_no_repeated_time(fmu_path):
+    """fmpy records the time of the discarded step twice (t = 0.13 s twice, measured 2026-12-12, the start of
+    tests/unit/test_dynamics.py::test_surface_event_stops_the_run: surface at t = 0.140 s); the frame keeps one
+    row there, the later, with model_running false. Reference: strictly increasing time; exact."""
+    frame = fmu_driver.simulate(fmu_path, parameters={"autopilot": False, "initial_depth": 0.3},
+                                inputs={"delta_z": 5.0}, stop_distance=100.0, progress=False)
+    assert "the mass centre reached the water surface at t = 0.1400 s" in frame.attrs["stop_reason"]
+    assert frame["time"].diff().iloc[1:].gt(0.0).all(), frame["time"].tolist()
+    assert frame["time"].iloc[-1] == pytest.approx(0.13)
+    assert frame["model_running"].iloc[:-1].all() and not frame["model_running"].iloc[-1]
 
 
 def test_a_refused_initial_speed_ends_the_run_with_its_message(fmu_path):
