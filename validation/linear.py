@@ -793,6 +793,24 @@ class TrimAnalysis:
         """Closed-loop (law 16/17) Pade poles confirmed as roots with the exact delay (:func:`delay_roots`) [1/s]."""
         return delay_roots(self, self.closed_loop_poles, closed=True)
 
+    @cached_property
+    def open_loop_root_count(self):
+        """Open-loop exact-delay roots with Re > 0 by the argument principle (:func:`vehicle_root_count`,
+        a :class:`root_count.WindingCount`): the independent check of :attr:`open_loop_roots`."""
+        return vehicle_root_count(self, closed=False)
+
+    @cached_property
+    def closed_loop_root_count(self):
+        """Closed-loop (law 16/17) exact-delay roots with Re > 0 by the argument principle (:func:`vehicle_root_count`)."""
+        return vehicle_root_count(self, closed=True)
+
+    def root_count_mismatch(self, closed: bool) -> str:
+        """'' when the argument principle counts as many roots with Re > 0 as the confirmed modes have,
+        else what differs (:func:`root_count_mismatch`)."""
+        if closed:
+            return root_count_mismatch(self.closed_loop_root_count, self.closed_loop_roots)
+        return root_count_mismatch(self.open_loop_root_count, self.open_loop_roots)
+
     @property
     def open_loop_unstable(self) -> bool:
         """An open-loop mode (:attr:`open_loop_roots`) with Re > 0."""
@@ -1014,11 +1032,58 @@ def _longitudinal_blocks(jac: CoreJacobians):
             jac.D[np.ix_(g, i)])
 
 
-#: A Pade pole counts as a mode of the linearised model when Newton's method on the characteristic
-#: equation with the exact delay (:func:`delay_root`), started from it, converges within this fraction of
-#: its |s| [1] (ASSUMPTION, with its evidence, 2026-12-12, every Table 3 balance, order 6: the poles with
-#: |s| tau <= 6 move by <= 1e-7; the 160-200 rad/s family, |s| tau = 6.8-8.4, by 4e-4 ... 6.5e-3).
-DELAY_ROOT_TOLERANCE = 0.01
+#: A Newton root counts as a root of the exact-delay characteristic equation when its characteristic matrix
+#: is singular to this level relative to its own scale (:func:`root_count.relative_singularity`: sigma_min
+#: of M over sigma_max of its terms' magnitudes |M| + |s| |dM/ds|, rows and columns equilibrated; for a
+#: scalar, the root's relative backward error) [1]. Measured 2026-12-12 at the 164 confirmed roots of the
+#: Table 3 balances (open and closed loop) and the 9 rig points (p_c frozen, gas in equilibrium) and the 104
+#: of the gas balance at 8.5 m/s, 40 deg: <= 1.1e-16.
+ROOT_RESIDUAL_TOLERANCE = 1e-10
+
+#: A Pade pole must be a root of the Pade model's own characteristic matrix (the same Jacobians with the
+#: approximant P_n(s tau) in place of exp(-s tau)) to this relative level [1], where that matrix is given
+#: (vehicle; rig with p_c frozen or in equilibrium): the pole is the Pade model's, not rounding noise of its
+#: eigenvalues. Measured 2026-12-12 at the accepted poles of those cases: <= 2.4e-15 (ASSUMPTION of the
+#: margin); a pole 0.5 % of |s| off a root of the Pade matrix: ~5e-3 (unit test).
+PADE_RESIDUAL_TOLERANCE = 1e-8
+
+#: The root that Newton reaches from a Pade pole p must be the one that the pole's own Pade error points at:
+#: ``|root - p - eta| <= FIRST_ORDER_FRACTION |eta| + ROOT_ROUNDOFF |p|``, eta the first Newton step
+#: (the first-order shift of the root produced by the approximant's error at p, exp(-p tau) - P_n(p tau):
+#: at p the Pade characteristic function vanishes, so the exact one is that error times its sensitivity;
+#: the rest of the way, root - p - eta, is second order). Measured 2026-12-12 (docs/linearisation.md
+#: section 1, "Root acceptance"): <= 0.035 at every vehicle root (Table 3, open and closed loop) whose eta is
+#: above rounding, <= 0.15 at the rig's (p_c frozen, gas in equilibrium); 0.36-0.50 at the rig's next pair
+#: (|s| tau ~ 11, the Pade pole 6-7 % off its root: rejected, as by the 1 % rule before) and 0.2-0.6 at the
+#: vehicle's poles that Newton takes 10-100 % of |p| away; 0.1-50 for the gas balance's cell-chain poles
+#: beyond ~600 rad/s (the defective line's scattered eigenvalues). ASSUMPTION of the value, with that evidence.
+FIRST_ORDER_FRACTION = 0.25
+
+#: Relative floor of that test [1], for the poles whose first step is at rounding level (|eta| / |p| ~ 1e-14
+#: ... 1e-10: the depth modes, |s| tau << 1).
+ROOT_ROUNDOFF = 1e-9
+
+
+def _newton(matrix, guess: complex, iterations: int = 60) -> tuple[complex, complex]:
+    """Newton's method on ``log det M`` from ``guess``: ``(root, first step)`` [1/s] (see :func:`characteristic_root`)."""
+    s, first = complex(guess), complex(math.nan, math.nan)
+    for iteration in range(iterations):
+        with np.errstate(over="ignore", invalid="ignore"):  # far in the left half plane exp(-tau s) overflows
+            value, derivative = matrix(s)
+            if not (np.all(np.isfinite(value)) and np.all(np.isfinite(derivative))):
+                return complex(math.nan, math.nan), first
+            try:
+                step = 1.0 / np.trace(np.linalg.solve(value, derivative))
+            except (np.linalg.LinAlgError, ZeroDivisionError):
+                return s, (0j if iteration == 0 else first)  # M(s) singular: s is a root
+        if not np.isfinite(step):
+            return complex(math.nan, math.nan), first
+        s -= step
+        if iteration == 0:
+            first = -step
+        if abs(step) <= 1e-12 * max(1.0, abs(s)):
+            return s, first
+    return complex(math.nan, math.nan), first
 
 
 def characteristic_root(matrix, guess: complex, iterations: int = 60) -> complex:
@@ -1042,29 +1107,42 @@ def characteristic_root(matrix, guess: complex, iterations: int = 60) -> complex
     complex
         The root [1/s] (relative step <= 1e-12), or nan+nanj when Newton does not converge.
     """
-    s = complex(guess)
-    for _ in range(iterations):
-        with np.errstate(over="ignore", invalid="ignore"):  # far in the left half plane exp(-tau s) overflows
-            value, derivative = matrix(s)
-            if not (np.all(np.isfinite(value)) and np.all(np.isfinite(derivative))):
-                return complex(math.nan, math.nan)
-            try:
-                step = 1.0 / np.trace(np.linalg.solve(value, derivative))
-            except (np.linalg.LinAlgError, ZeroDivisionError):
-                return s  # M(s) singular: s is a root
-        if not np.isfinite(step):
-            return complex(math.nan, math.nan)
-        s -= step
-        if abs(step) <= 1e-12 * max(1.0, abs(s)):
-            return s
-    return complex(math.nan, math.nan)
+    return _newton(matrix, guess, iterations)[0]
 
 
-def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
-    """The Pade ``poles`` that lie within ``tolerance`` of a root of ``det M(s) = 0``, and those roots.
+def accepted_root(pole: complex, matrix, pade_matrix=None) -> complex:
+    """The exact-delay root that the Pade ``pole`` stands for, or nan+nanj when it stands for none [1/s].
 
-    Newton (:func:`characteristic_root`) from each pole; a pole counts when it converges within
-    ``tolerance`` x |pole| of it. Roots reached from two poles are kept once (the first pole).
+    Newton (:func:`characteristic_root`) from the pole; accepted when (1) the pole is a root of the Pade
+    model's characteristic matrix ``pade_matrix(s) -> (M_P, dM_P/ds)`` (when given) to
+    :data:`PADE_RESIDUAL_TOLERANCE`, (2) Newton converged to a root of the exact matrix, singular to
+    :data:`ROOT_RESIDUAL_TOLERANCE` (:func:`root_count.relative_singularity`: relative to the matrix's own
+    scale), and (3) that root is the one the pole's own Pade error points at: within
+    :data:`FIRST_ORDER_FRACTION` of the first Newton step eta of ``pole + eta`` (plus
+    :data:`ROOT_ROUNDOFF` |pole|). No tolerance grows with |s| (until 2026-12-12: within 1 % of |pole|,
+    20 rad/s at 2000 rad/s).
+    """
+    from .root_count import relative_singularity
+
+    nan = complex(math.nan, math.nan)
+    pole = complex(pole)
+    if pade_matrix is not None and relative_singularity(*pade_matrix(pole), pole) > PADE_RESIDUAL_TOLERANCE:
+        return nan
+    root, first = _newton(matrix, pole)
+    if not (np.isfinite(root) and np.isfinite(first)):
+        return nan
+    with np.errstate(over="ignore", invalid="ignore"):
+        if relative_singularity(*matrix(root), root) > ROOT_RESIDUAL_TOLERANCE:
+            return nan
+    if abs(root - pole - first) > FIRST_ORDER_FRACTION * abs(first) + ROOT_ROUNDOFF * max(abs(pole), 1.0):
+        return nan
+    return root
+
+
+def confirmed_roots(poles, matrix, pade_matrix=None):
+    """The Pade ``poles`` that stand for a root of ``det M(s) = 0`` (:func:`accepted_root`), and those roots.
+
+    Roots reached from two poles are kept once (the first pole).
 
     Parameters
     ----------
@@ -1072,8 +1150,8 @@ def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
         Poles of the Pade model [1/s].
     matrix : callable
         ``matrix(s) -> (M, dM/ds)`` of the exact-delay characteristic equation.
-    tolerance : float
-        Relative distance [1] (:data:`DELAY_ROOT_TOLERANCE`).
+    pade_matrix : callable, optional
+        The same with the Pade approximant in place of the delay (the pole's own characteristic matrix).
 
     Returns
     -------
@@ -1082,8 +1160,8 @@ def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
     """
     kept, roots = [], []
     for pole in np.asarray(poles, dtype=complex):
-        root = characteristic_root(matrix, pole)
-        if not (np.isfinite(root) and abs(root - pole) <= tolerance * max(abs(pole), 1e-9)):
+        root = accepted_root(pole, matrix, pade_matrix)
+        if not np.isfinite(root):
             continue
         if any(abs(root - other) <= 1e-9 * max(abs(root), 1.0) for other in roots):
             continue
@@ -1094,20 +1172,53 @@ def confirmed_roots(poles, matrix, tolerance: float = DELAY_ROOT_TOLERANCE):
     return kept_array[order], roots_array[order]
 
 
-def vehicle_characteristic_matrix(result: TrimAnalysis, s: complex, closed: bool = True):
+def pade_delay(order: int):
+    """``P(x)``, the Pade approximant of ``exp(-x)`` of :func:`delay_system` (``ct.pade(1, order)``), and
+    ``dP/dx``, as callables of complex x [1]."""
+    import control as ct
+
+    numerator, denominator = (np.poly1d(c) for c in ct.pade(1.0, int(order)))
+    d_numerator, d_denominator = numerator.deriv(), denominator.deriv()
+
+    def value(x):
+        return numerator(x) / denominator(x)
+
+    def derivative(x):
+        return (d_numerator(x) * denominator(x) - numerator(x) * d_denominator(x)) / denominator(x) ** 2
+
+    return value, derivative
+
+
+def retarded_matrix(a0, a1, tau: float, s: complex, delay=None):
+    """``(M(s), dM/ds)`` of ``M = s I - A0 - z(s) A1`` with ``z = exp(-s tau)`` or, with ``delay = (P, dP/dx)``
+    (:func:`pade_delay`), the Pade approximant ``z = P(s tau)`` (the Pade model's own characteristic matrix).
+    ``s`` [1/s]; M [1/s], dM/ds [1]."""
+    s = complex(s)
+    if delay is None:
+        z = np.exp(-tau * s)
+        dz = -tau * z
+    else:
+        z, dz = delay[0](tau * s), tau * delay[1](tau * s)
+    return s * np.eye(a0.shape[0]) - a0 - z * a1, np.eye(a0.shape[0]) - dz * a1
+
+
+def vehicle_delay_matrices(result: TrimAnalysis, closed: bool = True, gain_factor: float = 1.0):
+    """``(A0, A1)`` of the longitudinal loop's characteristic matrix ``s I - A0 - exp(-s tau) A1`` [1/s]:
+    ``A0 = A + B K'``, ``A1 = E C + E D K'``, ``K' = gain_factor K`` (law 16/17, ``closed``) or 0 (open loop)."""
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    gain = gain_factor * result.gain if closed else np.zeros_like(result.gain)
+    return a + b @ gain, e @ c + e @ d @ gain
+
+
+def vehicle_characteristic_matrix(result: TrimAnalysis, s: complex, closed: bool = True, delay=None):
     """``(M(s), dM/ds)`` of the longitudinal loop with the exact delay (2 x 4 x 4 complex arrays).
 
     ``M(s) = s I - A - z E C - (B + z E D) K'``, ``z = exp(-tau s)``, ``K' = K`` (law 16/17, ``closed``) or
-    0 (open loop); ``dM/ds = I + tau z (E C + E D K')``. Jacobians: the longitudinal block of ``result``
-    (the undelayed lift signals in A and B already). ``s`` [1/s]; M [1/s], dM/ds [1].
+    0 (open loop); ``dM/ds = I + tau z (E C + E D K')`` (:func:`vehicle_delay_matrices`,
+    :func:`retarded_matrix`; ``delay``: the Pade approximant instead). Jacobians: the longitudinal block of
+    ``result`` (the undelayed lift signals in A and B already). ``s`` [1/s]; M [1/s], dM/ds [1].
     """
-    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
-    tau = result.trim.transit_time
-    gain = result.gain if closed else np.zeros_like(result.gain)
-    z = np.exp(-tau * complex(s))
-    value = complex(s) * np.eye(a.shape[0]) - a - z * e @ c - (b + z * e @ d) @ gain
-    derivative = np.eye(a.shape[0]) + tau * z * (e @ c + e @ d @ gain)
-    return value, derivative
+    return retarded_matrix(*vehicle_delay_matrices(result, closed), result.trim.transit_time, s, delay)
 
 
 def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterations: int = 60) -> complex:
@@ -1121,10 +1232,109 @@ def delay_root(result: TrimAnalysis, pole: complex, closed: bool = True, iterati
 
 
 def delay_roots(result: TrimAnalysis, poles, closed: bool) -> np.ndarray:
-    """The exact-delay roots (:func:`delay_root`) of those Pade ``poles`` that lie within
-    :data:`DELAY_ROOT_TOLERANCE` of one: the modes of the linearised model that the Pade model resolves,
-    whatever their |s| tau (sorted; one per root, conjugates included; :func:`confirmed_roots`)."""
-    return confirmed_roots(poles, lambda s: vehicle_characteristic_matrix(result, s, closed))[1]
+    """The exact-delay roots (:func:`delay_root`) that the Pade ``poles`` stand for (:func:`accepted_root`,
+    against the Pade model's own characteristic matrix): the modes of the linearised model that the Pade
+    model resolves, whatever their |s| tau (sorted; one per root, conjugates included; :func:`confirmed_roots`)."""
+    pade = pade_delay(result.order)
+    return confirmed_roots(poles, lambda s: vehicle_characteristic_matrix(result, s, closed),
+                           lambda s: vehicle_characteristic_matrix(result, s, closed, pade))[1]
+
+
+def vehicle_root_count(result: TrimAnalysis, closed: bool = True, gain_factor: float = 1.0):
+    """Zeros with Re s > 0 of the longitudinal exact-delay characteristic function by the argument principle
+    (:func:`root_count.right_half_plane_zeros` of ``det M``, :func:`vehicle_characteristic_matrix`; the law's
+    K scaled by ``gain_factor``), inside R = 1.01 x :func:`root_count.retarded_root_bound` + 1 1/s, beyond
+    which no zero with Re s >= 0 exists."""
+    from . import root_count
+
+    a0, a1 = vehicle_delay_matrices(result, closed, gain_factor)
+    tau = result.trim.transit_time
+    radius = 1.01 * root_count.retarded_root_bound(a0, a1) + 1.0
+    return root_count.right_half_plane_zeros(root_count.retarded_determinant(a0, a1, tau), radius, tau)
+
+
+#: Factors of K at which :func:`full_loop_stable_gain_range` first samples the exact closed loop [1]
+#: (8 a decade; up to 100 only: the contour's radius, bounded by the matrix norms, grows with the gain, and
+#: one count costs 0.2 s at 100 x K, 3 s at 1000 x K; measured 2026-12-12 at 40 deg).
+FULL_LOOP_GAIN_FACTORS = np.logspace(-4, 2, 49)
+
+
+def full_loop_stable_gain_range(result: TrimAnalysis, factors=None, relative_tolerance: float = 1e-3):
+    """Range of factors ``a`` for which ``delta_z = a K x`` keeps the full longitudinal loop stable, exactly.
+
+    The full loop's stable-gain range (:func:`stable_gain_range` scans the depth-mode loop's poles): stable
+    at ``a`` when the exact-delay characteristic function with ``a K`` has no zero with Re s > 0 by the
+    argument principle (:func:`vehicle_root_count`, resolved; no Pade approximation, so the modes beyond
+    the Pade range count). Scan of ``factors`` (default :data:`FULL_LOOP_GAIN_FACTORS`, 8 a decade, 1e-4 ... 100) outward
+    from the nominal a = 1, then bisection (in log a) of each end to ``relative_tolerance``.
+
+    Returns
+    -------
+    (low, high) : float, float
+        The ends of the stable interval containing 1 (``high`` inf when stable up to the last factor, ``low``
+        the first factor when stable down to it); nan, nan when the nominal loop is unstable.
+    """
+    factors = FULL_LOOP_GAIN_FACTORS if factors is None else np.asarray(factors, dtype=float)
+
+    def stable(factor):
+        count = vehicle_root_count(result, True, float(factor))
+        return count.resolved and count.count == 0
+
+    if not stable(1.0):
+        return math.nan, math.nan
+
+    def edge(inside: float, outside: float) -> float:
+        while abs(math.log(outside / inside)) > relative_tolerance:
+            middle = math.sqrt(inside * outside)
+            inside, outside = (middle, outside) if stable(middle) else (inside, middle)
+        return inside
+
+    ends = []
+    for side in (factors[factors < 1.0][::-1], factors[factors > 1.0]):
+        inside, end = 1.0, None
+        for factor in side:
+            if not stable(factor):
+                end = edge(inside, float(factor))
+                break
+            inside = float(factor)
+        ends.append(end)
+    low = float(factors[0]) if ends[0] is None else ends[0]
+    return low, (math.inf if ends[1] is None else ends[1])
+
+
+def root_count_mismatch(count, roots) -> str:
+    """'' when the :class:`root_count.WindingCount` ``count`` is resolved and equals the number of ``roots``
+    [1/s] with Re > 0, else a description of the mismatch (the callers raise it to a failing check)."""
+    confirmed = int(np.sum(np.asarray(roots).real > 0.0))
+    if not count.resolved:
+        return (f"argument principle unresolved (count {count.count}, refined {count.refined_count}: a root on or "
+                f"next to the imaginary axis or the arc of radius {count.radius:.4g} 1/s); {confirmed} confirmed")
+    if count.count != confirmed:
+        return f"argument principle {count.count} roots with Re > 0, confirmed modes {confirmed}"
+    return ""
+
+
+def _root_count_text(roots, count) -> str:
+    """``"confirmed / argument principle"`` counts of roots with Re > 0, ``MISMATCH`` appended when they differ."""
+    confirmed = int(np.sum(np.asarray(roots).real > 0.0))
+    counted = "unresolved" if not count.resolved else f"{count.count}"
+    return f"{confirmed} / {counted}" + (" MISMATCH" if root_count_mismatch(count, roots) else "")
+
+
+def root_count_check(check_id: str, cases, source: str):
+    """A report check: how many ``cases`` ``(label, WindingCount, roots)`` have a mismatch between the argument
+    principle and the confirmed modes with Re > 0 (:func:`root_count_mismatch`); reference 0, tolerance 0,
+    so one mismatch fails it. The note lists every case as ``label confirmed/counted``."""
+    from .report import tagged_note
+    from .results import compare
+
+    mismatches = [(label, root_count_mismatch(count, roots)) for label, count, roots in cases]
+    listed = ", ".join(f"{label} {_root_count_text(roots, count)}" for label, count, roots in cases)
+    failed = "; ".join(f"{label}: {text}" for label, text in mismatches if text)
+    note = (f"exact-delay roots with Re > 0, confirmed modes / argument principle on det M (R from the matrix "
+            f"norms): {listed}" + (f". MISMATCH: {failed}" if failed else ""))
+    return compare(check_id, float(sum(1 for _, text in mismatches if text)), 0.0, "1", 0.0, source,
+                   note=tagged_note("verification", note))
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -1438,6 +1648,10 @@ def results_table(analyses: dict):
             "depth modes closed loop [1/s]": _pole_text(result.closed_loop_depth_poles),
             "open-loop max Re, exact-delay roots [1/s]": _max_real(result.open_loop_roots),
             "closed-loop max Re, exact-delay roots [1/s]": _max_real(result.closed_loop_roots),
+            "roots Re > 0, open loop: confirmed / argument principle": _root_count_text(
+                result.open_loop_roots, result.open_loop_root_count),
+            "roots Re > 0, closed loop: confirmed / argument principle": _root_count_text(
+                result.closed_loop_roots, result.closed_loop_root_count),
             "gain margin [1]": result.gain_margin, "phase margin [deg]": result.phase_margin,
             "depth-loop gain margin [1]": result.depth_gain_margin,
             "depth-loop phase margin [deg]": result.depth_phase_margin,
@@ -1934,7 +2148,22 @@ class RigAnalysis:
 
     @cached_property
     def _confirmation(self):
-        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s))
+        pade = None
+        if self.gas != "balance":  # the gas balance's Pade model is the memory lines' cell chains: no such matrix
+            delay = pade_delay(self.order)
+            pade = lambda s: retarded_matrix(*rig_delay_matrices(self), self.trim.transit_time, s, delay)  # noqa: E731
+        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s), pade)
+
+    @cached_property
+    def root_count(self):
+        """Exact-delay roots with Re > 0 by the argument principle (:func:`rig_root_count`, a
+        :class:`root_count.WindingCount`): the independent check of :attr:`roots`."""
+        return rig_root_count(self)
+
+    @property
+    def root_count_mismatch(self) -> str:
+        """'' when :attr:`root_count` agrees with the modes with Re > 0 (:func:`root_count_mismatch`)."""
+        return root_count_mismatch(self.root_count, self.roots)
 
     @property
     def confirmed_poles(self) -> np.ndarray:
@@ -2017,6 +2246,53 @@ def rig_analyse(trim: RigTrimPoint, order: int = DEFAULT_PADE_ORDER, gas: str = 
                        poles=np.sort_complex(ct.poles(plant)), pitch_transfer=pitch_transfer, gas_case=case)
 
 
+def rig_delay_matrices(result: RigAnalysis):
+    """``(A0, A1) = (A, E C)`` of the rig's characteristic matrix ``s I - A0 - exp(-s tau) A1`` (p_c frozen or
+    in equilibrium; the rig is not controlled) [1/s]."""
+    jac = result.jacobians
+    signals = list(RIG_PITCH["signals"])
+    return jac.A, jac.E[:, signals] @ jac.C[signals, :]
+
+
+#: Radius of the gas balance's argument-principle contour [1/s] (not derived: :func:`rig_root_count` requires
+#: the same count at twice it). The growing modes reach 265 rad/s at the 12 trims of docs/linearisation.md.
+GAS_BALANCE_COUNT_RADIUS = 1000.0
+
+
+def rig_root_count(result: RigAnalysis):
+    """Zeros with Re s > 0 of the rig's exact-delay characteristic function (``det M``,
+    :func:`rig_characteristic_matrix`) by the argument principle (:func:`root_count.right_half_plane_zeros`).
+
+    p_c frozen or in equilibrium: inside R = 1.01 x :func:`root_count.retarded_root_bound` + 1 1/s, beyond
+    which no zero with Re s >= 0 exists. Gas balance (3 x 3, not of that form): R =
+    :data:`GAS_BALANCE_COUNT_RADIUS`, and the count must be the same at 2 R, else it is returned unresolved
+    (``refined_count`` None).
+    """
+    import dataclasses
+
+    from . import root_count
+
+    tau = result.trim.transit_time
+    if result.gas != "balance":
+        a0, a1 = rig_delay_matrices(result)
+        radius = 1.01 * root_count.retarded_root_bound(a0, a1) + 1.0
+        return root_count.right_half_plane_zeros(root_count.retarded_determinant(a0, a1, tau), radius, tau)
+
+    def determinant(points):
+        values, rates = np.empty(len(points), dtype=complex), np.empty(len(points), dtype=complex)
+        for index, point in enumerate(points):
+            value, derivative = rig_characteristic_matrix(result, point)
+            values[index], rates[index] = np.linalg.det(value), np.trace(np.linalg.solve(value, derivative))
+        return values, rates
+
+    delay = max(tau, float(result.gas_case.lifetime))
+    count = root_count.right_half_plane_zeros(determinant, GAS_BALANCE_COUNT_RADIUS, delay)
+    doubled = root_count.right_half_plane_zeros(determinant, 2.0 * GAS_BALANCE_COUNT_RADIUS, delay)
+    if not (count.resolved and doubled.resolved and doubled.count == count.count):
+        return dataclasses.replace(count, refined_count=None)
+    return count
+
+
 def rig_characteristic_matrix(result: RigAnalysis, s: complex):
     """``(M(s), dM/ds)`` of the rig's characteristic equation with the exact delay (complex arrays).
 
@@ -2034,12 +2310,8 @@ def rig_characteristic_matrix(result: RigAnalysis, s: complex):
     """
     jac, tau = result.jacobians, result.trim.transit_time
     s = complex(s)
-    signals = list(RIG_PITCH["signals"])
-    e, c = jac.E[:, signals], jac.C[signals, :]
-    z = np.exp(-tau * s)
     n = jac.A.shape[0]
-    core = s * np.eye(n) - jac.A - z * e @ c
-    d_core = np.eye(n) + tau * z * e @ c
+    core, d_core = retarded_matrix(*rig_delay_matrices(result), tau, s)
     if result.gas != "balance":
         return core, d_core
     gas = gas_balance_response(result.trim, result.gas_case, s)
@@ -2100,6 +2372,10 @@ def rig_results_table(points=None):
             "f, gas in equilibrium [Hz]": fast_gas.frequency, "zeta, gas in equilibrium [1]": fast_gas.damping,
             "f / 4.6 Hz - 1 [1]": result.frequency / reference - 1.0,
             "stable": result.stable and fast_gas.stable,
+            "roots Re > 0, p_c frozen: confirmed / argument principle": _root_count_text(result.roots,
+                                                                                         result.root_count),
+            "roots Re > 0, gas in equilibrium: confirmed / argument principle": _root_count_text(
+                fast_gas.roots, fast_gas.root_count),
             "dM/d(delta_z) [N m/rad]": result.moment_effectiveness,
             "dpsi*/d(delta_z) [1]": fast_gas.static_gain,
         })
@@ -2322,6 +2598,8 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper"
         print(_pole_table(listed))
         if left_out:
             print(f"    (+{left_out} damped modes with |s| tau > {order} not listed)")
+        print(f"    roots with Re > 0, confirmed / argument principle: {_root_count_text(result.roots, result.root_count)}"
+              f" (R = {result.root_count.radius:.4g} 1/s" + (", same count at 2 R)" if gas == "balance" else ")"))
     print(f"  pitch mode against the tank's ricochet, {reference.value:g} Hz ({reference.source}): "
           f"{main.frequency:.3f} Hz (p_c frozen), {results['equilibrium'].frequency:.3f} Hz (gas in equilibrium), "
           f"{100.0 * (main.frequency / reference.value - 1.0):+.0f} %. A prediction: nothing of the rig was "
@@ -2411,8 +2689,15 @@ def margins_main(argv=None) -> int:
         (f"  closed loop law ({trim.stabilizer.law})", "stable" if result.closed_loop_stable else "UNSTABLE", ""),
         ("  unstable closed-loop modes", _pole_text(roots_closed[roots_closed.real > 0.0]),
          "1/s (Pade poles confirmed as roots with the exact delay)"),
+        ("  roots Re > 0, open loop", _root_count_text(result.open_loop_roots, result.open_loop_root_count),
+         f"confirmed / argument principle (R = {result.open_loop_root_count.radius:.4g} 1/s)"),
+        ("  roots Re > 0, closed loop", _root_count_text(result.closed_loop_roots, result.closed_loop_root_count),
+         f"confirmed / argument principle (R = {result.closed_loop_root_count.radius:.4g} 1/s)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
                       result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order),
+        ("  stable for K times", "%.4g ... %.4g" % full_loop_stable_gain_range(result),
+         f"(argument principle on the exact-delay loop at each factor; inf: stable up to the scan's last, "
+         f"{FULL_LOOP_GAIN_FACTORS[-1]:g})"),
     ]
     width = max(len(name) for name, _, _ in rows)
     for name, value, unit in rows:
@@ -2901,6 +3186,15 @@ def _rig_checks(analyses, reference) -> list:
                                               f"fitted on the 4.6 Hz; the tank's ricochet is a wall-to-wall "
                                               f"oscillation; tolerance: one 50 frame/s video frame per period "
                                               f"(validation.rig)")))
+    cases = []
+    for (speed, cone), result in sorted(analyses.items()):
+        fast_gas = cached_rig_analysis(speed, cone, result.trim.contact, result.order, "equilibrium")
+        cases += [(f"{speed:g} m/s {cone:g} deg {name}", r.root_count, r.roots)
+                  for name, r in (("p_c frozen", result), ("gas in equilibrium", fast_gas))]
+    checks.append(root_count_check(
+        "linear/unstable_root_count/rig", cases,
+        "argument principle (winding number of det M along the right half disc) against the confirmed modes: "
+        "no unstable root missed (numerical verification, no paper value)"))
     trim = cached_rig_trim(8.5, 40.0, "upper")
     if trim is not None:
         fast_gas = cached_rig_analysis(8.5, 40.0, "upper", DEFAULT_PADE_ORDER, "equilibrium")
@@ -2972,6 +3266,13 @@ def run(out_dir) -> list:
         checks.append(compare(f"linear/closed_loop_all_modes_stable/{beta_id}", float(result.closed_loop_stable), 1.0,
                               "1", 0.0, f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion",
                               note=tagged_note("predicted" if result.closed_loop_stable else "not reproduced", text)))
+
+    checks.append(root_count_check(
+        "linear/unstable_root_count/vehicle",
+        [(f"{beta:g} deg {loop}", getattr(result, f"{loop}_loop_root_count"), getattr(result, f"{loop}_loop_roots"))
+         for beta, result in analyses.items() if result is not None for loop in ("open", "closed")],
+        "argument principle (winding number of det M along the right half disc) against the confirmed modes: "
+        "no unstable root missed (numerical verification, no paper value)"))
 
     convergence = pade_convergence(cached_trim(40.0), orders=(DEFAULT_PADE_ORDER, DEFAULT_PADE_ORDER + 2))
     low, high = convergence["closed_loop_max_real [1/s]"]

@@ -169,7 +169,7 @@ def test_rig_numerical_verification_checks_are_tagged_verification(monkeypatch):
     checks = {check.id: check for check in lin._rig_checks({}, lin.tank_ricochet_frequency())}
     verification = {"linear/rig/8.5/40/quasi_steady_stiffness", "linear/rig/8.5/40/pade_convergence",
                     "linear/rig/8.5/40/nonlinear_agreement/pitch/0.1s",
-                    "linear/rig/8.5/40/nonlinear_agreement/pitch/0.25s"}
+                    "linear/rig/8.5/40/nonlinear_agreement/pitch/0.25s", "linear/unstable_root_count/rig"}
     assert set(checks) == verification
     for check_id, check in checks.items():
         assert report.basis_label(check.note) == "verification", check_id
