@@ -2148,11 +2148,14 @@ class RigAnalysis:
 
     @cached_property
     def _confirmation(self):
-        pade = None
-        if self.gas != "balance":  # the gas balance's Pade model is the memory lines' cell chains: no such matrix
-            delay = pade_delay(self.order)
-            pade = lambda s: retarded_matrix(*rig_delay_matrices(self), self.trim.transit_time, s, delay)  # noqa: E731
-        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s), pade)
+        delay = pade_delay(self.order)
+
+        def pade(s):
+            return retarded_matrix(*rig_delay_matrices(self), self.trim.transit_time, s, delay)
+
+        # the gas balance's Pade model is the memory lines' cell chains: no Pade characteristic matrix
+        return confirmed_roots(self.poles, lambda s: rig_characteristic_matrix(self, s),
+                               None if self.gas == "balance" else pade)
 
     @cached_property
     def root_count(self):
