@@ -59,6 +59,14 @@ except ImportError:  # pragma: no cover - exercised only where numba is missing
 #: True when the entry points are compiled with numba (numba importable, SUPERCAV_JIT != "0").
 JIT_ENABLED = numba is not None and os.environ.get("SUPERCAV_JIT", "1").strip() != "0"
 
+#: Said once when numba is missing and the pure-Python path was not asked for (SUPERCAV_JIT=0): an FMU host
+#: venv without numba ran the 500 m run in 9.2 s instead of about 1 s, silently (new-user review, 2026-12-12).
+NUMBA_MISSING = ("supercav_fmu: numba is not installed in this Python, so the time loop runs uncompiled "
+                 "(the same results, about 10x slower); install the tested numba==0.68.1 for the documented "
+                 "speed, or set SUPERCAV_JIT=0 to choose the pure-Python path without this warning")
+if numba is None and os.environ.get("SUPERCAV_JIT", "1").strip() != "0":  # pragma: no cover - no numba here
+    warnings.warn(NUMBA_MISSING, RuntimeWarning, stacklevel=2)
+
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
 

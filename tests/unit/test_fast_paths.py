@@ -11,6 +11,7 @@ that cancel to zero. Random inputs: hypothesis.
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -473,3 +474,22 @@ def test_all_finite_of_the_time_loop_is_np_isfinite_all():
             values = base.copy()
             values[k] = bad
             assert not _all_finite(values) and not np.all(np.isfinite(values))
+
+
+@pytest.mark.parametrize("jit_setting, warned", [("1", True), ("0", False)])
+def test_a_missing_numba_is_said_once_unless_the_pure_python_path_was_asked_for(jit_setting, warned):
+    """Without numba the time loop runs uncompiled (same results, slower); an FMU host venv without it ran
+    ~9x slower with no word (new-user review, 2026-12-12). Reference: fast_paths.NUMBA_MISSING, a RuntimeWarning
+    at import when SUPERCAV_JIT is not "0"; none when it is. numba is hidden in a child process."""
+    import subprocess
+    import sys
+
+    code = ("import sys, warnings; sys.modules['numba'] = None; warnings.simplefilter('always'); "
+            "from supercav_fmu import fast_paths; print('JIT', fast_paths.JIT_ENABLED)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "SUPERCAV_JIT": jit_setting})
+    assert done.returncode == 0, done.stderr
+    assert "JIT False" in done.stdout
+    from supercav_fmu.fast_paths import NUMBA_MISSING
+    assert (NUMBA_MISSING in done.stderr) is warned, done.stderr
+    assert done.stderr.count("numba is not installed") == (1 if warned else 0)
