@@ -81,6 +81,10 @@ PARAMETERS: tuple[Variable, ...] = (
        "Start at the balanced delta_z*, psi* of paper section 6", "Boolean"),
     _p("autopilot", "", True, None, None,
        "Depth stabilisation by law (16) (beta_n > beta_cr) or (17) (beta_n < beta_cr)", "Boolean"),
+    _p("delta_z_from_balance", "", False, None, None,
+       "With the autopilot and the program path off: the input delta_z is an offset from the balanced delta_z* "
+       "(as it is with the autopilot on) instead of absolute, for open-loop runs from the trim; needs "
+       "start_balanced", "Boolean"),
     _p("program_path", "", False, None, None,
        "Program-path control of the end of section 8 instead of law (16)/(17): delta_z from the depth error "
        "and the path angle, the vertical fins from the course path angle (gains: ASSUMPTION, "
@@ -136,8 +140,8 @@ INPUTS: tuple[Variable, ...] = (
        "Cone angle beta_n; its value at initialisation sizes and balances the cavitator, later changes vary "
        "beta_n at fixed D_n (paper section 9)"),
     _i("delta_z", "deg", 0.0, -20.0, 20.0,
-       "Rotary angle in the vertical plane: absolute when the autopilot is off, an offset added to the "
-       "autopilot's command when it is on"),
+       "Rotary angle in the vertical plane: absolute when the autopilot is off (an offset from delta_z* with "
+       "delta_z_from_balance), an offset added to the autopilot's command when it is on"),
     _i("delta_y", "deg", 0.0, -20.0, 20.0,
        "Rotary angle in the horizontal plane (course control), absolute"),
     _i("fin_deflection", "deg", 0.0, -30.0, 30.0, "Deflection of the vertical fins (course)"),

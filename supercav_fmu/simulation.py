@@ -85,6 +85,7 @@ class SimulationSettings:
     fin_model: str = "tulin"
     start_balanced: bool = True
     autopilot: bool = True
+    delta_z_from_balance: bool = False
     k1: float = 2.0
     k2: float = 5.0
     k3: float = 10.0
@@ -171,7 +172,8 @@ class Simulation:
             ventilated=bool(values["ventilated"]), cavity_pressure_mode=int(values["cavity_pressure_mode"]),
             planing_model=PLANING_MODELS[int(values["planing_model"])],
             fin_model=FIN_MODELS[int(values["fin_model"])], start_balanced=bool(values["start_balanced"]),
-            autopilot=bool(values["autopilot"]), k1=values["k1"], k2=values["k2"], k3=values["k3"],
+            autopilot=bool(values["autopilot"]), delta_z_from_balance=bool(values["delta_z_from_balance"]),
+            k1=values["k1"], k2=values["k2"], k3=values["k3"],
             leakage_law=int(values["leakage_law"]), rig_mode=bool(values["rig_mode"]),
             roll_control=bool(values["roll_control"]), planing_rate_factor=values["planing_rate_factor"],
             cavity_axis_lift=CAVITY_AXIS_LIFT[int(values["cavity_axis_lift"])],
@@ -180,6 +182,11 @@ class Simulation:
             initial_pitch=math.radians(values["initial_pitch"]))
         if settings.rig_mode and settings.start_balanced:
             settings.start_balanced = False  # the rig starts from the given pitch (paper section 10)
+        if settings.delta_z_from_balance and not settings.start_balanced:
+            raise ParameterError("Simulation.from_parameters: delta_z_from_balance = true needs a balanced start "
+                                 f"(start_balanced = true and rig_mode = false; got start_balanced = "
+                                 f"{bool(values['start_balanced'])}, rig_mode = {settings.rig_mode}): there is no "
+                                 f"delta_z* to offset from")
         if settings.rig_mode and settings.pivot_station > length:
             raise ParameterError(f"Simulation.from_parameters: pivot_station = {settings.pivot_station!r} is "
                                  f"outside the valid range [0, body_length = {length!r}] m")
@@ -367,6 +374,8 @@ class Simulation:
             speed = math.sqrt(vx * vx + vy * vy + vz * vz)
             command = self.stabilizer.command(float(state[1]) - self.reference_height, pitch, pitch_rate, speed)
             delta_z = command + delta_z
+        elif self.settings.delta_z_from_balance:
+            delta_z += self.delta_z_balanced  # an open loop from the trim: the input is the offset
         return Controls(delta_z=delta_z, delta_y=math.radians(inputs["delta_y"]),
                         fin_deflection=fin_deflection, cone_angle=math.radians(inputs["cone_angle"]))
 

@@ -388,3 +388,30 @@ def test_a_load_law_out_of_range_in_the_outputs_is_a_stop_with_its_reason(monkey
     assert stopped.value.event == "model range"
     assert stopped.value.reason == ("Simulation.current_loads at t = 0.0000 s: fin_normal_force: sigma = 2.6 is "
                                     "outside the valid range [0, 1]")
+
+
+def test_delta_z_from_balance_offsets_the_open_loop_input_from_the_trim():
+    """delta_z_from_balance (interface): with the autopilot off the input delta_z is an offset from delta_z*; a
+    user had to read delta_z_balanced after initialisation and set delta_z before the first step, or the
+    'balanced' open loop dived 71 m in 500 m (new-user review, 2026-12-12). Reference: the absolute run with
+    delta_z = delta_z* + offset (paper section 8's delta-control, 40 deg, delta_z 1.2 deg). Tolerance 1e-9 (1 + |v|)
+    over 0.2 s (the two differ by the round-off of the degree-radian conversion)."""
+    probe = Simulation.from_parameters({"autopilot": False})
+    probe.initialize()
+    trim = math.degrees(probe.delta_z_balanced)
+    runs = {}
+    for label, parameters, delta_z in (("absolute", {}, 1.2), ("offset", {"delta_z_from_balance": True}, 1.2 - trim)):
+        sim = Simulation.from_parameters({"autopilot": False, **parameters})
+        sim.set_inputs({"delta_z": delta_z})
+        sim.initialize()
+        sim.advance_to(0.2)
+        runs[label] = sim.outputs()
+    for name, value in runs["absolute"].items():
+        assert runs["offset"][name] == pytest.approx(value, rel=1e-9, abs=1e-9), name
+    assert runs["offset"]["delta_z_applied"] == pytest.approx(1.2, abs=1e-12)
+
+
+@pytest.mark.parametrize("parameters", [{"start_balanced": False}, {"rig_mode": True}])
+def test_delta_z_from_balance_needs_a_balanced_start(parameters):
+    with pytest.raises(ParameterError, match=r"delta_z_from_balance = true needs a balanced start"):
+        Simulation.from_parameters({"autopilot": False, "delta_z_from_balance": True, **parameters})
