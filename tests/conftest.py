@@ -39,9 +39,10 @@ _SERIES_UNITS = {"time_s": "s", "pitch_deg": "deg", "wall_contact": "1", "cavita
 
 @pytest.fixture
 def listed_series(tmp_path):
-    """``make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None) -> path of tank_test.toml``:
-    a copy of ``tank_data/`` in ``tmp_path`` whose regime ``regime`` lists ``series/<name>.csv``, written from the
-    run frame ``frame`` (columns time_s, pitch_deg, wall_contact, cavitation_number, 17 digits) in the
+    """``make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None, units=None) -> path of
+    tank_test.toml``: a copy of ``tank_data/`` in ``tmp_path`` whose regime ``regime`` lists ``series/<name>.csv``,
+    written from the run frame ``frame`` (columns time_s, pitch_deg, wall_contact, cavitation_number, or those of
+    ``units``, a {column: unit} starting with time_s; 17 digits) in the
     recorded-series schema with :data:`FIXTURE_SOURCE` as its source line and ``header_lines`` after the required
     ones, or, given ``text``, holding ``text`` as it is (a malformed file for the loader's tests); a second call
     for the same regime adds to its list. Nothing is written into ``tank_data/`` (tests of
@@ -52,12 +53,13 @@ def listed_series(tmp_path):
     shutil.copytree(TANK_DATA_DIR, folder)
     toml = folder / "tank_test.toml"
 
-    def make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None):
+    def make(regime, name, frame=None, header_lines=(), time_offset=0.0, text=None, units=None):
         assert (frame is None) != (text is None), "listed_series: give a run frame or the file's text"
         if text is None:
-            columns = list(_SERIES_UNITS)
+            units = _SERIES_UNITS if units is None else units
+            columns = list(units)
             lines = [f"# source: {FIXTURE_SOURCE}", "# recorded: true",
-                     "# units: " + ", ".join(f"{c}={u}" for c, u in _SERIES_UNITS.items()), *header_lines,
+                     "# units: " + ", ".join(f"{c}={u}" for c, u in units.items()), *header_lines,
                      ",".join(columns)]
             for row in frame[columns].itertuples(index=False):
                 values = list(row)

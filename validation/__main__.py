@@ -15,6 +15,11 @@ showing progress, and finally writes ``DIR/index.html`` (:mod:`validation.report
 from everything the folder holds. Parts whose own module draws no figures yet get them from
 :data:`FIGURE_TARGETS` (plotting only, after the part). Each part's outcome (checks, time, error) is
 kept in ``DIR/parts.json``, so the page shows a part that raised with its traceback.
+
+``rig --recorded-only --out DIR`` runs only the rig part's comparison of the recorded series ``tank_data`` lists
+(:func:`validation.recorded_runs.run_listed`: seconds, not the part's minutes) and prints every ``tank/series/...``
+check with its note; it writes ``DIR/recorded_series.csv`` and the series' figures but leaves ``results.json`` and
+the page alone (the report's series checks come from the rig part).
 """
 
 from __future__ import annotations
@@ -127,11 +132,34 @@ def run_parts(names: list[str], out_dir: Path, require: bool) -> tuple[list[Chec
         print(f"[{name}] {summary(checks)} ({seconds:.1f} s) -> {path}", flush=True)
         for check in checks:
             if not check.passed:
-                label = report.check_outcome({"status": check.status, "note": check.note}).upper()
-                print(f"[{name}]   {label} {check.id}: {check.value:.6g} vs {check.reference:.6g} {check.unit} "
-                      f"(tol {check.tolerance:g} {check.tolerance_kind}; {check.source})", flush=True)
+                print(check_line(name, check), flush=True)
         collected.extend(checks)
     return collected, errors
+
+
+def check_line(name: str, check: Check) -> str:
+    """The console line of one check of part ``name``: outcome, id, value against reference, tolerance, source."""
+    label = report.check_outcome({"status": check.status, "note": check.note}).upper()
+    return (f"[{name}]   {label} {check.id}: {check.value:.6g} vs {check.reference:.6g} {check.unit} "
+            f"(tol {check.tolerance:g} {check.tolerance_kind}; {check.source})")
+
+
+def recorded_only(out_dir: Path) -> int:
+    """``rig --recorded-only``: the recorded series' checks printed with their notes; 1 if the tank data raise."""
+    from . import recorded_runs
+
+    start = time.perf_counter()
+    try:
+        checks = recorded_runs.run_listed(out_dir)
+    except Exception:  # noqa: BLE001 - e.g. malformed core tank data: the traceback names the file
+        traceback.print_exc()
+        print("[rig] ERROR: the recorded-series comparison raised", flush=True)
+        return 1
+    for check in checks:
+        print(check_line("rig", check) + f"\n[rig]     {check.note}", flush=True)
+    print(f"validation: recorded series only: {summary(checks)} ({time.perf_counter() - start:.1f} s); not merged "
+          f"into {out_dir / 'results.json'} (the report's series checks come from the rig part)", flush=True)
+    return 0
 
 
 def build_fmu_step(out_dir: Path) -> bool:
@@ -173,13 +201,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default=DEFAULT_OUT, help=f"output directory (default {DEFAULT_OUT}/)")
     parser.add_argument("--skip-fmu", action="store_true",
                         help="do not build the FMU first (the run without a subcommand builds it)")
+    parser.add_argument("--recorded-only", action="store_true",
+                        help="with the part rig: only compare the recorded series tank_data lists (printed; "
+                             "results.json and the page unchanged)")
     parser.add_argument("part", nargs="?", choices=list(PART_TARGETS), help="run one part only")
     args = parser.parse_args(argv)
+    if args.recorded_only and args.part != "rig":
+        parser.error("--recorded-only goes with the part rig: python -m validation rig --recorded-only --out DIR")
     out_dir = Path(args.out)
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:  # e.g. --out names a file
         parser.error(f"--out {args.out}: cannot make the output directory ({error})")
+    if args.recorded_only:
+        return recorded_only(out_dir)
     start = time.perf_counter()
     fmu_ok = True
     if not args.part:  # a full run shows only its own results

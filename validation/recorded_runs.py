@@ -15,7 +15,12 @@ model, through the FMU, and compares:
   rest in pitch there (as every rig run), for the record's span up to :data:`MAX_DURATION` (rounded up to whole
   communication steps); a longer record is compared, classified and its frequency estimated over that window
   only. A comparison that fails for any other reason becomes a failing check with the error, never an
-  exception of the rig part.
+  exception of the rig part; so does a listed series the loader refused (missing, malformed, or
+  ``# recorded: false``: ``RecordedRegime.refused``, the loader's message naming file, line and field as the
+  check's note), and the console names the file.
+* **Columns**: every recorded column the run frame has is compared (:data:`validation.rig.FRAME_COLUMNS`, with
+  ``cavity_gauge_pressure_Pa`` = p_c minus the model's atmospheric pressure); the others, inputs the run holds
+  (:data:`NOT_COMPARED`), are named with the reason in the check's note and on the console ("not compared: ...").
 * **Checks** (:func:`checks`): ``tank/series/<name>/regime``: 1 when the simulated run is classified as the
   regime the series is listed under (the map's classifier and settled window, :mod:`validation.regimes`),
   else 0; its note gives the classifier's verdict on the recorded series itself (when it has ``pitch_deg``
@@ -42,6 +47,10 @@ Public API
     The report's checks and table.
 ``for_report(out_dir, tank, run, assumptions, progress=None) -> list[Check]``
     The rig part's use: every listed series compared, ``recorded_series.csv`` and the figures written.
+``not_compared(recorded, simulated) -> str``
+    "not compared: <column> (why); ..." for the recorded columns the run frame lacks.
+``run_listed(out_dir, run=None) -> list[Check]``
+    The series comparison alone (``python -m validation rig --recorded-only``), through the FMU of ``out_dir``.
 
 References
 ----------
@@ -68,6 +77,13 @@ from .tank_data import (SERIES_RUN_KEYS, TANK_DATA_DIR, RigAssumptions, TankTest
 #: Longest simulated run of a comparison [s] (CHOICE: a record longer than this is compared over its first
 #: 5 s; the map's runs are 1 s, its diagnostics 2-3 s).
 MAX_DURATION = 5.0
+#: Why a schema column a recorded series may have is not compared with the rig run: the run holds it as an input.
+#: Every other column of ``validation.tank_data.SERIES_COLUMNS`` is in the run frame (``rig.FRAME_COLUMNS``).
+NOT_COMPARED = {
+    "towing_speed_m_s": "the run is towed at one constant speed, an input: the header's, or this column's mean",
+    "depth_m": "the run holds its pivot at the tank's immersion depth (tank_test.toml), an input",
+    "air_supply_rate_m3_s": "the run blows the constant Q_in of tank_test.toml, an input",
+}
 #: Columns of :func:`error_table`.
 TABLE_COLUMNS = ["series", "regime", "column", "unit", "n_points", "rms_error", "max_abs_error", "agreement_fraction"]
 
@@ -153,6 +169,8 @@ class RecordedComparison:
         Spectral pitch frequency over the settled window [Hz] (NaN when not estimated).
     frequency_reason : str
         Why a frequency is NaN ("" when both were estimated).
+    not_compared : str
+        :func:`not_compared` of the series and the run ("" when every recorded column was compared, or not run).
     """
 
     name: str
@@ -171,6 +189,7 @@ class RecordedComparison:
     frequency_simulated: float = math.nan
     frequency_recorded: float = math.nan
     frequency_reason: str = ""
+    not_compared: str = ""
 
 
 def _shown_path(path: Path) -> str:
@@ -178,6 +197,16 @@ def _shown_path(path: Path) -> str:
         return "tank_data/" + path.resolve().relative_to(TANK_DATA_DIR.resolve()).as_posix()
     except ValueError:
         return str(path)
+
+
+def not_compared(recorded: pd.DataFrame, simulated: pd.DataFrame) -> str:
+    """"not compared: <column> (why); ..." for the columns of ``recorded`` besides ``time_s`` that ``simulated`` (a
+    run frame) lacks, with :data:`NOT_COMPARED`'s reason; "" when there are none."""
+    missing = [column for column in recorded.columns if column != "time_s" and column not in simulated.columns]
+    if not missing:
+        return ""
+    return "not compared: " + "; ".join(f"{column} ({NOT_COMPARED.get(column, 'the rig run does not compute it')})"
+                                        for column in missing)
 
 
 def classify_recorded(frame: pd.DataFrame) -> tuple[str, str]:
@@ -243,6 +272,7 @@ def compare_recorded(path, regime: str, run, assumptions: RigAssumptions, tank: 
     result.frequency_simulated, simulated_reason = _frequency(simulated)
     if simulated_reason:
         result.frequency_reason = "; ".join(filter(None, [result.frequency_reason, f"simulated: {simulated_reason}"]))
+    result.not_compared = not_compared(recorded, simulated)
     try:
         result.errors = compare_series(recorded, simulated)
     except ValueError as error:   # no common column, no overlap (e.g. a run stopped at once): said in the note
@@ -250,23 +280,34 @@ def compare_recorded(path, regime: str, run, assumptions: RigAssumptions, tank: 
     return result
 
 
+def _not_loaded(path, regime: str, reason: str) -> RecordedComparison:
+    """The comparison of a series that could not be compared at all (refused by the loader, or the comparison
+    raised): no data, ``reason`` in its check."""
+    return RecordedComparison(Path(path).stem, _shown_path(Path(path)), regime, "", pd.DataFrame({"time_s": [0.0]}),
+                              reason=reason)
+
+
 def comparisons(tank: TankTest, run, assumptions: RigAssumptions, progress=None) -> list[RecordedComparison]:
-    """:func:`compare_recorded` of every series listed in ``tank`` (in the order of its regimes);
-    ``progress(text)`` after each. A comparison that raises is kept as not compared, with the error as its
-    reason (its check says so), so that one series cannot cost the rig part its other checks."""
+    """:func:`compare_recorded` of every series listed in ``tank`` (in the order of its regimes, each regime's
+    refused series after its loaded ones); ``progress(text)`` after each. A comparison that raises is kept as not
+    compared, with the error as its reason (its check says so), so that one series cannot cost the rig part its
+    other checks; a series the loader refused likewise, with the loader's message."""
     found = []
     for regime in tank.regimes:
         for path in regime.series:
             try:
                 found.append(compare_recorded(path, regime.name, run, assumptions, tank))
             except Exception as error:  # noqa: BLE001 - one series must not cost the rig part its checks
-                found.append(RecordedComparison(Path(path).stem, _shown_path(Path(path)), regime.name, "",
-                                                pd.DataFrame({"time_s": [0.0]}),
-                                                reason=f"the comparison failed: {type(error).__name__}: {error}"))
+                found.append(_not_loaded(path, regime.name,
+                                         f"the comparison failed: {type(error).__name__}: {error}"))
             if progress is not None:
                 item = found[-1]
                 progress(f"recorded series {item.path} ({regime.name}): simulated {item.simulated_regime or '-'}"
-                         + (f"; {item.reason}" if item.reason else ""))
+                         + "".join(f"; {text}" for text in (item.reason, item.not_compared) if text))
+        for refused in regime.refused:
+            found.append(_not_loaded(refused.path, regime.name, f"refused by the loader: {refused.error}"))
+            if progress is not None:
+                progress(f"recorded series {found[-1].path} ({regime.name}) REFUSED, not compared: {refused.error}")
     return found
 
 
@@ -283,23 +324,25 @@ def _errors_text(errors: pd.DataFrame) -> str:
 def checks(comparison: RecordedComparison) -> list[Check]:
     """The report's checks of one comparison (module docstring)."""
     base = f"tank/series/{comparison.name}"
-    source = (f"recorded series {comparison.path} ({comparison.source}), listed under "
-              f"{comparison.regime} in tank_data/tank_test.toml; [P] section 10")
+    source = (f"recorded series {comparison.path}" + (f" ({comparison.source})" if comparison.source else "")
+              + f", listed under {comparison.regime} in tank_data/tank_test.toml; [P] section 10")
     recorded_text = (f"the recorded series itself is classified {comparison.recorded_regime}"
                      if comparison.recorded_regime else f"the recorded series is not classified "
-                                                        f"({comparison.recorded_reason})")
+                                                        f"({comparison.recorded_reason})"
+                     if comparison.recorded_reason else "")
     if comparison.start is None:
         found = [compare(f"{base}/regime", math.nan, 1.0, "1", 0.0, source,
-                         note=f"[not compared] {comparison.reason}; {recorded_text}.")]
+                         note=f"[not compared] {'; '.join(filter(None, [comparison.reason, recorded_text]))}.")]
     else:
         start = comparison.start
         run_text = (f"simulated through the shipped model from psi0 {start['start_pitch_deg']:+.4g} deg, "
                     f"V {start['towing_speed']:g} m/s, delta_z {start['rotary_angle_deg']:+g} deg, "
                     f"beta_n {start['cone_angle_deg']:g} deg over "
-                    f"{float(comparison.simulated['time_s'].iloc[-1]) if len(comparison.simulated) else 0.0:.2f} s"
-                    + (f" (stopped by the model: {comparison.simulated.attrs['stop_reason']})"
-                       if comparison.simulated.attrs.get("stop_reason") else ""))
+                    f"{float(comparison.simulated['time_s'].iloc[-1]) if len(comparison.simulated) else 0.0:.2f} s")
+        # a stop by the model is the verdict's reason (compare_recorded), said there once
         errors = _errors_text(comparison.errors) if len(comparison.errors) else comparison.reason
+        if comparison.not_compared:
+            errors += f"; {comparison.not_compared}"
         value = 1.0 if comparison.simulated_regime == comparison.regime else 0.0
         verdict = comparison.simulated_regime or "not classified"
         found = [compare(f"{base}/regime", value, 1.0, "1", 0.0, source,
@@ -309,7 +352,8 @@ def checks(comparison: RecordedComparison) -> list[Check]:
     if comparison.regime == rg.RICOCHET:
         found.append(compare(f"{base}/frequency", comparison.frequency_simulated, comparison.frequency_recorded,
                              "Hz", rig.FREQUENCY_TOLERANCE, source, "relative",
-                             note=f"[predicted] spectral pitch frequency over t >= {rig.SETTLE_TIME:g} s of the "
+                             note=f"[{'predicted' if comparison.start is not None else 'not compared'}] spectral "
+                                  f"pitch frequency over t >= {rig.SETTLE_TIME:g} s of the "
                                   f"simulated run against the recorded series' (the same estimator); tolerance "
                                   f"{rig.FREQUENCY_TOLERANCE:.0%} as tank/ricochet_frequency"
                                   + (f"; {comparison.frequency_reason}" if comparison.frequency_reason else "")
@@ -339,3 +383,27 @@ def for_report(out_dir, tank: TankTest, run, assumptions: RigAssumptions, progre
 
     figures_rig.write_recorded_figures(out_dir, found)
     return [check for comparison in found for check in checks(comparison)]
+
+
+def run_listed(out_dir, run=None) -> list[Check]:
+    """The rig part's comparison of the recorded series alone (``python -m validation rig --recorded-only``): every
+    series ``tank_data/tank_test.toml`` lists (refused ones included) as :func:`for_report` makes it, with its
+    progress on the console, through the FMU of ``out_dir`` (built or reused, :func:`validation.fmu_step.ensure_fmu`)
+    or with ``run``; no FMU and no checks when none is listed. Raises what the loaders raise for the tank data
+    itself."""
+    from .tank_data import load_rig_assumptions, load_tank_test
+
+    tank, assumptions = load_tank_test(), load_rig_assumptions()
+
+    def progress(text):
+        print(f"[rig] {text}", flush=True)
+
+    if not any(regime.series or regime.refused for regime in tank.regimes):
+        progress(f"{_shown_path(tank.path)} lists no recorded series: nothing to compare")
+        return []
+    if run is not None:
+        return for_report(out_dir, tank, run, assumptions, progress)
+    from .fmu_step import ensure_fmu
+
+    with rig.FmuRig(ensure_fmu(out_dir)) as fmu_rig:
+        return for_report(out_dir, tank, fmu_rig.run, assumptions, progress)

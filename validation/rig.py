@@ -39,7 +39,8 @@ Public API
     and the mass-balance sensitivity (:mod:`validation.rig_mass_balance`); and for the ricochet checks' notes
     the grid starts run to 2 s (:func:`validation.rig_pulsation.long_runs`).
 
-Run frames have the columns of :data:`FRAME_COLUMNS` (unit in the name); ``wall_contact`` carries
+Run frames have the columns of :data:`FRAME_COLUMNS` (unit in the name; the FMU outputs, then the gauge cavity
+pressure ``cavity_gauge_pressure_Pa`` = p_c - :data:`ATMOSPHERIC_PRESSURE`); ``wall_contact`` carries
 the FMU's codes (0 none, 1 lower wall, 2 upper wall, 3 elsewhere). ``frame.attrs["stop_reason"]``
 is "" for a run that reached its end, else the model's reason.
 
@@ -95,6 +96,7 @@ import pandas as pd
 
 from supercav_fmu import interface
 from supercav_fmu.checks import ParameterError, check_positive, check_range
+from supercav_fmu.water import Water
 
 from . import regimes as rg
 from .results import Check, compare
@@ -129,7 +131,13 @@ _OUTPUT_COLUMNS = (
     ("planing_force_N", "planing_force"),
     ("cavitator_lift_N", "cavitator_lift"),
 )
-FRAME_COLUMNS = ("time_s",) + tuple(column for column, _ in _OUTPUT_COLUMNS)
+#: The model's atmospheric pressure [Pa] (the default water of ``Simulation`` and of the FMU; no parameter sets it).
+ATMOSPHERIC_PRESSURE = Water().atmospheric_pressure
+#: Columns derived from the FMU outputs: the gauge pressure p_c - p_atm [Pa] (the recorded-series schema's
+#: ``cavity_gauge_pressure_Pa``: what a differential sensor referenced to the atmosphere reads), so that a recorded
+#: gauge column is compared (validation.recorded_runs).
+_DERIVED_COLUMNS = ("cavity_gauge_pressure_Pa",)
+FRAME_COLUMNS = ("time_s",) + tuple(column for column, _ in _OUTPUT_COLUMNS) + _DERIVED_COLUMNS
 FMU_OUTPUTS = tuple(output for _, output in _OUTPUT_COLUMNS)
 
 
@@ -264,8 +272,9 @@ def rig_inputs(rig: RigAssumptions, tank: TankTest, *, cone_angle_deg: float | N
 
 def _frame(times, rows, stop_reason: str, host: str) -> pd.DataFrame:
     frame = pd.DataFrame(rows, columns=FMU_OUTPUTS)
-    frame.columns = FRAME_COLUMNS[1:]
+    frame.columns = [column for column, _ in _OUTPUT_COLUMNS]
     frame.insert(0, "time_s", np.asarray(times, dtype=float))
+    frame["cavity_gauge_pressure_Pa"] = frame["cavity_pressure_Pa"] - ATMOSPHERIC_PRESSURE
     frame["wall_contact"] = frame["wall_contact"].astype(int)
     frame.attrs["stop_reason"] = stop_reason
     frame.attrs["host"] = host

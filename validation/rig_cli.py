@@ -20,7 +20,8 @@ With ``--recorded CSV`` (a series in the schema of ``tank_data/README.md``) the 
 series (:func:`validation.recorded_runs.run_start`: its header lines ``# start_pitch_deg:``,
 ``# towing_speed_m_s:``, ``# rotary_angle_deg:``, ``# cone_angle_deg:``), the run lasts its span (at most 5 s)
 unless ``--duration`` is given, and the run is compared with it (``compare_series``; printed and written to
-``OUT/rig_compare.csv``; the recorded columns drawn in black on the plot). The report makes the same comparison
+``OUT/rig_compare.csv``; the recorded columns drawn in black on the plot); recorded columns the run does not
+compute are named, with the reason ("not compared: ..."). The report makes the same comparison
 for every series ``tank_data/tank_test.toml`` lists (:mod:`validation.recorded_runs`).
 
 Exit status 0 when the run was made (whatever its regime, also when the model stopped it: the frame holds
@@ -145,19 +146,20 @@ def comparison_lines(recorded, frame) -> tuple[list[str], "rig.pd.DataFrame"]:
     when they have no common column or time)."""
     from .tank_data import compare_series
 
-    from .recorded_runs import classify_recorded
+    from .recorded_runs import classify_recorded, not_compared
 
     regime, reason = classify_recorded(recorded)
     verdict = (f"  the recorded series itself is classified {regime} by the same classifier" if regime else
                f"  the recorded series is not classified ({reason})")
+    skipped = [f"  {not_compared(recorded, frame)}"] if not_compared(recorded, frame) else []
     try:
         errors = compare_series(recorded, frame)
     except ValueError as error:   # no common column, or the run stopped before the first recorded time
-        return [f"not compared with the recorded series: {error}", verdict], None
+        return [f"not compared with the recorded series: {error}", *skipped, verdict], None
     lines = [f"compared with the recorded series over {errors['n_points'].max()} recorded samples "
              f"(simulated - recorded):"]
     lines += ["  " + line for line in errors.to_string(index=False, float_format=lambda x: f"{x:.4g}").splitlines()]
-    return lines + [verdict], errors
+    return lines + skipped + [verdict], errors
 
 
 def run_case(args) -> "rig.pd.DataFrame":

@@ -248,6 +248,9 @@ class RecordedRegime:
         What the paper says of the agreement of calculation and experiment.
     series : tuple of Path
         Recorded time series of this regime (absolute paths; empty: the paper prints none).
+    refused : tuple of RefusedSeries
+        Series listed for this regime that the loader refused (a user's file, not the paper's data: it does
+        not stop the load; the report's rig part makes each a failing check, :mod:`validation.recorded_runs`).
     """
 
     name: str
@@ -259,6 +262,24 @@ class RecordedRegime:
     starting_data: str
     agreement_reported: str
     series: tuple[Path, ...]
+    refused: tuple[RefusedSeries, ...] = ()
+
+
+@dataclass(frozen=True)
+class RefusedSeries:
+    """A series listed in ``tank_test.toml`` that the loader refused: missing, malformed (:func:`load_time_series`)
+    or not recorded (``# recorded: false``).
+
+    Attributes
+    ----------
+    path : Path
+        The listed file (absolute; it may not exist).
+    error : TankDataError
+        Why: the loader's error, naming the file, the line and the field.
+    """
+
+    path: Path
+    error: TankDataError
 
 
 @dataclass(frozen=True)
@@ -295,6 +316,10 @@ class TankTest:
                 return regime
         raise KeyError(f"TankTest.regime: no recorded regime {name!r}; "
                        f"have {[r.name for r in self.regimes]}")
+
+    def refused_series(self) -> list[tuple[str, RefusedSeries]]:
+        """(regime name, refused series) of every listed series the loader refused, in the order of the regimes."""
+        return [(regime.name, item) for regime in self.regimes for item in regime.refused]
 
     def cavitator(self, name: str) -> CavitatorModel:
         """The cavitator model called ``name`` (KeyError if absent)."""
@@ -586,23 +611,32 @@ def _load_regime(ctx: _TomlContext, data: dict, dotted: str, base: Path) -> Reco
     series_raw = data["series"]
     if not isinstance(series_raw, list) or not all(isinstance(s, str) for s in series_raw):
         raise ctx.error(f"{dotted}.series", f"expected a list of CSV paths, got {series_raw!r}")
-    series = []
+    series, refused = [], []
     for item in series_raw:
         path = (base / item).resolve()
-        if not path.is_file():
-            raise ctx.error(f"{dotted}.series", f"time-series file {item!r} not found in {base} (a series path is "
-                                                f"relative to the folder of this file, e.g. 'series/<name>.csv')")
-        # the series itself, in its schema (a malformed one raises naming its own file, line and column)
-        if not load_time_series(path).attrs["recorded"]:
-            raise ctx.error(f"{dotted}.series", f"{item!r} says '# recorded: false': a regime lists only "
-                                                f"measured series")
-        series.append(path)
+        try:
+            _check_listed_series(ctx, f"{dotted}.series", item, path, base)
+        except TankDataError as error:   # a user's series: refused alone, the tank test still loads
+            refused.append(RefusedSeries(path, error))
+        else:
+            series.append(path)
     return RecordedRegime(name=name, description=ctx.text(data, dotted, "description"), kind=kind,
                           source=ctx.text(data, dotted, "source"),
                           figure=ctx.text(data, dotted, "figure", required=False),
                           frequency=frequency, starting_data=ctx.text(data, dotted, "starting_data"),
                           agreement_reported=ctx.text(data, dotted, "agreement_reported"),
-                          series=tuple(series))
+                          series=tuple(series), refused=tuple(refused))
+
+
+def _check_listed_series(ctx: _TomlContext, dotted: str, item: str, path: Path, base: Path) -> None:
+    """Raise TankDataError unless the listed series ``item`` (``path``) exists, loads in its schema and is
+    recorded."""
+    if not path.is_file():
+        raise ctx.error(dotted, f"time-series file {item!r} not found in {base} (a series path is relative to the "
+                                f"folder of this file, e.g. 'series/<name>.csv')")
+    # the series itself, in its schema (a malformed one raises naming its own file, line and column)
+    if not load_time_series(path).attrs["recorded"]:
+        raise ctx.error(dotted, f"{item!r} says '# recorded: false': a regime lists only measured series")
 
 
 def load_tank_test(path: str | Path | None = None) -> TankTest:
@@ -621,8 +655,16 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
     Raises
     ------
     TankDataError
-        Missing or unknown key, wrong unit, non-finite or out-of-range value, bad TOML; the message
-        names the file, the line and the field.
+        Missing or unknown key, wrong unit, non-finite or out-of-range value, bad TOML, a ``series`` entry that is
+        not a list of paths or whose file name cannot name a check (or names two); the message names the file, the
+        line and the field.
+
+    Notes
+    -----
+    A listed series file that is missing, malformed or not recorded does not raise: the paper's data still load,
+    and the series is in its regime's ``refused`` with the loader's error (every user of the tank test keeps
+    working; the report's rig part makes it a failing check of that series, :mod:`validation.recorded_runs`).
+    ``TankTest.refused_series()`` lists them all.
     """
     path = Path(path) if path is not None else TANK_TEST_FILE
     data, lines = _read_toml(path)
@@ -702,7 +744,8 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
         raise ctx.error("regimes", f"regime names repeat: {names}")
     stems: dict[str, str] = {}
     for i, regime in enumerate(regimes):
-        for series_path in regime.series:   # the stem names the series' checks and figure in the report
+        listed = list(regime.series) + [item.path for item in regime.refused]
+        for series_path in listed:   # the stem names the series' checks and figure in the report
             if not SERIES_STEM.fullmatch(series_path.stem):
                 raise ctx.error(f"regimes[{i}].series", f"{series_path.name!r}: a series file name must be ASCII "
                                                         f"letters, digits, '_', '-' or '.' before '.csv'")

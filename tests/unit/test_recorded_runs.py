@@ -256,3 +256,107 @@ def test_a_frequency_that_cannot_be_estimated_says_whose_and_why(listed_series, 
     _, frequency = recorded_runs.checks(comparison)
     assert frequency.status == "fail" and math.isnan(frequency.value) and math.isnan(frequency.reference)
     assert "; recorded: not estimated: " in frequency.note and "; simulated: not estimated: " in frequency.note
+
+
+# ------------------------------------------------------------------------------------------------
+# A new user's review, 2026-12-12: a malformed listed series, columns not compared, the stop reason twice,
+# the comparison alone
+# ------------------------------------------------------------------------------------------------
+MALFORMED_TEXT = (f"# source: {FIXTURE_SOURCE}\n# recorded: true\n# units: time_s=s, pitch_deg=deg\n"
+                  "# towing_speed_m_s: 7\ntime_s,pitch_deg\n0.00,-6.0\n0.01,-6.1\n0.01,-6.2\n0.02,-6.3\n")
+
+
+def test_a_malformed_listed_series_is_a_failing_check_and_the_others_are_still_compared(listed_series,
+                                                                                         simulated_upper, tmp_path):
+    """Two equal time stamps (line 8) stopped load_tank_test, so the rig part lost every check; now the series is
+    refused alone: its regime check fails with the loader's message (file, line, field), the console names the
+    file, the other series is compared."""
+    listed_series("upper_wall_planing", "run_fine", simulated_upper, ["# towing_speed_m_s: 7"])
+    toml = listed_series("ricochet", "run_dup", text=MALFORMED_TEXT)
+    printed = []
+    checks = recorded_runs.for_report(tmp_path / "out", load_tank_test(toml), rig.run_in_process, ASSUMED,
+                                      progress=printed.append)
+    by_id = {check.id: check for check in checks}
+    assert set(by_id) == {"tank/series/run_fine/regime", "tank/series/run_dup/regime", "tank/series/run_dup/frequency"}
+    assert by_id["tank/series/run_fine/regime"].status == "pass"
+    message = f"{toml.parent / 'series' / 'run_dup.csv'}:8: time_s: time is not strictly increasing (0.01 s then 0.01 s)"
+    for check_id in ("tank/series/run_dup/regime", "tank/series/run_dup/frequency"):
+        check = by_id[check_id]
+        assert check.status == "fail" and math.isnan(check.value) and message in check.note, check.note
+        assert check.note.startswith("[not compared] ")
+    assert "run_dup.csv (ricochet) REFUSED, not compared: " + message in printed[-1]
+    assert "()" not in by_id["tank/series/run_dup/regime"].source   # no empty source or classifier reason
+
+
+def test_the_gauge_pressure_is_compared_and_the_inputs_are_named_as_not_compared(listed_series, simulated_upper,
+                                                                                   capsys):
+    """A series with the sensor's gauge pressure, depth, speed and air supply (the FIXTURE is the rig run itself, its
+    gauge pressure the run's p_c minus the standard atmosphere, 101325 Pa): the gauge pressure is compared to
+    round-off; the three inputs the run holds are named, with why, in the note, on the console and by supercav rig."""
+    frame = simulated_upper.assign(cavity_gauge_pressure_Pa=simulated_upper["cavity_pressure_Pa"] - 101325.0,
+                                   depth_m=0.15, towing_speed_m_s=7.0, air_supply_rate_m3_s=0.0068)
+    units = {"time_s": "s", "pitch_deg": "deg", "cavity_gauge_pressure_Pa": "Pa", "depth_m": "m",
+             "towing_speed_m_s": "m/s", "air_supply_rate_m3_s": "m^3/s"}
+    toml = listed_series("upper_wall_planing", "run_gauge", frame, ["# start_pitch_deg: -6"], units=units)
+    printed = []
+    (comparison,) = recorded_runs.comparisons(load_tank_test(toml), rig.run_in_process, ASSUMED, printed.append)
+    errors = comparison.errors.set_index("column")
+    assert set(errors.index) == {"pitch_deg", "cavity_gauge_pressure_Pa"}
+    assert errors.loc["cavity_gauge_pressure_Pa", "n_points"] == 101
+    assert errors.loc["cavity_gauge_pressure_Pa", "max_abs_error"] < 1e-9
+    skipped = ("not compared: depth_m (the run holds its pivot at the tank's immersion depth (tank_test.toml), an "
+               "input); towing_speed_m_s (the run is towed at one constant speed, an input: the header's, or this "
+               "column's mean); air_supply_rate_m3_s (the run blows the constant Q_in of tank_test.toml, an input)")
+    (check,) = recorded_runs.checks(comparison)
+    assert check.status == "pass" and skipped in check.note and "cavity_gauge_pressure_Pa RMS " in check.note
+    assert skipped in printed[-1]
+    from validation import rig_cli
+
+    assert rig_cli.main(["--recorded", str(toml.parent / "series" / "run_gauge.csv"), "--in-process", "--no-plot",
+                         "--out", str(toml.parent / "cli")]) == 0
+    assert f"  {skipped}\n" in capsys.readouterr().out
+
+
+def test_a_run_the_model_stopped_gives_its_stop_reason_once(listed_series, simulated_upper):
+    def stopped(parameters, inputs, duration, step):
+        frame = simulated_upper[simulated_upper["time_s"] <= 0.705].copy()
+        frame.attrs["stop_reason"] = "SimulationStop: a stop written by the test at t = 0.71 s"
+        return frame
+
+    toml = listed_series("upper_wall_planing", "run_stop", simulated_upper, ["# towing_speed_m_s: 7"])
+    (comparison,) = recorded_runs.comparisons(load_tank_test(toml), stopped, ASSUMED)
+    (check,) = recorded_runs.checks(comparison)
+    assert check.status == "fail" and check.note.count("a stop written by the test") == 1, check.note
+    assert ("over 0.70 s, undetermined (stopped by the model: SimulationStop: a stop written by the test at "
+            "t = 0.71 s)") in check.note
+
+
+def test_the_comparison_alone_runs_every_listed_series(listed_series, simulated_upper, tmp_path, monkeypatch, capsys):
+    """``python -m validation rig --recorded-only``: the listed series' checks printed with their notes, the table
+    written, results.json untouched; the runs in process here (the FMU replaced), the tank test a copy."""
+    from validation import __main__ as validation_main
+    from validation import fmu_step, tank_data
+
+    listed_series("upper_wall_planing", "run_only", simulated_upper, ["# towing_speed_m_s: 7"])
+    toml = listed_series("ricochet", "run_dup", text=MALFORMED_TEXT)
+    monkeypatch.setattr(tank_data, "TANK_TEST_FILE", toml)
+
+    class InProcess:   # stands for rig.FmuRig
+        def __init__(self, path):
+            self.run = rig.run_in_process
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return None
+
+    monkeypatch.setattr(fmu_step, "ensure_fmu", lambda out_dir: out_dir / "SupercavVehicle.fmu")
+    monkeypatch.setattr(rig, "FmuRig", InProcess)
+    out = tmp_path / "only"
+    assert validation_main.main(["rig", "--recorded-only", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "[rig]   PASS tank/series/run_only/regime: 1 vs 1 1" in text
+    assert "[rig]   FAIL tank/series/run_dup/regime: nan vs 1 1" in text and "REFUSED, not compared" in text
+    assert "validation: recorded series only: 3 checks, 1 passed, 2 failed" in text
+    assert (out / "recorded_series.csv").is_file() and not (out / "results.json").exists()

@@ -258,9 +258,6 @@ TOML_CASES = [
      'name = "porpoising"', "not a recorded regime"),
     ("TOML syntax", 'width = { value = 4.0', 'width = { value = 4.0,,', "<syntax>",
      "value = 4.0,,", "invalid TOML"),
-    ("missing series file", 'series = []\n\n[[regimes]]\nname = "upper_wall_planing"',
-     'series = ["series/run_missing.csv"]\n\n[[regimes]]\nname = "upper_wall_planing"',
-     "regimes[0].series", 'series = ["series/run_missing.csv"]', "not found"),
 ]
 
 
@@ -294,6 +291,19 @@ RIG_CASES = [
     ("reason not marked ASSUMED", 'reason = "ASSUMED: a horizontal pair', 'reason = "measured: a horizontal pair',
      "assumed.fin_count.reason", 'reason = "measured: a horizontal pair', "must start with 'ASSUMED'"),
 ]
+
+
+def test_a_missing_series_file_is_refused_with_its_listing_line_and_the_tank_test_still_loads(tmp_path):
+    # a user's listed series is not the paper's data: it no longer stops the load (it stopped the whole rig part)
+    path = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'series = []\n\n[[regimes]]\nname = "upper_wall_planing"',
+                          'series = ["series/run_missing.csv"]\n\n[[regimes]]\nname = "upper_wall_planing"')
+    tank = td.load_tank_test(path)
+    regime = tank.regimes[0]
+    assert regime.series == () and [item.path.name for item in regime.refused] == ["run_missing.csv"]
+    error = regime.refused[0].error
+    assert error.path == str(path) and error.field == "regimes[0].series" and "not found" in str(error)
+    assert error.line == _line_containing(path, 'series = ["series/run_missing.csv"]')
+    assert tank.refused_series() == [(regime.name, regime.refused[0])]
 
 
 @pytest.mark.parametrize("case", RIG_CASES, ids=[c[0] for c in RIG_CASES])
@@ -449,9 +459,11 @@ def test_a_listed_series_is_loaded_and_checked_with_the_tank_test(tmp_path, list
     (HEADER + GOOD_ROWS, "regimes[0].series", "says '# recorded: false'"),
 ])
 def test_a_listed_series_that_is_malformed_or_simulated_is_refused_at_load(listed_series, text, field_name, words):
-    with pytest.raises(TankDataError) as info:
-        td.load_tank_test(listed_series("lower_wall_planing", "run12", text=text))
-    assert info.value.field == field_name and words in str(info.value)
+    # refused alone, with the loader's error; the tank test (the paper's data) still loads
+    tank = td.load_tank_test(listed_series("lower_wall_planing", "run12", text=text))
+    (regime_name, refused), = tank.refused_series()
+    assert regime_name == "lower_wall_planing" and tank.regime(regime_name).series == ()
+    assert refused.path.name == "run12.csv" and refused.error.field == field_name and words in str(refused.error)
 
 
 @pytest.mark.parametrize("written", ["tank_data/series/run12.csv", "run12.csv"])
@@ -461,9 +473,8 @@ def test_a_series_listed_by_another_path_than_the_readmes_is_refused_with_the_fo
     # the bare file name are the two natural misreadings; the error now says which form is meant.
     toml = listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS)
     toml.write_text(toml.read_text(encoding="utf-8").replace('"series/run12.csv"', f'"{written}"'), encoding="utf-8")
-    with pytest.raises(TankDataError) as info:
-        td.load_tank_test(toml)
-    assert info.value.field == "regimes[0].series" and "e.g. 'series/<name>.csv'" in str(info.value)
+    (_, refused), = td.load_tank_test(toml).refused_series()
+    assert refused.error.field == "regimes[0].series" and "e.g. 'series/<name>.csv'" in str(refused.error)
 
 
 def test_the_readme_gives_the_series_path_in_the_form_the_loader_takes():
