@@ -339,7 +339,7 @@ def recorded_run_figure(comparison, settle_time):
         bottom.step(recorded["time_s"], recorded["wall_contact"], where="post", color="k", lw=1)
     if simulated is not None:
         top.plot([], [], color="C0", label="simulated (shipped model, through the FMU)")
-    if top.get_legend_handles_labels()[0]:   # a series refused by the loader has no line
+    if top.get_legend_handles_labels()[0]:   # a series with neither pitch_deg nor a run has no line
         top.legend(fontsize=7)
     top.set_ylabel("pitch psi [deg]")
     bottom.set_ylabel("wall contact")

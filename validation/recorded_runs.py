@@ -171,6 +171,8 @@ class RecordedComparison:
         Why a frequency is NaN ("" when both were estimated).
     not_compared : str
         :func:`not_compared` of the series and the run ("" when every recorded column was compared, or not run).
+    loaded : bool
+        False when the series has no data here (refused by the loader, or the comparison raised): no figure.
     """
 
     name: str
@@ -190,6 +192,7 @@ class RecordedComparison:
     frequency_recorded: float = math.nan
     frequency_reason: str = ""
     not_compared: str = ""
+    loaded: bool = True
 
 
 def _shown_path(path: Path) -> str:
@@ -284,7 +287,7 @@ def _not_loaded(path, regime: str, reason: str) -> RecordedComparison:
     """The comparison of a series that could not be compared at all (refused by the loader, or the comparison
     raised): no data, ``reason`` in its check."""
     return RecordedComparison(Path(path).stem, _shown_path(Path(path)), regime, "", pd.DataFrame({"time_s": [0.0]}),
-                              reason=reason)
+                              reason=reason, loaded=False)
 
 
 def comparisons(tank: TankTest, run, assumptions: RigAssumptions, progress=None) -> list[RecordedComparison]:
@@ -371,8 +374,8 @@ def error_table(found: list[RecordedComparison]) -> pd.DataFrame:
 
 def for_report(out_dir, tank: TankTest, run, assumptions: RigAssumptions, progress=None) -> list[Check]:
     """The rig part's use (:func:`validation.rig.run`): every series ``tank`` lists compared with its run by ``run``
-    (the part's FMU), ``out_dir/recorded_series.csv`` and the figures ``rig_recorded_<name>`` written when there is
-    one; returns the checks (none while tank_data lists no series, as now: [P] prints none)."""
+    (the part's FMU), ``out_dir/recorded_series.csv`` and the figures ``rig_recorded_<name>`` (of the series with
+    data) written when there is one; returns the checks (none while tank_data lists no series, as now: [P] prints none)."""
     found = comparisons(tank, run, assumptions, progress)
     if not found:
         return []
@@ -381,7 +384,7 @@ def for_report(out_dir, tank: TankTest, run, assumptions: RigAssumptions, progre
     error_table(found).to_csv(out_dir / "recorded_series.csv", index=False)
     from . import figures_rig
 
-    figures_rig.write_recorded_figures(out_dir, found)
+    figures_rig.write_recorded_figures(out_dir, [item for item in found if item.loaded])
     return [check for comparison in found for check in checks(comparison)]
 
 

@@ -286,6 +286,7 @@ def test_a_malformed_listed_series_is_a_failing_check_and_the_others_are_still_c
         assert check.note.startswith("[not compared] ")
     assert "run_dup.csv (ricochet) REFUSED, not compared: " + message in printed[-1]
     assert "()" not in by_id["tank/series/run_dup/regime"].source   # no empty source or classifier reason
+    assert sorted(path.name for path in (tmp_path / "out" / "figures").glob("*.png")) == ["rig_recorded_run_fine.png"]
 
 
 def test_the_gauge_pressure_is_compared_and_the_inputs_are_named_as_not_compared(listed_series, simulated_upper,
