@@ -375,7 +375,8 @@ def error_table(found: list[RecordedComparison]) -> pd.DataFrame:
 def for_report(out_dir, tank: TankTest, run, assumptions: RigAssumptions, progress=None) -> list[Check]:
     """The rig part's use (:func:`validation.rig.run`): every series ``tank`` lists compared with its run by ``run``
     (the part's FMU), ``out_dir/recorded_series.csv`` and the figures ``rig_recorded_<name>`` (of the series with
-    data) written when there is one; returns the checks (none while tank_data lists no series, as now: [P] prints none)."""
+    data) written when there is one; returns the checks (none while tank_data lists no series, as now: [P] prints
+    none)."""
     found = comparisons(tank, run, assumptions, progress)
     if not found:
         return []

@@ -279,7 +279,8 @@ def test_a_malformed_listed_series_is_a_failing_check_and_the_others_are_still_c
     by_id = {check.id: check for check in checks}
     assert set(by_id) == {"tank/series/run_fine/regime", "tank/series/run_dup/regime", "tank/series/run_dup/frequency"}
     assert by_id["tank/series/run_fine/regime"].status == "pass"
-    message = f"{toml.parent / 'series' / 'run_dup.csv'}:8: time_s: time is not strictly increasing (0.01 s then 0.01 s)"
+    message = (f"{toml.parent / 'series' / 'run_dup.csv'}:8: time_s: time is not strictly increasing "
+               f"(0.01 s then 0.01 s)")
     for check_id in ("tank/series/run_dup/regime", "tank/series/run_dup/frequency"):
         check = by_id[check_id]
         assert check.status == "fail" and math.isnan(check.value) and message in check.note, check.note
