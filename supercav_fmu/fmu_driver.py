@@ -11,6 +11,7 @@ that the console script can leave with ``os._exit`` after flushing (see :mod:`su
 
 from __future__ import annotations
 
+import difflib
 import math
 import sys
 import time as _time
@@ -397,20 +398,35 @@ def run_title(assignments: Mapping[str, object]) -> str:
 
 # ------------------------------------------------------------------------------------------------
 # command line (`supercav simulate`)
+def _settable_like(name: str) -> list[str]:
+    """Parameters and inputs whose name contains ``name`` or is close to it (for a hint), by name."""
+    settable = [v.name for v in interface.ALL_VARIABLES if v.causality != "output"]
+    close = set(difflib.get_close_matches(name, settable, n=3, cutoff=0.7))
+    return [candidate for candidate in settable if name.lower() in candidate.lower() or candidate in close]
+
+
 def parse_assignment(text: str) -> tuple[str, object]:
     """``NAME=VALUE`` -> (name, value typed by the interface: bool, int or float).
+
+    The messages start with ``--set``: ``run_cli`` puts ``supercav simulate:`` in front.
 
     Raises
     ------
     ParameterError
-        For a malformed assignment, an unknown name or a value of the wrong type.
+        For a malformed assignment, an unknown name or an output (with the parameters and inputs named
+        like it) or a value of the wrong type.
     """
     if "=" not in text:
-        raise ParameterError(f"supercav simulate --set: {text!r} is not NAME=VALUE")
+        raise ParameterError(f"--set {text!r} is not NAME=VALUE")
     name, raw = (part.strip() for part in text.split("=", 1))
     variable = interface.by_name().get(name)
     if variable is None or variable.causality == "output":
-        raise ParameterError(f"supercav simulate --set: {name!r} is not an FMU parameter or input")
+        what = (f"is an FMU output ({variable.description} [{variable.unit}]), which a run computes; only a "
+                f"parameter or an input can be set" if variable is not None
+                else "is not an FMU parameter or input")
+        like = _settable_like(name)
+        hint = f"; parameters and inputs named like it: {', '.join(like)}" if like else ""
+        raise ParameterError(f"--set {text}: {name!r} {what}{hint} (all of them: docs/fmu-interface.md)")
     try:
         if variable.type == "Boolean":
             lowered = raw.lower()
@@ -421,8 +437,7 @@ def parse_assignment(text: str) -> tuple[str, object]:
             return name, int(raw)
         return name, float(raw)
     except ValueError:
-        raise ParameterError(f"supercav simulate --set: {name} = {raw!r} is not a valid "
-                             f"{variable.type}") from None
+        raise ParameterError(f"--set {text}: {raw!r} is not a valid {variable.type} for {name}") from None
 
 
 def add_cli_arguments(parser) -> None:

@@ -32,6 +32,16 @@ BAD_ARGUMENTS = (
     # the cone angle given twice with two values: the flag won silently
     ("simulate", ["--set", "cone_angle=50", "--cone-angle", "60"],
      "supercav simulate: --cone-angle 60 and --set cone_angle=50 disagree; give the cone angle once"),
+    # an output or an unknown name given to --set: the message said "supercav simulate: supercav simulate --set:
+    # 'depth' is not an FMU parameter or input" (the prefix twice; not that depth is an output, nor what to set)
+    ("simulate", ["--set", "depth=3"],
+     "supercav simulate: --set depth=3: 'depth' is an FMU output (Depth of the mass centre [m]), which a run "
+     "computes; only a parameter or an input can be set; parameters and inputs named like it: initial_depth, "
+     "path_depth"),
+    ("simulate", ["--set", "no_such_name=1"],
+     "supercav simulate: --set no_such_name=1: 'no_such_name' is not an FMU parameter or input"),
+    ("simulate", ["--set", "autopilot=maybe"],
+     "supercav simulate: --set autopilot=maybe: 'maybe' is not a valid Boolean for autopilot"),
     # supercav rig, in process: the interface's ranges.
     ("rig", ["--speed", "-1"], "towing_speed = -1.0 is outside the valid range [1, 400] m/s"),
     # beyond the model's initial_speed range: it used to pass this check and end an FMU run at 0 s with

@@ -994,7 +994,9 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
     column_line = first + 1
     columns = [c.strip() for c in lines[first].split(",")]
     if "time_s" not in columns:
-        raise TankDataError(path, column_line, "time_s", "required column is missing")
+        separator = ("; the column line contains ';': the columns must be separated by ',' (save the file as "
+                     "comma-separated, with '.' as the decimal mark)" if ";" in lines[first] else "")
+        raise TankDataError(path, column_line, "time_s", "required column is missing" + separator)
     if len(set(columns)) != len(columns):
         raise TankDataError(path, column_line, "<columns>", f"column names repeat: {columns}")
     for column in columns:

@@ -370,6 +370,9 @@ CSV_CASES = [
      "not a contact code"),
     ("short row", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1.5"), "<row>", 6, "2 values for 3"),
     ("recorded flag", HEADER.replace("false", "maybe") + GOOD_ROWS, "# recorded", 2, "not true or false"),
+    # a semicolon-separated export: "required column is missing" alone did not say why
+    ("semicolon separator", HEADER + GOOD_ROWS.replace(",", ";"), "time_s", 4,
+     "required column is missing; the column line contains ';': the columns must be separated by ','"),
 ]
 
 
