@@ -30,11 +30,12 @@ import os
 import sys
 import time
 import traceback
+from dataclasses import asdict
 from pathlib import Path
 from typing import Callable
 
 from . import report
-from .results import Check, merge_results, summary
+from .results import Check, merge_results, read_results, summary
 
 DEFAULT_OUT = "report"
 
@@ -94,11 +95,13 @@ def _run_figures(name: str, out_dir: Path) -> str:
     return ""
 
 
-def run_parts(names: list[str], out_dir: Path, require: bool) -> tuple[list[Check], list[str]]:
+def run_parts(names: list[str], out_dir: Path, require: bool, run_started: str = "") -> tuple[list[Check], list[str]]:
     """Run the parts ``names``, merge their checks into ``out_dir/results.json``.
 
-    Each part's outcome is recorded in ``out_dir/parts.json`` (:func:`report.record_part_outcome`).
-    Returns the checks and the names of the parts that raised an error."""
+    Each part's outcome is recorded in ``out_dir/parts.json`` (:func:`report.record_part_outcome`), with
+    ``run_started`` (:func:`report.run_stamp` of this run; default now). Returns the checks and the names of
+    the parts that raised an error."""
+    run_started = run_started or report.run_stamp()
     collected: list[Check] = []
     errors: list[str] = []
     for position, name in enumerate(names, start=1):
@@ -108,7 +111,8 @@ def run_parts(names: list[str], out_dir: Path, require: bool) -> tuple[list[Chec
             if require:
                 raise SystemExit(f"validation: part {name!r} is not implemented yet")
             print(f"{progress} not implemented yet: skipped", flush=True)
-            report.record_part_outcome(out_dir, report.PartOutcome(name, report.PART_MISSING))
+            report.record_part_outcome(out_dir, report.PartOutcome(name, report.PART_MISSING,
+                                                                   run_started=run_started))
             continue
         print(f"{progress} running ...", flush=True)
         start = time.perf_counter()
@@ -119,7 +123,8 @@ def run_parts(names: list[str], out_dir: Path, require: bool) -> tuple[list[Chec
             print(f"[{name}] ERROR: the part raised; its checks are missing", flush=True)
             errors.append(name)
             report.record_part_outcome(out_dir, report.PartOutcome(
-                name, report.PART_ERROR, time.perf_counter() - start, (), traceback.format_exc()))
+                name, report.PART_ERROR, time.perf_counter() - start, (), traceback.format_exc(),
+                run_started=run_started))
             continue
         path = merge_results(out_dir, checks)
         figure_error = _run_figures(name, out_dir)
@@ -128,20 +133,30 @@ def run_parts(names: list[str], out_dir: Path, require: bool) -> tuple[list[Chec
             errors.append(name)
         report.record_part_outcome(out_dir, report.PartOutcome(
             name, report.PART_ERROR if figure_error else report.PART_RAN, seconds,
-            tuple(check.id for check in checks), figure_error))
+            tuple(check.id for check in checks), figure_error, run_started=run_started))
         print(f"[{name}] {summary(checks)} ({seconds:.1f} s) -> {path}", flush=True)
         for check in checks:
             if not check.passed:
-                print(check_line(name, check), flush=True)
+                print(problem_line(name, check), flush=True)
         collected.extend(checks)
     return collected, errors
 
 
 def check_line(name: str, check: Check) -> str:
-    """The console line of one check of part ``name``: outcome, id, value against reference, tolerance, source."""
+    """The console line of one check of part ``name``: outcome, id, value against reference, tolerance, source
+    (``rig --recorded-only``'s lines, every check)."""
     label = report.check_outcome({"status": check.status, "note": check.note}).upper()
     return (f"[{name}]   {label} {check.id}: {check.value:.6g} vs {check.reference:.6g} {check.unit} "
             f"(tol {check.tolerance:g} {check.tolerance_kind}; {check.source})")
+
+
+def problem_line(name: str, check: Check) -> str:
+    """The console line of a check of part ``name`` that did not pass: outcome, id, the words of the page's list
+    of checks that did not pass (:func:`report.problem_summary`: the numbers, a threshold's criterion, or the
+    start of the note of a yes/no check), source."""
+    record = asdict(check)
+    return (f"[{name}]   {report.check_outcome(record).upper()} {check.id}: {report.problem_summary(record)} "
+            f"({check.source})")
 
 
 def recorded_only(out_dir: Path) -> int:
@@ -162,9 +177,10 @@ def recorded_only(out_dir: Path) -> int:
     return 0
 
 
-def build_fmu_step(out_dir: Path) -> bool:
+def build_fmu_step(out_dir: Path, run_started: str = "") -> bool:
     """Build ``out_dir/SupercavVehicle.fmu`` (:mod:`validation.fmu_step`), log it as the pseudo-part
-    ``fmu``; True on success."""
+    ``fmu`` (with ``run_started``, default now); True on success."""
+    run_started = run_started or report.run_stamp()
     from . import fmu_step
 
     print("[fmu] building SupercavVehicle.fmu from this clone ...", flush=True)
@@ -175,11 +191,13 @@ def build_fmu_step(out_dir: Path) -> bool:
         traceback.print_exc()
         print("[fmu] ERROR: the FMU could not be built", flush=True)
         report.record_part_outcome(out_dir, report.PartOutcome(
-            "fmu", report.PART_ERROR, time.perf_counter() - start, (), traceback.format_exc()))
+            "fmu", report.PART_ERROR, time.perf_counter() - start, (), traceback.format_exc(),
+            run_started=run_started))
         return False
     seconds = time.perf_counter() - start
     report.record_part_outcome(out_dir, report.PartOutcome(
-        "fmu", report.PART_RAN, seconds, (), "", f"FMU built and validated (fmpy): {path.name}"))
+        "fmu", report.PART_RAN, seconds, (), "", f"FMU built and validated (fmpy): {path.name}",
+        run_started=run_started))
     print(f"[fmu] {path} ({seconds:.1f} s)", flush=True)
     return True
 
@@ -194,6 +212,20 @@ def write_page(out_dir: Path) -> Path | None:
         return None
     print(f"validation: report -> {path}", flush=True)
     return path
+
+
+def final_line(out_dir: Path, checks: list[Check], names: list[str]) -> str:
+    """The counts of the last console line: this run's checks and, when the page holds others too (a run of
+    one part merged into a folder with earlier results), the page's, with where each part comes from, in the
+    words of the page (:func:`report.counts_text`, :func:`report.provenance_text`)."""
+    this_run = report.counts_text(report.count_outcomes(asdict(check) for check in checks))
+    records = read_results(out_dir)
+    outcomes = report.read_part_outcomes(out_dir)
+    if {record["id"] for record in records} == {check.id for check in checks} \
+            and len(report.run_provenance(outcomes)) <= 1:
+        return f"{this_run} (the page shows the same)"
+    return (f"this run ({', '.join(names)}): {this_run}; the page: "
+            f"{report.counts_text(report.count_outcomes(records))} ({report.provenance_text(outcomes)})")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -216,19 +248,18 @@ def main(argv: list[str] | None = None) -> int:
     if args.recorded_only:
         return recorded_only(out_dir)
     start = time.perf_counter()
+    run_started = report.run_stamp()
     fmu_ok = True
     if not args.part:  # a full run shows only its own results
         report.clear_previous_run(out_dir)
     if not args.part and not args.skip_fmu:
-        fmu_ok = build_fmu_step(out_dir)
+        fmu_ok = build_fmu_step(out_dir, run_started)
     names = [args.part] if args.part else list(PART_TARGETS)
-    checks, errors = run_parts(names, out_dir, require=bool(args.part))
+    checks, errors = run_parts(names, out_dir, require=bool(args.part), run_started=run_started)
     page = write_page(out_dir)
     elapsed = time.perf_counter() - start
-    counts = report.count_outcomes({"status": check.status, "note": check.note} for check in checks)
-    print(f"validation: {counts['total']} checks, {counts[report.OUTCOME_PASS]} passed, "
-          f"{counts[report.OUTCOME_FAIL]} failed, {counts[report.OUTCOME_NOT_REPRODUCED]} not reproduced; "
-          f"results in {out_dir / 'results.json'} ({elapsed:.1f} s)", flush=True)
+    print(f"validation: {final_line(out_dir, checks, names)}; results in {out_dir / 'results.json'} "
+          f"({elapsed:.1f} s)", flush=True)
     if elapsed > TIME_BUDGET_SECONDS:
         print(f"validation: WARNING: the run took {elapsed:.0f} s, over the {TIME_BUDGET_SECONDS:.0f} s budget",
               flush=True)

@@ -19,8 +19,9 @@ What a part does to appear in the report
   keywords (:func:`basis_label`).
 
 The page (:func:`write_report`): a summary (checks passed / failed / not reproduced, parts with
-errors, links), one section per part (its error if it raised, a table id / computed / reference /
-deviation / unit / tolerance / status / basis / source / note, its figures with captions), the
+errors, which run each part comes from, links), one section per part (its error if it raised, a table
+id / computed / reference / deviation / unit / tolerance or criterion / status / basis / source / note
+(:func:`check_cells`), its figures with captions), the
 environment (package versions, git commit, date) and links to the model assumptions (``docs/*.md``
 and ``tank_data/README.md``, copied into ``DIR/docs/`` so that the report folder stands alone).
 
@@ -272,6 +273,11 @@ class PartOutcome:
         Traceback or message when it raised ("" otherwise).
     detail : str
         Free text (e.g. the path of the built FMU).
+    run_started : str
+        When the ``python -m validation`` run that ran it started, UTC, ``YYYY-MM-DD HH:MM:SS.ffffff``
+        (:func:`run_stamp`; shown to the second; "" in a part log written before it was recorded). A run of one part merges
+        into a folder that holds earlier parts: the page tells the parts of the latest run from the
+        others by it (:func:`run_provenance`).
     """
 
     name: str
@@ -280,6 +286,7 @@ class PartOutcome:
     check_ids: tuple[str, ...] = field(default_factory=tuple)
     error: str = ""
     detail: str = ""
+    run_started: str = ""
 
     def __post_init__(self):
         if self.status not in PART_STATUSES:
@@ -306,6 +313,49 @@ def record_part_outcome(out_dir: Path | str, outcome: PartOutcome) -> Path:
     records = [{**asdict(item), "check_ids": list(item.check_ids)} for item in outcomes]
     _write_text_atomic(path, json.dumps({"parts": records}, indent=2) + "\n")
     return path
+
+
+def run_stamp(now: datetime | None = None) -> str:
+    """The :attr:`PartOutcome.run_started` of a run starting ``now`` (default: now), UTC, to the microsecond
+    (two runs of a fast part within one second are still told apart)."""
+    return (now or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y-%m-%d %H:%M:%S.%f")
+
+
+@dataclass(frozen=True)
+class RunGroup:
+    """The parts of ``parts.json`` that one run left: its start (UTC, "" when not recorded), whether it
+    is the latest run (the one that wrote the page), and the parts' names in log order."""
+
+    run_started: str
+    latest: bool
+    parts: tuple[str, ...]
+
+    def label(self) -> str:
+        """"this run (started 2026-12-12 21:05:10 UTC)" or "an earlier run (started ...)"."""
+        when = f"started {self.run_started[:19]} UTC" if self.run_started else "start not recorded"
+        return f"{'this run' if self.latest else 'an earlier run'} ({when})"
+
+
+def run_provenance(outcomes: Iterable[PartOutcome]) -> list[RunGroup]:
+    """The part log grouped by the run that left each entry, the latest run first (then the earlier
+    ones, newest first; entries without a start last). With one group every part is from the same run."""
+    outcomes = list(outcomes)
+    stamps = sorted({o.run_started for o in outcomes}, key=lambda stamp: (stamp != "", stamp), reverse=True)
+    latest = stamps[0] if stamps and stamps[0] else None
+    return [RunGroup(stamp, stamp == latest, tuple(o.name for o in outcomes if o.run_started == stamp))
+            for stamp in stamps]
+
+
+def provenance_text(outcomes: Iterable[PartOutcome]) -> str:
+    """Which run each part of the page comes from, in words: "all parts (fmu, tables) from this run (started
+    ...)", or "vehicle from this run (started ...); fmu, tables, rig, linear from an earlier run (started
+    ...)". The console's last line and the page say the same."""
+    groups = run_provenance(outcomes)
+    if not groups:
+        return "no part logged"
+    if len(groups) == 1:
+        return f"all parts ({', '.join(groups[0].parts)}) from {groups[0].label()}"
+    return "; ".join(f"{', '.join(group.parts)} from {group.label()}" for group in groups)
 
 
 def clear_previous_run(out_dir: Path | str) -> list[Path]:
@@ -400,11 +450,13 @@ def format_number(value) -> str:
 
 
 def format_tolerance(tolerance, tolerance_kind: str, unit: str) -> str:
-    """"± 0.001 mm" (absolute, in the unit) or "± 1 %" (relative, of |reference|)."""
+    """"± 0.001 mm" (absolute, in the unit), "± 1 %" (relative, of |reference|) or "exact" (absolute 0)."""
     if tolerance is None:
         return "n/a"
     if tolerance_kind == "relative":
         return f"± {100.0 * float(tolerance):.4g} % of |reference|"
+    if float(tolerance) == 0.0:
+        return "exact"
     return f"± {float(tolerance):.6g} {unit}".rstrip()
 
 
@@ -418,6 +470,55 @@ def format_deviation(value, reference) -> str:
     return f"{deviation:+.3g} ({100.0 * deviation / abs(reference):+.3g} %)"
 
 
+#: Shown where a number has no meaning for a check (the deviation of a threshold or yes/no check).
+NOT_APPLICABLE = "—"
+
+
+def is_yes_no(record: Mapping) -> bool:
+    """True for a yes/no check: unit "1", tolerance 0, reference 0 or 1 and value 0, 1 or missing (1 = yes:
+    the statement its note spells out holds)."""
+    value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
+    return (record.get("unit") == "1" and tolerance == 0 and reference in (0, 1)
+            and (value is None or (isinstance(value, (int, float)) and not math.isnan(value) and value in (0, 1))))
+
+
+def _yes_no(value) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "n/a"
+    return "yes (1)" if value == 1 else "no (0)"
+
+
+@dataclass(frozen=True)
+class CheckCells:
+    """How the page shows the numbers of one check: computed, reference, deviation, tolerance (texts)."""
+
+    computed: str
+    reference: str
+    deviation: str
+    tolerance: str
+
+
+def check_cells(record: Mapping) -> CheckCells:
+    """The computed / reference / deviation / tolerance cells of one check.
+
+    * a comparison within a tolerance: the numbers, ``value - reference (%)``, ``± tolerance``;
+    * a check with a ``criterion`` (a threshold: ``fig9/open_loop_depth_change/*``): the numbers, no deviation
+      (:data:`NOT_APPLICABLE`: the distance to a threshold is not an error) and the criterion in place of
+      the tolerance;
+    * a yes/no check without a criterion (:func:`is_yes_no`): "yes (1)" / "no (0)", no deviation, "yes/no".
+
+    Presentation only: the record's numbers and status are those of ``results.json``."""
+    unit = record.get("unit", "")
+    value, reference = record.get("value"), record.get("reference")
+    criterion = (record.get("criterion") or "").strip()
+    if criterion:
+        return CheckCells(format_number(value), format_number(reference), NOT_APPLICABLE, criterion)
+    if is_yes_no(record):
+        return CheckCells(_yes_no(value), _yes_no(reference), NOT_APPLICABLE, "yes/no")
+    return CheckCells(format_number(value), format_number(reference), format_deviation(value, reference),
+                      format_tolerance(record.get("tolerance"), record.get("tolerance_kind", "absolute"), unit))
+
+
 #: Longest excerpt of a note in the summary's list of checks that did not pass [characters].
 SUMMARY_NOTE_LENGTH = 200
 
@@ -425,13 +526,18 @@ SUMMARY_NOTE_LENGTH = 200
 def problem_summary(record: Mapping) -> str:
     """One line on a check that did not pass, for the summary. A comparison within a tolerance gives its
     numbers ("computed 290.379 m, reference 416 m ± 10 % of |reference|; deviation -126 (-30.2 %)"); a
-    check without a value, or with tolerance 0 (a yes/no check, a criterion its note states), the start
-    of its note without the tag, cut at :data:`SUMMARY_NOTE_LENGTH` characters."""
+    threshold check its numbers and its criterion ("computed 0.0382 m, reference 0.0025 m; passes when
+    value > reference ..."); a check without a value, or with tolerance 0 and no criterion (a yes/no check,
+    a criterion only its note states), the start of its note without the tag, cut at
+    :data:`SUMMARY_NOTE_LENGTH` characters."""
     unit = record.get("unit", "")
     value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
+    criterion = (record.get("criterion") or "").strip()
     finite = lambda number: isinstance(number, (int, float)) and math.isfinite(number)  # noqa: E731
+    shown = lambda number: f"{format_number(number)} {unit}".rstrip()  # noqa: E731
+    if finite(value) and finite(reference) and criterion:
+        return f"computed {shown(value)}, reference {shown(reference)}; passes when {criterion}"
     if finite(value) and finite(reference) and finite(tolerance) and tolerance > 0:
-        shown = lambda number: f"{format_number(number)} {unit}".rstrip()  # noqa: E731
         return (f"computed {shown(value)}, reference {shown(reference)} "
                 f"{format_tolerance(tolerance, record.get('tolerance_kind', 'absolute'), unit)}; "
                 f"deviation {format_deviation(value, reference)}")
@@ -448,6 +554,13 @@ def count_outcomes(records: Iterable[Mapping]) -> dict[str, int]:
         counts[check_outcome(record)] += 1
     counts["total"] = sum(counts[outcome] for outcome in OUTCOMES)
     return counts
+
+
+def counts_text(counts: Mapping[str, int]) -> str:
+    """``"34 checks, 28 passed, 3 failed, 3 not reproduced"`` (:func:`count_outcomes`): the words of every
+    count of checks, on the console and on the page."""
+    return (f"{counts['total']} checks, {counts[OUTCOME_PASS]} passed, {counts[OUTCOME_FAIL]} failed, "
+            f"{counts[OUTCOME_NOT_REPRODUCED]} not reproduced")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -573,20 +686,23 @@ def _anchor(prefix: str, name: str) -> str:
 
 def _check_rows(records: list[Mapping], row_anchor: dict[str, str]) -> str:
     header = ("<tr><th>id</th><th>computed</th><th>reference</th><th>deviation</th><th>unit</th>"
-              "<th>tolerance</th><th>status</th><th title='calibrated, predicted or verification, from the note of the check'>basis</th><th>source</th><th>note</th></tr>")
+              "<th title='± tolerance of a comparison, or the criterion of a threshold or yes/no check'>"
+              "tolerance / criterion</th><th>status</th><th title='calibrated, predicted or verification, from the note of the check'>basis</th><th>source</th><th>note</th></tr>")
     rows = []
     for record in records:
         outcome = check_outcome(record)
         basis = basis_label(record.get("note", ""))
         unit = record.get("unit", "")
+        cells = check_cells(record)
+        tolerance_class = "text" if (record.get("criterion") or "").strip() else "num"
         rows.append(
             f'<tr id="{row_anchor[record["id"]]}">'
             f"<td><code>{_e(record['id'])}</code></td>"
-            f'<td class="num">{_e(format_number(record.get("value")))}</td>'
-            f'<td class="num">{_e(format_number(record.get("reference")))}</td>'
-            f'<td class="num">{_e(format_deviation(record.get("value"), record.get("reference")))}</td>'
+            f'<td class="num">{_e(cells.computed)}</td>'
+            f'<td class="num">{_e(cells.reference)}</td>'
+            f'<td class="num">{_e(cells.deviation)}</td>'
             f"<td>{_e(unit)}</td>"
-            f'<td class="num">{_e(format_tolerance(record.get("tolerance"), record.get("tolerance_kind", "absolute"), unit))}</td>'
+            f'<td class="{tolerance_class}">{_e(cells.tolerance)}</td>'
             f'<td class="{_css_class(outcome)}">{_e(outcome)}</td>'
             f'<td class="{basis}" title="{_e(_BASIS_TITLE[basis])}">{_e(basis or "—")}</td>'
             f'<td class="text">{_e(record.get("source", ""))}</td>'
@@ -613,15 +729,17 @@ def _figure_html(figure: FigureRecord, out_dir: Path) -> str:
 
 
 def _part_section(outcome: PartOutcome | None, name: str, records: list[Mapping], figures: list[FigureRecord],
-                  out_dir: Path, row_anchor: dict[str, str]) -> str:
+                  out_dir: Path, row_anchor: dict[str, str], group: RunGroup | None = None) -> str:
     counts = count_outcomes(records)
     status = outcome.status if outcome else "checks from an earlier run"
     status_class = "error" if status == PART_ERROR else ("pass" if status == PART_RAN else "not-reproduced")
     timing = f", {outcome.seconds:.1f} s" if outcome and outcome.status != PART_MISSING else ""
+    timing += f", {group.label()}" if group is not None else ""
+    origin = (f' <span class="badge {"pass" if group.latest else "not-reproduced"}">'
+              f'{"this run" if group.latest else "from an earlier run"}</span>') if group is not None else ""
     parts = [f'<section id="{_anchor("part", name)}"><h2>Part <code>{_e(name)}</code> '
-             f'<span class="badge {status_class}">{_e(status)}</span></h2>',
-             f"<p>{counts['total']} checks: {counts[OUTCOME_PASS]} passed, {counts[OUTCOME_FAIL]} failed, "
-             f"{counts[OUTCOME_NOT_REPRODUCED]} not reproduced{_e(timing)}.</p>"]
+             f'<span class="badge {status_class}">{_e(status)}</span>{origin}</h2>',
+             f"<p>{_e(counts_text(counts))}{_e(timing)}.</p>"]
     if outcome and not records and not outcome.check_ids and outcome.detail:
         parts[-1] = f"<p>{_e(timing.lstrip(', '))}</p>"  # a step without checks by design (the FMU build)
     if outcome and outcome.detail:
@@ -660,6 +778,12 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
     missing = [o.name for o in outcomes if o.status == PART_MISSING]
     problems = [record for record in records if check_outcome(record) != OUTCOME_PASS]
     total_seconds = sum(o.seconds for o in outcomes)
+    groups = run_provenance(outcomes)
+    group_of = {part: group for group in groups for part in group.parts}
+    latest_seconds = sum(o.seconds for o in outcomes if group_of[o.name].latest)
+    run_time = f"{total_seconds:.1f} s" + (f" (this run: {latest_seconds:.1f} s; the rest from earlier runs)"
+                                          if len(groups) > 1 else "")
+    merged = len(groups) > 1 or bool(unclaimed)
 
     lines = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
              f"<title>{_e(title)}</title><style>{_CSS}</style></head><body>",
@@ -667,7 +791,12 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
              f'<p class="muted">Generated {_e(environment.get("date (UTC)", ""))} UTC from '
              f'<a href="{RESULTS_FILE}">{RESULTS_FILE}</a> (schema in validation/results.py). Every computed value '
              f"comes from the model; every reference from the source named in its row.</p>",
-             '<h2 id="summary">Summary</h2><table class="summary">',
+             '<h2 id="summary">Summary</h2>',
+             (f'<p class="warning">This page holds checks of more than one run: {_e(counts_text(counts))} '
+              f"in all, merged in {RESULTS_FILE} ({_e(provenance_text(outcomes))}"
+              + (f"; {len(unclaimed)} checks no logged part claims, under <code>other</code>" if unclaimed else "")
+              + ").</p>" if merged else ""),
+             '<table class="summary">',
              f"<tr><th>checks</th><td>{counts['total']}</td></tr>",
              f'<tr><th>passed</th><td class="pass">{counts[OUTCOME_PASS]}</td></tr>',
              f'<tr><th>failed</th><td class="{"fail" if counts[OUTCOME_FAIL] else "pass"}">'
@@ -679,7 +808,8 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
              + "</td></tr>",
              f"<tr><th>parts not implemented</th><td>{_e(', '.join(missing) or 'none')}</td></tr>",
              f"<tr><th>figures</th><td>{len(figures)}</td></tr>",
-             f"<tr><th>run time of the parts</th><td>{total_seconds:.1f} s</td></tr></table>",
+             f"<tr><th>results from</th><td>{_e(provenance_text(outcomes))}</td></tr>",
+             f"<tr><th>run time of the parts</th><td>{_e(run_time)}</td></tr></table>",
              "<p>Parts: " + " · ".join(f'<a href="#{_anchor("part", n)}">{_e(n)}</a>' for n in section_names)
              + ' · <a href="#environment">environment</a> · <a href="#assumptions">model assumptions</a></p>']
     if problems:
@@ -699,7 +829,7 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
             part_records = [by_id[i] for i in ids if i in by_id]
         part_figures = [f for f in figures if f.part == name]
         lines.append(_part_section(outcome_by_name.get(name), name, part_records, part_figures, out_dir,
-                                   row_anchor))
+                                   row_anchor, group_of.get(name)))
 
     lines.append('<h2 id="environment">Environment</h2><table>')
     lines.extend(f"<tr><th>{_e(key)}</th><td>{_e(value)}</td></tr>" for key, value in environment.items())

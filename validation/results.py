@@ -4,10 +4,13 @@ Every part of the validation suite (paper tables, vehicle cases, tank rig, linea
 list of :class:`Check` and merges it into one file::
 
     {"checks": [{"id", "value", "reference", "unit", "tolerance", "tolerance_kind", "source",
-                 "status", "note"}, ...]}
+                 "status", "note", "criterion"}, ...]}
 
 ``tolerance`` is absolute, in ``unit``, when ``tolerance_kind == "absolute"``; a fraction of
 ``|reference|`` when ``tolerance_kind == "relative"`` (0.01 = 1 %). ``status`` is "pass" or "fail".
+``criterion`` is "" for a comparison within the tolerance, or the pass rule in words when the check is
+not one (a threshold the value must cross, a yes/no statement): the report shows it instead of the
+tolerance. Files written before it existed have no ``criterion`` (read as "").
 Merging replaces checks of the same id and keeps all others, so the parts may run separately.
 """
 
@@ -48,6 +51,11 @@ class Check:
         "absolute" (in ``unit``) or "relative" (fraction of |reference|).
     note : str
         Free text (e.g. a known, documented disagreement).
+    criterion : str
+        "" when the check passes for ``|value - reference| <= tolerance``; otherwise its pass rule in words,
+        built where the check is defined from the same constants as its status (e.g. "value > reference
+        (10 x the stabilised run's) and growing >= 1.5 x per 100 m"): a threshold or a yes/no check, whose
+        ``tolerance`` (0) and deviation say nothing. Presentation only: the status does not read it.
     """
 
     id: str
@@ -59,6 +67,7 @@ class Check:
     status: str
     tolerance_kind: str = "absolute"
     note: str = ""
+    criterion: str = ""
 
     @property
     def passed(self) -> bool:
@@ -86,11 +95,12 @@ def within(value: float, reference: float, tolerance: float, tolerance_kind: str
 
 
 def compare(id: str, value: float, reference: float, unit: str, tolerance: float, source: str,
-            tolerance_kind: str = "absolute", note: str = "") -> Check:
-    """Build a :class:`Check` with its status computed from the tolerance."""
+            tolerance_kind: str = "absolute", note: str = "", criterion: str = "") -> Check:
+    """Build a :class:`Check` with its status computed from the tolerance (``criterion``: how the
+    report states that rule when ``± tolerance`` would not, e.g. "exact: the same sign")."""
     value, reference = float(value), float(reference)
     status = "pass" if within(value, reference, tolerance, tolerance_kind) else "fail"
-    return Check(id, value, reference, unit, float(tolerance), source, status, tolerance_kind, note)
+    return Check(id, value, reference, unit, float(tolerance), source, status, tolerance_kind, note, criterion)
 
 
 def _to_json(check: Check) -> dict:
@@ -137,7 +147,9 @@ def merge_results(out_dir, checks: Iterable[Check]) -> Path:
 
 
 def summary(checks: Iterable[Check]) -> str:
-    """``"N checks, N passed, N failed"``."""
-    checks = list(checks)
-    passed = sum(check.passed for check in checks)
-    return f"{len(checks)} checks, {passed} passed, {len(checks) - passed} failed"
+    """``"N checks, N passed, N failed, N not reproduced"``: the three outcomes of the report's page
+    (:func:`validation.report.check_outcome`; a failing check tagged ``[not reproduced]`` is not counted
+    as failed), in the words of :func:`validation.report.counts_text`."""
+    from .report import count_outcomes, counts_text
+
+    return counts_text(count_outcomes(asdict(check) for check in checks))

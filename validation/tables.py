@@ -37,6 +37,7 @@ from supercav_fmu import cavitator as cav
 from supercav_fmu.water import Water
 
 from . import paper_reference as ref
+from .report import tagged_note
 from .results import Check, compare
 
 #: Tolerances of the checks (see the module docstring): (tolerance, kind).
@@ -78,17 +79,47 @@ def _beta_id(beta_deg: float) -> str:
     return f"{beta_deg:g}"
 
 
-def _check(prefix, key, value, reference: ref.Reference, unit=None, note=""):
-    tolerance, kind = TOLERANCES[prefix]
-    check_id = f"{prefix}/{key}" if key is not None else prefix
-    return compare(check_id, value, reference.value, unit or reference.unit, tolerance, reference.source,
-                   kind, note)
-
-
 #: Note of the checks that hold by construction: the model's disk lift slope is the published -0.783
 #: (cavitator.DISK_LIFT_SLOPE_ZERO_SIGMA; eq. (2) itself gives -0.79036 at 180 deg), so these are not predictions.
 BY_CONSTRUCTION = ("by construction (the model's disk c_y0^delta is the section 2 value -0.783 of [P]'s ref. [1], "
                    "which Table 1 also prints; docs/physics-cavitator.md section 3)")
+
+#: The disk's published lift slope was preferred to the cubic's -0.7904 with these numbers among the evidence.
+_DISK_VALUE_CHOSEN = ("the disk's |c_y0^delta| = 0.783 is [P]'s section 2 value, preferred to the cubic's 0.7904 with "
+                      "this number among the evidence (docs/physics-cavitator.md section 3)")
+
+#: Basis of each check (the report's column, docs/report.md): (tag, why), by id prefix. "calibrated" where a
+#: choice of the model was made on this very reference (a printed sign corrected, a published value preferred,
+#: which length is reported), "predicted" where the paper's formulas are evaluated and nothing was chosen on it.
+BASIS = {
+    "table1/gamma": ("predicted", "eq. (5) with c_x0 of eq. (13) evaluated; nothing fitted on Table 1"),
+    "table1/c_x0": ("predicted", "eq. (13) evaluated; nothing fitted on Table 1"),
+    "table1/c_y0_delta": ("calibrated", "the sign of eq. (2)'s cubic term was chosen on Table 1 and beta_cr "
+                                        "(printed +, the model's -; docs/physics-cavitator.md section 2); its "
+                                        "coefficients are the paper's"),
+    "table2/D_n": ("predicted", "eq. (5) with D_n^(e) = 70 mm; nothing fitted on Table 2"),
+    "table2/F_nx": ("predicted", "eq. (11) with the flat-plate Prandtl-Schlichting friction the architecture "
+                                 "names; no friction factor fitted on Table 2 (docs/physics-cavitator.md section 4)"),
+    "text/beta_critical": ("calibrated", "root of eq. (2), whose cubic term's sign was chosen on Table 1 and on this "
+                                         "value (docs/physics-cavitator.md section 2)"),
+    "text/disk_efficiency": ("calibrated", BY_CONSTRUCTION),
+    "text/efficiency_crossover": ("calibrated", _DISK_VALUE_CHOSEN),
+    "text/efficiency_gain/60": ("calibrated", _DISK_VALUE_CHOSEN),
+    "text/efficiency_gain/40": ("calibrated", _DISK_VALUE_CHOSEN),
+    "text/cavity_length": ("calibrated", "which length the model reports (the closure of the composite profile, "
+                                         "not eq. (4)'s L_c, -3.0 %) was chosen on this value "
+                                         "(supercav_fmu/cavity_steady.py, docs/physics-cavity.md)"),
+}
+
+
+def _check(prefix, key, value, reference: ref.Reference, unit=None, note="", basis=None):
+    """One check of this part; its note starts with its basis (:data:`BASIS` ``[prefix]``, or ``basis``:
+    (tag, why)), then ``note``."""
+    tolerance, kind = TOLERANCES[prefix]
+    tag, why = basis or BASIS[prefix]
+    check_id = f"{prefix}/{key}" if key is not None else prefix
+    return compare(check_id, value, reference.value, unit or reference.unit, tolerance, reference.source,
+                   kind, tagged_note(tag, "; ".join(text for text in (why, note) if text)))
 
 
 def table1_checks() -> list[Check]:
@@ -100,7 +131,8 @@ def table1_checks() -> list[Check]:
         checks.append(_check("table1/gamma", key, cav.equivalent_disk_ratio(beta), ref.TABLE1_GAMMA[beta_deg]))
         checks.append(_check("table1/c_x0", key, cav.drag_coefficient_zero_sigma(beta), ref.TABLE1_C_X0[beta_deg]))
         checks.append(_check("table1/c_y0_delta", key, cav.lift_slope_zero_sigma(beta),
-                             ref.TABLE1_C_Y0_DELTA[beta_deg], note=BY_CONSTRUCTION if beta_deg == 180.0 else ""))
+                             ref.TABLE1_C_Y0_DELTA[beta_deg],
+                             basis=("calibrated", BY_CONSTRUCTION) if beta_deg == 180.0 else None))
     return checks
 
 
@@ -145,7 +177,7 @@ def text_checks(case: Case = PAPER_CASE, include_cavity_length: bool = True) -> 
     checks = [
         _check("text/beta_critical", None, math.degrees(cav.critical_cone_angle()), ref.CRITICAL_CONE_ANGLE_DEG),
         _check("text/disk_efficiency", None, abs(cav.efficiency(math.pi)), ref.DISK_EFFICIENCY,
-               note=BY_CONSTRUCTION + "; |mu_disk| = 0.783 / 0.8275"),
+               note="|mu_disk| = 0.783 / 0.8275"),
         _check("text/efficiency_crossover", None, math.degrees(cav.efficiency_crossover_angle()),
                ref.EFFICIENCY_CROSSOVER_DEG),
         _check("text/efficiency_gain/60", None,

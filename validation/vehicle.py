@@ -135,7 +135,8 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
             reference = math.copysign(1.0, row["delta_z* paper [deg]"])
             checks.append(compare(f"table3/sign/{key}", value, reference, "1", 0.0,
                                   "Table 3, sign of delta_z* either side of beta_cr = 86.85 deg",
-                                  note=f"delta_z* = {row['delta_z* [deg]']:.2f} deg; {row['note']}"))
+                                  note=f"delta_z* = {row['delta_z* [deg]']:.2f} deg; {row['note']}",
+                                  criterion="exact: the same sign (+1 or -1) as the paper's delta_z*"))
             continue
         note = DISK_NOTE if beta == 180.0 else "prediction (nothing calibrated on Table 3)"
         checks.append(compare(f"table3/delta_z/{key}", row["delta_z* [deg]"], row["delta_z* paper [deg]"], "deg",
@@ -273,7 +274,13 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
     :data:`CLOSED_LOOP_LIMIT`; its ratio to the open-loop run is the divergence criterion's alone (the
     closed-loop check first also asked for < 0.1 x the open loop, the same inequality again; dropped in
     the review of 2026-12-12).
+
+    Each check's ``criterion`` states its rule in words from the same constants (the report shows it in
+    place of the tolerance 0, which a threshold check does not use).
     """
+    open_criterion = (f"value > reference (= {OPEN_LOOP_GROWTH_FACTOR:g} × the stabilised run's) and still "
+                      f"growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m; or a divergence event")
+    closed_criterion = f"value < reference (= {CLOSED_LOOP_LIMIT:g} m) and no event"
     checks = []
     for beta, run in open_loop.items():
         held_run = closed_loop[beta]
@@ -290,7 +297,7 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                             f"diverged = a divergence event, or value > reference ({OPEN_LOOP_GROWTH_FACTOR:g} x the law "
                             f"({law}) run's {held:.4f} m from the same pitch-rate seed of {FIG9_PITCH_RATE_SEED:g} rad/s) "
                             f"and still growing (last 100 m / the 100 m before = {growth:.2f}, needs >= "
-                            f"{OPEN_LOOP_GROWTH_PER_100M:g}); run ended: {run.reason}"))
+                            f"{OPEN_LOOP_GROWTH_PER_100M:g}); run ended: {run.reason}", open_criterion))
         checks.append(Check(f"fig9/closed_loop_depth_error/{beta:g}", held, CLOSED_LOOP_LIMIT, "m", 0.0,
                             f"section 7, Fig. 9 b: law ({law}), k = (2, 5, 10), holds depth over 500 m (the figure "
                             f"shows 40 deg)",
@@ -299,7 +306,7 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                             f"seed of {FIG9_PITCH_RATE_SEED:g} rad/s, with no event (band set on 2026-12-12 after "
                             f"the runs were measured; the earlier 0.25 m band was kept by the open loop too); the "
                             f"ratio to the open-loop run ({value:.4f} m) is fig9/open_loop_depth_change/{beta:g}'s; "
-                            f"run ended: {held_run.reason}"))
+                            f"run ended: {held_run.reason}", closed_criterion))
     return checks
 
 
@@ -354,7 +361,10 @@ def departure_distance(run: Run, limit: float = DEPARTURE_LIMIT) -> float:
 
 def departure_checks(runs: dict) -> list[Check]:
     """Section 7, 'unstable for any beta_n': each long open-loop run leaves the balanced depth by more than
-    :data:`DEPARTURE_LIMIT` within :data:`DEPARTURE_DISTANCE` (value: the distance [m] at which it did)."""
+    :data:`DEPARTURE_LIMIT` within :data:`DEPARTURE_DISTANCE` (value: the distance [m] at which it did; the
+    ``criterion`` says so in words, from the same constants)."""
+    criterion = (f"|H - H0| > {DEPARTURE_LIMIT:g} m, or a divergence event, within reference "
+                 f"(= {DEPARTURE_DISTANCE:g} m); value: where")
     checks = []
     for beta, run in runs.items():
         where = departure_distance(run)
@@ -371,7 +381,7 @@ def departure_checks(runs: dict) -> list[Check]:
                             f"band chosen after the 500 m runs had been seen, docs/vehicle.md); "
                             + ("" if left else f"|H - H0| stayed below the band (largest {depth_change(run):.3f} m), "
                                "the value is where the run ended; ")
-                            + f"run ended: {run.reason}"))
+                            + f"run ended: {run.reason}", criterion))
     return checks
 
 

@@ -26,7 +26,7 @@ def test_compare_sets_status():
     bad = compare("a/2", 2.0, 2.1, "m", 0.01, "Table 9", "relative")
     assert ok.status == "pass" and bad.status == "fail"
     assert bad.relative_error == pytest.approx(-0.1 / 2.1)
-    assert summary([ok, bad]) == "2 checks, 1 passed, 1 failed"
+    assert summary([ok, bad]) == "2 checks, 1 passed, 1 failed, 0 not reproduced"
 
 
 def test_merge_replaces_same_id_and_keeps_others(tmp_path):

@@ -101,3 +101,24 @@ def test_closed_loop_check_fails_a_run_ended_by_an_event():
     however small its error (1 mm): status 'fail'."""
     checks = fig9_pair(1.0, 0.001, held_event="afterbody out of the cavity")
     assert checks["fig9/closed_loop_depth_error/40"].status == "fail"
+
+
+
+def test_threshold_checks_state_their_criterion_from_the_constants_they_use(monkeypatch):
+    """The report shows a threshold check's criterion instead of its tolerance 0 (review of 2026-12-12: the
+    page read '± 0 m' and a +1430 % deviation). The words come from the constants the status uses, so they
+    follow them (here the defaults, then a growth factor of 20, a band of 0.02 m and a horizon of 900 m)."""
+    checks = fig9_pair(open_error=0.05, held_error=0.001)
+    assert checks["fig9/open_loop_depth_change/40"].criterion == (
+        "value > reference (= 10 × the stabilised run's) and still growing ≥ 1.5× per 100 m; or a divergence event")
+    assert checks["fig9/closed_loop_depth_error/40"].criterion == "value < reference (= 0.01 m) and no event"
+    flat = synthetic_run(np.arange(0.0, 100.0), np.full(100, 10.0))
+    assert vehicle.departure_checks({40.0: flat})[0].criterion == (
+        "|H - H0| > 1 m, or a divergence event, within reference (= 1500 m); value: where")
+    monkeypatch.setattr(vehicle, "OPEN_LOOP_GROWTH_FACTOR", 20.0)
+    monkeypatch.setattr(vehicle, "CLOSED_LOOP_LIMIT", 0.02)
+    monkeypatch.setattr(vehicle, "DEPARTURE_DISTANCE", 900.0)
+    checks = fig9_pair(open_error=0.05, held_error=0.001)
+    assert "(= 20 × the stabilised run's)" in checks["fig9/open_loop_depth_change/40"].criterion
+    assert "(= 0.02 m)" in checks["fig9/closed_loop_depth_error/40"].criterion
+    assert "(= 900 m)" in vehicle.departure_checks({40.0: flat})[0].criterion
