@@ -533,12 +533,13 @@ KNOWN_DISAGREEMENTS = ("table3/delta_z/180", "table3/psi/150", "table3/psi/180",
 def _tagged(check: Check) -> Check:
     from dataclasses import replace
 
-    from .report import tagged_note
+    from .report import basis_label, tagged_note
 
     known = check.status == "fail" and check.id in KNOWN_DISAGREEMENTS
     text = check.note.removeprefix("prediction; ").removeprefix("prediction ")
-    return replace(check, note=tagged_note("not reproduced" if known else "predicted",
-                                           text + ("; see docs/vehicle.md" if known else "")))
+    if known:  # the tag says "not reproduced"; the report reads the basis from the words (predicted)
+        text = f"{'' if basis_label(text) else 'predicted, nothing calibrated in this part: '}{text}; see docs/vehicle.md"
+    return replace(check, note=tagged_note("not reproduced" if known else "predicted", text))
 
 
 def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame=None,

@@ -13,7 +13,7 @@ import re
 import pytest
 
 from validation import __main__ as cli
-from validation import report, tables
+from validation import report, tables, vehicle
 from validation.results import Check, compare
 
 
@@ -152,3 +152,13 @@ def test_every_tables_check_states_its_basis():
     assert labels["table1/gamma/40"] == "predicted" and labels["table2/F_nx/30"] == "predicted"
     assert labels["table1/c_y0_delta/40"] == "calibrated"  # the sign of eq. (2)'s cubic was chosen on Table 1
     assert labels["text/cavity_length"] == "calibrated"  # which length is reported was chosen on 6.565 m
+
+
+def test_a_known_vehicle_disagreement_keeps_its_basis():
+    # the vehicle's [not reproduced] checks (table3/delta_z/180, fig9/..., fig10/surface_distance/40) showed "—"
+    failing = compare("fig10/surface_distance/40", 290.0, 416.0, "m", 0.1, "section 8", "relative",
+                      "prediction; delta_z = 1.2 deg")
+    record = vars(vehicle._tagged(failing))
+    assert report.check_outcome(record) == report.OUTCOME_NOT_REPRODUCED
+    assert report.basis_label(record["note"]) == "predicted"
+    assert record["note"].endswith("delta_z = 1.2 deg; see docs/vehicle.md")
