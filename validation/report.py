@@ -475,10 +475,11 @@ NOT_APPLICABLE = "—"
 
 
 def is_yes_no(record: Mapping) -> bool:
-    """True for a yes/no check: unit "1", tolerance 0, reference 0 or 1 and value 0, 1 or missing (1 = yes:
-    the statement its note spells out holds)."""
+    """True for a yes/no check: unit "1", tolerance 0, reference 1 and value 0, 1 or missing (1 = yes: the
+    statement its note spells out holds; the parts' convention). Reference 0 is not one: a count that must
+    be 0 (``linear/unstable_root_count/*``: mismatches) reads as an exact comparison."""
     value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
-    return (record.get("unit") == "1" and tolerance == 0 and reference in (0, 1)
+    return (record.get("unit") == "1" and tolerance == 0 and reference == 1
             and (value is None or (isinstance(value, (int, float)) and not math.isnan(value) and value in (0, 1))))
 
 

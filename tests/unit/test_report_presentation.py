@@ -123,6 +123,9 @@ def test_a_yes_no_check_reads_yes_or_no():
 def test_an_exact_comparison_reads_exact_and_a_tolerance_is_unchanged():
     exact = {"id": "x", "value": -1.0, "reference": -1.0, "unit": "1", "tolerance": 0.0, "tolerance_kind": "absolute"}
     assert report.check_cells(exact).tolerance == "exact"
+    # a count that must be 0 (linear/unstable_root_count/*: mismatches) is not a yes/no check
+    count = {**exact, "value": 0.0, "reference": 0.0}
+    assert not report.is_yes_no(count) and report.check_cells(count) == report.CheckCells("0", "0", "+0", "exact")
     within = {"id": "y", "value": 2.0, "reference": 1.0, "unit": "m", "tolerance": 0.1, "tolerance_kind": "absolute"}
     assert report.check_cells(within) == report.CheckCells("2", "1", "+1 (+100 %)", "± 0.1 m")
 
