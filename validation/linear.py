@@ -1025,6 +1025,74 @@ def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
     return np.array(response)
 
 
+@dataclass(frozen=True)
+class ExactDelayMargins:
+    """Every crossover of the full loop with the transit delay taken exactly (:func:`exact_loop_margins`).
+
+    Attributes
+    ----------
+    gain_margins, phase_crossovers : numpy.ndarray
+        Gain margin [1] at each phase crossover [rad/s] (arg L = -180 deg), by frequency.
+    phase_margins, gain_crossovers : numpy.ndarray
+        Phase margin [deg] at each gain crossover [rad/s] (|L| = 1), by frequency.
+    """
+
+    gain_margins: np.ndarray
+    phase_crossovers: np.ndarray
+    phase_margins: np.ndarray
+    gain_crossovers: np.ndarray
+
+    def nearest(self, kind: str, omega: float) -> tuple[float, float]:
+        """``(margin, crossover)`` of ``kind`` ("gain" or "phase" margin) nearest to ``omega`` [rad/s] on a
+        log scale, or ``(nan, nan)`` when the exact loop has no such crossover."""
+        margins, frequencies = ((self.gain_margins, self.phase_crossovers) if kind == "gain"
+                                else (self.phase_margins, self.gain_crossovers))
+        if not len(frequencies) or not math.isfinite(omega) or omega <= 0.0:
+            return math.nan, math.nan
+        index = int(np.argmin(np.abs(np.log(frequencies / omega))))
+        return float(margins[index]), float(frequencies[index])
+
+
+def exact_loop_margins(result: TrimAnalysis) -> ExactDelayMargins:
+    """Margins of the full loop L = -K G with the delay exp(-tau s) taken exactly: ``ct.stability_margins``
+    (``returnall``) of the frequency response :func:`delay_loop_response` on :data:`MARGIN_FREQUENCIES`
+    (``ct.frd``; it cannot see a crossover at 0 rad/s). The reference where a Pade loop's crossover lies
+    beyond the approximant's range (omega tau > order): at 40 deg the Pade loop's phase margin 93.52 deg is
+    read at 734 rad/s, omega tau = 30.6 (measured 2026-12-12; exact: 92.26 deg at 768 rad/s)."""
+    import control as ct
+
+    response = ct.frd(delay_loop_response(result, MARGIN_FREQUENCIES), MARGIN_FREQUENCIES)
+    gms, pms, _, wpcs, wgcs, _ = ct.stability_margins(response, returnall=True)
+    by_frequency = lambda margins, omegas: (np.asarray(margins, float)[np.argsort(omegas)],  # noqa: E731
+                                            np.sort(np.asarray(omegas, float)))
+    gm, wpc = by_frequency(np.atleast_1d(gms), np.atleast_1d(wpcs))
+    pm, wgc = by_frequency(np.atleast_1d(pms), np.atleast_1d(wgcs))
+    return ExactDelayMargins(gain_margins=gm, phase_crossovers=wpc, phase_margins=pm, gain_crossovers=wgc)
+
+
+def trusted_margins(result: TrimAnalysis, exact: ExactDelayMargins | None = None) -> dict:
+    """The full loop's gain and phase margins, each from the Pade loop (:func:`loop_margins`) where its
+    crossover lies within the approximant's range (omega tau <= order), else from the exact-delay loop's
+    crossover nearest to it (:func:`exact_loop_margins`).
+
+    Returns
+    -------
+    dict
+        ``{"gain": (margin [1], crossover [rad/s], source), "phase": (margin [deg], crossover [rad/s],
+        source)}``, source ``"pade"`` or ``"exact delay"``.
+    """
+    limit = result.order / result.trim.transit_time
+    found = {}
+    for kind, margin, omega in (("gain", result.gain_margin, result.phase_crossover),
+                                ("phase", result.phase_margin, result.gain_crossover)):
+        if math.isfinite(omega) and omega > limit:
+            exact = exact_loop_margins(result) if exact is None else exact
+            found[kind] = (*exact.nearest(kind, omega), "exact delay")
+        else:
+            found[kind] = (float(margin), float(omega), "pade")
+    return found
+
+
 def _longitudinal_blocks(jac: CoreJacobians):
     """(A, B, E, C, D) of the longitudinal block (:data:`LONGITUDINAL`) of the core Jacobians."""
     s, i, g = (list(LONGITUDINAL[key]) for key in ("states", "inputs", "signals"))
@@ -1652,7 +1720,7 @@ def results_table(analyses: dict):
                 result.open_loop_roots, result.open_loop_root_count),
             "roots Re > 0, closed loop: confirmed / argument principle": _root_count_text(
                 result.closed_loop_roots, result.closed_loop_root_count),
-            "gain margin [1]": result.gain_margin, "phase margin [deg]": result.phase_margin,
+            **_table_margins(result),
             "depth-loop gain margin [1]": result.depth_gain_margin,
             "depth-loop phase margin [deg]": result.depth_phase_margin,
             "depth-loop stable gain factors [1]": "%.4g - %.4g" % result.depth_stable_gains,
@@ -2448,7 +2516,8 @@ def _gain_margin_text(margin: float) -> str:
 
 
 def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover: float, gain_crossover: float,
-                 closed_loop_stable: bool, transit_time: float, order: int) -> list:
+                 closed_loop_stable: bool, transit_time: float, order: int,
+                 exact: ExactDelayMargins | None = None) -> list:
     """The rows (name, value, unit) of one loop's margins in ``supercav margins``.
 
     Parameters
@@ -2465,6 +2534,10 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
         tau [s]; a crossover with omega tau > ``order`` lies beyond the Pade approximant's range.
     order : int
         Pade order [1].
+    exact : ExactDelayMargins, optional
+        The loop's margins with the exact delay (:func:`exact_loop_margins`): a margin whose crossover lies
+        beyond the Pade range is printed from it (the crossover nearest to the Pade one), the Pade value
+        beside it; without it such a margin is "not resolved" (the depth loop has no exact counterpart).
     """
     if not closed_loop_stable:
         kind = "closed loop unstable: not a stability margin"
@@ -2483,14 +2556,34 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
         return f"{omega:.4g}", note + (f" > {order}: beyond the Pade order's range)" if omega * transit_time > order
                                        else ")")
 
-    rows = [("  gain margin", _gain_margin_text(gain_margin), f"1 ({kind})"),
-            ("    at (phase crossover)", *frequency(phase_crossover, "phase"))]
+    def margin(kind: str, value: float, omega: float, text, unit: str) -> list:
+        """The margin's rows: the Pade loop's within its range, else the exact-delay loop's (or none)."""
+        crossover = "phase" if kind == "gain" else "gain"
+        if not (math.isfinite(omega) and omega * transit_time > order):
+            return [(f"  {kind} margin", text(value), unit), (f"    at ({crossover} crossover)",
+                                                                *frequency(omega, crossover))]
+        pade = f"the Pade loop's {text(value)} at {omega:.4g} rad/s, omega tau = {omega * transit_time:.3g} > {order}"
+        exact_value, exact_omega = (math.nan, math.nan) if exact is None else exact.nearest(kind, omega)
+        if math.isnan(exact_omega):
+            return [(f"  {kind} margin", "not resolved", f"({pade}: beyond the Pade order's range)")]
+        return [(f"  {kind} margin", text(exact_value), f"{unit}, exact delay ({pade} is beyond its range)"),
+                (f"    at ({crossover} crossover)", f"{exact_omega:.4g}",
+                 f"rad/s (omega tau = {exact_omega * transit_time:.3g}, the delay taken exactly)")]
+
+    rows = margin("gain", gain_margin, phase_crossover, _gain_margin_text, f"1 ({kind})")
     crossovers = phase_crossovers(loop)
     if len(crossovers) > 1:
         rows.append(("    every phase crossover", "; ".join(f"{g:.4g} at {w:.4g}" for g, w in crossovers),
                      "1 at rad/s (the gain margin above is the one closest to 1)"))
-    return rows + [("  phase margin", f"{phase_margin:.3f}", "deg"),
-                   ("    at (gain crossover)", *frequency(gain_crossover, "gain"))]
+    return rows + margin("phase", phase_margin, gain_crossover, lambda value: f"{value:.3f}", "deg")
+
+
+def _table_margins(result: TrimAnalysis) -> dict:
+    """The full loop's margins for :func:`results_table` (:func:`trusted_margins`) with where each was read."""
+    margins = trusted_margins(result)
+    return {"gain margin [1]": margins["gain"][0], "phase margin [deg]": margins["phase"][0],
+            "margins from": ", ".join(f"{kind}: {source}" + (f" at {omega:.4g} rad/s" if source != "pade" else "")
+                                      for kind, (_, omega, source) in margins.items())}
 
 
 def _format_poles(poles) -> str:
@@ -2697,7 +2790,8 @@ def margins_main(argv=None) -> int:
         ("  roots Re > 0, closed loop", _root_count_text(result.closed_loop_roots, result.closed_loop_root_count),
          f"confirmed / argument principle (R = {result.closed_loop_root_count.radius:.4g} 1/s)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
-                      result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order),
+                      result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order,
+                      exact=exact_loop_margins(result)),
         ("  stable for K times", "%.4g ... %.4g" % full_loop_stable_gain_range(result),
          f"(argument principle on the exact-delay loop at each factor; inf: stable up to the scan's last, "
          f"{FULL_LOOP_GAIN_FACTORS[-1]:g})"),

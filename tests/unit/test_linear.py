@@ -448,3 +448,24 @@ def test_margin_marks_are_the_analysis_margins():
     assert full.pade_limit == pytest.approx(result.order / result.trim.transit_time, rel=1e-12)
     with pytest.raises(ParameterError, match="loop = 'lateral'"):
         lin.margin_marks(result, "lateral")
+
+
+def test_a_margin_beyond_the_pade_range_is_read_on_the_exact_delay_loop(capsys):
+    """The 40 deg full loop's gain crossover lies at 734 rad/s on the Pade loop, omega tau = 30.6 > 6, where the
+    approximant is not the delay: supercav margins printed its 93.52 deg as the phase margin (new-user review,
+    2026-12-12). Now the margin is read on the exact-delay loop (lin.delay_loop_response) at its own crossover,
+    which is checked here as one: |L(j w)| = 1 to 1e-3 and PM = 180 + arg L(j w) to 0.05 deg (measured: 92.26
+    deg at 768.1 rad/s); the gain margin at 67.7 rad/s (omega tau 2.82) stays the Pade loop's."""
+    result = lin.cached_analysis(40.0)
+    margins = lin.trusted_margins(result)
+    pm, wgc, source = margins["phase"]
+    assert source == "exact delay" and result.gain_crossover * result.trim.transit_time > result.order
+    value = complex(lin.delay_loop_response(result, [wgc])[0])
+    assert abs(value) == pytest.approx(1.0, abs=1e-3)
+    assert pm == pytest.approx(180.0 + math.degrees(np.angle(value)), abs=0.05)
+    assert pm == pytest.approx(92.26, abs=0.01) and wgc == pytest.approx(768.1, rel=1e-3)
+    assert margins["gain"] == (result.gain_margin, result.phase_crossover, "pade")
+    assert lin.margins_main(["--cone-angle", "40"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.strip().startswith("phase margin")]
+    assert rows[-1].split()[2] == "92.260" and "the Pade loop's 93.524 at 734.1 rad/s" in rows[-1], rows
+    assert "exact delay" in rows[-1]
