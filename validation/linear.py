@@ -1402,7 +1402,8 @@ def root_count_check(check_id: str, cases, source: str):
     note = (f"exact-delay roots with Re > 0, confirmed modes / argument principle on det M (R from the matrix "
             f"norms): {listed}" + (f". MISMATCH: {failed}" if failed else ""))
     return compare(check_id, float(sum(1 for _, text in mismatches if text)), 0.0, "1", 0.0, source,
-                   note=tagged_note("verification", note))
+                   note=tagged_note("verification", note),
+                   criterion="0 cases where the two counts differ (or the winding number is unresolved)")
 
 
 def resolved_poles(poles, transit_time: float, order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
@@ -3362,7 +3363,8 @@ def run(out_dir) -> list:
                 f"into a bounded contact/no-contact cycle; docs/linearisation.md")
         checks.append(compare(f"linear/closed_loop_all_modes_stable/{beta_id}", float(result.closed_loop_stable), 1.0,
                               "1", 0.0, f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion",
-                              note=tagged_note("predicted" if result.closed_loop_stable else "not reproduced", text)))
+                              note=(tagged_note("predicted", text) if result.closed_loop_stable
+                                    else tagged_note("not reproduced", f"predicted: {text}"))))
 
     checks.append(root_count_check(
         "linear/unstable_root_count/vehicle",

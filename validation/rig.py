@@ -822,9 +822,9 @@ def steady_check(table: pd.DataFrame, frames: dict, regime: str) -> Check:
                      f"(psi* {centre['trim_pitch_deg']:.3f} deg): neighbours "
                      f"{'both' if classified else 'not both'} {regime}, amplification {worst:.2f}")
     if not parts:
-        note = f"[not reproduced] the model has no {contact}-wall trim at the mapped adapters and speeds"
+        note = f"[not reproduced] predicted: the model has no {contact}-wall trim at the mapped adapters and speeds"
     else:
-        tag = "[predicted]" if steady else "[not reproduced]"
+        tag = "[predicted]" if steady else "[not reproduced] predicted:"  # the basis column reads "predicted"
         note = (f"{tag} starts {TRIM_START_OFFSET_DEG:g} deg either side of each {contact}-wall trim; steady = both "
                 f"classified {regime} and max |psi - psi*| over t >= {SETTLE_TIME:g} s at most the starting offset "
                 f"(amplification <= 1). " + "; ".join(parts) + ".")

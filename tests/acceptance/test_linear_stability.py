@@ -15,6 +15,7 @@
 | depth-loop margins positive, GM = pole-scan boundary | pole scan | ct.stability_margins | 2 % |
 | linear response = nonlinear Simulation response | difference of two runs | the model | 2 % height, 10 % pitch |
 | with the per-section eq. (9) memory no gains of the (17) structure stabilise continuous planing | finding | docs/linearisation.md | max Re > 0 |
+| every linear check states its basis (the report's column) | report.basis_label | the report | exact |
 """
 
 from __future__ import annotations
@@ -196,3 +197,20 @@ def test_with_the_per_section_axis_memory_no_gains_of_the_law_17_structure_stabi
     trim = lin.trim_point(40.0, {"cavity_axis_lift": 0})
     study = lin.gain_study(trim)
     assert study["closed_loop_max_real [1/s]"].min() > 0.0
+
+
+def test_every_linear_check_states_its_basis(tmp_path):
+    """The report's basis column (report.basis_label: calibrated / predicted / verification) is stated for every
+    check of the linear part; the 80 and 90 deg closed loops, not reproduced, read "—" (new-user review,
+    2026-12-12): they are predictions (no parameter is fitted on a linear result). The root-count checks (a
+    count of mismatches that must be 0) state their criterion. Exact."""
+    from validation import report
+
+    checks = lin.run(tmp_path)
+    bases = {check.id: report.basis_label(check.note) for check in checks}
+    assert all(bases.values()), [check_id for check_id, basis in bases.items() if not basis]
+    for beta in ("80", "90"):
+        check = next(c for c in checks if c.id == f"linear/closed_loop_all_modes_stable/{beta}")
+        assert report.note_tag(check.note) == "not reproduced" and bases[check.id] == "predicted"
+    counts = [c for c in checks if c.id.startswith("linear/unstable_root_count/")]
+    assert len(counts) == 2 and all(c.criterion.startswith("0 cases where the two counts differ") for c in counts)

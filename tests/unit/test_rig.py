@@ -452,6 +452,10 @@ def test_disturbance_amplification_and_the_steady_check():
     assert "neighbours both lower_wall_planing" in growing.note  # the classifier alone calls it steady
     absent = rig.steady_check(*table_and_frames(-3.0), rg.UPPER_WALL_PLANING)
     assert absent.status == "fail" and "no upper-wall trim" in absent.note
+    # the report's basis column: a prediction, passed or not (no rig parameter is fitted on a regime); the
+    # not-reproduced notes read "—" there (new-user review, 2026-12-12)
+    from validation import report
+    assert [report.basis_label(c.note) for c in (check, growing, absent)] == ["predicted"] * 3
 
 
 def test_time_series_figure_labels_a_trim_start_as_not_evidence():
