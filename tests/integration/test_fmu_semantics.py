@@ -389,3 +389,30 @@ def test_model_running_is_in_fmpys_result_of_a_refused_start(fmu_path):
     assert len(result) >= 1
     assert not result["model_running"].any()
     assert (result["depth"] == 0.0).all()
+
+
+def test_model_running_is_false_before_initialisation_after_a_rejected_value_and_after_reset(make):
+    """The other cases of model_running's definition (interface.py: false before a successful initialisation;
+    docs/fmu-interface.md: false after a refused value): read in initialisation mode, before any model exists;
+    read right after an input outside its range is rejected mid-run (the instance records the problem, the
+    stop comes at the next fmi2DoStep, but the next step cannot be made: false already); after fmi2Reset
+    (pythonfmu re-creates the slave: not initialised) and true again after a new initialisation. Reference:
+    the slave's status (_running); exact (a Boolean). Review of 2026-12-12: none of these was read before."""
+    vehicle = make("statuses")
+    vehicle.fmu.setupExperiment(startTime=0.0)
+    vehicle.fmu.enterInitializationMode()
+    assert not vehicle.get("model_running")  # no Simulation yet
+    vehicle.fmu.exitInitializationMode()
+    assert vehicle.get("model_running")
+    vehicle.run(2)
+    vehicle.set("cone_angle", 500.0)  # outside [30, 180] deg: rejected, every later step discarded
+    assert not vehicle.get("model_running")
+    with pytest.raises(FMICallException) as raised:
+        vehicle.step()
+    assert raised.value.status == DISCARD and not vehicle.get("model_running")
+    vehicle.fmu.reset()
+    assert not vehicle.get("model_running")
+    vehicle.start()
+    assert vehicle.get("model_running")
+    vehicle.run(1)
+    assert vehicle.get("model_running")

@@ -132,17 +132,25 @@ def test_reentrant_jet_derivative_is_that_of_the_model_law():
     assert d_volume == 0.0
 
 
-@pytest.mark.parametrize("sigma", [0.0, -0.02, -1.0])
-@pytest.mark.parametrize("call, where", [
-    (lambda sigma: cb.twin_vortex_derivatives(1e-3, sigma, 0.03, 3.6e4), "twin_vortex_derivatives"),
-    (lambda sigma: cb.reentrant_jet_derivatives(1e-3, sigma, 0.0276, 7.2e6), "reentrant_jet_derivatives"),
+@pytest.mark.parametrize("leakage, sigma, refused", [
+    (1e-3, 0.0, r"sigma = 0\.0 is outside the valid range \(0, inf\]"),
+    (1e-3, -0.02, r"sigma = -0\.02 is outside the valid range \(0, inf\]"),
+    (1e-3, -1.0, r"sigma = -1\.0 is outside the valid range \(0, inf\]"),
+    # a negative leakage Q_out (the docstrings: Q >= 0 m^3/s): gave derivatives of the wrong sign, unchecked by
+    # any test before the review of 2026-12-12
+    (-1e-3, 0.02, r"leakage = -0\.001 is outside the valid range \[0, inf\] m\^3/s"),
 ])
-def test_leakage_derivatives_refuse_a_cavity_pressure_at_or_above_the_ambient_one(call, where, sigma):
-    """sigma <= 0 (p_c >= p_inf), where both leakage laws are undefined (ventilation.leakage_rate refuses it):
-    ParameterError naming the function, sigma's value and its range (checks.py's format). Before the review
-    of 2026-12-12: ZeroDivisionError at sigma = 0 (re-entrant jet) and -1 (twin vortex), values between."""
-    with pytest.raises(ParameterError, match=rf"^{where}: sigma = {sigma!r} is outside the valid range \(0, inf\]$"):
-        call(sigma)
+@pytest.mark.parametrize("call, where", [
+    (lambda leakage, sigma: cb.twin_vortex_derivatives(leakage, sigma, 0.03, 3.6e4), "twin_vortex_derivatives"),
+    (lambda leakage, sigma: cb.reentrant_jet_derivatives(leakage, sigma, 0.0276, 7.2e6), "reentrant_jet_derivatives"),
+])
+def test_leakage_derivatives_refuse_a_cavity_pressure_at_or_above_the_ambient_one(call, where, leakage, sigma,
+                                                                                    refused):
+    """sigma <= 0 (p_c >= p_inf), where both leakage laws are undefined (ventilation.leakage_rate refuses it), and
+    a negative leakage: ParameterError naming the function, the value and its range (checks.py's format). Before
+    the review of 2026-12-12: ZeroDivisionError at sigma = 0 (re-entrant jet) and -1 (twin vortex), values between."""
+    with pytest.raises(ParameterError, match=rf"^{where}: {refused}$"):
+        call(leakage, sigma)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -208,13 +208,17 @@ def test_surface_event_stops_the_run():
         sim.step()
 
 
-@pytest.mark.parametrize("depth", [0.0, 0.01])
-def test_a_start_too_shallow_for_the_cavitator_names_initial_depth(depth):
+@pytest.mark.parametrize("depth, parameters", [
+    (0.0, {}), (0.01, {}),
+    # no balance: the given pitch, 3 deg nose up at the surface, lifts the cavitator 0.157 m out (measured
+    # 2026-12-12); refused by the start's steady cavity, the second wrapped call (untested before the review)
+    (0.0, {"start_balanced": False, "initial_pitch": 3.0})])
+def test_a_start_too_shallow_for_the_cavitator_names_initial_depth(depth, parameters):
     """A balanced start whose trim pitch puts the cavitator above the free surface (inside initial_depth's
     interface range [0, 1000] m; measured 2026-12-12: at 0 and 0.01 m the balance's trial pitch lifts it 2.6 mm
     and 0.5 mm out) is refused under Simulation.initialize with the start's own values, then the cavity's
     reason; it named only the cavitator position of a trial pitch the user never set. Tolerance: text."""
-    sim = Simulation.from_parameters({"initial_depth": depth})
+    sim = Simulation.from_parameters({"initial_depth": depth, **parameters})
     with pytest.raises(ParameterError) as refused:
         sim.initialize()
     message = str(refused.value)

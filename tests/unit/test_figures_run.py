@@ -96,7 +96,9 @@ def test_run_title_names_the_cone_angle_and_the_law():
     (None, {"distance": 500.0, "time": 12.5}, "stop_distance"),
     ("step discarded: the vehicle broke the surface", {"distance": 500.0, "time": 12.5}, "model"),
     (None, {"distance": None, "time": 4.17}, "stop_time"),
-    (None, {"distance": 800.0, "time": 4.17}, "stop_time")])
+    (None, {"distance": 800.0, "time": 4.17}, "stop_time"),
+    # the last row exactly at the stop distance (simulate stops at the first row with distance >= it)
+    (None, {"distance": 500.4, "time": None}, "stop_distance")])
 def test_run_json_says_how_the_run_ended(tmp_path, reason, stop, how):
     # reference: frame.attrs["stop_reason"] (the slave's fmi2Discard message) and frame.attrs["stop"] (the request);
     # run.csv of `supercav simulate` had no stop reason: a surfacing and a run to the stop distance gave CSVs of the

@@ -469,3 +469,38 @@ def test_a_margin_beyond_the_pade_range_is_read_on_the_exact_delay_loop(capsys):
     rows = [line for line in capsys.readouterr().out.splitlines() if line.strip().startswith("phase margin")]
     assert rows[-1].split()[2] == "92.260" and "the Pade loop's 93.524 at 734.1 rad/s" in rows[-1], rows
     assert "exact delay" in rows[-1]
+
+
+def test_exact_loop_crossover_nearest_to_the_pade_one_is_chosen_on_a_log_scale():
+    """lin.ExactDelayMargins.nearest (its docstring): of several crossovers the one nearest on a log scale, by kind;
+    (nan, nan) without a crossover of that kind or for a Pade crossover that is not a positive number. Reference:
+    the docstring, on hand-made crossovers (the 40 deg loop has one gain crossover, which cannot tell nearest from
+    any other choice): at 100 rad/s, 700 (log distance 1.95) and not 10 (2.30, nearer on a linear scale). Exact.
+    Review of 2026-12-12."""
+    margins = lin.ExactDelayMargins(gain_margins=np.array([0.5, 0.25, 4.0]),
+                                    phase_crossovers=np.array([10.0, 700.0, 5000.0]),
+                                    phase_margins=np.array([]), gain_crossovers=np.array([]))
+    assert margins.nearest("gain", 100.0) == (0.25, 700.0)
+    assert margins.nearest("gain", 3000.0) == (4.0, 5000.0)
+    assert margins.nearest("gain", 12.0) == (0.5, 10.0)
+    for kind, omega in (("phase", 100.0), ("gain", math.nan), ("gain", 0.0)):
+        assert all(math.isnan(x) for x in margins.nearest(kind, omega)), (kind, omega)
+
+
+def test_a_margin_beyond_the_pade_range_without_an_exact_loop_is_not_resolved():
+    """lin._margin_rows (its docstring): a margin whose crossover lies beyond the Pade range is printed from the
+    exact-delay loop when given, else "not resolved" with the Pade value beside it (the depth loop has no exact
+    counterpart), and also when the exact loop has no such crossover. Reference: the 40 deg full loop's phase
+    margin, read at 734.1 rad/s (omega tau 30.6 > 6; test above); its gain margin, within the range, is printed as
+    a number in both cases. Text; review of 2026-12-12."""
+    result = lin.cached_analysis(40.0)
+    empty = lin.ExactDelayMargins(*(np.array([]),) * 4)
+    for exact in (None, empty):
+        rows = lin._margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
+                                result.gain_crossover, result.closed_loop_stable, result.trim.transit_time,
+                                result.order, exact=exact)
+        by_name = {name.strip(): (value, unit) for name, value, unit in rows}
+        value, unit = by_name["phase margin"]
+        assert value == "not resolved" and "the Pade loop's 93.524 at 734.1 rad/s" in unit, rows
+        assert "at (gain crossover)" not in by_name
+        assert float(by_name["gain margin"][0].split()[0]) == pytest.approx(result.gain_margin, rel=1e-3)

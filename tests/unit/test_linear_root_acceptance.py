@@ -124,3 +124,22 @@ def test_vehicle_modes_are_unchanged_by_the_new_rule(beta):
     if beta == 80.0:
         unstable = result.closed_loop_roots[result.closed_loop_roots.real > 0.0]
         assert unstable[unstable.imag > 0][0] == pytest.approx(1.819 + 173.381j, abs=1e-3)
+
+
+def test_a_newton_end_point_that_is_no_root_is_refused():
+    """Condition (2) of lin.accepted_root: Newton's stop (relative step <= 1e-12) is not taken as proof of a root;
+    the end point's matrix must be singular to lin.ROOT_RESIDUAL_TOLERANCE relative to its scale. Here M = [[1]]
+    is never singular, and a derivative 1e13 makes Newton's first step 1e-13 at s = 1e-6 1/s, below its stop:
+    it "converges" at once, the first-order test (3) holds exactly (root = pole + eta), and only the residual,
+    relative_singularity = 1 / (1 + 1e-6 x 1e13) = 1e-7 (its definition, root_count), refuses it. Review of
+    2026-12-12: no test reached this condition before."""
+    from validation.root_count import relative_singularity
+
+    def matrix(s):
+        return np.array([[1.0 + 0j]]), np.array([[1e13 + 0j]])
+
+    pole = 1e-6 + 0j
+    root, first = lin._newton(matrix, pole)
+    assert np.isfinite(root) and root == pole + first  # Newton stopped after one step
+    assert relative_singularity(*matrix(root), root) == pytest.approx(1e-7, rel=1e-6)
+    assert not np.isfinite(lin.accepted_root(pole, matrix))

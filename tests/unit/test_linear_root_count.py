@@ -179,3 +179,17 @@ def test_full_loop_stable_gain_range_ends_at_the_exact_delay_phase_crossover(bet
     assert low == pytest.approx(crossing, rel=2e-3)
     assert high == math.inf
     assert all(math.isnan(x) for x in lin.full_loop_stable_gain_range(lin.cached_analysis(80.0)))
+
+
+def test_gas_balance_count_is_unresolved_when_doubling_the_radius_changes_it(monkeypatch):
+    """lin.rig_root_count for the gas balance (no norm bound): the count must be the same at 2 R, else it is
+    returned unresolved (refined_count None), so that root_count_mismatch reports it. Reference: the growing pairs
+    of test_argument_principle_agrees_with_the_gas_balance_modes (+/- 33.6j and 79.3j inside 100 1/s, seven more
+    pairs up to 228j inside 200 1/s): at R = 100 1/s the count (4) differs from the one at 200 1/s (14). Exact.
+    Review of 2026-12-12: with R = 1000 1/s both counts agree, so no test reached the refusal."""
+    result = lin.cached_rig_analysis(8.5, 40.0, "upper", gas="balance")
+    monkeypatch.setattr(lin, "GAS_BALANCE_COUNT_RADIUS", 100.0)
+    count = lin.rig_root_count(result)
+    assert count.count == 4 and count.refined_count is None and not count.resolved
+    assert "unresolved" in lin.root_count_mismatch(count, result.roots)
+

@@ -152,9 +152,15 @@ def test_a_misspelt_header_key_is_named(tmp_path):
 
 @pytest.mark.parametrize("file_name, words", [("run 12.csv", "must be ASCII letters, digits"),
                                               ("lauf_\u00fc.csv", "must be ASCII letters, digits")])
-def test_a_series_file_name_that_cannot_name_a_check_is_refused(listed_series, simulated_upper, file_name, words):
+# present=False: the listed file is missing, so the loader refuses the series alone (RecordedRegime.refused); its
+# name still names its failing check, so it is checked as well (review of 2026-12-12: untested until then)
+@pytest.mark.parametrize("present", [True, False])
+def test_a_series_file_name_that_cannot_name_a_check_is_refused(listed_series, simulated_upper, file_name, words,
+                                                                present):
     toml = listed_series("upper_wall_planing", "run_ok", simulated_upper)
     (toml.parent / "series" / "run_ok.csv").rename(toml.parent / "series" / file_name)
+    if not present:
+        (toml.parent / "series" / file_name).unlink()
     toml.write_text(toml.read_text(encoding="utf-8").replace("series/run_ok.csv", f"series/{file_name}"),
                     encoding="utf-8")
     with pytest.raises(TankDataError, match=words):
