@@ -1340,9 +1340,10 @@ def full_loop_stable_gain_range(result: TrimAnalysis, factors=None, relative_tol
     -------
     (low, high) : float, float
         The ends of the stable interval containing 1 (``high`` inf when stable up to the last factor, ``low``
-        the first factor when stable down to it); nan, nan when the nominal loop is unstable.
+        the smallest factor when stable down to it, 1 when no factor is below 1); nan, nan when the nominal
+        loop is unstable.
     """
-    factors = FULL_LOOP_GAIN_FACTORS if factors is None else np.asarray(factors, dtype=float)
+    factors = FULL_LOOP_GAIN_FACTORS if factors is None else np.sort(np.asarray(factors, dtype=float))
 
     def stable(factor):
         count = vehicle_root_count(result, True, float(factor))
@@ -1365,9 +1366,11 @@ def full_loop_stable_gain_range(result: TrimAnalysis, factors=None, relative_tol
                 end = edge(inside, float(factor))
                 break
             inside = float(factor)
-        ends.append(end)
-    low = float(factors[0]) if ends[0] is None else ends[0]
-    return low, (math.inf if ends[1] is None else ends[1])
+        ends.append((end, inside))
+    # stable down to the smallest factor: that factor, or 1 when none is below 1 (until the review of 2026-12-12
+    # factors[0], above 1 then: an interval without the nominal loop)
+    (low, smallest), (high, _) = ends
+    return (smallest if low is None else low), (math.inf if high is None else high)
 
 
 def root_count_mismatch(count, roots) -> str:

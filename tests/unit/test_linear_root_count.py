@@ -193,3 +193,12 @@ def test_gas_balance_count_is_unresolved_when_doubling_the_radius_changes_it(mon
     assert count.count == 4 and count.refined_count is None and not count.resolved
     assert "unresolved" in lin.root_count_mismatch(count, result.roots)
 
+
+def test_full_loop_stable_gain_range_contains_the_nominal_loop_whatever_the_factors():
+    """lin.full_loop_stable_gain_range's interval contains 1 (its docstring): with factors only above 1 (2, 4: the
+    40 deg loop is stable at both, test above: lower end 0.0874) the lower end is 1, the nominal loop, not the
+    first factor 2 (as until the review of 2026-12-12); with factors only below 1 and stable, the smallest of them,
+    and high inf (none above 1 was scanned: stable up to the last). Exact."""
+    result = lin.cached_analysis(40.0)
+    assert lin.full_loop_stable_gain_range(result, factors=[4.0, 2.0]) == (1.0, math.inf)
+    assert lin.full_loop_stable_gain_range(result, factors=[0.5, 0.25]) == (0.25, math.inf)
