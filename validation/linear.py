@@ -2577,8 +2577,13 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
     rows = margin("gain", gain_margin, phase_crossover, _gain_margin_text, f"1 ({kind})")
     crossovers = phase_crossovers(loop)
     if len(crossovers) > 1:
+        # the Pade loop's crossovers; the margin above is the exact-delay loop's when its crossover lies beyond
+        # the Pade range (until the review of 2026-12-12 this row then still called it one of these)
+        read_exactly = exact is not None and math.isfinite(phase_crossover) and phase_crossover * transit_time > order
         rows.append(("    every phase crossover", "; ".join(f"{g:.4g} at {w:.4g}" for g, w in crossovers),
-                     "1 at rad/s (the gain margin above is the one closest to 1)"))
+                     "1 at rad/s (the Pade loop's; the gain margin above is the exact-delay loop's, at the crossover "
+                     "nearest to the one of these closest to 1)" if read_exactly
+                     else "1 at rad/s (the gain margin above is the one closest to 1)"))
     return rows + margin("phase", phase_margin, gain_crossover, lambda value: f"{value:.3f}", "deg")
 
 

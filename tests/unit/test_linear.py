@@ -504,3 +504,17 @@ def test_a_margin_beyond_the_pade_range_without_an_exact_loop_is_not_resolved():
         assert value == "not resolved" and "the Pade loop's 93.524 at 734.1 rad/s" in unit, rows
         assert "at (gain crossover)" not in by_name
         assert float(by_name["gain margin"][0].split()[0]) == pytest.approx(result.gain_margin, rel=1e-3)
+
+
+def test_the_phase_crossover_list_says_whose_they_are_when_the_margin_is_read_exactly(capsys):
+    """At 180 deg the full loop's gain margin is read on the exact-delay loop (0.4304 at 182.9 rad/s; the Pade loop's
+    0.4291 at 183.2 rad/s, omega tau 7.63 > 6; measured 2026-12-12, docs/linearisation.md); the row listing every
+    phase crossover is the Pade loop's (0.4291 among them), so it must not call the margin above one of them, as it
+    did until the review of 2026-12-12. Text."""
+    assert lin.margins_main(["--cone-angle", "180"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.strip().startswith(("gain margin",
+                                                                                              "every phase crossover"))]
+    full_gain, full_list = rows[-2], rows[-1]
+    assert full_gain.split()[2] == "0.4304" and "exact delay" in full_gain, rows
+    assert "0.4291 at 183.2" in full_list
+    assert "the Pade loop's; the gain margin above is the exact-delay loop's" in full_list
