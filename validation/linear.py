@@ -1395,7 +1395,8 @@ def _root_count_text(roots, count) -> str:
 def root_count_check(check_id: str, cases, source: str):
     """A report check: how many ``cases`` ``(label, WindingCount, roots)`` have a mismatch between the argument
     principle and the confirmed modes with Re > 0 (:func:`root_count_mismatch`); reference 0, tolerance 0,
-    so one mismatch fails it. The note lists every case as ``label confirmed/counted``."""
+    so one mismatch fails it, and so does an empty ``cases`` (value nan: nothing verified). The note lists
+    every case as ``label confirmed/counted``."""
     from .report import tagged_note
     from .results import compare
 
@@ -1403,8 +1404,11 @@ def root_count_check(check_id: str, cases, source: str):
     listed = ", ".join(f"{label} {_root_count_text(roots, count)}" for label, count, roots in cases)
     failed = "; ".join(f"{label}: {text}" for label, text in mismatches if text)
     note = (f"exact-delay roots with Re > 0, confirmed modes / argument principle on det M (R from the matrix "
-            f"norms): {listed}" + (f". MISMATCH: {failed}" if failed else ""))
-    return compare(check_id, float(sum(1 for _, text in mismatches if text)), 0.0, "1", 0.0, source,
+            f"norms): {listed or 'no case (no analysis to count: nothing verified)'}"
+            + (f". MISMATCH: {failed}" if failed else ""))
+    # no case at all (every trim or analysis failed) verifies nothing: nan, a failing check, not 0 mismatches
+    value = float(sum(1 for _, text in mismatches if text)) if mismatches else math.nan
+    return compare(check_id, value, 0.0, "1", 0.0, source,
                    note=tagged_note("verification", note),
                    criterion="0 cases where the two counts differ (or the winding number is unresolved)")
 

@@ -159,6 +159,9 @@ def test_report_check_fails_on_a_root_count_mismatch():
     bad = lin.root_count_check("x/y", [("case a", agreeing, roots), ("case b", missing, roots)], "source")
     assert bad.status == "fail" and bad.value == 1.0
     assert "MISMATCH: case b" in bad.note and "case a 2 / 2" in bad.note
+    # no case (every analysis failed) is no verification: a failing check, not "0 mismatches" (review of 2026-12-12)
+    empty = lin.root_count_check("x/y", [], "source")
+    assert empty.status == "fail" and math.isnan(empty.value) and "nothing verified" in empty.note
 
 
 @pytest.mark.parametrize("beta, reference", [(40.0, 0.08738), (180.0, 0.43039)])
