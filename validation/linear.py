@@ -1116,7 +1116,7 @@ ROOT_RESIDUAL_TOLERANCE = 1e-10
 PADE_RESIDUAL_TOLERANCE = 1e-8
 
 #: The root that Newton reaches from a Pade pole p must be the one that the pole's own Pade error points at:
-#: ``|root - p - eta| <= FIRST_ORDER_FRACTION |eta| + ROOT_ROUNDOFF |p|``, eta the first Newton step
+#: ``|root - p - eta| <= FIRST_ORDER_FRACTION |eta| + ROOT_ROUNDOFF max(|p|, 1 1/s)``, eta the first Newton step
 #: (the first-order shift of the root produced by the approximant's error at p, exp(-p tau) - P_n(p tau):
 #: at p the Pade characteristic function vanishes, so the exact one is that error times its sensitivity;
 #: the rest of the way, root - p - eta, is second order). Measured 2026-12-12 (docs/linearisation.md
@@ -1187,7 +1187,7 @@ def accepted_root(pole: complex, matrix, pade_matrix=None) -> complex:
     :data:`ROOT_RESIDUAL_TOLERANCE` (:func:`root_count.relative_singularity`: relative to the matrix's own
     scale), and (3) that root is the one the pole's own Pade error points at: within
     :data:`FIRST_ORDER_FRACTION` of the first Newton step eta of ``pole + eta`` (plus
-    :data:`ROOT_ROUNDOFF` |pole|). No tolerance grows with |s| (until 2026-12-12: within 1 % of |pole|,
+    :data:`ROOT_ROUNDOFF` max(|pole|, 1 1/s)). No tolerance grows with |s| (until 2026-12-12: within 1 % of |pole|,
     20 rad/s at 2000 rad/s).
     """
     from .root_count import relative_singularity
