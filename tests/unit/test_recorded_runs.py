@@ -368,3 +368,25 @@ def test_the_comparison_alone_runs_every_listed_series(listed_series, simulated_
     assert "[rig]   FAIL tank/series/run_dup/regime: nan vs 1 1" in text and "REFUSED, not compared" in text
     assert "validation: recorded series only: 3 checks, 1 passed, 2 failed" in text
     assert (out / "recorded_series.csv").is_file() and not (out / "results.json").exists()
+
+
+def test_the_comparison_alone_with_no_listed_series_says_so_and_builds_no_fmu(tmp_path, monkeypatch, capsys):
+    """The shipped tank_data lists no series ([P] prints none): ``python -m validation rig --recorded-only`` says
+    so, builds no FMU (ensure_fmu is replaced by a failure here) and exits 0 with 0 checks. Reference:
+    recorded_runs.run_listed's docstring; text. Review of 2026-12-12: this branch, the shipped case, was untested."""
+    from validation import __main__ as validation_main
+    from validation import fmu_step
+
+    assert not load_tank_test().refused_series()
+    assert not any(regime.series for regime in load_tank_test().regimes)
+
+    def no_fmu(out_dir):
+        raise AssertionError("an FMU was asked for with no series to compare")
+
+    monkeypatch.setattr(fmu_step, "ensure_fmu", no_fmu)
+    out = tmp_path / "none"
+    assert validation_main.main(["rig", "--recorded-only", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "tank_test.toml lists no recorded series: nothing to compare" in text
+    assert "validation: recorded series only: 0 checks, 0 passed, 0 failed, 0 not reproduced" in text
+    assert not (out / "recorded_series.csv").exists()
