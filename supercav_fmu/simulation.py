@@ -59,13 +59,14 @@ class SimulationStop(RuntimeError):
         self.reason = reason
 
 
-#: Output columns of :meth:`Simulation.results` and their units (in the column names).
+#: Columns of :meth:`Simulation.results` and their units (in the column names), in the order of the rows
+#: :meth:`Simulation._record` keeps. (Until 2026-12-12 this listed 16 columns, of which results() built 10.)
 RESULT_COLUMNS = (
-    ("time", "s"), ("distance", "m"), ("depth", "m"), ("lateral_offset", "m"), ("speed", "m/s"),
-    ("pitch", "deg"), ("yaw", "deg"), ("roll", "deg"), ("angle_of_attack", "deg"),
-    ("pitch_rate", "deg/s"), ("delta_z_applied", "deg"), ("cavity_length", "m"),
-    ("cavitation_number", "1"), ("cavity_pressure", "Pa"), ("planing_force", "N"), ("wall_contact", "1"),
+    ("time", "s"), ("distance", "m"), ("depth", "m"), ("lateral_offset", "m"), ("pitch", "deg"),
+    ("pitch_rate", "deg/s"), ("cavity_length", "m"), ("cavity_pressure", "Pa"), ("planing_force", "N"),
+    ("wall_contact", "1"),
 )
+_DEGREE_COLUMNS = {"pitch", "pitch_rate"}  # recorded in rad, rad/s
 
 
 #: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
@@ -603,18 +604,16 @@ class Simulation:
                            0 if loads is None else loads.wall_contact))
 
     def results(self):
-        """Recorded history as a pandas DataFrame, units in the column names."""
+        """Recorded history as a pandas DataFrame, units in the column names (:data:`RESULT_COLUMNS`: one row
+        per internal step with ``record=True``; every interface output at the current time is in :meth:`outputs`)."""
         import pandas as pd
 
-        rows = np.array(self._rows, dtype=float) if self._rows else np.zeros((0, 10))
-        frame = pd.DataFrame({
-            "time [s]": rows[:, 0], "distance [m]": rows[:, 1], "depth [m]": rows[:, 2],
-            "lateral_offset [m]": rows[:, 3], "pitch [deg]": np.degrees(rows[:, 4]),
-            "pitch_rate [deg/s]": np.degrees(rows[:, 5]), "cavity_length [m]": rows[:, 6],
-            "cavity_pressure [Pa]": rows[:, 7], "planing_force [N]": rows[:, 8],
-            "wall_contact [1]": rows[:, 9].astype(int),
-        })
-        return frame
+        rows = np.array(self._rows, dtype=float) if self._rows else np.zeros((0, len(RESULT_COLUMNS)))
+        columns = {}
+        for index, (name, unit) in enumerate(RESULT_COLUMNS):
+            values = np.degrees(rows[:, index]) if name in _DEGREE_COLUMNS else rows[:, index]
+            columns[f"{name} [{unit}]"] = values.astype(int) if name == "wall_contact" else values
+        return pd.DataFrame(columns)
 
     # ------------------------------------------------------------------------------------------
     # state for FMU rollback

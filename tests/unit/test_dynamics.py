@@ -17,6 +17,7 @@ from supercav_fmu.balancing import balance, level_state
 from supercav_fmu.cavitator import Cavitator
 from supercav_fmu.checks import ParameterError
 from supercav_fmu.dynamics import Controls, VehicleDynamics
+from supercav_fmu import simulation
 from supercav_fmu.simulation import Simulation, SimulationStop
 from supercav_fmu.vehicle import Vehicle
 from supercav_fmu.water import Water
@@ -179,9 +180,17 @@ def test_state_round_trip_replays_bit_identically(short_simulation):
 
 
 def test_results_have_units_in_column_names(short_simulation):
+    """results() has exactly the columns simulation.RESULT_COLUMNS names (the constant listed 16 while results()
+    built 10 until 2026-12-12), units in the names (issue 3), the last row the current state (outputs()).
+    Tolerance: 1e-12 (the same numbers, pitch converted to degrees once in each)."""
     frame = short_simulation.results()
-    assert {"time [s]", "distance [m]", "depth [m]", "pitch [deg]", "wall_contact [1]"} <= set(frame.columns)
+    assert list(frame.columns) == [f"{name} [{unit}]" for name, unit in simulation.RESULT_COLUMNS]
     assert np.all(np.diff(frame["time [s]"]) > 0)
+    last, now = frame.iloc[-1], short_simulation.outputs()
+    for name in ("distance", "depth", "pitch", "pitch_rate", "cavity_length", "cavity_pressure"):
+        unit = dict(simulation.RESULT_COLUMNS)[name]
+        assert last[f"{name} [{unit}]"] == pytest.approx(now[name], rel=1e-12, abs=1e-12), name
+    assert frame["wall_contact [1]"].dtype.kind == "i"
 
 
 def test_time_is_t0_plus_n_h():
