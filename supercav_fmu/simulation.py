@@ -66,7 +66,6 @@ RESULT_COLUMNS = (
     ("pitch_rate", "deg/s"), ("cavity_length", "m"), ("cavity_pressure", "Pa"), ("planing_force", "N"),
     ("wall_contact", "1"),
 )
-_DEGREE_COLUMNS = {"pitch", "pitch_rate"}  # recorded in rad, rad/s
 
 
 #: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
@@ -611,7 +610,7 @@ class Simulation:
         rows = np.array(self._rows, dtype=float) if self._rows else np.zeros((0, len(RESULT_COLUMNS)))
         columns = {}
         for index, (name, unit) in enumerate(RESULT_COLUMNS):
-            values = np.degrees(rows[:, index]) if name in _DEGREE_COLUMNS else rows[:, index]
+            values = np.degrees(rows[:, index]) if unit.startswith("deg") else rows[:, index]  # recorded in rad
             columns[f"{name} [{unit}]"] = values.astype(int) if name == "wall_contact" else values
         return pd.DataFrame(columns)
 

@@ -1063,11 +1063,16 @@ def exact_loop_margins(result: TrimAnalysis) -> ExactDelayMargins:
 
     response = ct.frd(delay_loop_response(result, MARGIN_FREQUENCIES), MARGIN_FREQUENCIES)
     gms, pms, _, wpcs, wgcs, _ = ct.stability_margins(response, returnall=True)
-    by_frequency = lambda margins, omegas: (np.asarray(margins, float)[np.argsort(omegas)],  # noqa: E731
-                                            np.sort(np.asarray(omegas, float)))
-    gm, wpc = by_frequency(np.atleast_1d(gms), np.atleast_1d(wpcs))
-    pm, wgc = by_frequency(np.atleast_1d(pms), np.atleast_1d(wgcs))
+    gm, wpc = _by_frequency(gms, wpcs)
+    pm, wgc = _by_frequency(pms, wgcs)
     return ExactDelayMargins(gain_margins=gm, phase_crossovers=wpc, phase_margins=pm, gain_crossovers=wgc)
+
+
+def _by_frequency(margins, frequencies) -> tuple[np.ndarray, np.ndarray]:
+    """``(margins, frequencies)`` as arrays, sorted by frequency [rad/s]."""
+    margins, frequencies = np.atleast_1d(np.asarray(margins, float)), np.atleast_1d(np.asarray(frequencies, float))
+    order = np.argsort(frequencies)
+    return margins[order], frequencies[order]
 
 
 def trusted_margins(result: TrimAnalysis, exact: ExactDelayMargins | None = None) -> dict:
