@@ -145,6 +145,11 @@ def wall_contact_code(direction_earth) -> int:
     return 3
 
 
+#: Default number of body stations of :meth:`VehicleDynamics.body_wetting` (evenly spaced, the last at the
+#: transom; CHOICE: a station every 1 % of the length).
+BODY_WETTING_STATIONS = 100
+
+
 class VehicleDynamics:
     """Loads and state derivative of the vehicle in its cavity.
 
@@ -268,6 +273,40 @@ class VehicleDynamics:
         """(position, velocity relative to the water) of the cavitator base, earth frame: an array
         (2, 3) [m], [m/s]."""
         return _cavitator_motion_entry(np.asarray(state, dtype=float), self._model_arrays[0])
+
+    def body_wetting(self, state, cavity, stations=None) -> "planing_module.BodyWetting":
+        """Clearance of the whole body to the cavity wall at ``state``: the planing law's domain.
+
+        A diagnostic, not a load: the model loads the afterbody at the transom only
+        (``planing`` module docstring); :class:`planing.BodyWetting` says where else the body surface lies
+        beyond the wall (e.g. the nose frustum of a model pitched into its cavity).
+
+        Parameters
+        ----------
+        state : ndarray (13,)
+            Rigid-body state (``rigid_body`` module docstring).
+        cavity : UnsteadyCavity
+            The cavity (sections in the earth frame), e.g. ``Simulation.cavity``.
+        stations : array_like, optional
+            Body stations behind the cavitator base [m], increasing, in (0, L]; default
+            :data:`BODY_WETTING_STATIONS` evenly spaced stations ending at the transom.
+
+        Returns
+        -------
+        planing.BodyWetting
+        """
+        vehicle = self.vehicle
+        if stations is None:
+            stations = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
+        stations = np.asarray(stations, dtype=float)
+        state = np.asarray(state, dtype=float)
+        rotation = rotation_matrix(state[6:10])
+        body_points = np.column_stack([vehicle.x_cg - stations, np.zeros_like(stations), np.zeros_like(stations)])
+        points = state[0:3] + body_points @ rotation.T
+        radius, centre, axis = cavity.query(points, return_axis=True)
+        return planing_module.body_wetting(stations, vehicle.radius_at(stations, self.cavitator_radius), points,
+                                           rotation[:, 0], radius, centre, axis, vehicle.cylinder_start,
+                                           vehicle.length)
 
     def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> Loads:
         """All loads on the vehicle at ``state`` against the cavity snapshot (optionally moved, below).

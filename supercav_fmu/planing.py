@@ -136,6 +136,7 @@ Bibliographic details recalled unless marked verified (docs/physics-planing-fins
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -700,6 +701,107 @@ def body_slope_kernel(body_x, body_y, body_z, axis_x, axis_y, axis_z, e_x, e_y, 
         return 0.0
     slope = math.atan2(aft_x * e_x + aft_y * e_y + aft_z * e_z, aft_x * ax + aft_y * ay + aft_z * az)
     return slope + math.atan(generatrix_slope)
+
+
+@dataclass(frozen=True)
+class BodyWetting:
+    """Where the body surface crosses the cavity wall, station by station (the planing law's domain).
+
+    The planing relations of this module load the afterbody at the transom only: they describe a
+    cylinder whose aft end is immersed in the wall over a wetted strip ahead of the transom ([DK03],
+    [L72]; "Point of action" and "Extrapolation" in the module docstring: the relation is used for
+    immersions up to about the body radius). Whether a state lies in that domain is a question of
+    geometry, answered here for the whole body: at each station the body section against the cavity
+    section through it, by :func:`contact_geometry` (the same approximation), clearance
+    ``R_c - R - |d| = -h``. A body wetted ahead of its cylinder start (on the nose frustum) is outside
+    the domain: the model applies no load there (docs/physics-planing-fins.md section 1a).
+
+    Attributes
+    ----------
+    stations : ndarray (n,)
+        Body stations behind the cavitator base [m], increasing.
+    clearance : ndarray (n,)
+        Distance from the body surface to the cavity wall on the side nearest the wall, in the section
+        through each station [m] (< 0: the surface lies beyond the wall, wetted; the cavity radius 0
+        behind the closure gives -(|d| + R)).
+    cylinder_start : float
+        Station where the body becomes cylindrical [m].
+    length : float
+        Body length, cavitator base to transom [m].
+    """
+
+    stations: np.ndarray
+    clearance: np.ndarray
+    cylinder_start: float
+    length: float
+
+    @property
+    def wetted(self) -> np.ndarray:
+        """Boolean per station: the body surface crosses the wall (clearance < 0)."""
+        return self.clearance < 0.0
+
+    @property
+    def first_wetted_station(self) -> float:
+        """Foremost wetted station [m]; nan when the body is dry at every station."""
+        wetted = self.wetted
+        return float(self.stations[np.argmax(wetted)]) if wetted.any() else math.nan
+
+    @property
+    def wetted_fraction(self) -> float:
+        """Share of the stations that are wetted [1] (stations evenly spaced: share of the length)."""
+        return float(np.count_nonzero(self.wetted)) / float(self.stations.size)
+
+    @property
+    def forebody_wetted(self) -> bool:
+        """True when a station ahead of the cylinder start is wetted: outside the planing law's domain."""
+        return bool(np.any(self.wetted & (self.stations < self.cylinder_start)))
+
+    @property
+    def transom_immersion(self) -> float:
+        """Immersion h at the last station (the transom) [m], 0 when it is dry."""
+        return max(0.0, -float(self.clearance[-1]))
+
+    @property
+    def deepest_immersion(self) -> float:
+        """Largest immersion along the body [m], 0 when it is dry everywhere."""
+        return max(0.0, -float(np.min(self.clearance)))
+
+
+def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, cavity_radius, cavity_centres,
+                 cavity_axis_directions, cylinder_start, length) -> BodyWetting:
+    """The :class:`BodyWetting` of a body whose axis points, radii and cavity sections are given.
+
+    Parameters
+    ----------
+    stations : array_like (n,)
+        Body stations behind the cavitator base [m], increasing, within [0, ``length``].
+    body_radius : array_like (n,)
+        Body radius at each station [m], > 0.
+    body_axis_points : array_like (n, 3)
+        Earth-frame point of the body axis at each station [m].
+    body_axis_direction : array_like (3,)
+        Body axis towards the nose (x_b in E).
+    cavity_radius : array_like (n,)
+        Cavity radius in the section through each point [m], >= 0 (``UnsteadyCavity.query``).
+    cavity_centres : array_like (n, 3)
+        Cavity-axis point of each section [m].
+    cavity_axis_directions : array_like (n, 3)
+        Cavity axis tangent at each section.
+    cylinder_start, length : float
+        [m], as :class:`BodyWetting`.
+    """
+    where = "body_wetting"
+    stations = np.asarray(stations, dtype=float)
+    _check_finite("stations", stations, where)
+    if stations.ndim != 1 or stations.size < 2 or np.any(np.diff(stations) <= 0.0):
+        raise ParameterError(f"{where}: stations must be at least 2 increasing values [m], got {stations!r}")
+    check_positive("length", length, where, "m")
+    check_range("stations", stations, 0.0, float(length), where, "m")
+    check_range("cylinder_start", cylinder_start, 0.0, float(length), where, "m")
+    immersion, _, _ = contact_geometry(body_axis_points, body_axis_direction, body_radius, cavity_centres,
+                                       cavity_radius, cavity_axis_directions)
+    return BodyWetting(stations, -np.asarray(immersion, dtype=float).reshape(stations.shape), float(cylinder_start),
+                       float(length))
 
 
 def wall_of_contact(direction_E, immersion=None, threshold=WALL_CLASS_THRESHOLD):

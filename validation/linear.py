@@ -2890,7 +2890,9 @@ def margin_marks(result: TrimAnalysis, loop: str = "full") -> MarginMarks:
 RIG_AGREEMENT_WINDOWS = ((0.1, 0.02), (0.25, 0.10))
 
 
-def _rig_checks(analyses, reference) -> list:
+def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
+    """The rig's linear checks; ``forebody_wetted``: (speed, cone) -> wetted nose-frustum length [m] at the
+    trim (:mod:`validation.body_wetting`), named in the frequency check's note when positive."""
     from .report import tagged_note
     from .results import compare
     from .rig import FREQUENCY_TOLERANCE
@@ -2908,6 +2910,10 @@ def _rig_checks(analyses, reference) -> list:
                                                                 f"exact delay) Re < 0 at psi* = "
                                                                 f"{math.degrees(result.trim.pitch):.3f} deg: {poles}")))
         if cone == 40.0:
+            wetted = (forebody_wetted or {}).get((speed, cone), 0.0)
+            domain = (f"; the trim is outside the transom planing law's domain: the nose frustum is wetted over "
+                      f"{wetted:.3f} m, a load the model does not have (linear/planing_domain/rig/{speed:g}/{cone:g})"
+                      if wetted > 0.0 else "")
             checks.append(compare(
                 f"{point}/pitch_mode_frequency", result.frequency, reference.value, "Hz", FREQUENCY_TOLERANCE,
                 reference.source, "relative",
@@ -2916,7 +2922,7 @@ def _rig_checks(analyses, reference) -> list:
                                               f"{fast_gas.frequency:.3f} Hz with the gas in equilibrium), nothing "
                                               f"fitted on the 4.6 Hz; the tank's ricochet is a wall-to-wall "
                                               f"oscillation; tolerance: one 50 frame/s video frame per period "
-                                              f"(validation.rig)")))
+                                              f"(validation.rig){domain}")))
     cases = []
     for (speed, cone), result in sorted(analyses.items()):
         fast_gas = cached_rig_analysis(speed, cone, result.trim.contact, result.order, "equilibrium")
@@ -3129,7 +3135,25 @@ def run(out_dir) -> list:
     print("linear: the towing-tank rig linearised about its trims (delta_z = 0; ASSUMED rig):", flush=True)
     print(rig_table.to_string(index=False), flush=True)
     rig_table.to_csv(out_dir / "linear_rig_points.csv", index=False)
-    checks.extend(_rig_checks(rig_analyses, reference))
+    from . import body_wetting  # the planing law's domain at the same trims (docs/rig-runs.md section 18)
+
+    wetting_points = body_wetting.wetting_points(
+        {beta: result.trim for beta, result in analyses.items() if result is not None},
+        {key: result.trim for key, result in rig_analyses.items()})
+    wetting_table = body_wetting.wetting_table(wetting_points)
+    print("linear: the body in its steady cavity at those trims (the transom planing law's domain):", flush=True)
+    print(wetting_table.to_string(index=False), flush=True)
+    wetting_table.to_csv(out_dir / "body_wetting.csv", index=False)
+    checks.extend(body_wetting.wetting_checks(wetting_points))
+    forebody = {(float(row["speed [m/s]"]), float(row["beta_n [deg]"])): float(row["forebody wetted [m]"])
+                for _, row in wetting_table.iterrows() if row["kind"] == "rig"}
+    checks.extend(_rig_checks(rig_analyses, reference, forebody))
+    figures.append(("body_wetting", figures_linear._plot_body_wetting(body_wetting.clearance_profiles(wetting_points),
+                                                                       wetting_table),
+                    "Clearance of the body surface to the cavity wall along the body at the Table 3 balances and at "
+                    "the rig's linearised trims (each in its own developed steady cavity); table: body_wetting.csv",
+                    "the transom planing law's domain: wetted at the transom only, nose frustum dry", "exact",
+                    "supercav_fmu.planing (Logvinovich's relation, Dzielski & Kurdila 2003)"))
     figures.append(("rig", figures_linear._plot_rig(rig_analyses, reference.value),
                     "Rig trims (tail on the upper wall for 40/60 deg, lower wall or free for 120 deg): resolved poles "
                     "and the Bode plot delta_z -> pitch at 40 deg; table: linear_rig_points.csv",

@@ -155,3 +155,26 @@ def test_rig_bode_names_the_cavity_pressure_treatment():
     figure = figures_linear._plot_rig({(8.5, 40.0): result}, 4.6)
     assert "p_c frozen" in figure.axes[1].get_title()
     assert "p_c frozen" in figure.axes[0].get_title()
+
+
+def test_body_wetting_draws_each_profile_in_its_own_panel_with_the_frustum_shaded():
+    # Reference: the synthetic clearances themselves (mm on the axis, m in the data) and the frustum
+    # 0 .. cylinder start / L shaded (validation.body_wetting: the transom law's domain).
+    from validation.body_wetting import WETTING_COLUMNS
+
+    x = np.linspace(0.01, 1.0, 100)
+    profiles = {"vehicle/40": (x, 0.01 - 0.0103 * x), "rig/8.5/40": (x, 0.005 - 0.05 * x)}
+    rows = []
+    for point, kind, speed, contact in (("vehicle/40", "vehicle", 120.0, "lower"), ("rig/8.5/40", "rig", 8.5, "upper")):
+        row = dict.fromkeys(WETTING_COLUMNS, 0.0)
+        row.update({"point": point, "kind": kind, "speed [m/s]": speed, "beta_n [deg]": 40.0, "contact": contact,
+                    "psi* [deg]": -6.9, "cylinder start [m]": 0.3, "length [m]": 1.0})
+        rows.append(row)
+    figure = figures_linear._plot_body_wetting(profiles, pd.DataFrame(rows))
+    vehicle_axis, rig_axis = figure.axes
+    for axis, point in ((vehicle_axis, "vehicle/40"), (rig_axis, "rig/8.5/40")):
+        (line,) = [l for l in axis.get_lines() if len(l.get_xdata()) == x.size]
+        np.testing.assert_allclose(line.get_ydata(), 1e3 * profiles[point][1])
+        (span,) = axis.patches
+        assert span.get_x() == 0.0 and span.get_width() == pytest.approx(0.3)
+    assert any("upper wall" in text for text in _legend_texts(rig_axis))

@@ -280,3 +280,21 @@ def test_rig_mode_beyond_the_pade_range_is_counted():
     assert not np.any(np.isclose(result.resolved_poles, beyond[0], rtol=0.01))
     order8 = lin.rig_analyse(trim, order=8, gas="equilibrium")
     assert np.min(np.abs(order8.roots - beyond[0])) <= 1e-9 * abs(beyond[0])
+
+
+def test_rig_frequency_check_names_a_trim_outside_the_planing_domain(monkeypatch):
+    # reference: validation.body_wetting / docs/rig-runs.md section 18: the frequency check's note names the
+    # wetted nose frustum [m] and its planing-domain check when the trim is outside the domain, and only then.
+    import pandas as pd
+
+    frame = pd.DataFrame({"nonlinear pitch [rad]": [1.0, 2.0], "linear pitch [rad]": [1.0, 2.0]})
+    monkeypatch.setattr(lin, "rig_perturbation_response", lambda *args, **kwargs: frame)
+    analyses = {(8.5, CONE): lin.cached_rig_analysis(8.5, CONE, "upper")}
+    reference = lin.tank_ricochet_frequency()
+    key = "linear/rig/8.5/40/pitch_mode_frequency"
+    outside = {c.id: c for c in lin._rig_checks(analyses, reference, {(8.5, CONE): 0.252})}[key]
+    inside = {c.id: c for c in lin._rig_checks(analyses, reference, {(8.5, CONE): 0.0})}[key]
+    assert "nose frustum is wetted over 0.252 m" in outside.note
+    assert "linear/planing_domain/rig/8.5/40" in outside.note
+    assert "planing_domain" not in inside.note
+    assert outside.value == inside.value
