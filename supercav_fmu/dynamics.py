@@ -40,7 +40,7 @@ from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
 from .cavity_unsteady import LIFT_OFFSET_CHOICES, _query_point
-from .checks import ParameterError, RangeError
+from .checks import ParameterError, RangeError, check_finite, check_range
 from .fast_paths import cross3 as _cross3
 from .fast_paths import jit, jitable
 from .frames import ZeroQuaternionError, euler_angles_kernel, rotation_matrix, rotation_rows
@@ -234,6 +234,7 @@ class VehicleDynamics:
         self._fin_options = ({"reference_area": cavitator.base_area} if fin_model == "dzielski-kurdila" else {})
         self._fin_options.update(wetting=self.fin_wetting, wetting_band=self.fin_wetting_band)
         self._deflected_fins = None
+        self._wetting_stations = None  # (stations, body radii) of body_wetting's default, made on first use
         # the constants of loads_kernel as arrays (compiled entry points take arrays and floats:
         # numba types those at C speed, tuples in Python), unpacked by _unpack_model
         self._model_arrays = (
@@ -279,7 +280,9 @@ class VehicleDynamics:
 
         A diagnostic, not a load: the model loads the afterbody at the transom only
         (``planing`` module docstring); :class:`planing.BodyWetting` says where else the body surface lies
-        beyond the wall (e.g. the nose frustum of a model pitched into its cavity).
+        beyond the wall (e.g. the nose frustum of a model pitched into its cavity). The same geometry as
+        :func:`planing.body_wetting` (``contact_geometry`` at each station against the section through it),
+        compiled (about 10 us for the default stations, against 0.3 ms through the checked functions).
 
         Parameters
         ----------
@@ -288,7 +291,7 @@ class VehicleDynamics:
         cavity : UnsteadyCavity
             The cavity (sections in the earth frame), e.g. ``Simulation.cavity``.
         stations : array_like, optional
-            Body stations behind the cavitator base [m], increasing, in (0, L]; default
+            Body stations behind the cavitator base [m], increasing, in [0, L]; default
             :data:`BODY_WETTING_STATIONS` evenly spaced stations ending at the transom.
 
         Returns
@@ -297,16 +300,26 @@ class VehicleDynamics:
         """
         vehicle = self.vehicle
         if stations is None:
-            stations = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
-        stations = np.asarray(stations, dtype=float)
-        state = np.asarray(state, dtype=float)
-        rotation = rotation_matrix(state[6:10])
-        body_points = np.column_stack([vehicle.x_cg - stations, np.zeros_like(stations), np.zeros_like(stations)])
-        points = state[0:3] + body_points @ rotation.T
-        radius, centre, axis = cavity.query(points, return_axis=True)
-        return planing_module.body_wetting(stations, vehicle.radius_at(stations, self.cavitator_radius), points,
-                                           rotation[:, 0], radius, centre, axis, vehicle.cylinder_start,
-                                           vehicle.length)
+            if self._wetting_stations is None:
+                default = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
+                self._wetting_stations = (default, np.asarray(vehicle.radius_at(default, self.cavitator_radius),
+                                                              dtype=float))
+            stations, radii = self._wetting_stations
+        else:
+            stations = np.asarray(stations, dtype=float)
+            where = "VehicleDynamics.body_wetting"
+            check_finite("stations", stations, where)
+            if stations.ndim != 1 or stations.size < 2 or np.any(np.diff(stations) <= 0.0):
+                raise ParameterError(f"{where}: stations must be at least 2 increasing values [m], got {stations!r}")
+            check_range("stations", stations, 0.0, vehicle.length, where, "m")
+            radii = np.asarray(vehicle.radius_at(stations, self.cavitator_radius), dtype=float)
+        if cavity._cavitator[-1] == 0.0:
+            raise ParameterError("VehicleDynamics.body_wetting: the cavity is empty; call initialize_steady or "
+                                 "advance first")
+        clearance = _body_clearance_entry(np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg),
+                                          cavity._sections, cavity._start, cavity._end, cavity._cavitator,
+                                          float(cavity.time))
+        return planing_module.BodyWetting(stations, clearance, float(vehicle.cylinder_start), float(vehicle.length))
 
     def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> Loads:
         """All loads on the vehicle at ``state`` against the cavity snapshot (optionally moved, below).
@@ -957,6 +970,26 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     arguments = (model, cavitator_parameters, step, fin_rows, sections, cavitator_state, point_0, path_0)
     new_state = rk4_kernel(_derivative_in_cavity, 0.0, state, h, arguments, 6, 10)
     return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator)
+
+
+@jit
+def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end, cavitator_state, cavity_time):
+    """Compiled :meth:`VehicleDynamics.body_wetting`: the clearance [m] at each body station (arrays in).
+
+    The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); the cavity section through it
+    is ``cavity_unsteady._query_point``'s, the clearance -h of ``planing.contact_geometry_kernel``.
+    """
+    sections = storage[:, start:end]
+    rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
+    clearance = np.empty(stations.shape[0])
+    for i in range(stations.shape[0]):
+        offset = _to_earth(rot, (x_cg - stations[i], 0.0, 0.0))
+        px, py, pz = state[0] + offset[0], state[1] + offset[1], state[2] + offset[2]
+        q = _query_point(sections, cavitator_state, cavity_time, px, py, pz)
+        immersion = planing_module.contact_geometry_kernel(px, py, pz, q[1], q[2], q[3], q[4], q[5], q[6],
+                                                           body_radii[i], q[0])[0]
+        clearance[i] = -immersion
+    return clearance
 
 
 @jit

@@ -628,6 +628,7 @@ class Simulation:
         pressure = self.cavity_pressure()
         sigma = float(self.water.cavitation_number(-float(point[1]), pressure, speed))
         controls = self._controls(state)
+        wetting = self.dynamics.body_wetting(state, self.cavity)
         return {
             "distance": float(state[0]),
             "depth": -float(state[1]),
@@ -650,6 +651,8 @@ class Simulation:
             "wall_contact": int(loads.wall_contact),
             "fin_force_normal": float(loads.fin_force_body[1]),
             "fin_force_side": float(loads.fin_force_body[2]),
+            "body_wetted_fraction": wetting.wetted_fraction,
+            "forebody_wetted": wetting.forebody_wetted,
             "delta_z_applied": math.degrees(controls.delta_z),
             "delta_z_balanced": math.degrees(self.delta_z_balanced),
             "pitch_balanced": math.degrees(self.pitch_balanced),

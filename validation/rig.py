@@ -130,6 +130,7 @@ _OUTPUT_COLUMNS = (
     ("cavitation_number", "cavitation_number"),
     ("planing_force_N", "planing_force"),
     ("cavitator_lift_N", "cavitator_lift"),
+    ("forebody_wetted", "forebody_wetted"),
 )
 #: The model's atmospheric pressure [Pa] (the default water of ``Simulation`` and of the FMU; no parameter sets it).
 ATMOSPHERIC_PRESSURE = Water().atmospheric_pressure
@@ -276,6 +277,7 @@ def _frame(times, rows, stop_reason: str, host: str) -> pd.DataFrame:
     frame.insert(0, "time_s", np.asarray(times, dtype=float))
     frame["cavity_gauge_pressure_Pa"] = frame["cavity_pressure_Pa"] - ATMOSPHERIC_PRESSURE
     frame["wall_contact"] = frame["wall_contact"].astype(int)
+    frame["forebody_wetted"] = frame["forebody_wetted"].astype(bool)
     frame.attrs["stop_reason"] = stop_reason
     frame.attrs["host"] = host
     return frame
@@ -357,7 +359,7 @@ class FmuRig:
         self._fmu.instantiate(callbacks=fmu_driver._persistent_callbacks(), loggingOn=True)
         self._used = False
         self._output_references = [self._references[name] for name in FMU_OUTPUTS]
-        self._output_is_real = [self._types[name] == "Real" for name in FMU_OUTPUTS]
+        self._output_kinds = [self._types[name] for name in FMU_OUTPUTS]
         self.runs = 0
 
     def _set(self, name: str, value) -> None:
@@ -369,11 +371,12 @@ class FmuRig:
                                                                   float(value)])
 
     def _outputs(self) -> list:
-        reals = [r for r, real in zip(self._output_references, self._output_is_real) if real]
-        integers = [r for r, real in zip(self._output_references, self._output_is_real) if not real]
-        real_values = iter(self._fmu.getReal(reals))
-        integer_values = iter(self._fmu.getInteger(integers))
-        return [next(real_values) if real else next(integer_values) for real in self._output_is_real]
+        """The values of :data:`FMU_OUTPUTS`, one get call per FMI type, in that order."""
+        values = {}
+        for kind in set(self._output_kinds):
+            references = [r for r, k in zip(self._output_references, self._output_kinds) if k == kind]
+            values[kind] = iter(getattr(self._fmu, "get" + kind)(references))
+        return [next(values[kind]) for kind in self._output_kinds]
 
     def run(self, parameters: Mapping[str, object], inputs: Mapping[str, float], duration: float = RUN_DURATION,
             communication_step: float = COMMUNICATION_STEP) -> pd.DataFrame:
@@ -608,7 +611,17 @@ def trim_cases(grid: MapGrid, find_trims: TrimFinder = model_trims,
 
 
 #: Columns of the part's map: those of :func:`validation.regimes.regime_map`, then the adapter and start.
-RIG_MAP_COLUMNS = rg.MAP_COLUMNS + ["rotary_angle_deg", "start_data", "trim_pitch_deg"]
+RIG_MAP_COLUMNS = rg.MAP_COLUMNS + ["rotary_angle_deg", "start_data", "trim_pitch_deg", "forebody_wetted_share"]
+
+
+def forebody_wetted_share(frame: pd.DataFrame | None, settle_time: float = SETTLE_TIME) -> float:
+    """Share of a run's samples from ``settle_time`` on (the classified window) with the nose frustum wetted [1]
+    (FMU output ``forebody_wetted``: outside the transom planing law's domain, docs/rig-runs.md section 18);
+    nan for a run without samples there."""
+    if frame is None or "forebody_wetted" not in frame.columns:
+        return math.nan
+    settled = frame.loc[frame["time_s"] >= settle_time - 1e-9, "forebody_wetted"]
+    return float(settled.mean()) if len(settled) else math.nan
 
 
 def regime_table(run_case, cases, progress=None, thresholds=None) -> pd.DataFrame:
@@ -620,14 +633,18 @@ def regime_table(run_case, cases, progress=None, thresholds=None) -> pd.DataFram
     """
     tables = []
     for done, case in enumerate(cases, start=1):
+        ran = {}
+
         def run_one(pitch, speed, cone, rotary=case.rotary_angle_deg):
-            return run_case(pitch, speed, cone, rotary)
+            ran["frame"] = run_case(pitch, speed, cone, rotary)
+            return ran["frame"]
 
         table = rg.regime_map(run_one, [case.start_pitch_deg], [case.speed], [case.cone_angle_deg],
                               settle_time=SETTLE_TIME, thresholds=thresholds, on_error="record")
         table["rotary_angle_deg"] = float(case.rotary_angle_deg)
         table["start_data"] = case.start_data
         table["trim_pitch_deg"] = float(case.trim_pitch_deg)
+        table["forebody_wetted_share"] = forebody_wetted_share(ran.get("frame"))
         tables.append(table)
         if progress is not None:
             progress(done, len(cases), table.iloc[0])
@@ -734,6 +751,20 @@ def _start_amplification(row, frames: dict) -> float:
     return disturbance_amplification(frames[row_key(row)], row["trim_pitch_deg"], TRIM_START_OFFSET_DEG)
 
 
+def domain_text(found: pd.DataFrame) -> str:
+    """The sentence of a regime check's note on the planing law's domain in the runs ``found`` ("" without the
+    ``forebody_wetted_share`` column or with the frustum dry in every settled window)."""
+    if "forebody_wetted_share" not in found or found["forebody_wetted_share"].isna().all():
+        return ""
+    shares = found["forebody_wetted_share"].dropna()
+    wetted = int((shares > 0.0).sum())
+    if wetted == 0:
+        return " The nose frustum stays dry in every one of these runs (the transom planing law's domain)."
+    return (f" Outside the transom planing law's domain: the nose frustum is wetted in {wetted} of these "
+            f"{len(shares)} runs, over a median {shares.median():.0%} of the settled window (docs/rig-runs.md "
+            f"section 18).")
+
+
 def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames: dict | None = None) -> Check:
     """``tank/regime/<regime>``: 1 if some case of the map shows ``regime`` (:func:`regime_evidence`), reference 1."""
     classified = table[table["regime"] == regime]
@@ -752,7 +783,7 @@ def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames
         tag = (f"[predicted] only from starts within {TRIM_START_OFFSET_DEG:g} deg of the model's own trim whose "
                f"disturbance decays, never from the study grid:" if from_trims_only else "[predicted]")
         note = (f"{tag} found in {len(found)} of {len(table)} cases, e.g. {_case_text(first)}: "
-                f"{first['reason']}.{trims} {assumptions_note}")
+                f"{first['reason']}.{domain_text(found)}{trims} {assumptions_note}")
         value = 1.0
     else:
         value = 0.0

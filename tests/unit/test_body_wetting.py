@@ -140,3 +140,37 @@ def test_domain_checks_pass_only_with_a_dry_frustum():
     assert [c.status for c in checks] == ["fail", "pass"]
     assert checks[0].value > 0.0 and checks[1].value == 0.0
     assert checks[0].note.startswith("[verification]") and "upper wall" in checks[0].note
+
+
+def test_compiled_clearance_equals_the_checked_functions_at_a_rig_trim():
+    # Reference: planing.body_wetting (contact_geometry on UnsteadyCavity.query's sections) at the same state and
+    # stations: VehicleDynamics.body_wetting is the same geometry compiled; equal to 1e-12 m.
+    from supercav_fmu.frames import rotation_matrix
+    from validation import linear
+
+    trim = linear.cached_rig_trim(8.5, 40.0, "upper")
+    dynamics, state = trim.dynamics, trim.state
+    cavity, _ = dynamics.steady_cavity(state, trim.controls, trim.sigma, trim.spacing)
+    compiled = dynamics.body_wetting(state, cavity)
+    vehicle = dynamics.vehicle
+    stations = compiled.stations
+    rotation = rotation_matrix(state[6:10])
+    points = state[0:3] + np.column_stack([vehicle.x_cg - stations, 0 * stations, 0 * stations]) @ rotation.T
+    radius, centre, axis = cavity.query(points, return_axis=True)
+    checked = planing.body_wetting(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
+                                   rotation[:, 0], radius, centre, axis, vehicle.cylinder_start, vehicle.length)
+    np.testing.assert_allclose(compiled.clearance, checked.clearance, rtol=0, atol=1e-12)
+    assert compiled.stations.size == 100 and compiled.stations[-1] == pytest.approx(vehicle.length)
+    given = dynamics.body_wetting(state, cavity, stations[::10])
+    np.testing.assert_allclose(given.clearance, checked.clearance[::10], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("stations, word", [([0.5, 0.4], "increasing"), ([0.5, 1.3], "stations"),
+                                            ([0.1, math.inf], "stations")])
+def test_vehicle_dynamics_refuses_bad_stations(stations, word):
+    from validation import linear
+
+    trim = linear.cached_rig_trim(8.5, 40.0, "upper")
+    cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
+    with pytest.raises(ParameterError, match=word):
+        trim.dynamics.body_wetting(trim.state, cavity, stations)

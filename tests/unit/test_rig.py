@@ -483,3 +483,18 @@ def test_time_series_figure_labels_a_trim_start_as_not_evidence():
     assert "not evidence" in chosen[rg_.LOWER_WALL_PLANING][1]
     assert chosen[rg_.UPPER_WALL_PLANING][1] == "upper wall planing (classified)"
     assert chosen[rg_.RICOCHET][1].startswith("NOT FOUND")
+
+
+def test_forebody_wetted_share_reads_the_settled_window_and_the_regime_note_names_it():
+    # Reference: rig.forebody_wetted_share = mean of the FMU output forebody_wetted over t >= SETTLE_TIME (0.5 s);
+    # a frame wetted from 0.7 s of a 0..1 s run at 0.1 s samples: 4 of the 6 settled samples, 2/3.
+    t = np.round(np.arange(0.0, 1.0001, 0.1), 10)
+    frame = pd.DataFrame({"time_s": t, "forebody_wetted": t >= 0.7})
+    assert rig.forebody_wetted_share(frame) == pytest.approx(4.0 / 6.0)
+    assert math.isnan(rig.forebody_wetted_share(None))
+    assert math.isnan(rig.forebody_wetted_share(frame[frame["time_s"] < 0.4]))
+    found = pd.DataFrame({"forebody_wetted_share": [1.0, 0.5, 0.0]})
+    text = rig.domain_text(found)
+    assert "wetted in 2 of these 3 runs" in text and "median 50%" in text
+    assert "stays dry" in rig.domain_text(pd.DataFrame({"forebody_wetted_share": [0.0, 0.0]}))
+    assert rig.domain_text(pd.DataFrame({"x": [1.0]})) == ""
