@@ -281,8 +281,8 @@ class VehicleDynamics:
         A diagnostic, not a load: the model loads the afterbody at the transom only
         (``planing`` module docstring); :class:`planing.BodyWetting` says where else the body surface lies
         beyond the wall (e.g. the nose frustum of a model pitched into its cavity). The same geometry as
-        :func:`planing.body_wetting` (``contact_geometry`` at each station against the section through it),
-        compiled (about 10 us for the default stations, against 0.3 ms through the checked functions).
+        :func:`planing.body_wetting` (the body's surface point nearest the wall at each station, two cavity
+        queries), compiled.
 
         Parameters
         ----------
@@ -302,8 +302,10 @@ class VehicleDynamics:
         if stations is None:
             if self._wetting_stations is None:
                 default = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
-                self._wetting_stations = (default, np.asarray(vehicle.radius_at(default, self.cavitator_radius),
-                                                              dtype=float))
+                radii = np.array(vehicle.radius_at(default, self.cavitator_radius), dtype=float)
+                default.setflags(write=False)  # handed out in every BodyWetting: read-only, so none can alter it
+                radii.setflags(write=False)
+                self._wetting_stations = (default, radii)
             stations, radii = self._wetting_stations
         else:
             stations = np.asarray(stations, dtype=float)
@@ -976,19 +978,24 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
 def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end, cavitator_state, cavity_time):
     """Compiled :meth:`VehicleDynamics.body_wetting`: the clearance [m] at each body station (arrays in).
 
-    The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); the cavity section through it
-    is ``cavity_unsteady._query_point``'s, the clearance -h of ``planing.contact_geometry_kernel``.
+    The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); then, as
+    ``planing.body_wetting``, ``planing.surface_point_kernel`` on the section through it and
+    ``planing.surface_clearance_kernel`` on the section through that surface point
+    (``cavity_unsteady._query_point`` for both).
     """
     sections = storage[:, start:end]
     rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
+    bx, by, bz = rot[0][0], rot[1][0], rot[2][0]
     clearance = np.empty(stations.shape[0])
     for i in range(stations.shape[0]):
         offset = _to_earth(rot, (x_cg - stations[i], 0.0, 0.0))
         px, py, pz = state[0] + offset[0], state[1] + offset[1], state[2] + offset[2]
         q = _query_point(sections, cavitator_state, cavity_time, px, py, pz)
-        immersion = planing_module.contact_geometry_kernel(px, py, pz, q[1], q[2], q[3], q[4], q[5], q[6],
-                                                           body_radii[i], q[0])[0]
-        clearance[i] = -immersion
+        sx, sy, sz, flag = planing_module.surface_point_kernel(px, py, pz, bx, by, bz, body_radii[i], q[1], q[2],
+                                                                q[3], q[4], q[5], q[6])
+        q = _query_point(sections, cavitator_state, cavity_time, sx, sy, sz)
+        clearance[i] = planing_module.surface_clearance_kernel(sx, sy, sz, q[1], q[2], q[3], q[4], q[5], q[6], q[0],
+                                                               body_radii[i], flag)
     return clearance
 
 

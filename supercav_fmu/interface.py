@@ -187,17 +187,19 @@ OUTPUTS: tuple[Variable, ...] = (
     _o("fin_force_normal", "N", "Fins' force along the body's y axis (up in the plane of symmetry): their share of "
                                 "the afterbody load in pitch"),
     _o("fin_force_side", "N", "Fins' force along the body's z axis (to starboard): the rudder's and the fins' side force"),
-    _o("body_wetted_fraction", "1", "Share of the body's length whose surface lies beyond the cavity wall (100 stations; "
-                                    "about 0.01 while only the transom planes; docs/physics-planing-fins.md section 1a)"),
-    _o("forebody_wetted", "", "True when the body surface lies beyond the cavity wall on the nose frustum (ahead of "
-                              "the cylinder start): outside the domain of the transom planing law, which loads no "
-                              "other part of the body", "Boolean"),
     _o("delta_z_applied", "deg", "Rotary angle delta_z applied to the cavitator"),
     _o("delta_z_balanced", "deg", "Balanced delta_z* (computed at initialisation)"),
     _o("pitch_balanced", "deg", "Balanced pitch psi* (computed at initialisation)"),
     _o("model_running", "", "True while the model steps; false before a successful initialisation, after a failed "
                             "one and once the FMU stopped the run (fmi2Discard; the reason is in the log). The other "
                             "outputs are 0 when it was never true", "Boolean"),
+    # appended (2026-12-13) after every earlier output, so that their value references stay as they were
+    _o("body_wetted_fraction", "1", "Share of the body's 100 stations whose surface lies beyond the cavity wall "
+                                    "(0.01 while only the transom planes: one station; behind a cavity closure the "
+                                    "partially cavitating afterbody; docs/physics-planing-fins.md section 1a)"),
+    _o("forebody_wetted", "", "True when the body surface lies beyond the cavity wall at a station of the nose "
+                              "frustum (ahead of the cylinder start): outside the domain of the transom planing law, "
+                              "which puts no pressure load there", "Boolean"),
 )
 
 #: The outputs the FMU slave computes itself (its own status), not :meth:`Simulation.outputs`.

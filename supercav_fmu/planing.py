@@ -622,6 +622,17 @@ def contact_geometry(body_axis_point, body_axis_direction, body_radius, cavity_c
 
 
 @jitable
+def offset_normal_to_axis(point_x, point_y, point_z, centre_x, centre_y, centre_z, axis_x, axis_y, axis_z):
+    """``point - centre`` with its component along the axis (any non-zero length, normalised here) removed:
+    the offset d of :func:`contact_geometry`, as three floats [m]."""
+    norm = math.sqrt(axis_x * axis_x + axis_y * axis_y + axis_z * axis_z)
+    ax, ay, az = axis_x / norm, axis_y / norm, axis_z / norm
+    dx, dy, dz = point_x - centre_x, point_y - centre_y, point_z - centre_z
+    along = dx * ax + dy * ay + dz * az
+    return dx - along * ax, dy - along * ay, dz - along * az
+
+
+@jitable
 def contact_geometry_kernel(point_x, point_y, point_z, centre_x, centre_y, centre_z, axis_x, axis_y, axis_z,
                             body_radius, cavity_radius):
     """Scalar kernel of :func:`contact_geometry` on floats, without its checks.
@@ -630,11 +641,7 @@ def contact_geometry_kernel(point_x, point_y, point_z, centre_x, centre_y, centr
     here. Returns ``(immersion, e_x, e_y, e_z, gap)`` (the direction e as three floats, all zero when
     the sections are concentric).
     """
-    norm = math.sqrt(axis_x * axis_x + axis_y * axis_y + axis_z * axis_z)
-    ax, ay, az = axis_x / norm, axis_y / norm, axis_z / norm
-    dx, dy, dz = point_x - centre_x, point_y - centre_y, point_z - centre_z
-    along = dx * ax + dy * ay + dz * az
-    dx, dy, dz = dx - along * ax, dy - along * ay, dz - along * az
+    dx, dy, dz = offset_normal_to_axis(point_x, point_y, point_z, centre_x, centre_y, centre_z, axis_x, axis_y, axis_z)
     distance = math.sqrt(dx * dx + dy * dy + dz * dz)
     scale = max(body_radius + cavity_radius, 1.0)
     if distance <= _CONCENTRIC_TOLERANCE * scale:
@@ -711,19 +718,20 @@ class BodyWetting:
     cylinder whose aft end is immersed in the wall over a wetted strip ahead of the transom ([DK03],
     [L72]; "Point of action" and "Extrapolation" in the module docstring: the relation is used for
     immersions up to about the body radius). Whether a state lies in that domain is a question of
-    geometry, answered here for the whole body: at each station the body section against the cavity
-    section through it, by :func:`contact_geometry` (the same approximation), clearance
-    ``R_c - R - |d| = -h``. A body wetted ahead of its cylinder start (on the nose frustum) is outside
-    the domain: the model applies no load there (docs/physics-planing-fins.md section 1a).
+    geometry, answered here for the whole body, station by station, on the body's own surface
+    (:func:`surface_clearance_kernel`). A body wetted ahead of its cylinder start (on the nose frustum)
+    is outside the domain: the model applies no pressure load there (behind a cavity closure only the
+    friction and buoyancy of the partial cavitation, ``dynamics``); a dry frustum is a necessary condition
+    of the domain, not a sufficient one (docs/physics-planing-fins.md section 1a).
 
     Attributes
     ----------
     stations : ndarray (n,)
         Body stations behind the cavitator base [m], increasing.
     clearance : ndarray (n,)
-        Distance from the body surface to the cavity wall on the side nearest the wall, in the section
-        through each station [m] (< 0: the surface lies beyond the wall, wetted; the cavity radius 0
-        behind the closure gives -(|d| + R)).
+        At each station, the cavity radius minus the distance from the cavity axis of the body's surface
+        point nearest the wall [m] (< 0: the surface lies beyond the wall, wetted; behind the closure the
+        cavity radius is 0 and the clearance minus that distance). nan where the state or the cavity is.
     cylinder_start : float
         Station where the body becomes cylindrical [m].
     length : float
@@ -748,28 +756,87 @@ class BodyWetting:
 
     @property
     def wetted_fraction(self) -> float:
-        """Share of the stations that are wetted [1] (stations evenly spaced: share of the length)."""
+        """Share of the stations that are wetted [1] (evenly spaced stations: the share of the length, to one
+        station spacing); nan when a clearance is nan."""
+        if np.isnan(self.clearance).any():
+            return math.nan
         return float(np.count_nonzero(self.wetted)) / float(self.stations.size)
 
     @property
     def forebody_wetted(self) -> bool:
-        """True when a station ahead of the cylinder start is wetted: outside the planing law's domain."""
+        """True when a station ahead of the cylinder start is wetted: outside the planing law's domain (to one
+        station spacing: a frustum wetted between two stations is not seen)."""
         return bool(np.any(self.wetted & (self.stations < self.cylinder_start)))
 
     @property
     def transom_immersion(self) -> float:
-        """Immersion h at the last station (the transom) [m], 0 when it is dry."""
-        return max(0.0, -float(self.clearance[-1]))
+        """Immersion at the last station (the transom) [m], 0 when it is dry, nan when its clearance is."""
+        last = float(self.clearance[-1])
+        return math.nan if math.isnan(last) else max(0.0, -last)
 
     @property
     def deepest_immersion(self) -> float:
-        """Largest immersion along the body [m], 0 when it is dry everywhere."""
+        """Largest immersion along the body [m], 0 when it is dry everywhere, nan when a clearance is nan."""
+        if np.isnan(self.clearance).any():
+            return math.nan
         return max(0.0, -float(np.min(self.clearance)))
 
 
-def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, cavity_radius, cavity_centres,
-                 cavity_axis_directions, cylinder_start, length) -> BodyWetting:
-    """The :class:`BodyWetting` of a body whose axis points, radii and cavity sections are given.
+@jitable
+def surface_point_kernel(axis_x, axis_y, axis_z, body_x, body_y, body_z, body_radius, centre_x, centre_y, centre_z,
+                         cavity_axis_x, cavity_axis_y, cavity_axis_z):
+    """The body's surface point nearest the cavity wall at a station, on floats (first step of
+    :func:`surface_clearance_kernel`).
+
+    ``d`` is the offset of the body-axis point from the cavity centre of the section through it, normal to
+    the cavity axis (as :func:`contact_geometry_kernel`); the surface point is the body-axis point plus
+    ``R u``, ``u`` the unit vector of ``d`` normal to the body axis ``b``: the point of the body's own
+    section circle (in the plane normal to ``b``) farthest along ``d``. When ``d`` vanishes (concentric
+    sections) or is parallel to ``b``, the axis point itself is returned with a flag 0.0 (no direction).
+    Returns ``(x, y, z, flag)``.
+    """
+    dx, dy, dz = offset_normal_to_axis(axis_x, axis_y, axis_z, centre_x, centre_y, centre_z, cavity_axis_x,
+                                       cavity_axis_y, cavity_axis_z)
+    along_body = dx * body_x + dy * body_y + dz * body_z
+    ux, uy, uz = dx - along_body * body_x, dy - along_body * body_y, dz - along_body * body_z
+    length = math.sqrt(ux * ux + uy * uy + uz * uz)
+    if length <= _CONCENTRIC_TOLERANCE * max(body_radius, 1.0):
+        return axis_x, axis_y, axis_z, 0.0
+    return (axis_x + body_radius * ux / length, axis_y + body_radius * uy / length,
+            axis_z + body_radius * uz / length, 1.0)
+
+
+@jitable
+def surface_clearance_kernel(point_x, point_y, point_z, centre_x, centre_y, centre_z, cavity_axis_x, cavity_axis_y,
+                             cavity_axis_z, cavity_radius, body_radius, has_direction):
+    """Clearance [m] of the surface point of :func:`surface_point_kernel` in the cavity section through it.
+
+    ``R_c - |p - c|`` with the offset normal to the cavity axis, where ``(c, R_c)`` is the section through
+    the surface point ``p`` itself (second query). Without a direction (concentric sections) ``p`` is the
+    axis point and the clearance ``R_c - |d| - R``.
+
+    Accuracy (DERIVED, tested against sampling the section circle): exact when the deepest point lies along
+    ``d``; in general the error is of second order in the angle between ``d`` and the true deepest direction.
+    The transom immersion of the load path (:func:`contact_geometry`, the body section taken in the cavity's
+    plane) differs from this by the cavity's taper over the axial offset R sin(theta) of the deepest point,
+    theta the angle between the axes (docs/physics-planing-fins.md section 1).
+    """
+    dx, dy, dz = offset_normal_to_axis(point_x, point_y, point_z, centre_x, centre_y, centre_z, cavity_axis_x,
+                                       cavity_axis_y, cavity_axis_z)
+    distance = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if has_direction == 0.0:
+        return cavity_radius - distance - body_radius
+    return cavity_radius - distance
+
+
+def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, query, cylinder_start,
+                 length) -> BodyWetting:
+    """The :class:`BodyWetting` of a body whose axis points and radii are given, in the cavity of ``query``.
+
+    At each station: the cavity section through the body-axis point gives the direction towards the wall
+    (:func:`surface_point_kernel`), the section through the body's surface point in that direction its
+    clearance (:func:`surface_clearance_kernel`): two queries per station. ``VehicleDynamics.body_wetting``
+    is the same, compiled.
 
     Parameters
     ----------
@@ -780,13 +847,10 @@ def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, c
     body_axis_points : array_like (n, 3)
         Earth-frame point of the body axis at each station [m].
     body_axis_direction : array_like (3,)
-        Body axis towards the nose (x_b in E).
-    cavity_radius : array_like (n,)
-        Cavity radius in the section through each point [m], >= 0 (``UnsteadyCavity.query``).
-    cavity_centres : array_like (n, 3)
-        Cavity-axis point of each section [m].
-    cavity_axis_directions : array_like (n, 3)
-        Cavity axis tangent at each section.
+        Body axis towards the nose (x_b in E); normalised here.
+    query : callable
+        ``query(points (n, 3)) -> (radius (n,), centre (n, 3), axis (n, 3))``: the cavity section through each
+        point (``lambda p: cavity.query(p, return_axis=True)`` for an ``UnsteadyCavity``).
     cylinder_start, length : float
         [m], as :class:`BodyWetting`.
     """
@@ -798,10 +862,18 @@ def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, c
     check_positive("length", length, where, "m")
     check_range("stations", stations, 0.0, float(length), where, "m")
     check_range("cylinder_start", cylinder_start, 0.0, float(length), where, "m")
-    immersion, _, _ = contact_geometry(body_axis_points, body_axis_direction, body_radius, cavity_centres,
-                                       cavity_radius, cavity_axis_directions)
-    return BodyWetting(stations, -np.asarray(immersion, dtype=float).reshape(stations.shape), float(cylinder_start),
-                       float(length))
+    radius_body = np.broadcast_to(np.asarray(body_radius, dtype=float), stations.shape)
+    check_positive("body_radius", radius_body, where, "m")
+    points = np.asarray(body_axis_points, dtype=float).reshape(stations.size, 3)
+    _check_finite("body_axis_points", points, where)
+    b = _unit(body_axis_direction, "body_axis_direction", where)
+    radius, centre, axis = query(points)
+    surface = np.array([surface_point_kernel(*points[i], *b, radius_body[i], *centre[i], *axis[i])
+                        for i in range(stations.size)])
+    radius2, centre2, axis2 = query(surface[:, :3])
+    clearance = np.array([surface_clearance_kernel(*surface[i, :3], *centre2[i], *axis2[i], radius2[i], radius_body[i],
+                                                   surface[i, 3]) for i in range(stations.size)])
+    return BodyWetting(stations, clearance, float(cylinder_start), float(length))
 
 
 def wall_of_contact(direction_E, immersion=None, threshold=WALL_CLASS_THRESHOLD):

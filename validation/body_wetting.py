@@ -1,8 +1,8 @@
 """Where the body lies in its cavity at the linearised trims: the domain of the transom planing law.
 
 The model loads the afterbody at the transom only (``supercav_fmu.planing``: Logvinovich's relation
-of a cylinder whose aft end planes on the cavity wall, [DK03]); it applies no load where else the body
-surface lies beyond the cavity wall. ``VehicleDynamics.body_wetting`` measures that along the whole
+of a cylinder whose aft end planes on the cavity wall, [DK03]); it puts no pressure load where else the
+body surface lies beyond the cavity wall (behind a cavity closure only friction and buoyancy). ``VehicleDynamics.body_wetting`` measures that along the whole
 body; this module does it at the trims the report linearises (the Table 3 balances of paper section
 6 and the towing-tank rig's trims of section 10), writes the table ``body_wetting.csv`` and the checks
 
@@ -11,7 +11,9 @@ body; this module does it at the trims the report linearises (the Table 3 balanc
   The criterion (stated 2026-12-13 with the first measurement of the rig's trims in view, see
   ``docs/rig-runs.md`` section 18): the transom law's wetted strip must lie on the cylindrical
   afterbody; a wetted frustum is a load the model does not have, so a number computed about that trim
-  (a pitch-mode frequency, a margin) is outside the model's domain.
+  (a pitch-mode frequency, a margin) is outside the model's domain. A dry frustum is a necessary condition of
+  the domain, not a sufficient one (a transom immersion beyond about one body radius is outside it too; the
+  table gives h/R); and it is resolved to one station spacing (L / 100).
 
 The table's columns are :data:`WETTING_COLUMNS`; the figure is ``figures_linear._plot_body_wetting``.
 """
@@ -120,7 +122,8 @@ def wetting_checks(points) -> list:
                 f"{1e3 * wetting.transom_immersion:.2f} mm (h/R = {wetting.transom_immersion / radius:.3f})")
         checks.append(compare(f"linear/planing_domain/{point}", forebody_wetted_length(wetting), 0.0, "m", 0.0,
                               DOMAIN_SOURCE, note=tagged_note("verification", text),
-                              criterion="exact: no station of the nose frustum wetted"))
+                              criterion="exact: no station of the nose frustum wetted (a necessary condition of "
+                                        "the domain; stations every L / 100)"))
     return checks
 
 

@@ -452,27 +452,29 @@ def _plot_body_wetting(profiles, table):
     """
     figure, axes = plt.subplots(1, 2, figsize=(13, 4.8))
     rows = {row["point"]: row for _, row in table.iterrows()}
-    for ax, kind, title in ((axes[0], "vehicle", "section 5 vehicle at the Table 3 balances (L = 5 m)"),
-                            (axes[1], "rig", "tank rig at its linearised trims (ASSUMED rig, L = 1.2 m)")):
+    for ax, kind, title in ((axes[0], "vehicle", "section 5 vehicle at the Table 3 balances"),
+                            (axes[1], "rig", "tank rig at its linearised trims (ASSUMED rig)")):
         points = sorted((p for p in profiles if p.startswith(kind)),
                         key=lambda p: (float(rows[p]["speed [m/s]"]), float(rows[p]["beta_n [deg]"])))
         for k, point in enumerate(points):
             x, clearance = profiles[point]
             row = rows[point]
+            wall = "no wall contact" if row["contact"] == "free" else f"{row['contact']} wall"
             label = (f"{row['beta_n [deg]']:g} deg" if kind == "vehicle" else
-                     f"{row['speed [m/s]']:g} m/s, {row['beta_n [deg]']:g} deg, {row['contact']} wall")
+                     f"{row['speed [m/s]']:g} m/s, {row['beta_n [deg]']:g} deg, {wall}")
             label += f", psi* {row['psi* [deg]']:+.2f} deg"
             ax.plot(x, 1e3 * clearance, color=f"C{k % 10}", lw=1.2, label=label)
         cylinder = [float(rows[p]["cylinder start [m]"]) / float(rows[p]["length [m]"]) for p in points]
         if cylinder:
-            ax.axvspan(0.0, min(cylinder), color="0.9", zorder=0, label="nose frustum (no load modelled)")
+            ax.axvspan(0.0, min(cylinder), color="0.9", zorder=0, label="nose frustum (no pressure load modelled)")
         ax.axhline(0.0, color="k", lw=0.8)
         ax.set_xlabel("station / L (cavitator base 0, transom 1)")
         ax.set_ylabel("clearance body - cavity wall [mm] (< 0: wetted)")
-        ax.set_title(title, fontsize=9)
+        lengths = sorted({float(rows[p]["length [m]"]) for p in points})
+        ax.set_title(title + "".join(f", L = {length:g} m" for length in lengths), fontsize=9)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=6)
-    figure.suptitle("The body in its steady cavity at the trims: the transom planing law's domain is a wetted strip "
-                    "at the transom, the rest dry", fontsize=10)
+    figure.suptitle("The body in its steady cavity at the trims: the transom planing law describes a wetted strip at "
+                    "the transom, the rest dry (the checks: the nose frustum dry)", fontsize=10)
     figure.tight_layout()
     return figure

@@ -13,9 +13,9 @@ from validation import linear
 from validation.body_wetting import forebody_wetted_length, trim_wetting
 
 
-@pytest.mark.parametrize("beta", [30.0, 40.0, 60.0, 120.0, 150.0, 180.0])
+@pytest.mark.parametrize("beta", [30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0])
 def test_table3_balances_plane_at_the_transom_only(beta):
-    # Reference: paper section 6 ("planing on the lower wall"); measured transom immersion 0.22-0.40 mm, the
+    # Reference: paper section 6 ("planing on the lower wall"); measured transom immersion 0.14-0.35 mm, the
     # body dry ahead of the last 1 % of its length. Tolerance: the immersion below 1 mm (h/R < 0.006).
     result = trim_wetting(linear.trim_point(beta))
     assert forebody_wetted_length(result) == 0.0
@@ -33,10 +33,11 @@ def test_rig_upper_wall_trim_keeps_the_nose_frustum_dry():
 
 
 def test_rig_lower_wall_trim_of_the_blunt_cone_is_within_the_domain():
-    # Reference: the 120 deg cone's lower-wall trim at 8.5 m/s (psi* -0.51 deg): transom 0.09 mm into the wall,
-    # the rest dry (measured 2026-12-13). Tolerance: immersion below 1 mm.
+    # Reference: the 120 deg cone's lower-wall trim at 8.5 m/s (psi* -0.51 deg): the load path's transom contact is
+    # 0.09 mm, the body's surface just clear of the wall (measured 2026-12-13, docs/rig-runs.md section 18), the
+    # frustum dry. Tolerance: immersion below 1 mm.
     trim = linear.cached_rig_trim(8.5, 120.0, "lower")
     assert trim is not None
     result = trim_wetting(trim)
     assert forebody_wetted_length(result) == 0.0
-    assert 0.0 < result.transom_immersion < 1e-3
+    assert 0.0 <= result.transom_immersion < 1e-3

@@ -1,9 +1,10 @@
 """Unit tests of the body-in-cavity clearance (``planing.body_wetting``, ``VehicleDynamics.body_wetting``)
 and of the report's planing-domain checks (``validation.body_wetting``).
 
-References: the geometry of ``planing.contact_geometry`` (clearance = R_c - R - |d| = -h, exact for parallel
-axes); the domain statement of the ``planing`` module docstring (the transom law's wetted strip lies on the
-cylindrical afterbody). The reference values below are closed-form for coaxial and offset cylinders.
+References: closed-form clearances of a body in a cylindrical cavity (coaxial, offset, tilted); sampling the
+body's section circle densely (the minimum over 360 points of R_c - distance from the cavity axis, each point in
+the cavity section through it: an independent method); the domain statement of the ``planing`` module docstring
+(the transom law's wetted strip lies on the cylindrical afterbody).
 """
 
 from __future__ import annotations
@@ -27,14 +28,48 @@ def body(stations):
     return R_NOSE + (R_BODY - R_NOSE) * np.clip(stations / CYLINDER, 0.0, 1.0)
 
 
-def wetting(stations, cavity_radius, offset_y):
-    """A body along -x from the origin in a cavity of the given radius profile, its centre ``offset_y`` below."""
+def cylinder_query(radius, offset_y=0.0, tilt=0.0):
+    """An analytic cavity for ``planing.body_wetting``: a circular cylinder of ``radius`` (a float, or a function of
+    the distance aft of the origin) about an axis through (0, -offset_y, 0), inclined by ``tilt`` [rad] in the
+    vertical plane to the body axis (+x)."""
+    axis = np.array([math.cos(tilt), math.sin(tilt), 0.0])
+    origin = np.array([0.0, -offset_y, 0.0])
+
+    def query(points):
+        points = np.asarray(points, dtype=float)
+        along = (points - origin) @ axis
+        centre = origin + np.outer(along, axis)
+        r = radius(-along) if callable(radius) else np.full(len(points), float(radius))
+        return np.asarray(r, dtype=float), centre, np.tile(axis, (len(points), 1))
+    return query
+
+
+def wetting(stations, cavity_radius, offset_y, tilt=0.0):
+    """A body along -x from the origin in the cavity of :func:`cylinder_query`."""
     stations = np.asarray(stations, dtype=float)
     points = np.column_stack([-stations, np.zeros_like(stations), np.zeros_like(stations)])
-    centres = points - np.column_stack([np.zeros_like(stations), offset_y * np.ones_like(stations),
-                                        np.zeros_like(stations)])
-    return planing.body_wetting(stations, body(stations), points, AXIS, np.broadcast_to(cavity_radius, stations.shape),
-                                centres, np.tile(AXIS, (stations.size, 1)), CYLINDER, LENGTH)
+    return planing.body_wetting(stations, body(stations), points, AXIS, cylinder_query(cavity_radius, offset_y, tilt),
+                                CYLINDER, LENGTH)
+
+
+def sampled_clearance(stations, radii, points, direction, query, n=360):
+    """The independent reference: min over n points of the body's section circle (in the plane normal to the body
+    axis) of the cavity radius minus the point's distance from the cavity axis, each in the section through it."""
+    direction = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    e1 = np.cross(direction, [0.0, 0.0, 1.0])
+    if np.linalg.norm(e1) < 1e-9:
+        e1 = np.cross(direction, [0.0, 1.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(direction, e1)
+    phi = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    out = []
+    for point, r in zip(points, radii):
+        ring = point + r * (np.outer(np.cos(phi), e1) + np.outer(np.sin(phi), e2))
+        radius, centre, axis = query(ring)
+        v = ring - centre
+        v -= (v * axis).sum(axis=1)[:, None] * axis
+        out.append(np.min(radius - np.linalg.norm(v, axis=1)))
+    return np.array(out)
 
 
 def test_coaxial_body_in_a_wider_cylinder_is_dry_with_the_radius_difference_as_clearance():
@@ -63,24 +98,53 @@ def test_offset_body_is_wetted_where_the_offset_exceeds_the_gap():
 
 
 def test_wetting_on_the_cylinder_only_is_within_the_domain():
-    # Reference: clearance 0.0605 - 0.06 - d at the cylinder with d growing linearly to 1 mm at the transom:
-    # wetted only on the cylinder aft of x = 0.6 m (d > 0.5 mm there), the frustum dry.
+    # Reference: a cavity of radius 0.0605 m whose axis is tilted by 1 mm over the body length (atan(1e-3 / L))
+    # about the cavitator: the offset grows to about 1 mm at the transom, the cylinder (R = 0.06 m) wetted aft of
+    # about x = 0.6 m (offset > 0.5 mm), the frustum dry; transom immersion 0.5 mm to 1e-6 m (tilt cosine).
+    stations = np.linspace(0.012, LENGTH, 100)
+    result = wetting(stations, 0.0605, 0.0, tilt=-math.atan(1e-3 / LENGTH))
+    assert result.wetted[-1] and not result.forebody_wetted
+    assert 0.58 < result.first_wetted_station < 0.62
+    assert result.transom_immersion == pytest.approx(0.0005, abs=1e-6)
+
+
+def test_tilted_body_matches_sampling_its_section_circle():
+    # Reference: sampled_clearance (360 points of each section circle), for a body tilted by 7 deg to a tapering
+    # cavity (radius 0.03 m + 0.05 x behind the origin; the rig's upper-wall trims have 5-9 deg between the axes).
+    # Tolerance: 1e-6 m, except where the cavity widens faster than the body tapers near the nose (0.2 mm).
     stations = np.linspace(0.012, LENGTH, 100)
     points = np.column_stack([-stations, np.zeros_like(stations), np.zeros_like(stations)])
-    offset = 1e-3 * stations / LENGTH
-    centres = points + np.column_stack([np.zeros_like(stations), offset, np.zeros_like(stations)])
-    result = planing.body_wetting(stations, body(stations), points, AXIS, np.full(stations.size, 0.0605), centres,
-                                  np.tile(AXIS, (stations.size, 1)), CYLINDER, LENGTH)
-    assert result.wetted[-1] and not result.forebody_wetted
-    assert result.first_wetted_station > 0.6
-    assert result.transom_immersion == pytest.approx(0.0005, abs=1e-12)
+    query = cylinder_query(lambda x: 0.03 + 0.05 * np.maximum(x, 0.0), 0.0, tilt=math.radians(7.0))
+    result = planing.body_wetting(stations, body(stations), points, AXIS, query, CYLINDER, LENGTH)
+    reference = sampled_clearance(stations, body(stations), points, AXIS, query)
+    aft = stations > CYLINDER
+    np.testing.assert_allclose(result.clearance[aft], reference[aft], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=2e-4)
+    assert result.forebody_wetted and result.first_wetted_station == pytest.approx(
+        stations[np.argmax(reference < 0.0)])
+
+
+def test_a_wetting_exactly_at_the_cylinder_start_is_not_the_frustum():
+    # Reference: BodyWetting.forebody_wetted counts stations strictly ahead of the cylinder start: wetted from the
+    # cylinder start on is within the domain; one station ahead of it is not.
+    stations = np.array([0.12, 0.24, CYLINDER, 0.6, LENGTH])
+    clearance = np.array([0.01, 0.01, -0.001, -0.002, -0.003])
+    assert not planing.BodyWetting(stations, clearance, CYLINDER, LENGTH).forebody_wetted
+    clearance[1] = -0.0001
+    assert planing.BodyWetting(stations, clearance, CYLINDER, LENGTH).forebody_wetted
+
+
+def test_nan_clearance_is_not_read_as_dry():
+    stations = np.array([0.5, 1.0])
+    result = planing.BodyWetting(stations, np.array([0.01, math.nan]), CYLINDER, LENGTH)
+    assert math.isnan(result.wetted_fraction) and math.isnan(result.transom_immersion)
+    assert math.isnan(result.deepest_immersion)
 
 
 def test_stations_behind_the_closure_are_wetted():
     # Reference: cavity radius 0 (behind the closure, UnsteadyCavity.query) gives clearance -(|d| + R).
     stations = np.linspace(0.012, LENGTH, 10)
-    radius = np.where(stations > 1.0, 0.0, 0.08)
-    result = wetting(stations, radius, 0.0)
+    result = wetting(stations, lambda x: np.where(x > 1.0, 0.0, 0.08), 0.0)
     np.testing.assert_allclose(result.clearance[stations > 1.0], -R_BODY, rtol=0, atol=1e-15)
     assert result.first_wetted_station == pytest.approx(stations[stations > 1.0][0])
 
@@ -96,22 +160,34 @@ def test_bad_stations_are_refused_with_their_name(stations, word):
     stations = np.asarray(stations, dtype=float)
     n = stations.size
     with pytest.raises(ParameterError, match=word):
-        planing.body_wetting(stations, np.full(n, R_BODY), np.zeros((n, 3)), AXIS, np.full(n, 0.08),
-                             np.zeros((n, 3)), np.tile(AXIS, (n, 1)), CYLINDER, LENGTH)
+        planing.body_wetting(stations, np.full(n, R_BODY), np.zeros((n, 3)), AXIS, cylinder_query(0.08), CYLINDER,
+                             LENGTH)
 
 
-def test_vehicle_transom_clearance_is_the_planing_immersion_of_the_loads():
-    # Reference: the load kernel's transom immersion (Loads.immersion) at the 40 deg Table 3 balance, in the
-    # trim's steady cavity; body_wetting's last station is the transom, the same geometry: equal to 1e-9 m.
+def test_vehicle_balance_clearance_matches_sampling_and_shows_the_load_paths_approximation():
+    # Reference: sampled_clearance at the 40 deg Table 3 balance (an independent method): equal to 1e-6 m on the
+    # cylinder (0.2476 mm at the transom, measured 2026-12-13). The load kernel's transom immersion
+    # (Loads.immersion, contact_geometry: the body section taken in the cavity's plane) is 0.320 mm there:
+    # docs/physics-planing-fins.md section 1, the taper over R sin(theta); both within 0.1 mm, the same wall.
+    from supercav_fmu.frames import rotation_matrix
     from validation import linear
     from validation.body_wetting import forebody_wetted_length, trim_wetting
 
     trim = linear.trim_point(40.0)
     result = trim_wetting(trim)
-    cavity, pressure = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
-    loads = trim.dynamics.loads(trim.state, trim.controls, cavity, pressure)
-    assert result.stations[-1] == pytest.approx(trim.dynamics.vehicle.length)
-    assert result.transom_immersion == pytest.approx(loads.immersion, abs=1e-9)
+    dynamics, state = trim.dynamics, trim.state
+    cavity, pressure = dynamics.steady_cavity(state, trim.controls, trim.sigma, trim.spacing)
+    vehicle = dynamics.vehicle
+    rotation = rotation_matrix(state[6:10])
+    stations = result.stations[-20:]
+    points = state[0:3] + np.column_stack([vehicle.x_cg - stations, 0 * stations, 0 * stations]) @ rotation.T
+    reference = sampled_clearance(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
+                                  rotation[:, 0], lambda p: cavity.query(p, return_axis=True))
+    np.testing.assert_allclose(result.clearance[-20:], reference, rtol=0, atol=1e-6)
+    loads = dynamics.loads(state, trim.controls, cavity, pressure)
+    assert result.stations[-1] == pytest.approx(vehicle.length)
+    assert result.transom_immersion == pytest.approx(0.2476e-3, abs=0.001e-3)
+    assert loads.immersion == pytest.approx(result.transom_immersion, abs=1e-4)
     assert forebody_wetted_length(result) == 0.0
 
 
@@ -156,10 +232,19 @@ def test_compiled_clearance_equals_the_checked_functions_at_a_rig_trim():
     stations = compiled.stations
     rotation = rotation_matrix(state[6:10])
     points = state[0:3] + np.column_stack([vehicle.x_cg - stations, 0 * stations, 0 * stations]) @ rotation.T
-    radius, centre, axis = cavity.query(points, return_axis=True)
+    def query(p):
+        return cavity.query(p, return_axis=True)
+
     checked = planing.body_wetting(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
-                                   rotation[:, 0], radius, centre, axis, vehicle.cylinder_start, vehicle.length)
+                                   rotation[:, 0], query, vehicle.cylinder_start, vehicle.length)
     np.testing.assert_allclose(compiled.clearance, checked.clearance, rtol=0, atol=1e-12)
+    # and the independent reference (sampling the section circles): measured equal to 1e-10 m at this trim
+    reference = sampled_clearance(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
+                                  rotation[:, 0], query)
+    np.testing.assert_allclose(compiled.clearance, reference, rtol=0, atol=1e-6)
+    assert compiled.first_wetted_station == pytest.approx(0.108) and compiled.forebody_wetted
+    with pytest.raises(ValueError):
+        compiled.stations[0] = 0.5  # the cached default stations are read-only
     assert compiled.stations.size == 100 and compiled.stations[-1] == pytest.approx(vehicle.length)
     given = dynamics.body_wetting(state, cavity, stations[::10])
     np.testing.assert_allclose(given.clearance, checked.clearance[::10], rtol=0, atol=1e-12)
