@@ -279,10 +279,27 @@ def end_of_run(frame) -> dict:
     return {"how": how, "reason": reason or None, **end}
 
 
+def planing_domain(frame) -> dict | None:
+    """Where the run left the transom planing law's domain, as data (FMU outputs ``forebody_wetted``,
+    ``body_wetted_fraction``; docs/physics-planing-fins.md section 1a): the share of the rows with the nose
+    frustum wetted [1], the time [s] and distance [m] of the first such row (None when there is none) and the
+    largest wetted share of the body [1]; None for a frame without those columns or rows."""
+    if len(frame) == 0 or "forebody_wetted" not in frame.columns or "body_wetted_fraction" not in frame.columns:
+        return None
+    wetted = frame["forebody_wetted"].astype(bool).to_numpy()
+    first = None
+    if wetted.any():
+        row = frame.iloc[int(wetted.argmax())]
+        first = {"time": float(row["time"]), "distance": float(row["distance"])}
+    return {"forebody_wetted_share": float(wetted.mean()), "first_forebody_wetting": first,
+            "max_body_wetted_fraction": float(frame["body_wetted_fraction"].max())}
+
+
 def write_run_metadata(frame, path: Path | str, parameters: Mapping | None = None,
                        inputs: Mapping | None = None, fmu_path: Path | str | None = None) -> Path:
     """Write what the CSV cannot hold beside it, as JSON: how and why the run ended
-    (:func:`end_of_run`, with :func:`stop_text`'s sentence), the stop requested, the values set (interface
+    (:func:`end_of_run`, with :func:`stop_text`'s sentence), the stop requested, the planing law's domain along
+    the run (:func:`planing_domain`), the values set (interface
     names and units), the column units and the FMU's log messages; returns the path.
 
     A run the model stopped (e.g. at the surface, paper section 8) and one that reached its stop distance
@@ -300,6 +317,7 @@ def write_run_metadata(frame, path: Path | str, parameters: Mapping | None = Non
         "fmu": None if fmu_path is None else str(fmu_path),
         "ended": {**end_of_run(frame), "text": stop_text(frame)},
         "stop_requested": frame.attrs.get("stop") or {},
+        "planing_domain": planing_domain(frame),
         "values_set": {name: {"value": value, "unit": table[name].unit or None, "causality": table[name].causality}
                        for name, value in values.items()},
         "units": frame.attrs.get("units", {}),
@@ -322,6 +340,17 @@ def stop_text(frame) -> str:
     if ended["how"] == "stop_time":
         return f"ended at the stop time {stop['time']:g} s ({end})"
     return f"ended at {end}"
+
+
+def domain_text(frame) -> str:
+    """The plot title's sentence on the planing law's domain (:func:`planing_domain`): "" while the nose frustum
+    stays dry (or without the outputs)."""
+    domain = planing_domain(frame)
+    first = None if domain is None else domain["first_forebody_wetting"]
+    if first is None:
+        return ""
+    return (f"nose frustum wetted from t = {first['time']:.4g} s, {domain['forebody_wetted_share']:.0%} of the rows: "
+            f"outside the planing law's domain")
 
 
 def draw_run(frame, title: str = "SupercavVehicle FMU run (fmpy)"):
@@ -363,7 +392,8 @@ def draw_run(frame, title: str = "SupercavVehicle FMU run (fmpy)"):
     for axis in axes:
         axis.grid(True, alpha=0.3)
         axis.yaxis.set_major_formatter(ScalarFormatter(useOffset=False))  # the values, not "+1e1" and deviations
-    figure.suptitle(f"{title}\n{stop_text(frame)}", fontsize=10)
+    domain = domain_text(frame)
+    figure.suptitle(f"{title}\n{stop_text(frame)}" + (f"\n{domain}" if domain else ""), fontsize=10)
     figure.tight_layout()
     return figure
 

@@ -198,6 +198,10 @@ def summary(frame, duration: float) -> list[str]:
                  f"none {diagnostics.free_fraction:.0%}; lower/upper changes {diagnostics.wall_alternations} "
                  f"(every contact: {diagnostics.all_wall_alternations}); pitch range "
                  f"{math.degrees(diagnostics.pitch_range):.2f} deg, mean {math.degrees(diagnostics.mean_pitch):.2f} deg")
+    share = rig.forebody_wetted_share(frame)
+    if math.isfinite(share):
+        lines.append(f"  nose frustum wetted in {share:.0%} of the settled window"
+                     + (" (outside the transom planing law's domain: docs/rig-runs.md section 18)" if share > 0 else ""))
     try:
         estimate = rg.oscillation_frequency(frame["time_s"], np.radians(frame["pitch_deg"]),
                                             settle_time=rig.SETTLE_TIME)

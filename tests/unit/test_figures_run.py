@@ -123,3 +123,29 @@ def test_run_json_says_how_the_run_ended(tmp_path, reason, stop, how):
     assert metadata["values_set"]["initial_speed"] == {"value": 120.0, "unit": "m/s", "causality": "parameter"}
     assert metadata["values_set"]["autopilot"] == {"value": False, "unit": None, "causality": "parameter"}
     assert metadata["units"]["depth"] == "m" and metadata["fmu_messages"] == frame.attrs["messages"]
+
+
+def test_the_planing_domain_of_a_run_is_in_run_json_and_the_title(tmp_path):
+    # reference: fmu_driver.planing_domain of the FMU outputs forebody_wetted / body_wetted_fraction
+    # (docs/physics-planing-fins.md section 1a): a frame wetted on the frustum from its 8th of 11 rows gives the
+    # share 4/11 and the first row's time and distance; a dry frame gives none and no title line. Exact.
+    import json
+
+    frame = _frame()
+    frame["forebody_wetted"] = np.arange(11) >= 7
+    frame["body_wetted_fraction"] = np.where(frame["forebody_wetted"], 0.9, 0.01)
+    domain = fmu_driver.planing_domain(frame)
+    assert domain["forebody_wetted_share"] == pytest.approx(4.0 / 11.0)
+    assert domain["first_forebody_wetting"] == {"time": pytest.approx(frame["time"][7]),
+                                                "distance": pytest.approx(frame["distance"][7])}
+    assert domain["max_body_wetted_fraction"] == pytest.approx(0.9)
+    path = fmu_driver.write_run_metadata(frame, tmp_path / "run.json")
+    assert json.loads(path.read_text())["planing_domain"]["forebody_wetted_share"] == pytest.approx(4.0 / 11.0)
+    figure = fmu_driver.draw_run(frame)
+    assert "outside the planing law's domain" in figure._suptitle.get_text()
+    dry = _frame()
+    dry["forebody_wetted"] = False
+    dry["body_wetted_fraction"] = 0.01
+    assert fmu_driver.planing_domain(dry)["first_forebody_wetting"] is None
+    assert fmu_driver.domain_text(dry) == "" and fmu_driver.planing_domain(_frame()) is None
+

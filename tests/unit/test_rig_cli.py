@@ -29,6 +29,8 @@ def test_a_run_in_process_is_classified_and_written(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "run: 1.00 of 1 s" in out
     assert "regime over 0.5-1.00 s: upper_wall_planing" in out
+    # docs/rig-runs.md section 18: the upper-wall planing of the assumed rig wets the nose frustum throughout
+    assert "nose frustum wetted in 100% of the settled window (outside the transom planing law's domain" in out
     frame = pd.read_csv(tmp_path / "rig_run.csv")
     assert list(frame.columns) == list(rig.FRAME_COLUMNS) and len(frame) == 101
     assert report.is_png(tmp_path / "rig_run.png")
