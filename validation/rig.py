@@ -796,6 +796,27 @@ def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames
     return compare(REGIME_CHECKS[regime], value, 1.0, "1", 0.0, SECTION10, note=note)
 
 
+def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -> Check | None:
+    """``<regime check>/in_planing_domain``: 1 if a run that shows ``regime`` (:func:`regime_evidence`) keeps the nose
+    frustum dry over its whole settled window (map column ``forebody_wetted_share`` = 0: inside the transom planing
+    law's domain, docs/rig-runs.md section 18), reference 1; None when no run shows the regime (nothing to qualify).
+
+    Criterion set on 2026-12-13 after the map's shares had been seen (every upper-wall planing run wetted): it
+    asks whether the regime the model shows is one the model describes, not a paper number."""
+    found = regime_evidence(table, regime, frames)
+    if len(found) == 0 or "forebody_wetted_share" not in found:
+        return None
+    shares = found["forebody_wetted_share"]
+    dry = int((shares == 0.0).sum())
+    text = (f"{dry} of the {len(found)} runs classified {regime} keep the nose frustum dry over the settled "
+            f"window; median share wetted {shares.median():.2f} (FMU output forebody_wetted; docs/rig-runs.md "
+            f"section 18)")
+    note = f"[predicted] {text}" if dry else (f"[not reproduced] predicted: {text}: the model shows the regime only "
+                                              f"outside the transom planing law's domain on the assumed rig")
+    return compare(f"{REGIME_CHECKS[regime]}/in_planing_domain", float(dry > 0), 1.0, "1", 0.0, SECTION10, note=note,
+                   criterion="exact: at least one run of the regime with the nose frustum dry")
+
+
 STEADY_CHECKS = {
     rg.LOWER_WALL_PLANING: "tank/regime/lower_wall_planing/steady",
     rg.UPPER_WALL_PLANING: "tank/regime/upper_wall_planing/steady",
@@ -1059,6 +1080,8 @@ def run(out_dir) -> list[Check]:
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
+    checks += [check for check in (domain_check(table, regime, frames) for regime in rg.RECORDED_REGIMES)
+               if check is not None]
     checks = [dataclasses.replace(check, note=f"{check.note} {diagnostic}")
               if diagnostic and check.id in LOWER_WALL_CHECK_IDS else check for check in checks]
     checks = [dataclasses.replace(check, note=f"{check.note} {balance}")

@@ -498,3 +498,18 @@ def test_forebody_wetted_share_reads_the_settled_window_and_the_regime_note_name
     assert "wetted in 2 of these 3 runs" in text and "median 50%" in text
     assert "stays dry" in rig.domain_text(pd.DataFrame({"forebody_wetted_share": [0.0, 0.0]}))
     assert rig.domain_text(pd.DataFrame({"x": [1.0]})) == ""
+
+
+def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monkeypatch):
+    # Reference: rig.domain_check (docs/rig-runs.md section 18): value 1 when a run showing the regime has
+    # forebody_wetted_share 0, else 0 and a [not reproduced] note; None without such runs. Exact.
+    found = pd.DataFrame({"forebody_wetted_share": [1.0, 1.0]})
+    monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found)
+    check = rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING)
+    assert check.id == "tank/regime/upper_wall_planing/in_planing_domain"
+    assert check.status == "fail" and check.note.startswith("[not reproduced]") and "0 of the 2 runs" in check.note
+    found.loc[1, "forebody_wetted_share"] = 0.0
+    check = rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING)
+    assert check.status == "pass" and check.value == 1.0 and "1 of the 2 runs" in check.note
+    monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found.iloc[0:0])
+    assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
