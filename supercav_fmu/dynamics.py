@@ -281,8 +281,8 @@ class VehicleDynamics:
         A diagnostic, not a load: the model loads the afterbody at the transom only
         (``planing`` module docstring); :class:`planing.BodyWetting` says where else the body surface lies
         beyond the wall (e.g. the nose frustum of a model pitched into its cavity). The same geometry as
-        :func:`planing.body_wetting` (the body's surface point nearest the wall at each station, two cavity
-        queries), compiled.
+        :func:`planing.body_wetting` (at each station the least clearance round the body's section circle from
+        four points and their first harmonic, five cavity queries), compiled.
 
         Parameters
         ----------
@@ -974,28 +974,41 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator)
 
 
+@jitable
+def _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, radius, c, s):
+    """Clearance [m] of the body's surface point at (cos, sin) = (c, s) in the body's y, z axes round the axis
+    point (px, py, pz): ``planing.point_clearance_kernel`` in the cavity section through it."""
+    ex, ey, ez = rot[0][1] * c + rot[0][2] * s, rot[1][1] * c + rot[1][2] * s, rot[2][1] * c + rot[2][2] * s
+    qx, qy, qz = px + radius * ex, py + radius * ey, pz + radius * ez
+    q = _query_point(sections, cavitator_state, cavity_time, qx, qy, qz)
+    return planing_module.point_clearance_kernel(qx, qy, qz, q[1], q[2], q[3], q[4], q[5], q[6], q[0])
+
+
 @jit
 def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end, cavitator_state, cavity_time):
     """Compiled :meth:`VehicleDynamics.body_wetting`: the clearance [m] at each body station (arrays in).
 
-    The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); then, as
-    ``planing.body_wetting``, ``planing.surface_point_kernel`` on the section through it and
-    ``planing.surface_clearance_kernel`` on the section through that surface point
-    (``cavity_unsteady._query_point`` for both).
+    The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); the section circle is spanned
+    by the body's y and z axes; then as ``planing.body_wetting``: four points, the first harmonic's direction, the
+    least of the five clearances (``cavity_unsteady._query_point`` for each).
     """
     sections = storage[:, start:end]
     rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
-    bx, by, bz = rot[0][0], rot[1][0], rot[2][0]
     clearance = np.empty(stations.shape[0])
     for i in range(stations.shape[0]):
         offset = _to_earth(rot, (x_cg - stations[i], 0.0, 0.0))
         px, py, pz = state[0] + offset[0], state[1] + offset[1], state[2] + offset[2]
-        q = _query_point(sections, cavitator_state, cavity_time, px, py, pz)
-        sx, sy, sz, flag = planing_module.surface_point_kernel(px, py, pz, bx, by, bz, body_radii[i], q[1], q[2],
-                                                                q[3], q[4], q[5], q[6])
-        q = _query_point(sections, cavitator_state, cavity_time, sx, sy, sz)
-        clearance[i] = planing_module.surface_clearance_kernel(sx, sy, sz, q[1], q[2], q[3], q[4], q[5], q[6], q[0],
-                                                               body_radii[i], flag)
+        r = body_radii[i]
+        c1 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 1.0, 0.0)
+        c2 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, 1.0)
+        c3 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, -1.0, 0.0)
+        c4 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, -1.0)
+        least = min(min(c1, c2), min(c3, c4))
+        cos_d, sin_d, flag = planing_module.deepest_direction_kernel(c1, c2, c3, c4)
+        if flag > 0.0:
+            least = min(least, _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, cos_d,
+                                               sin_d))
+        clearance[i] = least
     return clearance
 
 

@@ -283,16 +283,24 @@ def planing_domain(frame) -> dict | None:
     """Where the run left the transom planing law's domain, as data (FMU outputs ``forebody_wetted``,
     ``body_wetted_fraction``; docs/physics-planing-fins.md section 1a): the share of the rows with the nose
     frustum wetted [1], the time [s] and distance [m] of the first such row (None when there is none) and the
-    largest wetted share of the body [1]; None for a frame without those columns or rows."""
-    if len(frame) == 0 or "forebody_wetted" not in frame.columns or "body_wetted_fraction" not in frame.columns:
+    largest wetted share of the body [1]; None for a frame without those columns, for a run that never stepped (one
+    row or none: the t = 0 row of a refused start holds placeholders) and when no row has a finite
+    ``body_wetted_fraction``."""
+    import numpy as np
+
+    columns = ("time", "distance", "forebody_wetted", "body_wetted_fraction")
+    if len(frame) < 2 or any(column not in frame.columns for column in columns):
         return None
-    wetted = frame["forebody_wetted"].astype(bool).to_numpy()
+    rows = frame[np.isfinite(frame["body_wetted_fraction"].to_numpy(dtype=float))]
+    if len(rows) == 0:
+        return None
+    wetted = rows["forebody_wetted"].to_numpy(dtype=bool)
     first = None
     if wetted.any():
-        row = frame.iloc[int(wetted.argmax())]
+        row = rows.iloc[int(wetted.argmax())]
         first = {"time": float(row["time"]), "distance": float(row["distance"])}
     return {"forebody_wetted_share": float(wetted.mean()), "first_forebody_wetting": first,
-            "max_body_wetted_fraction": float(frame["body_wetted_fraction"].max())}
+            "max_body_wetted_fraction": float(rows["body_wetted_fraction"].max())}
 
 
 def write_run_metadata(frame, path: Path | str, parameters: Mapping | None = None,

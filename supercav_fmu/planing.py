@@ -719,7 +719,7 @@ class BodyWetting:
     [L72]; "Point of action" and "Extrapolation" in the module docstring: the relation is used for
     immersions up to about the body radius). Whether a state lies in that domain is a question of
     geometry, answered here for the whole body, station by station, on the body's own surface
-    (:func:`surface_clearance_kernel`). A body wetted ahead of its cylinder start (on the nose frustum)
+    (:func:`body_wetting`). A body wetted ahead of its cylinder start (on the nose frustum)
     is outside the domain: the model applies no pressure load there (behind a cavity closure only the
     friction and buoyancy of the partial cavitation, ``dynamics``); a dry frustum is a necessary condition
     of the domain, not a sufficient one (docs/physics-planing-fins.md section 1a).
@@ -782,61 +782,44 @@ class BodyWetting:
         return max(0.0, -float(np.min(self.clearance)))
 
 
-@jitable
-def surface_point_kernel(axis_x, axis_y, axis_z, body_x, body_y, body_z, body_radius, centre_x, centre_y, centre_z,
-                         cavity_axis_x, cavity_axis_y, cavity_axis_z):
-    """The body's surface point nearest the cavity wall at a station, on floats (first step of
-    :func:`surface_clearance_kernel`).
-
-    ``d`` is the offset of the body-axis point from the cavity centre of the section through it, normal to
-    the cavity axis (as :func:`contact_geometry_kernel`); the surface point is the body-axis point plus
-    ``R u``, ``u`` the unit vector of ``d`` normal to the body axis ``b``: the point of the body's own
-    section circle (in the plane normal to ``b``) farthest along ``d``. When ``d`` vanishes (concentric
-    sections) or is parallel to ``b``, the axis point itself is returned with a flag 0.0 (no direction).
-    Returns ``(x, y, z, flag)``.
-    """
-    dx, dy, dz = offset_normal_to_axis(axis_x, axis_y, axis_z, centre_x, centre_y, centre_z, cavity_axis_x,
-                                       cavity_axis_y, cavity_axis_z)
-    along_body = dx * body_x + dy * body_y + dz * body_z
-    ux, uy, uz = dx - along_body * body_x, dy - along_body * body_y, dz - along_body * body_z
-    length = math.sqrt(ux * ux + uy * uy + uz * uz)
-    if length <= _CONCENTRIC_TOLERANCE * max(body_radius, 1.0):
-        return axis_x, axis_y, axis_z, 0.0
-    return (axis_x + body_radius * ux / length, axis_y + body_radius * uy / length,
-            axis_z + body_radius * uz / length, 1.0)
+#: The body-section directions of :func:`body_wetting` (in the basis e1, e2 normal to the body axis): four,
+#: from which the first harmonic of the clearance round the section gives the direction of the deepest point.
+_RING_DIRECTIONS = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))
 
 
 @jitable
-def surface_clearance_kernel(point_x, point_y, point_z, centre_x, centre_y, centre_z, cavity_axis_x, cavity_axis_y,
-                             cavity_axis_z, cavity_radius, body_radius, has_direction):
-    """Clearance [m] of the surface point of :func:`surface_point_kernel` in the cavity section through it.
-
-    ``R_c - |p - c|`` with the offset normal to the cavity axis, where ``(c, R_c)`` is the section through
-    the surface point ``p`` itself (second query). Without a direction (concentric sections) ``p`` is the
-    axis point and the clearance ``R_c - |d| - R``.
-
-    Accuracy (DERIVED, tested against sampling the section circle): exact when the deepest point lies along
-    ``d``; in general the error is of second order in the angle between ``d`` and the true deepest direction.
-    The transom immersion of the load path (:func:`contact_geometry`, the body section taken in the cavity's
-    plane) differs from this by the cavity's taper over the axial offset R sin(theta) of the deepest point,
-    theta the angle between the axes (docs/physics-planing-fins.md section 1).
-    """
-    dx, dy, dz = offset_normal_to_axis(point_x, point_y, point_z, centre_x, centre_y, centre_z, cavity_axis_x,
-                                       cavity_axis_y, cavity_axis_z)
-    distance = math.sqrt(dx * dx + dy * dy + dz * dz)
-    if has_direction == 0.0:
-        return cavity_radius - distance - body_radius
-    return cavity_radius - distance
+def point_clearance_kernel(point_x, point_y, point_z, centre_x, centre_y, centre_z, axis_x, axis_y, axis_z,
+                           cavity_radius):
+    """Cavity radius minus the point's distance from the cavity axis [m], both of the section through the point
+    (< 0: the point lies beyond the wall)."""
+    dx, dy, dz = offset_normal_to_axis(point_x, point_y, point_z, centre_x, centre_y, centre_z, axis_x, axis_y, axis_z)
+    return cavity_radius - math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
-def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, query, cylinder_start,
+@jitable
+def deepest_direction_kernel(c_plus_1, c_plus_2, c_minus_1, c_minus_2):
+    """Direction (cos, sin in the basis e1, e2) of the least clearance round a body section from the clearances at
+    e1, e2, -e1, -e2: the first harmonic of c(phi) = c0 - w . u(phi) + ..., w = ((c(-e1) - c(e1)) / 2,
+    (c(-e2) - c(e2)) / 2). Returns ``(cos, sin, flag)``, flag 0.0 when w vanishes (no preferred direction)."""
+    w1, w2 = 0.5 * (c_minus_1 - c_plus_1), 0.5 * (c_minus_2 - c_plus_2)
+    norm = math.sqrt(w1 * w1 + w2 * w2)
+    if norm <= _CONCENTRIC_TOLERANCE:
+        return 1.0, 0.0, 0.0
+    return w1 / norm, w2 / norm, 1.0
+
+
+def body_wetting(stations, body_radius, body_axis_points, section_axes, query, cylinder_start,
                  length) -> BodyWetting:
     """The :class:`BodyWetting` of a body whose axis points and radii are given, in the cavity of ``query``.
 
-    At each station: the cavity section through the body-axis point gives the direction towards the wall
-    (:func:`surface_point_kernel`), the section through the body's surface point in that direction its
-    clearance (:func:`surface_clearance_kernel`): two queries per station. ``VehicleDynamics.body_wetting``
-    is the same, compiled.
+    Method (DERIVED; checked against sampling every section circle, ``tests/unit/test_body_wetting.py``): at each
+    station the body's section circle (in the plane normal to the body axis, spanned by ``section_axes``) is
+    evaluated at four points, e1, e2, -e1, -e2 (:func:`point_clearance_kernel`, each in the cavity section through
+    the point); the first harmonic of the clearance round the circle gives the direction of its minimum
+    (:func:`deepest_direction_kernel`), evaluated too; the clearance is the least of the five. Exact when the
+    clearance round the section is a constant plus a first harmonic (a circle offset in a cylinder, a tilt in a
+    linear taper); else the error is that of the harmonics neglected. ``VehicleDynamics.body_wetting`` is the same,
+    compiled (five queries per station).
 
     Parameters
     ----------
@@ -846,8 +829,9 @@ def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, q
         Body radius at each station [m], > 0.
     body_axis_points : array_like (n, 3)
         Earth-frame point of the body axis at each station [m].
-    body_axis_direction : array_like (3,)
-        Body axis towards the nose (x_b in E); normalised here.
+    section_axes : array_like (2, 3)
+        Two orthonormal earth-frame vectors normal to the body axis (the body's y and z axes, ``R(q)`` columns 1
+        and 2).
     query : callable
         ``query(points (n, 3)) -> (radius (n,), centre (n, 3), axis (n, 3))``: the cavity section through each
         point (``lambda p: cavity.query(p, return_axis=True)`` for an ``UnsteadyCavity``).
@@ -866,13 +850,23 @@ def body_wetting(stations, body_radius, body_axis_points, body_axis_direction, q
     check_positive("body_radius", radius_body, where, "m")
     points = np.asarray(body_axis_points, dtype=float).reshape(stations.size, 3)
     _check_finite("body_axis_points", points, where)
-    b = _unit(body_axis_direction, "body_axis_direction", where)
-    radius, centre, axis = query(points)
-    surface = np.array([surface_point_kernel(*points[i], *b, radius_body[i], *centre[i], *axis[i])
+    axes = np.asarray(section_axes, dtype=float)
+    if axes.shape != (2, 3) or not np.allclose(axes @ axes.T, np.eye(2), atol=1e-9):
+        raise ParameterError(f"{where}: section_axes must be two orthonormal 3-vectors, got {axes!r}")
+
+    def clearance_at(directions):  # directions (n, 2) in the basis e1, e2 -> clearance (n,)
+        ring = points + radius_body[:, None] * (directions @ axes)
+        radius, centre, axis = query(ring)
+        return np.array([point_clearance_kernel(*ring[i], *centre[i], *axis[i], radius[i])
+                         for i in range(stations.size)])
+
+    ring = [clearance_at(np.tile(direction, (stations.size, 1))) for direction in _RING_DIRECTIONS]
+    deepest = np.array([deepest_direction_kernel(ring[0][i], ring[1][i], ring[2][i], ring[3][i])
                         for i in range(stations.size)])
-    radius2, centre2, axis2 = query(surface[:, :3])
-    clearance = np.array([surface_clearance_kernel(*surface[i, :3], *centre2[i], *axis2[i], radius2[i], radius_body[i],
-                                                   surface[i, 3]) for i in range(stations.size)])
+    clearance = np.minimum.reduce(ring)
+    has = deepest[:, 2] > 0.0
+    if has.any():
+        clearance = np.where(has, np.minimum(clearance, clearance_at(deepest[:, :2])), clearance)
     return BodyWetting(stations, clearance, float(cylinder_start), float(length))
 
 

@@ -804,15 +804,16 @@ def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -
     Criterion set on 2026-12-13 after the map's shares had been seen (every upper-wall planing run wetted): it
     asks whether the regime the model shows is one the model describes, not a paper number."""
     found = regime_evidence(table, regime, frames)
-    if len(found) == 0 or "forebody_wetted_share" not in found:
+    if len(found) == 0 or "forebody_wetted_share" not in found or found["forebody_wetted_share"].isna().all():
         return None
-    shares = found["forebody_wetted_share"]
+    shares = found["forebody_wetted_share"].dropna()
     dry = int((shares == 0.0).sum())
     text = (f"{dry} of the {len(found)} runs classified {regime} keep the nose frustum dry over the settled "
             f"window; median share wetted {shares.median():.2f} (FMU output forebody_wetted; docs/rig-runs.md "
             f"section 18)")
-    note = f"[predicted] {text}" if dry else (f"[not reproduced] predicted: {text}: the model shows the regime only "
-                                              f"outside the transom planing law's domain on the assumed rig")
+    note = f"[predicted] {text}" if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model "
+                                              f"shows the regime only outside the transom planing law's domain on "
+                                              f"the assumed rig")
     return compare(f"{REGIME_CHECKS[regime]}/in_planing_domain", float(dry > 0), 1.0, "1", 0.0, SECTION10, note=note,
                    criterion="exact: at least one run of the regime with the nose frustum dry")
 

@@ -22,6 +22,7 @@ CYLINDER = 0.36     # [m] cylinder start (0.3 L, the model's rule)
 R_BODY = 0.06       # [m] cylinder radius
 R_NOSE = 0.025      # [m] radius at the cavitator base
 AXIS = np.array([1.0, 0.0, 0.0])   # body and cavity axes along x_E (body towards the nose = +x)
+SECTION = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])  # the body section's plane (normal to AXIS)
 
 
 def body(stations):
@@ -48,7 +49,7 @@ def wetting(stations, cavity_radius, offset_y, tilt=0.0):
     """A body along -x from the origin in the cavity of :func:`cylinder_query`."""
     stations = np.asarray(stations, dtype=float)
     points = np.column_stack([-stations, np.zeros_like(stations), np.zeros_like(stations)])
-    return planing.body_wetting(stations, body(stations), points, AXIS, cylinder_query(cavity_radius, offset_y, tilt),
+    return planing.body_wetting(stations, body(stations), points, SECTION, cylinder_query(cavity_radius, offset_y, tilt),
                                 CYLINDER, LENGTH)
 
 
@@ -111,15 +112,13 @@ def test_wetting_on_the_cylinder_only_is_within_the_domain():
 def test_tilted_body_matches_sampling_its_section_circle():
     # Reference: sampled_clearance (360 points of each section circle), for a body tilted by 7 deg to a tapering
     # cavity (radius 0.03 m + 0.05 x behind the origin; the rig's upper-wall trims have 5-9 deg between the axes).
-    # Tolerance: 1e-6 m, except where the cavity widens faster than the body tapers near the nose (0.2 mm).
+    # Tolerance: 1e-6 m at every station (the sampling's own resolution at 360 points is below 1e-7 m here).
     stations = np.linspace(0.012, LENGTH, 100)
     points = np.column_stack([-stations, np.zeros_like(stations), np.zeros_like(stations)])
     query = cylinder_query(lambda x: 0.03 + 0.05 * np.maximum(x, 0.0), 0.0, tilt=math.radians(7.0))
-    result = planing.body_wetting(stations, body(stations), points, AXIS, query, CYLINDER, LENGTH)
+    result = planing.body_wetting(stations, body(stations), points, SECTION, query, CYLINDER, LENGTH)
     reference = sampled_clearance(stations, body(stations), points, AXIS, query)
-    aft = stations > CYLINDER
-    np.testing.assert_allclose(result.clearance[aft], reference[aft], rtol=0, atol=1e-6)
-    np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=2e-4)
+    np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=1e-6)
     assert result.forebody_wetted and result.first_wetted_station == pytest.approx(
         stations[np.argmax(reference < 0.0)])
 
@@ -160,7 +159,7 @@ def test_bad_stations_are_refused_with_their_name(stations, word):
     stations = np.asarray(stations, dtype=float)
     n = stations.size
     with pytest.raises(ParameterError, match=word):
-        planing.body_wetting(stations, np.full(n, R_BODY), np.zeros((n, 3)), AXIS, cylinder_query(0.08), CYLINDER,
+        planing.body_wetting(stations, np.full(n, R_BODY), np.zeros((n, 3)), SECTION, cylinder_query(0.08), CYLINDER,
                              LENGTH)
 
 
@@ -179,11 +178,13 @@ def test_vehicle_balance_clearance_matches_sampling_and_shows_the_load_paths_app
     cavity, pressure = dynamics.steady_cavity(state, trim.controls, trim.sigma, trim.spacing)
     vehicle = dynamics.vehicle
     rotation = rotation_matrix(state[6:10])
-    stations = result.stations[-20:]
+    stations = result.stations
     points = state[0:3] + np.column_stack([vehicle.x_cg - stations, 0 * stations, 0 * stations]) @ rotation.T
     reference = sampled_clearance(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
                                   rotation[:, 0], lambda p: cavity.query(p, return_axis=True))
-    np.testing.assert_allclose(result.clearance[-20:], reference, rtol=0, atol=1e-6)
+    # every station, the nose ones too (where the offset from the cavity axis is below 0.1 mm and the tilt in the
+    # widening cavity sets the deepest point: a second review's find against the first, two-query method)
+    np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=1e-6)
     loads = dynamics.loads(state, trim.controls, cavity, pressure)
     assert result.stations[-1] == pytest.approx(vehicle.length)
     assert result.transom_immersion == pytest.approx(0.2476e-3, abs=0.001e-3)
@@ -236,7 +237,7 @@ def test_compiled_clearance_equals_the_checked_functions_at_a_rig_trim():
         return cavity.query(p, return_axis=True)
 
     checked = planing.body_wetting(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
-                                   rotation[:, 0], query, vehicle.cylinder_start, vehicle.length)
+                                   rotation[:, 1:].T, query, vehicle.cylinder_start, vehicle.length)
     np.testing.assert_allclose(compiled.clearance, checked.clearance, rtol=0, atol=1e-12)
     # and the independent reference (sampling the section circles): measured equal to 1e-10 m at this trim
     reference = sampled_clearance(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
@@ -259,3 +260,21 @@ def test_vehicle_dynamics_refuses_bad_stations(stations, word):
     cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
     with pytest.raises(ParameterError, match=word):
         trim.dynamics.body_wetting(trim.state, cavity, stations)
+
+
+def test_a_turning_vehicle_out_of_the_pitch_plane_matches_sampling():
+    # Reference: sampled_clearance (360 points) at the disk's course turn (delta_y 0.3 deg, law (16)) after 2 s: the
+    # body yawed and the cavity bent sideways, the deepest points out of the vertical plane. Tolerance 1e-6 m.
+    from supercav_fmu.frames import rotation_matrix
+    from validation import vehicle as vh
+
+    sim = vh.started_case(180.0, True, None, 0.3, vh.INTERNAL_STEP, None, 0.0)
+    sim.run(stop_time=2.0)
+    result = sim.dynamics.body_wetting(sim.state, sim.cavity)
+    vehicle, rotation = sim.dynamics.vehicle, rotation_matrix(sim.state[6:10])
+    assert abs(rotation[2, 0]) > 1e-4  # the body axis has turned out of the x-y plane
+    points = sim.state[0:3] + np.column_stack([vehicle.x_cg - result.stations, 0 * result.stations,
+                                               0 * result.stations]) @ rotation.T
+    reference = sampled_clearance(result.stations, vehicle.radius_at(result.stations, sim.dynamics.cavitator_radius),
+                                  points, rotation[:, 0], lambda p: sim.cavity.query(p, return_axis=True))
+    np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=1e-6)

@@ -149,3 +149,22 @@ def test_the_planing_domain_of_a_run_is_in_run_json_and_the_title(tmp_path):
     assert fmu_driver.planing_domain(dry)["first_forebody_wetting"] is None
     assert fmu_driver.domain_text(dry) == "" and fmu_driver.planing_domain(_frame()) is None
 
+
+
+def test_planing_domain_is_none_for_a_run_that_never_stepped_or_without_finite_shares(tmp_path):
+    # Reference: fmu_driver.planing_domain's docstring (a second review's finds, 2026-12-13): the t = 0 row of a
+    # refused start holds placeholders (False, 0), so a one-row run is not "dry"; all-nan shares give None (and
+    # run.json stays valid JSON); rows with a nan share are left out.
+    import json
+
+    one = _frame().iloc[:1].copy()
+    one["forebody_wetted"], one["body_wetted_fraction"] = False, 0.0
+    assert fmu_driver.planing_domain(one) is None
+    frame = _frame()
+    frame["forebody_wetted"] = np.arange(11) >= 9
+    frame["body_wetted_fraction"] = np.nan
+    assert fmu_driver.planing_domain(frame) is None
+    json.loads(fmu_driver.write_run_metadata(frame, tmp_path / "run.json").read_text())
+    frame["body_wetted_fraction"] = np.where(np.arange(11) >= 10, np.nan, 0.5)
+    assert fmu_driver.planing_domain(frame)["forebody_wetted_share"] == pytest.approx(1.0 / 10.0)
+    assert fmu_driver.planing_domain(frame.drop(columns="distance")) is None

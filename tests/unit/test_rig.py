@@ -513,3 +513,6 @@ def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monk
     assert check.status == "pass" and check.value == 1.0 and "1 of the 2 runs" in check.note
     monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found.iloc[0:0])
     assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
+    unknown = pd.DataFrame({"forebody_wetted_share": [math.nan, math.nan]})  # no run reached the window
+    monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: unknown)
+    assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
