@@ -40,7 +40,7 @@ from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
 from .cavity_unsteady import LIFT_OFFSET_CHOICES, _query_point
-from .checks import ParameterError, RangeError, check_finite, check_range
+from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
 from .fast_paths import jit, jitable
 from .frames import ZeroQuaternionError, euler_angles_kernel, rotation_matrix, rotation_rows
@@ -234,7 +234,11 @@ class VehicleDynamics:
         self._fin_options = ({"reference_area": cavitator.base_area} if fin_model == "dzielski-kurdila" else {})
         self._fin_options.update(wetting=self.fin_wetting, wetting_band=self.fin_wetting_band)
         self._deflected_fins = None
-        self._wetting_stations = None  # (stations, body radii) of body_wetting's default, made on first use
+        # body_wetting's default stations and the body radii there, read-only: handed out in every BodyWetting
+        self._wetting_stations = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
+        self._wetting_radii = np.array(vehicle.radius_at(self._wetting_stations, self.cavitator_radius), dtype=float)
+        self._wetting_stations.setflags(write=False)
+        self._wetting_radii.setflags(write=False)
         # the constants of loads_kernel as arrays (compiled entry points take arrays and floats:
         # numba types those at C speed, tuples in Python), unpacked by _unpack_model
         self._model_arrays = (
@@ -300,20 +304,9 @@ class VehicleDynamics:
         """
         vehicle = self.vehicle
         if stations is None:
-            if self._wetting_stations is None:
-                default = np.linspace(0.0, vehicle.length, BODY_WETTING_STATIONS + 1)[1:]
-                radii = np.array(vehicle.radius_at(default, self.cavitator_radius), dtype=float)
-                default.setflags(write=False)  # handed out in every BodyWetting: read-only, so none can alter it
-                radii.setflags(write=False)
-                self._wetting_stations = (default, radii)
-            stations, radii = self._wetting_stations
+            stations, radii = self._wetting_stations, self._wetting_radii
         else:
-            stations = np.asarray(stations, dtype=float)
-            where = "VehicleDynamics.body_wetting"
-            check_finite("stations", stations, where)
-            if stations.ndim != 1 or stations.size < 2 or np.any(np.diff(stations) <= 0.0):
-                raise ParameterError(f"{where}: stations must be at least 2 increasing values [m], got {stations!r}")
-            check_range("stations", stations, 0.0, vehicle.length, where, "m")
+            stations = planing_module.check_stations(stations, vehicle.length, "VehicleDynamics.body_wetting")
             radii = np.asarray(vehicle.radius_at(stations, self.cavitator_radius), dtype=float)
         if cavity._cavitator[-1] == 0.0:
             raise ParameterError("VehicleDynamics.body_wetting: the cavity is empty; call initialize_steady or "

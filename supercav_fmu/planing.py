@@ -808,6 +808,17 @@ def deepest_direction_kernel(c_plus_1, c_plus_2, c_minus_1, c_minus_2):
     return w1 / norm, w2 / norm, 1.0
 
 
+def check_stations(stations, length, where) -> np.ndarray:
+    """``stations`` as a float array, refused (ParameterError naming ``where``) unless at least 2 finite, increasing
+    values within [0, ``length``] [m]: the body stations of :func:`body_wetting` and ``VehicleDynamics.body_wetting``."""
+    stations = np.asarray(stations, dtype=float)
+    _check_finite("stations", stations, where)
+    if stations.ndim != 1 or stations.size < 2 or np.any(np.diff(stations) <= 0.0):
+        raise ParameterError(f"{where}: stations must be at least 2 increasing values [m], got {stations!r}")
+    check_range("stations", stations, 0.0, float(length), where, "m")
+    return stations
+
+
 def body_wetting(stations, body_radius, body_axis_points, section_axes, query, cylinder_start,
                  length) -> BodyWetting:
     """The :class:`BodyWetting` of a body whose axis points and radii are given, in the cavity of ``query``.
@@ -839,12 +850,8 @@ def body_wetting(stations, body_radius, body_axis_points, section_axes, query, c
         [m], as :class:`BodyWetting`.
     """
     where = "body_wetting"
-    stations = np.asarray(stations, dtype=float)
-    _check_finite("stations", stations, where)
-    if stations.ndim != 1 or stations.size < 2 or np.any(np.diff(stations) <= 0.0):
-        raise ParameterError(f"{where}: stations must be at least 2 increasing values [m], got {stations!r}")
     check_positive("length", length, where, "m")
-    check_range("stations", stations, 0.0, float(length), where, "m")
+    stations = check_stations(stations, length, where)
     check_range("cylinder_start", cylinder_start, 0.0, float(length), where, "m")
     radius_body = np.broadcast_to(np.asarray(body_radius, dtype=float), stations.shape)
     check_positive("body_radius", radius_body, where, "m")
