@@ -231,10 +231,22 @@ def _query_point(v, cavitator, time, px, py, pz):
     cavitator (:data:`CAVITATOR_FIELDS`). Returns ``(radius, centre (3), axis (3), path (3))`` as
     ten floats (the method's docstring says what each is).
     """
+    return _query_point_from(v, cavitator, time, px, py, pz, v.shape[1] - 1)
+
+
+@jitable
+def _query_point_from(v, cavitator, time, px, py, pz, first):
+    """:func:`_query_point` with the search for the point's section starting at section ``first``
+    (``m - 1``, the newest, in :func:`_query_point`).
+
+    The result is the same as :func:`_query_point`'s whenever the point lies behind the plane of
+    every section newer than ``first`` (eta >= 0 there), which :func:`_disc_search_start` ensures for
+    the points of a body section; for any other ``first`` it is undefined.
+    """
     m = v.shape[1]
     # the plane distance eta = d . (b - p) of the point to each section (> 0: behind the plane);
     # the first section, from the newest, with the point ahead of it (eta < 0)
-    j = m - 1
+    j = first
     eta_j = 0.0
     while j >= 0:
         eta_j = v[_PLANE, j] - (px * v[_DX, j] + py * v[_DY, j] + pz * v[_DZ, j])
@@ -290,6 +302,54 @@ def _query_point(v, cavitator, time, px, py, pz):
         ax, ay, az = cavitator[3], cavitator[4], cavitator[5]
         wx, wy, wz = ax, ay, az
     return math.sqrt(area / math.pi), cx, cy, cz, ax, ay, az, wx, wy, wz
+
+
+#: Margin of :func:`_disc_search_start` [m per m of plane distance, and m]: a section is skipped only
+#: when every point of the disc lies behind its plane by more than this, so that rounding in the plane
+#: distances (about 1e-16 of their size) cannot make a skipped section one a point lies ahead of.
+_DISC_MARGIN_RELATIVE, _DISC_MARGIN_ABSOLUTE = 1.0e-9, 1.0e-9
+
+
+@jitable
+def _section_normal_sines(v, bx, by, bz, slope):
+    """Per living section j, ``|d_j x b|`` (the sine of its plane's tilt to the unit vector b, times |d_j|),
+    and whether every section satisfies ``d_j . b >= slope |d_j x b|`` (a bool).
+
+    That condition makes the disc bound of :func:`_disc_search_start` grow monotonically for discs
+    moving along -b (aft along a body axis b) whose radius changes by at most ``slope`` per unit
+    length: then the search of one station can start where the previous station's ended.
+    """
+    m = v.shape[1]
+    sines = np.empty(m)
+    monotone = True
+    for j in range(m):
+        dx, dy, dz = v[_DX, j], v[_DY, j], v[_DZ, j]
+        along = dx * bx + dy * by + dz * bz
+        ox, oy, oz = dx - along * bx, dy - along * by, dz - along * bz
+        sines[j] = math.sqrt(ox * ox + oy * oy + oz * oz)
+        if not along >= slope * sines[j]:
+            monotone = False
+    return sines, monotone
+
+
+@jitable
+def _disc_search_start(v, first, px, py, pz, radius, sines):
+    """The newest section, at most ``first``, whose plane a point of the disc of ``radius`` about
+    (px, py, pz), normal to b, may lie ahead of [index; -1 when none].
+
+    Every point q of the disc has eta_j(q) >= eta_j(p) - radius |d_j x b| (``sines[j]``); sections
+    newer than the returned one have that bound above the margin, so every point of the disc lies behind
+    them and :func:`_query_point_from` started at the returned index finds what :func:`_query_point`
+    finds. DERIVED; tested bit-identical (tests/unit/test_body_wetting.py).
+    """
+    j = first
+    while j >= 0:
+        plane = v[_PLANE, j]
+        bound = plane - (px * v[_DX, j] + py * v[_DY, j] + pz * v[_DZ, j]) - radius * sines[j]
+        if bound < _DISC_MARGIN_ABSOLUTE + _DISC_MARGIN_RELATIVE * abs(plane):
+            break
+        j -= 1
+    return j
 
 
 @jit

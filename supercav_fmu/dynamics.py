@@ -39,7 +39,8 @@ from . import fins as fins_module
 from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
-from .cavity_unsteady import LIFT_OFFSET_CHOICES, _query_point
+from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, _query_point, _query_point_from,
+                              _section_normal_sines)
 from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
 from .fast_paths import jit, jitable
@@ -313,7 +314,7 @@ class VehicleDynamics:
                                  "advance first")
         clearance = _body_clearance_entry(np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg),
                                           cavity._sections, cavity._start, cavity._end, cavity._cavitator,
-                                          float(cavity.time))
+                                          float(cavity.time), True)
         return planing_module.BodyWetting(stations, clearance, float(vehicle.cylinder_start), float(vehicle.length))
 
     def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> Loads:
@@ -968,39 +969,59 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
 
 
 @jitable
-def _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, radius, c, s):
+def _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, radius, c, s, first):
     """Clearance [m] of the body's surface point at (cos, sin) = (c, s) in the body's y, z axes round the axis
-    point (px, py, pz): ``planing.point_clearance_kernel`` in the cavity section through it."""
+    point (px, py, pz): ``planing.point_clearance_kernel`` in the cavity section through it (the section searched
+    from ``first``, ``cavity_unsteady._query_point_from``)."""
     ex, ey, ez = rot[0][1] * c + rot[0][2] * s, rot[1][1] * c + rot[1][2] * s, rot[2][1] * c + rot[2][2] * s
     qx, qy, qz = px + radius * ex, py + radius * ey, pz + radius * ez
-    q = _query_point(sections, cavitator_state, cavity_time, qx, qy, qz)
+    q = _query_point_from(sections, cavitator_state, cavity_time, qx, qy, qz, first)
     return planing_module.point_clearance_kernel(qx, qy, qz, q[1], q[2], q[3], q[4], q[5], q[6], q[0])
 
 
 @jit
-def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end, cavitator_state, cavity_time):
+def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end, cavitator_state, cavity_time,
+                          disc_search):
     """Compiled :meth:`VehicleDynamics.body_wetting`: the clearance [m] at each body station (arrays in).
 
     The body-axis point of station s is the mass centre plus R(q) (x_cg - s, 0, 0); the section circle is spanned
     by the body's y and z axes; then as ``planing.body_wetting``: four points, the first harmonic's direction, the
-    least of the five clearances (``cavity_unsteady._query_point`` for each).
+    least of the five clearances (``cavity_unsteady._query_point_from`` for each).
+
+    With ``disc_search`` (the default of the method) the search for each point's cavity section starts at the newest
+    section the station's section circle can reach (``cavity_unsteady._disc_search_start``), carried from station
+    to station aft, instead of at the newest section of the cavity: the same sections are found (the result is
+    bit-identical, tested) in about a third of the time. It applies when the stations increase and every section's
+    plane satisfies the monotonicity condition of ``cavity_unsteady._section_normal_sines`` for the body's largest
+    radius change per length (always, short of sections tilted by nearly 90 deg to the body); otherwise every search
+    starts at the newest section.
     """
     sections = storage[:, start:end]
+    newest = sections.shape[1] - 1
     rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
-    clearance = np.empty(stations.shape[0])
-    for i in range(stations.shape[0]):
+    n = stations.shape[0]
+    slope = 0.0
+    for i in range(1, n):
+        slope = max(slope, abs(body_radii[i] - body_radii[i - 1]) / (stations[i] - stations[i - 1]))
+    sines, monotone = _section_normal_sines(sections, rot[0][0], rot[1][0], rot[2][0], slope)
+    use_disc = disc_search and monotone
+    first = newest
+    clearance = np.empty(n)
+    for i in range(n):
         offset = _to_earth(rot, (x_cg - stations[i], 0.0, 0.0))
         px, py, pz = state[0] + offset[0], state[1] + offset[1], state[2] + offset[2]
         r = body_radii[i]
-        c1 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 1.0, 0.0)
-        c2 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, 1.0)
-        c3 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, -1.0, 0.0)
-        c4 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, -1.0)
+        if use_disc:
+            first = _disc_search_start(sections, first, px, py, pz, r, sines)
+        c1 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 1.0, 0.0, first)
+        c2 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, 1.0, first)
+        c3 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, -1.0, 0.0, first)
+        c4 = _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, 0.0, -1.0, first)
         least = min(min(c1, c2), min(c3, c4))
         cos_d, sin_d, flag = planing_module.deepest_direction_kernel(c1, c2, c3, c4)
         if flag > 0.0:
             least = min(least, _ring_clearance(sections, cavitator_state, cavity_time, px, py, pz, rot, r, cos_d,
-                                               sin_d))
+                                               sin_d, first))
         clearance[i] = least
     return clearance
 

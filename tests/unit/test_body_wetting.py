@@ -278,3 +278,80 @@ def test_a_turning_vehicle_out_of_the_pitch_plane_matches_sampling():
     reference = sampled_clearance(result.stations, vehicle.radius_at(result.stations, sim.dynamics.cavitator_radius),
                                   points, rotation[:, 0], lambda p: sim.cavity.query(p, return_axis=True))
     np.testing.assert_allclose(result.clearance, reference, rtol=0, atol=1e-6)
+
+
+def _full_and_disc_search_clearances(dynamics, state, cavity, stations=None):
+    """The compiled clearance with each point's section searched from the newest section and with the disc search
+    (``cavity_unsteady._disc_search_start``); both arrays."""
+    from supercav_fmu.dynamics import _body_clearance_entry
+
+    vehicle = dynamics.vehicle
+    stations = dynamics.body_wetting(state, cavity).stations if stations is None else np.asarray(stations, float)
+    radii = np.asarray(vehicle.radius_at(stations, dynamics.cavitator_radius), dtype=float)
+    arguments = (np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg), cavity._sections,
+                 cavity._start, cavity._end, cavity._cavitator, float(cavity.time))
+    return _body_clearance_entry(*arguments, False), _body_clearance_entry(*arguments, True)
+
+
+def test_the_disc_search_finds_the_same_sections_as_the_full_search():
+    # Reference: the same kernel with every point's cavity section searched from the newest section (the search of
+    # UnsteadyCavity.query). The disc search only skips sections that no point of the station's section circle can
+    # lie ahead of, so the clearances must be identical to the last bit (np.array_equal, no tolerance), here at the
+    # rig's upper-wall trim (wetted along 92 % of its length), at the lower-wall trim of 120 deg, on a section 8
+    # vehicle run and on the disk's course turn (body yawed out of the vertical plane), and with 400 stations.
+    from validation import linear
+    from validation import vehicle as vh
+
+    cases = []
+    for contact, cone in (("upper", 40.0), ("lower", 120.0)):
+        trim = linear.cached_rig_trim(8.5 if contact == "upper" else 7.0, cone, contact)
+        cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
+        cases.append((trim.dynamics, trim.state, cavity))
+    for beta, delta_y in ((40.0, 0.0), (180.0, 0.3)):
+        sim = vh.started_case(beta, True, None, delta_y, vh.INTERNAL_STEP, None, 0.0)
+        sim.run(stop_time=1.0)
+        cases.append((sim.dynamics, sim.state, sim.cavity))
+    for dynamics, state, cavity in cases:
+        full, disc = _full_and_disc_search_clearances(dynamics, state, cavity)
+        assert np.array_equal(full, disc)
+        dense = np.linspace(0.001, dynamics.vehicle.length, 400)
+        full, disc = _full_and_disc_search_clearances(dynamics, state, cavity, dense)
+        assert np.array_equal(full, disc)
+    # and the public method uses the disc search: the same array as the full search
+    dynamics, state, cavity = cases[0]
+    assert np.array_equal(dynamics.body_wetting(state, cavity).clearance,
+                          _full_and_disc_search_clearances(dynamics, state, cavity)[0])
+
+
+def test_the_disc_search_start_skips_only_sections_behind_the_whole_disc():
+    # Reference: the bound eta_j(q) >= eta_j(p) - r |d_j x b| for every point q of the disc (cavity_unsteady
+    # ._disc_search_start): every section newer than the returned index has each of 720 points of the disc behind
+    # its plane (eta >= 0), and the returned one is reached by the disc's bound (< the margin), at every station of
+    # the rig trim; and the monotonicity flag of _section_normal_sines is False for a radius slope steeper than the
+    # sections' cotangent of tilt (the kernel then searches from the newest section).
+    from supercav_fmu import cavity_unsteady as cu
+    from supercav_fmu.frames import rotation_matrix
+    from validation import linear
+
+    trim = linear.cached_rig_trim(8.5, 40.0, "upper")
+    cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
+    v = cavity._sections[:, cavity._start:cavity._end]
+    rotation = rotation_matrix(trim.state[6:10])
+    axis = rotation[:, 0]
+    sines, monotone = cu._section_normal_sines(v, axis[0], axis[1], axis[2], 0.1)
+    assert monotone
+    assert not cu._section_normal_sines(v, axis[0], axis[1], axis[2], 1e6)[1]  # sines > 0: the tilt is not zero
+    phi = np.linspace(0.0, 2 * math.pi, 720, endpoint=False)
+    ring = np.outer(np.cos(phi), rotation[:, 1]) + np.outer(np.sin(phi), rotation[:, 2])
+    vehicle = trim.dynamics.vehicle
+    newest = v.shape[1] - 1
+    for station in np.linspace(0.01, vehicle.length, 25):
+        centre = trim.state[0:3] + (vehicle.x_cg - station) * axis
+        radius = float(vehicle.radius_at(station, trim.dynamics.cavitator_radius))
+        start = cu._disc_search_start(v, newest, *centre, radius, sines)
+        points = centre + radius * ring
+        eta = v[cu._PLANE][None, :] - points @ v[cu._D]
+        assert np.all(eta[:, start + 1:] >= 0.0)
+        if start >= 0:
+            bound = v[cu._PLANE, start] - centre @ v[cu._D, start] - radius * sines[start]
+            assert bound < cu._DISC_MARGIN_ABSOLUTE + cu._DISC_MARGIN_RELATIVE * abs(v[cu._PLANE, start])
