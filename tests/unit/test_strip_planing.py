@@ -1,0 +1,126 @@
+"""The strip probe of the planing load (validation/strip_planing.py; docs/rig-runs.md section 19)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from supercav_fmu import planing
+from supercav_fmu.checks import ParameterError
+from validation import strip_planing as sp
+
+RADIUS, GAP, SPEED, DENSITY = 0.06, 0.02, 8.5, 1000.0
+
+
+def test_a_straight_strip_carries_the_transom_law_force_at_the_centroid_of_its_added_mass():
+    # Reference: planing.planing_normal_force, model "logvinovich" ([DK03] as in supercav_fmu.planing), at the
+    # transom immersion h_T and the incidence alpha = dh/ds of a straight generatrix on a straight wall: the strip
+    # load's total is the momentum flux V m(h_T) V alpha past the transom, i.e. that force (1e-12 relative), with
+    # and without the no-suction floor (every segment pushes: w is constant, m grows). Its centre of pressure is
+    # the centroid of dm/ds, int s dm / m(h_T), computed here by a 20 000-segment sum (tolerance 1 mm).
+    alpha = math.radians(2.0)
+    stations = np.linspace(0.0, 1.2, 401)
+    immersion = np.maximum(alpha * (stations - 0.5), 0.0)
+    force = planing.planing_normal_force(immersion[-1], GAP, alpha, RADIUS, SPEED, DENSITY, "logvinovich")
+    for suction in (True, False):
+        load = sp.strip_load(stations, immersion, GAP, RADIUS, SPEED, DENSITY, suction=suction)
+        assert load.total == pytest.approx(force, rel=1e-12)
+        assert load.transom_flux == pytest.approx(force, rel=1e-12)
+    fine = np.linspace(0.5, 1.2, 20001)
+    mass = planing.planing_added_mass_per_length(alpha * (fine - 0.5), GAP, RADIUS, DENSITY)
+    centroid = float(np.sum(0.5 * (fine[1:] + fine[:-1]) * np.diff(mass)) / mass[-1])
+    assert load.centre_of_pressure == pytest.approx(centroid, abs=1e-3)
+    assert 0.5 < load.centre_of_pressure < 1.2
+
+
+def test_the_no_suction_floor_keeps_the_largest_momentum_where_the_strip_flattens():
+    # Reference: the strip load's definition (module docstring). A generatrix entering the wall at 6 deg and
+    # flattening to 1 deg (the rig's frustum-then-cylinder profile): the momentum flux V m w (formed here from
+    # planing.planing_added_mass_per_length and w = V dh/ds) rises to a peak at the kink and falls there (w drops
+    # 6-fold; along the cylinder m(h) then changes slowly, the [DK03] factor is not monotone at depth). The plain
+    # strip total is the flux past the transom; floored, the sum of the flux's rises (the floor's definition); both
+    # to 1e-12 relative. The floored load is more than 3 times the plain one and lies ahead of the kink, where the
+    # plain load's largest suction is.
+    stations = np.linspace(0.0, 1.2, 401)
+    slope = np.where(stations < 0.36, math.tan(math.radians(6.0)), math.tan(math.radians(1.0)))
+    immersion = np.maximum(np.concatenate([[0.0], np.cumsum(slope[1:] * np.diff(stations))]) - 0.006, 0.0)
+    mass = planing.planing_added_mass_per_length(immersion, GAP, RADIUS, DENSITY)
+    flux = SPEED * mass * SPEED * np.gradient(immersion, stations)
+    plain = sp.strip_load(stations, immersion, GAP, RADIUS, SPEED, DENSITY, suction=True)
+    floored = sp.strip_load(stations, immersion, GAP, RADIUS, SPEED, DENSITY, suction=False)
+    assert plain.total == pytest.approx(flux[-1], rel=1e-12)
+    assert floored.total == pytest.approx(np.sum(np.maximum(np.diff(flux), 0.0)), rel=1e-12)
+    assert floored.total > 3.0 * plain.total
+    assert floored.centre_of_pressure < 0.36
+    assert plain.segment_station[np.argmin(plain.segment_force)] == pytest.approx(0.36, abs=0.01)
+
+
+@pytest.mark.parametrize("kwargs, word", [({"stations": [0.0, 0.5]}, "stations"),
+                                          ({"stations": [0.0, 0.6, 0.5]}, "increasing"),
+                                          ({"immersion": [0.0, math.nan, 0.0]}, "immersion"),
+                                          ({"radius": [0.06, 0.0, 0.06]}, "radius"),
+                                          ({"speed": -1.0}, "speed")])
+def test_bad_strip_inputs_are_refused_with_their_name(kwargs, word):
+    arguments = {"stations": [0.0, 0.5, 1.0], "immersion": [0.0, 0.001, 0.002], "gap": GAP, "radius": RADIUS,
+                 "speed": SPEED, "density": DENSITY, **kwargs}
+    with pytest.raises(ParameterError, match=word):
+        sp.strip_load(**arguments)
+
+
+def test_the_side_profiles_are_the_body_surface_of_the_five_point_clearance_at_a_rig_trim():
+    # Reference: VehicleDynamics.body_wetting (the least clearance round each section, five points) at the rig's
+    # 8.5 m/s, 40 deg upper-wall trim: in the pitch plane the least clearance lies on the upper or lower generatrix,
+    # so the smaller of the two profiles equals it (measured 0.0; tolerance 1e-9 m) behind the first station.
+    from validation import linear
+
+    trim = linear.cached_rig_trim(8.5, 40.0, "upper")
+    cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
+    profiles = sp.side_profiles(trim.dynamics, trim.state, cavity)
+    stations = profiles["upper"].stations[1:]
+    wetting = trim.dynamics.body_wetting(trim.state, cavity, stations)
+    least = np.minimum(profiles["upper"].clearance, profiles["lower"].clearance)[1:]
+    np.testing.assert_allclose(least, wetting.clearance, rtol=0, atol=1e-9)
+    # the strips begin where the cavity surrounds the body (its radius is 0 at the cavitator base's edge)
+    assert profiles["upper"].immersion[0] == 0.0 and profiles["upper"].gap[0] < 0.0
+
+
+def test_the_transom_variant_is_the_model_and_the_strips_leave_no_upper_wall_trim_at_40_deg():
+    # Reference: linear.rig_trim_point (the report's trim, psi* = -6.939 deg at 8.5 m/s, 40 deg; docs/rig-runs.md
+    # section 18): the "transom" variant is the same moment curve, to 1e-9 deg. Measured 2026-12-13 (section 19):
+    # with either strip variant no equilibrium with the tail on the upper wall exists in the scan [-15, 10] deg at
+    # 8.5 m/s, and none of their equilibria is statically restoring (stiffness > 0 or none found).
+    from validation import linear
+
+    transom = sp.probe_case(8.5, 40.0, "transom")
+    assert [row["contact"] for row in transom] == ["upper"]
+    assert transom[0]["pitch_deg"] == pytest.approx(math.degrees(linear.cached_rig_trim(8.5, 40.0, "upper").pitch),
+                                                    abs=1e-9)
+    for variant in ("strip", "strip-no-suction"):
+        rows = sp.probe_case(8.5, 40.0, variant)
+        assert all(row["contact"] != "upper" for row in rows)
+        assert all(not row.get("stiffness", math.nan) < 0.0 for row in rows)
+
+
+def test_inside_the_domain_the_strips_give_the_transom_laws_trim():
+    # Reference: the 120 deg lower-wall trim at 7 m/s (psi* = -2.465 deg, frustum dry, docs/rig-runs.md section 18):
+    # where only the transom planes the strip load is the transom law's, so the strip variants' restoring
+    # lower-wall trim lies within 0.05 deg of it (measured -2.443 deg, both variants).
+    from validation import linear
+
+    reference = math.degrees(linear.cached_rig_trim(7.0, 120.0, "lower").pitch)
+    for variant in ("strip", "strip-no-suction"):
+        restoring = [row for row in sp.probe_case(7.0, 120.0, variant)
+                     if row["contact"] == "lower" and row["stiffness"] < 0.0]
+        assert len(restoring) == 1
+        assert restoring[0]["pitch_deg"] == pytest.approx(reference, abs=0.05)
+        assert restoring[0]["frustum_wetted_m"] == 0.0
+
+
+def test_an_unknown_variant_is_refused():
+    from validation import linear
+
+    sim, _, _ = linear._rig_simulation(8.5, 40.0, 0.0)
+    with pytest.raises(ParameterError, match="variant"):
+        sp.StripMomentCurve(sim, 0.0, "distributed")

@@ -1,0 +1,282 @@
+"""A probe: the rig's trims with the planing load spread along the wetted body (cross-flow momentum strips).
+
+Why. At the assumed rig's upper-wall trims the body surface lies beyond the cavity wall over 85-95 % of its
+length, its nose frustum included (docs/rig-runs.md section 18), while the model's planing law loads the transom
+only ([DK03]; ``supercav_fmu.planing``). This module asks what the same law's momentum reading gives when it is
+applied to the whole wetted length, at the same states and in the same cavities. It is a study: no model law is
+changed, nothing is fitted, and the report does not run it (``python -m validation.strip_planing``, about 1 min).
+
+The load (DERIVED from the momentum form of ``supercav_fmu.planing``, model "logvinovich-unsteady"; slender-body
+cross-flow momentum as in the strip models of planing hulls, [Z78] there). A water layer passes the body at the
+speed V; at station s the body surface lies h(s) beyond the cavity wall (the five-point clearance of
+``planing.body_wetting``, here on the body's upper and lower generatrix, the pitch plane of the rig), so the layer
+is pushed at w = V dh/ds and carries the momentum m(h) w per unit length, with m(h) the added mass per length the
+[DK03] formula implies (``planing.planing_added_mass_per_length``, with the local gap R_c - R). Steady, the force
+per unit length is f = d(V m w)/ds, normal to the body axis and away from the wall:
+
+* **strip**: f as it is. Its total is V m(h_T) w_T at the transom, i.e. the [DK03] force with the incidence
+  dh/ds at the transom: the model's law, spread along the body (its moment differs, its force does not, up to
+  the load path's approximation of the contact geometry, docs/physics-planing-fins.md section 1);
+* **strip, no suction**: f floored at 0 along the body, the module's own rule ("alpha <= 0 gives no force": a
+  free surface at cavity pressure cannot pull) applied to every strip instead of to the total. Where the wetted
+  strip's momentum falls going aft (w decreasing faster than m grows) the plain strip load pulls; floored, the
+  total exceeds the transom law's.
+
+Only the normal force is spread; the transom law's pressure drag (axial, a few per cent of the normal force here)
+is left out with it, and its rate terms too (the curve is steady: pitch rate zero, as ``linear.RigMomentCurve``).
+The trims are the roots of the pivot moment with the model's planing group replaced by the strip load, on the
+scan of ``RigMomentCurve.equilibria``; the static frequency is sqrt(-k) / (2 pi), k the slope of the pivot
+acceleration against pitch, which for the transom law is compared with the linearised pitch mode at the same
+trim (the cavity's memory and gas are in the latter, not in k).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+
+from supercav_fmu import planing
+from supercav_fmu.checks import ParameterError, check_positive
+
+from .linear import RIG_CONTACTS, RigMomentCurve, _rig_simulation
+
+#: Stations along the body for the strip load (evenly spaced, cavitator base to transom) [1].
+STRIP_STATIONS = 400
+
+#: The probe's cases: towing speeds [m/s] and cone angles [deg] (the report's rig trims, docs/rig-runs.md s. 18).
+PROBE_SPEEDS = (7.0, 8.5, 10.0)
+PROBE_CONES = (40.0, 60.0, 120.0)
+
+#: The strip load's variants (see the module docstring).
+VARIANTS = ("transom", "strip", "strip-no-suction")
+
+
+@dataclass(frozen=True)
+class StripLoad:
+    """The steady strip load of one side of the body (the upper or the lower generatrix).
+
+    Attributes
+    ----------
+    segment_station : ndarray (n - 1,)
+        Mid-station of each segment between two stations [m].
+    segment_force : ndarray (n - 1,)
+        Normal force on each segment [N], > 0 away from the wall (floored at 0 for "no suction").
+    total : float
+        Sum of ``segment_force`` [N].
+    transom_flux : float
+        V m(h_T) w_T, the momentum flux past the transom [N]: the total of the plain strip load.
+    """
+
+    segment_station: np.ndarray
+    segment_force: np.ndarray
+    total: float
+    transom_flux: float
+
+    @property
+    def centre_of_pressure(self) -> float:
+        """Station of the resultant [m]; nan without load."""
+        if not self.total > 0.0:
+            return math.nan
+        return float(np.sum(self.segment_station * self.segment_force) / self.total)
+
+
+def strip_load(stations, immersion, gap, radius, speed, density, suction: bool = True) -> StripLoad:
+    """Cross-flow momentum load of a body wetted over part of its length (module docstring).
+
+    Parameters
+    ----------
+    stations : array_like (n,)
+        Body stations [m], increasing (aft from the cavitator base).
+    immersion : array_like (n,)
+        Depth of the body surface beyond the cavity wall at each station [m] (0 where dry).
+    gap : array_like (n,)
+        Cavity radius minus body radius at each station [m].
+    radius : array_like (n,)
+        Body radius at each station [m], > 0.
+    speed : float
+        V [m/s], > 0.
+    density : float
+        rho [kg/m^3], > 0.
+    suction : bool
+        False: every segment's force floored at 0.
+
+    Returns
+    -------
+    StripLoad
+    """
+    where = "strip_planing.strip_load"
+    stations = np.asarray(stations, dtype=float)
+    if stations.ndim != 1 or stations.size < 3 or np.any(np.diff(stations) <= 0.0):
+        raise ParameterError(f"{where}: stations must be at least 3 increasing values [m], got {stations!r}")
+    arrays = [np.broadcast_to(np.asarray(a, dtype=float), stations.shape) for a in (immersion, gap, radius)]
+    for name, values in zip(("immersion", "gap", "radius"), arrays):
+        if not np.all(np.isfinite(values)):
+            raise ParameterError(f"{where}: {name} must be finite [m], got {values!r}")
+    immersion, gap, radius = (np.maximum(arrays[0], 0.0), arrays[1], arrays[2])
+    check_positive("radius", radius, where, "m")
+    check_positive("speed", speed, where, "m/s")
+    check_positive("density", density, where, "kg/m^3")
+    mass = planing.planing_added_mass_per_length(immersion, gap, radius, density)
+    push = speed * np.gradient(immersion, stations)           # w = V dh/ds [m/s]
+    flux = speed * mass * push                                 # V m w [N]
+    segment = np.diff(flux)
+    if not suction:
+        segment = np.maximum(segment, 0.0)
+    return StripLoad(0.5 * (stations[1:] + stations[:-1]), segment, float(np.sum(segment)), float(flux[-1]))
+
+
+@dataclass(frozen=True)
+class SideProfile:
+    """The body's upper or lower generatrix against the cavity wall at a state (pitch plane)."""
+
+    stations: np.ndarray
+    immersion: np.ndarray     # [m], 0 where dry
+    gap: np.ndarray           # cavity radius minus body radius [m]
+    radius: np.ndarray        # body radius [m]
+    clearance: np.ndarray     # cavity radius minus the generatrix point's distance from the cavity axis [m]
+
+
+def side_profiles(dynamics, state, cavity, n_stations: int = STRIP_STATIONS) -> dict:
+    """``{"upper": SideProfile, "lower": SideProfile}``: the generatrix points at +y_b and -y_b of each station.
+
+    For a body in the vertical plane of its cavity (the rig) the least clearance round a section lies at one of
+    the two (tested against ``VehicleDynamics.body_wetting``).
+    """
+    from supercav_fmu.frames import rotation_matrix
+
+    vehicle = dynamics.vehicle
+    stations = np.linspace(0.0, vehicle.length, n_stations)
+    radius = np.asarray(vehicle.radius_at(stations, dynamics.cavitator_radius), dtype=float)
+    rotation = rotation_matrix(np.asarray(state[6:10], dtype=float))
+    axis_points = np.asarray(state[0:3], dtype=float) + np.outer(vehicle.x_cg - stations, rotation[:, 0])
+    queried = {}
+    for side, sign in (("upper", 1.0), ("lower", -1.0)):
+        points = axis_points + sign * radius[:, None] * rotation[:, 1]
+        cavity_radius, centre, axis = cavity.query(points, return_axis=True)
+        clearance = np.array([planing.point_clearance_kernel(*points[i], *centre[i], *axis[i], cavity_radius[i])
+                              for i in range(stations.size)])
+        queried[side] = (cavity_radius, clearance)
+    # ASSUMPTION: the strips begin where the cavity first surrounds the body on both sides (cavity radius above the
+    # body radius); ahead of that, at the cavitator base, the body's edge lies in the cavitator's own flow (the
+    # frontal part of eqs. 6/8), not in a layer crossing the cavity wall
+    surrounded = np.all([queried[side][0] > radius for side in queried], axis=0)
+    start = int(np.argmax(surrounded)) if surrounded.any() else stations.size
+    profiles = {}
+    for side, (cavity_radius, clearance) in queried.items():
+        immersion = np.maximum(-clearance, 0.0)
+        immersion[:start] = 0.0
+        profiles[side] = SideProfile(stations, immersion, cavity_radius - radius, radius, clearance)
+    return profiles
+
+
+class StripMomentCurve(RigMomentCurve):
+    """:class:`validation.linear.RigMomentCurve` with the model's planing group replaced by a strip load.
+
+    ``variant`` is one of :data:`VARIANTS` ("transom": the model as it is). The loads returned carry the strip
+    load in their totals and ``wall_contact`` 2 (upper) or 1 (lower) by the side with the larger strip force,
+    0 without one, so that :meth:`equilibria` names the contacts as for the model.
+    """
+
+    def __init__(self, sim, delta_z: float, variant: str):
+        if variant not in VARIANTS:
+            raise ParameterError(f"StripMomentCurve: variant = {variant!r} is not one of {VARIANTS}")
+        super().__init__(sim, delta_z)
+        self.variant = variant
+
+    def strip_loads(self, state, cavity) -> dict:
+        """``{side: StripLoad}`` at ``state`` in ``cavity``."""
+        speed = float(np.linalg.norm(state[3:6]))
+        return {side: strip_load(p.stations, p.immersion, p.gap, p.radius, speed, self.sim.water.density,
+                                 suction=self.variant == "strip")
+                for side, p in side_profiles(self.dynamics, state, cavity).items()}
+
+    def evaluate(self, pitch: float):
+        if self.variant == "transom":
+            return super().evaluate(pitch)
+        state = self.state(pitch)
+        try:
+            cavity, pressure = self.dynamics.steady_cavity(state, self.controls, self.sim.initial_sigma,
+                                                           self.sim.spacing)
+            loads, groups = self.dynamics.load_groups(state, self.controls, cavity, pressure)
+        except ParameterError:
+            return math.nan, None, None, math.nan
+        from supercav_fmu.frames import rotation_matrix
+
+        rotation = rotation_matrix(state[6:10])
+        strips = self.strip_loads(state, cavity)
+        x_cg = self.dynamics.vehicle.x_cg
+        force_b, moment_b = np.zeros(3), np.zeros(3)
+        for side, sign in (("upper", 1.0), ("lower", -1.0)):
+            strip = strips[side]
+            # force -sign * y_b (away from the wall) at the axis point (x_cg - s, 0, 0) of each segment
+            force_b[1] -= sign * strip.total
+            moment_b[2] -= sign * float(np.sum((x_cg - strip.segment_station) * strip.segment_force))
+        planing_force_b, planing_moment_b = groups["planing"]
+        force_earth = loads.force_earth + rotation @ (force_b - planing_force_b)
+        moment_body = loads.moment_body + moment_b - planing_moment_b
+        upper, lower = strips["upper"].total, strips["lower"].total
+        contact = RIG_CONTACTS["upper"] if upper > max(lower, 0.0) else (
+            RIG_CONTACTS["lower"] if lower > 0.0 else RIG_CONTACTS["free"])
+        replaced = dataclasses.replace(loads, force_earth=force_earth, moment_body=moment_body,
+                                       planing_force=max(upper, lower, 0.0), wall_contact=contact)
+        derivative = self.dynamics.pivot_derivative(state, replaced, self.sim.pivot_body)
+        return float(derivative[12]), replaced, cavity, pressure
+
+
+def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
+    """Every equilibrium of the rig with ``variant``'s planing load at one towing speed and cone angle.
+
+    Each row: variant, speed, cone, contact, pitch [deg], stiffness k [1/s^2], static frequency [Hz] (nan unless
+    k < 0), the wetted frustum length [m] (``validation.body_wetting.forebody_wetted_length`` of
+    ``VehicleDynamics.body_wetting`` at the equilibrium), transom immersion [mm], and for the strip variants the
+    strip force [N] and its centre of pressure [m] on the loaded side.
+    """
+    from .body_wetting import forebody_wetted_length
+
+    sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0)
+    curve = StripMomentCurve(sim, 0.0, variant)
+    rows = []
+    for equilibrium in curve.equilibria():
+        _, loads, cavity, _ = curve.evaluate(equilibrium.pitch)
+        state = curve.state(equilibrium.pitch)
+        wetting = sim.dynamics.body_wetting(state, cavity)
+        row = {"variant": variant, "speed": speed, "cone_angle": cone_angle_deg, "contact": equilibrium.contact,
+               "pitch_deg": math.degrees(equilibrium.pitch), "stiffness": equilibrium.stiffness,
+               "static_frequency_hz": (math.sqrt(-equilibrium.stiffness) / (2.0 * math.pi)
+                                       if equilibrium.stiffness < 0.0 else math.nan),
+               "frustum_wetted_m": forebody_wetted_length(wetting),
+               "transom_immersion_mm": 1e3 * wetting.transom_immersion,
+               "planing_force_n": float(loads.planing_force), "centre_of_pressure_m": math.nan}
+        if variant != "transom":
+            strips = curve.strip_loads(state, cavity)
+            side = "upper" if equilibrium.contact == "upper" else "lower"
+            row["centre_of_pressure_m"] = strips[side].centre_of_pressure
+        rows.append(row)
+    if not rows:
+        rows.append({"variant": variant, "speed": speed, "cone_angle": cone_angle_deg, "contact": "none found",
+                     "pitch_deg": math.nan})
+    return rows
+
+
+def main(argv=None) -> int:
+    """Print the probe's table (every variant, speed and cone of :data:`PROBE_SPEEDS`, :data:`PROBE_CONES`)."""
+    import pandas as pd
+
+    rows = []
+    for variant in VARIANTS:
+        for cone in PROBE_CONES:
+            for speed in PROBE_SPEEDS:
+                rows.extend(probe_case(speed, cone, variant))
+                print(f"{variant} {cone:g} deg {speed:g} m/s: {len(rows)} rows", file=sys.stderr, flush=True)
+    table = pd.DataFrame(rows)
+    with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_rows", 200):
+        print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
