@@ -1,6 +1,7 @@
 """Shared test configuration.
 
 * matplotlib uses the Agg backend (no display on CI).
+* ``SUPERCAV_RIG_ASSUMPTIONS`` / ``SUPERCAV_TANK_TEST`` are removed: the tests read the repository's tank data.
 * With ``CI`` set, hypothesis draws derandomized (reproducible) examples.
 * pythonfmu 0.7.0's binary can abort at interpreter exit ("corrupted double-linked list", exit
   134, after pytest printed "N passed") in any process that instantiated one of its FMUs: it
@@ -22,6 +23,12 @@ import pytest
 from hypothesis import settings
 
 matplotlib.use("Agg")
+
+# The suite tests the repository's tank data: a rig or tank file selected in the developer's shell
+# (SUPERCAV_RIG_ASSUMPTIONS / SUPERCAV_TANK_TEST, validation.tank_data.selected_files) must not reach the
+# tests, nor the child processes they start.
+for _variable in ("SUPERCAV_RIG_ASSUMPTIONS", "SUPERCAV_TANK_TEST"):
+    os.environ.pop(_variable, None)
 
 # CI runs once on a fresh clone: there the property tests draw a fixed, reproducible set of examples
 # (derandomize), so a submission cannot fail on an example no earlier run has seen; locally they

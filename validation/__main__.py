@@ -1,5 +1,13 @@
 """Command line of the validation suite: ``python -m validation [--out DIR] {tables,vehicle,rig,linear}``.
 
+``--rig-assumptions FILE`` and ``--tank-test FILE`` run the parts on other files than ``tank_data/``'s (a
+user's rig file, say): the options set ``SUPERCAV_RIG_ASSUMPTIONS`` / ``SUPERCAV_TANK_TEST`` for the run
+(:func:`validation.tank_data.selected_files`; every loader called without a path, and every child process,
+then reads them) and restore them when :func:`main` returns. A given file is loaded first: one that does not
+load stops the run with the loader's message (file, line, field) and exit status
+:data:`INPUT_FILE_EXIT`. The files used (path, sha256) are printed, written to ``DIR/results.json``
+(``"inputs"``) and ``DIR/parts.json`` (per part), and named at the top of the page.
+
 Each part is a callable ``part(out_dir) -> list[Check]`` registered in :data:`PART_TARGETS` (name ->
 the callable itself or a lazy ``"module:function"`` string); its checks are merged into
 ``DIR/results.json`` (:func:`validation.results.merge_results`). With no subcommand every registered
@@ -99,12 +107,16 @@ def _run_figures(name: str, out_dir: Path) -> str:
 
 
 def run_parts(names: list[str], out_dir: Path, require: bool, run_started: str = "") -> tuple[list[Check], list[str]]:
-    """Run the parts ``names``, merge their checks into ``out_dir/results.json``.
+    """Run the parts ``names``, merge their checks into ``out_dir/results.json`` (with the input files in use,
+    :func:`validation.tank_data.input_files`, as its ``"inputs"``).
 
     Each part's outcome is recorded in ``out_dir/parts.json`` (:func:`report.record_part_outcome`), with
-    ``run_started`` (:func:`report.run_stamp` of this run; default now). Returns the checks and the names of
-    the parts that raised an error."""
+    ``run_started`` (:func:`report.run_stamp` of this run; default now) and the input files. Returns the checks
+    and the names of the parts that raised an error."""
+    from .tank_data import input_files
+
     run_started = run_started or report.run_stamp()
+    inputs = input_files()
     collected: list[Check] = []
     errors: list[str] = []
     for position, name in enumerate(names, start=1):
@@ -115,7 +127,7 @@ def run_parts(names: list[str], out_dir: Path, require: bool, run_started: str =
                 raise SystemExit(f"validation: part {name!r} is not implemented yet")
             print(f"{progress} not implemented yet: skipped", flush=True)
             report.record_part_outcome(out_dir, report.PartOutcome(name, report.PART_MISSING,
-                                                                   run_started=run_started))
+                                                                   run_started=run_started, inputs=inputs))
             continue
         print(f"{progress} running ...", flush=True)
         start = time.perf_counter()
@@ -127,16 +139,16 @@ def run_parts(names: list[str], out_dir: Path, require: bool, run_started: str =
             errors.append(name)
             report.record_part_outcome(out_dir, report.PartOutcome(
                 name, report.PART_ERROR, time.perf_counter() - start, (), traceback.format_exc(),
-                run_started=run_started))
+                run_started=run_started, inputs=inputs))
             continue
-        path = merge_results(out_dir, checks)
+        path = merge_results(out_dir, checks, inputs)
         figure_error = _run_figures(name, out_dir)
         seconds = time.perf_counter() - start
         if figure_error:
             errors.append(name)
         report.record_part_outcome(out_dir, report.PartOutcome(
             name, report.PART_ERROR if figure_error else report.PART_RAN, seconds,
-            tuple(check.id for check in checks), figure_error, run_started=run_started))
+            tuple(check.id for check in checks), figure_error, run_started=run_started, inputs=inputs))
         print(f"[{name}] {summary(checks)} ({seconds:.1f} s) -> {path}", flush=True)
         for check in checks:
             if not check.passed:
@@ -265,7 +277,14 @@ def final_line(out_dir: Path, checks: list[Check], names: list[str]) -> str:
             f"{report.counts_text(report.count_outcomes(records))} ({report.provenance_text(outcomes)})")
 
 
+#: Exit status when a file given with ``--rig-assumptions`` / ``--tank-test`` does not load.
+INPUT_FILE_EXIT = 2
+
+
 def main(argv: list[str] | None = None) -> int:
+    """``python -m validation [options] [part]`` (the module docstring); returns the exit status."""
+    from . import tank_data
+
     parser = argparse.ArgumentParser(prog="python -m validation", description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=DEFAULT_OUT, help=f"output directory (default {DEFAULT_OUT}/)")
     parser.add_argument("--skip-fmu", action="store_true",
@@ -276,10 +295,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--strict", action="store_true",
                         help=f"exit {STRICT_FAILURE_EXIT} when a check of this run failed (documented 'not "
                              "reproduced' checks do not count; a part's error still exits 1)")
+    tank_data.add_input_file_arguments(parser)
     parser.add_argument("part", nargs="?", choices=list(PART_TARGETS), help="run one part only")
     args = parser.parse_args(argv)
     if args.recorded_only and args.part != "rig":
         parser.error("--recorded-only goes with the part rig: python -m validation rig --recorded-only --out DIR")
+    with tank_data.selected_files(args.rig_assumptions, args.tank_test):
+        try:
+            tank_data.check_given_files(args.rig_assumptions, args.tank_test)
+        except tank_data.TankDataError as error:
+            print(f"validation: {error}", file=sys.stderr, flush=True)
+            return INPUT_FILE_EXIT
+        for record in tank_data.input_files().values():
+            print(f"validation: {report.input_line(record)}", flush=True)
+        return _run(args, parser)
+
+
+def _run(args, parser) -> int:
+    """The run :func:`main` parsed, with the input files selected."""
     out_dir = Path(args.out)
     try:
         out_dir.mkdir(parents=True, exist_ok=True)

@@ -2651,19 +2651,35 @@ def rig_delay_root(result: RigAnalysis, pole: complex, iterations: int = 60) -> 
     return characteristic_root(lambda s: rig_characteristic_matrix(result, s), pole, iterations)
 
 
-@lru_cache(maxsize=None)
 def cached_rig_trim(speed: float, cone_angle_deg: float, contact: str = "upper") -> RigTrimPoint | None:
-    """:func:`rig_trim_point` at delta_z = 0, or None when no such trim exists (cached)."""
+    """:func:`rig_trim_point` at delta_z = 0, or None when no such trim exists (cached per selected rig and tank
+    file, :func:`validation.tank_data.inputs_key`: another ``--rig-assumptions`` file is never served the
+    default rig's trim)."""
+    from .tank_data import inputs_key
+
+    return _cached_rig_trim(speed, cone_angle_deg, contact, inputs_key())
+
+
+@lru_cache(maxsize=None)
+def _cached_rig_trim(speed: float, cone_angle_deg: float, contact: str, inputs: tuple) -> RigTrimPoint | None:
     try:
         return rig_trim_point(speed, cone_angle_deg, contact)
     except RigTrimError:
         return None
 
 
-@lru_cache(maxsize=None)
 def cached_rig_analysis(speed: float, cone_angle_deg: float, contact: str = "upper",
                         order: int = DEFAULT_PADE_ORDER, gas: str = "frozen") -> RigAnalysis | None:
-    """:func:`rig_analyse` of :func:`cached_rig_trim` (None when no such trim exists; cached)."""
+    """:func:`rig_analyse` of :func:`cached_rig_trim` (None when no such trim exists; cached per selected
+    rig and tank file, as :func:`cached_rig_trim`)."""
+    from .tank_data import inputs_key
+
+    return _cached_rig_analysis(speed, cone_angle_deg, contact, order, gas, inputs_key())
+
+
+@lru_cache(maxsize=None)
+def _cached_rig_analysis(speed: float, cone_angle_deg: float, contact: str, order: int, gas: str,
+                         inputs: tuple) -> RigAnalysis | None:
     trim = cached_rig_trim(speed, cone_angle_deg, contact)
     return None if trim is None else rig_analyse(trim, order, gas)
 

@@ -18,7 +18,9 @@ What a part does to appear in the report
   check so tagged counts as "not reproduced", not as "failed"). Untagged notes are read by
   keywords (:func:`basis_label`).
 
-The page (:func:`write_report`): a summary (checks passed / failed / not reproduced, parts with
+The page (:func:`write_report`): the input files of the run (``results.json``'s ``"inputs"``: path and sha256 of
+the rig assumptions and the tank test, a user-supplied one as a warning; :func:`input_line`), a summary (checks
+passed / failed / not reproduced, parts with
 errors, which run each part comes from, links), the checks that changed since the previous full run in the
 folder (:data:`PREVIOUS_RESULTS_FILE`, when there is one), one section per part (its error if it raised, a table
 id / computed / reference / deviation / unit / tolerance or criterion / status / basis / source / note
@@ -49,7 +51,7 @@ from typing import Iterable, Mapping
 
 from supercav_fmu.checks import ParameterError
 
-from .results import RESULTS_FILE, read_results
+from .results import RESULTS_FILE, read_inputs, read_results
 
 REPORT_FILE = "index.html"
 PARTS_FILE = "parts.json"
@@ -282,6 +284,10 @@ class PartOutcome:
         (:func:`run_stamp`; shown to the second; "" in a part log written before it was recorded). A run of one part merges
         into a folder that holds earlier parts: the page tells the parts of the latest run from the
         others by it (:func:`run_provenance`).
+    inputs : dict
+        The input files the part ran on (:func:`validation.tank_data.input_files`; empty for the FMU build and in
+        a part log written before they were recorded): the page warns when the parts it shows ran on different
+        files (:func:`inputs_provenance`).
     """
 
     name: str
@@ -291,6 +297,7 @@ class PartOutcome:
     error: str = ""
     detail: str = ""
     run_started: str = ""
+    inputs: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.status not in PART_STATUSES:
@@ -323,6 +330,42 @@ def run_stamp(now: datetime | None = None) -> str:
     """The :attr:`PartOutcome.run_started` of a run starting ``now`` (default: now), UTC, to the microsecond
     (two runs of a fast part within one second are still told apart)."""
     return (now or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y-%m-%d %H:%M:%S.%f")
+
+
+def input_line(record: Mapping) -> str:
+    """One input file in words: ``"rig assumptions: <path> (user-supplied, sha256 <hex>)"``, or ``"(the
+    repository's default, sha256 <hex>)"`` (``record``: an entry of :func:`validation.tank_data.input_files`)."""
+    kind = "the repository's default" if record.get("default") else "user-supplied"
+    return (f"{record.get('label', '?')}: {record.get('path', '?')} "
+            f"({kind}, sha256 {record.get('sha256') or 'not readable'})")
+
+
+def inputs_provenance(outcomes: Iterable[PartOutcome]) -> str:
+    """"" when every part of the log that recorded its input files ran on the same ones; otherwise which parts
+    ran on which (path and the first 12 hex digits of the sha256), e.g. "rig: rig assumptions /x/my_rig.toml
+    (3f2a...), ...; linear: rig assumptions .../tank_data/rig_assumptions.toml (...), ..."."""
+    groups: dict[tuple, list[str]] = {}
+    for outcome in outcomes:
+        if outcome.inputs:
+            key = tuple((record.get("label", name), record.get("path", ""), record.get("sha256", ""))
+                        for name, record in outcome.inputs.items())
+            groups.setdefault(key, []).append(outcome.name)
+    if len(groups) <= 1:
+        return ""
+    return "; ".join(f"{', '.join(parts)}: " + ", ".join(f"{label} {path} ({sha[:12]})" for label, path, sha in key)
+                     for key, parts in groups.items())
+
+
+def _inputs_html(inputs: Mapping | None, outcomes: list[PartOutcome]) -> list[str]:
+    """The page's lines on the input files (below its title): each file, a user-supplied one as a warning."""
+    if not inputs:
+        return [f'<p class="muted">Input files: not recorded in {RESULTS_FILE} (written before they were).</p>']
+    lines = [f'<p class="{"muted" if record.get("default") else "warning"} inputs">{_e(input_line(record))}</p>'
+             for record in inputs.values()]
+    mixed = inputs_provenance(outcomes)
+    if mixed:
+        lines.append(f'<p class="warning">The parts of this page ran on different input files: {_e(mixed)}.</p>')
+    return lines
 
 
 @dataclass(frozen=True)
@@ -807,9 +850,10 @@ def _changes_section(differences, previous_count: int, row_anchor: Mapping[str, 
 def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[PartOutcome],
                 figures: list[FigureRecord], environment: Mapping[str, str],
                 documents: list[DocumentLink], title: str = "supercav validation report",
-                previous: list[Mapping] | None = None) -> str:
+                previous: list[Mapping] | None = None, inputs: Mapping | None = None) -> str:
     """The whole page as a string (see the module docstring for its content); ``previous``: the check
-    records of the previous full run (None: no "Changes" section)."""
+    records of the previous full run (None: no "Changes" section); ``inputs``: the input files of
+    ``results.json`` (:func:`validation.results.read_inputs`; None: "not recorded")."""
     out_dir = Path(out_dir)
     by_id = {record["id"]: record for record in records}
     row_anchor = {record["id"]: f"check-{position}" for position, record in enumerate(records)}
@@ -842,6 +886,7 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
              f'<p class="muted">Generated {_e(environment.get("date (UTC)", ""))} UTC from '
              f'<a href="{RESULTS_FILE}">{RESULTS_FILE}</a> (schema in validation/results.py). Every computed value '
              f"comes from the model; every reference from the source named in its row.</p>",
+             *_inputs_html(inputs, outcomes),
              '<h2 id="summary">Summary</h2>',
              (f'<p class="warning">This page holds checks of more than one run: {_e(counts_text(counts))} '
               f"in all, merged in {RESULTS_FILE} ({_e(provenance_text(outcomes))}"
@@ -943,7 +988,7 @@ def write_report(out_dir: Path | str, environment: Mapping[str, str] | None = No
     documents = copy_documents(out_dir, repo_dir)
     page = render_html(out_dir, records, outcomes, figures,
                        environment if environment is not None else environment_info(repo_dir), documents,
-                       previous=read_previous_results(out_dir))
+                       previous=read_previous_results(out_dir), inputs=read_inputs(out_dir))
     path = out_dir / REPORT_FILE
     _write_text_atomic(path, page)
     return path

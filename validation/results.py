@@ -12,6 +12,14 @@ list of :class:`Check` and merges it into one file::
 not one (a threshold the value must cross, a yes/no statement): the report shows it instead of the
 tolerance. Files written before it existed have no ``criterion`` (read as "").
 Merging replaces checks of the same id and keeps all others, so the parts may run separately.
+
+A top-level ``"inputs"`` (written by ``python -m validation``; absent in files written before it) names the two
+input files of the run that wrote the file last, :func:`validation.tank_data.input_files`::
+
+    "inputs": {"rig_assumptions": {"label", "path", "sha256", "default", "variable"}, "tank_test": {...}}
+
+``path`` is absolute, ``default`` is true for the repository's file. Readers of ``"checks"``
+(:mod:`validation.compare`) ignore it.
 """
 
 from __future__ import annotations
@@ -22,7 +30,7 @@ import os
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Iterable
+from typing import Iterable, Mapping
 
 TOLERANCE_KINDS = ("absolute", "relative")
 RESULTS_FILE = "results.json"
@@ -120,14 +128,25 @@ def read_results(out_dir) -> list[dict]:
         return list(json.load(stream).get("checks", []))
 
 
-def merge_results(out_dir, checks: Iterable[Check]) -> Path:
+def read_inputs(out_dir) -> dict | None:
+    """The ``"inputs"`` of ``out_dir/results.json`` (None when the file or the entry is absent)."""
+    path = Path(out_dir) / RESULTS_FILE
+    if not path.exists():
+        return None
+    with path.open(encoding="utf-8") as stream:
+        return json.load(stream).get("inputs")
+
+
+def merge_results(out_dir, checks: Iterable[Check], inputs: Mapping | None = None) -> Path:
     """Merge ``checks`` into ``out_dir/results.json`` and return its path.
 
     Existing checks with the same id are replaced in place; new ids are appended; all other
-    checks are kept. The file is written atomically (temporary file + rename).
+    checks are kept. ``inputs`` (:func:`validation.tank_data.input_files`), when given, replaces the file's
+    ``"inputs"``; None keeps it. The file is written atomically (temporary file + rename).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    inputs = read_inputs(out_dir) if inputs is None else dict(inputs)
     records = read_results(out_dir)
     index = {record["id"]: position for position, record in enumerate(records)}
     for check in checks:
@@ -140,7 +159,7 @@ def merge_results(out_dir, checks: Iterable[Check]) -> Path:
     path = out_dir / RESULTS_FILE
     handle, temporary = tempfile.mkstemp(dir=out_dir, prefix=".results.", suffix=".json")
     with os.fdopen(handle, "w", encoding="utf-8") as stream:
-        json.dump({"checks": records}, stream, indent=2)
+        json.dump({"checks": records, **({"inputs": inputs} if inputs is not None else {})}, stream, indent=2)
         stream.write("\n")
     os.replace(temporary, path)
     return path

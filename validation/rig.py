@@ -909,15 +909,28 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
 
 
 def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
-    """One sentence naming the assumed rig (for the check notes)."""
-    return (f"ASSUMED rig (tank_data/rig_assumptions.toml): L = {rig.model_length:g} m, "
+    """One sentence naming the assumed rig (for the check notes): the repository's rig, or a user's file
+    (``--rig-assumptions``) by its path, with the entries its file marks as measured by the user."""
+    from .tank_data import default_file
+
+    if Path(rig.path).resolve() == default_file("rig_assumptions").resolve():
+        return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} The rig geometry was "
+                f"sized from the model's own tank cavity and picked from a hand sweep while looking at which regimes "
+                f"appeared (never at the frequency; docs/rig-runs.md): the regimes found are not an independent "
+                f"prediction.")
+    measured = rig.measured_names()
+    return (f"user-supplied rig ({rig.path}; measured by the user: {', '.join(measured) or 'none'}; the other "
+            f"values as its file's reasons say): {_rig_numbers(rig, tank)}")
+
+
+def _rig_numbers(rig: RigAssumptions, tank: TankTest) -> str:
+    return (f"L = {rig.model_length:g} m, "
             f"D = {rig.body_diameter * 1e3:g} mm, m = {rig.mass:g} kg, I_pivot = {rig.pitch_inertia_about_pivot:g} "
-            f"kg m^2, pivot {rig.pivot_station:g} m, fins 2 x {rig.fin_span * 1e3:g} x {rig.fin_chord * 1e3:g} mm; "
+            f"kg m^2, pivot {rig.pivot_station:g} m, fins {rig.fin_count} x {rig.fin_span * 1e3:g} x "
+            f"{rig.fin_chord * 1e3:g} mm; "
             f"H = {tank.suspension.immersion_depth.value * 1e3:g} mm, Q_in = "
             f"{mid_range(tank.conditions.air_supply_rate) * 1e3:g} l/s ([P] section 2); twin-vortex leakage; "
-            f"runs of {RUN_DURATION:g} s classified after {SETTLE_TIME:g} s. The rig geometry was sized from the "
-            f"model's own tank cavity and picked from a hand sweep while looking at which regimes appeared "
-            f"(never at the frequency; docs/rig-runs.md): the regimes found are not an independent prediction.")
+            f"runs of {RUN_DURATION:g} s classified after {SETTLE_TIME:g} s.")
 
 
 def initial_cavitation_numbers(frames: dict) -> dict[tuple[float, float], float]:

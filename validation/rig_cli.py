@@ -24,8 +24,15 @@ unless ``--duration`` is given, and the run is compared with it (``compare_serie
 compute are named, with the reason ("not compared: ..."). The report makes the same comparison
 for every series ``tank_data/tank_test.toml`` lists (:mod:`validation.recorded_runs`).
 
+``--rig-assumptions FILE`` / ``--tank-test FILE`` run the rig of other files than ``tank_data/``'s (a user's
+rig file with the real model's dimensions, say; schema of ``tank_data/README.md``): they are selected for the
+run as ``python -m validation`` selects them (:func:`validation.tank_data.selected_files`) before the parser
+is built, so that the defaults of ``--speed``, ``--cone-angle`` and ``--rotary-angle`` (and ``--help``) are the
+selected rig's. The files used are printed with their sha256.
+
 Exit status 0 when the run was made (whatever its regime, also when the model stopped it: the frame holds
-the rows up to the stop and the reason is printed), 2 for an invalid argument.
+the rows up to the stop and the reason is printed), 2 for an invalid argument or an input file that does not
+load (the loader's message: file, line, field).
 
 References
 ----------
@@ -106,6 +113,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="run the model in this process (supercav_fmu.simulation) instead of the FMU")
     parser.add_argument("--out", type=Path, default=Path("supercav_rig"), help="folder for rig_run.csv / .png")
     parser.add_argument("--no-plot", action="store_true", help="do not write the PNG plot")
+    from .tank_data import add_input_file_arguments
+
+    add_input_file_arguments(parser)
     parser.add_argument("--recorded", type=Path, default=None, metavar="CSV",
                         help="a recorded series (schema of tank_data/README.md): the run starts from its header's "
                              "starting data (or its first pitch and its speed column) and lasts its span (at most "
@@ -257,9 +267,32 @@ def plot(frame, args, recorded=None):
 
 
 def main(argv=None) -> int:
-    """``supercav rig [options]``: run, write, print; returns the exit status."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    """``supercav rig [options]``: run, write, print; returns the exit status.
+
+    ``--rig-assumptions`` / ``--tank-test`` are read first (a parser of those two options alone), and the files
+    selected while the full parser is built and the run made; the selection is restored on return."""
+    from . import tank_data
+
+    files = argparse.ArgumentParser(prog="supercav rig", add_help=False)
+    tank_data.add_input_file_arguments(files)
+    given, _ = files.parse_known_args(argv)
+    with tank_data.selected_files(given.rig_assumptions, given.tank_test):
+        try:
+            tank_data.check_given_files(given.rig_assumptions, given.tank_test)
+        except tank_data.TankDataError as error:
+            print(f"supercav rig: {error}")
+            return 2
+        parser = build_parser()   # the selected rig's defaults
+        args = parser.parse_args(argv)
+        from .report import input_line
+
+        for record in tank_data.input_files().values():
+            print(f"supercav rig: {input_line(record)}")
+        return _run(args, parser)
+
+
+def _run(args, parser) -> int:
+    """The run :func:`main` parsed, with the input files selected."""
     args.duration = getattr(args, "duration", None)   # None: not given (the help's default, or the record's span)
     if args.in_process and args.fmu is not None:
         parser.error("--fmu and --in-process exclude each other (--in-process runs no FMU)")

@@ -15,6 +15,16 @@ Every quantity in a TOML file is an inline table that declares its unit,
 declared unit to SI (m, rad, m/s, m^3/s, Pa, kg, kg m^2, Hz) and checks the range; anything wrong
 raises :class:`TankDataError` naming the file, the line and the field.
 
+Other files for a run
+---------------------
+:func:`load_tank_test` and :func:`load_rig_assumptions` called without a path read the file the
+environment variable ``SUPERCAV_TANK_TEST`` (resp. ``SUPERCAV_RIG_ASSUMPTIONS``) names, when it is set and
+not empty, else the repository's file (:data:`TANK_TEST_FILE`, :data:`RIG_ASSUMPTIONS_FILE`). So every caller
+of the suite and every child process it starts (they inherit the environment) reads the same selected file.
+``python -m validation --rig-assumptions FILE --tank-test FILE`` and ``supercav rig`` with the same options
+set the variables for their run (:func:`selected_files`, which restores them afterwards);
+:func:`input_files` gives the path and sha256 of the two files in use, which the report records.
+
 Time series are CSV files with a commented header::
 
     # source: IHM NAS of Ukraine tank, run 12, pitch digitised from the 50 frame/s video by J. Doe
@@ -37,9 +47,12 @@ References
 from __future__ import annotations
 
 import difflib
+import hashlib
 import math
+import os
 import re
 import tomllib
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -54,8 +67,120 @@ TANK_TEST_FILE = TANK_DATA_DIR / "tank_test.toml"
 RIG_ASSUMPTIONS_FILE = TANK_DATA_DIR / "rig_assumptions.toml"
 SERIES_DIR = TANK_DATA_DIR / "series"
 
+#: The two core files a run may replace: name -> (environment variable that selects another file, the name of
+#: this module's constant holding the repository's file, label in the report). The constant is read when it is
+#: needed, not when this module is imported (tests replace it).
+INPUT_FILES: dict[str, tuple[str, str, str]] = {
+    "rig_assumptions": ("SUPERCAV_RIG_ASSUMPTIONS", "RIG_ASSUMPTIONS_FILE", "rig assumptions"),
+    "tank_test": ("SUPERCAV_TANK_TEST", "TANK_TEST_FILE", "tank test"),
+}
+RIG_ASSUMPTIONS_ENV = INPUT_FILES["rig_assumptions"][0]
+TANK_TEST_ENV = INPUT_FILES["tank_test"][0]
+
 TANK_TEST_SCHEMA = "supercav-tank-test/1"
 RIG_ASSUMPTIONS_SCHEMA = "supercav-rig-assumptions/1"
+
+
+def _input_name(name: str, where: str) -> str:
+    if name not in INPUT_FILES:
+        raise ValueError(f"{where}: name = {name!r} is not one of {list(INPUT_FILES)}")
+    return name
+
+
+def default_file(name: str) -> Path:
+    """The repository's file of input ``name`` (``"rig_assumptions"`` or ``"tank_test"``), read from this
+    module's constant at the call."""
+    return Path(globals()[INPUT_FILES[_input_name(name, "tank_data.default_file")][1]])
+
+
+def selected_file(name: str) -> Path:
+    """The file the loader of input ``name`` reads when called without a path: the one the environment
+    variable of :data:`INPUT_FILES` names (when set and not empty), else :func:`default_file`.
+
+    Raises
+    ------
+    ValueError
+        ``name`` is not a key of :data:`INPUT_FILES`.
+    """
+    variable = INPUT_FILES[_input_name(name, "tank_data.selected_file")][0]
+    chosen = os.environ.get(variable, "")
+    return Path(chosen) if chosen else default_file(name)
+
+
+@contextmanager
+def selected_files(rig_assumptions: str | Path | None = None, tank_test: str | Path | None = None):
+    """Within the ``with`` block, the loaders called without a path read these files (None: leave that
+    selection as it is). The environment variables are set to the absolute paths (child processes inherit them,
+    also with another working directory) and restored when the block ends, also after an exception.
+
+    Nothing is loaded here: a missing or malformed file raises :class:`TankDataError` at its first load.
+    """
+    saved: dict[str, str | None] = {}
+    try:
+        for name, path in (("rig_assumptions", rig_assumptions), ("tank_test", tank_test)):
+            if path is None:
+                continue
+            variable = INPUT_FILES[name][0]
+            saved.setdefault(variable, os.environ.get(variable))
+            os.environ[variable] = str(Path(path).expanduser().resolve())
+        yield
+    finally:
+        for variable, value in saved.items():
+            if value is None:
+                os.environ.pop(variable, None)
+            else:
+                os.environ[variable] = value
+
+
+def file_sha256(path: str | Path) -> str:
+    """The sha256 of the file's bytes (hex), or "" when it cannot be read."""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return ""
+
+
+def input_files() -> dict[str, dict]:
+    """The input files a run uses now (:func:`selected_file`), as the report records them (``results.json``'s
+    ``"inputs"``): name -> ``{"label", "path" (absolute), "sha256" ("" when unreadable), "default" (True for the
+    repository's file), "variable" (the environment variable that selects another)}``."""
+    records = {}
+    for name, (variable, _, label) in INPUT_FILES.items():
+        path = selected_file(name).resolve()
+        records[name] = {"label": label, "path": str(path), "sha256": file_sha256(path),
+                         "default": path == default_file(name).resolve(), "variable": variable}
+    return records
+
+
+def inputs_key() -> tuple[tuple[str, str], ...]:
+    """(path, sha256) of each selected input file: the key under which results computed from them are cached
+    (:mod:`validation.linear`), so that another file, or the same file changed, is never served a stale result."""
+    return tuple((str(selected_file(name)), file_sha256(selected_file(name))) for name in INPUT_FILES)
+
+
+def add_input_file_arguments(parser) -> None:
+    """The options ``--rig-assumptions FILE`` and ``--tank-test FILE`` of ``python -m validation`` and
+    ``supercav rig`` (argparse destinations ``rig_assumptions``, ``tank_test``; None when not given)."""
+    for name, option in (("rig_assumptions", "--rig-assumptions"), ("tank_test", "--tank-test")):
+        variable, _, label = INPUT_FILES[name]
+        parser.add_argument(option, type=Path, default=None, metavar="FILE",
+                            help=f"{label} file to use instead of tank_data/{default_file(name).name} (schema of "
+                                 f"tank_data/README.md; sets {variable} for the run)")
+
+
+def check_given_files(rig_assumptions: str | Path | None = None, tank_test: str | Path | None = None) -> None:
+    """Load the given files (None: skip), so that a command stops before it runs anything on a file that does not
+    load.
+
+    Raises
+    ------
+    TankDataError
+        The loader's error: the file, the line and the field.
+    """
+    if rig_assumptions is not None:
+        load_rig_assumptions(rig_assumptions)
+    if tank_test is not None:
+        load_tank_test(tank_test)
 
 
 class TankDataError(ValueError):
@@ -332,7 +457,8 @@ class TankTest:
 
 @dataclass(frozen=True)
 class AssumedValue:
-    """A rig quantity the paper does not give: the value, why it was chosen, what it affects."""
+    """A rig quantity the paper does not give: the value, why it was chosen (or, in a user's file, who measured
+    it), what it affects."""
 
     name: str
     value: float
@@ -341,6 +467,11 @@ class AssumedValue:
     reason: str
     affects: str
     basis: str
+
+    @property
+    def measured(self) -> bool:
+        """True when the reason starts with :data:`MEASURED_TAG` (a user's file: measured by the user)."""
+        return self.reason.lstrip().startswith(MEASURED_TAG)
 
 
 @dataclass(frozen=True)
@@ -370,6 +501,10 @@ class RigAssumptions:
     map_towing_speed: tuple[float, ...]  # [m/s] regime-map grid
     map_cone_angle: tuple[float, ...]   # [rad] regime-map grid
     entries: dict[str, AssumedValue] = field(default_factory=dict)
+
+    def measured_names(self) -> list[str]:
+        """The entries marked ``MEASURED`` (only a user's file, ``status = "USER"``, has any), in file order."""
+        return [name for name, entry in self.entries.items() if entry.measured]
 
 
 # --------------------------------------------------------------------------------------------
@@ -645,7 +780,8 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
     Parameters
     ----------
     path : str or Path, optional
-        TOML file in the schema of ``tank_data/README.md``.
+        TOML file in the schema of ``tank_data/README.md``; default :func:`selected_file` ``("tank_test")``:
+        the file ``SUPERCAV_TANK_TEST`` names, else ``tank_data/tank_test.toml``.
 
     Returns
     -------
@@ -666,7 +802,7 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
     working; the report's rig part makes it a failing check of that series, :mod:`validation.recorded_runs`).
     ``TankTest.refused_series()`` lists them all.
     """
-    path = Path(path) if path is not None else TANK_TEST_FILE
+    path = Path(path) if path is not None else selected_file("tank_test")
     data, lines = _read_toml(path)
     ctx = _TomlContext(path, lines)
     top = {"schema", "paper", "tank", "suspension", "cavitators", "rotary_angles", "conditions",
@@ -792,6 +928,10 @@ RIG_MAP_FIELDS: dict[str, tuple[str, float, float]] = {
 
 #: First word of every ``reason`` in rig_assumptions.toml.
 ASSUMED_TAG = "ASSUMED"
+#: First word of a ``reason`` in a user's rig file for a value the user measured on the real model.
+MEASURED_TAG = "MEASURED"
+#: ``status`` of the repository's file (every value assumed) and of a user's file (each value ASSUMED or MEASURED).
+RIG_STATUSES = {"ASSUMED": (ASSUMED_TAG,), "USER": (ASSUMED_TAG, MEASURED_TAG)}
 
 
 def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
@@ -799,23 +939,33 @@ def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
 
     Each entry of ``[assumed.<name>]`` must give ``value``, ``unit``, ``reason`` (starting with
     ``ASSUMED``) and ``affects`` (optional ``basis``: the arithmetic behind the value);
-    ``[regime_map]`` gives the default grid.
+    ``[regime_map]`` gives the default grid. A user's file (``status = "USER"``) may also start a reason with
+    ``MEASURED`` (a value the user measured on the real model, with who and how: not the paper's);
+    the repository's file (``status = "ASSUMED"``) may not.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        TOML file in the schema of ``tank_data/README.md``; default :func:`selected_file`
+        ``("rig_assumptions")``: the file ``SUPERCAV_RIG_ASSUMPTIONS`` names, else
+        ``tank_data/rig_assumptions.toml``.
 
     Raises
     ------
     TankDataError
         As :func:`load_tank_test`; also when an entry has no reason, a reason that does not start with
-        ``ASSUMED``, or no "affects".
+        ``ASSUMED`` (or, with ``status = "USER"``, ``MEASURED``), or no "affects".
     """
-    path = Path(path) if path is not None else RIG_ASSUMPTIONS_FILE
+    path = Path(path) if path is not None else selected_file("rig_assumptions")
     data, lines = _read_toml(path)
     ctx = _TomlContext(path, lines)
     ctx.table(data, "", {"schema", "status", "assumed", "regime_map"}, {"note"})
     if data["schema"] != RIG_ASSUMPTIONS_SCHEMA:
         raise ctx.error("schema", f"{data['schema']!r} is not {RIG_ASSUMPTIONS_SCHEMA!r}")
-    if data["status"] != "ASSUMED":
-        raise ctx.error("status", f"must be 'ASSUMED' (these values are not from the paper), "
-                        f"got {data['status']!r}")
+    if data["status"] not in RIG_STATUSES:
+        raise ctx.error("status", f"must be 'ASSUMED' (these values are not from the paper) or 'USER' (a user's "
+                        f"file whose reasons say ASSUMED or MEASURED), got {data['status']!r}")
+    tags = RIG_STATUSES[data["status"]]
     assumed = ctx.table(data["assumed"], "assumed", set(RIG_ASSUMPTION_FIELDS))
     entries: dict[str, AssumedValue] = {}
     values: dict[str, float] = {}
@@ -824,10 +974,12 @@ def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
         spec = ctx.table(assumed[key], dotted, {"value", "unit", "reason", "affects"}, {"basis"})
         q = ctx.quantity({k: spec[k] for k in ("value", "unit", "reason")}, dotted, dimension,
                          low, high, source_key="reason")
-        if not q.source.lstrip().startswith(ASSUMED_TAG):
-            raise ctx.error(f"{dotted}.reason", f"must start with {ASSUMED_TAG!r} (the paper gives none of these "
-                                                f"values; a value fitted on the tank is reported as calibrated by "
-                                                f"the rig module, not stored here)")
+        if not q.source.lstrip().startswith(tags):
+            allowed = " or ".join(repr(tag) for tag in tags)
+            raise ctx.error(f"{dotted}.reason", f"must start with {allowed} with status = {data['status']!r} (the "
+                                                f"paper gives none of these values; a value fitted on the tank is "
+                                                f"reported as calibrated by the rig module, not stored here; a "
+                                                f"user's measured value goes in a file of status 'USER')")
         affects = ctx.text(spec, dotted, "affects")
         basis = ctx.text(spec, dotted, "basis", required=False)
         entries[key] = AssumedValue(key, q.value, q.unit, q.given, q.source, affects, basis)
