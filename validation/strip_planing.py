@@ -42,7 +42,7 @@ import numpy as np
 from supercav_fmu import planing
 from supercav_fmu.checks import ParameterError, check_positive
 
-from .linear import RIG_CONTACTS, RigMomentCurve, _rig_simulation
+from .linear import RIG_CONTACTS, RigMomentCurve, _check_rig_arguments, _rig_simulation
 
 #: Stations along the body for the strip load (evenly spaced, cavitator base to transom) [1].
 STRIP_STATIONS = 400
@@ -237,6 +237,9 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
     """
     from .body_wetting import forebody_wetted_length
 
+    _check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.probe_case")
+    if variant not in VARIANTS:
+        raise ParameterError(f"strip_planing.probe_case: variant = {variant!r} is not one of {VARIANTS}")
     sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0)
     curve = StripMomentCurve(sim, 0.0, variant)
     rows = []
@@ -263,16 +266,32 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
 
 
 def main(argv=None) -> int:
-    """Print the probe's table (every variant, speed and cone of :data:`PROBE_SPEEDS`, :data:`PROBE_CONES`)."""
+    """Print the probe's table (``python -m validation.strip_planing [--cones ...] [--speeds ...] [--csv FILE]``)."""
+    import argparse
+
     import pandas as pd
 
+    parser = argparse.ArgumentParser(prog="python -m validation.strip_planing",
+                                     description="The rig's equilibria with the planing load spread along the wetted "
+                                                 "body (docs/rig-runs.md section 19).")
+    parser.add_argument("--cones", type=float, nargs="+", default=list(PROBE_CONES), help="cone angles [deg]")
+    parser.add_argument("--speeds", type=float, nargs="+", default=list(PROBE_SPEEDS), help="towing speeds [m/s]")
+    parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS), help="planing loads")
+    parser.add_argument("--csv", default=None, help="also write the table to this CSV file")
+    args = parser.parse_args(argv)
     rows = []
-    for variant in VARIANTS:
-        for cone in PROBE_CONES:
-            for speed in PROBE_SPEEDS:
-                rows.extend(probe_case(speed, cone, variant))
-                print(f"{variant} {cone:g} deg {speed:g} m/s: {len(rows)} rows", file=sys.stderr, flush=True)
+    for variant in args.variants:
+        for cone in args.cones:
+            for speed in args.speeds:
+                try:
+                    rows.extend(probe_case(speed, cone, variant))
+                except ParameterError as error:
+                    parser.exit(2, f"python -m validation.strip_planing: {error}\n")
+                print(f"{variant}, {cone:g} deg, {speed:g} m/s: {len(rows)} equilibria so far", file=sys.stderr,
+                      flush=True)
     table = pd.DataFrame(rows)
+    if args.csv:
+        table.to_csv(args.csv, index=False)
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_rows", 200):
         print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     return 0

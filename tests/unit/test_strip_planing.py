@@ -124,3 +124,18 @@ def test_an_unknown_variant_is_refused():
     sim, _, _ = linear._rig_simulation(8.5, 40.0, 0.0)
     with pytest.raises(ParameterError, match="variant"):
         sp.StripMomentCurve(sim, 0.0, "distributed")
+
+
+def test_the_command_line_writes_the_table_and_refuses_a_speed_outside_the_tank(tmp_path, capsys):
+    # Reference: the tank's towing speeds 7-10 m/s (tank_data/tank_test.toml, paper section 2), checked by
+    # linear._check_rig_arguments; a refused value is a usage error (exit 2) naming it, not a traceback.
+    import pandas as pd
+
+    out = tmp_path / "strip.csv"
+    assert sp.main(["--cones", "40", "--speeds", "8.5", "--variants", "transom", "--csv", str(out)]) == 0
+    table = pd.read_csv(out)
+    assert list(table["contact"]) == ["upper"] and table["pitch_deg"].iloc[0] == pytest.approx(-6.939, abs=1e-3)
+    with pytest.raises(SystemExit) as raised:
+        sp.main(["--cones", "40", "--speeds", "12", "--variants", "transom"])
+    assert raised.value.code == 2
+    assert "speed" in capsys.readouterr().err
