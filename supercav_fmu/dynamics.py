@@ -46,8 +46,12 @@ from .fast_paths import cross3 as _cross3
 from .fast_paths import jit, jitable
 from .frames import ZeroQuaternionError, euler_angles_kernel, rotation_matrix, rotation_rows
 from .rigid_body import RigidBody, derivative_kernel, rk4_kernel
-from .vehicle import Vehicle
+from .vehicle import Vehicle, _frustum_radius
 from .water import Water
+
+#: Stations of the planing model "strip" along the body [1]: evenly spaced, the last at the transom (CHOICE: about
+#: 0.1 m apart on the section 5 vehicle, 25 mm on the tank rig; docs/physics-planing-fins.md section 3b).
+STRIP_STATIONS = 48
 
 #: Distance between the two cavity points that give the wall slope at the transom [m]
 #: (ASSUMPTION: short against the 5 m body; at the default step the section spacing V h = 0.12 m
@@ -251,7 +255,7 @@ class VehicleDynamics:
                       float(FIN_MODELS.index(fin_model)), float(cavitator.base_area), float(self.roll_control),
                       float(speed_mode), float(vehicle.mass), *self.inertia.ravel().tolist(),
                       *self.rigid_body.inverse_inertia.ravel().tolist(), float(self.fin_set is not None),
-                      float(self.fin_wetting), self.fin_wetting_band]),
+                      float(self.fin_wetting), self.fin_wetting_band, float(self.cavitator_radius)]),
             np.array(self._r_fin_stations, dtype=float).reshape(-1, 3),
             np.array(self._fin_station_index, dtype=np.int64))
 
@@ -565,6 +569,7 @@ class LoadModel(NamedTuple):
     inverse_inertia_rows: tuple
     fin_wetting: int                # index of fins.FIN_WETTING
     fin_wetting_band: float         # blend band of fin_wetting = 1 [fin chords]
+    cavitator_radius: float         # R_n, the nose radius of the body's frustum [m]
 
 
 @jitable
@@ -575,7 +580,8 @@ def _unpack_model(values, r_fin_stations, fin_station_index):
                      v[47] != 0.0, (v[9], v[10], v[11]), v[12], v[13], v[14], v[15], v[16], v[17], v[18], v[19],
                      v[20], v[21] != 0.0, PLANING_MODELS[int(v[22])], v[23], FIN_MODELS[int(v[24])], v[25],
                      v[26] != 0.0, int(v[27]), v[28], ((v[29], v[30], v[31]), (v[32], v[33], v[34]), (v[35], v[36], v[37])),
-                     ((v[38], v[39], v[40]), (v[41], v[42], v[43]), (v[44], v[45], v[46])), int(v[48]), v[49])
+                     ((v[38], v[39], v[40]), (v[41], v[42], v[43]), (v[44], v[45], v[46])), int(v[48]), v[49],
+                     v[50])
 
 
 #: Positions in the tuple of :func:`loads_kernel` of the values the time loop reads without a
@@ -708,6 +714,92 @@ def cavitator_force_body_components(fx, fy, fz, drag, lift, lx, ly, lz, flow_axe
 
 
 @jitable
+def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, sections, cavitator_state, cavity_time,
+                         cavity_shift):
+    """The planing model "strip": the transom law's momentum reading at every body station (floats, no checks).
+
+    At each of :data:`STRIP_STATIONS` stations s (body radius r(s), frustum then cylinder) the contact geometry,
+    incidence and immersion rate of the transom law (``planing.contact_geometry_kernel``, ``body_slope_kernel``
+    with the frustum's generatrix slope, the wall slope over :data:`WALL_SLOPE_BASE`) give the momentum flux
+    P(s) = V m(h) w with w = V alpha + k hdot, i.e. ``planing.normal_force_kernel`` of model "logvinovich" there
+    (0 where the station is dry, the cavity closed or w <= 0: the layer separates). The force on the body between
+    two stations is the rise of P, floored at 0 (no suction, as the planing module's rule for the transom), along
+    -e at the aft station's contact point, with the pressure drag rise * sin(alpha) along the body axis. A station
+    loads only behind the first station the cavity surrounds (cavity radius above r; ahead of it the body's edge
+    lies in the cavitator's own flow). Where only the transom station is wetted this is the transom law
+    (docs/physics-planing-fins.md section 3b).
+
+    Returns
+    -------
+    tuple
+        force in E (3) [N], moment about the mass centre in body axes (3) [N m], the normal force [N] (the sum of
+        the rises), the wall-contact code of the largest rise (0 without load), the wetted stations' count.
+    """
+    fex, fey, fez, mx, my, mz = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    total, largest, contact, wetted = 0.0, 0.0, 0, 0
+    body_axis = (rot[0][0], rot[1][0], rot[2][0])
+    density = model.density
+    frustum_slope = ((model.body_radius - model.cavitator_radius) / model.cylinder_start
+                     if model.cylinder_start > 0.0 else 0.0)
+    flux_before = 0.0
+    surrounded = False
+    # the wall slope over the station spacing, at most WALL_SLOPE_BASE (the transom law's base)
+    base = min(WALL_SLOPE_BASE, model.length / STRIP_STATIONS)
+    for i in range(1, STRIP_STATIONS + 1):
+        station = model.length * i / STRIP_STATIONS
+        radius = _frustum_radius(station, model.cylinder_start, model.body_radius, model.cavitator_radius)
+        offset_b = (model.x_cg - station, 0.0, 0.0)
+        offset = _to_earth(rot, offset_b)
+        ax, ay, az = position[0] + offset[0], position[1] + offset[1], position[2] + offset[2]
+        q0 = _query_point(sections, cavitator_state, cavity_time, ax - cavity_shift[0], ay - cavity_shift[1],
+                          az - cavity_shift[2])
+        flux = 0.0
+        cavity_radius = q0[0]
+        if cavity_radius > radius:
+            surrounded = True
+        if cavity_radius > 0.0 and surrounded:
+            c0 = (q0[1] + cavity_shift[0], q0[2] + cavity_shift[1], q0[3] + cavity_shift[2])
+            immersion, e_x, e_y, e_z, gap = planing_module.contact_geometry_kernel(
+                ax, ay, az, c0[0], c0[1], c0[2], q0[4], q0[5], q0[6], radius, cavity_radius)
+            forward_b = (model.x_cg - station + base, 0.0, 0.0)
+            forward = _to_earth(rot, forward_b)
+            q1 = _query_point(sections, cavitator_state, cavity_time, position[0] + forward[0] - cavity_shift[0],
+                              position[1] + forward[1] - cavity_shift[1], position[2] + forward[2] - cavity_shift[2])
+            if immersion > 0.0 and q1[0] > 0.0:
+                wetted += 1
+                generatrix = frustum_slope if station < model.cylinder_start else 0.0
+                body_slope = planing_module.body_slope_kernel(body_axis[0], body_axis[1], body_axis[2],
+                                                              q0[4], q0[5], q0[6], e_x, e_y, e_z, generatrix)
+                wall_shift = ((q0[1] - q1[1]) * e_x + (q0[2] - q1[2]) * e_y + (q0[3] - q1[3]) * e_z
+                              + (cavity_radius - q1[0]))
+                wall_slope = math.atan(wall_shift / base)
+                spin = _to_earth(rot, _cross3(rates, offset_b))
+                v_station = (velocity[0] + spin[0], velocity[1] + spin[1], velocity[2] + spin[2])
+                speed = math.sqrt(v_station[0] ** 2 + v_station[1] ** 2 + v_station[2] ** 2)
+                immersion_rate = ((v_station[0] - speed_n * q0[7]) * e_x + (v_station[1] - speed_n * q0[8]) * e_y
+                                  + (v_station[2] - speed_n * q0[9]) * e_z)
+                rate_term = model.planing_rate_factor * immersion_rate / speed if speed > 0.0 else 0.0
+                incidence = min(max(body_slope - wall_slope + rate_term, -0.5 * math.pi), 0.5 * math.pi)
+                flux = planing_module.normal_force_kernel(immersion, gap, incidence, radius, speed, density,
+                                                          "logvinovich")
+                rise = flux - flux_before
+                if rise > 0.0:
+                    drag = rise * math.sin(max(incidence, 0.0))
+                    part = planing_module.force_vector_kernel(rise, e_x, e_y, e_z, drag,
+                                                              body_axis[0], body_axis[1], body_axis[2])
+                    arm = (offset[0] + radius * e_x, offset[1] + radius * e_y, offset[2] + radius * e_z)
+                    pm = _to_body(rot, _cross3(arm, part))
+                    fex, fey, fez = fex + part[0], fey + part[1], fez + part[2]
+                    mx, my, mz = mx + pm[0], my + pm[1], mz + pm[2]
+                    total += rise
+                    if rise > largest:
+                        largest = rise
+                        contact = wall_contact_code((e_x, e_y, e_z))
+        flux_before = flux
+    return fex, fey, fez, mx, my, mz, total, contact, wetted
+
+
+@jitable
 def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, cavity_shift):
     """All loads on the vehicle at ``state`` against a cavity snapshot moved by ``cavity_shift``.
 
@@ -808,7 +900,7 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
         immersion, e_x, e_y, e_z, gap = planing_module.contact_geometry_kernel(
             axis_points[0, 0], axis_points[0, 1], axis_points[0, 2], c0[0], c0[1], c0[2], a0[0], a0[1], a0[2],
             radius_b, radius_0)
-        if immersion > 0.0 and radius_1 > 0.0:
+        if immersion > 0.0 and radius_1 > 0.0 and model.planing_model != "strip":
             c1 = (queried[1, 1], queried[1, 2], queried[1, 3])
             body_slope = planing_module.body_slope_kernel(body_axis[0], body_axis[1], body_axis[2],
                                                           a0[0], a0[1], a0[2], e_x, e_y, e_z, 0.0)
@@ -871,6 +963,15 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
         mx, my, mz = mx + bm[0], my + bm[1], mz + bm[2]
         wetted_force_e = (-scale * v_transom[0], -scale * v_transom[1] + buoyancy, -scale * v_transom[2])
         wetted_moment_b = bm
+    if model.planing_model == "strip":
+        # 2b. the planing model "strip": the same law at every body station (docs/physics-planing-fins.md 3b)
+        sfx, sfy, sfz, smx, smy, smz, strip_force, strip_contact, _ = strip_planing_kernel(
+            rot, (px, py, pz), velocity, rates, speed_n, model, sections, cavitator_state, cavity_time, cavity_shift)
+        if strip_force > 0.0:
+            fex, fey, fez = fex + sfx, fey + sfy, fez + sfz
+            mx, my, mz = mx + smx, my + smy, mz + smz
+            planing_force, wall_contact = strip_force, strip_contact
+            planing_force_e, planing_moment_b = (sfx, sfy, sfz), (smx, smy, smz)
 
     # 3. cavity-piercing fins: the deflection input rotates the vertical fins' chords right-handed
     # about +y_b (leading edges to port), ``FinSet.with_common_deflection(about_y=...)`` (fin_rows)

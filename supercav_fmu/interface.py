@@ -102,7 +102,8 @@ PARAMETERS: tuple[Variable, ...] = (
        "equilibrium of the initial supply); 2 the cavitation number held at its start value at the cavitator's "
        "current depth and the vehicle's current speed. 1 and 2 are simplifications without the gas balance (not integrated, "
        "gas_supply_rate then ignored; no breathing mode of the cavity; docs/rig-runs.md section 13)", "Integer"),
-    _p("planing_model", "", 0, 0, 2, "Planing: 0 Logvinovich (default), 1 sin*cos, 2 unsteady impulse form (docs)",
+    _p("planing_model", "", 0, 0, 3, "Planing: 0 Logvinovich (default), 1 sin*cos, 2 unsteady impulse form, 3 strip: "
+       "the same law at 48 body stations, for a body wetted along its length (docs/physics-planing-fins.md 3b)",
        "Integer"),
     _p("planing_rate_factor", "1", 1.0, 0.0, 1000.0,
        "Factor k_w on the immersion-rate term w/V of the planing incidence (1: the quasi-steady "

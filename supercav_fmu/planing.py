@@ -89,6 +89,17 @@ zero); the full relation is :func:`unsteady_planing_normal_force` /
 :func:`unsteady_normal_force_kernel`, which ``VehicleDynamics.loads`` calls for that model with the
 geometric incidence and the immersion rate separately (FMU ``planing_model = 2``).
 
+Model "strip" (the law at every body station)
+--------------------------------------------
+For a body wetted along its length (docs/rig-runs.md sections 18-19): at each of
+``dynamics.STRIP_STATIONS`` stations the transom law's momentum flux P(s) = V m(h) w, w = V alpha + k hdot (the
+model "logvinovich" force at that station's immersion, incidence and body radius, the frustum's generatrix
+slope included), and the body carries the rise of P between two stations, floored at 0 (no suction), at the aft
+one's contact point. Its total is the largest momentum handed to the water; where only the transom is wetted it
+is the transom law. DERIVED here (the strip reading of model "logvinovich-unsteady" above, without its impulse
+term), not verified against [VP01]/[P06]; ``dynamics.strip_planing_kernel``. Through the shared signature of
+:func:`planing_normal_force` (one station) it equals "logvinovich".
+
 Choices made here (ASSUMPTIONS, each with its reason)
 -----------------------------------------------------
 * ``alpha <= 0`` gives no force. Reason: a negative alpha means the body is leaving the wall; the
@@ -145,7 +156,7 @@ from .checks import ParameterError, check_finite, check_positive, check_range, c
 from .fast_paths import apply_kernel, finite_vector, jitable, stack_components
 
 #: Planing normal-force models (see the module docstring). Index = the FMU parameter ``planing_model``.
-PLANING_MODELS = ("logvinovich", "logvinovich-nonlinear", "logvinovich-unsteady")
+PLANING_MODELS = ("logvinovich", "logvinovich-nonlinear", "logvinovich-unsteady", "strip")
 #: Default model: the [DK03] form, the one whose constants are best documented in the control
 #: literature and the one the physics notes propose; linear in alpha like the paper's eq. (1).
 DEFAULT_PLANING_MODEL = "logvinovich"
@@ -239,8 +250,8 @@ def immersion_factor(relative_immersion):
 
 @jitable
 def _angle_term(incidence, model):
-    """alpha ("logvinovich", "logvinovich-unsteady" at zero immersion rate) or sin(alpha) cos(alpha)
-    ("logvinovich-nonlinear"), clipped at 0 (float)."""
+    """alpha ("logvinovich", "logvinovich-unsteady" at zero immersion rate, "strip" at one station) or
+    sin(alpha) cos(alpha) ("logvinovich-nonlinear"), clipped at 0 (float)."""
     term = math.sin(incidence) * math.cos(incidence) if model == "logvinovich-nonlinear" else incidence
     return max(term, 0.0)
 

@@ -3,8 +3,10 @@
 Why. At the assumed rig's upper-wall trims the body surface lies beyond the cavity wall over 85-95 % of its
 length, its nose frustum included (docs/rig-runs.md section 18), while the model's planing law loads the transom
 only ([DK03]; ``supercav_fmu.planing``). This module asks what the same law's momentum reading gives when it is
-applied to the whole wetted length, at the same states and in the same cavities. It is a study: no model law is
-changed, nothing is fitted, and the report does not run it (``python -m validation.strip_planing``, about 1 min).
+applied to the whole wetted length, at the same states and in the same cavities. It is a study, and the independent
+check of the model's planing law "strip" (``planing_model = 3``, ``dynamics.strip_planing_kernel``, which does the
+same on the load path's contact geometry with analytic incidences): nothing is fitted, and the report does not run
+it (``python -m validation.strip_planing``, about 15 s).
 
 The load (DERIVED from the momentum form of ``supercav_fmu.planing``, model "logvinovich-unsteady"; slender-body
 cross-flow momentum as in the strip models of planing hulls, [Z78] there). A water layer passes the body at the
@@ -44,8 +46,13 @@ from supercav_fmu.checks import ParameterError, check_positive
 
 from .linear import RIG_CONTACTS, RigMomentCurve, _check_rig_arguments, _rig_simulation
 
-#: Stations along the body for the strip load (evenly spaced, cavitator base to transom) [1].
-STRIP_STATIONS = 400
+#: Stations along the body for the strip load (evenly spaced, cavitator base to transom) [1]: those of the model's
+#: planing law "strip" (``dynamics.STRIP_STATIONS`` = 48 segments, 25 mm on the rig). CHOICE, measured: the floored
+#: total does not converge as the stations get finer than the cavity's sections (4 mm apart on the rig): at the
+#: 8.5 m/s, 40 deg trim 62 / 66 / 120 / 350 N with 49 / 97 / 400 / 1600 stations, the floor rectifying the kinks of
+#: dh/ds between sections; the model's law, with the wall slope over the station spacing, gives 68.1 / 68.7 /
+#: 69.1 / 70.9 N with 24 / 48 / 96 / 192 stations (docs/rig-runs.md section 19).
+STRIP_STATIONS = 49
 
 #: The probe's cases: towing speeds [m/s] and cone angles [deg] (the report's rig trims, docs/rig-runs.md s. 18).
 PROBE_SPEEDS = (7.0, 8.5, 10.0)
