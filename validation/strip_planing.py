@@ -272,6 +272,109 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
     return rows
 
 
+# ---------------------------------------------------------------------------------------------------------------
+# An assumed rig inside the law's domain (docs/rig-runs.md section 20)
+# ---------------------------------------------------------------------------------------------------------------
+
+#: The study grid of the in-domain rig: pivot stations [m] and body diameters [m] (CHOICE: the default rig's 0.60 m
+#: and 120 mm, then steps of 0.05 m forward and 20 mm thinner; section 18's probes moved these two).
+DOMAIN_PIVOTS = (0.60, 0.55, 0.50, 0.45)
+DOMAIN_DIAMETERS = (0.120, 0.100, 0.080)
+#: The cases of the criterion: the tank's cones [deg] and towing speeds [m/s] (paper section 2).
+DOMAIN_CONES = (40.0, 60.0, 120.0)
+DOMAIN_SPEEDS = (7.0, 8.5, 10.0)
+#: The rules of tank_data/rig_assumptions.toml kept for a changed body: the section 5 vehicle's mass per volume of its
+#: circumscribing cylinder [kg/m^3] times the body volume, and its I_z / (m L^2) [1], here about the mass centre.
+RIG_DENSITY = 600.0 / (math.pi / 4.0 * 0.340 ** 2 * 5.0)
+RIG_INERTIA_RATIO = 900.0 / (600.0 * 5.0 ** 2)
+
+
+def domain_rig_overrides(pivot_station: float, body_diameter: float, planing_model: int = 3) -> dict:
+    """Interface parameters of the assumed rig with another pivot [m] and body diameter [m] (ASSUMED, see the module).
+
+    Mass and inertia follow the rules of ``tank_data/rig_assumptions.toml`` for the changed body (mass = the assumed
+    density times ``rig_geometry.model_volume``; I about the mass centre = 0.060 m L^2, the pivot's offset then adds
+    m d^2 in the dynamics); the rest of the rig as in that file; ``planing_model`` 3 is the law "strip".
+    """
+    from .rig_geometry import model_volume
+    from .tank_data import load_rig_assumptions
+
+    rig = dataclasses.replace(load_rig_assumptions(), body_diameter=float(body_diameter))
+    mass = RIG_DENSITY * model_volume(rig)
+    return {"planing_model": int(planing_model), "pivot_station": float(pivot_station),
+            "body_diameter": float(body_diameter), "mass": mass,
+            "inertia_y": RIG_INERTIA_RATIO * mass * rig.model_length ** 2,
+            "inertia_x": 0.5 * mass * (0.5 * float(body_diameter)) ** 2}
+
+
+def in_domain_trims(speed: float, cone_angle_deg: float, overrides: dict) -> list[tuple[float, str]]:
+    """The restoring equilibria (k < 0) with the nose frustum dry of the rig with ``overrides``: (pitch [deg], contact).
+
+    The criterion of docs/rig-runs.md section 20 (stated before the sweep): a rig geometry is inside the law's domain
+    when every cone of :data:`DOMAIN_CONES` at every speed of :data:`DOMAIN_SPEEDS` has one.
+    """
+    from .body_wetting import forebody_wetted_length
+
+    _check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.in_domain_trims")
+    sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0, overrides=overrides)
+    curve = RigMomentCurve(sim, 0.0)
+    found = []
+    for equilibrium in curve.equilibria():
+        if not equilibrium.stiffness < 0.0:
+            continue
+        _, _, cavity, _ = curve.evaluate(equilibrium.pitch)
+        wetting = sim.dynamics.body_wetting(curve.state(equilibrium.pitch), cavity)
+        if forebody_wetted_length(wetting) == 0.0:
+            found.append((math.degrees(equilibrium.pitch), equilibrium.contact))
+    return found
+
+
+def domain_sweep(pivots=DOMAIN_PIVOTS, diameters=DOMAIN_DIAMETERS, planing_model: int = 3) -> list[dict]:
+    """One row per (pivot, diameter): the mass, the cases meeting the criterion (of 9) and each case's trims."""
+    rows = []
+    for pivot in pivots:
+        for diameter in diameters:
+            overrides = domain_rig_overrides(pivot, diameter, planing_model)
+            cases = {f"{cone:g}/{speed:g}": in_domain_trims(speed, cone, overrides)
+                     for cone in DOMAIN_CONES for speed in DOMAIN_SPEEDS}
+            rows.append({"pivot_m": pivot, "diameter_m": diameter, "mass_kg": overrides["mass"],
+                         "cases_in_domain": sum(bool(v) for v in cases.values()), **{k: v for k, v in cases.items()}})
+    return rows
+
+
+def nearest_in_domain(rows: list[dict]) -> dict | None:
+    """The row meeting the criterion in every case nearest to the default rig (0.60 m, 120 mm) in grid steps (pivot
+    steps + diameter steps; a tie goes to the larger diameter, then the pivot further aft): the choice rule of
+    docs/rig-runs.md section 20, stated before any frequency of these geometries was computed."""
+    full = [r for r in rows if r["cases_in_domain"] == len(DOMAIN_CONES) * len(DOMAIN_SPEEDS)]
+    if not full:
+        return None
+
+    def steps(row):
+        return (DOMAIN_PIVOTS.index(row["pivot_m"]) + DOMAIN_DIAMETERS.index(row["diameter_m"]),
+                -row["diameter_m"], -row["pivot_m"])
+    return min(full, key=steps)
+
+
+def domain_rig_linear(pivot_station: float, body_diameter: float, planing_model: int = 3, cones=DOMAIN_CONES,
+                      speeds=DOMAIN_SPEEDS) -> list[dict]:
+    """The linearised pitch mode at each lower-wall trim of the rig with that pivot and diameter
+    (``linear.rig_analyse``: p_c frozen, and the gas in equilibrium), one row per cone and speed."""
+    from . import linear
+
+    overrides = domain_rig_overrides(pivot_station, body_diameter, planing_model)
+    rows = []
+    for cone in cones:
+        for speed in speeds:
+            trim = linear.rig_trim_point(speed, cone, "lower", overrides=overrides)
+            frozen, gas = linear.rig_analyse(trim), linear.rig_analyse(trim, gas="equilibrium")
+            rows.append({"cone_angle": cone, "speed": speed, "pitch_deg": math.degrees(trim.pitch),
+                         "frequency_hz": frozen.frequency, "damping": frozen.damping, "stable": frozen.stable,
+                         "frequency_gas_equilibrium_hz": gas.frequency, "damping_gas_equilibrium": gas.damping,
+                         "stable_gas_equilibrium": gas.stable})
+    return rows
+
+
 def main(argv=None) -> int:
     """Print the probe's table (``python -m validation.strip_planing [--cones ...] [--speeds ...] [--csv FILE]``)."""
     import argparse
@@ -285,7 +388,12 @@ def main(argv=None) -> int:
     parser.add_argument("--speeds", type=float, nargs="+", default=list(PROBE_SPEEDS), help="towing speeds [m/s]")
     parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS), help="planing loads")
     parser.add_argument("--csv", default=None, help="also write the table to this CSV file")
+    parser.add_argument("--domain-rig", action="store_true",
+                        help="instead: the sweep of pivot and diameter for a rig inside the law's domain, the "
+                             "geometry chosen by the stated rule and its linearised pitch mode (section 20, ~20 s)")
     args = parser.parse_args(argv)
+    if args.domain_rig:
+        return _domain_rig_main(args)
     rows = []
     for variant in args.variants:
         for cone in args.cones:
@@ -300,6 +408,26 @@ def main(argv=None) -> int:
     if args.csv:
         table.to_csv(args.csv, index=False)
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_rows", 200):
+        print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    return 0
+
+
+def _domain_rig_main(args) -> int:
+    import pandas as pd
+
+    sweep = domain_sweep()
+    options = {"display.width": 250, "display.max_columns": 20, "display.max_colwidth": 60}
+    with pd.option_context(*[x for kv in options.items() for x in kv]):
+        print(pd.DataFrame(sweep)[["pivot_m", "diameter_m", "mass_kg", "cases_in_domain"]].to_string(index=False))
+    chosen = nearest_in_domain(sweep)
+    if chosen is None:
+        print("no geometry of the grid meets the criterion in every case")
+        return 0
+    print(f"chosen (nearest to the default rig): pivot {chosen['pivot_m']:g} m, diameter {chosen['diameter_m']:g} m")
+    table = pd.DataFrame(domain_rig_linear(chosen["pivot_m"], chosen["diameter_m"]))
+    if args.csv:
+        table.to_csv(args.csv, index=False)
+    with pd.option_context(*[x for kv in options.items() for x in kv]):
         print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     return 0
 

@@ -141,3 +141,51 @@ def test_the_command_line_writes_the_table_and_refuses_a_speed_outside_the_tank(
         sp.main(["--cones", "40", "--speeds", "12", "--variants", "transom"])
     assert raised.value.code == 2
     assert "speed" in capsys.readouterr().err
+
+
+def test_the_changed_rig_keeps_the_assumed_rules_for_mass_and_inertia():
+    # Reference: tank_data/rig_assumptions.toml, mass 15.4 kg (1322 kg/m^3 x 0.01166 m^3) and pitch inertia
+    # 1.33 kg m^2 (0.060 m L^2) for the default 120 mm body: the rules reproduce them (0.1 %, 0.2 % against the
+    # rounded 1.33); a 100 mm body has the
+    # mass of its own volume (10.90 kg, measured) and the inertia ratio 0.060.
+    from validation.tank_data import load_rig_assumptions
+
+    rig = load_rig_assumptions()
+    default = sp.domain_rig_overrides(rig.pivot_station, rig.body_diameter)
+    assert default["mass"] == pytest.approx(rig.mass, rel=1e-3)
+    assert default["inertia_y"] == pytest.approx(rig.pitch_inertia_about_pivot, rel=2e-3)  # the file rounds 1.332
+    thinner = sp.domain_rig_overrides(0.55, 0.100)
+    assert thinner["mass"] == pytest.approx(10.90, abs=0.01) and thinner["planing_model"] == 3
+    assert thinner["inertia_y"] / (thinner["mass"] * rig.model_length ** 2) == pytest.approx(0.060)
+
+
+def test_the_domain_criterion_fails_on_the_default_rig_and_holds_on_the_chosen_one():
+    # Reference: docs/rig-runs.md section 20 (measured 2026-12-13, law "strip"): at 8.5 m/s, 40 deg the default rig
+    # (pivot 0.60 m, 120 mm) has no restoring trim with the frustum dry; the rig chosen by the stated rule (pivot
+    # 0.55 m, 100 mm) has one, on the lower wall at -1.274 deg (tolerance 0.01 deg).
+    assert sp.in_domain_trims(8.5, 40.0, sp.domain_rig_overrides(0.60, 0.120)) == []
+    trims = sp.in_domain_trims(8.5, 40.0, sp.domain_rig_overrides(0.55, 0.100))
+    assert len(trims) == 1 and trims[0][1] == "lower"
+    assert trims[0][0] == pytest.approx(-1.274, abs=0.01)
+
+
+def test_the_choice_rule_takes_the_full_row_nearest_the_default():
+    # Reference: the rule of nearest_in_domain (stated before the frequencies): grid steps from (0.60 m, 120 mm),
+    # ties to the larger diameter, then the pivot further aft; None when no row meets the criterion everywhere.
+    rows = [{"pivot_m": p, "diameter_m": d, "cases_in_domain": n}
+            for p, d, n in ((0.60, 0.12, 3), (0.55, 0.12, 8), (0.55, 0.10, 9), (0.50, 0.12, 9), (0.45, 0.08, 9))]
+    assert (sp.nearest_in_domain(rows)["pivot_m"], sp.nearest_in_domain(rows)["diameter_m"]) == (0.50, 0.12)
+    rows[3]["cases_in_domain"] = 8
+    assert (sp.nearest_in_domain(rows)["pivot_m"], sp.nearest_in_domain(rows)["diameter_m"]) == (0.55, 0.10)
+    assert sp.nearest_in_domain([r for r in rows if r["cases_in_domain"] < 9]) is None
+
+
+def test_the_in_domain_rigs_pitch_mode_is_a_prediction_below_the_tanks_4_6_hz():
+    # Reference: docs/rig-runs.md section 20 (measured 2026-12-13; nothing fitted, the geometry chosen by the stated
+    # rule before this number was computed): at 8.5 m/s, 40 deg the linearised pitch mode is 3.168 Hz with p_c frozen
+    # (damped) and 2.910 Hz with the gas in equilibrium (growing); tolerance 1 %. The tank's 4.6 Hz ([P] section 10)
+    # is 31-37 % above: the check that the report would fail, recorded as a prediction of this assumed rig.
+    row, = sp.domain_rig_linear(0.55, 0.100, cones=(40.0,), speeds=(8.5,))
+    assert row["frequency_hz"] == pytest.approx(3.168, rel=0.01) and row["stable"]
+    assert row["frequency_gas_equilibrium_hz"] == pytest.approx(2.910, rel=0.01)
+    assert not row["stable_gas_equilibrium"] and row["damping_gas_equilibrium"] < 0.0
