@@ -745,14 +745,20 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
     surrounded = False
     # the wall slope over the station spacing, at most WALL_SLOPE_BASE (the transom law's base)
     base = min(WALL_SLOPE_BASE, model.length / STRIP_STATIONS)
+    # the stations' axis points move aft along -b: each one's section searched from where the previous one's was
+    # found (cavity_unsteady._disc_search_start with radius 0; the same sections as the full search)
+    sines, monotone = _section_normal_sines(sections, body_axis[0], body_axis[1], body_axis[2], 0.0)
+    first = sections.shape[1] - 1
     for i in range(1, STRIP_STATIONS + 1):
         station = model.length * i / STRIP_STATIONS
         radius = _frustum_radius(station, model.cylinder_start, model.body_radius, model.cavitator_radius)
         offset_b = (model.x_cg - station, 0.0, 0.0)
         offset = _to_earth(rot, offset_b)
         ax, ay, az = position[0] + offset[0], position[1] + offset[1], position[2] + offset[2]
-        q0 = _query_point(sections, cavitator_state, cavity_time, ax - cavity_shift[0], ay - cavity_shift[1],
-                          az - cavity_shift[2])
+        qx, qy, qz = ax - cavity_shift[0], ay - cavity_shift[1], az - cavity_shift[2]
+        if monotone:
+            first = _disc_search_start(sections, first, qx, qy, qz, 0.0, sines)
+        q0 = _query_point_from(sections, cavitator_state, cavity_time, qx, qy, qz, first)
         flux = 0.0
         cavity_radius = q0[0]
         if cavity_radius > radius:
@@ -761,10 +767,13 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
             c0 = (q0[1] + cavity_shift[0], q0[2] + cavity_shift[1], q0[3] + cavity_shift[2])
             immersion, e_x, e_y, e_z, gap = planing_module.contact_geometry_kernel(
                 ax, ay, az, c0[0], c0[1], c0[2], q0[4], q0[5], q0[6], radius, cavity_radius)
-            forward_b = (model.x_cg - station + base, 0.0, 0.0)
-            forward = _to_earth(rot, forward_b)
-            q1 = _query_point(sections, cavitator_state, cavity_time, position[0] + forward[0] - cavity_shift[0],
-                              position[1] + forward[1] - cavity_shift[1], position[2] + forward[2] - cavity_shift[2])
+            q1 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            if immersion > 0.0:  # the wall slope's second query only where the station is wetted
+                forward_b = (model.x_cg - station + base, 0.0, 0.0)
+                forward = _to_earth(rot, forward_b)
+                q1 = _query_point(sections, cavitator_state, cavity_time, position[0] + forward[0] - cavity_shift[0],
+                                  position[1] + forward[1] - cavity_shift[1],
+                                  position[2] + forward[2] - cavity_shift[2])
             if immersion > 0.0 and q1[0] > 0.0:
                 wetted += 1
                 generatrix = frustum_slope if station < model.cylinder_start else 0.0
