@@ -9,6 +9,8 @@
 |                                              | p_c constant, mode 2's sigma = sigma0 | the start's, 1e-12 |
 | the tail-heavy rig (mass centre 0.1 m aft of | the same run in process; it differs| 1e-9; > 1e-3 deg   |
 | the pivot, rig_mass_balance) through the FMU | from the balanced rig's            | pitch difference   |
+| planing_model 3 ("strip") through the FMU on | the same run in process; it differs| 1e-9; > 1e-3 deg   |
+| the in-domain rig (rig-runs.md section 20)   | from the default law's             | pitch difference   |
 
 Rig quantities: tank_data/rig_assumptions.toml (ASSUMED); tank conditions: paper section 2.
 """
@@ -105,3 +107,23 @@ def test_a_tail_heavy_rig_through_the_fmu(fmu_rig, rig_data):
     balanced = fmu_rig.run(rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5), inputs,
                            duration=0.2)
     assert float(np.max(np.abs(through_fmu["pitch_deg"] - balanced["pitch_deg"]))) > 1e-3
+
+
+def test_the_strip_planing_law_through_the_fmu(fmu_rig, rig_data):
+    """planing_model = 3 ("strip", docs/physics-planing-fins.md section 3b) reaches the model through the FMU:
+    the in-domain rig of docs/rig-runs.md section 20 (pivot 0.55 m, 100 mm body, from its 8.5 m/s, 40 deg study
+    values) started at 0 deg gives the in-process run to 1e-9 (1 + |value|), and a run that differs from the same
+    rig with the default law (stations ahead of the transom are wetted in this run, which the transom law leaves
+    unloaded; > 1e-3 deg in pitch over 0.3 s)."""
+    from validation import strip_planing
+
+    assumptions, tank = rig_data
+    inputs = rig.rig_inputs(assumptions, tank)
+    strip = strip_planing.domain_rig_overrides(0.55, 0.100, planing_model=3)
+    parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5, **strip)
+    through_fmu = fmu_rig.run(parameters, inputs, duration=0.3)
+    _assert_frames_agree(through_fmu, rig.run_in_process(parameters, inputs, duration=0.3))
+    default_law = rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5,
+                                     **{**strip, "planing_model": 0})
+    other = fmu_rig.run(default_law, inputs, duration=0.3)
+    assert float(np.max(np.abs(through_fmu["pitch_deg"] - other["pitch_deg"]))) > 1e-3
