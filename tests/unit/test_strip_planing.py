@@ -189,3 +189,28 @@ def test_the_in_domain_rigs_pitch_mode_is_a_prediction_below_the_tanks_4_6_hz():
     assert row["frequency_hz"] == pytest.approx(3.168, rel=0.01) and row["stable"]
     assert row["frequency_gas_equilibrium_hz"] == pytest.approx(2.910, rel=0.01)
     assert not row["stable_gas_equilibrium"] and row["damping_gas_equilibrium"] < 0.0
+
+
+def test_the_in_domain_rig_file_is_the_studys_choice_by_the_default_rules():
+    # Reference: validation.strip_planing.domain_rig_overrides(0.55, 0.100), the geometry chosen in docs/rig-runs.md
+    # section 20: tank_data/rig_assumptions_in_domain.toml holds its diameter, pivot, mass (10.90 kg, 0.1 %) and pitch
+    # inertia about the pivot (I_cg + m d^2, 0.969 kg m^2, 0.1 %), the other entries the default file's; with it
+    # selected, the rig's 8.5 m/s, 40 deg lower-wall trim under the default law is -1.263 deg (measured; 0.01 deg)
+    # with the nose frustum dry.
+    from validation import linear, tank_data
+    from validation.body_wetting import forebody_wetted_length, trim_wetting
+
+    path = tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml"
+    variant, default = tank_data.load_rig_assumptions(path), tank_data.load_rig_assumptions()
+    study = sp.domain_rig_overrides(0.55, 0.100)
+    assert (variant.body_diameter, variant.pivot_station) == (0.100, 0.55)
+    assert variant.mass == pytest.approx(study["mass"], rel=1e-3)
+    offset = variant.mass_centre_station - variant.pivot_station
+    assert variant.pitch_inertia_about_pivot == pytest.approx(study["inertia_y"] + study["mass"] * offset ** 2,
+                                                              rel=1e-3)
+    for name in ("model_length", "mass_centre_station", "fin_span", "fin_chord", "fin_station", "towing_speed"):
+        assert getattr(variant, name) == getattr(default, name)
+    with tank_data.selected_files(rig_assumptions=path):
+        trim = linear.rig_trim_point(8.5, 40.0, "lower")
+        assert math.degrees(trim.pitch) == pytest.approx(-1.263, abs=0.01)
+        assert forebody_wetted_length(trim_wetting(trim)) == 0.0
