@@ -601,7 +601,8 @@ def load_groups_from_values(values, state, gravity_force_earth) -> dict:
 
     Returns ``group -> (force_body (3,), moment_body (3,))`` for each of :data:`LOAD_GROUPS` (force [N] in body
     axes; moment [N m] about the mass centre, body axes): ``cavitator`` (eqs. 1-3, 11-13, at the cavitator
-    base), ``planing`` (the transom's normal force and pressure drag at the contact point), ``fins``,
+    base), ``planing`` (the planing normal force and pressure drag: the transom's, or with the law "strip" the
+    sum of its stations'), ``fins``,
     ``gravity`` (``gravity_force_earth`` [N] at the mass centre, the model's weight) and ``other`` (skin
     friction and buoyancy of the body behind the closure, the thrust along the body axis, the roll
     stabilisation). The groups sum to the kernel's total force and moment up to round-off (the totals are
@@ -724,10 +725,13 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
     P(s) = V m(h) w with w = V alpha + k hdot, i.e. ``planing.normal_force_kernel`` of model "logvinovich" there
     (0 where the station is dry, the cavity closed or w <= 0: the layer separates). The force on the body between
     two stations is the rise of P, floored at 0 (no suction, as the planing module's rule for the transom), along
-    -e at the aft station's contact point, with the pressure drag rise * sin(alpha) along the body axis. A station
-    loads only behind the first station the cavity surrounds (cavity radius above r; ahead of it the body's edge
-    lies in the cavitator's own flow). Where only the transom station is wetted this is the transom law
-    (docs/physics-planing-fins.md section 3b).
+    -e at the aft station's contact point, with the pressure drag rise * sin(alpha) along the body axis; a rise is
+    taken from 0 where the contact turns to the opposite side of the body. A station loads only behind the first
+    station the cavity surrounds (cavity radius above r; ahead of it the body's edge lies in the cavitator's own
+    flow) and ahead of the first station behind that one where it no longer does (the closure region, where the
+    body is wetted all round: partial cavitation, the ``wetted_length`` branch of :func:`loads_kernel`, not
+    planing). Where only the transom station is wetted this is the transom law (docs/physics-planing-fins.md
+    section 3b).
 
     Returns
     -------
@@ -742,7 +746,8 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
     frustum_slope = ((model.body_radius - model.cavitator_radius) / model.cylinder_start
                      if model.cylinder_start > 0.0 else 0.0)
     flux_before = 0.0
-    surrounded = False
+    surrounded, closed = False, False
+    before_x, before_y, before_z = 0.0, 0.0, 0.0     # the previous wetted station's contact direction
     # the wall slope over the station spacing, at most WALL_SLOPE_BASE (the transom law's base)
     base = min(WALL_SLOPE_BASE, model.length / STRIP_STATIONS)
     # the stations' axis points move aft along -b: each one's section searched from where the previous one's was
@@ -750,7 +755,7 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
     sines, monotone = _section_normal_sines(sections, body_axis[0], body_axis[1], body_axis[2], 0.0)
     first = sections.shape[1] - 1
     for i in range(1, STRIP_STATIONS + 1):
-        station = model.length * i / STRIP_STATIONS
+        station = model.length if i == STRIP_STATIONS else model.length * i / STRIP_STATIONS
         radius = _frustum_radius(station, model.cylinder_start, model.body_radius, model.cavitator_radius)
         offset_b = (model.x_cg - station, 0.0, 0.0)
         offset = _to_earth(rot, offset_b)
@@ -763,7 +768,9 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
         cavity_radius = q0[0]
         if cavity_radius > radius:
             surrounded = True
-        if cavity_radius > 0.0 and surrounded:
+        elif surrounded:
+            closed = True                            # the closure region and behind: no planing further aft
+        if surrounded and not closed:
             c0 = (q0[1] + cavity_shift[0], q0[2] + cavity_shift[1], q0[3] + cavity_shift[2])
             immersion, e_x, e_y, e_z, gap = planing_module.contact_geometry_kernel(
                 ax, ay, az, c0[0], c0[1], c0[2], q0[4], q0[5], q0[6], radius, cavity_radius)
@@ -791,6 +798,9 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
                 incidence = min(max(body_slope - wall_slope + rate_term, -0.5 * math.pi), 0.5 * math.pi)
                 flux = planing_module.normal_force_kernel(immersion, gap, incidence, radius, speed, density,
                                                           "logvinovich")
+                if before_x * e_x + before_y * e_y + before_z * e_z < 0.0:
+                    flux_before = 0.0                # the contact has turned to the other side of the body
+                before_x, before_y, before_z = e_x, e_y, e_z
                 rise = flux - flux_before
                 if rise > 0.0:
                     drag = rise * math.sin(max(incidence, 0.0))
@@ -1101,7 +1111,8 @@ def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end
     With ``disc_search`` (the default of the method) the search for each point's cavity section starts at the newest
     section the station's section circle can reach (``cavity_unsteady._disc_search_start``), carried from station
     to station aft, instead of at the newest section of the cavity: the same sections are found (the result is
-    bit-identical, tested) in about a third of the time. It applies when the stations increase and every section's
+    bit-identical, tested) in 0.72-0.82 of the time (benchmarks/bench_outputs.py). It applies when the stations
+    increase (checked here) and every section's
     plane satisfies the monotonicity condition of ``cavity_unsteady._section_normal_sines`` for the body's largest
     radius change per length (always, short of sections tilted by nearly 90 deg to the body); otherwise every search
     starts at the newest section.
@@ -1111,10 +1122,14 @@ def _body_clearance_entry(state, stations, body_radii, x_cg, storage, start, end
     rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
     n = stations.shape[0]
     slope = 0.0
+    increasing = True
     for i in range(1, n):
+        if not stations[i] > stations[i - 1]:
+            increasing = False                       # the carried start needs stations moving aft
+            break
         slope = max(slope, abs(body_radii[i] - body_radii[i - 1]) / (stations[i] - stations[i - 1]))
     sines, monotone = _section_normal_sines(sections, rot[0][0], rot[1][0], rot[2][0], slope)
-    use_disc = disc_search and monotone
+    use_disc = disc_search and monotone and increasing
     first = newest
     clearance = np.empty(n)
     for i in range(n):

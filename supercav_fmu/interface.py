@@ -183,7 +183,8 @@ OUTPUTS: tuple[Variable, ...] = (
     _o("cavity_pressure", "Pa", "Cavity pressure p_c"),
     _o("cavitator_drag", "N", "Cavitator drag q S_n c_x, eqs. (3), (11), (12) (acts along -x_b: docs/vehicle.md)"),
     _o("cavitator_lift", "N", "Cavitator lift q S_n c_y, eq. (1), signed along the inclination plane"),
-    _o("planing_force", "N", "Planing force of the afterbody on the cavity wall"),
+    _o("planing_force", "N", "Planing force of the afterbody on the cavity wall (the normal force at the transom; "
+                             "with planing_model 3 the sum over the wetted stations)"),
     _o("wall_contact", "", "0 none, 1 lower wall, 2 upper wall, 3 elsewhere", "Integer"),
     _o("fin_force_normal", "N", "Fins' force along the body's y axis (up in the plane of symmetry): their share of "
                                 "the afterbody load in pitch"),

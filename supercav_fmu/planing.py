@@ -95,7 +95,7 @@ For a body wetted along its length (docs/rig-runs.md sections 18-19): at each of
 ``dynamics.STRIP_STATIONS`` stations the transom law's momentum flux P(s) = V m(h) w, w = V alpha + k hdot (the
 model "logvinovich" force at that station's immersion, incidence and body radius, the frustum's generatrix
 slope included), and the body carries the rise of P between two stations, floored at 0 (no suction), at the aft
-one's contact point. Its total is the largest momentum handed to the water; where only the transom is wetted it
+one's contact point. Its total is the sum of the rises of P along the body; where only the transom is wetted it
 is the transom law. DERIVED here (the strip reading of model "logvinovich-unsteady" above, without its impulse
 term), not verified against [VP01]/[P06]; ``dynamics.strip_planing_kernel``. Through the shared signature of
 :func:`planing_normal_force` (one station) it equals "logvinovich".

@@ -894,7 +894,7 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
     note, right after its tag."""
     reference = tank.regime(rg.RICOCHET).frequency
     tolerance_text = (f"tolerance {FREQUENCY_TOLERANCE:.0%}: one 50 frame/s video frame (0.02 s, [P] section 2) "
-                      f"in one 0.217 s period")
+                      f"in one {1.0 / reference.value:.3f} s period")
     if estimate is None:
         return compare(check_id, math.nan, reference.value, "Hz", FREQUENCY_TOLERANCE,
                        reference.source, "relative",
@@ -913,11 +913,17 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
     (``--rig-assumptions``) by its path, with the entries its file marks as measured by the user."""
     from .tank_data import default_file
 
-    if Path(rig.path).resolve() == default_file("rig_assumptions").resolve():
+    from .tank_data import TANK_DATA_DIR
+
+    path = Path(rig.path).resolve()
+    if path == default_file("rig_assumptions").resolve():
         return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} The rig geometry was "
                 f"sized from the model's own tank cavity and picked from a hand sweep while looking at which regimes "
                 f"appeared (never at the frequency; docs/rig-runs.md): the regimes found are not an independent "
                 f"prediction.")
+    if path.parent == TANK_DATA_DIR.resolve():
+        return (f"ASSUMED rig variant of the repository (tank_data/{path.name}, not the default; its reasons and "
+                f"tank_data/README.md say how it was chosen): {_rig_numbers(rig, tank)}")
     measured = rig.measured_names()
     return (f"user-supplied rig ({rig.path}; measured by the user: {', '.join(measured) or 'none'}; the other "
             f"values as its file's reasons say): {_rig_numbers(rig, tank)}")
@@ -929,7 +935,7 @@ def _rig_numbers(rig: RigAssumptions, tank: TankTest) -> str:
             f"kg m^2, pivot {rig.pivot_station:g} m, fins {rig.fin_count} x {rig.fin_span * 1e3:g} x "
             f"{rig.fin_chord * 1e3:g} mm; "
             f"H = {tank.suspension.immersion_depth.value * 1e3:g} mm, Q_in = "
-            f"{mid_range(tank.conditions.air_supply_rate) * 1e3:g} l/s ([P] section 2); twin-vortex leakage; "
+            f"{mid_range(tank.conditions.air_supply_rate) * 1e3:g} l/s ({_tank_source(tank)}); twin-vortex leakage; "
             f"runs of {RUN_DURATION:g} s classified after {SETTLE_TIME:g} s.")
 
 
@@ -950,10 +956,20 @@ def cavitation_number_text(frames: dict, tank: TankTest) -> str:
     sigma = initial_cavitation_numbers(frames)
     interval = tank.conditions.cavitation_number
     values = ", ".join(f"{s:.4f} ({v:g} m/s, {b:g} deg)" for (v, b), s in sigma.items())
-    return (f"Model sigma0 (twin-vortex equilibrium at the supplied Q_in): {values}; [P] section 2: "
-            f"{interval.low:g}-{interval.high:g}. The assumed body, fins and pivot were sized on the model's own "
+    return (f"Model sigma0 (twin-vortex equilibrium at the supplied Q_in): {values}; {_tank_source(tank)}: "
+            f"{interval.low:g}-{interval.high:g}. The default rig's body, fins and pivot were sized on the model's own "
             f"cavity at these sigma0 (rig_assumptions.toml, validation/rig_geometry.py), not on eq. (4) at "
             f"sigma = 0.035.")
+
+
+def _tank_source(tank: TankTest) -> str:
+    """Where the tank conditions of the notes come from: "[P] section 2" for the repository's tank file, else the
+    file's path (a user's values are not the paper's)."""
+    from .tank_data import default_file
+
+    if Path(tank.path).resolve() == default_file("tank_test").resolve():
+        return "[P] section 2"
+    return f"tank file {tank.path}"
 
 
 def _rig_fmu(out_dir: Path) -> Path:

@@ -311,16 +311,39 @@ def test_the_disc_search_finds_the_same_sections_as_the_full_search():
         sim = vh.started_case(beta, True, None, delta_y, vh.INTERNAL_STEP, None, 0.0)
         sim.run(stop_time=1.0)
         cases.append((sim.dynamics, sim.state, sim.cavity))
+    from supercav_fmu import cavity_unsteady as cu
+    from supercav_fmu.frames import rotation_matrix
+
     for dynamics, state, cavity in cases:
+        # the disc search is taken (monotone sections) and skips sections (the transom's start below the newest)
+        v = cavity._sections[:, cavity._start:cavity._end]
+        axis = rotation_matrix(state[6:10])[:, 0]
+        sines, monotone = cu._section_normal_sines(v, *axis, 0.1)
+        transom = state[0:3] + (dynamics.vehicle.x_cg - dynamics.vehicle.length) * axis
+        assert monotone
+        assert cu._disc_search_start(v, v.shape[1] - 1, *transom, dynamics.vehicle.body_radius, sines) < v.shape[1] - 1
         full, disc = _full_and_disc_search_clearances(dynamics, state, cavity)
         assert np.array_equal(full, disc)
         dense = np.linspace(0.001, dynamics.vehicle.length, 400)
         full, disc = _full_and_disc_search_clearances(dynamics, state, cavity, dense)
         assert np.array_equal(full, disc)
-    # and the public method uses the disc search: the same array as the full search
+    # and the public method asks for the disc search (its last argument), and returns the full search's values
+    from supercav_fmu import dynamics as dynamics_module
+
     dynamics, state, cavity = cases[0]
-    assert np.array_equal(dynamics.body_wetting(state, cavity).clearance,
-                          _full_and_disc_search_clearances(dynamics, state, cavity)[0])
+    seen = []
+    entry = dynamics_module._body_clearance_entry
+
+    def recording(*arguments):
+        seen.append(arguments[-1])
+        return entry(*arguments)
+    try:
+        dynamics_module._body_clearance_entry = recording
+        clearance = dynamics.body_wetting(state, cavity).clearance
+    finally:
+        dynamics_module._body_clearance_entry = entry
+    assert seen == [True]
+    assert np.array_equal(clearance, _full_and_disc_search_clearances(dynamics, state, cavity)[0])
 
 
 def test_the_disc_search_start_skips_only_sections_behind_the_whole_disc():
@@ -355,3 +378,16 @@ def test_the_disc_search_start_skips_only_sections_behind_the_whole_disc():
         if start >= 0:
             bound = v[cu._PLANE, start] - centre @ v[cu._D, start] - radius * sines[start]
             assert bound < cu._DISC_MARGIN_ABSOLUTE + cu._DISC_MARGIN_RELATIVE * abs(v[cu._PLANE, start])
+
+
+def test_the_disc_search_is_not_taken_for_stations_that_do_not_increase():
+    # Reference: the full search (disc_search False). The carried start needs stations moving aft; the kernel checks
+    # it itself (VehicleDynamics.body_wetting refuses such stations before, planing.check_stations): with the
+    # stations reversed the two searches must still agree to the bit (a review measured 0.060 m apart before).
+    from validation import linear
+
+    trim = linear.cached_rig_trim(8.5, 40.0, "upper")
+    cavity, _ = trim.dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
+    reversed_stations = np.linspace(1.2, 0.012, 100)
+    full, disc = _full_and_disc_search_clearances(trim.dynamics, trim.state, cavity, reversed_stations)
+    assert np.array_equal(full, disc)

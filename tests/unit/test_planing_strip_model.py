@@ -64,6 +64,7 @@ def test_the_paper_run_is_unchanged_while_only_the_transom_planes():
         simulation.set_inputs({"cone_angle": 40.0})
         simulation.initialize()
         simulation.run(stop_time=0.3)
+        assert simulation.current_loads().planing_force > 800.0   # the transom planes throughout (844-845 N)
         runs.append(np.array(simulation.state))
     np.testing.assert_allclose(runs[1], runs[0], rtol=0, atol=1e-12)
 
@@ -133,3 +134,25 @@ def test_the_compiled_strip_law_equals_its_python_run():
     python = entry(*arguments)
     np.testing.assert_allclose(np.array(python, dtype=float), np.array(compiled, dtype=float), rtol=1e-12,
                                atol=1e-9)
+
+
+def test_in_partial_cavitation_the_closure_region_carries_no_strip_load():
+    # Reference: the rule of dynamics.strip_planing_kernel (docs/physics-planing-fins.md section 3b): behind the
+    # first station where the cavity no longer surrounds the body (radius <= r: the closure region, the body wetted
+    # all round, the wetted_length branch) nothing is loaded as planing. The Table 3 40 deg balance in the steady
+    # cavity of 1.6 sigma (4.42 m long, shorter than the 5 m body; the cavity radius falls below the 170 mm body at
+    # 3.54 m): the strip law's resultant acts at 3.15 m (measured), ahead of 3.4 m; before the rule (a review found
+    # it) the stations at 3.54-4.17 m carried 199 kN more and the resultant lay aft. The 70 kN left come from the
+    # converging wall ahead of the closure on the offset body: the planing law extrapolated (see the docs), as the
+    # transom law does when its transom lies there (135 kN at 1.3 sigma).
+    from validation import linear
+
+    trim = linear.trim_point(40.0)
+    cavity, pressure = trim.dynamics.steady_cavity(trim.state, trim.controls, 1.6 * trim.sigma, trim.spacing)
+    assert cavity.length < trim.dynamics.vehicle.length
+    loads, groups = strip_twin(trim.dynamics).load_groups(trim.state, trim.controls, cavity, pressure)
+    force, moment = groups["planing"]
+    resultant_station = trim.dynamics.vehicle.x_cg - moment[2] / force[1]
+    assert loads.planing_force > 0.0 and resultant_station < 3.4
+    default = trim.dynamics.loads(trim.state, trim.controls, cavity, pressure)
+    assert default.planing_force == 0.0 and default.wetted_length > 0.0   # the transom behind the closure

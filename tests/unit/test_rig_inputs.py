@@ -231,10 +231,13 @@ def test_the_cached_rig_trims_are_kept_per_selected_file(user_rig, monkeypatch):
     (tank_data.inputs_key), so a trim computed on the repository's rig is not returned for the user's. The trim
     itself is replaced by the fin span it would be computed with (an otherwise unused speed, 8.123 m/s)."""
     monkeypatch.setattr(linear, "rig_trim_point", lambda speed, cone, contact: load_rig_assumptions().fin_span)
-    assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(DEFAULT_SPAN)
-    with tank_data.selected_files(rig_assumptions=user_rig):
-        assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(USER_SPAN)
-    assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(DEFAULT_SPAN)
+    try:
+        assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(DEFAULT_SPAN)
+        with tank_data.selected_files(rig_assumptions=user_rig):
+            assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(USER_SPAN)
+        assert linear.cached_rig_trim(8.123, 40.0, "upper") == pytest.approx(DEFAULT_SPAN)
+    finally:
+        linear._cached_rig_trim.cache_clear()   # the fin-span stand-ins must not stay in the process-wide cache
 
 
 def test_a_user_file_may_mark_measured_values_and_the_rig_note_names_it(tmp_path):
@@ -254,3 +257,20 @@ def test_a_user_file_may_mark_measured_values_and_the_rig_note_names_it(tmp_path
     with pytest.raises(tank_data.TankDataError, match="assumed.fin_span.reason: must start with 'ASSUMED' with "
                                                       "status = 'ASSUMED'"):
         load_rig_assumptions(refused)
+
+
+def test_notes_name_a_repository_variant_as_such_and_a_users_tank_values_by_their_file(tmp_path):
+    """A review found a repository file (tank_data/rig_assumptions_in_domain.toml) called "user-supplied ... measured
+    by the user: none", and a user's tank file's H and Q_in tagged "[P] section 2". Now the variant is named as the
+    repository's, not the default, and tank values from another file name that file, not the paper."""
+    from validation.tank_data import load_rig_assumptions, load_tank_test
+
+    variant = load_rig_assumptions(tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml")
+    note = rig.assumptions_summary(variant, load_tank_test())
+    assert note.startswith("ASSUMED rig variant of the repository (tank_data/rig_assumptions_in_domain.toml")
+    assert "user" not in note and "[P] section 2" in note
+    text = tank_data.TANK_TEST_FILE.read_text(encoding="utf-8")
+    user_tank = tmp_path / "my_tank.toml"
+    user_tank.write_text(text, encoding="utf-8")
+    note = rig.assumptions_summary(load_rig_assumptions(), load_tank_test(user_tank))
+    assert f"(tank file {user_tank})" in note and "[P] section 2" not in note

@@ -184,7 +184,7 @@ def test_the_in_domain_rigs_pitch_mode_is_a_prediction_below_the_tanks_4_6_hz():
     # Reference: docs/rig-runs.md section 20 (measured 2026-12-13; nothing fitted, the geometry chosen by the stated
     # rule before this number was computed): at 8.5 m/s, 40 deg the linearised pitch mode is 3.168 Hz with p_c frozen
     # (damped) and 2.910 Hz with the gas in equilibrium (growing); tolerance 1 %. The tank's 4.6 Hz ([P] section 10)
-    # is 31-37 % above: the check that the report would fail, recorded as a prediction of this assumed rig.
+    # lies above both: the model is 31-37 % below it, recorded as a prediction of this assumed rig.
     row, = sp.domain_rig_linear(0.55, 0.100, cones=(40.0,), speeds=(8.5,))
     assert row["frequency_hz"] == pytest.approx(3.168, rel=0.01) and row["stable"]
     assert row["frequency_gas_equilibrium_hz"] == pytest.approx(2.910, rel=0.01)
