@@ -375,6 +375,51 @@ def domain_rig_linear(pivot_station: float, body_diameter: float, planing_model:
     return rows
 
 
+#: The run grid of :func:`domain_rig_runs`: starting pitches [deg] (the report's map grid at delta_z = 0).
+DOMAIN_START_PITCHES = (-6.0, -4.0, -2.0, 0.0, 2.0, 4.0)
+
+
+def domain_rig_runs(pivot_station: float = 0.55, body_diameter: float = 0.100, planing_model: int = 0,
+                    cavity_pressure_mode: int = 0, duration: float = 4.0, start_pitches=DOMAIN_START_PITCHES,
+                    speeds=DOMAIN_SPEEDS, cones=DOMAIN_CONES, progress=None) -> list[dict]:
+    """Runs of the rig with that pivot and diameter over the map grid at delta_z = 0, in process, classified.
+
+    One row per run: the start, the regime and reason of ``validation.regimes.classify_run`` over the whole run
+    after its settling time, the pitch frequency of ``rig.settled_frequency`` (spectral and crossings) for a
+    ricochet, the share of the classified window with the nose frustum wetted (``rig.forebody_wetted_share``), and
+    the stop reason of a run the model ended early (then "undetermined").
+    """
+    from . import regimes
+    from . import rig as rig_module
+    from .tank_data import load_rig_assumptions, load_tank_test
+
+    rig, tank = load_rig_assumptions(), load_tank_test()
+    overrides = {**domain_rig_overrides(pivot_station, body_diameter, planing_model),
+                 "cavity_pressure_mode": int(cavity_pressure_mode)}
+    rows = []
+    for cone in cones:
+        for speed in speeds:
+            for start in start_pitches:
+                parameters = rig_module.rig_parameters(rig, tank, start_pitch_deg=start, towing_speed=speed,
+                                                       **overrides)
+                frame = rig_module.run_in_process(parameters, rig_module.rig_inputs(rig, tank, cone_angle_deg=cone),
+                                                  duration)
+                stop = frame.attrs.get("stop_reason") or ""
+                row = {"cone_angle": cone, "speed": speed, "start_pitch_deg": start, "regime": "undetermined",
+                       "reason": stop, "frequency_hz": math.nan, "frequency_crossings_hz": math.nan,
+                       "forebody_wetted_share": rig_module.forebody_wetted_share(frame), "stopped": bool(stop)}
+                if not stop:
+                    diagnostics = regimes.classify_run(frame)
+                    row.update(regime=diagnostics.regime, reason=diagnostics.reason)
+                    if diagnostics.regime == regimes.RICOCHET:
+                        estimate = rig_module.settled_frequency(frame)
+                        row.update(frequency_hz=estimate.spectral, frequency_crossings_hz=estimate.crossings)
+                rows.append(row)
+                if progress is not None:
+                    progress(len(rows), row)
+    return rows
+
+
 def main(argv=None) -> int:
     """Print the probe's table (``python -m validation.strip_planing [--cones ...] [--speeds ...] [--csv FILE]``)."""
     import argparse
@@ -391,9 +436,23 @@ def main(argv=None) -> int:
     parser.add_argument("--domain-rig", action="store_true",
                         help="instead: the sweep of pivot and diameter for a rig inside the law's domain, the "
                              "geometry chosen by the stated rule and its linearised pitch mode (section 20, ~20 s)")
+    parser.add_argument("--domain-runs", type=int, choices=(0, 1, 2), default=None, metavar="PRESSURE_MODE",
+                        help="instead: 4 s runs of the in-domain rig (pivot 0.55 m, 100 mm, the default planing law) "
+                             "over the map grid with this cavity_pressure_mode, classified (section 20, ~1 min)")
     args = parser.parse_args(argv)
     if args.domain_rig:
         return _domain_rig_main(args)
+    if args.domain_runs is not None:
+        rows = domain_rig_runs(cavity_pressure_mode=args.domain_runs, progress=lambda n, row: print(
+            f"{n}: {row['cone_angle']:g} deg, {row['speed']:g} m/s, {row['start_pitch_deg']:+g} deg: {row['regime']}",
+            file=sys.stderr, flush=True))
+        table = pd.DataFrame(rows)
+        if args.csv:
+            table.to_csv(args.csv, index=False)
+        with pd.option_context("display.width", 250, "display.max_columns", 20, "display.max_colwidth", 70):
+            print(table.drop(columns=["reason"]).to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+            print(table["regime"].value_counts().to_string())
+        return 0
     rows = []
     for variant in args.variants:
         for cone in args.cones:
