@@ -728,10 +728,11 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
     -e at the aft station's contact point, with the pressure drag rise * sin(alpha) along the body axis; a rise is
     taken from 0 where the contact turns to the opposite side of the body. A station loads only behind the first
     station the cavity surrounds (cavity radius above r; ahead of it the body's edge lies in the cavitator's own
-    flow) and ahead of the first station behind that one where it no longer does (the closure region, where the
-    body is wetted all round: partial cavitation, the ``wetted_length`` branch of :func:`loads_kernel`, not
-    planing). Where only the transom station is wetted this is the transom law (docs/physics-planing-fins.md
-    section 3b).
+    flow) and ahead of the first station behind that one where the body section lies beyond the wall all round
+    (cavity radius plus the axis offset at most r) or the cavity has closed: the closure region, partial
+    cavitation (the ``wetted_length`` branch of :func:`loads_kernel`), not planing. Where only the transom station
+    is wetted this is the transom law (docs/physics-planing-fins.md section 3b), except at a transom wetted all
+    round, which the transom law loads (an extrapolation) and this law does not.
 
     Returns
     -------
@@ -768,12 +769,16 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
         cavity_radius = q0[0]
         if cavity_radius > radius:
             surrounded = True
-        elif surrounded:
-            closed = True                            # the closure region and behind: no planing further aft
+        elif surrounded and not cavity_radius > 0.0:
+            closed = True                            # behind the closure: no planing further aft
         if surrounded and not closed:
             c0 = (q0[1] + cavity_shift[0], q0[2] + cavity_shift[1], q0[3] + cavity_shift[2])
             immersion, e_x, e_y, e_z, gap = planing_module.contact_geometry_kernel(
                 ax, ay, az, c0[0], c0[1], c0[2], q0[4], q0[5], q0[6], radius, cavity_radius)
+            # |d| = h - r + R_c: the section beyond the wall all round when R_c + |d| <= r (the closure region)
+            if cavity_radius + (immersion - radius + cavity_radius) <= radius:
+                closed = True
+        if surrounded and not closed:
             q1 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             if immersion > 0.0:  # the wall slope's second query only where the station is wetted
                 forward_b = (model.x_cg - station + base, 0.0, 0.0)

@@ -894,7 +894,7 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
     note, right after its tag."""
     reference = tank.regime(rg.RICOCHET).frequency
     tolerance_text = (f"tolerance {FREQUENCY_TOLERANCE:.0%}: one 50 frame/s video frame (0.02 s, [P] section 2) "
-                      f"in one {1.0 / reference.value:.3f} s period")
+                      f"in one period of the paper's 4.6 Hz (0.217 s)")
     if estimate is None:
         return compare(check_id, math.nan, reference.value, "Hz", FREQUENCY_TOLERANCE,
                        reference.source, "relative",
@@ -909,11 +909,10 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
 
 
 def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
-    """One sentence naming the assumed rig (for the check notes): the repository's rig, or a user's file
-    (``--rig-assumptions``) by its path, with the entries its file marks as measured by the user."""
-    from .tank_data import default_file
-
-    from .tank_data import TANK_DATA_DIR
+    """One sentence naming the assumed rig (for the check notes): the repository's rig, a variant of it in
+    ``tank_data/`` (no entry marked measured), or a user's file (``--rig-assumptions``) by its path, with the entries
+    its file marks as measured by the user."""
+    from .tank_data import TANK_DATA_DIR, default_file
 
     path = Path(rig.path).resolve()
     if path == default_file("rig_assumptions").resolve():
@@ -921,7 +920,7 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
                 f"sized from the model's own tank cavity and picked from a hand sweep while looking at which regimes "
                 f"appeared (never at the frequency; docs/rig-runs.md): the regimes found are not an independent "
                 f"prediction.")
-    if path.parent == TANK_DATA_DIR.resolve():
+    if path.parent == TANK_DATA_DIR.resolve() and not rig.measured_names():
         return (f"ASSUMED rig variant of the repository (tank_data/{path.name}, not the default; its reasons and "
                 f"tank_data/README.md say how it was chosen): {_rig_numbers(rig, tank)}")
     measured = rig.measured_names()

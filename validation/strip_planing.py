@@ -384,10 +384,12 @@ def domain_rig_runs(pivot_station: float = 0.55, body_diameter: float = 0.100, p
                     speeds=DOMAIN_SPEEDS, cones=DOMAIN_CONES, progress=None) -> list[dict]:
     """Runs of the rig with that pivot and diameter over the map grid at delta_z = 0, in process, classified.
 
-    One row per run: the start, the regime and reason of ``validation.regimes.classify_run`` over the whole run
-    after its settling time, the pitch frequency of ``rig.settled_frequency`` (spectral and crossings) for a
-    ricochet, the share of the classified window with the nose frustum wetted (``rig.forebody_wetted_share``), and
-    the stop reason of a run the model ended early (then "undetermined").
+    One row per run: the start, the regime and reason of ``validation.regimes.classify_run`` over the report map's
+    window (from ``rig.SETTLE_TIME`` = 0.5 s to the end, as ``rig.regime_table`` and ``rig_pulsation.long_runs``),
+    the pitch frequency of ``rig.settled_frequency`` (spectral and crossings, the same window) for a ricochet, the
+    share of that window with the nose frustum wetted (``rig.forebody_wetted_share``), and the stop reason of a run
+    the model ended early (then "undetermined": a truncated run is not classified). ``planing_model`` defaults to
+    0, the model's default law (the in-domain rig's trims are the same with "strip", section 20).
     """
     from . import regimes
     from . import rig as rig_module
@@ -409,7 +411,7 @@ def domain_rig_runs(pivot_station: float = 0.55, body_diameter: float = 0.100, p
                        "reason": stop, "frequency_hz": math.nan, "frequency_crossings_hz": math.nan,
                        "forebody_wetted_share": rig_module.forebody_wetted_share(frame), "stopped": bool(stop)}
                 if not stop:
-                    diagnostics = regimes.classify_run(frame)
+                    diagnostics = regimes.classify_run(frame, settle_time=rig_module.SETTLE_TIME)
                     row.update(regime=diagnostics.regime, reason=diagnostics.reason)
                     if diagnostics.regime == regimes.RICOCHET:
                         estimate = rig_module.settled_frequency(frame)

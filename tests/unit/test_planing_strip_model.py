@@ -138,13 +138,13 @@ def test_the_compiled_strip_law_equals_its_python_run():
 
 def test_in_partial_cavitation_the_closure_region_carries_no_strip_load():
     # Reference: the rule of dynamics.strip_planing_kernel (docs/physics-planing-fins.md section 3b): behind the
-    # first station where the cavity no longer surrounds the body (radius <= r: the closure region, the body wetted
-    # all round, the wetted_length branch) nothing is loaded as planing. The Table 3 40 deg balance in the steady
-    # cavity of 1.6 sigma (4.42 m long, shorter than the 5 m body; the cavity radius falls below the 170 mm body at
-    # 3.54 m): the strip law's resultant acts at 3.15 m (measured), ahead of 3.4 m; before the rule (a review found
-    # it) the stations at 3.54-4.17 m carried 199 kN more and the resultant lay aft. The 70 kN left come from the
-    # converging wall ahead of the closure on the offset body: the planing law extrapolated (see the docs), as the
-    # transom law does when its transom lies there (135 kN at 1.3 sigma).
+    # first station where the body section lies beyond the wall all round (R_c + |d| <= r: the closure region,
+    # the wetted_length branch) nothing is loaded as planing. The Table 3 40 deg balance in the steady cavity of
+    # 1.6 sigma (4.42 m long, shorter than the 5 m body; the cavity radius falls below the 170 mm body at 3.54 m):
+    # the strip law's resultant acts at 3.28 m (measured), ahead of 3.4 m; before the rule (a review found it) the
+    # closing stations carried 269 kN and the resultant lay aft. The 98 kN left come from the converging wall ahead
+    # of the closure on the offset body: the planing law extrapolated (see the docs), as the transom law does when
+    # its transom lies there (135 kN at 1.3 sigma).
     from validation import linear
 
     trim = linear.trim_point(40.0)

@@ -219,7 +219,8 @@ def test_the_in_domain_rig_file_is_the_studys_choice_by_the_default_rules():
 def test_with_the_cavity_pressure_held_the_in_domain_rig_ricochets_at_120_deg():
     # Reference: docs/rig-runs.md section 20 (measured 2026-12-13; nothing fitted): the in-domain rig (pivot 0.55 m,
     # 100 mm), cavity_pressure_mode 1, 4 s from -4 deg at 8.5 m/s with the 120 deg cone is classified ricochet
-    # (validation.regimes.classify_run) at 1.749 Hz (rig.settled_frequency, spectral; tolerance 2 %), and from 0 deg
+    # (validation.regimes.classify_run over the report map's window, 0.5 s to the end) at 1.749 Hz
+    # (rig.settled_frequency, spectral, the same window; tolerance 2 %), and from 0 deg
     # at 8.5 m/s with the 40 deg cone lower-wall planing with the frustum dry; with the gas balance (mode 0) the
     # ricochet start stops before 4 s (the pitch-breathing growth).
     ricochet, = sp.domain_rig_runs(cavity_pressure_mode=1, start_pitches=(-4.0,), speeds=(8.5,), cones=(120.0,))
