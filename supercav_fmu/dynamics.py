@@ -155,6 +155,13 @@ def wall_contact_code(direction_earth) -> int:
 BODY_WETTING_STATIONS = 100
 
 
+def _check_cavity_laid(cavity, where: str) -> None:
+    """ParameterError naming ``where`` when ``cavity`` holds no section yet (the compiled entry points read its
+    arrays)."""
+    if cavity._cavitator[-1] == 0.0:
+        raise ParameterError(f"{where}: the cavity is empty; call initialize_steady or advance first")
+
+
 class VehicleDynamics:
     """Loads and state derivative of the vehicle in its cavity.
 
@@ -313,9 +320,7 @@ class VehicleDynamics:
         else:
             stations = planing_module.check_stations(stations, vehicle.length, "VehicleDynamics.body_wetting")
             radii = np.asarray(vehicle.radius_at(stations, self.cavitator_radius), dtype=float)
-        if cavity._cavitator[-1] == 0.0:
-            raise ParameterError("VehicleDynamics.body_wetting: the cavity is empty; call initialize_steady or "
-                                 "advance first")
+        _check_cavity_laid(cavity, "VehicleDynamics.body_wetting")
         clearance = _body_clearance_entry(np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg),
                                           cavity._sections, cavity._start, cavity._end, cavity._cavitator,
                                           float(cavity.time), True)
@@ -350,9 +355,7 @@ class VehicleDynamics:
 
     def _load_values(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> tuple:
         """The tuple of :func:`loads_kernel` (arguments as :meth:`loads`)."""
-        where = "UnsteadyCavity.query"
-        if cavity._cavitator[-1] == 0.0:
-            raise ParameterError(f"{where}: the cavity is empty; call initialize_steady or advance first")
+        _check_cavity_laid(cavity, "UnsteadyCavity.query")
         shift = (0.0, 0.0, 0.0) if cavity_shift is None else tuple(float(c) for c in cavity_shift)
         return _loads_entry(np.asarray(state, dtype=float), *self._kernel_inputs(controls, cavity, cavity_pressure),
                             np.array(shift))
@@ -715,6 +718,33 @@ def cavitator_force_body_components(fx, fy, fz, drag, lift, lx, ly, lz, flow_axe
 
 
 @jitable
+def _contact_incidence(body_axis, axis_0, e_x, e_y, e_z, generatrix_slope, centre_0, radius_0, centre_1, radius_1,
+                       base, point_velocity, speed_n, path_0):
+    """At a contact station: the geometric incidence [rad], the body generatrix's slope to the cavity wall in the
+    plane of contact (``planing.body_slope_kernel`` minus the wall's slope from the cavity sections at the station,
+    ``centre_0``/``radius_0``, and ``base`` [m] ahead of it, ``centre_1``/``radius_1``), and the immersion rate
+    [m/s], the station's velocity along ``e`` relative to the cavity profile, which travels with the cavitator
+    (speed ``speed_n``) along the path ``path_0`` on which the station's section was laid (zero in steady motion).
+    The transom law and the law "strip" (docs/physics-planing-fins.md sections 2 and 3b)."""
+    body_slope = planing_module.body_slope_kernel(body_axis[0], body_axis[1], body_axis[2],
+                                                  axis_0[0], axis_0[1], axis_0[2], e_x, e_y, e_z, generatrix_slope)
+    wall_shift = ((centre_0[0] - centre_1[0]) * e_x + (centre_0[1] - centre_1[1]) * e_y
+                  + (centre_0[2] - centre_1[2]) * e_z + (radius_0 - radius_1))
+    wall_slope = math.atan(wall_shift / base)
+    immersion_rate = ((point_velocity[0] - speed_n * path_0[0]) * e_x + (point_velocity[1] - speed_n * path_0[1]) * e_y
+                      + (point_velocity[2] - speed_n * path_0[2]) * e_z)
+    return body_slope - wall_slope, immersion_rate
+
+
+@jitable
+def _quasi_steady_incidence(geometric, immersion_rate, rate_factor, speed):
+    """The planing incidence of the quasi-steady laws [rad]: the geometric one plus the immersion-rate term
+    k_w hdot / V (0 at rest, as ``planing.immersion_rate_incidence``), clipped to +-pi/2."""
+    rate_term = rate_factor * immersion_rate / speed if speed > 0.0 else 0.0
+    return min(max(geometric + rate_term, -0.5 * math.pi), 0.5 * math.pi)
+
+
+@jitable
 def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, sections, cavitator_state, cavity_time,
                          cavity_shift):
     """The planing model "strip": the transom law's momentum reading at every body station (floats, no checks).
@@ -789,18 +819,13 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
             if immersion > 0.0 and q1[0] > 0.0:
                 wetted += 1
                 generatrix = frustum_slope if station < model.cylinder_start else 0.0
-                body_slope = planing_module.body_slope_kernel(body_axis[0], body_axis[1], body_axis[2],
-                                                              q0[4], q0[5], q0[6], e_x, e_y, e_z, generatrix)
-                wall_shift = ((q0[1] - q1[1]) * e_x + (q0[2] - q1[2]) * e_y + (q0[3] - q1[3]) * e_z
-                              + (cavity_radius - q1[0]))
-                wall_slope = math.atan(wall_shift / base)
                 spin = _to_earth(rot, _cross3(rates, offset_b))
                 v_station = (velocity[0] + spin[0], velocity[1] + spin[1], velocity[2] + spin[2])
                 speed = math.sqrt(v_station[0] ** 2 + v_station[1] ** 2 + v_station[2] ** 2)
-                immersion_rate = ((v_station[0] - speed_n * q0[7]) * e_x + (v_station[1] - speed_n * q0[8]) * e_y
-                                  + (v_station[2] - speed_n * q0[9]) * e_z)
-                rate_term = model.planing_rate_factor * immersion_rate / speed if speed > 0.0 else 0.0
-                incidence = min(max(body_slope - wall_slope + rate_term, -0.5 * math.pi), 0.5 * math.pi)
+                geometric, immersion_rate = _contact_incidence(
+                    body_axis, (q0[4], q0[5], q0[6]), e_x, e_y, e_z, generatrix, (q0[1], q0[2], q0[3]), cavity_radius,
+                    (q1[1], q1[2], q1[3]), q1[0], base, v_station, speed_n, (q0[7], q0[8], q0[9]))
+                incidence = _quasi_steady_incidence(geometric, immersion_rate, model.planing_rate_factor, speed)
                 flux = planing_module.normal_force_kernel(immersion, gap, incidence, radius, speed, density,
                                                           "logvinovich")
                 if before_x * e_x + before_y * e_y + before_z * e_z < 0.0:
@@ -926,21 +951,14 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
             radius_b, radius_0)
         if immersion > 0.0 and radius_1 > 0.0 and model.planing_model != "strip":
             c1 = (queried[1, 1], queried[1, 2], queried[1, 3])
-            body_slope = planing_module.body_slope_kernel(body_axis[0], body_axis[1], body_axis[2],
-                                                          a0[0], a0[1], a0[2], e_x, e_y, e_z, 0.0)
-            wall_shift = ((c0[0] - c1[0]) * e_x + (c0[1] - c1[1]) * e_y + (c0[2] - c1[2]) * e_z
-                          + (radius_0 - radius_1))
-            wall_slope = math.atan(wall_shift / WALL_SLOPE_BASE)
-            # immersion rate relative to the cavity profile, which travels with the cavitator
-            # along the path on which the transom's section was laid (zero in steady motion);
             # speed_n = |v_cavitator| (the same in body and earth axes)
-            p0 = (queried[0, 7], queried[0, 8], queried[0, 9])
-            immersion_rate = ((v_transom[0] - speed_n * p0[0]) * e_x + (v_transom[1] - speed_n * p0[1]) * e_y
-                              + (v_transom[2] - speed_n * p0[2]) * e_z)
+            geometric, immersion_rate = _contact_incidence(
+                body_axis, a0, e_x, e_y, e_z, 0.0, c0, radius_0, c1, radius_1, WALL_SLOPE_BASE, v_transom, speed_n,
+                (queried[0, 7], queried[0, 8], queried[0, 9]))
             if model.planing_model == "logvinovich-unsteady":
                 # momentum form: the geometric incidence and the immersion rate enter separately
                 # (docs/physics-planing-fins.md section 3a)
-                geometric = min(max(body_slope - wall_slope, -0.5 * math.pi), 0.5 * math.pi)
+                geometric = min(max(geometric, -0.5 * math.pi), 0.5 * math.pi)
                 rate = model.planing_rate_factor * immersion_rate
                 strip_cap = model.length - model.cylinder_start  # the cylinder that can touch
                 planing_force = planing_module.unsteady_normal_force_kernel(
@@ -949,10 +967,7 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
                     immersion, gap, geometric, rate, radius_b, speed_t, density, strip_cap, False)
                     if planing_force > 0.0 else 0.0)
             else:
-                # the immersion-rate term w / V is 0 at rest (as planing.immersion_rate_incidence)
-                rate_term = model.planing_rate_factor * immersion_rate / speed_t if speed_t > 0.0 else 0.0
-                incidence = body_slope - wall_slope + rate_term
-                incidence = min(max(incidence, -0.5 * math.pi), 0.5 * math.pi)
+                incidence = _quasi_steady_incidence(geometric, immersion_rate, model.planing_rate_factor, speed_t)
                 planing_force = planing_module.normal_force_kernel(
                     immersion, gap, incidence, radius_b, speed_t, density, model.planing_model)
                 drag = (planing_module.pressure_drag_kernel(

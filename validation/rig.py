@@ -912,10 +912,10 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
     """One sentence naming the assumed rig (for the check notes): the repository's rig, a variant of it in
     ``tank_data/`` (no entry marked measured), or a user's file (``--rig-assumptions``) by its path, with the entries
     its file marks as measured by the user."""
-    from .tank_data import TANK_DATA_DIR, default_file
+    from .tank_data import TANK_DATA_DIR, is_default_file
 
     path = Path(rig.path).resolve()
-    if path == default_file("rig_assumptions").resolve():
+    if is_default_file("rig_assumptions", path):
         return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} The rig geometry was "
                 f"sized from the model's own tank cavity and picked from a hand sweep while looking at which regimes "
                 f"appeared (never at the frequency; docs/rig-runs.md): the regimes found are not an independent "
@@ -964,9 +964,9 @@ def cavitation_number_text(frames: dict, tank: TankTest) -> str:
 def _tank_source(tank: TankTest) -> str:
     """Where the tank conditions of the notes come from: "[P] section 2" for the repository's tank file, else the
     file's path (a user's values are not the paper's)."""
-    from .tank_data import default_file
+    from .tank_data import is_default_file
 
-    if Path(tank.path).resolve() == default_file("tank_test").resolve():
+    if is_default_file("tank_test", tank.path):
         return "[P] section 2"
     return f"tank file {tank.path}"
 

@@ -43,6 +43,7 @@ import numpy as np
 
 from supercav_fmu import planing
 from supercav_fmu.checks import ParameterError, check_positive
+from supercav_fmu.vehicle import Vehicle
 
 from .linear import RIG_CONTACTS, RigMomentCurve, _check_rig_arguments, _rig_simulation
 
@@ -234,6 +235,14 @@ class StripMomentCurve(RigMomentCurve):
         return float(derivative[12]), replaced, cavity, pressure
 
 
+def _at_equilibrium(curve: RigMomentCurve, equilibrium):
+    """``(state, loads, cavity, wetting)`` of ``curve`` at ``equilibrium``: the rig's state at rest there, the curve's
+    loads in its steady cavity and ``VehicleDynamics.body_wetting`` of the body in it."""
+    _, loads, cavity, _ = curve.evaluate(equilibrium.pitch)
+    state = curve.state(equilibrium.pitch)
+    return state, loads, cavity, curve.dynamics.body_wetting(state, cavity)
+
+
 def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
     """Every equilibrium of the rig with ``variant``'s planing load at one towing speed and cone angle.
 
@@ -245,15 +254,11 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
     from .body_wetting import forebody_wetted_length
 
     _check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.probe_case")
-    if variant not in VARIANTS:
-        raise ParameterError(f"strip_planing.probe_case: variant = {variant!r} is not one of {VARIANTS}")
     sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0)
     curve = StripMomentCurve(sim, 0.0, variant)
     rows = []
     for equilibrium in curve.equilibria():
-        _, loads, cavity, _ = curve.evaluate(equilibrium.pitch)
-        state = curve.state(equilibrium.pitch)
-        wetting = sim.dynamics.body_wetting(state, cavity)
+        state, loads, cavity, wetting = _at_equilibrium(curve, equilibrium)
         row = {"variant": variant, "speed": speed, "cone_angle": cone_angle_deg, "contact": equilibrium.contact,
                "pitch_deg": math.degrees(equilibrium.pitch), "stiffness": equilibrium.stiffness,
                "static_frequency_hz": (math.sqrt(-equilibrium.stiffness) / (2.0 * math.pi)
@@ -283,10 +288,12 @@ DOMAIN_DIAMETERS = (0.120, 0.100, 0.080)
 #: The cases of the criterion: the tank's cones [deg] and towing speeds [m/s] (paper section 2).
 DOMAIN_CONES = (40.0, 60.0, 120.0)
 DOMAIN_SPEEDS = (7.0, 8.5, 10.0)
-#: The rules of tank_data/rig_assumptions.toml kept for a changed body: the section 5 vehicle's mass per volume of its
-#: circumscribing cylinder [kg/m^3] times the body volume, and its I_z / (m L^2) [1], here about the mass centre.
-RIG_DENSITY = 600.0 / (math.pi / 4.0 * 0.340 ** 2 * 5.0)
-RIG_INERTIA_RATIO = 900.0 / (600.0 * 5.0 ** 2)
+#: The rules of tank_data/rig_assumptions.toml kept for a changed body: the section 5 vehicle's (``Vehicle()``, [P]
+#: section 5: m = 600 kg, D_b = 340 mm, L = 5.0 m, I_z = 900 kg m^2) mass per volume of its circumscribing cylinder
+#: [kg/m^3], times the body volume, and its I_z / (m L^2) [1], here about the mass centre.
+_SECTION5 = Vehicle()
+RIG_DENSITY = _SECTION5.mass / (math.pi / 4.0 * _SECTION5.body_diameter ** 2 * _SECTION5.length)
+RIG_INERTIA_RATIO = _SECTION5.inertia_y / (_SECTION5.mass * _SECTION5.length ** 2)
 
 
 def domain_rig_overrides(pivot_station: float, body_diameter: float, planing_model: int = 3) -> dict:
@@ -322,8 +329,7 @@ def in_domain_trims(speed: float, cone_angle_deg: float, overrides: dict) -> lis
     for equilibrium in curve.equilibria():
         if not equilibrium.stiffness < 0.0:
             continue
-        _, _, cavity, _ = curve.evaluate(equilibrium.pitch)
-        wetting = sim.dynamics.body_wetting(curve.state(equilibrium.pitch), cavity)
+        wetting = _at_equilibrium(curve, equilibrium)[3]
         if forebody_wetted_length(wetting) == 0.0:
             found.append((math.degrees(equilibrium.pitch), equilibrium.contact))
     return found

@@ -107,6 +107,11 @@ def selected_file(name: str) -> Path:
     return Path(chosen) if chosen else default_file(name)
 
 
+def is_default_file(name: str, path: str | Path) -> bool:
+    """True when ``path`` is the repository's file of input ``name`` (:func:`default_file`), compared resolved."""
+    return Path(path).resolve() == default_file(name).resolve()
+
+
 @contextmanager
 def selected_files(rig_assumptions: str | Path | None = None, tank_test: str | Path | None = None):
     """Within the ``with`` block, the loaders called without a path read these files (None: leave that
@@ -148,7 +153,7 @@ def input_files() -> dict[str, dict]:
     for name, (variable, _, label) in INPUT_FILES.items():
         path = selected_file(name).resolve()
         records[name] = {"label": label, "path": str(path), "sha256": file_sha256(path),
-                         "default": path == default_file(name).resolve(), "variable": variable}
+                         "default": is_default_file(name, path), "variable": variable}
     return records
 
 
