@@ -333,9 +333,11 @@ def run_stamp(now: datetime | None = None) -> str:
 
 
 def input_line(record: Mapping) -> str:
-    """One input file in words: ``"rig assumptions: <path> (user-supplied, sha256 <hex>)"``, or ``"(the
-    repository's default, sha256 <hex>)"`` (``record``: an entry of :func:`validation.tank_data.input_files`)."""
-    kind = "the repository's default" if record.get("default") else "user-supplied"
+    """One input file in words: ``"rig assumptions: <path> (user-supplied, sha256 <hex>)"``, ``"(a variant in
+    tank_data/, not the default, ...)"`` or ``"(the repository's default, sha256 <hex>)"`` (``record``: an entry of
+    :func:`validation.tank_data.input_files`)."""
+    kind = ("the repository's default" if record.get("default") else
+            "a variant in tank_data/, not the default" if record.get("repository") else "user-supplied")
     return (f"{record.get('label', '?')}: {record.get('path', '?')} "
             f"({kind}, sha256 {record.get('sha256') or 'not readable'})")
 

@@ -148,12 +148,14 @@ def file_sha256(path: str | Path) -> str:
 def input_files() -> dict[str, dict]:
     """The input files a run uses now (:func:`selected_file`), as the report records them (``results.json``'s
     ``"inputs"``): name -> ``{"label", "path" (absolute), "sha256" ("" when unreadable), "default" (True for the
-    repository's file), "variable" (the environment variable that selects another)}``."""
+    repository's file), "repository" (True for any file in ``tank_data/``, e.g. a variant the repository ships),
+    "variable" (the environment variable that selects another)}``."""
     records = {}
     for name, (variable, _, label) in INPUT_FILES.items():
         path = selected_file(name).resolve()
         records[name] = {"label": label, "path": str(path), "sha256": file_sha256(path),
-                         "default": is_default_file(name, path), "variable": variable}
+                         "default": is_default_file(name, path), "repository": path.parent == TANK_DATA_DIR.resolve(),
+                         "variable": variable}
     return records
 
 

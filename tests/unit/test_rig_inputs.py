@@ -274,3 +274,19 @@ def test_notes_name_a_repository_variant_as_such_and_a_users_tank_values_by_thei
     user_tank.write_text(text, encoding="utf-8")
     note = rig.assumptions_summary(load_rig_assumptions(), load_tank_test(user_tank))
     assert f"(tank file {user_tank})" in note and "[P] section 2" not in note
+
+
+def test_a_shipped_variant_is_named_as_such_on_the_console_and_the_page():
+    """A review found tank_data/rig_assumptions_in_domain.toml printed as "user-supplied": the input records now
+    carry "repository" (a file in tank_data/), and input_line names such a file "a variant in tank_data/, not the
+    default"; a file elsewhere stays "user-supplied", the default file "the repository's default"."""
+    from validation import report
+
+    variant = tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml"
+    with tank_data.selected_files(rig_assumptions=variant):
+        record = tank_data.input_files()["rig_assumptions"]
+    assert record["repository"] and not record["default"]
+    assert "(a variant in tank_data/, not the default, sha256" in report.input_line(record)
+    default = tank_data.input_files()["rig_assumptions"]
+    assert "(the repository's default, sha256" in report.input_line(default)
+    assert "(user-supplied, sha256" in report.input_line({**default, "default": False, "repository": False})
