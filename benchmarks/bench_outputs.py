@@ -23,7 +23,6 @@ import time
 
 import numpy as np
 
-from supercav_fmu.dynamics import _body_clearance_entry
 from supercav_fmu.simulation import Simulation
 
 #: The paper's run (as bench_simulation.py and bench_memory.py).
@@ -73,8 +72,7 @@ def clearance_call(simulation: Simulation, disc_search: bool):
     state = np.asarray(simulation.state, dtype=float)
 
     def call():
-        return _body_clearance_entry(state, stations, radii, float(dynamics.vehicle.x_cg), cavity._sections,
-                                     cavity._start, cavity._end, cavity._cavitator, float(cavity.time), disc_search)
+        return dynamics._clearance(state, cavity, stations, radii, disc_search)
     return call
 
 

@@ -321,10 +321,15 @@ class VehicleDynamics:
             stations = planing_module.check_stations(stations, vehicle.length, "VehicleDynamics.body_wetting")
             radii = np.asarray(vehicle.radius_at(stations, self.cavitator_radius), dtype=float)
         _check_cavity_laid(cavity, "VehicleDynamics.body_wetting")
-        clearance = _body_clearance_entry(np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg),
-                                          cavity._sections, cavity._start, cavity._end, cavity._cavitator,
-                                          float(cavity.time), True)
+        clearance = self._clearance(state, cavity, stations, radii, True)
         return planing_module.BodyWetting(stations, clearance, float(vehicle.cylinder_start), float(vehicle.length))
+
+    def _clearance(self, state, cavity, stations, radii, disc_search: bool) -> np.ndarray:
+        """:func:`_body_clearance_entry` at ``state`` in ``cavity`` for stations and body radii [m] as given (no
+        checks): :meth:`body_wetting`'s computation, with the disc search or the full search (tests, benchmarks)."""
+        return _body_clearance_entry(np.asarray(state, dtype=float), stations, radii, float(self.vehicle.x_cg),
+                                     cavity._sections, cavity._start, cavity._end, cavity._cavitator,
+                                     float(cavity.time), disc_search)
 
     def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> Loads:
         """All loads on the vehicle at ``state`` against the cavity snapshot (optionally moved, below).

@@ -283,14 +283,10 @@ def test_a_turning_vehicle_out_of_the_pitch_plane_matches_sampling():
 def _full_and_disc_search_clearances(dynamics, state, cavity, stations=None):
     """The compiled clearance with each point's section searched from the newest section and with the disc search
     (``cavity_unsteady._disc_search_start``); both arrays."""
-    from supercav_fmu.dynamics import _body_clearance_entry
-
-    vehicle = dynamics.vehicle
     stations = dynamics.body_wetting(state, cavity).stations if stations is None else np.asarray(stations, float)
-    radii = np.asarray(vehicle.radius_at(stations, dynamics.cavitator_radius), dtype=float)
-    arguments = (np.asarray(state, dtype=float), stations, radii, float(vehicle.x_cg), cavity._sections,
-                 cavity._start, cavity._end, cavity._cavitator, float(cavity.time))
-    return _body_clearance_entry(*arguments, False), _body_clearance_entry(*arguments, True)
+    radii = np.asarray(dynamics.vehicle.radius_at(stations, dynamics.cavitator_radius), dtype=float)
+    return (dynamics._clearance(state, cavity, stations, radii, False),
+            dynamics._clearance(state, cavity, stations, radii, True))
 
 
 def test_the_disc_search_finds_the_same_sections_as_the_full_search():
