@@ -48,7 +48,7 @@ BAD_ARGUMENTS = (
     # exit 0 (the FMU discarded the step), while the same run in process exited 2
     ("rig", ["--speed", "1e6"], "towing_speed = 1000000.0 is outside the valid range [1, 400] m/s"),
     ("rig", ["--cone-angle", "20"], "cone_angle_deg = 20.0 is outside the valid range [30, 180] deg"),
-    ("rig", ["--mass-centre-offset", "0.9"], "offset = 0.9 is outside the valid range [-0.6, 0.6] m"),
+    ("rig", ["--mass-centre-offset", "0.9"], "offset = 0.9 is outside the valid range [-0.55, 0.65] m"),
     ("rig", ["--duration", "0"], "duration = 0.0 is outside the valid range"),
 )
 

@@ -2,6 +2,10 @@
 
 * matplotlib uses the Agg backend (no display on CI).
 * ``SUPERCAV_RIG_ASSUMPTIONS`` / ``SUPERCAV_TANK_TEST`` are removed: the tests read the repository's tank data.
+* A test module marked ``pytestmark = pytest.mark.earlier_rig`` runs on the rig that was the default until
+  2026-12-13 (``tank_data/rig_assumptions_balanced_120mm.toml``, selected through ``SUPERCAV_RIG_ASSUMPTIONS`` for
+  the whole module and its child processes): the modules that hold the measurements docs/rig-runs.md sections 1-19
+  and docs/linearisation.md section 6 made on that rig.
 * With ``CI`` set, hypothesis draws derandomized (reproducible) examples.
 * pythonfmu 0.7.0's binary can abort at interpreter exit ("corrupted double-linked list", exit
   134, after pytest printed "N passed") in any process that instantiated one of its FMUs: it
@@ -38,6 +42,23 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 _EXIT_STATUS = {"code": None}
+
+#: The rig that was the default until 2026-12-13 (docs/rig-runs.md section 21), on which sections 1-19 were measured.
+EARLIER_RIG_FILE = "rig_assumptions_balanced_120mm.toml"
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _earlier_rig_for_marked_modules(request):
+    """Select :data:`EARLIER_RIG_FILE` for a module marked ``earlier_rig`` (module scope and autouse, so that it is
+    set before the module's own module-scoped fixtures compute anything); other modules read the default rig."""
+    if request.node.get_closest_marker("earlier_rig") is None:
+        yield None
+        return
+    from validation.tank_data import TANK_DATA_DIR
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("SUPERCAV_RIG_ASSUMPTIONS", str(TANK_DATA_DIR / EARLIER_RIG_FILE))
+        yield TANK_DATA_DIR / EARLIER_RIG_FILE
 
 #: The source line of the series :func:`listed_series` writes: a FIXTURE, never data.
 FIXTURE_SOURCE = "TEST FIXTURE: a simulated rig run written by the tests, not a measurement"

@@ -2134,8 +2134,8 @@ def rig_trim_point(speed: float = 8.5, cone_angle_deg: float = 40.0, contact: st
     cone_angle_deg : float
         beta_n [deg], 30-180 (the tank's cones: 40, 60, 120).
     contact : str
-        "upper" (tail planing on the upper wall, nose down: the regime the model reproduces,
-        docs/rig-runs.md section 4), "lower", or "free" (no wall contact).
+        "upper" (tail planing on the upper wall, nose down: the earlier default rig's trims at delta_z = 0,
+        docs/rig-runs.md section 4), "lower" (the default rig's, section 21), or "free" (no wall contact).
     delta_z_deg : float
         The fixed rotary angle of the cavitator adapter [deg] (tank: 0, +/-7.5, +/-14).
     overrides : dict, optional
@@ -2684,6 +2684,13 @@ def _cached_rig_analysis(speed: float, cone_angle_deg: float, contact: str, orde
     return None if trim is None else rig_analyse(trim, order, gas)
 
 
+def rig_point_analysis(speed: float, cone_angle_deg: float) -> RigAnalysis | None:
+    """The analysis of the rig point's trim at delta_z = 0 (p_c frozen): the upper-wall trim if it exists, else the
+    lower-wall one, else the free one (:data:`RIG_CONTACTS` order); None when the rig has none there."""
+    return next((r for r in (cached_rig_analysis(speed, cone_angle_deg, c) for c in RIG_CONTACTS) if r is not None),
+                None)
+
+
 def rig_results_table(points=None):
     """One row per rig point (towing speed [m/s], cone angle [deg]) at delta_z = 0: trim, poles, frequency.
 
@@ -2695,7 +2702,7 @@ def rig_results_table(points=None):
     reference = tank_ricochet_frequency().value
     rows = []
     for speed, cone in points or [(v, b) for b in RIG_CONE_ANGLES_DEG for v in RIG_SPEEDS]:
-        result = next((r for r in (cached_rig_analysis(speed, cone, c) for c in RIG_CONTACTS) if r is not None), None)
+        result = rig_point_analysis(speed, cone)
         if result is None:
             rows.append({"speed [m/s]": speed, "beta_n [deg]": cone, "contact": "no trim"})
             continue
@@ -2919,12 +2926,16 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
         fast_gas = cached_rig_analysis(speed, cone, result.trim.contact, result.order, "equilibrium")
         poles = f"{_pole_text(result.roots)} 1/s (p_c frozen), {_pole_text(fast_gas.roots)} 1/s " \
                 f"(gas in equilibrium)"
-        if result.trim.contact == "upper":
-            checks.append(compare(f"{point}/upper_wall_trim_stable", float(result.stable and fast_gas.stable), 1.0,
-                                  "1", 0.0, "paper section 10: steady planing on the upper wall recorded",
-                                  note=tagged_note("predicted", f"1 = every mode (Pade poles confirmed as roots with the "
-                                                                f"exact delay) Re < 0 at psi* = "
-                                                                f"{math.degrees(result.trim.pitch):.3f} deg: {poles}")))
+        if result.trim.contact in ("upper", "lower"):
+            wall = result.trim.contact
+            stable = result.stable and fast_gas.stable
+            text = (f"1 = every mode (Pade poles confirmed as roots with the exact delay) Re < 0 at psi* = "
+                    f"{math.degrees(result.trim.pitch):.3f} deg, with p_c frozen and with the gas in equilibrium: "
+                    f"{poles}")
+            checks.append(compare(f"{point}/{wall}_wall_trim_stable", float(stable), 1.0,
+                                  "1", 0.0, f"paper section 10: steady planing on the {wall} wall recorded",
+                                  note=(tagged_note("predicted", text) if stable
+                                        else tagged_note("not reproduced", f"predicted: {text}"))))
         if cone == 40.0:
             wetted = (forebody_wetted or {}).get((speed, cone), 0.0)
             domain = (f"; the trim is outside the transom planing law's domain: the nose frustum is wetted over "
@@ -2948,9 +2959,10 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
         "linear/unstable_root_count/rig", cases,
         "argument principle (winding number of det M along the right half disc) against the confirmed modes: "
         "no unstable root missed (numerical verification, no paper value)"))
-    trim = cached_rig_trim(8.5, 40.0, "upper")
-    if trim is not None:
-        fast_gas = cached_rig_analysis(8.5, 40.0, "upper", DEFAULT_PADE_ORDER, "equilibrium")
+    verified = rig_point_analysis(8.5, 40.0)  # the verifications at the trim the 8.5 m/s, 40 deg checks analyse
+    if verified is not None:
+        trim = verified.trim
+        fast_gas = cached_rig_analysis(8.5, 40.0, trim.contact, DEFAULT_PADE_ORDER, "equilibrium")
         checks.append(compare("linear/rig/8.5/40/quasi_steady_stiffness", fast_gas.quasi_steady_stiffness,
                               trim.stiffness, "1/s^2", 0.01,
                               "central difference of the steady pivot-moment curve (RigMomentCurve) at the trim",
@@ -2963,7 +2975,7 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
                               f"(numerical convergence, no paper value)", "relative",
                               note=tagged_note("verification", "Pade approximation of the cavity transit delay")))
         for duration, tolerance in RIG_AGREEMENT_WINDOWS:
-            frame = rig_perturbation_response(8.5, 40.0, duration=duration)
+            frame = rig_perturbation_response(8.5, 40.0, duration=duration, contact=trim.contact)
             nonlinear, linear = frame["nonlinear pitch [rad]"], frame["linear pitch [rad]"]
             error = float(np.max(np.abs(nonlinear - linear)) / np.max(np.abs(nonlinear)))
             checks.append(compare(f"linear/rig/8.5/40/nonlinear_agreement/pitch/{duration:g}s", error, 0.0, "1",
@@ -3142,8 +3154,7 @@ def run(out_dir) -> list:
     rig_analyses = {}
     for speed in RIG_SPEEDS:
         for cone in RIG_CONE_ANGLES_DEG:
-            result = next((r for r in (cached_rig_analysis(speed, cone, c) for c in RIG_CONTACTS) if r is not None),
-                          None)
+            result = rig_point_analysis(speed, cone)
             if result is not None:
                 rig_analyses[(speed, cone)] = result
     reference = tank_ricochet_frequency()

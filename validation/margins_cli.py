@@ -137,7 +137,8 @@ def add_rig_arguments(parser) -> None:
                         help="the pitch-free towing-tank rig (paper section 10) instead of a vehicle balance")
     parser.add_argument("--speed", type=float, default=None, help="with --rig: towing speed [m/s], 7-10 (default 8.5)")
     parser.add_argument("--contact", choices=tuple(RIG_CONTACTS), default=None,
-                        help="with --rig: wall of the rig trim: upper (default), lower or free")
+                        help="with --rig: wall of the rig trim: upper, lower or free (default: the report's, the "
+                             "upper-wall trim if one exists, else the lower-wall one, else the free one)")
 
 
 def _pole_table(poles) -> str:
@@ -175,15 +176,30 @@ RIG_GAS_LABELS = {"frozen": "p_c frozen at the trim's (as for the vehicle)",
                   "balance": "the model's gas balance linearised (breathing mode included)"}
 
 
-def rig_margins_main(speed: float, cone_angle_deg: float, contact: str = "upper",
+def _rig_trim(speed: float, cone_angle_deg: float, contact: str | None):
+    """The rig trim on ``contact``, or with None the first of :data:`RIG_CONTACTS` that exists (RigTrimError naming
+    what was tried when none does)."""
+    if contact is not None:
+        return rig_trim_point(speed, cone_angle_deg, contact)
+    for wall in RIG_CONTACTS:
+        try:
+            return rig_trim_point(speed, cone_angle_deg, wall)
+        except RigTrimError as error:
+            last = error
+    raise last
+
+
+def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = None,
                      order: int = DEFAULT_PADE_ORDER) -> int:
     """``supercav margins --rig``: trim, poles and frequency response of the rig at one condition.
 
+    ``contact`` None: the trim the report analyses (upper, else lower, else free wall; ``RIG_CONTACTS`` order).
     Returns the exit code (0; 2 when the input is out of range or no trim with that contact exists).
     """
     try:
         check_range("pade_order", order, *PADE_ORDERS, "margins_cli.rig_margins_main", "")
-        trim = rig_trim_point(speed, cone_angle_deg, contact)
+        trim = _rig_trim(speed, cone_angle_deg, contact)
+        contact = trim.contact
     except (ParameterError, RigTrimError) as error:
         print(f"supercav margins --rig: {error}")
         return 2
@@ -276,7 +292,7 @@ def margins_main(argv=None) -> int:
             parser.error("--figures draws the loops of a vehicle balance; the rig has no loop (use the report's "
                          "linear_rig.png)")
         return rig_margins_main(RIG_DEFAULT_SPEED if args.speed is None else args.speed, args.cone_angle,
-                                "upper" if args.contact is None else args.contact, args.pade_order)
+                                args.contact, args.pade_order)
     ignored = [flag for flag, value in (("--speed", args.speed), ("--contact", args.contact)) if value is not None]
     if ignored:
         parser.error(f"{' and '.join(ignored)} only {'applies' if len(ignored) == 1 else 'apply'} with --rig "

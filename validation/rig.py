@@ -57,8 +57,9 @@ Choices of this module (not from [P]), each with its reason:
   Since 2026-12-12 that oscillation is identified: the cavity's breathing mode, linearly unstable in
   this model (+7.2 1/s at 26 Hz at the upper-wall trim; docs/rig-runs.md section 12), so the 1 s
   window shows the regimes *before* it has grown from its small seed: continued to 3 s, the
-  upper-wall trim neighbours leave the trim at about 1.3 s and stop at 2.6-2.7 s, while with the
-  cavity pressure held they stay (docs/rig-runs.md section 13; the report's ``rig_persistence.csv``).
+  trim neighbours leave the trim after 1 s (the earlier default rig's upper-wall ones at about 1.3 s, the default
+  rig's lower-wall ones at 1.1-1.3 s), while with the cavity pressure held they stay (docs/rig-runs.md sections
+  13, 21; the report's ``rig_persistence.csv``).
 * :data:`INTERNAL_STEP` = 1e-3 s (the interface default): cavity section spacing V h = 9 mm at
   9 m/s. (An earlier measurement here, a 0.02 s supply pulse with the model level, had the cavity mode
   "nearly neutral" at 1e-3 and 5e-4 s; the breathing-mode analysis of 2026-12-12 measures it growing
@@ -831,6 +832,18 @@ UPPER_WALL_CHECK_IDS = (REGIME_CHECKS[rg.UPPER_WALL_PLANING], STEADY_CHECKS[rg.U
 RICOCHET_CHECK_IDS = (REGIME_CHECKS[rg.RICOCHET], MAIN_FREQUENCY_CHECK)
 
 
+def persistence_cases(cases, rotary_angle_deg: float, speed: float) -> tuple[str, list]:
+    """The trim neighbours the report continues beyond the 1 s window (:func:`validation.rig_pulsation.persistence`):
+    the map's starts at the upper-wall trim at ``rotary_angle_deg`` [deg] and ``speed`` [m/s] and 0.1 deg either side,
+    or the lower-wall trim's when the rig has no upper-wall trim there; (wall, cases), wall "upper" or "lower"."""
+    for wall in ("upper", "lower"):
+        chosen = [case for case in cases if case.start_data.startswith(f"{wall}-wall trim ")
+                  and case.rotary_angle_deg == rotary_angle_deg and case.speed == speed]
+        if chosen:
+            return wall, chosen
+    return "upper", []
+
+
 def is_ricochet_check(check_id: str) -> bool:
     """Whether ``check_id`` is one of :data:`RICOCHET_CHECK_IDS` or a per-adapter frequency check under them."""
     return check_id in RICOCHET_CHECK_IDS or check_id.startswith(MAIN_FREQUENCY_CHECK + "/")
@@ -916,10 +929,12 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
 
     path = Path(rig.path).resolve()
     if is_default_file("rig_assumptions", path):
-        return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} The rig geometry was "
-                f"sized from the model's own tank cavity and picked from a hand sweep while looking at which regimes "
-                f"appeared (never at the frequency; docs/rig-runs.md): the regimes found are not an independent "
-                f"prediction.")
+        return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} Its body diameter and "
+                f"pivot (with the mass and inertia their rules give) are the nearest to the earlier default rig whose "
+                f"trims lie inside the planing law's domain for every tank cone and speed, a rule stated before the "
+                f"sweep (docs/rig-runs.md sections 20-21); its length, fins and cone are the earlier rig's, sized from "
+                f"the model's own tank cavity and picked from a hand sweep while looking at which regimes appeared "
+                f"(never at the frequency): the regimes found are not an independent prediction.")
     if path.parent == TANK_DATA_DIR.resolve() and not rig.measured_names():
         return (f"ASSUMED rig variant of the repository (tank_data/{path.name}, not the default; its reasons and "
                 f"tank_data/README.md say how it was chosen): {_rig_numbers(rig, tank)}")
@@ -956,9 +971,9 @@ def cavitation_number_text(frames: dict, tank: TankTest) -> str:
     interval = tank.conditions.cavitation_number
     values = ", ".join(f"{s:.4f} ({v:g} m/s, {b:g} deg)" for (v, b), s in sigma.items())
     return (f"Model sigma0 (twin-vortex equilibrium at the supplied Q_in): {values}; {_tank_source(tank)}: "
-            f"{interval.low:g}-{interval.high:g}. The default rig's body, fins and pivot were sized on the model's own "
-            f"cavity at these sigma0 (rig_assumptions.toml, validation/rig_geometry.py), not on eq. (4) at "
-            f"sigma = 0.035.")
+            f"{interval.low:g}-{interval.high:g}. The rig's length and fins were sized on the model's own cavity at "
+            f"these sigma0 (with the earlier default's 120 mm body; rig_assumptions.toml, validation/rig_geometry.py), "
+            f"not on eq. (4) at sigma = 0.035.")
 
 
 def _tank_source(tank: TankTest) -> str:
@@ -1081,13 +1096,12 @@ def run(out_dir) -> list[Check]:
         table = regime_table(run_case, cases, progress)
         print("[rig] diagnostic: the lower-wall trim starts again with the cavity pressure held", flush=True)
         pulsation_rows, pulsation_case = rig_pulsation.for_report(cases, table, frames, fmu_rig.run)
-        upper_neighbours = [case for case in cases if case.start_data.startswith("upper-wall trim ")
-                            and case.rotary_angle_deg == assumed_rotary_angle_deg(rig)
-                            and case.speed == rig_pulsation.REPORT_CASE["speed"]]
-        print(f"[rig] the {len(upper_neighbours)} upper-wall trim neighbours at "
+        persisted_wall, neighbours = persistence_cases(cases, assumed_rotary_angle_deg(rig),
+                                                       rig_pulsation.REPORT_CASE["speed"])
+        print(f"[rig] the {len(neighbours)} {persisted_wall}-wall trim neighbours at "
               f"{rig_pulsation.REPORT_CASE['speed']:g} m/s continued to {rig_pulsation.PERSISTENCE_DURATION:g} s",
               flush=True)
-        persistence_rows = rig_pulsation.persistence(upper_neighbours, fmu_rig.run)
+        persistence_rows = rig_pulsation.persistence(neighbours, fmu_rig.run)
         print("[rig] sensitivity: the grid starts with the mass centre moved aft of the pivot", flush=True)
         balance_rows = rig_mass_balance.for_report(table, frames, fmu_rig.run,
                                                    progress=lambda text: print(f"[rig] {text}", flush=True))
@@ -1105,7 +1119,7 @@ def run(out_dir) -> list[Check]:
     long_rows.to_csv(out_dir / "rig_long_runs.csv", index=False)
     diagnostic = rig_pulsation.diagnostic_note(pulsation_rows)
     persistence = rig_pulsation.persistence_note(persistence_rows)
-    balance = rig_mass_balance.report_note(balance_rows)
+    balance = rig_mass_balance.report_note(balance_rows, rig_mass_balance.own_offset(rig))
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
@@ -1115,8 +1129,9 @@ def run(out_dir) -> list[Check]:
               if diagnostic and check.id in LOWER_WALL_CHECK_IDS else check for check in checks]
     checks = [dataclasses.replace(check, note=f"{check.note} {balance}")
               if balance and check.id in LOWER_WALL_CHECK_IDS + UPPER_WALL_CHECK_IDS else check for check in checks]
+    persisted_ids = UPPER_WALL_CHECK_IDS if persisted_wall == "upper" else LOWER_WALL_CHECK_IDS
     checks = [dataclasses.replace(check, note=f"{check.note} {persistence}")
-              if persistence and check.id in UPPER_WALL_CHECK_IDS else check for check in checks]
+              if persistence and check.id in persisted_ids else check for check in checks]
     frequency_checks, spectrum_case = ricochet_frequency_checks(table, frames, tank, assumed_rotary_angle_deg(rig),
                                                                 note)
     checks += frequency_checks

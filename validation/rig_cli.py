@@ -11,9 +11,9 @@ frequency of the settled window (:func:`validation.regimes.oscillation_frequency
 
 Examples::
 
-    supercav rig --start-pitch 2 --speed 10 --pressure-mode 1 --duration 2     # a 2.1 Hz wall-to-wall cycle
-    supercav rig --start-pitch -6 --speed 8.5                                   # upper-wall planing
-    supercav rig --mass-centre-offset 0.2 --speed 8.5                           # lower-wall planing, tail-heavy
+    supercav rig --start-pitch 0 --speed 10                                     # lower-wall planing
+    supercav rig --start-pitch -6 --speed 8.5 --rotary-angle -14                # upper-wall planing, frustum wetted
+    supercav rig --start-pitch -4 --speed 8.5 --cone-angle 120 --pressure-mode 1 --duration 4  # ricochet, 1.75 Hz, p_c held
     supercav rig --recorded tank_data/series/run12.csv                          # a recorded run's start, compared
 
 With ``--recorded CSV`` (a series in the schema of ``tank_data/README.md``) the starting data come from the
@@ -76,10 +76,19 @@ def add_case_arguments(parser: argparse.ArgumentParser, start_pitch_deg: float =
                         help="rotary angle delta_z of the cavitator's adapter [deg] (the tank's: 0, +/-7.5, +/-14)")
     parser.add_argument("--pressure-mode", type=int, choices=sorted(PRESSURE_MODES), default=0,
                         help="cavity gas treatment: " + "; ".join(f"{k} {v}" for k, v in PRESSURE_MODES.items()))
-    parser.add_argument("--mass-centre-offset", type=float, default=0.0,
-                        help="mass centre aft of the pivot [m] (0: the report's balanced rig; a sensitivity, "
-                             "validation.rig_mass_balance)")
+    parser.add_argument("--mass-centre-offset", type=float, default=None,
+                        help="mass centre aft of the pivot [m] (default: the rig file's own, 0.05 m for the report's "
+                             "rig; 0: balanced on the pivot; a sensitivity, validation.rig_mass_balance)")
     parser.add_argument("--duration", type=float, default=duration_default, help=duration_help)
+
+
+def mass_centre_offset(args) -> float:
+    """The run's mass-centre offset aft of the pivot [m]: ``--mass-centre-offset`` or the rig file's own."""
+    from . import rig_mass_balance
+
+    if args.mass_centre_offset is not None:
+        return float(args.mass_centre_offset)
+    return rig_mass_balance.own_offset(load_rig_assumptions())
 
 
 def case_parameters(args) -> tuple[dict, dict]:
@@ -93,7 +102,9 @@ def case_parameters(args) -> tuple[dict, dict]:
     from . import rig_mass_balance
 
     tank = load_tank_test()
-    assumptions = rig_mass_balance.offset_rig(load_rig_assumptions(), args.mass_centre_offset)
+    assumptions = load_rig_assumptions()
+    if args.mass_centre_offset is not None:
+        assumptions = rig_mass_balance.offset_rig(assumptions, args.mass_centre_offset)
     parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=args.start_pitch, towing_speed=args.speed,
                                     cavity_pressure_mode=args.pressure_mode)
     inputs = rig.rig_inputs(assumptions, tank, cone_angle_deg=args.cone_angle, rotary_angle_deg=args.rotary_angle)
@@ -259,7 +270,7 @@ def plot(frame, args, recorded=None):
         axis.grid(alpha=0.3)
     axes[0].set_title(f"Simulated rig run (assumed rig): psi0 {args.start_pitch:g} deg, V {args.speed:g} m/s, beta_n "
                       f"{args.cone_angle:g} deg, delta_z {args.rotary_angle:+g} deg\n"
-                      f"{PRESSURE_MODES[args.pressure_mode]}; mass centre {args.mass_centre_offset:+g} m aft of "
+                      f"{PRESSURE_MODES[args.pressure_mode]}; mass centre {mass_centre_offset(args):+g} m aft of "
                       f"the pivot\ndotted: start of the classified window; sampled at "
                       f"{rig.COMMUNICATION_STEP:g} s", fontsize=8)
     figure.tight_layout()

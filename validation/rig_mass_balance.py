@@ -1,7 +1,10 @@
 """The rig's mass balance about its pivot: what a gravity moment does to the regimes (docs/rig-runs.md section 14).
 
-The assumed rig (``tank_data/rig_assumptions.toml``) is statically balanced: its mass centre lies on the
-pivot, so gravity exerts no moment and the hydrodynamic moments alone decide the regime. [P] section 10
+The study was made on the rig that was the default until 2026-12-13 (``tank_data/rig_assumptions_balanced_120mm.toml``),
+statically balanced: its mass centre on the pivot, so that gravity exerts no moment and the hydrodynamic moments
+alone decide the regime. The default rig since (``tank_data/rig_assumptions.toml``, docs/rig-runs.md section 21) has
+its mass centre 0.05 m aft of the pivot; the offsets below are absolute (0 is balanced), the report marks the assumed
+rig's own (:func:`own_offset`) and takes its rows from the rig part's map. [P] section 10
 gives neither the pivot nor the mass centre (Fig. 14 is a scheme without dimensions), so a model that is
 tail-heavy about its suspension is as much an assumption as a balanced one. This module moves the mass
 centre aft of the pivot by an offset ``d`` (the pivot, the body, the fins and the cavitator stay where they
@@ -12,8 +15,9 @@ by ``m d^2`` (parallel axes; +46 % at 0.2 m); ``inertia="pivot"`` keeps the iner
 control that changes the gravity moment alone. It reruns the report's grid starts at the assumed cone over the
 tank's rotary-angle adapters.
 
-This is a SENSITIVITY study: nothing here is adopted, the report's checks stay on the assumed balanced
-rig, and the offsets are a grid of study choices, not fitted values. It answers one question the
+This is a SENSITIVITY study: nothing here is adopted (the default rig's 0.05 m offset came from another rule, the
+planing-law domain of docs/rig-runs.md section 20, not from this study), and the offsets are a grid of study
+choices, not fitted values. It answers one question the
 gas-treatment diagnostic (:mod:`validation.rig_pulsation`, docs/rig-runs.md section 13) leaves open: is the
 model's lower-wall planing lost through its pulsating cavity whatever the rig, or only on a rig that
 nothing holds against the lower wall?
@@ -40,7 +44,7 @@ Public API
 ``window_verdicts(frame, width=0.5) -> list[str]``
     The classifier's verdict on each ``width`` s window of a run (persistence beyond the 1 s runs).
 ``for_report(table, frames, run) -> DataFrame``
-    The report's use: the balanced rig from the part's own map, the other offsets through its FMU.
+    The report's use: the assumed rig's own offset from the part's own map, the other offsets through its FMU.
 ``report_note(table) -> str``
     One sentence on the table for the report's lower-wall checks.
 ``main(argv=None)``
@@ -67,7 +71,7 @@ from . import regimes as rg
 from . import rig
 from .tank_data import RigAssumptions, TankTest, load_rig_assumptions, load_tank_test
 
-#: Offsets of the mass centre aft of the pivot [m] (CHOICE of study grid: 0, the assumed balanced rig;
+#: Offsets of the mass centre aft of the pivot [m] (CHOICE of study grid: 0, the earlier default's balanced rig;
 #: 0.05 and 0.1 m, a few per cent of the 1.2 m model, what a rig's trimming ballast could leave; 0.2 m, a
 #: clearly tail-heavy model, about the gravity moment at which the first in-process sweep of 2026-12-12
 #: saw the lower-wall planing take over).
@@ -180,19 +184,26 @@ def balance_table(offsets=OFFSETS_M, cases=None, run=rig.run_in_process, progres
 
 
 def for_report(table: pd.DataFrame, frames: dict, run, progress=None) -> pd.DataFrame:
-    """The report's use: the grid starts of :func:`grid_cases` at the offsets of :data:`OFFSETS_M`, the balanced
-    rig's rows (offset 0) taken from the rig part's own map ``table`` and ``frames`` (the same runs), the others
-    run with ``run`` (``FmuRig(...).run``)."""
+    """The report's use: the grid starts of :func:`grid_cases` at the offsets of :data:`OFFSETS_M` and at the
+    assumed rig's own offset (:func:`own_offset`), that rig's rows taken from the rig part's own map ``table`` and
+    ``frames`` (the same runs), the others run with ``run`` (``FmuRig(...).run``); rows in increasing offset."""
     cases = grid_cases()
     by_key = {rig.row_key(row): row for _, row in table.iterrows()}
     missing = [case.key for case in cases if case.key not in by_key]
     if missing:
         raise ParameterError(f"rig_mass_balance.for_report: the map lacks the grid starts {missing[:3]} "
                              f"({len(missing)} of {len(cases)})")
-    balanced = offset_rows(load_rig_assumptions(), 0.0, cases, pd.DataFrame([by_key[case.key] for case in cases]),
-                           frames)
-    others = [offset for offset in OFFSETS_M if offset != 0.0]
-    return pd.concat([balanced, balance_table(others, cases, run, progress)], ignore_index=True)
+    assumptions = load_rig_assumptions()
+    own = own_offset(assumptions)
+    assumed = offset_rows(assumptions, own, cases, pd.DataFrame([by_key[case.key] for case in cases]), frames)
+    others = [offset for offset in OFFSETS_M if not math.isclose(offset, own, abs_tol=1e-9)]
+    table = pd.concat([assumed, balance_table(others, cases, run, progress)], ignore_index=True)
+    return table.sort_values("mass_centre_offset_m", kind="stable", ignore_index=True)
+
+
+def own_offset(assumptions: RigAssumptions) -> float:
+    """The assumed rig's own mass-centre offset aft of its pivot [m] (``mass_centre_station - pivot_station``)."""
+    return round(assumptions.mass_centre_station - assumptions.pivot_station, 9)
 
 
 def regime_counts(table: pd.DataFrame) -> pd.DataFrame:
@@ -246,22 +257,25 @@ def persistence(table: pd.DataFrame, offset: float, duration: float = PERSISTENC
     return pd.DataFrame(rows)
 
 
-def report_note(table: pd.DataFrame) -> str:
+def report_note(table: pd.DataFrame, own: float | None = None) -> str:
     """One sentence for the report's lower-wall checks: lower- and upper-wall planing per offset, and the
-    adapters [deg] they were found at ("" if empty)."""
+    adapters [deg] they were found at ("" if empty); ``own`` [m]: the assumed rig's own offset, so marked."""
     if table.empty:
         return ""
+
+    def label(offset):
+        return " (the assumed rig)" if own is not None and math.isclose(offset, own, abs_tol=1e-9) else ""
 
     def found(group, regime):
         hits = group[group["regime"] == regime]
         adapters = ", ".join(f"{r:+g}" for r in sorted(set(hits["rotary_angle_deg"])))
         return f"{len(hits)}" + (f" (delta_z {adapters} deg)" if len(hits) else "")
 
-    parts = [f"{offset:g} m ({group['gravity_moment_N_m'].iloc[0]:.0f} N m): lower "
+    parts = [f"{offset:g} m{label(offset)} ({group['gravity_moment_N_m'].iloc[0]:.0f} N m): lower "
              f"{found(group, rg.LOWER_WALL_PLANING)}, upper {found(group, rg.UPPER_WALL_PLANING)} of {len(group)}"
              for offset, group in table.groupby("mass_centre_offset_m")]
-    return ("Sensitivity, not adopted (the mass centre moved aft of the pivot, the inertia about it kept, so that "
-            "the pivot inertia grows by m d^2; the rest of the rig and the gas balance unchanged; "
+    return ("Sensitivity, the other offsets not adopted (the mass centre moved aft of the pivot, the inertia about "
+            "it kept, so that the pivot inertia is I_cg + m d^2; the rest of the rig and the gas balance unchanged; "
             "rig_mass_balance.csv, docs/rig-runs.md section 14), grid starts classified lower- / upper-wall "
             "planing per offset: " + "; ".join(parts) + ".")
 

@@ -32,7 +32,8 @@ import pytest
 from supercav_fmu import cavity_breathing
 from validation import breathing
 
-pytestmark = pytest.mark.slow
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 INTERNAL_STEP = 2.5e-4  # [s] (the rig's step-converged ringing, docs/rig-runs.md section 10)
 

@@ -12,6 +12,9 @@ import pytest
 from validation import linear
 from validation.body_wetting import forebody_wetted_length, trim_wetting
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 @pytest.mark.parametrize("beta", [30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0])
 def test_table3_balances_plane_at_the_transom_only(beta):

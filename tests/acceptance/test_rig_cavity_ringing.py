@@ -21,7 +21,8 @@ from supercav_fmu.ventilation import cavity_breathing_frequency
 from validation import rig
 from validation.tank_data import load_rig_assumptions, load_tank_test
 
-pytestmark = pytest.mark.slow
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 SAMPLE = 0.002  # [s] sampling of sigma (250 Hz, above twice the mode)
 #: [s] internal step: 0.25 ms, where the ringing is step-converged (docs/rig-runs.md section 10; at the

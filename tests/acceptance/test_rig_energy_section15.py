@@ -12,10 +12,11 @@ import pytest
 from validation import rig, rig_energy
 from validation.tank_data import load_rig_assumptions, load_tank_test
 
-ASSUMED, TANK = load_rig_assumptions(), load_tank_test()
-
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
 
 def _run(start_pitch, speed, mode, duration):
+    ASSUMED, TANK = load_rig_assumptions(), load_tank_test()  # noqa: N806 (read after the module's rig is selected)
     parameters = rig.rig_parameters(ASSUMED, TANK, start_pitch_deg=start_pitch, towing_speed=speed,
                                     cavity_pressure_mode=mode)
     inputs = rig.rig_inputs(ASSUMED, TANK, rotary_angle_deg=0.0)

@@ -29,7 +29,8 @@ import pytest
 from validation import regimes as rg
 from validation import rig, rig_pulsation
 
-pytestmark = pytest.mark.slow
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 CASES = [  # (treatment, start pitch [deg], speed [m/s], delta_z [deg], measured spectral frequency [Hz])
     (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.858),

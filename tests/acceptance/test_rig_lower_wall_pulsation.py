@@ -27,7 +27,8 @@ import pytest
 
 from validation import rig, rig_pulsation
 
-pytestmark = pytest.mark.slow
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 
 def test_lower_wall_planing_is_steady_only_with_a_constant_cavity_pressure():

@@ -31,7 +31,8 @@ import pytest
 from validation import regimes as rg
 from validation import rig_mass_balance
 
-pytestmark = pytest.mark.slow
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 
 @pytest.fixture(scope="module")

@@ -17,6 +17,9 @@ from validation import regimes as rg
 from validation import rig_scan
 from validation.tank_data import load_tank_test
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 #: [P] section 10's ricochet frequency from tank_data [Hz] (4.6).
 TANK_HZ = load_tank_test().regime(rg.RICOCHET).frequency.value
 

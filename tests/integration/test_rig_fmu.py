@@ -62,9 +62,10 @@ def test_fmu_and_in_process_rig_runs_agree(fmu_rig, rig_data):
 
 def test_a_stopped_run_stops_alike_in_both(fmu_rig, rig_data):
     assumptions, tank = rig_data
-    # measured: the tail swings to the lower wall and 0.120 m into it at t = 0.366 s (docs/rig-runs.md)
-    parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=7.0)
-    inputs = rig.rig_inputs(assumptions, tank)
+    # measured (the report's map on the default rig, docs/rig-runs.md section 21): with the -14 deg adapter the
+    # transom goes 0.100 m into the cavity wall (more than the body diameter) at t = 0.300 s
+    parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5)
+    inputs = rig.rig_inputs(assumptions, tank, rotary_angle_deg=-14.0)
     through_fmu = fmu_rig.run(parameters, inputs, duration=0.5)
     in_process = rig.run_in_process(parameters, inputs, duration=0.5)
     assert "cavity wall" in through_fmu.attrs["stop_reason"]

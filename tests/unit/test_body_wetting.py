@@ -17,6 +17,9 @@ import pytest
 from supercav_fmu import planing
 from supercav_fmu.checks import ParameterError
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 LENGTH = 1.2        # [m] test body (the rig's length, a test value)
 CYLINDER = 0.36     # [m] cylinder start (0.3 L, the model's rule)
 R_BODY = 0.06       # [m] cylinder radius

@@ -22,6 +22,9 @@ from supercav_fmu.checks import ParameterError
 from supercav_fmu.ventilation import (PARYSHEV_SELF_OSCILLATION_RATIO, cavity_breathing_frequency,
                                       reentrant_jet_leakage, twin_vortex_leakage)
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 #: A rig-like case (the upper-wall trim's numbers at t = 0, rounded).
 RIG_LIKE = cb.BreathingCase(lifetime=0.275, speed=8.5, free_volume=0.0279, gas_pressure=1.004e5)
 

@@ -14,6 +14,9 @@ import pytest
 
 from validation import fin_wetting
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 @pytest.mark.parametrize("wetting, expected", [(0, [1.35, 1.62, 2.07]), (1, [1.365, 2.276, 2.207])])
 def test_pitch_mode_table_reproduces_the_documented_frequencies(wetting, expected):

@@ -17,6 +17,9 @@ from supercav_fmu import cavity_breathing as cb
 from supercav_fmu.cavity_steady import SECTION_EXPANSION_CONSTANT as K
 from validation import linear, memory_line
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 T, TAU, V, RHO = 0.275, 0.14, 8.5, 1000.0
 POINTS = (7.2 + 164.7j, 0.5j, 20.0 + 20.0j, -5.0 + 300.0j)
 

@@ -28,6 +28,11 @@ from supercav_fmu.checks import ParameterError
 from validation import linear as lin
 from validation import margins_cli
 
+import rig_linear_checks as checks
+
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 SPEED, CONE = 8.5, 40.0
 
 
@@ -44,16 +49,8 @@ def core(trim):
 
 
 def test_rig_trim_is_an_equilibrium_on_the_upper_wall(trim, core):
-    # reference: the definition of the trim (moment about the pivot zero to RIG_TRIM_TOLERANCE);
-    # tolerance 1e-6 rad/s^2 on d omega/dt, exactly 0 on d psi/dt; nose down (tail up) and statically restoring
-    x_dot, signals = core.evaluate(np.zeros(2), np.zeros(3), np.zeros(6))
-    assert x_dot[0] == 0.0 and abs(x_dot[1]) < 1e-6
-    assert np.max(np.abs(signals)) < 1e-12
-    loads = trim.dynamics.loads(core.rigid_state(np.zeros(2)), core.controls(np.zeros(3)),
-                                core.delayed_cavity(np.zeros(6), float(trim.dynamics.cavitator_position(trim.state)[0])),
-                                trim.cavity_pressure)
-    assert loads.wall_contact == lin.RIG_CONTACTS["upper"]
-    assert trim.pitch < 0.0 and trim.stiffness < 0.0
+    checks.assert_trim_is_a_restoring_equilibrium(trim, core, "upper")
+    assert trim.pitch < 0.0  # nose down, tail up
 
 
 def test_no_lower_wall_trim_at_40_deg_raises_with_what_was_found():
@@ -65,46 +62,23 @@ def test_no_lower_wall_trim_at_40_deg_raises_with_what_was_found():
 
 
 def test_rig_jacobian_matches_independent_forward_differences(core):
-    # reference: ct.linearize (forward differences, eps = 1e-6) of the ct.nlsys core; tolerance 1e-3 of
-    # the largest entry of each block (first-order truncation of the forward difference)
-    jac = core.jacobians(raw=True)
-    linear = control.linearize(core.nonlinear_core(), np.zeros(2), np.zeros(9), eps=1e-6)
-    n_u = len(lin.INPUTS)
-    for name, central, forward in (("A", jac.A, linear.A), ("B", jac.B, linear.B[:, :n_u]),
-                                   ("E", jac.E, linear.B[:, n_u:]), ("C", jac.C, linear.C[2:, :])):
-        assert np.max(np.abs(central - forward)) <= 1e-3 * np.max(np.abs(central)), name
+    checks.assert_jacobian_matches_forward_differences(core)
 
 
 def test_quasi_steady_stiffness_matches_the_trim_solvers_moment_curve(trim):
-    # reference: central difference (1e-5 rad) of RigMomentCurve, the steady pivot moment of the nonlinear
-    # model with its own steady tank cavity at sigma0 (the trim solver's function); the Jacobian with the gas
-    # in equilibrium (sigma held) and the delays at DC must give the same slope; tolerance 1 % relative.
+    checks.assert_quasi_steady_stiffness_matches_the_moment_curve(trim)
     # With p_c frozen the slope differs (-300 against -197 1/s^2): the gas representation matters statically.
-    result = lin.rig_analyse(trim, gas="equilibrium")
-    assert result.quasi_steady_stiffness == pytest.approx(trim.stiffness, rel=0.01)
     frozen = lin.rig_analyse(trim, gas="frozen")
     assert abs(frozen.quasi_steady_stiffness / trim.stiffness - 1.0) > 0.2
 
 
 def test_static_gain_matches_two_nonlinear_trims(trim):
-    # reference: (psi*(delta_z = +0.5 deg) - psi*(-0.5 deg)) / 1 deg from rig_trim_point (the nonlinear
-    # trim solver); the DC gain of delta_z -> pitch with the gas in equilibrium; tolerance 2 % relative
-    # (second-order terms over +/-0.5 deg)
-    plus = lin.rig_trim_point(SPEED, CONE, "upper", delta_z_deg=0.5).pitch
-    minus = lin.rig_trim_point(SPEED, CONE, "upper", delta_z_deg=-0.5).pitch
-    expected = (plus - minus) / math.radians(1.0)
-    assert lin.rig_analyse(trim, gas="equilibrium").static_gain == pytest.approx(expected, rel=0.02)
+    checks.assert_static_gain_matches_two_nonlinear_trims(trim, SPEED, CONE, "upper")
 
 
 def test_linear_pitch_response_matches_the_nonlinear_rig_simulation():
-    # reference: the difference of two nonlinear rig Simulation runs (pitch rate +0.01 rad/s, p_c frozen,
-    # true unsteady cavity), 0.1 s (before the transit delay tau = 140 ms); tolerance 2 % of the peak
-    # (measured 0.2 %; over 0.25 s, through the delay, 14 %: docs/linearisation.md)
-    frame = lin.rig_perturbation_response(SPEED, CONE, duration=0.1)
-    for quantity, unit in (("pitch", "rad"), ("pitch_rate", "rad/s")):
-        nonlinear, linear = frame[f"nonlinear {quantity} [{unit}]"], frame[f"linear {quantity} [{unit}]"]
-        assert np.max(np.abs(nonlinear - linear)) <= 0.02 * np.max(np.abs(nonlinear)), quantity
-    assert frame["base planing_force [N]"].min() > 0.0  # the unperturbed run keeps its upper-wall contact
+    # measured 0.2 % over 0.1 s; over 0.25 s, through the delay, 14 %: docs/linearisation.md
+    checks.assert_pitch_response_matches_the_nonlinear_rig(SPEED, CONE, "upper")
 
 
 def test_pitch_mode_is_a_damped_oscillation_below_the_delay_resolution(trim):

@@ -18,6 +18,9 @@ from scipy.special import lambertw
 
 from validation import linear as lin
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 def _old_rule(pole, matrix) -> bool:
     """The acceptance until 2026-12-12: Newton from the pole converges within 1 % of |pole|."""

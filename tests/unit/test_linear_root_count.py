@@ -25,6 +25,9 @@ from scipy.special import lambertw
 from validation import linear as lin
 from validation import root_count as rc
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 def _scalar_roots(a: float, b: float, tau: float, branches=range(-60, 61)) -> np.ndarray:
     """The roots of s - a - b exp(-s tau) = 0: s = a + W_k(b tau exp(-a tau)) / tau (every branch k of W)."""

@@ -17,6 +17,9 @@ from supercav_fmu import planing
 from supercav_fmu.dynamics import STRIP_STATIONS, VehicleDynamics
 from supercav_fmu.simulation import Simulation
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 def strip_twin(dynamics: VehicleDynamics) -> VehicleDynamics:
     """The same dynamics with the planing law "strip"."""

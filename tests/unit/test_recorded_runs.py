@@ -17,11 +17,14 @@ import pytest
 
 from validation import recorded_runs, rig
 from validation import regimes as rg
-from validation.tank_data import (TankDataError, compare_series, load_rig_assumptions, load_tank_test,
-                                  load_time_series)
+from validation.tank_data import (TANK_DATA_DIR, TankDataError, compare_series, load_rig_assumptions,
+                                  load_tank_test, load_time_series)
 
-ASSUMED = load_rig_assumptions()
-#: The start whose run the report's map classifies an upper-wall planing (docs/rig-runs.md, the map's evidence).
+# The fixture run is the earlier default rig's upper-wall planing (tests/conftest.py); what is tested is the comparison
+# of a listed series with its run, which does not depend on the rig.
+pytestmark = pytest.mark.earlier_rig
+ASSUMED = load_rig_assumptions(TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml")
+#: The start whose run the earlier rig's map classifies an upper-wall planing (docs/rig-runs.md, the map's evidence).
 START = {"start_pitch_deg": -6.0, "towing_speed": 7.0}
 FIXTURE_SOURCE = "TEST FIXTURE: hand-written by tests/unit/test_recorded_runs.py, not a measurement"
 

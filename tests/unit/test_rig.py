@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 from supercav_fmu.checks import ParameterError
 from validation import regimes as rg
 from validation import rig
-from validation.tank_data import load_rig_assumptions, load_tank_test
+from validation.tank_data import TANK_DATA_DIR, load_rig_assumptions, load_tank_test
 
 RICOCHET_FREQUENCY = 4.6  # [Hz] paper section 10
 
@@ -40,7 +40,7 @@ def test_parameters_come_from_the_assumption_files(rig_data):
     p = rig.rig_parameters(assumptions, tank, start_pitch_deg=2.0, towing_speed=9.0)
     assert p["rig_mode"] is True and p["start_balanced"] is False and p["autopilot"] is False
     assert p["body_length"] == assumptions.model_length == 1.2  # rig_assumptions.toml: 1.2 m
-    assert p["body_diameter"] == pytest.approx(0.120, abs=1e-12)  # 120 mm
+    assert p["body_diameter"] == pytest.approx(0.100, abs=1e-12)  # 100 mm (the default since 2026-12-13)
     assert p["pivot_station"] == assumptions.pivot_station
     assert p["fin_layout"] == rig.HORIZONTAL_FIN_PAIR == 2
     assert p["initial_depth"] == pytest.approx(0.150, abs=1e-12)  # H = 150 mm, paper section 2
@@ -349,8 +349,25 @@ SECTION5_GAP_RATIO = 0.28  # Delta' of the section 5 vehicle in the model's own 
 
 @pytest.fixture(scope="module")
 def margins(rig_data):
+    """The sizing numbers of the earlier default rig (tank_data/rig_assumptions_balanced_120mm.toml, 120 mm body),
+    which the "basis" fields of both rig files quote for the entries they share."""
+    _, tank = rig_data
+    earlier = load_rig_assumptions(TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml")
+    return {speed: rig_geometry.geometry_margins(earlier, tank, speed) for speed in (7.0, 8.5, 10.0)}
+
+
+def test_the_default_rigs_own_sizing_numbers_are_those_its_file_quotes(rig_data):
+    """rig_assumptions.toml (100 mm body) body_diameter basis and fin_span affects: shoulder clearance 15.7 / 16.4 /
+    16.9 mm, tail gap Delta' 0.61 / 0.76 / 0.86, fin tips 39 / 8 / -8 mm beyond the wall at the level start at 7 /
+    8.5 / 10 m/s (1 mm, 0.01), inside it at the tail-centred pitch (validation.rig_geometry, measured 2026-12-13)."""
     assumptions, tank = rig_data
-    return {speed: rig_geometry.geometry_margins(assumptions, tank, speed) for speed in (7.0, 8.5, 10.0)}
+    own = {speed: rig_geometry.geometry_margins(assumptions, tank, speed) for speed in (7.0, 8.5, 10.0)}
+    for speed, clearance, gap, fin in ((7.0, 0.0157, 0.61, 0.039), (8.5, 0.0164, 0.76, 0.008),
+                                       (10.0, 0.0169, 0.86, -0.008)):
+        assert own[speed].shoulder_clearance == pytest.approx(clearance, abs=1e-3)
+        assert own[speed].gap_ratio == pytest.approx(gap, abs=0.01)
+        assert own[speed].fin_tip_immersion_level == pytest.approx(fin, abs=1e-3)
+        assert own[speed].fin_tip_immersion_centred < 0.0
 
 
 def test_mass_is_the_section5_density_times_the_model_body(rig_data):

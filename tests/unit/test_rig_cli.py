@@ -24,12 +24,15 @@ def test_the_rig_command_forwards_its_words(monkeypatch):
 
 
 def test_a_run_in_process_is_classified_and_written(tmp_path, capsys):
-    status = rig_cli.main(["--start-pitch", "-6", "--speed", "8.5", "--in-process", "--out", str(tmp_path)])
+    # the default rig's upper-wall planing: only with the -14 deg adapter (the report's map, docs/rig-runs.md
+    # section 21)
+    status = rig_cli.main(["--start-pitch", "-6", "--speed", "8.5", "--rotary-angle", "-14", "--in-process",
+                           "--out", str(tmp_path)])
     assert status == 0
     out = capsys.readouterr().out
     assert "run: 1.00 of 1 s" in out
     assert "regime over 0.5-1.00 s: upper_wall_planing" in out
-    # docs/rig-runs.md section 18: the upper-wall planing of the assumed rig wets the nose frustum throughout
+    # docs/rig-runs.md sections 18, 21: the upper-wall planing of the assumed rig wets the nose frustum throughout
     assert "nose frustum wetted in 100% of the settled window (outside the transom planing law's domain" in out
     frame = pd.read_csv(tmp_path / "rig_run.csv")
     assert list(frame.columns) == list(rig.FRAME_COLUMNS) and len(frame) == 101
@@ -80,14 +83,14 @@ def test_fmu_and_in_process_together_are_a_usage_error(tmp_path, capsys):
 # ------------------------------------------------------------------------------------------------
 @pytest.fixture
 def recorded_csv(listed_series):
-    """A FIXTURE series (tests/conftest.py): the in-process run psi0 -6 deg, 7 m/s, 1 s, with its starting data in
-    the header, its times offset by 3 s."""
+    """A FIXTURE series (tests/conftest.py): the in-process run psi0 0 deg, 10 m/s, 1 s on the default rig (lower-wall
+    planing in the report's map), with its starting data in the header, its times offset by 3 s."""
     from validation.tank_data import load_rig_assumptions, load_tank_test
 
     assumptions, tank = load_rig_assumptions(), load_tank_test()
-    frame = rig.run_in_process(rig.rig_parameters(assumptions, tank, start_pitch_deg=-6.0, towing_speed=7.0),
+    frame = rig.run_in_process(rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=10.0),
                                rig.rig_inputs(assumptions, tank), duration=1.0)
-    toml = listed_series("upper_wall_planing", "run_cli", frame, ["# start_pitch_deg: -6", "# towing_speed_m_s: 7"],
+    toml = listed_series("lower_wall_planing", "run_cli", frame, ["# start_pitch_deg: 0", "# towing_speed_m_s: 10"],
                          time_offset=3.0)
     return toml.parent / "series" / "run_cli.csv"
 
@@ -97,8 +100,8 @@ def test_recorded_series_gives_the_start_and_is_compared(recorded_csv, tmp_path,
     assert status == 0
     out = capsys.readouterr().out
     assert "run: 1.00 of 1 s" in out    # the record's span, not the default duration's
-    assert "regime over 0.5-1.00 s: upper_wall_planing" in out
-    assert "the recorded series itself is classified upper_wall_planing" in out
+    assert "regime over 0.5-1.00 s: lower_wall_planing" in out
+    assert "the recorded series itself is classified lower_wall_planing" in out
     errors = pd.read_csv(tmp_path / "rig_compare.csv").set_index("column")
     assert errors.loc["pitch_deg", "max_abs_error"] < 1e-9 and errors.loc["pitch_deg", "n_points"] == 101
     assert errors.loc["wall_contact", "agreement_fraction"] == 1.0

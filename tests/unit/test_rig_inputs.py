@@ -260,14 +260,14 @@ def test_a_user_file_may_mark_measured_values_and_the_rig_note_names_it(tmp_path
 
 
 def test_notes_name_a_repository_variant_as_such_and_a_users_tank_values_by_their_file(tmp_path):
-    """A review found a repository file (tank_data/rig_assumptions_in_domain.toml) called "user-supplied ... measured
+    """A review found a repository file (then tank_data/rig_assumptions_in_domain.toml) called "user-supplied ... measured
     by the user: none", and a user's tank file's H and Q_in tagged "[P] section 2". Now the variant is named as the
     repository's, not the default, and tank values from another file name that file, not the paper."""
     from validation.tank_data import load_rig_assumptions, load_tank_test
 
-    variant = load_rig_assumptions(tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml")
+    variant = load_rig_assumptions(tank_data.TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml")
     note = rig.assumptions_summary(variant, load_tank_test())
-    assert note.startswith("ASSUMED rig variant of the repository (tank_data/rig_assumptions_in_domain.toml")
+    assert note.startswith("ASSUMED rig variant of the repository (tank_data/rig_assumptions_balanced_120mm.toml")
     assert "user" not in note and "[P] section 2" in note
     text = tank_data.TANK_TEST_FILE.read_text(encoding="utf-8")
     user_tank = tmp_path / "my_tank.toml"
@@ -277,12 +277,12 @@ def test_notes_name_a_repository_variant_as_such_and_a_users_tank_values_by_thei
 
 
 def test_a_shipped_variant_is_named_as_such_on_the_console_and_the_page():
-    """A review found tank_data/rig_assumptions_in_domain.toml printed as "user-supplied": the input records now
+    """A review found a shipped variant (then tank_data/rig_assumptions_in_domain.toml) printed as "user-supplied": the input records now
     carry "repository" (a file in tank_data/), and input_line names such a file "a variant in tank_data/, not the
     default"; a file elsewhere stays "user-supplied", the default file "the repository's default"."""
     from validation import report
 
-    variant = tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml"
+    variant = tank_data.TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml"
     with tank_data.selected_files(rig_assumptions=variant):
         record = tank_data.input_files()["rig_assumptions"]
     assert record["repository"] and not record["default"]

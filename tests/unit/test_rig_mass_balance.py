@@ -17,6 +17,9 @@ from validation import regimes as rg
 from validation import rig, rig_mass_balance
 from validation.tank_data import load_rig_assumptions, load_tank_test
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 
 def test_offset_rig_moves_the_mass_centre_and_adds_m_d_squared():
     """Parallel axes: I_pivot = I_cg + m d^2, with the assumed I_cg = 1.33 kg m^2 (tank_data/rig_assumptions.toml,
@@ -115,7 +118,7 @@ def test_counts_and_note():
     note = rig_mass_balance.report_note(table)
     assert ("0 m (0 N m): lower 0, upper 1 (delta_z -7.5 deg) of 2; 0.2 m (30 N m): lower 2 (delta_z +7.5, +14 deg), "
             "upper 0 of 2") in note
-    assert note.startswith("Sensitivity, not adopted")
+    assert note.startswith("Sensitivity, the other offsets not adopted")
     assert rig_mass_balance.report_note(table.iloc[0:0]) == ""
 
 

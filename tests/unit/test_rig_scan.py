@@ -19,7 +19,15 @@ from validation import rig, rig_scan
 from validation.rig_geometry import model_volume
 from validation.tank_data import load_rig_assumptions, load_tank_test
 
-ASSUMED = load_rig_assumptions()
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
+
+
+@pytest.fixture(scope="module")
+def assumed():
+    """The module's rig (read once the conftest has selected it)."""
+    return load_rig_assumptions()
 
 
 def test_families_list_the_181_runs_of_section_15():
@@ -37,19 +45,19 @@ def test_unknown_family_is_named():
     assert rig_scan.main(["--families", "ricochets"]) == 2
 
 
-def test_shorter_model_keeps_density_fin_station_and_inertia_ratio():
+def test_shorter_model_keeps_density_fin_station_and_inertia_ratio(assumed):
     case = rig_scan.ScanCase("model size", 0.0, 10.0, pivot_station=0.45, model_length=0.9, body_diameter=0.10,
                              fin_span=0.042)
     variant = rig_scan.scan_rig(case)
-    assert variant.mass / model_volume(variant) == pytest.approx(ASSUMED.mass / model_volume(ASSUMED), rel=1e-12)
-    assert variant.fin_station == pytest.approx(0.9 - 0.75 * ASSUMED.fin_chord, abs=1e-12)
+    assert variant.mass / model_volume(variant) == pytest.approx(assumed.mass / model_volume(assumed), rel=1e-12)
+    assert variant.fin_station == pytest.approx(0.9 - 0.75 * assumed.fin_chord, abs=1e-12)
     assert variant.pitch_inertia_about_pivot == pytest.approx(0.06 * variant.mass * 0.9 ** 2, rel=1e-12)
     assert variant.pivot_station == variant.mass_centre_station == 0.45
     assert variant.fin_span == 0.042 and variant.body_diameter == 0.10
 
 
-def test_default_case_is_the_assumed_rig():
-    assert rig_scan.scan_rig(rig_scan.ScanCase("adapters x speeds", 2.0, 8.5)) == ASSUMED
+def test_default_case_is_the_assumed_rig(assumed):
+    assert rig_scan.scan_rig(rig_scan.ScanCase("adapters x speeds", 2.0, 8.5)) == assumed
     moved = rig_scan.scan_rig(rig_scan.ScanCase("pivot x inertia", 2.0, 8.5, pivot_station=0.3,
                                                 inertia_about_mass_centre=0.4))
     assert (moved.pivot_station, moved.mass_centre_station, moved.pitch_inertia_about_pivot) == (0.3, 0.3, 0.4)
@@ -68,15 +76,15 @@ def test_bounce_restitution_counts_dwell_and_skips_rest_starts():
     assert math.isnan(rig_scan.bounce_restitution(episodes, "upper", 0.1)[1])
 
 
-def test_run_case_classifies_as_the_report():
+def test_run_case_classifies_as_the_report(assumed):
     """The 1 s verdict of a scan run is the report's classifier on the same run made by rig.run_in_process."""
     case = rig_scan.ScanCase("adapters x speeds", 2.0, 8.5, 7.5, cavity_pressure_mode=1)
     row = rig_scan.run_case(case)
     assert list(row) == rig_scan.COLUMNS
     tank = load_tank_test()
-    frame = rig.run_in_process(rig.rig_parameters(ASSUMED, tank, start_pitch_deg=2.0, towing_speed=8.5,
+    frame = rig.run_in_process(rig.rig_parameters(assumed, tank, start_pitch_deg=2.0, towing_speed=8.5,
                                                   cavity_pressure_mode=1),
-                               rig.rig_inputs(ASSUMED, tank, cone_angle_deg=40.0, rotary_angle_deg=7.5))
+                               rig.rig_inputs(assumed, tank, cone_angle_deg=40.0, rotary_angle_deg=7.5))
     expected = rg.classify_run(frame, settle_time=rig.SETTLE_TIME)
     assert frame.attrs["stop_reason"] == row["stop_reason"] == ""
     assert (row["regime_1s"], row["changes_1s"]) == (expected.regime, expected.wall_alternations)

@@ -11,6 +11,9 @@ from supercav_fmu import planing
 from supercav_fmu.checks import ParameterError
 from validation import strip_planing as sp
 
+# The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
+pytestmark = pytest.mark.earlier_rig
+
 RADIUS, GAP, SPEED, DENSITY = 0.06, 0.02, 8.5, 1000.0
 
 
@@ -191,17 +194,19 @@ def test_the_in_domain_rigs_pitch_mode_is_a_prediction_below_the_tanks_4_6_hz():
     assert not row["stable_gas_equilibrium"] and row["damping_gas_equilibrium"] < 0.0
 
 
-def test_the_in_domain_rig_file_is_the_studys_choice_by_the_default_rules():
+def test_the_default_rig_file_is_the_studys_choice_by_the_earlier_rigs_rules():
     # Reference: validation.strip_planing.domain_rig_overrides(0.55, 0.100), the geometry chosen in docs/rig-runs.md
-    # section 20: tank_data/rig_assumptions_in_domain.toml holds its diameter, pivot, mass (10.90 kg, 0.1 %) and pitch
-    # inertia about the pivot (I_cg + m d^2, 0.969 kg m^2, 0.1 %), the other entries the default file's; with it
+    # section 20 and the default since section 21: tank_data/rig_assumptions.toml holds its diameter, pivot, mass
+    # (10.90 kg, 0.1 %) and pitch inertia about the pivot (I_cg + m d^2, 0.969 kg m^2, 0.1 %), the other entries the
+    # earlier default's (rig_assumptions_balanced_120mm.toml, selected for this module); with it
     # selected, the rig's 8.5 m/s, 40 deg lower-wall trim under the default law is -1.263 deg (measured; 0.01 deg)
     # with the nose frustum dry.
     from validation import linear, tank_data
     from validation.body_wetting import forebody_wetted_length, trim_wetting
 
-    path = tank_data.TANK_DATA_DIR / "rig_assumptions_in_domain.toml"
+    path = tank_data.default_file("rig_assumptions")
     variant, default = tank_data.load_rig_assumptions(path), tank_data.load_rig_assumptions()
+    assert not tank_data.is_default_file("rig_assumptions", default.path)  # the earlier rig, as this module selects
     study = sp.domain_rig_overrides(0.55, 0.100)
     assert (variant.body_diameter, variant.pivot_station) == (0.100, 0.55)
     assert variant.mass == pytest.approx(study["mass"], rel=1e-3)

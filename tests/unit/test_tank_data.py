@@ -170,20 +170,24 @@ def test_every_rig_quantity_is_labelled_assumed_with_reason_and_effect(rig):
 
 
 def test_rig_assumptions_are_self_consistent(rig):
-    # Pivot at the mass centre (stated assumption); fins behind the pivot, at the tail; the body
-    # is wider than the 30 mm pipe; the fin tip lies outside the eq. (4) cavity radius (63.6 mm
-    # for the 40 deg cone at sigma = 0.035). Against the model's own tank cavity (shoulder
-    # clearance, tail gap, fin immersion): tests/unit/test_rig.py.
-    assert rig.pivot_station == rig.mass_centre_station
+    # The pivot 0.05 m ahead of the mass centre (stated assumption, docs/rig-runs.md section 20); fins behind the
+    # pivot, at the tail; the body is wider than the 30 mm pipe; the fin tip lies outside the eq. (4) cavity radius
+    # (63.6 mm for the 40 deg cone at sigma = 0.035). Against the model's own tank cavity (shoulder clearance, tail
+    # gap, fin immersion): tests/unit/test_rig.py.
+    assert rig.mass_centre_station - rig.pivot_station == pytest.approx(0.05, abs=1e-12)
     assert rig.pivot_station < rig.fin_station <= rig.model_length
     assert rig.body_diameter > 0.030
     assert rig.body_diameter / 2 + rig.fin_span > 0.0636
-    # Inertia from the section 5 ratio I_z / (m L^2) = 900 / (600 * 5^2) = 0.06 (2 % rounding).
-    assert rig.pitch_inertia_about_pivot == pytest.approx(0.06 * rig.mass * rig.model_length ** 2, rel=0.02)
+    # Inertia from the section 5 ratio I_z / (m L^2) = 900 / (600 * 5^2) = 0.06 about the mass centre, plus m d^2
+    # for the pivot offset (parallel axes; 0.1 % rounding of the printed 0.969 kg m^2).
+    offset = rig.mass_centre_station - rig.pivot_station
+    assert rig.pitch_inertia_about_pivot == pytest.approx(0.06 * rig.mass * rig.model_length ** 2
+                                                          + rig.mass * offset ** 2, rel=1e-3)
 
 
 def test_assumed_mass_says_which_density_it_uses_and_that_the_inertia_depends_on_it(rig):
-    # Paper section 5: m = 600 kg, L = 5.0 m, D_b = 340 mm, no body volume. The assumed 15.4 kg is
+    # Paper section 5: m = 600 kg, L = 5.0 m, D_b = 340 mm, no body volume. The assumed 10.90 kg (15.4 kg on the
+    # earlier default's 120 mm body) is
     # m / (pi/4 D_b^2 L) = 1321.7 kg/m^3 (the circumscribing cylinder) x the model's body volume; the
     # entry called it "the mean density of the section 5 vehicle", which in the model's own shape of that
     # vehicle (supercav_fmu.vehicle.Vehicle.volume, 0.374-0.389 m^3) is 1541-1602 kg/m^3. And the inertia
@@ -282,7 +286,7 @@ RIG_CASES = [
      "[assumed.fin_chord]", "required key is missing"),
     ("status", 'status = "ASSUMED"', 'status = "MEASURED"', "status", 'status = "MEASURED"',
      "must be 'ASSUMED'"),
-    ("wrong unit", 'value = 1.33\nunit = "kg m^2"', 'value = 1.33\nunit = "kg m"',
+    ("wrong unit", 'value = 0.969\nunit = "kg m^2"', 'value = 0.969\nunit = "kg m"',
      "assumed.pitch_inertia_about_pivot.unit", 'unit = "kg m"', "not a unit of inertia"),
     ("station beyond the model", 'value = 1.1925', 'value = 1.5', "assumed.fin_station.value",
      "value = 1.5", "beyond the model length"),
