@@ -57,10 +57,10 @@ breathing mode and its neighbours; :func:`breathing_eigenvalues` searches only t
 (not necessarily the least stable root of ``F``). ``F`` also has a **real** root, damped in every
 documented case: the gas content relaxing to its leakage equilibrium (a change of the gas mass moves
 p_c and W_c, the leakage imbalance ``dQ/dp_c dp_c + dQ/dW_c dW_c`` takes it back), given by
-:func:`gas_relaxation_root`: rig upper-wall trim -0.3444 1/s, rig swing case (t = 0) -0.4609 1/s,
-section 5 vehicle -0.1148 1/s (docs/rig-runs.md section 12). For the vehicle it is less stable than the
-breathing mode (-22.40 1/s), i.e. the slowest mode of its gas-cavity system; for the rig the breathing
-mode (+7.20 1/s, growing) is the least stable. A real *growing* root is searched by neither function
+:func:`gas_relaxation_root`: rig upper-wall trim (the earlier default rig, docs/rig-runs.md section 12) -0.3444 1/s,
+rig swing case (t = 0) -0.4609 1/s, section 5 vehicle -0.1148 1/s (docs/rig-runs.md section 12). For the vehicle it
+is less stable than the breathing mode (-22.40 1/s), i.e. the slowest mode of its gas-cavity system; for the rig
+the breathing mode (+7.20 1/s, growing) is the least stable. A real *growing* root is searched by neither function
 (none in the documented cases; a limit, see :func:`gas_relaxation_root`).
 
 References
@@ -252,7 +252,7 @@ def breathing_eigenvalues(case: BreathingCase, frequency_factor: float = 2.5) ->
     of ``pi / (2 T)`` (a quarter of the spacing 2 pi / T of the delay equation's roots) and
     ``Re s T = -6, -2, 2, 6``, duplicates removed. Only oscillatory roots: the real root of
     :func:`characteristic_function` (the gas content's relaxation to the leakage equilibrium, damped:
-    -0.3444 1/s at the rig's upper-wall trim, -0.4609 1/s in the rig swing case, -0.1148 1/s for the
+    -0.3444 1/s at the (earlier default) rig's upper-wall trim, -0.4609 1/s in the rig swing case, -0.1148 1/s for the
     section 5 vehicle) is :func:`gas_relaxation_root`, and is not in this list even when it is less
     stable than every entry (the vehicle).
     """
@@ -282,7 +282,7 @@ def breathing_eigenvalue(case: BreathingCase, guess=None) -> complex:
     well above it). This is the breathing mode, not necessarily the least stable root of
     :func:`characteristic_function`: its real root, the gas content's relaxation
     (:func:`gas_relaxation_root`), is excluded. In the documented cases (docs/rig-runs.md section 12)
-    the breathing mode is the least stable root at the rig (upper-wall trim +7.20 1/s at 26.21 Hz
+    the breathing mode is the least stable root at the rig (the earlier default's upper-wall trim +7.20 1/s at 26.21 Hz
     against the real root's -0.3444 1/s; swing case +7.29 1/s against -0.4609 1/s), but not at the
     section 5 vehicle (-22.40 1/s at 15.51 Hz against -0.1148 1/s).
 
@@ -321,8 +321,8 @@ def gas_relaxation_root(case: BreathingCase) -> float:
         s ~ -p_g (dQ/dW_c G(0) + dQ/dp_c) / (W / n + p_g G(0))
 
     (within 0.2 % of the root in the documented cases). Values (docs/rig-runs.md section 12, t = 0
-    states of ``validation.breathing``): rig upper-wall trim -0.3444 1/s, rig swing case -0.4609 1/s,
-    section 5 vehicle -0.1148 1/s (time constant 8.7 s; there the slowest mode of the gas-cavity
+    states of ``validation.breathing``): the earlier default rig's upper-wall trim -0.3444 1/s, rig swing case
+    -0.4609 1/s, section 5 vehicle -0.1148 1/s (time constant 8.7 s; there the slowest mode of the gas-cavity
     system, slower than the damped breathing mode of :func:`breathing_eigenvalue`).
 
     Search: ``F`` is real on the real axis; ``F(0) = p_g (dQ/dW_c G(0) + dQ/dp_c) / W > 0`` for the

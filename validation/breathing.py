@@ -11,7 +11,9 @@ run does by itself). Nothing of the model is changed.
 Cases (:data:`CASES`)
 ---------------------
 ``"rig-trim"``
-    Tank rig, upper-wall trim: 8.5 m/s, start pitch -6.9 deg, delta_z 0 (docs/rig-runs.md section 6).
+    Tank rig, 8.5 m/s, start pitch -6.9 deg, delta_z 0: the earlier default rig's upper-wall trim (docs/rig-runs.md
+    section 6; on the default rig since 2026-12-13 a start of the map, not a trim: select
+    tank_data/rig_assumptions_balanced_120mm.toml to reproduce section 12).
 ``"rig-swing"``
     Tank rig, +7.5 deg adapter, 7 m/s, start pitch +2 deg (the large-amplitude ringing).
 ``"vehicle"``

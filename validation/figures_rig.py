@@ -224,7 +224,7 @@ def _dodged(offsets, index, count):
     return [offset + (index - 0.5 * (count - 1)) * MASS_BALANCE_DODGE * span for offset in offsets]
 
 
-def mass_balance_figure(rows):
+def mass_balance_figure(rows, own_offset: float = 0.0):
     """Grid starts classified lower- (left) and upper-wall planing (right) against the mass centre's offset.
 
     Parameters
@@ -233,6 +233,8 @@ def mass_balance_figure(rows):
         :func:`validation.rig_mass_balance.balance_table` rows (``mass_centre_offset_m`` [m],
         ``rotary_angle_deg`` [deg], ``regime``). One line per rotary-angle adapter; the adapters' points at one
         offset are drawn side by side (:func:`_dodged`), so that equal counts stay visible.
+    own_offset : float
+        The report's rig's own offset [m] (:func:`validation.rig_mass_balance.own_offset`), named in the title.
 
     Returns
     -------
@@ -255,9 +257,9 @@ def mass_balance_figure(rows):
         axis.grid(alpha=0.3)
     axes[0].set_ylabel("grid starts classified")
     axes[1].legend(fontsize=7)
-    figure.suptitle("Sensitivity (not adopted): the ASSUMED rig with a gravity moment m g d about its pivot, the "
-                    "model's gas balance; d = 0 is the report's rig.\nThe adapters' points at one d are drawn side "
-                    "by side", fontsize=8)
+    figure.suptitle(f"Sensitivity: the ASSUMED rig with a gravity moment m g d about its pivot, the model's gas "
+                    f"balance; d = {own_offset:g} m is the report's rig.\nThe adapters' points at one d are drawn side "
+                    f"by side", fontsize=8)
     figure.tight_layout()
     return figure
 
@@ -456,15 +458,20 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
         plt.close(figure)
     if mass_balance is not None and len(mass_balance):
-        figure = mass_balance_figure(mass_balance)
+        from .rig_mass_balance import own_offset
+        from .tank_data import load_rig_assumptions
+
+        own = own_offset(load_rig_assumptions())
+        figure = mass_balance_figure(mass_balance, own)
         records.append(report.register_figure(
             out_dir, PART, "mass_balance", figure=figure,
-            caption="The regimes and the rig's mass balance (a sensitivity, not adopted): the grid starts of the "
+            caption="The regimes and the rig's mass balance (a sensitivity): the grid starts of the "
                     "40 deg cone with the mass centre moved aft of the pivot (gravity moment m g d; the pivot, body, "
                     "fins, cavitator and the model's gas balance unchanged), 1 s runs through the FMU; the adapters' "
-                    "points at one offset are drawn side by side. The report's "
-                    "rig is balanced (d = 0). [P] gives neither pivot nor mass centre. docs/rig-runs.md section 14; "
-                    "table rig_mass_balance.csv",
+                    f"points at one offset are drawn side by side. The report's rig has d = {own:g} m (its pivot "
+                    f"and body by the planing-domain rule, docs/rig-runs.md section 21; the other offsets not "
+                    f"adopted). [P] gives neither pivot nor mass centre. docs/rig-runs.md section 14; "
+                    f"table rig_mass_balance.csv",
             compared_with="", tolerance="", source="paper section 10 (regimes 1 and 2), Fig. 14 (no dimensions)"))
         plt.close(figure)
     if long_ricochets:

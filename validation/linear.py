@@ -2929,13 +2929,19 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
         if result.trim.contact in ("upper", "lower"):
             wall = result.trim.contact
             stable = result.stable and fast_gas.stable
+            growing = [f"{_pole_text(r.roots[r.roots.real > 0.0])} 1/s ({name})"
+                       for name, r in (("p_c frozen", result), ("gas in equilibrium", fast_gas)) if not r.stable]
             text = (f"1 = every mode (Pade poles confirmed as roots with the exact delay) Re < 0 at psi* = "
                     f"{math.degrees(result.trim.pitch):.3f} deg, with p_c frozen and with the gas in equilibrium: "
-                    f"{poles}")
+                    f"{poles}" + (f"; growing: {', '.join(growing)}" if growing else ""))
+            # Documented (docs/rig-runs.md sections 20-21): the lower-wall trims' pitch mode grows with the gas in
+            # equilibrium. Any other instability (an upper-wall trim, or p_c frozen alone) is a failure, not tagged.
+            documented = wall == "lower" and not fast_gas.stable
             checks.append(compare(f"{point}/{wall}_wall_trim_stable", float(stable), 1.0,
                                   "1", 0.0, f"paper section 10: steady planing on the {wall} wall recorded",
-                                  note=(tagged_note("predicted", text) if stable
-                                        else tagged_note("not reproduced", f"predicted: {text}"))))
+                                  note=(tagged_note("not reproduced", f"predicted: {text}; docs/rig-runs.md section "
+                                                                      f"21") if documented and not stable
+                                        else tagged_note("predicted", text))))
         if cone == 40.0:
             wetted = (forebody_wetted or {}).get((speed, cone), 0.0)
             domain = (f"; the trim is outside the transom planing law's domain: the nose frustum is wetted over "
@@ -2985,6 +2991,17 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
                                                                    f"transit delay tau = {1e3 * trim.transit_time:.0f} "
                                                                    "ms")))
     return checks
+
+
+def _rig_contact_text(analyses) -> str:
+    """Which wall the analysed rig trims are on, per cone (for the figure's caption), e.g. "tail on the lower wall:
+    40, 60, 120 deg"."""
+    cones: dict = {}
+    for (_, cone), result in sorted(analyses.items(), key=lambda item: item[0][1]):
+        cones.setdefault(result.trim.contact, []).append(cone)
+    return "; ".join(f"tail on the {contact} wall: " + ", ".join(f"{c:g}" for c in dict.fromkeys(found)) + " deg"
+                     if contact != "free" else "free: " + ", ".join(f"{c:g}" for c in dict.fromkeys(found)) + " deg"
+                     for contact, found in cones.items()) or "no trim"
 
 
 #: The part's name in the report (figures ``figures/linear_*.png``, ``python -m validation linear``).
@@ -3182,7 +3199,7 @@ def run(out_dir) -> list:
                     "the transom planing law's domain: wetted at the transom only, nose frustum dry", "exact",
                     "supercav_fmu.planing (Logvinovich's relation, Dzielski & Kurdila 2003)"))
     figures.append(("rig", figures_linear._plot_rig(rig_analyses, reference.value),
-                    "Rig trims (tail on the upper wall for 40/60 deg, lower wall or free for 120 deg): resolved poles "
+                    f"Rig trims at delta_z = 0 ({_rig_contact_text(rig_analyses)}): resolved poles "
                     "and the Bode plot delta_z -> pitch at 40 deg; table: linear_rig_points.csv",
                     "the tank's ricochet frequency", "9 % (one video frame per period)", "paper section 10"))
     for name, figure, caption, compared, tolerance, source in figures:

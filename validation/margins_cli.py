@@ -186,7 +186,8 @@ def _rig_trim(speed: float, cone_angle_deg: float, contact: str | None):
             return rig_trim_point(speed, cone_angle_deg, wall)
         except RigTrimError as error:
             last = error
-    raise last
+    raise RigTrimError(f"no rig trim on any wall ({', '.join(RIG_CONTACTS)}) at V = {speed:g} m/s, beta_n = "
+                       f"{cone_angle_deg:g} deg: {last}")
 
 
 def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = None,

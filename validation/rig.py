@@ -55,7 +55,7 @@ Choices of this module (not from [P]), each with its reason:
   4e-3 to 5e-4 s, even with the model held level), so longer runs measure the cavity's
   instability, not the rig's regime. 0.5 s settled window = 2.3 periods of 4.6 Hz.
   Since 2026-12-12 that oscillation is identified: the cavity's breathing mode, linearly unstable in
-  this model (+7.2 1/s at 26 Hz at the upper-wall trim; docs/rig-runs.md section 12), so the 1 s
+  this model (+7.2 1/s at 26 Hz at the earlier default rig's upper-wall trim; docs/rig-runs.md section 12), so the 1 s
   window shows the regimes *before* it has grown from its small seed: continued to 3 s, the
   trim neighbours leave the trim after 1 s (the earlier default rig's upper-wall ones at about 1.3 s, the default
   rig's lower-wall ones at 1.1-1.3 s), while with the cavity pressure held they stay (docs/rig-runs.md sections
@@ -485,7 +485,8 @@ def case_key(start_pitch_deg: float, speed: float, cone_angle_deg: float,
 GRID_START = "grid"
 #: Offset of the two neighbouring starts around a model trim [deg] (CHOICE): 0.1 deg moves the transom
 #: 1 mm at the 0.6 m arm, below what a tank model's starting pitch can be set to, so a regime a tank
-#: records as *steady* should survive it; measured: the upper-wall trims (delta_z <= 0) return from it.
+#: records as *steady* should survive it; measured: the earlier default rig's upper-wall trims (delta_z <= 0) return
+#: from it, the default rig's upper-wall trims too and its lower-wall trims at 1 of 10 (docs/rig-runs.md section 21).
 TRIM_START_OFFSET_DEG = 0.1
 
 
@@ -932,7 +933,8 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
         return (f"ASSUMED rig (tank_data/rig_assumptions.toml): {_rig_numbers(rig, tank)} Its body diameter and "
                 f"pivot (with the mass and inertia their rules give) are the nearest to the earlier default rig whose "
                 f"trims lie inside the planing law's domain for every tank cone and speed, a rule stated before the "
-                f"sweep (docs/rig-runs.md sections 20-21); its length, fins and cone are the earlier rig's, sized from "
+                f"sweep and adopted after the report had been run on this rig (docs/rig-runs.md sections 20-21); its "
+                f"length, fins and cone are the earlier rig's, sized from "
                 f"the model's own tank cavity and picked from a hand sweep while looking at which regimes appeared "
                 f"(never at the frequency): the regimes found are not an independent prediction.")
     if path.parent == TANK_DATA_DIR.resolve() and not rig.measured_names():
@@ -946,7 +948,8 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
 def _rig_numbers(rig: RigAssumptions, tank: TankTest) -> str:
     return (f"L = {rig.model_length:g} m, "
             f"D = {rig.body_diameter * 1e3:g} mm, m = {rig.mass:g} kg, I_pivot = {rig.pitch_inertia_about_pivot:g} "
-            f"kg m^2, pivot {rig.pivot_station:g} m, fins {rig.fin_count} x {rig.fin_span * 1e3:g} x "
+            f"kg m^2, pivot {rig.pivot_station:g} m, mass centre {rig.mass_centre_station:g} m, "
+            f"fins {rig.fin_count} x {rig.fin_span * 1e3:g} x "
             f"{rig.fin_chord * 1e3:g} mm; "
             f"H = {tank.suspension.immersion_depth.value * 1e3:g} mm, Q_in = "
             f"{mid_range(tank.conditions.air_supply_rate) * 1e3:g} l/s ({_tank_source(tank)}); twin-vortex leakage; "

@@ -52,7 +52,8 @@ STEPS = (1.0e-3, 5.0e-4, 2.5e-4)
 LOWER_TRIM_ADAPTERS_DEG = (7.5, 14.0)
 #: Start of the window of the cavity-ringing amplitude (std of sigma) [s]: after the start transient.
 RINGING_WINDOW_START = 0.3
-#: The cavity-ringing reference case: 8.5 m/s, -6.9 deg (near the upper-wall trim), 40 deg cone, 0 deg adapter.
+#: The cavity-ringing reference case: 8.5 m/s, -6.9 deg (near the earlier default rig's upper-wall trim), 40 deg cone,
+#: 0 deg adapter.
 RINGING_CASE = rig.MapCase(-6.9, 8.5, 40.0, 0.0, "ringing reference")
 #: Columns of :func:`convergence_table`.
 COLUMNS = ["start_pitch_deg", "towing_speed_m_s", "cone_angle_deg", "rotary_angle_deg", "start_data",

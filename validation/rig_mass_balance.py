@@ -45,8 +45,10 @@ Public API
     The classifier's verdict on each ``width`` s window of a run (persistence beyond the 1 s runs).
 ``for_report(table, frames, run) -> DataFrame``
     The report's use: the assumed rig's own offset from the part's own map, the other offsets through its FMU.
-``report_note(table) -> str``
-    One sentence on the table for the report's lower-wall checks.
+``own_offset(rig) -> float``
+    The rig's own mass-centre offset aft of its pivot [m].
+``report_note(table, own=None) -> str``
+    One sentence on the table for the report's lower-wall checks (``own``: the assumed rig's offset, marked).
 ``main(argv=None)``
 
 References
@@ -264,7 +266,7 @@ def report_note(table: pd.DataFrame, own: float | None = None) -> str:
         return ""
 
     def label(offset):
-        return " (the assumed rig)" if own is not None and math.isclose(offset, own, abs_tol=1e-9) else ""
+        return ", the assumed rig" if own is not None and math.isclose(offset, own, abs_tol=1e-9) else ""
 
     def found(group, regime):
         hits = group[group["regime"] == regime]

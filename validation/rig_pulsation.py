@@ -235,7 +235,7 @@ def persistence_note(rows: pd.DataFrame) -> str:
                   f"{group['max_deviation_after_window_deg'].max():.3f} deg")
         parts.append(text)
     return (f"Beyond the 1 s window (the same trim neighbours continued to {PERSISTENCE_DURATION:g} s, "
-            f"rig_persistence.csv; docs/rig-runs.md section 13): " + "; ".join(parts) + ".")
+            f"rig_persistence.csv; docs/rig-runs.md sections 13, 21): " + "; ".join(parts) + ".")
 
 
 #: Length of the longer runs of :func:`long_runs` [s] (CHOICE, 2026-12-12, after a study found the model's

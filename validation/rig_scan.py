@@ -19,8 +19,11 @@ case families (:func:`scan_cases`) are the scratch's, case for case; the measure
   at least the dwell and reverse the pitch rate (the first contact of a run started on a wall excluded: it
   starts at rest).
 
-This is a DIAGNOSTIC, outside the report's checks: the rig variants (pivot = mass centre moved, other
-inertias, shorter models, other fin spans) and the non-default laws are study choices, none adopted.
+This is a DIAGNOSTIC, outside the report's checks: the rig variants (pivot moved with the mass centre at its offset
+from it, other inertias, shorter models, other fin spans) and the non-default laws are study choices, none adopted.
+Section 15's 181 runs were made on the earlier default rig (``tank_data/rig_assumptions_balanced_120mm.toml``, pivot
+at the mass centre; set ``SUPERCAV_RIG_ASSUMPTIONS`` to it to reproduce them); the case families' inertias and model
+sizes (:data:`MODEL_SIZES`) are that rig's, and on another rig file they are only a grid of variants.
 
 Run: ``python -m validation.rig_scan [--families NAME ...] [--csv rig_scan.csv]``: in process, 84-98 s for the
 181 runs on the development machine; progress on the console, a summary per family at the end.
@@ -208,20 +211,25 @@ def scan_rig(case: ScanCase, assumptions: RigAssumptions | None = None) -> RigAs
 
     A shorter model keeps the assumed mean density (mass scaled with :func:`validation.rig_geometry.model_volume`),
     its fins 0.75 chord ahead of the transom and, unless the case gives one, the inertia ratio
-    :data:`INERTIA_RATIO`; the pivot and the mass centre are at ``pivot_station`` (the assumed rig's when None).
+    :data:`INERTIA_RATIO` about the mass centre (plus m d^2 for the rig's pivot offset d); the pivot is at
+    ``pivot_station`` (the assumed rig's when None) and the mass centre keeps the assumed rig's offset from it (0 on
+    the earlier default rig of section 15, for which the scan was made: the mass centre moved with the pivot; 0.05 m
+    aft on the default since 2026-12-13). A given inertia is about the pivot.
     """
     base = load_rig_assumptions() if assumptions is None else assumptions
+    offset = base.mass_centre_station - base.pivot_station
     variant = base
     if case.model_length is not None:
         sized = dataclasses.replace(base, model_length=case.model_length,
                                     body_diameter=case.body_diameter if case.body_diameter is not None else base.body_diameter,
                                     fin_station=case.model_length - 0.75 * base.fin_chord)
         variant = dataclasses.replace(sized, mass=base.mass * model_volume(sized) / model_volume(base))
-        variant = dataclasses.replace(variant, pitch_inertia_about_pivot=INERTIA_RATIO * variant.mass * case.model_length ** 2)
+        variant = dataclasses.replace(variant, pitch_inertia_about_pivot=(INERTIA_RATIO * case.model_length ** 2
+                                                                          + offset ** 2) * variant.mass)
     pivot = variant.pivot_station if case.pivot_station is None else case.pivot_station
     inertia = variant.pitch_inertia_about_pivot if case.inertia_about_mass_centre is None else case.inertia_about_mass_centre
     fin_span = variant.fin_span if case.fin_span is None else case.fin_span
-    return dataclasses.replace(variant, pivot_station=pivot, mass_centre_station=pivot,
+    return dataclasses.replace(variant, pivot_station=pivot, mass_centre_station=pivot + offset,
                                pitch_inertia_about_pivot=inertia, fin_span=fin_span)
 
 

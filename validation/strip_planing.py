@@ -1,7 +1,7 @@
 """A probe: the rig's trims with the planing load spread along the wetted body (cross-flow momentum strips).
 
-Why. At the assumed rig's upper-wall trims the body surface lies beyond the cavity wall over 85-95 % of its
-length, its nose frustum included (docs/rig-runs.md section 18), while the model's planing law loads the transom
+Why. At the earlier default rig's upper-wall trims (tank_data/rig_assumptions_balanced_120mm.toml) the body surface
+lies beyond the cavity wall over 85-95 % of its length, its nose frustum included (docs/rig-runs.md section 18), while the model's planing law loads the transom
 only ([DK03]; ``supercav_fmu.planing``). This module asks what the same law's momentum reading gives when it is
 applied to the whole wetted length, at the same states and in the same cavities. It is a study, and the independent
 check of the model's planing law "strip" (``planing_model = 3``, ``dynamics.strip_planing_kernel``, which does the
@@ -281,8 +281,8 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
 # An assumed rig inside the law's domain (docs/rig-runs.md section 20)
 # ---------------------------------------------------------------------------------------------------------------
 
-#: The study grid of the in-domain rig: pivot stations [m] and body diameters [m] (CHOICE: the default rig's 0.60 m
-#: and 120 mm, then steps of 0.05 m forward and 20 mm thinner; section 18's probes moved these two).
+#: The study grid of the in-domain rig: pivot stations [m] and body diameters [m] (CHOICE: the earlier default
+#: rig's 0.60 m and 120 mm, then steps of 0.05 m forward and 20 mm thinner; section 18's probes moved these two).
 DOMAIN_PIVOTS = (0.60, 0.55, 0.50, 0.45)
 DOMAIN_DIAMETERS = (0.120, 0.100, 0.080)
 #: The cases of the criterion: the tank's cones [deg] and towing speeds [m/s] (paper section 2).
@@ -349,8 +349,8 @@ def domain_sweep(pivots=DOMAIN_PIVOTS, diameters=DOMAIN_DIAMETERS, planing_model
 
 
 def nearest_in_domain(rows: list[dict]) -> dict | None:
-    """The row meeting the criterion in every case nearest to the default rig (0.60 m, 120 mm) in grid steps (pivot
-    steps + diameter steps; a tie goes to the larger diameter, then the pivot further aft): the choice rule of
+    """The row meeting the criterion in every case nearest to the earlier default rig (0.60 m, 120 mm) in grid steps
+    (pivot steps + diameter steps; a tie goes to the larger diameter, then the pivot further aft): the choice rule of
     docs/rig-runs.md section 20, stated before any frequency of these geometries was computed."""
     full = [r for r in rows if r["cases_in_domain"] == len(DOMAIN_CONES) * len(DOMAIN_SPEEDS)]
     if not full:
@@ -490,7 +490,8 @@ def _domain_rig_main(args) -> int:
     if chosen is None:
         print("no geometry of the grid meets the criterion in every case")
         return 0
-    print(f"chosen (nearest to the default rig): pivot {chosen['pivot_m']:g} m, diameter {chosen['diameter_m']:g} m")
+    print(f"chosen (nearest to the earlier default rig, 0.60 m and 120 mm; the default since 2026-12-13): "
+          f"pivot {chosen['pivot_m']:g} m, diameter {chosen['diameter_m']:g} m")
     table = pd.DataFrame(domain_rig_linear(chosen["pivot_m"], chosen["diameter_m"]))
     if args.csv:
         table.to_csv(args.csv, index=False)

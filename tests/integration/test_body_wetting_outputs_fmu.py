@@ -3,8 +3,8 @@
 Reference: the in-process Simulation of the same case (the FMU packs the same code): the outputs at the first
 communication point equal Simulation.outputs() after the same 0.01 s (1e-9 for the Real, exact for the Boolean).
 The two cases are the section 5 vehicle's balanced start (in the domain: only the transom strip wetted, about
-1 % of the stations) and the assumed rig started at its upper-wall trim pitch (8.5 m/s, 40 deg, psi* -6.94 deg:
-the nose frustum wetted, docs/rig-runs.md section 18).
+1 % of the stations) and the default rig started at -6.94 deg (8.5 m/s, 40 deg: the earlier default rig's
+upper-wall trim pitch, docs/rig-runs.md section 18; on the default rig a start of the map, the nose frustum wetted).
 """
 
 from __future__ import annotations

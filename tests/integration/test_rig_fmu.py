@@ -4,13 +4,13 @@
 |----------------------------------------------|------------------------------------|--------------------|
 | FMU run = in-process run (psi0 2 deg, 0.2 s) | validation.rig.run_in_process      | 1e-9 (1 + |value|) |
 | the reused (fmi2Reset) instance repeats a run| its first run                      | bit-identical      |
-| a run the model stops (psi0 0, 7 m/s)        | in-process stop: same rows, reason | 1e-9, same length  |
+| a run the model stops (psi0 0, 8.5 m/s, -14) | in-process stop: same rows, reason | 1e-9, same length  |
 | cavity_pressure_mode 1 and 2 through the FMU | the same runs in process; mode 1's | 1e-9; p_c equal to |
 |                                              | p_c constant, mode 2's sigma = sigma0 | the start's, 1e-12 |
 | the tail-heavy rig (mass centre 0.1 m aft of | the same run in process; it differs| 1e-9; > 1e-3 deg   |
-| the pivot, rig_mass_balance) through the FMU | from the balanced rig's            | pitch difference   |
+| the pivot, rig_mass_balance) through the FMU | from the default rig's (0.05 m)    | pitch difference   |
 | planing_model 3 ("strip") through the FMU on | the same run in process; it differs| 1e-9; > 1e-3 deg   |
-| the in-domain rig (rig-runs.md section 20)   | from the default law's             | pitch difference   |
+| the default rig (rig-runs.md sections 20-21) | from the default law's             | pitch difference   |
 
 Rig quantities: tank_data/rig_assumptions.toml (ASSUMED); tank conditions: paper section 2.
 """
@@ -105,9 +105,9 @@ def test_a_tail_heavy_rig_through_the_fmu(fmu_rig, rig_data):
     parameters = rig.rig_parameters(heavy, tank, start_pitch_deg=0.0, towing_speed=8.5)
     through_fmu = fmu_rig.run(parameters, inputs, duration=0.2)
     _assert_frames_agree(through_fmu, rig.run_in_process(parameters, inputs, duration=0.2))
-    balanced = fmu_rig.run(rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5), inputs,
-                           duration=0.2)
-    assert float(np.max(np.abs(through_fmu["pitch_deg"] - balanced["pitch_deg"]))) > 1e-3
+    default = fmu_rig.run(rig.rig_parameters(assumptions, tank, start_pitch_deg=0.0, towing_speed=8.5), inputs,
+                          duration=0.2)
+    assert float(np.max(np.abs(through_fmu["pitch_deg"] - default["pitch_deg"]))) > 1e-3
 
 
 def test_the_strip_planing_law_through_the_fmu(fmu_rig, rig_data):

@@ -358,12 +358,12 @@ def margins(rig_data):
 
 def test_the_default_rigs_own_sizing_numbers_are_those_its_file_quotes(rig_data):
     """rig_assumptions.toml (100 mm body) body_diameter basis and fin_span affects: shoulder clearance 15.7 / 16.4 /
-    16.9 mm, tail gap Delta' 0.61 / 0.76 / 0.86, fin tips 39 / 8 / -8 mm beyond the wall at the level start at 7 /
+    16.9 mm, tail gap Delta' 0.61 / 0.76 / 0.85, fin tips 39 / 8 / -8 mm beyond the wall at the level start at 7 /
     8.5 / 10 m/s (1 mm, 0.01), inside it at the tail-centred pitch (validation.rig_geometry, measured 2026-12-13)."""
     assumptions, tank = rig_data
     own = {speed: rig_geometry.geometry_margins(assumptions, tank, speed) for speed in (7.0, 8.5, 10.0)}
     for speed, clearance, gap, fin in ((7.0, 0.0157, 0.61, 0.039), (8.5, 0.0164, 0.76, 0.008),
-                                       (10.0, 0.0169, 0.86, -0.008)):
+                                       (10.0, 0.0169, 0.85, -0.008)):
         assert own[speed].shoulder_clearance == pytest.approx(clearance, abs=1e-3)
         assert own[speed].gap_ratio == pytest.approx(gap, abs=0.01)
         assert own[speed].fin_tip_immersion_level == pytest.approx(fin, abs=1e-3)

@@ -20,14 +20,18 @@ from supercav_fmu.simulation import Simulation
 from validation import rig, rig_energy, rig_mass_balance
 from validation.tank_data import load_rig_assumptions, load_tank_test
 
-ASSUMED, TANK = load_rig_assumptions(), load_tank_test()
+# The runs are those of section 15's energy study, on the rig that was the default until 2026-12-13 (balanced on its
+# pivot; tests/conftest.py): what is tested is the bookkeeping of the works, with runs that touch both walls.
+pytestmark = pytest.mark.earlier_rig
 
 
-def _case(start_pitch=2.0, speed=10.0, mode=1, offset=0.0, **overrides):
-    assumptions = rig_mass_balance.offset_rig(ASSUMED, offset)
-    parameters = rig.rig_parameters(assumptions, TANK, start_pitch_deg=start_pitch, towing_speed=speed,
+def _case(start_pitch=2.0, speed=10.0, mode=1, offset=None, **overrides):
+    """The module's rig (``offset`` None) or its variant with the mass centre ``offset`` m aft of the pivot."""
+    assumed, tank = load_rig_assumptions(), load_tank_test()
+    assumptions = assumed if offset is None else rig_mass_balance.offset_rig(assumed, offset)
+    parameters = rig.rig_parameters(assumptions, tank, start_pitch_deg=start_pitch, towing_speed=speed,
                                     cavity_pressure_mode=mode, **overrides)
-    return parameters, rig.rig_inputs(assumptions, TANK, rotary_angle_deg=0.0)
+    return parameters, rig.rig_inputs(assumptions, tank, rotary_angle_deg=0.0)
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +107,7 @@ def test_gravity_work_is_minus_m_g_delta_height_on_a_tail_heavy_rig():
     y0 = float(simulation.state[1])
     for _ in range(len(run.steps)):
         simulation.step()
-    expected = -ASSUMED.mass * simulation.water.gravity * (float(simulation.state[1]) - y0)
+    expected = -load_rig_assumptions().mass * simulation.water.gravity * (float(simulation.state[1]) - y0)
     assert abs(expected) > 0.05
     assert run.works["gravity"] == pytest.approx(expected, rel=5e-5)
     assert abs(run.closure_residual) < 1e-9

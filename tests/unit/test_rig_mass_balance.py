@@ -22,8 +22,8 @@ pytestmark = pytest.mark.earlier_rig
 
 
 def test_offset_rig_moves_the_mass_centre_and_adds_m_d_squared():
-    """Parallel axes: I_pivot = I_cg + m d^2, with the assumed I_cg = 1.33 kg m^2 (tank_data/rig_assumptions.toml,
-    pivot at the mass centre) and m = 15.4 kg; d = 0.2 m: 1.33 + 15.4 x 0.04 = 1.946 kg m^2 (exact arithmetic)."""
+    """Parallel axes: I_pivot = I_cg + m d^2, with the assumed I_cg = 1.33 kg m^2 (the earlier default rig,
+    tank_data/rig_assumptions_balanced_120mm.toml, pivot at the mass centre) and m = 15.4 kg; d = 0.2 m: 1.33 + 15.4 x 0.04 = 1.946 kg m^2 (exact arithmetic)."""
     assumed = load_rig_assumptions()
     variant = rig_mass_balance.offset_rig(assumed, 0.2)
     assert variant.mass_centre_station == pytest.approx(assumed.pivot_station + 0.2, abs=1e-15)
