@@ -165,6 +165,13 @@ def spectrum_figure(frame, settle_time, reference, tolerance, label, estimate=No
     return draw_spectrum(spectrum, reference, tolerance, label, estimate)
 
 
+def _case_caption(case) -> str:
+    """A map case in words for a caption: start, speed, cone, adapter and the trim it was derived from."""
+    trim = "" if case.trim_pitch_deg != case.trim_pitch_deg else f", the trim at psi* {case.trim_pitch_deg:.3f} deg"
+    return (f"{case.start_data}, psi0 {case.start_pitch_deg:.3f} deg, {case.speed:g} m/s, {case.cone_angle_deg:g} deg "
+            f"cone, delta_z {case.rotary_angle_deg:+g} deg{trim}")
+
+
 def pulsation_figure(case, frames_by_treatment, settle_time, tank_sigma=None):
     """Pitch deviation from the trim and cavitation number of one rig case under each gas treatment.
 
@@ -447,12 +454,14 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
         figure = pulsation_figure(case, by_treatment, SETTLE_TIME, (sigma.low, sigma.high))
         records.append(report.register_figure(
             out_dir, PART, "pulsation", figure=figure,
-            caption="The lower-wall planing and the cavity's gas: a start 0.1 deg beside the model's lower-wall "
+            caption=f"The lower-wall planing and the cavity's gas: a start 0.1 deg beside the model's lower-wall "
                     "trim with the model's gas balance (the cavity's breathing mode is unstable, sigma swings "
                     "towards 0, the disturbance grows) and, as diagnostics without the breathing mode, with the "
                     "cavity pressure held at the start's value (the disturbance decays) and with sigma held at the "
                     "cavitator's current depth (p_c follows the depth; the disturbance grows). Sampled at the 0.01 s "
-                    "communication step: the 26-45 Hz oscillation of sigma is under-resolved (its envelope is not). "
+                    f"communication step: the 26-45 Hz oscillation of sigma (measured on the earlier default rig, "
+                    f"docs/rig-runs.md section 12) is under-resolved (its envelope is not). Case: "
+                    f"{_case_caption(case)}. "
                     "Grey band: the tank tests' sigma range (paper section 2), for scale. "
                     "docs/rig-runs.md sections 12-13; table rig_pulsation.csv. " + ASSUMED_CAPTION,
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
@@ -466,7 +475,8 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
         records.append(report.register_figure(
             out_dir, PART, "mass_balance", figure=figure,
             caption="The regimes and the rig's mass balance (a sensitivity): the grid starts of the "
-                    "40 deg cone with the mass centre moved aft of the pivot (gravity moment m g d; the pivot, body, "
+                    "40 deg cone with the mass centre placed d aft of the pivot (0: on it, balanced; gravity moment "
+                    "m g d; the pivot, body, "
                     "fins, cavitator and the model's gas balance unchanged), 1 s runs through the FMU; the adapters' "
                     f"points at one offset are drawn side by side. The report's rig has d = {own:g} m (its pivot "
                     f"and body by the planing-domain rule, docs/rig-runs.md section 21; the other offsets not "

@@ -2935,7 +2935,8 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
                     f"{math.degrees(result.trim.pitch):.3f} deg, with p_c frozen and with the gas in equilibrium: "
                     f"{poles}" + (f"; growing: {', '.join(growing)}" if growing else ""))
             # Documented (docs/rig-runs.md sections 20-21): the lower-wall trims' pitch mode grows with the gas in
-            # equilibrium. Any other instability (an upper-wall trim, or p_c frozen alone) is a failure, not tagged.
+            # equilibrium (at three of them also with p_c frozen). Any other instability (an upper-wall trim, or a
+            # lower-wall trim growing with p_c frozen alone) is a failure, not tagged.
             documented = wall == "lower" and not fast_gas.stable
             checks.append(compare(f"{point}/{wall}_wall_trim_stable", float(stable), 1.0,
                                   "1", 0.0, f"paper section 10: steady planing on the {wall} wall recorded",
@@ -2969,17 +2970,19 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
     if verified is not None:
         trim = verified.trim
         fast_gas = cached_rig_analysis(8.5, 40.0, trim.contact, DEFAULT_PADE_ORDER, "equilibrium")
+        at_trim = f"at the {trim.contact}-wall trim, psi* = {math.degrees(trim.pitch):.3f} deg"
         checks.append(compare("linear/rig/8.5/40/quasi_steady_stiffness", fast_gas.quasi_steady_stiffness,
                               trim.stiffness, "1/s^2", 0.01,
                               "central difference of the steady pivot-moment curve (RigMomentCurve) at the trim",
                               "relative", note=tagged_note("verification", "Jacobian A + E C (gas in equilibrium, "
                                                                            "delays at DC) against the trim solver's "
-                                                                           "curve")))
+                                                                           f"curve, {at_trim}")))
         pade = [rig_analyse(trim, order).frequency for order in (DEFAULT_PADE_ORDER, DEFAULT_PADE_ORDER + 2)]
         checks.append(compare("linear/rig/8.5/40/pade_convergence", pade[0], pade[1], "Hz", 0.01,
                               f"Pade order {DEFAULT_PADE_ORDER} against {DEFAULT_PADE_ORDER + 2}: pitch-mode frequency "
                               f"(numerical convergence, no paper value)", "relative",
-                              note=tagged_note("verification", "Pade approximation of the cavity transit delay")))
+                              note=tagged_note("verification", f"Pade approximation of the cavity transit delay, "
+                                                               f"{at_trim}")))
         for duration, tolerance in RIG_AGREEMENT_WINDOWS:
             frame = rig_perturbation_response(8.5, 40.0, duration=duration, contact=trim.contact)
             nonlinear, linear = frame["nonlinear pitch [rad]"], frame["linear pitch [rad]"]
@@ -2989,7 +2992,7 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
                                   f"0.01 rad/s, {duration:g} s, p_c frozen) vs the linear model",
                                   note=tagged_note("verification", "max |nonlinear - linear| / max |nonlinear|; "
                                                                    f"transit delay tau = {1e3 * trim.transit_time:.0f} "
-                                                                   "ms")))
+                                                                   f"ms; {at_trim}")))
     return checks
 
 

@@ -791,11 +791,25 @@ def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames
         value = 0.0
         near = nearest_candidate(table, regime)
         near_text = (f" Closest case: {_case_text(near)}: {near['reason']}." if near is not None else "")
-        stopped = int((table["error"] != "").sum())
         note = (f"[not reproduced] no case of the {len(table)}-case map was classified {regime}; "
-                f"{stopped} runs were stopped by the model (tail out of the cavity, see the map table).{near_text}"
+                f"{stop_text(table)}.{near_text}"
                 f"{trims} {assumptions_note}")
     return compare(REGIME_CHECKS[regime], value, 1.0, "1", 0.0, SECTION10, note=note)
+
+
+def stop_text(table: pd.DataFrame) -> str:
+    """How many map runs the model stopped, and why (from the map's ``error`` column; rig_regime_map.csv)."""
+    errors = table["error"].fillna("").astype(str)
+    stopped = errors[errors != ""]
+    if stopped.empty:
+        return "no run was stopped by the model"
+    transom = int(stopped.str.contains("into the cavity wall").sum())
+    reasons = ([f"{transom} with the transom more than a body diameter into the wall"] if transom else []) + (
+        [f"{len(stopped) - transom} for another reason of the model's range (e.g. "
+         f"{stopped[~stopped.str.contains('into the cavity wall')].iloc[0].split('SimulationStop: ')[-1][:90]})"]
+        if len(stopped) > transom else [])
+    return (f"{len(stopped)} runs were stopped by the model ({'; '.join(reasons)}; column error of "
+            f"rig_regime_map.csv)")
 
 
 def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -> Check | None:
@@ -810,9 +824,12 @@ def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -
         return None
     shares = found["forebody_wetted_share"].dropna()
     dry = int((shares == 0.0).sum())
-    text = (f"{dry} of the {len(found)} runs classified {regime} keep the nose frustum dry over the settled "
-            f"window; median share wetted {shares.median():.2f} (FMU output forebody_wetted; docs/rig-runs.md "
-            f"section 18)")
+    classified = (table.loc[table["regime"] == regime, "forebody_wetted_share"].dropna()
+                  if {"regime", "forebody_wetted_share"} <= set(table.columns) else shares)
+    text = (f"{dry} of the {len(found)} runs counted as evidence of {regime} (rig.regime_evidence) keep the nose "
+            f"frustum dry over the settled window; median share wetted {shares.median():.2f}; of all "
+            f"{len(classified)} runs classified {regime}, {int((classified == 0.0).sum())} dry (FMU output "
+            f"forebody_wetted; docs/rig-runs.md section 18)")
     note = f"[predicted] {text}" if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model "
                                               f"shows the regime only outside the transom planing law's domain on "
                                               f"the assumed rig")
@@ -894,7 +911,7 @@ def steady_check(table: pd.DataFrame, frames: dict, regime: str) -> Check:
         tag = "[predicted]" if steady else "[not reproduced] predicted:"  # the basis column reads "predicted"
         note = (f"{tag} starts {TRIM_START_OFFSET_DEG:g} deg either side of each {contact}-wall trim; steady = both "
                 f"classified {regime} and max |psi - psi*| over t >= {SETTLE_TIME:g} s at most the starting offset "
-                f"(amplification <= 1). " + "; ".join(parts) + ".")
+                f"(amplification <= 1). " + "; ".join(parts) + "." + domain_text(near))
     return compare(STEADY_CHECKS[regime], 1.0 if steady else 0.0, 1.0, "1", 0.0,
                    f"{SECTION10}; regime {'1' if regime == rg.LOWER_WALL_PLANING else '2'}: 'the steady planing'",
                    note=note)
@@ -1105,7 +1122,7 @@ def run(out_dir) -> list[Check]:
               f"{rig_pulsation.REPORT_CASE['speed']:g} m/s continued to {rig_pulsation.PERSISTENCE_DURATION:g} s",
               flush=True)
         persistence_rows = rig_pulsation.persistence(neighbours, fmu_rig.run)
-        print("[rig] sensitivity: the grid starts with the mass centre moved aft of the pivot", flush=True)
+        print("[rig] sensitivity: the grid starts with the mass centre at other offsets from the pivot", flush=True)
         balance_rows = rig_mass_balance.for_report(table, frames, fmu_rig.run,
                                                    progress=lambda text: print(f"[rig] {text}", flush=True))
         long_cases = assumed_cone_grid_cases(grid)

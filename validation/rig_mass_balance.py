@@ -276,8 +276,9 @@ def report_note(table: pd.DataFrame, own: float | None = None) -> str:
     parts = [f"{offset:g} m{label(offset)} ({group['gravity_moment_N_m'].iloc[0]:.0f} N m): lower "
              f"{found(group, rg.LOWER_WALL_PLANING)}, upper {found(group, rg.UPPER_WALL_PLANING)} of {len(group)}"
              for offset, group in table.groupby("mass_centre_offset_m")]
-    return ("Sensitivity, the other offsets not adopted (the mass centre moved aft of the pivot, the inertia about "
-            "it kept, so that the pivot inertia is I_cg + m d^2; the rest of the rig and the gas balance unchanged; "
+    return ("Sensitivity, the other offsets not adopted (the mass centre placed d aft of the pivot, 0 on it, the "
+            "inertia about it kept, so that the pivot inertia is I_cg + m d^2; the rest of the rig and the gas "
+            "balance unchanged; "
             "rig_mass_balance.csv, docs/rig-runs.md section 14), grid starts classified lower- / upper-wall "
             "planing per offset: " + "; ".join(parts) + ".")
 

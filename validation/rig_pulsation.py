@@ -234,7 +234,11 @@ def persistence_note(rows: pd.DataFrame) -> str:
                 + f", largest |psi - psi*| after {rig.RUN_DURATION:g} s "
                   f"{group['max_deviation_after_window_deg'].max():.3f} deg")
         parts.append(text)
-    return (f"Beyond the 1 s window (the same trim neighbours continued to {PERSISTENCE_DURATION:g} s, "
+    named = {"start_data", "rotary_angle_deg", "towing_speed_m_s"} <= set(rows.columns)
+    starts = ", ".join(dict.fromkeys(f"{row.start_data} (delta_z {row.rotary_angle_deg:+g} deg, "
+                                     f"{row.towing_speed_m_s:g} m/s)" for row in rows.itertuples())) if named \
+        else "the trim neighbours"
+    return (f"Beyond the 1 s window ({starts} continued to {PERSISTENCE_DURATION:g} s, "
             f"rig_persistence.csv; docs/rig-runs.md sections 13, 21): " + "; ".join(parts) + ".")
 
 
@@ -288,6 +292,7 @@ def long_run_note(table: pd.DataFrame, reference_hz: float) -> str:
         parts.append(f"{treatment}: lower-wall planing {counts[rig.rg.LOWER_WALL_PLANING]}, upper-wall "
                      f"{counts[rig.rg.UPPER_WALL_PLANING]}, ricochet {counts[rig.rg.RICOCHET]} of {len(group)}"
                      + (f" ({cycles})" if cycles else ""))
+    any_ricochet = bool((table["regime"] == rig.rg.RICOCHET).any())
     durations = sorted(set(table["duration_s"]))
     if len(durations) != 1:
         raise ParameterError(f"rig_pulsation.long_run_note: the table mixes run lengths {durations} s")
@@ -296,7 +301,8 @@ def long_run_note(table: pd.DataFrame, reference_hz: float) -> str:
             f"assumed cone run to {duration:g} s and classified over {rig.SETTLE_TIME:g}-{duration:g} s by the "
             f"map's unchanged count of >= 4 lower/upper changes, which over this longer window admits cycles down "
             f"to about 1.3 Hz; the length was chosen after the energy study of docs/rig-runs.md section 15; "
-            f"rig_long_runs.csv, section 16): " + "; ".join(parts) + f"; frequencies against {reference_hz:g} Hz.")
+            f"rig_long_runs.csv, section 16): " + "; ".join(parts)
+            + (f"; frequencies against {reference_hz:g} Hz." if any_ricochet else "."))
 
 
 def report_case_frames() -> tuple[rig.MapCase, dict]:

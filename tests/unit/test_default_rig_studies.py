@@ -72,3 +72,18 @@ def test_the_scan_keeps_the_rigs_mass_centre_offset():
     shorter = rig_scan.scan_rig(rig_scan.ScanCase("model size", 0.0, 10.0, pivot_station=0.45, model_length=0.9,
                                                   body_diameter=0.10, fin_span=0.042))
     assert shorter.pitch_inertia_about_pivot == pytest.approx((0.06 * 0.9 ** 2 + 0.05 ** 2) * shorter.mass, rel=1e-12)
+
+
+def test_the_ricochet_note_counts_the_stops_by_reason():
+    """rig.stop_text (the ricochet check's note): the map's stopped runs by reason, from its error column (the note
+    said "tail out of the cavity" for every stop; on the default rig one of the 24 is a fin law's sigma range)."""
+    stop = "RigRunStopped: ... SimulationStop: "
+    table = pd.DataFrame({"error": ["", stop + "the transom is 0.105 m into the cavity wall",
+                                    stop + "the transom is 0.100 m into the cavity wall",
+                                    stop + "Simulation.step at t = 0.98 s: fin_normal_force: sigma = 2.3 is outside "
+                                           "the valid range [0, 1]"]})
+    text = rig.stop_text(table)
+    assert text.startswith("3 runs were stopped by the model (2 with the transom more than a body diameter into the "
+                           "wall; 1 for another reason of the model's range (e.g. Simulation.step at t = 0.98 s: "
+                           "fin_normal")
+    assert rig.stop_text(table.iloc[:1]) == "no run was stopped by the model"

@@ -527,7 +527,10 @@ def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monk
     assert check.status == "fail" and check.note.startswith("[not reproduced]") and "0 of the 2 runs" in check.note
     found.loc[1, "forebody_wetted_share"] = 0.0
     check = rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING)
-    assert check.status == "pass" and check.value == 1.0 and "1 of the 2 runs" in check.note
+    assert check.status == "pass" and check.value == 1.0 and "1 of the 2 runs counted as evidence" in check.note
+    # with the map: the runs classified so but not counted as evidence are counted too (a review, 2026-12-13)
+    table = pd.DataFrame({"regime": [rg.UPPER_WALL_PLANING] * 3, "forebody_wetted_share": [1.0, 0.0, 0.5]})
+    assert "of all 3 runs classified upper_wall_planing, 1 dry" in rig.domain_check(table, rg.UPPER_WALL_PLANING).note
     monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found.iloc[0:0])
     assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
     unknown = pd.DataFrame({"forebody_wetted_share": [math.nan, math.nan]})  # no run reached the window

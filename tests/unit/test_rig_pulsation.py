@@ -74,6 +74,12 @@ def test_persistence_note_counts_departures_and_stops():
             "2.66-2.66 s, largest |psi - psi*| after 1 s 8.100 deg") in note
     assert "p_c held: 0 of 1 left the trim by more than 1 deg, largest |psi - psi*| after 1 s 0.036 deg" in note
     assert rig_pulsation.persistence_note(rows.iloc[0:0]) == ""
+    # the cases continued are named (the map's start_data, adapter and speed; since 2026-12-13 they may be the
+    # lower-wall trim's neighbours, rig.persistence_cases)
+    named = rows.assign(start_data=["lower-wall trim -0.1 deg", "lower-wall trim +0.1 deg", "lower-wall trim -0.1 deg"],
+                        rotary_angle_deg=0.0, towing_speed_m_s=8.5)
+    assert ("(lower-wall trim -0.1 deg (delta_z +0 deg, 8.5 m/s), lower-wall trim +0.1 deg (delta_z +0 deg, 8.5 m/s) "
+            "continued to 3 s") in rig_pulsation.persistence_note(named)
 
 
 def test_a_run_that_stops_at_its_start_is_an_empty_frame_with_the_reason(monkeypatch):
