@@ -326,9 +326,9 @@ def long_run_figure(ricochets, settle_time, frequencies=None, reference=None):
         if reference:
             _period_bar(axes[0][column], settle_time, reference)
     end = max(float(frame["time_s"].iloc[-1]) for frame in ricochets.values())
-    return _finish_columns(figure, axes, f"Simulated {end:g} s runs classified a ricochet over {settle_time:g}-{end:g} s (a "
-                                         f"diagnostic outside the checks; 'p_c held' is not the shipped model); "
-                                         f"{ASSUMED_RIG}. Dotted: start of the classified window")
+    return _finish_columns(figure, axes, f"Simulated {end:g} s runs classified a ricochet over {settle_time:g}-{end:g} "
+                                         f"s (a diagnostic outside the checks; 'p_c held' is an option of the model, "
+                                         f"not its gas balance); {ASSUMED_RIG}. Dotted: start of the classified window")
 
 
 def recorded_run_figure(comparison, settle_time):
@@ -491,12 +491,15 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
                   "which has ricochets of its own")
         records.append(report.register_figure(
             out_dir, PART, "long_runs", figure=figure,
-            caption="The runs of the 2 s diagnostic classified a ricochet (the map's count of lower/upper changes "
+            caption="The runs of the 2 s diagnostic (the assumed cone's grid starts at every adapter, the other "
+                    "cones' at the assumed one; the gas treatment in each column title, 'p_c held' a simplification "
+                    "of the model's gas balance, docs/rig-runs.md section 13) classified a ricochet (the map's count "
+                    "of lower/upper changes "
                     f"over 0.5-2 s, which admits cycles down to about 1.3 Hz; the report's checks use the 1 s map, "
                     f"{in_map}). Where the contact flickers from sample to sample, the count rests on the "
                     "episodes of at least 39 ms between the flickers. Simulated frequencies (spectral / crossings, "
                     "rig_long_runs.csv) in the column titles; black bar: one period of the paper's 4.6 Hz. "
-                    "docs/rig-runs.md section 16. " + ASSUMED_CAPTION,
+                    "docs/rig-runs.md sections 16, 21. " + ASSUMED_CAPTION,
             compared_with="the tank's ricochet at 4.6 Hz (paper section 10)", tolerance="not checked",
             source="paper section 10 (regime 3)"))
         plt.close(figure)

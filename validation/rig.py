@@ -570,6 +570,17 @@ def assumed_cone_grid_cases(grid: MapGrid, all_adapters: bool = True) -> list[Ma
             and (all_adapters or case.rotary_angle_deg == rotary)]
 
 
+def long_run_cases(grid: MapGrid) -> list[MapCase]:
+    """The starts of the report's 2 s diagnostic (:func:`validation.rig_pulsation.long_runs`): the assumed cone's grid
+    starts at every adapter (:func:`assumed_cone_grid_cases`) and, since 2026-12-13, the other tank cones' over the
+    grid's pitches and every speed at the assumed adapter (the map has them at ``partial_speed`` only; docs/rig-runs.md
+    section 21: with p_c held the 120 deg cone ricochets)."""
+    cases = assumed_cone_grid_cases(grid)
+    assumed = grid.rotary_angles_deg[0]
+    return cases + [MapCase(p, v, cone, assumed) for cone in grid.cone_angles_deg[1:] for v in grid.speeds
+                    for p in grid.start_pitches_deg]
+
+
 TrimFinder = Callable[[float, float, float], list]
 
 
@@ -1125,8 +1136,9 @@ def run(out_dir) -> list[Check]:
         print("[rig] sensitivity: the grid starts with the mass centre at other offsets from the pivot", flush=True)
         balance_rows = rig_mass_balance.for_report(table, frames, fmu_rig.run,
                                                    progress=lambda text: print(f"[rig] {text}", flush=True))
-        long_cases = assumed_cone_grid_cases(grid)
-        print(f"[rig] diagnostic: the {len(long_cases)} grid starts of the assumed cone run to "
+        long_cases = long_run_cases(grid)
+        print(f"[rig] diagnostic: {len(long_cases)} starts (the assumed cone at every adapter, the other cones at the "
+              f"assumed one) run to "
               f"{rig_pulsation.LONG_RUN_DURATION:g} s (gas balance, p_c held)", flush=True)
         long_ricochets: dict = {}
         long_rows = rig_pulsation.long_runs(long_cases, fmu_rig.run, frames=long_ricochets)

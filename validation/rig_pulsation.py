@@ -280,6 +280,8 @@ def long_run_note(table: pd.DataFrame, reference_hz: float) -> str:
     if table.empty:
         return ""
     parts = []
+    cones = sorted(set(table["cone_angle_deg"])) if "cone_angle_deg" in table else []
+    several_cones = len(cones) > 1
     for treatment in dict.fromkeys(table["gas"]):
         group = table[table["gas"] == treatment]
         counts = {regime: int((group["regime"] == regime).sum()) for regime in rig.rg.RECORDED_REGIMES}
@@ -288,6 +290,9 @@ def long_run_note(table: pd.DataFrame, reference_hz: float) -> str:
             f"{row['frequency_Hz']:.2f} / {row['frequency_crossings_Hz']:.2f} Hz "
             f"({100 * (row['frequency_Hz'] / reference_hz - 1):+.0f} %) at psi0 {row['start_pitch_deg']:+g} deg, "
             f"{row['towing_speed_m_s']:g} m/s, delta_z {row['rotary_angle_deg']:+g} deg"
+            + (f", {row['cone_angle_deg']:g} deg cone" if several_cones else "")
+            + (f", nose frustum wetted {row['forebody_wetted_share']:.0%} of the window"
+               if row.get("forebody_wetted_share", 0.0) > 0.0 else "")
             for _, row in ricochets.iterrows())
         parts.append(f"{treatment}: lower-wall planing {counts[rig.rg.LOWER_WALL_PLANING]}, upper-wall "
                      f"{counts[rig.rg.UPPER_WALL_PLANING]}, ricochet {counts[rig.rg.RICOCHET]} of {len(group)}"
@@ -297,9 +302,13 @@ def long_run_note(table: pd.DataFrame, reference_hz: float) -> str:
     if len(durations) != 1:
         raise ParameterError(f"rig_pulsation.long_run_note: the table mixes run lengths {durations} s")
     duration = durations[0]
-    return (f"Longer runs, a diagnostic outside the checks (the {len(table) // len(parts)} grid starts of the "
-            f"assumed cone run to {duration:g} s and classified over {rig.SETTLE_TIME:g}-{duration:g} s by the "
-            f"map's unchanged count of >= 4 lower/upper changes, which over this longer window admits cycles down "
+    starts = (f"the {len(table) // len(parts)} grid starts of the assumed cone" if not several_cones else
+              f"{len(table) // len(parts)} starts: " + ", ".join(
+                  f"{int((table['cone_angle_deg'] == cone).sum()) // len(parts)} of the {cone:g} deg cone"
+                  for cone in cones) + "; the other cones since 2026-12-13, after docs/rig-runs.md section 20 found "
+                                      "ricochets at 120 deg with p_c held")
+    return (f"Longer runs, a diagnostic outside the checks ({starts}; run to {duration:g} s and classified over "
+            f"{rig.SETTLE_TIME:g}-{duration:g} s by the map's unchanged count of >= 4 lower/upper changes, which over this longer window admits cycles down "
             f"to about 1.3 Hz; the length was chosen after the energy study of docs/rig-runs.md section 15; "
             f"rig_long_runs.csv, section 16): " + "; ".join(parts)
             + (f"; frequencies against {reference_hz:g} Hz." if any_ricochet else "."))

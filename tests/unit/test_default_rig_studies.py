@@ -87,3 +87,15 @@ def test_the_ricochet_note_counts_the_stops_by_reason():
                            "wall; 1 for another reason of the model's range (e.g. Simulation.step at t = 0.98 s: "
                            "fin_normal")
     assert rig.stop_text(table.iloc[:1]) == "no run was stopped by the model"
+
+
+def test_the_long_runs_cover_every_tank_cone():
+    """rig.long_run_cases: the assumed cone's 90 grid starts (6 pitches x 3 speeds x 5 adapters) and, at the assumed
+    adapter, the other cones' 36 (6 x 3 x 60 and 120 deg), 126 in all."""
+    from validation.tank_data import load_tank_test
+
+    cases = rig.long_run_cases(rig.default_grid(load_rig_assumptions(), load_tank_test()))
+    assert len(cases) == 126 and len({case.key for case in cases}) == 126
+    others = [case for case in cases if case.cone_angle_deg != 40.0]
+    assert {case.cone_angle_deg for case in others} == {60.0, 120.0}
+    assert {case.rotary_angle_deg for case in others} == {0.0} and {case.speed for case in others} == {7.0, 8.5, 10.0}

@@ -127,10 +127,16 @@ def test_long_runs_pass_the_duration_and_treatment_and_classify_over_the_long_wi
     assert set(table["regime"]) == {rg.RICOCHET}
     assert table["frequency_Hz"].to_numpy() == pytest.approx([2.0, 2.0], rel=0.02)
     note = rig_pulsation.long_run_note(table, 4.6)
-    assert "the 1 grid starts of the assumed cone run to 2 s and classified over 0.5-2 s" in note
+    assert "the 1 grid starts of the assumed cone; run to 2 s and classified over 0.5-2 s" in note
     assert re.search(r"gas balance: lower-wall planing 0, upper-wall 0, ricochet 1 of 1 \(\d\.\d\d / \d\.\d\d Hz "
                      r"\(-5[67] %\) at psi0 \+2 deg, 10 m/s, delta_z \+0 deg\)", note), note
     assert rig_pulsation.long_run_note(table.iloc[0:0], 4.6) == ""
+    # several cones (the report's starts since 2026-12-13, rig.long_run_cases): counted per cone, each ricochet names
+    # its cone and, when wetted, its frustum share
+    other = table.assign(cone_angle_deg=120.0, forebody_wetted_share=0.25)
+    note = rig_pulsation.long_run_note(pd.concat([table, other], ignore_index=True), 4.6)
+    assert "2 starts: 1 of the 40 deg cone, 1 of the 120 deg cone; the other cones since 2026-12-13" in note
+    assert "delta_z +0 deg, 120 deg cone, nose frustum wetted 25% of the window" in note
     with pytest.raises(ParameterError, match=r"long_runs: duration = -1\.0 is outside the valid range"):
         rig_pulsation.long_runs(cases, fake_run, duration=-1.0)
 
