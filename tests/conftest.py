@@ -5,7 +5,9 @@
 * A test module marked ``pytestmark = pytest.mark.earlier_rig`` runs on the rig that was the default until
   2026-12-13 (``tank_data/rig_assumptions_balanced_120mm.toml``, selected through ``SUPERCAV_RIG_ASSUMPTIONS`` for
   the whole module and its child processes): the modules that hold the measurements docs/rig-runs.md sections 1-19
-  and docs/linearisation.md section 6 made on that rig.
+  and docs/linearisation.md section 6 made on that rig. A marked module that read the default rig at import (a
+  module-level ``load_rig_assumptions()``, run before the selection) is refused by name
+  (tests/unit/test_earlier_rig_marker.py).
 * With ``CI`` set, hypothesis draws derandomized (reproducible) examples.
 * pythonfmu 0.7.0's binary can abort at interpreter exit ("corrupted double-linked list", exit
   134, after pytest printed "N passed") in any process that instantiated one of its FMUs: it
@@ -54,8 +56,14 @@ def _earlier_rig_for_marked_modules(request):
     if request.node.get_closest_marker("earlier_rig") is None:
         yield None
         return
-    from validation.tank_data import TANK_DATA_DIR
+    from validation.tank_data import TANK_DATA_DIR, RigAssumptions, is_default_file
 
+    # A module-level rig read at import ran before this fixture and holds the default rig, not the earlier one.
+    early = [name for name, value in vars(request.module).items()
+             if isinstance(value, RigAssumptions) and is_default_file("rig_assumptions", value.path)]
+    if early:
+        pytest.fail(f"{request.module.__name__} is marked earlier_rig but read the default rig at import "
+                    f"({', '.join(early)}): load it in a fixture or a function (tests/conftest.py)", pytrace=False)
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv("SUPERCAV_RIG_ASSUMPTIONS", str(TANK_DATA_DIR / EARLIER_RIG_FILE))
         yield TANK_DATA_DIR / EARLIER_RIG_FILE
