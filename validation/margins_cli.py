@@ -176,6 +176,14 @@ RIG_GAS_LABELS = {"frozen": "p_c frozen at the trim's (as for the vehicle)",
                   "balance": "the model's gas balance linearised (breathing mode included)"}
 
 
+def _rig_file_text() -> str:
+    """The selected rig file as the header names it: ``tank_data/<name>`` for a repository file, else its path."""
+    from .tank_data import TANK_DATA_DIR, selected_file
+
+    path = selected_file("rig_assumptions").resolve()
+    return f"tank_data/{path.name}" if path.parent == TANK_DATA_DIR.resolve() else str(path)
+
+
 def _rig_trim(speed: float, cone_angle_deg: float, contact: str | None):
     """The rig trim on ``contact``, or with None the first of :data:`RIG_CONTACTS` that exists (RigTrimError naming
     what was tried when none does)."""
@@ -208,7 +216,7 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = 
     main = results["frozen"]
     reference = tank_ricochet_frequency()
     print(f"Linearised pitch dynamics of the towing-tank rig (paper section 10; ASSUMED rig of "
-          f"tank_data/rig_assumptions.toml), V = {speed:g} m/s, beta_n = {cone_angle_deg:g} deg, "
+          f"{_rig_file_text()}), V = {speed:g} m/s, beta_n = {cone_angle_deg:g} deg, "
           f"delta_z = {math.degrees(trim.delta_z):g} deg, tail on the {contact} wall")
     rows = [
         ("trim pitch psi*", f"{math.degrees(trim.pitch):.4f}", "deg (moment about the pivot zero)"),

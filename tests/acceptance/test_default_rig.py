@@ -121,3 +121,15 @@ def test_margins_rig_analyses_the_trim_the_report_analyses(capsys):
     assert "tail on the lower wall" in out and "-1.2631" in out and "3.138 Hz (p_c frozen)" in out
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40", "--contact", "upper"]) == 2
     assert "equilibria found: -1.263 deg (lower)" in capsys.readouterr().out
+
+
+def test_margins_rig_names_the_selected_rig_file(capsys):
+    """The header of ``supercav margins --rig`` names the rig file it used (it always printed
+    tank_data/rig_assumptions.toml, also with another file selected)."""
+    from supercav_fmu.cli import main
+
+    earlier = tank_data.TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml"
+    with tank_data.selected_files(rig_assumptions=earlier):
+        assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40"]) == 0
+    out = capsys.readouterr().out
+    assert "ASSUMED rig of tank_data/rig_assumptions_balanced_120mm.toml)" in out and "tail on the upper wall" in out
