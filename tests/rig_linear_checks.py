@@ -18,6 +18,14 @@ import control
 from validation import linear as lin
 
 
+def cached_trim(speed: float, cone_angle_deg: float, contact: str, why: str):
+    """The selected rig's trim on ``contact`` at delta_z = 0 (``validation.linear.cached_rig_trim``), failing with
+    ``why`` (where the documentation says it exists) when there is none."""
+    trim = lin.cached_rig_trim(speed, cone_angle_deg, contact)
+    assert trim is not None, why
+    return trim
+
+
 def assert_trim_is_a_restoring_equilibrium(trim, core, contact: str) -> None:
     """Reference: the definition of the trim (moment about the pivot zero to RIG_TRIM_TOLERANCE); tolerance 1e-6
     rad/s^2 on d omega/dt, exactly 0 on d psi/dt; the planing contact on ``contact``; statically restoring."""

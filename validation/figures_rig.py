@@ -20,6 +20,7 @@ Every figure says its runs are simulated, on an ASSUMED rig (:data:`ASSUMED_RIG`
 
 from __future__ import annotations
 
+import math
 import textwrap
 
 import matplotlib
@@ -167,7 +168,7 @@ def spectrum_figure(frame, settle_time, reference, tolerance, label, estimate=No
 
 def _case_caption(case) -> str:
     """A map case in words for a caption: start, speed, cone, adapter and the trim it was derived from."""
-    trim = "" if case.trim_pitch_deg != case.trim_pitch_deg else f", the trim at psi* {case.trim_pitch_deg:.3f} deg"
+    trim = "" if math.isnan(case.trim_pitch_deg) else f", the trim at psi* {case.trim_pitch_deg:.3f} deg"
     return (f"{case.start_data}, psi0 {case.start_pitch_deg:.3f} deg, {case.speed:g} m/s, {case.cone_angle_deg:g} deg "
             f"cone, delta_z {case.rotary_angle_deg:+g} deg{trim}")
 
@@ -401,12 +402,13 @@ def _spectrum_inputs(table, frames, spectrum_case):
 
 
 def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, mass_balance=None,
-                  long_ricochets=None, long_rows=None):
+                  long_ricochets=None, long_rows=None, mass_balance_own_offset: float = 0.0):
     """Draw and register the rig figures; returns the :class:`validation.report.FigureRecord` list.
 
     ``pulsation``: ``(case, {treatment: frame})`` of :mod:`validation.rig_pulsation` for the figure
     ``rig_pulsation``; ``mass_balance``: the rows of :func:`validation.rig_mass_balance.for_report` for the
-    figure ``rig_mass_balance``; ``long_ricochets``: the frames :func:`validation.rig_pulsation.long_runs`
+    figure ``rig_mass_balance`` (``mass_balance_own_offset`` [m]: the report's rig's own offset,
+    :func:`validation.rig_mass_balance.own_offset`); ``long_ricochets``: the frames :func:`validation.rig_pulsation.long_runs`
     kept for the figure ``rig_long_runs`` (None or empty: not drawn), ``long_rows`` its table (the frequencies
     written in that figure)."""
     from .rig import FREQUENCY_TOLERANCE, SETTLE_TIME
@@ -467,10 +469,7 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
             compared_with="", tolerance="", source="paper section 10 (regime 1: steady lower-wall planing)"))
         plt.close(figure)
     if mass_balance is not None and len(mass_balance):
-        from .rig_mass_balance import own_offset
-        from .tank_data import load_rig_assumptions
-
-        own = own_offset(load_rig_assumptions())
+        own = mass_balance_own_offset
         figure = mass_balance_figure(mass_balance, own)
         records.append(report.register_figure(
             out_dir, PART, "mass_balance", figure=figure,

@@ -2684,11 +2684,17 @@ def _cached_rig_analysis(speed: float, cone_angle_deg: float, contact: str, orde
     return None if trim is None else rig_analyse(trim, order, gas)
 
 
-def rig_point_analysis(speed: float, cone_angle_deg: float) -> RigAnalysis | None:
-    """The analysis of the rig point's trim at delta_z = 0 (p_c frozen): the upper-wall trim if it exists, else the
+def rig_point_trim(speed: float, cone_angle_deg: float) -> RigTrimPoint | None:
+    """The rig point's trim at delta_z = 0 that the report analyses: the upper-wall trim if it exists, else the
     lower-wall one, else the free one (:data:`RIG_CONTACTS` order); None when the rig has none there."""
-    return next((r for r in (cached_rig_analysis(speed, cone_angle_deg, c) for c in RIG_CONTACTS) if r is not None),
-                None)
+    return next((trim for trim in (cached_rig_trim(speed, cone_angle_deg, c) for c in RIG_CONTACTS)
+                 if trim is not None), None)
+
+
+def rig_point_analysis(speed: float, cone_angle_deg: float) -> RigAnalysis | None:
+    """The analysis (p_c frozen) of :func:`rig_point_trim`; None when the rig has no trim there."""
+    trim = rig_point_trim(speed, cone_angle_deg)
+    return None if trim is None else cached_rig_analysis(speed, cone_angle_deg, trim.contact)
 
 
 def rig_results_table(points=None):
@@ -3002,8 +3008,8 @@ def _rig_contact_text(analyses) -> str:
     cones: dict = {}
     for (_, cone), result in sorted(analyses.items(), key=lambda item: item[0][1]):
         cones.setdefault(result.trim.contact, []).append(cone)
-    return "; ".join(f"tail on the {contact} wall: " + ", ".join(f"{c:g}" for c in dict.fromkeys(found)) + " deg"
-                     if contact != "free" else "free: " + ", ".join(f"{c:g}" for c in dict.fromkeys(found)) + " deg"
+    return "; ".join(("free" if contact == "free" else f"tail on the {contact} wall") + ": "
+                     + ", ".join(f"{c:g}" for c in dict.fromkeys(found)) + " deg"
                      for contact, found in cones.items()) or "no trim"
 
 

@@ -52,6 +52,7 @@ from .linear import (
     full_loop_stable_gain_range,
     phase_crossovers,
     rig_analyse,
+    rig_point_trim,
     rig_trim_point,
     tank_ricochet_frequency,
     trim_point,
@@ -185,17 +186,15 @@ def _rig_file_text() -> str:
 
 
 def _rig_trim(speed: float, cone_angle_deg: float, contact: str | None):
-    """The rig trim on ``contact``, or with None the first of :data:`RIG_CONTACTS` that exists (RigTrimError naming
-    what was tried when none does)."""
+    """The rig trim on ``contact``, or with None the report's (:func:`validation.linear.rig_point_trim`;
+    RigTrimError when no wall has one)."""
     if contact is not None:
         return rig_trim_point(speed, cone_angle_deg, contact)
-    for wall in RIG_CONTACTS:
-        try:
-            return rig_trim_point(speed, cone_angle_deg, wall)
-        except RigTrimError as error:
-            last = error
-    raise RigTrimError(f"no rig trim on any wall ({', '.join(RIG_CONTACTS)}) at V = {speed:g} m/s, beta_n = "
-                       f"{cone_angle_deg:g} deg: {last}")
+    trim = rig_point_trim(speed, cone_angle_deg)
+    if trim is None:
+        raise RigTrimError(f"margins_cli: no rig trim on any wall ({', '.join(RIG_CONTACTS)}) at V = {speed:g} m/s, "
+                           f"beta_n = {cone_angle_deg:g} deg, delta_z = 0 deg")
+    return trim
 
 
 def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = None,

@@ -814,11 +814,14 @@ def stop_text(table: pd.DataFrame) -> str:
     stopped = errors[errors != ""]
     if stopped.empty:
         return "no run was stopped by the model"
-    transom = int(stopped.str.contains("into the cavity wall").sum())
-    reasons = ([f"{transom} with the transom more than a body diameter into the wall"] if transom else []) + (
-        [f"{len(stopped) - transom} for another reason of the model's range (e.g. "
-         f"{stopped[~stopped.str.contains('into the cavity wall')].iloc[0].split('SimulationStop: ')[-1][:90]})"]
-        if len(stopped) > transom else [])
+    transom = stopped.str.contains("into the cavity wall")
+    others = stopped[~transom]
+    reasons = []
+    if transom.any():
+        reasons.append(f"{int(transom.sum())} with the transom more than a body diameter into the wall")
+    if len(others):
+        reasons.append(f"{len(others)} for another reason of the model's range (e.g. "
+                       f"{others.iloc[0].split('SimulationStop: ')[-1][:90]})")
     return (f"{len(stopped)} runs were stopped by the model ({'; '.join(reasons)}; column error of "
             f"rig_regime_map.csv)")
 
@@ -1151,7 +1154,8 @@ def run(out_dir) -> list[Check]:
     long_rows.to_csv(out_dir / "rig_long_runs.csv", index=False)
     diagnostic = rig_pulsation.diagnostic_note(pulsation_rows)
     persistence = rig_pulsation.persistence_note(persistence_rows)
-    balance = rig_mass_balance.report_note(balance_rows, rig_mass_balance.own_offset(rig))
+    own_offset = rig_mass_balance.own_offset(rig)
+    balance = rig_mass_balance.report_note(balance_rows, own_offset)
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
@@ -1173,5 +1177,6 @@ def run(out_dir) -> list[Check]:
     from . import figures_rig
 
     figures_rig.write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=pulsation_case,
-                              mass_balance=balance_rows, long_ricochets=long_ricochets, long_rows=long_rows)
+                              mass_balance=balance_rows, long_ricochets=long_ricochets, long_rows=long_rows,
+                              mass_balance_own_offset=own_offset)
     return checks + recorded_checks

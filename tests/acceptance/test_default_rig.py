@@ -43,9 +43,8 @@ def test_the_default_rig_meets_the_domain_criterion_and_the_earlier_default_does
 
 @pytest.fixture(scope="module")
 def trim():
-    trim = lin.cached_rig_trim(SPEED, CONE, "lower")
-    assert trim is not None, "the default rig has a lower-wall trim at 8.5 m/s, 40 deg (docs/rig-runs.md section 21)"
-    return trim
+    return checks.cached_trim(SPEED, CONE, "lower",
+                              "the default rig has a lower-wall trim at 8.5 m/s, 40 deg (docs/rig-runs.md section 21)")
 
 
 @pytest.fixture(scope="module")

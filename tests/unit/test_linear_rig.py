@@ -38,9 +38,8 @@ SPEED, CONE = 8.5, 40.0
 
 @pytest.fixture(scope="module")
 def trim():
-    trim = lin.cached_rig_trim(SPEED, CONE, "upper")
-    assert trim is not None, "the 40 deg rig has an upper-wall trim at 8.5 m/s (docs/linearisation.md)"
-    return trim
+    return checks.cached_trim(SPEED, CONE, "upper",
+                              "the 40 deg rig has an upper-wall trim at 8.5 m/s (docs/linearisation.md)")
 
 
 @pytest.fixture(scope="module")
