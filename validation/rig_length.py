@@ -1,0 +1,165 @@
+"""The rig's pitch mode against its ASSUMED length: a sensitivity, nothing adopted (docs/rig-runs.md section 25).
+
+The report's ``linear/rig/<V>/40/pitch_mode_frequency`` fails (3.88 / 3.14 / 3.27 Hz at 7 / 8.5 / 10 m/s against the
+tank's 4.6 Hz), and section 24 found that no pivot inertia reaches 4.6 Hz while the cavity's transit delay from the
+cavitator to the transom lowers the mode. The paper gives no dimension of the rig; its length (1.2 m, ASSUMED in
+``tank_data/rig_assumptions.toml``) sets that delay, the moment arms and the cavity at the transom together. This
+module asks how the linearised pitch mode moves with the length alone.
+
+The rule (written down, and committed, before the sweep was run):
+
+* Lengths :data:`LENGTHS`, 0.8-1.4 m in 0.1 m steps (the default 1.2 m among them). Every other entry of the
+  default rig file is kept, with the file's rules for what follows from the length:
+* the stations scale with the length: the pivot at 0.55 / 1.2 of it, the mass centre at 0.60 / 1.2 (half); the fins
+  stay at the tail (trailing edge at the model end, quarter-chord station = length - 0.75 chord); the body's cylinder
+  starts at 0.3 of the length (``rig_geometry.cylinder_start``, the model's rule);
+* the diameters (cavitator 50 mm, body 100 mm) and the fins (20 x 10 mm) do not change: the cavity sets them;
+* mass = the assumed 1322 kg/m^3 (``strip_planing.RIG_DENSITY``) times the body's volume; inertia about the mass
+  centre = 0.060 m L^2 (``strip_planing.RIG_INERTIA_RATIO``), the pivot's offset adding m d^2 in the dynamics;
+* at each length: whether it meets the planing-domain criterion of section 20 (law "strip", every tank cone at every
+  speed), and at 40 deg and each speed the report's trim (the upper-wall trim if there is one, else the lower-wall
+  one, else the free one, as ``linear.rig_point_trim``), its pitch mode with p_c frozen (the report's check), the
+  transit delay, and the mode with the delay taken to zero (``linear.rig_quasi_steady_frequency``, the probe of
+  section 24), all with the report's planing law;
+* nothing is adopted from it: a length that gave 4.6 Hz would be a calibration on the tank's frequency, to be
+  recorded as one (on one speed, the other two predictions), not a change of this study.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+import sys
+
+from supercav_fmu.checks import ParameterError, check_range
+
+#: The lengths of the sweep [m] (the rule above).
+LENGTHS = (0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4)
+#: The sweep's cone [deg] and towing speeds [m/s]: those of the report's frequency checks.
+CONE_ANGLE_DEG = 40.0
+SPEEDS = (7.0, 8.5, 10.0)
+#: The range of lengths :func:`length_rig_overrides` takes [m]: the cavity closes 2.0-2.4 m behind the cavitator at
+#: 40 deg (docs/rig-runs.md section 12), so a model past 2 m would not be in its cavity; below 0.5 m the 0.3 L frustum
+#: would end ahead of the fins' chord scale.
+LENGTH_RANGE = (0.5, 2.0)
+
+
+def length_rig_overrides(model_length: float, planing_model: int = 0) -> dict:
+    """Interface parameters of the default rig at another length [m], by the module's rule (ALL ASSUMED).
+
+    Parameters
+    ----------
+    model_length : float
+        The model's length from the cavitator base plane to the transom [m], in :data:`LENGTH_RANGE`.
+    planing_model : int
+        The interface's ``planing_model`` (0, the report's law; 3, "strip", for the domain criterion).
+
+    Returns
+    -------
+    dict
+        ``body_length``, ``pivot_station``, ``x_cg``, ``fin_station`` [m], ``mass`` [kg], ``inertia_y`` about the mass
+        centre and ``inertia_x`` [kg m^2], ``planing_model``: for ``rig.rig_parameters(**overrides)``.
+    """
+    from .rig_geometry import model_volume
+    from .strip_planing import RIG_DENSITY, RIG_INERTIA_RATIO
+    from .tank_data import load_rig_assumptions
+
+    where = "rig_length.length_rig_overrides"
+    check_range("model_length", model_length, *LENGTH_RANGE, where, "m")
+    default = load_rig_assumptions()
+    scale = float(model_length) / default.model_length
+    rig = dataclasses.replace(default, model_length=float(model_length))
+    mass = RIG_DENSITY * model_volume(rig)
+    return {"planing_model": int(planing_model), "body_length": float(model_length),
+            "pivot_station": default.pivot_station * scale, "x_cg": default.mass_centre_station * scale,
+            "fin_station": float(model_length) - (default.model_length - default.fin_station), "mass": mass,
+            "inertia_y": RIG_INERTIA_RATIO * mass * float(model_length) ** 2,
+            "inertia_x": 0.5 * mass * (0.5 * default.body_diameter) ** 2}
+
+
+def in_domain_cases(model_length: float) -> int:
+    """How many of the nine (cone, speed) cases of docs/rig-runs.md section 20's criterion the rig of that length
+    meets (law "strip": a restoring trim with the nose frustum dry; ``strip_planing.in_domain_trims``)."""
+    from .strip_planing import DOMAIN_CONES, DOMAIN_SPEEDS, in_domain_trims
+
+    overrides = length_rig_overrides(model_length, planing_model=3)
+    return sum(bool(in_domain_trims(speed, cone, overrides)) for cone in DOMAIN_CONES for speed in DOMAIN_SPEEDS)
+
+
+def report_trim(speed: float, cone_angle_deg: float, overrides: dict):
+    """The trim the report's check would analyse on that rig (``linear.rig_point_trim``'s order: upper, lower,
+    free), or None when it has none."""
+    from . import linear
+
+    for contact in linear.RIG_CONTACTS:
+        try:
+            return linear.rig_trim_point(speed, cone_angle_deg, contact, overrides=overrides)
+        except linear.RigTrimError:
+            continue
+    return None
+
+
+def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE_ANGLE_DEG) -> dict:
+    """One row of the sweep: the trim, the pitch mode (p_c frozen), the transit delay and the zero-delay probe."""
+    from . import linear
+
+    trim = report_trim(speed, cone_angle_deg, length_rig_overrides(model_length))
+    row = {"length_m": float(model_length), "speed": float(speed), "cone_angle": float(cone_angle_deg),
+           "contact": None, "pitch_deg": math.nan, "frequency_hz": math.nan, "damping": math.nan,
+           "transit_time_s": math.nan, "frequency_no_delay_hz": math.nan, "problem": ""}
+    if trim is None:
+        row["problem"] = "no trim"
+        return row
+    row.update(contact=trim.contact, pitch_deg=math.degrees(trim.pitch), transit_time_s=trim.transit_time)
+    try:
+        analysis = linear.rig_analyse(trim)
+        row.update(frequency_hz=analysis.frequency, damping=analysis.damping,
+                   frequency_no_delay_hz=linear.rig_quasi_steady_frequency(analysis))
+    except (ParameterError, ValueError) as error:  # e.g. no oscillatory pitch mode at this trim
+        row["problem"] = str(error)
+    return row
+
+
+def length_sweep(lengths=LENGTHS, speeds=SPEEDS, cone_angle_deg: float = CONE_ANGLE_DEG, domain: bool = True,
+                 progress=None) -> list[dict]:
+    """The rows of :func:`length_point` for every length and speed, with the length's in-domain count (of 9) when
+    ``domain`` (about 10 s a length)."""
+    rows = []
+    for length in lengths:
+        cases = in_domain_cases(length) if domain else None
+        for speed in speeds:
+            row = {**length_point(length, speed, cone_angle_deg), "cases_in_domain": cases}
+            rows.append(row)
+            if progress is not None:
+                progress(row)
+    return rows
+
+
+def format_row(row: dict) -> str:
+    """One printed line of the sweep."""
+    domain = "" if row.get("cases_in_domain") is None else f"  in domain {row['cases_in_domain']}/9"
+    if row["contact"] is None:
+        return f"L = {row['length_m']:.2f} m, V = {row['speed']:g} m/s: {row['problem']}{domain}"
+    return (f"L = {row['length_m']:.2f} m, V = {row['speed']:g} m/s: {row['contact']} trim {row['pitch_deg']:+.2f} deg,"
+            f" pitch mode {row['frequency_hz']:.3f} Hz (zeta {row['damping']:+.3f}), delay {row['transit_time_s']:.3f} s,"
+            f" without the delay {row['frequency_no_delay_hz']:.3f} Hz{domain}"
+            + (f"  [{row['problem']}]" if row["problem"] else ""))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m validation.rig_length", description=__doc__.splitlines()[0])
+    parser.add_argument("--lengths", type=float, nargs="+", default=list(LENGTHS), help="model lengths [m]")
+    parser.add_argument("--no-domain", action="store_true", help="skip the planing-domain criterion (faster)")
+    args = parser.parse_args(argv)
+    try:
+        for length in args.lengths:
+            check_range("--lengths", length, *LENGTH_RANGE, "python -m validation.rig_length", "m")
+    except ParameterError as error:
+        parser.error(str(error))
+    length_sweep(args.lengths, domain=not args.no_domain, progress=lambda row: print(format_row(row), flush=True))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
