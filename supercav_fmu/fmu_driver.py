@@ -20,13 +20,9 @@ from typing import Callable, Mapping
 
 from supercav_fmu import interface
 from supercav_fmu.checks import ParameterError, check_range
-from supercav_fmu.fmu_experiment import DEFAULT_COMMUNICATION_STEP, PAPER_RUN_DISTANCE
+from supercav_fmu.fmu_experiment import DEFAULT_COMMUNICATION_STEP, PAPER_RUN_DISTANCE, STOP_TIME_MARGIN
 
 FMU_LOADED = {"value": False}  # set once this process has instantiated a pythonfmu FMU
-
-# Margin on the stop time when the run is ended by distance: the run stops at ``stop_distance``
-# and ``stop_time`` is only a bound, generous enough for a decelerating (speed_mode 1) vehicle.
-_STOP_TIME_MARGIN = 3.0  # [1] - choice
 
 
 # fmpy 0.3.32's native logger proxy (``fmpy.logging.addLoggerProxy``) keeps ONE global pointer to
@@ -210,11 +206,11 @@ def simulate(fmu_path: Path | str, parameters: Mapping[str, object] | None = Non
     speed = float(speed)
     if stop_time is None:
         distance = PAPER_RUN_DISTANCE if stop_distance is None else stop_distance
-        stop_time = _STOP_TIME_MARGIN * distance / speed if stop_distance is not None else distance / speed
+        stop_time = STOP_TIME_MARGIN * distance / speed if stop_distance is not None else distance / speed
     if communication_step > stop_time:
         # the distance is checked at communication points only: one step of 1e9 s ran a 10 m run to 30 m
         raise ParameterError(f"{where}: communication_step = {communication_step!r} s is longer than the run "
-                             f"(valid range (0, {stop_time:g}] s: the stop time, or {_STOP_TIME_MARGIN:g} x the stop "
+                             f"(valid range (0, {stop_time:g}] s: the stop time, or {STOP_TIME_MARGIN:g} x the stop "
                              f"distance at the initial speed)")
 
     messages: list[str] = []

@@ -14,6 +14,10 @@ from __future__ import annotations
 from supercav_fmu.interface import by_name
 
 PAPER_RUN_DISTANCE = 500.0  # horizontal run length of Figs. 9-11 [m] - [P] sections 7-8
+# Bound on the time of a run ended by distance: STOP_TIME_MARGIN x distance / initial speed [1] - choice, generous
+# enough for a decelerating (speed_mode 1) vehicle; shared by fmu_driver.simulate and Simulation.run (until
+# 2026-12-13 the latter used 10x)
+STOP_TIME_MARGIN = 3.0
 DEFAULT_COMMUNICATION_STEP = 0.01  # FMI communication step [s] - choice: 10 internal steps of 1e-3 s,
 #                                   fine enough to plot the Fig. 9 oscillations (periods ~ 0.1-1 s)
 

@@ -42,6 +42,7 @@ from .checks import ParameterError, check_finite, check_range
 from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION, VALUE_LIFT_COEFFICIENT, VALUE_LIFT_DIRECTION,
                        Controls, VehicleDynamics, lift_input_kernel, loads_from_values)
 from .fast_paths import all_finite, jit, jitable
+from .fmu_experiment import STOP_TIME_MARGIN
 from .fins import DEFAULT_WETTING_BAND
 from .frames import (angle_of_attack, euler_angles_kernel, euler_from_quaternion, path_angles, rotation_matrix,
                      rotation_rows)
@@ -67,6 +68,57 @@ RESULT_COLUMNS = (
     ("pitch_rate", "deg/s"), ("cavity_length", "m"), ("cavity_pressure", "Pa"), ("planing_force", "N"),
     ("wall_contact", "1"),
 )
+
+
+class RecordedRows:
+    """The rows behind :meth:`Simulation.results`: float64 blocks of ``BLOCK_ROWS`` rows of ``columns`` values.
+
+    A row costs ``8 * columns`` bytes (80 B for :data:`RESULT_COLUMNS`; until 2026-12-13 the rows were Python lists of
+    floats, about 360 B a row, measured by ``benchmarks/bench_memory.py``). Filled block by block, so a long run
+    allocates ``8 * columns * BLOCK_ROWS`` bytes at a time and never copies what it already holds.
+    """
+
+    BLOCK_ROWS = 1024
+
+    def __init__(self, columns: int):
+        self.columns = int(columns)
+        self._blocks: list[np.ndarray] = []
+        self._count = 0  # rows held
+
+    def __len__(self) -> int:
+        return self._count
+
+    def append(self, row) -> None:
+        """Append one row (a sequence of ``columns`` numbers)."""
+        index = self._count % self.BLOCK_ROWS
+        if index == 0 and self._count // self.BLOCK_ROWS == len(self._blocks):
+            self._blocks.append(np.empty((self.BLOCK_ROWS, self.columns)))
+        self._blocks[self._count // self.BLOCK_ROWS][index] = row
+        self._count += 1
+
+    def last(self) -> np.ndarray:
+        """The last row, as a writable view (IndexError when empty)."""
+        if not self._count:
+            raise IndexError("RecordedRows.last: no row recorded")
+        k = self._count - 1
+        return self._blocks[k // self.BLOCK_ROWS][k % self.BLOCK_ROWS]
+
+    def drop_after(self, time: float) -> None:
+        """Drop the rows whose first value (the time [s]) is later than ``time`` (a rewind by ``set_state``)."""
+        while self._count and self.last()[0] > time:
+            self._count -= 1
+        blocks_needed = -(-self._count // self.BLOCK_ROWS)  # ceil
+        del self._blocks[blocks_needed:]
+
+    def clear(self) -> None:
+        """Drop every row."""
+        self._blocks, self._count = [], 0
+
+    def array(self) -> np.ndarray:
+        """The rows as one ``(len, columns)`` array (a copy)."""
+        if not self._count:
+            return np.zeros((0, self.columns))
+        return np.concatenate(self._blocks)[:self._count]
 
 
 #: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
@@ -123,7 +175,9 @@ class Simulation:
         Gas supply rate that sets up the initial steady cavity [m^3/s].
     water : Water
     record : bool
-        Keep a row of results every internal step (for :meth:`results`).
+        Keep a row of results every internal step (for :meth:`results`): 80 B a step (:class:`RecordedRows`),
+        e.g. 0.33 MB for the paper's 500 m run (4167 steps of the default 1 ms). A long run that needs only the end state
+        or a few samples is cheaper with ``record=False`` and :meth:`outputs` at the times it needs.
     """
 
     def __init__(self, vehicle: Vehicle = Vehicle(), settings: SimulationSettings | None = None,
@@ -141,7 +195,7 @@ class Simulation:
         self.step_index, self.t0 = 0, 0.0
         #: the SimulationStop that ended the run (None while it can go on; reset by initialize() and set_state())
         self.stop_event: SimulationStop | None = None
-        self._rows: list = []
+        self._rows = RecordedRows(len(RESULT_COLUMNS))
         self._held_cavity_pressure = None  # [Pa], set by initialize() with cavity_pressure_mode = HELD
         #: the interface parameters given to :meth:`from_parameters` away from their defaults (named in a start's
         #: error: a load law's range error names its inner quantity, e.g. a Reynolds number, not the parameter)
@@ -232,7 +286,11 @@ class Simulation:
     # initialisation
     # ------------------------------------------------------------------------------------------
     def initialize(self) -> None:
-        """Size the cavitator, find the gas equilibrium, balance, and lay the developed cavity."""
+        """Size the cavitator, find the gas equilibrium, balance, and lay the developed cavity.
+
+        A restart: called again, it begins a new run at t = 0 from the current inputs and settings; the recorded
+        rows of the run before are dropped (call :meth:`results` first to keep them), and a stop event is cleared.
+        """
         vehicle, water, settings = self.vehicle, self.water, self.settings
         _check_settings(settings, "Simulation.initialize")
         self._held_cavity_pressure = None
@@ -332,7 +390,7 @@ class Simulation:
         self.initialized = True
         self.stop_event = None
         self._last_loads = None
-        self._rows = []
+        self._rows.clear()
         if self.record:
             self._record()
 
@@ -404,7 +462,7 @@ class Simulation:
             self.state = state
         self._last_loads = None
         if self.record:  # the start's row is of the seeded state (its pitch rate was the unseeded one)
-            self._rows = []
+            self._rows.clear()
             self._record()
 
     # ------------------------------------------------------------------------------------------
@@ -610,6 +668,17 @@ class Simulation:
     def run(self, stop_distance: float | None = None, stop_time: float | None = None, progress=None):
         """Run until the horizontal distance or the time is reached, or an event stops the run.
 
+        Parameters
+        ----------
+        stop_distance : float, optional
+            Horizontal distance [m] from the start at which the run ends (checked after each internal step).
+        stop_time : float, optional
+            End time [s]. Without it the time is bounded by ``fmu_experiment.STOP_TIME_MARGIN`` (3) x
+            ``stop_distance`` / ``initial_speed``, the bound ``fmu_driver.simulate`` uses; a run that ends there
+            returns None as one that reached the distance (compare ``distance`` in :meth:`outputs`).
+        progress : callable, optional
+            Called with the simulation every 500 internal steps.
+
         Returns
         -------
         str or None
@@ -626,7 +695,7 @@ class Simulation:
         if self.stop_event is not None:  # the run already stopped: no step beyond the event
             return self.stop_event.event
         if stop_time is None:
-            stop_time = 10.0 * stop_distance / self.initial_speed
+            stop_time = STOP_TIME_MARGIN * stop_distance / self.initial_speed
         h = self.settings.internal_step
         n_end = int(math.floor((stop_time - self.t0) / h + 0.5))
         try:
@@ -768,16 +837,16 @@ class Simulation:
         (:meth:`_fill_row_loads`, or :meth:`results` for the last row)."""
         state = self.state
         _, pitch, _ = euler_from_quaternion(state[6:10])
-        self._rows.append([self.time, float(state[0]), -float(state[1]), float(state[2]), pitch,
-                           float(state[12]), self.cavity.length, self.cavity_pressure(), math.nan, math.nan])
+        self._rows.append((self.time, float(state[0]), -float(state[1]), float(state[2]), pitch,
+                           float(state[12]), self.cavity.length, self.cavity_pressure(), math.nan, math.nan))
 
     def _fill_row_loads(self, time: float, loads) -> None:
         """Give the recorded row of ``time`` [s] the loads of its state: those of the first RK4 stage of the step
         that starts from it (:meth:`step`). Only that row: with recording paused, or after :meth:`set_state` to a
         time no row has, nothing is filled (review of 2026-12-13: until then every row carried the loads of the
         row before it, and the first row a placeholder 0 N, "no contact")."""
-        if self._rows and self._rows[-1][0] == time:
-            self._rows[-1][8:10] = [loads.planing_force, loads.wall_contact]
+        if self._rows and self._rows.last()[0] == time:
+            self._rows.last()[8:10] = (loads.planing_force, loads.wall_contact)
 
     def results(self):
         """Recorded history as a pandas DataFrame, units in the column names (:data:`RESULT_COLUMNS`: one row
@@ -788,12 +857,12 @@ class Simulation:
         e.g. after a :class:`SimulationStop`). ``wall_contact`` is a nullable integer column."""
         import pandas as pd
 
-        if self._rows and math.isnan(self._rows[-1][8]) and self._rows[-1][0] == self.time:
+        if self._rows and math.isnan(self._rows.last()[8]) and self._rows.last()[0] == self.time:
             try:
                 self._fill_row_loads(self.time, self.current_loads())
             except SimulationStop:
                 pass  # a state the loads cannot be evaluated at: the last row keeps NaN
-        rows = np.array(self._rows, dtype=float) if self._rows else np.zeros((0, len(RESULT_COLUMNS)))
+        rows = self._rows.array()
         columns = {}
         for index, (name, unit) in enumerate(RESULT_COLUMNS):
             values = np.degrees(rows[:, index]) if unit.startswith("deg") else rows[:, index]  # recorded in rad
@@ -866,8 +935,7 @@ class Simulation:
         self.stop_event = None  # the restored state is one the run could go on from
         # the recorded history after the restored time is no longer the run's history
         now = self.time
-        while self._rows and self._rows[-1][0] > now:
-            self._rows.pop()
+        self._rows.drop_after(now)
 
     def _check_saved(self, saved: dict, where: str) -> None:
         """ParameterError naming the first entry of a :meth:`get_state` dict that cannot be this simulation's state."""

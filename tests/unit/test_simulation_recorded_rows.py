@@ -1,0 +1,102 @@
+"""The record behind ``Simulation.results`` and the run's time bound (three items the 2026-12-13 audit left).
+
+What is verified (reference: the class docstrings of ``supercav_fmu.simulation``; no paper value is involved):
+
+* ``RecordedRows`` holds rows in float64 blocks: 8 B a value (80 B a row of the ten ``RESULT_COLUMNS``; the list of
+  Python floats it replaced held about 360 B a row, ``benchmarks/bench_memory.py``), across block boundaries; a rewind
+  (``drop_after``) drops the later rows and the blocks they alone used; the last row is writable in place;
+* a recording run's rows are the same when the store's blocks are small (the boundaries do not lose or repeat a row),
+  and ``set_state`` back across a boundary drops exactly the rows after the restored time;
+* ``initialize()`` again is a restart: the earlier run's rows are dropped (documented in its docstring);
+* ``Simulation.run(stop_distance=...)`` bounds the time by ``fmu_experiment.STOP_TIME_MARGIN`` x distance / speed,
+  the bound ``fmu_driver.simulate`` uses (until 2026-12-13 ``run`` used 10 x, the driver 3 x).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from supercav_fmu import fmu_driver, fmu_experiment
+from supercav_fmu import simulation as sim_module
+from supercav_fmu.simulation import RESULT_COLUMNS, RecordedRows, Simulation
+
+
+class _SmallBlocks(RecordedRows):
+    BLOCK_ROWS = 3
+
+
+def test_rows_cross_block_boundaries_and_cost_eight_bytes_a_value():
+    rows = _SmallBlocks(4)
+    for k in range(8):
+        rows.append((k, 2 * k, 3 * k, 4 * k))
+    assert len(rows) == 8
+    assert len(rows._blocks) == 3  # ceil(8 / 3)
+    table = rows.array()
+    assert table.shape == (8, 4)
+    np.testing.assert_array_equal(table[:, 0], np.arange(8))
+    np.testing.assert_array_equal(table[:, 3], 4 * np.arange(8))
+    assert sum(block.nbytes for block in rows._blocks) == 8 * 4 * 3 * 3  # 3 blocks of 3 rows of 4 float64
+    rows.last()[1:3] = (-1.0, -2.0)  # a view: written in place
+    np.testing.assert_array_equal(rows.array()[-1], (7, -1, -2, 28))
+
+
+def test_drop_after_rewinds_and_frees_the_blocks_it_empties():
+    rows = _SmallBlocks(2)
+    for k in range(8):
+        rows.append((0.5 * k, k))
+    rows.drop_after(1.5)  # keeps times 0, 0.5, 1, 1.5
+    assert len(rows) == 4 and len(rows._blocks) == 2
+    np.testing.assert_array_equal(rows.array()[:, 0], (0.0, 0.5, 1.0, 1.5))
+    rows.append((9.0, 9.0))  # appends after the rewind go where the dropped rows were
+    np.testing.assert_array_equal(rows.array()[:, 0], (0.0, 0.5, 1.0, 1.5, 9.0))
+    rows.drop_after(-1.0)
+    assert len(rows) == 0 and rows._blocks == [] and rows.array().shape == (0, 2)
+    with pytest.raises(IndexError, match="no row recorded"):
+        rows.last()
+
+
+def _recording_run(monkeypatch, block_rows, steps=23):
+    monkeypatch.setattr(RecordedRows, "BLOCK_ROWS", block_rows)
+    sim = Simulation.from_parameters({}, record=True)
+    sim.initialize()
+    sim.advance_to(steps * sim.settings.internal_step)
+    return sim
+
+
+def test_small_blocks_give_the_same_results_and_a_rewind_drops_exactly_the_later_rows(monkeypatch):
+    reference = _recording_run(monkeypatch, 4096).results()
+    sim = _recording_run(monkeypatch, 5)
+    frame = sim.results()
+    assert len(frame) == 24 and list(frame.columns) == [f"{n} [{u}]" for n, u in RESULT_COLUMNS]
+    np.testing.assert_array_equal(frame.to_numpy(dtype=float), reference.to_numpy(dtype=float))
+    assert sim._rows.array().nbytes == 24 * len(RESULT_COLUMNS) * 8  # 80 B a row
+
+    again = Simulation.from_parameters({}, record=True)
+    again.initialize()
+    again.advance_to(7 * again.settings.internal_step)
+    saved = again.get_state()
+    monkeypatch.setattr(RecordedRows, "BLOCK_ROWS", 5)
+    sim.set_state(saved)  # back from step 23 to step 7, across three block boundaries
+    times = sim.results()["time [s]"].to_numpy()
+    np.testing.assert_allclose(times, reference["time [s]"].to_numpy()[:8])
+
+
+def test_initialize_again_restarts_the_record():
+    sim = Simulation.from_parameters({}, record=True)
+    sim.initialize()
+    sim.advance_to(0.005)
+    assert len(sim.results()) == 6
+    sim.initialize()
+    frame = sim.results()
+    assert len(frame) == 1 and frame["time [s]"].iloc[0] == 0.0
+
+
+def test_run_bounds_the_time_by_the_shared_margin(monkeypatch):
+    assert sim_module.STOP_TIME_MARGIN is fmu_experiment.STOP_TIME_MARGIN == fmu_driver.STOP_TIME_MARGIN == 3.0
+    # with a margin of 0.25, a run to 40 m at the default 120 m/s must end by time, at 0.25 x 40 / 120 s
+    monkeypatch.setattr(sim_module, "STOP_TIME_MARGIN", 0.25)
+    sim = Simulation.from_parameters({})
+    assert sim.run(stop_distance=40.0) is None
+    assert sim.time == pytest.approx(0.25 * 40.0 / 120.0, abs=0.5 * sim.settings.internal_step)
+    assert sim.outputs()["distance"] < 0.3 * 40.0
