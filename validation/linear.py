@@ -3088,7 +3088,8 @@ def _rig_checks(analyses, reference, forebody_wetted=None) -> list:
                        f"x{RIG_INERTIA_SCAN[0]:g}-{RIG_INERTIA_SCAN[-1]:g} at most {scan[best]:.3f} Hz (x{best:.3g}): "
                        f"{reach}; with the cavity's transit delay taken to zero (a probe, not a rig) "
                        f"{rig_quasi_steady_frequency(result):.3f} Hz: the delay lowers the mode (docs/rig-runs.md "
-                       f"section 24)")
+                       f"section 24); for the ASSUMED model length (0.8-1.4 m by a rule stated first, with and "
+                       f"without the inertia scan) see section 25, python -m validation.rig_length")
             checks.append(compare(
                 f"{point}/pitch_mode_frequency", result.frequency, reference.value, "Hz", FREQUENCY_TOLERANCE,
                 reference.source, "relative",

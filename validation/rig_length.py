@@ -21,6 +21,9 @@ The rule (written down, and committed, before the sweep was run):
   one, else the free one, as ``linear.rig_point_trim``), its pitch mode with p_c frozen (the report's check), the
   transit delay, and the mode with the delay taken to zero (``linear.rig_quasi_steady_frequency``, the probe of
   section 24), all with the report's planing law;
+* (added after the first sweep's numbers were seen, not part of the rule committed before it) at each point, the
+  largest pitch-mode frequency over section 24's scan of the pivot inertia (``linear.rig_inertia_scan``, 0.02-2 x
+  the rule's inertia) and the factor at which it is reached: whether the two assumptions together reach 4.6 Hz;
 * nothing is adopted from it: a length that gave 4.6 Hz would be a calibration on the tank's frequency, to be
   recorded as one (on one speed, the other two predictions), not a change of this study.
 """
@@ -100,14 +103,17 @@ def report_trim(speed: float, cone_angle_deg: float, overrides: dict):
     return None
 
 
-def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE_ANGLE_DEG) -> dict:
-    """One row of the sweep: the trim, the pitch mode (p_c frozen), the transit delay and the zero-delay probe."""
+def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE_ANGLE_DEG,
+                 inertia_scan: bool = True) -> dict:
+    """One row of the sweep: the trim, the pitch mode (p_c frozen), the transit delay, the zero-delay probe and,
+    when ``inertia_scan``, the largest frequency over the pivot-inertia scan with its factor (about 1.5 s)."""
     from . import linear
 
     trim = report_trim(speed, cone_angle_deg, length_rig_overrides(model_length))
     row = {"length_m": float(model_length), "speed": float(speed), "cone_angle": float(cone_angle_deg),
            "contact": None, "pitch_deg": math.nan, "frequency_hz": math.nan, "damping": math.nan,
-           "transit_time_s": math.nan, "frequency_no_delay_hz": math.nan, "problem": ""}
+           "transit_time_s": math.nan, "frequency_no_delay_hz": math.nan,
+           "frequency_max_over_inertia_hz": math.nan, "inertia_factor_at_max": math.nan, "problem": ""}
     if trim is None:
         row["problem"] = "no trim"
         return row
@@ -116,20 +122,24 @@ def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE
         analysis = linear.rig_analyse(trim)
         row.update(frequency_hz=analysis.frequency, damping=analysis.damping,
                    frequency_no_delay_hz=linear.rig_quasi_steady_frequency(analysis))
+        if inertia_scan:
+            scan = linear.rig_inertia_scan(analysis)
+            factor = max(scan, key=scan.get)
+            row.update(frequency_max_over_inertia_hz=scan[factor], inertia_factor_at_max=factor)
     except (ParameterError, ValueError) as error:  # e.g. no oscillatory pitch mode at this trim
         row["problem"] = str(error)
     return row
 
 
 def length_sweep(lengths=LENGTHS, speeds=SPEEDS, cone_angle_deg: float = CONE_ANGLE_DEG, domain: bool = True,
-                 progress=None) -> list[dict]:
+                 inertia_scan: bool = True, progress=None) -> list[dict]:
     """The rows of :func:`length_point` for every length and speed, with the length's in-domain count (of 9) when
-    ``domain`` (about 10 s a length)."""
+    ``domain`` (about 10 s a length with both options)."""
     rows = []
     for length in lengths:
         cases = in_domain_cases(length) if domain else None
         for speed in speeds:
-            row = {**length_point(length, speed, cone_angle_deg), "cases_in_domain": cases}
+            row = {**length_point(length, speed, cone_angle_deg, inertia_scan), "cases_in_domain": cases}
             rows.append(row)
             if progress is not None:
                 progress(row)
@@ -143,7 +153,10 @@ def format_row(row: dict) -> str:
         return f"L = {row['length_m']:.2f} m, V = {row['speed']:g} m/s: {row['problem']}{domain}"
     return (f"L = {row['length_m']:.2f} m, V = {row['speed']:g} m/s: {row['contact']} trim {row['pitch_deg']:+.2f} deg,"
             f" pitch mode {row['frequency_hz']:.3f} Hz (zeta {row['damping']:+.3f}), delay {row['transit_time_s']:.3f} s,"
-            f" without the delay {row['frequency_no_delay_hz']:.3f} Hz{domain}"
+            f" without the delay {row['frequency_no_delay_hz']:.3f} Hz"
+            + ("" if math.isnan(row["frequency_max_over_inertia_hz"]) else
+               f", over the inertia scan at most {row['frequency_max_over_inertia_hz']:.3f} Hz"
+               f" (x {row['inertia_factor_at_max']:.3g})") + domain
             + (f"  [{row['problem']}]" if row["problem"] else ""))
 
 
@@ -151,13 +164,21 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m validation.rig_length", description=__doc__.splitlines()[0])
     parser.add_argument("--lengths", type=float, nargs="+", default=list(LENGTHS), help="model lengths [m]")
     parser.add_argument("--no-domain", action="store_true", help="skip the planing-domain criterion (faster)")
+    parser.add_argument("--no-inertia-scan", action="store_true", help="skip the pivot-inertia scan (faster)")
+    parser.add_argument("--csv", help="also write the rows to this CSV file")
     args = parser.parse_args(argv)
     try:
         for length in args.lengths:
             check_range("--lengths", length, *LENGTH_RANGE, "python -m validation.rig_length", "m")
     except ParameterError as error:
         parser.error(str(error))
-    length_sweep(args.lengths, domain=not args.no_domain, progress=lambda row: print(format_row(row), flush=True))
+    rows = length_sweep(args.lengths, domain=not args.no_domain, inertia_scan=not args.no_inertia_scan,
+                        progress=lambda row: print(format_row(row), flush=True))
+    if args.csv:
+        import pandas as pd
+
+        pd.DataFrame(rows).to_csv(args.csv, index=False)
+        print(f"rows written to {args.csv}")
     return 0
 
 

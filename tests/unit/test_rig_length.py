@@ -8,8 +8,10 @@ What is verified (references: ``tank_data/rig_assumptions.toml``, the default ri
 * at another length the stations scale, the fins stay at the tail, the diameters and fins do not change, the mass
   follows the body's volume and the inertia 0.060 m L^2;
 * a length outside 0.5-2 m is refused with its name, value and range;
-* at 1.2 m, 8.5 m/s the sweep's point is the report's: the lower-wall trim and its pitch mode within 0.5 % of 3.138 Hz
-  (0.5 %: the inertia's rounding in the file moves it by about 0.01 %).
+* at 1.2 m, 8.5 m/s the sweep's point is the report's: the lower-wall trim and its pitch mode within 0.5 % of 3.138 Hz,
+  the zero-delay probe of 4.694 Hz and the inertia scan's 3.353 Hz at x 0.356 (section 24; 0.5 %: the inertia's
+  rounding in the file moves them by about 0.01 %);
+* the command line refuses a length out of range with the range.
 """
 
 from __future__ import annotations
@@ -59,4 +61,14 @@ def test_the_default_length_reproduces_the_report_point():
     assert row["frequency_hz"] == pytest.approx(3.138, rel=0.005)
     assert row["transit_time_s"] == pytest.approx(0.14, abs=0.01)  # docs/rig-runs.md section 24: 0.14 s at 8.5 m/s
     assert row["frequency_no_delay_hz"] == pytest.approx(4.694, rel=0.005)
+    # section 24: over x 0.02-2 of the inertia at most 3.353 Hz, at x 0.36
+    assert row["frequency_max_over_inertia_hz"] == pytest.approx(3.353, rel=0.005)
+    assert row["inertia_factor_at_max"] == pytest.approx(0.356, rel=0.01)
     assert "L = 1.20 m, V = 8.5 m/s: lower trim" in rig_length.format_row(row)
+
+
+def test_the_command_line_refuses_a_length_out_of_range(capsys):
+    with pytest.raises(SystemExit) as stop:
+        rig_length.main(["--lengths", "1.2", "3.0", "--no-domain", "--no-inertia-scan"])
+    assert stop.value.code == 2
+    assert "--lengths = 3.0 is outside the valid range [0.5, 2] m" in capsys.readouterr().err
