@@ -334,6 +334,22 @@ def section_radius(x, base_diameter, cone_angle, sigma):
     return np.sqrt(section_area(x, base_diameter, cone_angle, sigma) / math.pi)
 
 
+#: Points of the trapezoid rule of :func:`steady_cavity_volume` over the closure length [1].
+STEADY_VOLUME_POINTS = 201
+
+
+def steady_cavity_volume(base_diameter, cone_angle, sigma):
+    """Volume of the steady composite cavity, eqs. (6)-(8), from the cavitator base to the closure [m^3].
+
+    The trapezoid rule over :data:`STEADY_VOLUME_POINTS` points of :func:`section_area` (relative error about
+    1e-5 against the profile's integral). It is the volume the simulation gives the twin-vortex leakage law
+    (``Simulation._steady_volume``).
+    """
+    length = float(closure_length(base_diameter, cone_angle, sigma))
+    x = np.linspace(0.0, length, STEADY_VOLUME_POINTS)
+    return float(np.trapezoid(section_area(x, base_diameter, cone_angle, sigma), x))
+
+
 def closure_length(base_diameter, cone_angle, sigma):
     """Distance from the cavitator base to the closure of the composite profile [m].
 

@@ -711,11 +711,9 @@ class Simulation:
 
     def _steady_volume(self, base_diameter, cone_angle, sigma) -> float:
         """Volume of the steady cavity (6)-(8) at sigma [m^3] (input of the twin-vortex leakage law)."""
-        from .cavity_steady import closure_length, section_area
+        from .cavity_steady import steady_cavity_volume
 
-        length = float(closure_length(base_diameter, cone_angle, sigma))
-        x = np.linspace(0.0, length, 201)
-        return float(np.trapezoid(section_area(x, base_diameter, cone_angle, sigma), x))
+        return steady_cavity_volume(base_diameter, cone_angle, sigma)
 
     def _free_volume(self, cavity_volume: float | None = None) -> float:
         """Gas volume: cavity volume (``cavity_volume`` if the caller has it) minus the body volume

@@ -497,6 +497,18 @@ def _case_supply_at_cavity(case: CalibrationCase, water: Water, supply_pressure)
     return supply_volume_at_cavity(case.supply_rate, supply_pressure, p_c - water.vapour_pressure)
 
 
+def calibration_cavity_volume(case: CalibrationCase = PAPER_TANK_RIG_CASE) -> float:
+    """The cavity volume W_c [m^3] :func:`calibrate_twin_vortex_constant` gives the twin-vortex law: an ellipsoid of
+    eq. (4)'s D_c and L_c at the case's sigma (ASSUMPTION). Not the volume the simulation gives the law at the same
+    sigma (the steady profile of eqs. 6-8, ``cavity_steady.steady_cavity_volume``): 86.7 l against 99.7 l at the
+    tank case, so the model's equilibrium there is sigma = 0.0378, not the fitted 0.035 (docs/rig-runs.md
+    section 26)."""
+    c_x0 = _cone_drag_coefficient_zero_sigma(case.cone_angle)
+    d_c = float(steady_cavity_max_diameter(case.cavitator_diameter, c_x0, case.sigma))
+    l_c = float(steady_cavity_length(case.cavitator_diameter, c_x0, case.sigma))
+    return ellipsoid_cavity_volume(d_c, l_c)
+
+
 def calibrate_twin_vortex_constant(case: CalibrationCase = PAPER_TANK_RIG_CASE, water: Water = Water(),
                                    supply_pressure=None):
     """CALIBRATED k_tv of :func:`twin_vortex_leakage` from a steady case with known supply.
@@ -523,9 +535,8 @@ def calibrate_twin_vortex_constant(case: CalibrationCase = PAPER_TANK_RIG_CASE, 
     """
     c_x0 = _cone_drag_coefficient_zero_sigma(case.cone_angle)
     d_c = float(steady_cavity_max_diameter(case.cavitator_diameter, c_x0, case.sigma))
-    l_c = float(steady_cavity_length(case.cavitator_diameter, c_x0, case.sigma))
-    volume = ellipsoid_cavity_volume(d_c, l_c)
-    unit_leakage = twin_vortex_leakage(case.speed, volume, d_c, case.sigma, 1.0, water.gravity)
+    unit_leakage = twin_vortex_leakage(case.speed, calibration_cavity_volume(case), d_c, case.sigma, 1.0,
+                                       water.gravity)
     return _case_supply_at_cavity(case, water, supply_pressure) / unit_leakage
 
 

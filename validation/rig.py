@@ -1127,7 +1127,8 @@ def run(out_dir) -> list[Check]:
     checks' notes and the tables ``rig_pulsation.csv``, ``rig_persistence.csv``, ``rig_mass_balance.csv``, ``rig_long_runs.csv``, the
     gas-treatment diagnostic, the runs continued to 3 s, the mass-balance sensitivity and the 2 s runs; the cavity's
     breathing mode at the lower-wall trims against the tank's stable cavity (:func:`validation.breathing.tank_cavity_check`,
-    table ``rig_breathing.csv``)."""
+    table ``rig_breathing.csv``); the model's cavitation number at the tank's supply for each tank cavitator against
+    [P] section 2's 0.03-0.04 (:mod:`validation.tank_sigma`, table ``tank_sigma.csv``)."""
     out_dir = Path(out_dir)
     rig = load_rig_assumptions()
     tank = load_tank_test()
@@ -1196,6 +1197,12 @@ def run(out_dir) -> list[Check]:
                                                                 note)
     checks += frequency_checks
     checks.append(breathing.tank_cavity_check(breathing_rows))
+    from . import tank_sigma
+
+    print("[rig] the model's cavitation number at the tank's air supply, each tank cavitator (in process)", flush=True)
+    sigma_rows = tank_sigma.tank_sigma_rows(tank)
+    pd.DataFrame([dataclasses.asdict(row) for row in sigma_rows]).to_csv(out_dir / "tank_sigma.csv", index=False)
+    checks += tank_sigma.tank_sigma_checks(sigma_rows, tank)
     long_note = rig_pulsation.long_run_note(long_rows, tank.regime(rg.RICOCHET).frequency.value)
     checks = [dataclasses.replace(check, note=f"{check.note} {long_note}")
               if long_note and is_ricochet_check(check.id) else check for check in checks]

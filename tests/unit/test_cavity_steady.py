@@ -318,3 +318,20 @@ def test_section_radius_error_names_section_radius():
         cs.section_radius(1.0, 0.07, math.pi, 0.0)
     with pytest.raises(ParameterError, match=r"^section_radius: x = nan is not finite"):
         cs.section_radius(math.nan, 0.07, math.pi, 0.02)
+
+
+def test_steady_cavity_volume_is_the_profiles_integral():
+    # Reference: the integral of section_area (eqs. 6-8) over [0, closure_length], by scipy's adaptive quadrature
+    # (the trapezoid rule of 201 points the simulation uses: relative error < 1e-4); the tank's disk at sigma 0.035
+    # (docs/rig-runs.md section 26: 99.7 l, 15 % above the ellipsoid on eq. (4)'s D_c and L_c, 86.7 l).
+    from scipy.integrate import quad
+
+    from supercav_fmu.cavity_steady import closure_length, section_area, steady_cavity_volume
+    from supercav_fmu.ventilation import PAPER_TANK_RIG_CASE, calibration_cavity_volume
+
+    for cone in (math.radians(40.0), math.pi):
+        length = closure_length(0.05, cone, 0.035)
+        exact, _ = quad(lambda x: float(section_area(x, 0.05, cone, 0.035)), 0.0, float(length), limit=200)
+        assert steady_cavity_volume(0.05, cone, 0.035) == pytest.approx(exact, rel=1e-4)
+    assert steady_cavity_volume(0.05, math.pi, 0.035) == pytest.approx(0.0997, abs=5e-4)
+    assert calibration_cavity_volume(PAPER_TANK_RIG_CASE) == pytest.approx(0.0867, abs=5e-4)

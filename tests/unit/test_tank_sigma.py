@@ -1,0 +1,83 @@
+"""The model's cavitation number at the tank's air supply (``validation.tank_sigma``; report checks
+``tank/conditions/cavitation_number/<cone>``).
+
+References: [P] section 2 (Q_in ~ 6.4-7.2 l/s, sigma ~ 0.03-0.04, Fr_d ~ 11.5-14.3, H = 150 mm, 50 mm cavitators);
+``ventilation.PAPER_TANK_RIG_CASE`` (the twin-vortex constant's calibration point: the disk at the mid-points);
+docs/rig-runs.md section 26. What is verified:
+
+* the speeds of the printed Fr_d: V = Fr_d sqrt(g D_n), 8.054 / 9.035 / 10.0 m/s (14.3 gives 10.02, clipped to the
+  printed 7-10 m/s), to 1e-3 m/s;
+* the model's sigma is that of its rig start (0.0206 at 8.5 m/s, 40 deg, 6.8 l/s: tank_data/rig_assumptions.toml's
+  basis, 0.0005) and grows with the cone angle (a larger drag, a larger cavity at a sigma, more leakage);
+* the calibration point is not returned: the disk at the fit's own mid-points gives 0.0378 (0.0005), not the fitted
+  0.035, because the fit gave the law an ellipsoid's volume (86.7 l) and the model gives it its steady cavity's (99.7
+  l, +15 %, 1 %); a strict statement of the state section 26 documents: a change of the calibration must change it;
+* the checks: reference 0.035, tolerance 0.005 absolute (the printed range); 40 and 60 deg not reproduced (0.0195,
+  0.0246), 120 deg predicted and passing (0.0338), the disk calibrated (0.0378), each value to 0.0005.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from supercav_fmu.checks import ParameterError
+from supercav_fmu.ventilation import PAPER_TANK_RIG_CASE
+from validation import tank_sigma
+from validation.tank_data import load_tank_test
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return tank_sigma.tank_sigma_rows()
+
+
+def test_the_printed_froude_numbers_give_the_speeds():
+    low, mid, high = tank_sigma.froude_speeds(load_tank_test())
+    assert (low, mid, high) == pytest.approx((8.054, 9.035, 10.0), abs=1e-3)
+    assert mid == pytest.approx(PAPER_TANK_RIG_CASE.speed, rel=1e-12)  # the calibration's speed
+
+
+def test_the_sigma_is_the_rig_starts_and_grows_with_the_cone_angle(rows):
+    assert tank_sigma.equilibrium_sigma(40.0, 8.5, 6.8e-3) == pytest.approx(0.0206, abs=5e-4)
+    mids = [row.sigma_mid for row in rows]
+    assert [row.cone_angle_deg for row in rows] == [40.0, 60.0, 120.0, 180.0]
+    assert mids == sorted(mids)
+    for row in rows:
+        assert row.sigma_low < row.sigma_mid < row.sigma_high
+
+
+def test_the_calibration_point_is_not_returned_by_the_model():
+    disk = tank_sigma.equilibrium_sigma(180.0, PAPER_TANK_RIG_CASE.speed, PAPER_TANK_RIG_CASE.supply_rate)
+    assert disk == pytest.approx(0.0378, abs=5e-4)
+    assert PAPER_TANK_RIG_CASE.sigma == 0.035
+    given, model = tank_sigma.calibration_volumes()
+    assert (given, model) == pytest.approx((0.0867, 0.0997), abs=5e-4)
+    assert model / given == pytest.approx(1.15, abs=0.01)
+
+
+def test_the_checks_against_the_printed_range(rows):
+    checks = {check.id: check for check in tank_sigma.tank_sigma_checks(rows)}
+    expected = {"40": (0.0195, "fail", "[not reproduced]"), "60": (0.0246, "fail", "[not reproduced]"),
+                "120": (0.0338, "pass", "[predicted]"), "180": (0.0378, "pass", "[calibrated]")}
+    assert set(checks) == {f"{tank_sigma.CHECK_PREFIX}/{cone}" for cone in expected}
+    for cone, (value, status, tag) in expected.items():
+        check = checks[f"{tank_sigma.CHECK_PREFIX}/{cone}"]
+        assert check.value == pytest.approx(value, abs=5e-4), cone
+        assert (check.status, check.tolerance_kind) == (status, "absolute"), cone
+        assert (check.reference, check.tolerance) == pytest.approx((0.035, 0.005), abs=1e-12), cone
+        assert check.note.startswith(tag), check.note
+        assert "section 26" in check.note
+    assert "+15 %" in checks[f"{tank_sigma.CHECK_PREFIX}/180"].note
+
+
+def test_a_tank_file_with_two_base_diameters_is_refused():
+    import dataclasses
+
+    tank = load_tank_test()
+    first = tank.cavitators[0]
+    other = dataclasses.replace(first, base_diameter=dataclasses.replace(first.base_diameter, value=0.07))
+    with pytest.raises(ParameterError, match=r"base diameters \[0.05, 0.07\] m; expected one"):
+        tank_sigma.froude_speeds(dataclasses.replace(tank, cavitators=(other,) + tuple(tank.cavitators[1:])))
+    assert math.isfinite(tank_sigma.froude_speeds(tank)[1])
