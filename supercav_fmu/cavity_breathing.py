@@ -334,8 +334,9 @@ def breathing_eigenvalue(case: BreathingCase, guess=None) -> complex:
     well above it). This is the breathing mode, not necessarily the least stable root of
     :func:`characteristic_function`: its real root, the gas content's relaxation
     (:func:`gas_relaxation_root`), is excluded. In the documented cases (docs/rig-runs.md section 12)
-    the breathing mode is the least stable root at the rig (the earlier default's upper-wall trim +7.20 1/s at 26.21 Hz
-    against the real root's -0.3444 1/s; swing case +7.29 1/s against -0.4609 1/s), but not at the
+    the breathing mode is the least stable root at the rig (the earlier default's upper-wall trim +6.78 1/s at 24.41 Hz
+    against the real root's -0.2997 1/s; swing case +6.73 1/s against -0.4010 1/s; with the twin-vortex constant of
+    before 2026-12-13, section 26: +7.20 at 26.21 Hz, -0.3444; +7.29, -0.4609), but not at the
     section 5 vehicle (-22.40 1/s at 15.51 Hz against -0.1148 1/s).
 
     Returns

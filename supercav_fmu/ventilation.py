@@ -160,8 +160,9 @@ steady_cavity_length = cavity_length_eq4
 def ellipsoid_cavity_volume(max_diameter, length):
     """Volume of an ellipsoid of revolution of diameter D_c and length L_c: pi D_c^2 L_c / 6 [m^3].
 
-    ASSUMPTION used only where the gas balance needs a cavity volume without a cavity model
-    (calibration of the twin-vortex law on the tank rig).
+    ASSUMPTION for a cavity volume without a cavity model. Until 2026-12-13 it was the volume of the twin-vortex
+    law's calibration, which the simulation then fed a different one (docs/rig-runs.md section 26); no part of the
+    model uses it now.
     """
     check_positive("max_diameter", max_diameter, "ellipsoid_cavity_volume", "m")
     check_positive("length", length, "ellipsoid_cavity_volume", "m")
@@ -498,15 +499,14 @@ def _case_supply_at_cavity(case: CalibrationCase, water: Water, supply_pressure)
 
 
 def calibration_cavity_volume(case: CalibrationCase = PAPER_TANK_RIG_CASE) -> float:
-    """The cavity volume W_c [m^3] :func:`calibrate_twin_vortex_constant` gives the twin-vortex law: an ellipsoid of
-    eq. (4)'s D_c and L_c at the case's sigma (ASSUMPTION). Not the volume the simulation gives the law at the same
-    sigma (the steady profile of eqs. 6-8, ``cavity_steady.steady_cavity_volume``): 86.7 l against 99.7 l at the
-    tank case, so the model's equilibrium there is sigma = 0.0378, not the fitted 0.035 (docs/rig-runs.md
-    section 26)."""
-    c_x0 = _cone_drag_coefficient_zero_sigma(case.cone_angle)
-    d_c = float(steady_cavity_max_diameter(case.cavitator_diameter, c_x0, case.sigma))
-    l_c = float(steady_cavity_length(case.cavitator_diameter, c_x0, case.sigma))
-    return ellipsoid_cavity_volume(d_c, l_c)
+    """The cavity volume W_c [m^3] :func:`calibrate_twin_vortex_constant` gives the twin-vortex law: the steady
+    cavity of eqs. (6)-(8) at the case's sigma (``cavity_steady.steady_cavity_volume``), the volume the simulation
+    gives the same law (``Simulation._steady_volume``), so that the model returns the case's sigma at the case's
+    supply. Until 2026-12-13 the fit used an ellipsoid on eq. (4)'s D_c and L_c (86.7 l against 99.7 l at the tank
+    case: the model's disk was then at sigma = 0.0378 there, not the fitted 0.035; docs/rig-runs.md section 26)."""
+    from .cavity_steady import steady_cavity_volume
+
+    return steady_cavity_volume(case.cavitator_diameter, case.cone_angle, case.sigma)
 
 
 def calibrate_twin_vortex_constant(case: CalibrationCase = PAPER_TANK_RIG_CASE, water: Water = Water(),
@@ -514,8 +514,8 @@ def calibrate_twin_vortex_constant(case: CalibrationCase = PAPER_TANK_RIG_CASE, 
     """CALIBRATED k_tv of :func:`twin_vortex_leakage` from a steady case with known supply.
 
     Default: the paper's tank rig, section 2 (mid-points of the printed ranges; see
-    :data:`PAPER_TANK_RIG_CASE`). Cavity from eq. (4) (D_c, L_c) with the ellipsoid volume
-    (ASSUMPTION); b = D_c. The tank rig's sigma Fr_d is about 0.45 (< 1, twin-vortex regime).
+    :data:`PAPER_TANK_RIG_CASE`). Cavity volume of the steady profile, eqs. (6)-(8)
+    (:func:`calibration_cavity_volume`, the volume the simulation gives the law); b = D_c of eq. (4). The tank rig's sigma Fr_d is about 0.45 (< 1, twin-vortex regime).
     At equilibrium the supply at cavity state equals the leakage (as :func:`calibrate_leakage_constant`).
 
     Parameters

@@ -2679,8 +2679,8 @@ def rig_quasi_steady_frequency(result: RigAnalysis) -> float:
     """The rig's pitch-mode frequency [Hz] with the transit delay taken to zero: the oscillatory eigenvalue of
     ``A0 + A1`` (:func:`rig_delay_matrices`), the cavity at the transom answering the cavitator at once. A structural
     probe (the limit of :func:`rig_scaled_frequency`'s delay factor), not a rig. Measured 2026-12-13 at the default
-    rig's lower-wall trims (40 deg, p_c frozen): 4.24 / 4.69 / 4.91 Hz at 7 / 8.5 / 10 m/s against the delayed
-    3.89 / 3.14 / 3.27 Hz (docs/rig-runs.md section 24)."""
+    rig's lower-wall trims (40 deg, p_c frozen), with the consistent twin-vortex fit (docs/rig-runs.md section 26):
+    3.96 / 4.44 / 4.68 Hz at 7 / 8.5 / 10 m/s against the delayed 3.58 / 3.06 / 3.20 Hz (section 24)."""
     if result.gas == "balance":
         raise ParameterError("linear.rig_quasi_steady_frequency: result.gas = 'balance'; expected 'frozen' or "
                              "'equilibrium'")
@@ -2700,7 +2700,8 @@ def rig_inertia_scan(result: RigAnalysis, factors=RIG_INERTIA_SCAN) -> dict[floa
     """factor -> the pitch-mode frequency [Hz] with the pivot inertia scaled by it (:func:`rig_inertia_frequency`,
     each followed from factor 1 over 40 steps). With the frequency's largest value over the scan it says whether
     any inertia would put the linearised mode at a given frequency: measured 2026-12-13 at the default rig's
-    lower-wall trims (40 deg, p_c frozen), at most 4.26 / 3.35 / 3.75 Hz at 7 / 8.5 / 10 m/s, at 0.43 / 0.36 / 0.09
+    lower-wall trims (40 deg, p_c frozen; the consistent twin-vortex fit of docs/rig-runs.md section 26), at most
+    4.02 / 3.35 / 3.73 Hz at 7 / 8.5 / 10 m/s, at 0.36 / 0.29 / 0.09
     of the assumed inertia, against 4.6 Hz: not an inertial mode (it survives without inertia; docs/rig-runs.md
     section 24). Diagnostic only: fitting the inertia would be a calibration on the 4.6 Hz (docs/tank-rig.md
     section 7)."""

@@ -1,6 +1,7 @@
 """The rig's pitch mode against its ASSUMED length: a sensitivity, nothing adopted (docs/rig-runs.md section 25).
 
-The report's ``linear/rig/<V>/40/pitch_mode_frequency`` fails (3.88 / 3.14 / 3.27 Hz at 7 / 8.5 / 10 m/s against the
+The report's ``linear/rig/<V>/40/pitch_mode_frequency`` fails (3.88 / 3.14 / 3.27 Hz at 7 / 8.5 / 10 m/s when this rule
+was written, 3.58 / 3.06 / 3.20 Hz since the consistent twin-vortex fit of docs/rig-runs.md section 26, against the
 tank's 4.6 Hz), and section 24 found that no pivot inertia reaches 4.6 Hz while the cavity's transit delay from the
 cavitator to the transom lowers the mode. The paper gives no dimension of the rig; its length (1.2 m, ASSUMED in
 ``tank_data/rig_assumptions.toml``) sets that delay, the moment arms and the cavity at the transom together. This

@@ -8,8 +8,9 @@ gas equilibrium at the start (``Simulation.initialize``: the twin-vortex law, ``
 steady cavity of eqs. (4) and (6)-(8) at the cavitator's depth; the body behind the cavitator does not enter it).
 
 * The twin-vortex constant k_tv is CALIBRATED on one point of this statement: the disk at the printed mid-points
-  (sigma = 0.035, Q_in = 6.8 l/s, Fr_d = 12.9; ``ventilation.PAPER_TANK_RIG_CASE``). The disk's check is therefore
-  tagged calibrated, the three cones' predicted.
+  (sigma = 0.035, Q_in = 6.8 l/s, Fr_d = 12.9; ``ventilation.PAPER_TANK_RIG_CASE``), with the model's own steady
+  cavity volume, so the model returns it there. The disk's check is therefore tagged calibrated (it verifies that the
+  fit and the model agree), the three cones' predicted.
 * READING (ASSUMED): the printed range holds for each tested cavitator; the paper gives it for "these experiments" as
   a whole and does not say which cavitator gave which sigma.
 * Value: sigma at the printed mid-points (Q_in 6.8 l/s, Fr_d 12.9, i.e. V = 9.03 m/s); reference the printed range
@@ -129,11 +130,16 @@ def tank_sigma_checks(rows: list[TankSigma], tank=None) -> list:
         if is_calibration_point(row):
             given, model = calibration_volumes()
             tag = "calibrated"
+            same = math.isclose(given, model, rel_tol=1e-12)
             text = (f"k_tv fitted on this cavitator at these mid-points (sigma 0.035; "
-                    f"ventilation.calibrate_twin_vortex_constant). {text}. The fit gives the law the volume of an "
-                    f"ellipsoid on eq. (4)'s D_c and L_c ({1e3 * given:.1f} l), the model its steady cavity's "
-                    f"({1e3 * model:.1f} l, {100 * (model / given - 1):+.0f} %), so the model does not return the "
-                    f"fitted 0.035 at the fit's own point (docs/rig-runs.md section 26)")
+                    f"ventilation.calibrate_twin_vortex_constant). {text}. The fit gives the law "
+                    + ("the volume the model gives it, its steady cavity's (eqs. 6-8, "
+                       f"{1e3 * model:.1f} l), so the model returns the fitted value at the fit's point; until "
+                       "2026-12-13 the fit used an ellipsoid 15 % smaller and the model gave 0.0378 here"
+                       if same else
+                       f"{1e3 * given:.1f} l, the model {1e3 * model:.1f} l ({100 * (model / given - 1):+.0f} %): the "
+                       "model does not return the fitted value at the fit's point")
+                    + " (docs/rig-runs.md section 26)")
         else:
             tag = "predicted" if within else "not reproduced"
             text = f"nothing fitted on this cavitator; {text} (docs/rig-runs.md section 26)"

@@ -22,6 +22,17 @@ numbers are these, measured at h = 0.25 ms on 2026-12-12:
   26.21 Hz, +7.20 1/s (-0.4 %, +8.6 %);
 * section 5 vehicle (Simulation defaults): measured 15.67 Hz, -21.75 1/s; predicted 15.51 Hz,
   -22.40 1/s (+1.0 %, -2.9 %).
+
+Re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735 (docs/rig-runs.md section 26; the
+rig numbers above are those of k_tv 0.0971): rig-trim predicted 24.41 Hz, +6.78 1/s (the earlier rig's upper-wall
+trim is now at -7.22 deg; the case keeps its -6.9 deg start). On the 0.6 s record the pencil no longer isolates the
+mode: it splits it into 23.35 Hz (+4.64 1/s) and 25.10 Hz (+5.57 1/s) of equal amplitude straddling the prediction
+(+2.8 %; 0.5 s: -2.3 %), while the zero crossings of the same difference signal give 24.34 Hz over 0.1-1 s. From
+0.7 s on the pencil resolves one mode: 24.39 / 24.40 / 24.37 / 24.37 Hz at 0.7 / 0.8 / 0.9 / 1.0 s (rates +6.95 to
++7.26 1/s, within 0.2 % and 7 % of the prediction; the same at the -7.22 deg trim: 24.39 Hz, +7.10 1/s at 0.8 s).
+The rig case therefore uses a 0.8 s record (:data:`RIG_TRIM_DURATION`; growth x 340 from the 1e-6 perturbation,
+largest |d sigma| 2.5e-4, still linear): measured 24.40 Hz, +7.26 1/s against 24.41 Hz, +6.78 1/s (-0.04 %, +7.0 %).
+The tolerances are unchanged; the note above on the 0.6 s record's pencil error held for the old numbers only.
 """
 
 from __future__ import annotations
@@ -36,11 +47,15 @@ from validation import breathing
 pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 INTERNAL_STEP = 2.5e-4  # [s] (the rig's step-converged ringing, docs/rig-runs.md section 10)
+#: [s] record of the rig case: 0.8 s, not breathing.DURATIONS' 0.6 s, on which the pencil splits the mode in two
+#: since the consistent k_tv of 2026-12-13 (module docstring)
+RIG_TRIM_DURATION = 0.8
 
 
 @pytest.mark.parametrize("case", ["rig-trim", "vehicle"])
 def test_breathing_eigenvalue_matches_the_time_loop(case):
-    result, linear, _ = breathing.measure(case, INTERNAL_STEP, breathing.DURATIONS[case])
+    duration = RIG_TRIM_DURATION if case == "rig-trim" else breathing.DURATIONS[case]
+    result, linear, _ = breathing.measure(case, INTERNAL_STEP, duration)
     frequency, rate = breathing.prediction(linear)
     nearest = min(result.modes, key=lambda mode: abs(mode[0] - frequency))
     # the predicted (least stable oscillatory) root is the least stable of the measured oscillatory modes

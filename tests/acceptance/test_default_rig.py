@@ -53,9 +53,10 @@ def core(trim):
 
 
 def test_the_lower_wall_trim_is_a_restoring_equilibrium(trim, core):
-    """psi* = -1.263 deg (measured; 0.01 deg), tail on the lower wall."""
+    """psi* = -1.082 deg (measured; 0.01 deg), tail on the lower wall. Re-measured on 2026-12-13 with the consistent
+    k_tv 0.0735 (docs/rig-runs.md section 26); was -1.263 deg (-0.022044 rad) with k_tv 0.0971."""
     checks.assert_trim_is_a_restoring_equilibrium(trim, core, "lower")
-    assert trim.pitch == pytest.approx(-0.022044, abs=2e-4)  # -1.263 deg [rad]
+    assert trim.pitch == pytest.approx(-0.018881, abs=2e-4)  # -1.082 deg [rad]
 
 
 def test_the_jacobian_matches_forward_differences(core):
@@ -74,11 +75,14 @@ def test_the_pitch_response_matches_the_nonlinear_rig():
     checks.assert_pitch_response_matches_the_nonlinear_rig(SPEED, CONE, "lower")
 
 
-@pytest.mark.parametrize("speed, frozen_hz, gas_hz", [(7.0, 3.885, 2.568), (8.5, 3.138, 2.887), (10.0, 3.268, 3.151)])
+@pytest.mark.parametrize("speed, frozen_hz, gas_hz", [(7.0, 3.580, 2.527), (8.5, 3.060, 2.829), (10.0, 3.196, 3.089)])
 def test_the_pitch_mode_about_the_lower_wall_trims(speed, frozen_hz, gas_hz):
     """The prediction (measured 2026-12-13; 0.5 %): the pitch mode at the 40 deg lower-wall trims, damped with p_c
-    frozen (zeta 0.21 / 0.10 / 0.006) and growing with the gas in equilibrium (zeta -0.07 / -0.11 / -0.12), so
-    the lower-wall planing is not steady with the model's gas balance at delta_z = 0 (docs/rig-runs.md section 21)."""
+    frozen (zeta 0.20 / 0.084 / 0.005) and growing with the gas in equilibrium (zeta -0.08 / -0.11 / -0.12), so
+    the lower-wall planing is not steady with the model's gas balance at delta_z = 0 (docs/rig-runs.md section 21).
+    Re-measured on 2026-12-13 with the consistent k_tv 0.0735 (docs/rig-runs.md section 26); with k_tv 0.0971 it
+    was 3.885 / 3.138 / 3.268 Hz frozen (zeta 0.21 / 0.10 / 0.006) and 2.568 / 2.887 / 3.151 Hz with the gas in
+    equilibrium (zeta -0.07 / -0.11 / -0.12)."""
     frozen = lin.cached_rig_analysis(speed, CONE, "lower")
     gas = lin.cached_rig_analysis(speed, CONE, "lower", gas="equilibrium")
     assert frozen.frequency == pytest.approx(frozen_hz, rel=0.005) and frozen.stable
@@ -86,9 +90,10 @@ def test_the_pitch_mode_about_the_lower_wall_trims(speed, frozen_hz, gas_hz):
 
 
 @pytest.mark.xfail(strict=True, reason="not reproduced (predicted, nothing fitted): the linearised pitch mode about "
-                                       "the lower-wall trim at 8.5 m/s, 40 deg is at 3.14 Hz with p_c frozen "
-                                       "(2.89 Hz with the gas in equilibrium), -32 % from 4.6 Hz; 3.1-3.9 Hz at "
-                                       "7-10 m/s (the check linear/rig/<V>/40/pitch_mode_frequency)")
+                                       "the lower-wall trim at 8.5 m/s, 40 deg is at 3.06 Hz with p_c frozen "
+                                       "(2.83 Hz with the gas in equilibrium), -33 % from 4.6 Hz; 3.1-3.6 Hz at "
+                                       "7-10 m/s (the check linear/rig/<V>/40/pitch_mode_frequency; consistent "
+                                       "k_tv 0.0735, docs/rig-runs.md section 26)")
 def test_the_pitch_mode_is_at_the_tank_frequency():
     assert lin.cached_rig_analysis(SPEED, CONE, "lower").frequency == pytest.approx(RICOCHET_FREQUENCY,
                                                                                    rel=FREQUENCY_TOLERANCE)
@@ -96,7 +101,8 @@ def test_the_pitch_mode_is_at_the_tank_frequency():
 
 def test_the_report_checks_the_lower_wall_trims_stability_and_tags_the_disagreement():
     """The linear part's check ``linear/rig/8.5/40/lower_wall_trim_stable`` ([P] section 10: steady lower-wall planing
-    recorded): 0 here, because the pitch mode grows with the gas in equilibrium (measured +1.97 +/- 18.14j 1/s), and
+    recorded): 0 here, because the pitch mode grows with the gas in equilibrium (measured +2.00 +/- 17.78j 1/s with
+    the consistent k_tv 0.0735, docs/rig-runs.md section 26; +1.97 +/- 18.14j with k_tv 0.0971), and
     tagged "not reproduced"; the 8.5 m/s, 40 deg verifications are computed at this lower-wall trim."""
     from validation import report
 
@@ -111,15 +117,16 @@ def test_the_report_checks_the_lower_wall_trims_stability_and_tags_the_disagreem
 
 def test_margins_rig_analyses_the_trim_the_report_analyses(capsys):
     """``supercav margins --rig`` without ``--contact`` takes the report's trim (upper wall if one exists, else
-    lower): here the lower-wall one at -1.263 deg (it asked for an upper-wall trim, which this rig has not, before);
-    ``--contact upper`` names what was found."""
+    lower): here the lower-wall one at -1.082 deg (it asked for an upper-wall trim, which this rig has not, before);
+    ``--contact upper`` names what was found. Trim and frequency re-measured on 2026-12-13 with the consistent k_tv
+    0.0735 (docs/rig-runs.md section 26); they were -1.263 deg and 3.138 Hz with k_tv 0.0971."""
     from supercav_fmu.cli import main
 
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40"]) == 0
     out = capsys.readouterr().out
-    assert "tail on the lower wall" in out and "-1.2631" in out and "3.138 Hz (p_c frozen)" in out
+    assert "tail on the lower wall" in out and "-1.0818" in out and "3.060 Hz (p_c frozen)" in out
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40", "--contact", "upper"]) == 2
-    assert "equilibria found: -1.263 deg (lower)" in capsys.readouterr().out
+    assert "equilibria found: -1.082 deg (lower)" in capsys.readouterr().out
 
 
 def test_margins_rig_names_the_selected_rig_file(capsys):

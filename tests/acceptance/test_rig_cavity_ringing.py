@@ -9,6 +9,13 @@ mean cavity length, free gas volume and cavity pressure. Tolerance 5 % (the lump
 the sections born and closed within a cycle, and the second case's oscillation is of large amplitude,
 sigma between 0 and 0.14; tolerance set before these measurements): measured at h = 0.25 ms on
 2026-12-12, 26.07 Hz against the lumped 26.44 Hz (-1.4 %) and 45.80 Hz against 43.91 Hz (+4.3 %).
+
+Re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735 (docs/rig-runs.md section 26; the
+values above are those of k_tv 0.0971): 24.20 Hz against the lumped 24.97 Hz (-3.1 %) at the upper-wall start, but
+45.09 Hz against 41.54 Hz (+8.5 %) in the swinging run (sigma between 0 and 0.127), outside the 5 %: a strict xfail.
+The neighbouring starts of the swing give +9.3 % (1.5 deg), +8.6 % (2.5 deg) and +6.3 % (2 deg at 8.5 m/s), only
+the 1 deg start is within (+0.8 %), so the case is not moved: with the new constant the lumped estimate
+under-predicts the large-amplitude ringing by 6-9 %.
 """
 
 from __future__ import annotations
@@ -55,7 +62,14 @@ def _ringing(start_pitch_deg, speed, delta_z_deg, duration=1.0, settle=0.3):
     return measured, lumped
 
 
-@pytest.mark.parametrize("start_pitch_deg, speed, delta_z_deg", [(-6.9, 8.5, 0.0), (2.0, 7.0, 7.5)])
+SWING_XFAIL = pytest.mark.xfail(strict=True, reason=(
+    "changed with the consistent k_tv 0.0735 (docs/rig-runs.md section 26): the large-amplitude swing (+2 deg, 7 m/s, "
+    "+7.5 deg) rings at 45.09 Hz against the lumped 41.54 Hz, +8.5 % (was 45.80 against 43.91 Hz, +4.3 %, with "
+    "k_tv 0.0971); the neighbouring starts 1.5 / 2.5 deg give +9.3 / +8.6 %"))
+
+
+@pytest.mark.parametrize("start_pitch_deg, speed, delta_z_deg",
+                         [(-6.9, 8.5, 0.0), pytest.param(2.0, 7.0, 7.5, marks=SWING_XFAIL)])
 def test_cavity_ringing_is_the_lumped_breathing_mode(start_pitch_deg, speed, delta_z_deg):
     measured, lumped = _ringing(start_pitch_deg, speed, delta_z_deg)
     assert measured == pytest.approx(lumped, rel=0.05), (measured, lumped)

@@ -2,7 +2,9 @@
 
 Numbers measured with the module on 2026-12-12 (h = 1 ms), tolerances set after measuring: the documented values
 are given to two digits, and the tolerances (0.01 J, 0.01 Hz, 0.005 in restitution) keep them while catching a
-change of the model or of the breakdown.
+change of the model or of the breakdown. Re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv
+0.0735 (docs/rig-runs.md section 26; same module, same step, same tolerances); the tests give the values of k_tv
+0.0971 too, which are section 15's.
 """
 
 from __future__ import annotations
@@ -24,30 +26,32 @@ def _run(start_pitch, speed, mode, duration):
 
 
 def test_sustained_mode_1_cycle_planing_feeds_cavitator_drains():
-    """Mode 1, 10 m/s, 0 deg adapter, psi0 +2 deg, 3 s: four whole cycles after 0.5 s at 2.14 Hz; per cycle the
-    planing gives +0.490 J and the cavitator takes -0.515 J (section 15: +0.49 / -0.52 J), fins +0.025 J; the
-    works close on the kinetic energy to round-off."""
+    """Mode 1, 10 m/s, 0 deg adapter, psi0 +2 deg, 3 s: five whole cycles after 0.5 s at 2.07 Hz; per cycle the
+    planing gives +0.648 J and the cavitator takes -0.681 J, fins +0.033 J; the works close on the kinetic energy to
+    round-off. With k_tv 0.0971 (section 15: +0.49 / -0.52 J): four cycles at 2.14 Hz, +0.490 / -0.515 / +0.025 J.
+    The claim is unchanged: the planing feeds the swing, the cavitator drains it, the sum is zero."""
     run = _run(2.0, 10.0, 1, 3.0)
     assert run.stop_reason == ""
     assert abs(run.closure_residual) < 1e-9
     cycle = rig_energy.cycle_works(run, rig.SETTLE_TIME)
-    assert cycle["cycles"] == 4
-    assert cycle["frequency_Hz"] == pytest.approx(2.14, abs=0.01)
-    assert cycle["W_planing"] == pytest.approx(0.490, abs=0.01)
-    assert cycle["W_cavitator"] == pytest.approx(-0.515, abs=0.01)
-    assert cycle["W_fins"] == pytest.approx(0.025, abs=0.01)
+    assert cycle["cycles"] == 5
+    assert cycle["frequency_Hz"] == pytest.approx(2.07, abs=0.01)
+    assert cycle["W_planing"] == pytest.approx(0.648, abs=0.01)
+    assert cycle["W_cavitator"] == pytest.approx(-0.681, abs=0.01)
+    assert cycle["W_fins"] == pytest.approx(0.033, abs=0.01)
     assert abs(cycle["W_sum"]) < 0.01   # a sustained cycle
 
 
 def test_upper_wall_contact_restitution_mode_1():
-    """Mode 1, 7 m/s, 0 deg adapter, psi0 -2 deg: the upper-wall contact at 0.194-0.295 s reverses the swing with
-    restitution |omega_out / omega_in| = 7.65 / 55.02 = 0.139, the planing taking -0.69 J (section 15's 0.12 took
-    omega_out at the start of the last contact step)."""
+    """Mode 1, 7 m/s, 0 deg adapter, psi0 -2 deg: the upper-wall contact at 0.204-0.313 s reverses the swing with
+    restitution |omega_out / omega_in| = 12.91 / 52.62 deg/s = 0.245, the planing taking -0.613 J. With k_tv 0.0971:
+    contact at 0.194-0.295 s, 7.65 / 55.02 = 0.139, -0.69 J (section 15's 0.12 took omega_out at the start of the
+    last contact step)."""
     run = _run(-2.0, 7.0, 1, 0.5)
     episodes = rig_energy.contact_episodes(run)
     upper = episodes[(episodes.wall == "upper") & (episodes.duration_ms > 50.0)]
     assert len(upper) == 1
     row = upper.iloc[0]
-    assert row.t_in_s == pytest.approx(0.194, abs=1e-9) and row.reversed
-    assert row.restitution == pytest.approx(0.139, abs=0.005)
-    assert row.W_planing_J == pytest.approx(-0.690, abs=0.01)
+    assert row.t_in_s == pytest.approx(0.204, abs=1e-9) and row.reversed
+    assert row.restitution == pytest.approx(0.245, abs=0.005)
+    assert row.W_planing_J == pytest.approx(-0.613, abs=0.01)

@@ -5,7 +5,7 @@ Not a paper number as a pass: a check of what the report's ricochet checks (``ta
 section 16. The report's map runs 1 s and classifies over 0.5-1 s (its cavity's breathing mode grows after
 that, section 12); in that window four lower/upper changes need f >~ 3 Hz, and the model's wall-to-wall
 cycles are slower (section 15). The 90 grid starts of the 40 deg cone run to 2 s and classified over 0.5-2 s
-(``validation.rig_pulsation.long_runs``, in process, default 1 ms step), measured 2026-12-12:
+(``validation.rig_pulsation.long_runs``, in process, default 1 ms step), measured 2026-12-12 with k_tv 0.0971:
 
 * gas balance (the model): ricochet 1 of 90 (psi0 -6 deg, 8.5 m/s, delta_z +7.5 deg: spectral 1.86 Hz,
   crossings 2.13 Hz, 5 changes), the other 89 undetermined (most stopped by the model within 2 s);
@@ -20,6 +20,11 @@ ricochet over 0.5-2 s and its spectral frequency is within 5 % of the value meas
 the measurement, stated; the frequency estimator itself is good to 1 %: tests/unit/test_regimes.py). All three
 measured values are 31-60 % below 4.6 Hz, so the band alone keeps them below the tank's frequency: the model's
 ricochet, where this longer window finds it, does not reproduce 4.6 Hz (a prediction, nothing fitted).
+
+The three tested runs were re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735
+(docs/rig-runs.md section 26; the 90-start survey above was not rerun): each is still a ricochet over 0.5-2 s, at
+spectral 1.746 Hz (crossings 1.85 Hz, 5 changes; was 1.858), 2.074 Hz (6 changes; was 2.138) and 3.184 Hz
+(8 changes; was 3.170), 31-62 % below 4.6 Hz. The expected values below are these; the 5 % tolerance is kept.
 """
 
 from __future__ import annotations
@@ -33,9 +38,9 @@ from validation import rig, rig_pulsation
 pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 CASES = [  # (treatment, start pitch [deg], speed [m/s], delta_z [deg], measured spectral frequency [Hz])
-    (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.858),
-    (rig_pulsation.HELD, 2.0, 10.0, 0.0, 2.138),
-    (rig_pulsation.HELD, 4.0, 8.5, 14.0, 3.170),
+    (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.746),  # 1.858 with k_tv 0.0971
+    (rig_pulsation.HELD, 2.0, 10.0, 0.0, 2.074),  # 2.138 with k_tv 0.0971
+    (rig_pulsation.HELD, 4.0, 8.5, 14.0, 3.184),  # 3.170 with k_tv 0.0971
 ]
 
 

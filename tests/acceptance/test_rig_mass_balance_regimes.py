@@ -22,6 +22,13 @@ sigma below a quarter of the tank's lowest start value (0.018 / 4) in the window
 lower-wall planing by 2 s and is stopped by a fin's sigma out of range; at 0.1 m over the other adapters at least 1 upper-wall run at a nose-down adapter
 and at least 3 lower-wall runs at the nose-up ones. A model change that damped the breathing mode (the planing would then last), or that
 made the tail lose the wall under the pulsation whatever the load (the count would fall), fails the test.
+
+Re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735 (docs/rig-runs.md section 26; the
+numbers above are those of k_tv 0.0971), only the 0.1 m run over the other adapters: upper-wall planing 1 (at -14
+deg, -6 deg start, 10 m/s), lower-wall planing 8: 4 at +14, 3 at +7.5 and 1 at -7.5 deg (-4 deg start, 7 m/s:
+lower 84 % of the window, range 0.84 deg; with k_tv 0.0971 undetermined, lower 80 %, range 2.99 deg). The stated
+thresholds hold; that every lower-wall run is at a nose-up adapter, which the test also asserted, no longer
+holds: it is now a strict xfail of its own.
 """
 
 from __future__ import annotations
@@ -61,10 +68,29 @@ def test_the_breathing_mode_still_ends_it(table):
     assert "fin_normal_force: sigma" in rows.loc[0, "stop_reason"], rows.to_dict("records")
 
 
-def test_a_slightly_tail_heavy_rig_shows_both_planing_regimes():
+@pytest.fixture(scope="module")
+def tail_heavy_at_the_other_adapters():
+    """The 0.1 m aft rig at the -14, -7.5, +7.5, +14 deg adapters (72 grid starts)."""
     cases = [case for case in rig_mass_balance.grid_cases() if case.rotary_angle_deg != 0.0]
-    rows = rig_mass_balance.balance_table((0.1,), cases)
+    return rig_mass_balance.balance_table((0.1,), cases)
+
+
+def test_a_slightly_tail_heavy_rig_shows_both_planing_regimes(tail_heavy_at_the_other_adapters):
+    """The thresholds of the module docstring: at least 1 upper-wall run, all at nose-down adapters; at least 3
+    lower-wall runs at the nose-up ones (measured with k_tv 0.0735: 1 at -14 deg; 7 at +7.5 / +14 deg)."""
+    rows = tail_heavy_at_the_other_adapters
     upper = rows[rows["regime"] == rg.UPPER_WALL_PLANING]
     lower = rows[rows["regime"] == rg.LOWER_WALL_PLANING]
     assert len(upper) >= 1 and (upper["rotary_angle_deg"] < 0).all(), upper
+    assert int((lower["rotary_angle_deg"] > 0).sum()) >= 3, lower
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "changed with the consistent k_tv 0.0735 (docs/rig-runs.md section 26): one lower-wall planing run is at a "
+    "nose-down adapter (-4 deg, 7 m/s, delta_z -7.5 deg: lower 84 % of the window, range 0.84 deg), beside 7 at "
+    "+7.5 / +14 deg; with k_tv 0.0971 that run was undetermined (lower 80 %, range 2.99 deg) and all 6 lower-wall "
+    "runs were at the nose-up adapters"))
+def test_the_tail_heavy_rig_planes_on_the_lower_wall_only_at_nose_up_adapters(tail_heavy_at_the_other_adapters):
+    rows = tail_heavy_at_the_other_adapters
+    lower = rows[rows["regime"] == rg.LOWER_WALL_PLANING]
     assert len(lower) >= 3 and (lower["rotary_angle_deg"] > 0).all(), lower

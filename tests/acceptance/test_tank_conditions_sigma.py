@@ -7,7 +7,8 @@ cavitator (ASSUMPTION of reading; docs/rig-runs.md section 26). Criterion: the m
 printed mid-points (6.8 l/s, Fr_d 12.9) within 0.03-0.04 (0.035 +/- 0.005, the printed range as the tolerance).
 
 The disk is the calibration point of the twin-vortex constant (not tested here as a prediction). The 120 deg cone is
-predicted within the range (0.0338). Not reproduced: the 40 and 60 deg cones, 0.0195 and 0.0246 (measured 2026-12-13):
+predicted within the range (0.0312). Not reproduced: the 40 and 60 deg cones, 0.0181 and 0.0228 (measured 2026-12-13
+with the consistent fit of docs/rig-runs.md section 26; 0.0195 and 0.0246 before it):
 the calibrated twin-vortex law with one constant gives the slender cones' larger cavities too little leakage (strict
 xfails, so that a change that brings them in is noticed).
 """
@@ -30,9 +31,9 @@ def test_the_120_deg_cone_is_predicted_within_the_printed_range():
 
 
 @pytest.mark.parametrize("cone", [
-    pytest.param(40.0, marks=pytest.mark.xfail(strict=True, reason="not reproduced: 0.0195 (docs/rig-runs.md "
+    pytest.param(40.0, marks=pytest.mark.xfail(strict=True, reason="not reproduced: 0.0181 (docs/rig-runs.md "
                                                                    "section 26)")),
-    pytest.param(60.0, marks=pytest.mark.xfail(strict=True, reason="not reproduced: 0.0246 (docs/rig-runs.md "
+    pytest.param(60.0, marks=pytest.mark.xfail(strict=True, reason="not reproduced: 0.0228 (docs/rig-runs.md "
                                                                    "section 26)")),
 ])
 def test_the_slender_cones_sigma_is_within_the_printed_range(cone):

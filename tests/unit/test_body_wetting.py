@@ -246,7 +246,8 @@ def test_compiled_clearance_equals_the_checked_functions_at_a_rig_trim():
     reference = sampled_clearance(stations, vehicle.radius_at(stations, dynamics.cavitator_radius), points,
                                   rotation[:, 0], query)
     np.testing.assert_allclose(compiled.clearance, reference, rtol=0, atol=1e-6)
-    assert compiled.first_wetted_station == pytest.approx(0.108) and compiled.forebody_wetted
+    # 0.096 m since the consistent twin-vortex fit (docs/rig-runs.md section 26; 0.108 m with k_tv 0.0971)
+    assert compiled.first_wetted_station == pytest.approx(0.096) and compiled.forebody_wetted
     with pytest.raises(ValueError):
         compiled.stations[0] = 0.5  # the cached default stations are read-only
     assert compiled.stations.size == 100 and compiled.stations[-1] == pytest.approx(vehicle.length)

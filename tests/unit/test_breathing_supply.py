@@ -63,13 +63,15 @@ def test_only_a_supply_without_inertia_damps_the_rig_cavity(case):
     # reference: python -m validation.breathing --supply (docs/rig-runs.md section 23, 2026-12-13, the best over 37
     # resistances 1e2-1e8 Pa s/m^3): no inertia -13.73 1/s at R = 100; I = 500 kg/m^4 (29.7 cm of the 30 mm pipe)
     # +5.03 at best; a 5 l plenum behind a 1000 kg/m^4 neck (f_H 22.5 Hz) +3.89 at best; the model's supply +6.52.
+    # Re-measured 2026-12-13 with the consistent twin-vortex fit (docs/rig-runs.md section 26): -12.18, +4.90, +3.62,
+    # the model's supply +6.25, at the same optimum resistances.
     # Here a few resistances around each optimum; tolerance 0.02 1/s on the values at the printed optimum
-    assert breathing.prediction(case)[1] == pytest.approx(6.52, abs=0.01)
+    assert breathing.prediction(case)[1] == pytest.approx(6.25, abs=0.01)
     free, _, _ = breathing.best_supply_damping(case, lambda r: cb.supply_line_admittance(r, 0.0), (100.0,))
-    assert free == pytest.approx(-13.73, abs=0.02)
+    assert free == pytest.approx(-12.18, abs=0.02)
     line, resistance, _ = breathing.best_supply_damping(case, lambda r: cb.supply_line_admittance(r, 500.0),
                                                         (3.16e4, 1e5, 3.16e5))
-    assert line == pytest.approx(5.03, abs=0.02) and resistance == 1e5
+    assert line == pytest.approx(4.90, abs=0.02) and resistance == 1e5
     plenum, resistance, _ = breathing.best_supply_damping(
         case, lambda r: cb.plenum_admittance(r, 1000.0, 5e-3, case.gas_pressure), (2.15e4, 4.64e4, 1e5))
-    assert plenum == pytest.approx(3.89, abs=0.02) and resistance == 4.64e4
+    assert plenum == pytest.approx(3.62, abs=0.02) and resistance == 4.64e4

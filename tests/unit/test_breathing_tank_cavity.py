@@ -6,7 +6,8 @@ What is verified (each test states its reference and tolerance):
 * the check's rule: the largest growth rate is the value, < 0 passes (tag "predicted"), otherwise a failure tagged
   "not reproduced"; no rows is an error;
 * the roots at a lower-wall trim are the breathing theory's at that rig Simulation (the rig-lower-trim case of
-  validation.breathing, docs/rig-runs.md section 22: +6.52 1/s at 23.07 Hz).
+  validation.breathing, docs/rig-runs.md section 22: +6.52 1/s at 23.07 Hz; +6.25 1/s at 24.12 Hz since the
+  consistent twin-vortex fit of section 26).
 """
 
 from __future__ import annotations
@@ -53,7 +54,8 @@ def test_the_check_passes_only_when_every_trim_is_damped():
 
 def test_the_roots_are_the_breathing_theorys_at_the_trim():
     # reference: docs/rig-runs.md section 22, the rig-lower-trim case (8.5 m/s, delta_z 0, the default rig's lower-wall
-    # trim): predicted +6.52 1/s at 23.07 Hz; tolerance 0.01 1/s and 0.01 Hz (printed digits); and exactly the
+    # trim): predicted +6.52 1/s at 23.07 Hz, re-measured 2026-12-13 with the consistent twin-vortex fit (section 26)
+    # +6.25 1/s at 24.12 Hz; tolerance 0.01 1/s and 0.01 Hz (printed digits); and exactly the
     # prediction of the same Simulation built by validation.breathing.build_simulation
     trims = [case for case in breathing.lower_trim_cases() if case.start_data == "lower-wall trim"
              and case.speed == 8.5 and case.rotary_angle_deg == 0.0]
@@ -61,6 +63,6 @@ def test_the_roots_are_the_breathing_theorys_at_the_trim():
     (row,) = breathing.tank_cavity_roots(trims)
     frequency, rate = breathing.prediction(breathing.breathing_case(breathing.build_simulation("rig-lower-trim", 2.5e-4)))
     assert (row.frequency, row.growth_rate) == (frequency, rate)
-    assert row.growth_rate == pytest.approx(6.52, abs=0.01) and row.frequency == pytest.approx(23.07, abs=0.01)
+    assert row.growth_rate == pytest.approx(6.25, abs=0.01) and row.frequency == pytest.approx(24.12, abs=0.01)
     assert row.paryshev_ratio == pytest.approx(row.vapour_sigma / row.sigma) and row.paryshev_ratio > 100
     assert math.isclose(row.trim_pitch_deg, trims[0].start_pitch_deg)

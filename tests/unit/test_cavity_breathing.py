@@ -182,8 +182,10 @@ def test_leakage_derivatives_refuse_a_cavity_pressure_at_or_above_the_ambient_on
 #: case -> (real root [1/s], breathing mode: frequency [Hz], growth rate [1/s]). Real roots: this
 #: computation (gas_relaxation_root at the t = 0 states of validation.breathing, 0.25 ms, 2026-12-12);
 #: the rig trim's is the linear gas block's real pole too (tests/unit/test_linear_gas_balance.py).
-#: Breathing modes: the published docs/rig-runs.md section 12 numbers.
-DOCUMENTED_CASES = {"rig-trim": (-0.344431, 26.21, 7.20), "rig-swing": (-0.460886, 29.11, 7.29),
+#: Breathing modes: the published docs/rig-runs.md section 12 numbers. The two rig cases re-measured 2026-12-13 with the
+#: consistent twin-vortex fit (section 26); section 12's, with k_tv 0.0971: rig-trim (-0.344431, 26.21, 7.20),
+#: rig-swing (-0.460886, 29.11, 7.29). The vehicle (re-entrant jet) does not use the constant.
+DOCUMENTED_CASES = {"rig-trim": (-0.299714, 24.41, 6.78), "rig-swing": (-0.401044, 27.00, 6.73),
                     "vehicle": (-0.114836, 15.51, -22.40)}
 
 

@@ -323,7 +323,8 @@ def test_section_radius_error_names_section_radius():
 def test_steady_cavity_volume_is_the_profiles_integral():
     # Reference: the integral of section_area (eqs. 6-8) over [0, closure_length], by scipy's adaptive quadrature
     # (the trapezoid rule of 201 points the simulation uses: relative error < 1e-4); the tank's disk at sigma 0.035
-    # (docs/rig-runs.md section 26: 99.7 l, 15 % above the ellipsoid on eq. (4)'s D_c and L_c, 86.7 l).
+    # (docs/rig-runs.md section 26: 99.7 l, 15 % above the ellipsoid on eq. (4)'s D_c and L_c, 86.7 l, that the
+    # twin-vortex fit used until 2026-12-13; the fit now uses this volume).
     from scipy.integrate import quad
 
     from supercav_fmu.cavity_steady import closure_length, section_area, steady_cavity_volume
@@ -334,4 +335,4 @@ def test_steady_cavity_volume_is_the_profiles_integral():
         exact, _ = quad(lambda x: float(section_area(x, 0.05, cone, 0.035)), 0.0, float(length), limit=200)
         assert steady_cavity_volume(0.05, cone, 0.035) == pytest.approx(exact, rel=1e-4)
     assert steady_cavity_volume(0.05, math.pi, 0.035) == pytest.approx(0.0997, abs=5e-4)
-    assert calibration_cavity_volume(PAPER_TANK_RIG_CASE) == pytest.approx(0.0867, abs=5e-4)
+    assert calibration_cavity_volume(PAPER_TANK_RIG_CASE) == steady_cavity_volume(0.05, math.pi, 0.035)

@@ -72,19 +72,21 @@ def test_gas_block_alone_is_the_breathing_equation(upper_trim):
     poles = np.linalg.eigvals(linear.gas_balance_system(upper_trim, case).A)
     nearest = poles[np.argmin(np.abs(poles - reference))]
     assert nearest == pytest.approx(reference, rel=1e-6)
-    assert abs(reference.imag / (2 * math.pi) - 26.21) < 0.01 and abs(reference.real - 7.20) < 0.01  # rig-runs s. 12
+    # rig-runs section 12: 26.21 Hz, +7.20 1/s with k_tv 0.0971; 24.41 Hz, +6.79 1/s with the consistent fit (s. 26)
+    assert abs(reference.imag / (2 * math.pi) - 24.41) < 0.01 and abs(reference.real - 6.79) < 0.01
 
 
 def test_gas_block_real_pole_is_the_gas_relaxation_root(upper_trim):
     """The gas block's real pole nearest 0 is cavity_breathing.gas_relaxation_root of the same case (the
     gas content's relaxation, docs/rig-runs.md section 12): tolerance 1e-6 relative (measured 2e-11,
-    2026-12-12), and -0.3444 1/s."""
+    2026-12-12), and -0.2997 1/s (re-measured 2026-12-13 with the consistent twin-vortex fit, docs/rig-runs.md
+    section 26; -0.3444 1/s with k_tv 0.0971)."""
     case = linear.rig_breathing_case(upper_trim)
     poles = np.linalg.eigvals(linear.gas_balance_system(upper_trim, case).A)
     real = poles[np.abs(poles.imag) < 1e-9].real
     pole = real[np.argmin(np.abs(real))]
     assert pole == pytest.approx(cb.gas_relaxation_root(case), rel=1e-6)
-    assert pole == pytest.approx(-0.3444, abs=1e-4)
+    assert pole == pytest.approx(-0.2997, abs=1e-4)
 
 
 def test_coupled_breathing_pole(upper_trim):
@@ -153,16 +155,12 @@ def test_time_loop_upper_wall():
     assert short < 0.02 and long < 0.10
 
 
-@pytest.mark.xfail(reason="measured 2.15 % over 0.1 s at the rig's 1 ms step against the 2 % stated beforehand "
-                          "(1.14 % at 0.5 ms, 0.76 % at 0.25 ms); the p_c-frozen linearisation against its own "
-                          "prescribed-pressure runs shows the same step dependence (2.01 / 1.01 / 0.91 %), so the "
-                          "1 ms miss is mostly the time loop's step error; the birth sigma of the eq. (10) axis "
-                          "offset, now linearised, acts through dp_c(t - tau), tau = 0.14 s, so it cannot change "
-                          "the 0.1 s window (2.152 % before and after); kept, not retuned",
-                   strict=True)
 def test_time_loop_lower_wall():
-    """8.5 m/s, 40 deg, delta_z +7.5 deg, lower wall: 2.15 % / 5.04 % at 1 ms (tolerances 2 % / 10 %;
-    2.15 % / 5.02 % before the birth sigma of the eq. (10) offset was linearised, 2026-12-12)."""
+    """8.5 m/s, 40 deg, delta_z +7.5 deg, lower wall: 1.98 % / 4.77 % at 1 ms (tolerances 2 % / 10 %, stated
+    beforehand), measured 2026-12-13 with the consistent twin-vortex fit (docs/rig-runs.md section 26). Until then
+    a strict xfail: 2.15 % / 5.04 % with k_tv 0.0971 (1.14 % at 0.5 ms, 0.76 % at 0.25 ms: mostly the time loop's
+    step error, the p_c-frozen linearisation showing the same step dependence, 2.01 / 1.01 / 0.91 %). The margin
+    to the 2 % is small (1 %); the tolerance was not changed."""
     short, long = _errors(linear.rig_perturbation_response(8.5, 40.0, 0.01, 0.25, gas="balance",
                                                            contact="lower", delta_z_deg=7.5))
     assert short < 0.02 and long < 0.10

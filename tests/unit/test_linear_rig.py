@@ -54,9 +54,10 @@ def test_rig_trim_is_an_equilibrium_on_the_upper_wall(trim, core):
 
 def test_no_lower_wall_trim_at_40_deg_raises_with_what_was_found():
     # reference: docs/rig-runs.md section 4 (steady lower-wall planing not found by the nonlinear runs);
-    # the scan of -15..10 deg finds the upper-wall trim only. "-6.9x deg" is a regression value, measured
-    # 2026-12-12 (the model's own upper-wall trim, -6.94 deg at 8.5 m/s, 40 deg), not a reference
-    with pytest.raises(lin.RigTrimError, match=r"contact 'lower'.*equilibria found: -6\.9\d+ deg \(upper\)"):
+    # the scan of -15..10 deg finds the upper-wall trim only. "-7.2x deg" is a regression value, measured
+    # 2026-12-13 with the consistent twin-vortex fit (docs/rig-runs.md section 26; -6.94 deg with k_tv 0.0971): the
+    # model's own upper-wall trim, -7.218 deg at 8.5 m/s, 40 deg; not a reference
+    with pytest.raises(lin.RigTrimError, match=r"contact 'lower'.*equilibria found: -7\.2\d+ deg \(upper\)"):
         lin.rig_trim_point(SPEED, CONE, "lower")
 
 
@@ -104,18 +105,20 @@ def test_rig_trim_rejects_out_of_range_input(kwargs, match):
 
 def test_margins_rig_cli_prints_trim_and_poles(capsys):
     # reference: the printed rows of supercav margins --rig; exit code 0, 2 for a speed outside 7-10 m/s.
-    # "-6.9" (the upper-wall trim pitch) is a regression value, measured 2026-12-12, not a reference
+    # "-7.2" (the upper-wall trim pitch) is a regression value, measured 2026-12-13 with the consistent twin-vortex fit
+    # (docs/rig-runs.md section 26; -6.9 with k_tv 0.0971), not a reference
     from supercav_fmu.cli import main
 
     assert main(["margins", "--rig", "--speed", "8.5", "--cone-angle", "40"]) == 0
     out = capsys.readouterr().out
-    for text in ("trim pitch psi*", "-6.9", "modes [1/s]", "Hz", "4.6 Hz", "A prediction", "no loop margins"):
+    for text in ("trim pitch psi*", "-7.2", "modes [1/s]", "Hz", "4.6 Hz", "A prediction", "no loop margins"):
         assert text in out, text
     # one heading per gas model (the balance's poles were headed as the equilibrium's)
     headings = [line.strip() for line in out.splitlines() if line.strip().startswith("modes [1/s]")]
     assert headings == [f"modes [1/s], {margins_cli.RIG_GAS_LABELS[gas]}:" for gas in lin.TrimLinearisation.GAS_MODELS]
-    # the gas balance's breathing mode (+7.25 + 164.80j 1/s, |s| tau = 23) is listed as a growing mode
-    assert "+164.80" in out
+    # the gas balance's breathing mode (+6.69 + 153.46j 1/s, |s| tau = 21.5; +7.25 + 164.80j with k_tv 0.0971) is
+    # listed as a growing mode
+    assert "+6.6918  +153.4582j" in out
     assert len(set(headings)) == 3
     assert main(["margins", "--rig", "--speed", "12"]) == 2
     assert "outside the valid range [7, 10] m/s" in capsys.readouterr().out
@@ -240,15 +243,16 @@ def test_rig_modes_are_the_roots_of_the_exact_delay_characteristic_equation(spee
 
 
 def test_rig_mode_beyond_the_pade_range_is_counted():
-    """7 m/s, 120 deg, lower wall, gas in equilibrium: a growing mode at +2.170 +/- 37.480j 1/s with
-    |s| tau = 6.43 > 6 (regression value, measured 2026-12-12; tolerance 0.01 1/s) is an exact-delay root
+    """7 m/s, 120 deg, lower wall, gas in equilibrium: a growing mode at +0.892 +/- 36.676j 1/s with
+    |s| tau = 6.28 > 6 (regression value, measured 2026-12-13 with the consistent twin-vortex fit, docs/rig-runs.md
+    section 26; +2.170 +/- 37.480j, |s| tau = 6.43, with k_tv 0.0971; tolerance 0.01 1/s) is an exact-delay root
     (singular to 1e-10) and is among the modes; the old criterion |s| tau <= order (resolved_poles) left
     it out. Newton from the order-6 and order-8 Pade poles reaches the same root (1e-9)."""
     trim = lin.cached_rig_trim(7.0, 120.0, "lower")
     result = lin.rig_analyse(trim, gas="equilibrium")
     beyond = [r for r in result.roots if abs(r) * trim.transit_time > result.order and r.imag > 0.0]
     assert len(beyond) == 1
-    assert beyond[0] == pytest.approx(2.170 + 37.480j, abs=0.01)
+    assert beyond[0] == pytest.approx(0.892 + 36.676j, abs=0.01)
     assert _exact_singularity(result, beyond[0]) <= 1e-10
     assert not np.any(np.isclose(result.resolved_poles, beyond[0], rtol=0.01))
     order8 = lin.rig_analyse(trim, order=8, gas="equilibrium")

@@ -192,11 +192,13 @@ def test_gas_balance_count_is_unresolved_when_doubling_the_radius_changes_it(mon
     returned unresolved (refined_count None), so that root_count_mismatch reports it. Reference: the growing pairs
     of test_argument_principle_agrees_with_the_gas_balance_modes (+/- 33.6j and 79.3j inside 100 1/s, seven more
     pairs up to 228j inside 200 1/s): at R = 100 1/s the count (4) differs from the one at 200 1/s (14). Exact.
-    Review of 2026-12-12: with R = 1000 1/s both counts agree, so no test reached the refusal."""
+    Review of 2026-12-12: with R = 1000 1/s both counts agree, so no test reached the refusal. Re-measured 2026-12-13
+    with the consistent twin-vortex fit (docs/rig-runs.md section 26): the growing pairs at 31.5j, 73.9j and 94.1j
+    lie inside 100 1/s, a count of 6, and 16 inside 200 1/s: still unresolved."""
     result = lin.cached_rig_analysis(8.5, 40.0, "upper", gas="balance")
     monkeypatch.setattr(lin, "GAS_BALANCE_COUNT_RADIUS", 100.0)
     count = lin.rig_root_count(result)
-    assert count.count == 4 and count.refined_count is None and not count.resolved
+    assert count.count == 6 and count.refined_count is None and not count.resolved
     assert "unresolved" in lin.root_count_mismatch(count, result.roots)
 
 

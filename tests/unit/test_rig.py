@@ -357,13 +357,15 @@ def margins(rig_data):
 
 
 def test_the_default_rigs_own_sizing_numbers_are_those_its_file_quotes(rig_data):
-    """rig_assumptions.toml (100 mm body) body_diameter basis and fin_span affects: shoulder clearance 15.7 / 16.4 /
-    16.9 mm, tail gap Delta' 0.61 / 0.76 / 0.85, fin tips 39 / 8 / -8 mm beyond the wall at the level start at 7 /
-    8.5 / 10 m/s (1 mm, 0.01), inside it at the tail-centred pitch (validation.rig_geometry, measured 2026-12-13)."""
+    """rig_assumptions.toml (100 mm body) body_diameter basis and fin_span affects, with the consistent twin-vortex
+    fit (docs/rig-runs.md section 26, 2026-12-13): shoulder clearance 16.1 / 16.7 / 17.1 mm, tail gap Delta' 0.69 /
+    0.82 / 0.90, fin tips 35 / 5 / -11 mm beyond the wall at the level start at 7 / 8.5 / 10 m/s (1 mm, 0.01), inside
+    it at the tail-centred pitch (validation.rig_geometry). The file quotes these beside the values the rig was sized
+    with (k_tv 0.0971: 15.7 / 16.4 / 16.9 mm, 0.61 / 0.76 / 0.85, 39 / 8 / -8 mm)."""
     assumptions, tank = rig_data
     own = {speed: rig_geometry.geometry_margins(assumptions, tank, speed) for speed in (7.0, 8.5, 10.0)}
-    for speed, clearance, gap, fin in ((7.0, 0.0157, 0.61, 0.039), (8.5, 0.0164, 0.76, 0.008),
-                                       (10.0, 0.0169, 0.85, -0.008)):
+    for speed, clearance, gap, fin in ((7.0, 0.0161, 0.69, 0.035), (8.5, 0.0167, 0.82, 0.005),
+                                       (10.0, 0.0171, 0.90, -0.011)):
         assert own[speed].shoulder_clearance == pytest.approx(clearance, abs=1e-3)
         assert own[speed].gap_ratio == pytest.approx(gap, abs=0.01)
         assert own[speed].fin_tip_immersion_level == pytest.approx(fin, abs=1e-3)
@@ -390,42 +392,47 @@ def test_model_volume_is_the_vehicle_modules_volume(rig_data):
 
 def test_the_sizing_uses_the_models_own_sigma(margins):
     """The model's twin-vortex sigma0 at Q_in = 6.8 l/s for the 40 deg cone (docs/rig-runs.md:
-    0.0244 / 0.0206 / 0.0179 at 7 / 8.5 / 10 m/s, 2 %), below [P] section 2's 0.03-0.04: the
-    reason the rig is no longer sized on eq. (4) at sigma = 0.035."""
-    for speed, sigma in ((7.0, 0.0244), (8.5, 0.0206), (10.0, 0.0179)):
+    0.0244 / 0.0206 / 0.0179 at 7 / 8.5 / 10 m/s with k_tv 0.0971; 0.0225 / 0.0190 / 0.0166 since the consistent fit
+    of section 26; 2 %), below [P] section 2's 0.03-0.04: the reason the rig is no longer sized on eq. (4) at
+    sigma = 0.035."""
+    for speed, sigma in ((7.0, 0.0225), (8.5, 0.0190), (10.0, 0.0166)):
         assert margins[speed].sigma0 == pytest.approx(sigma, rel=0.02)
 
 
 def test_forebody_shoulder_is_inside_the_cavity(margins):
-    """rig_assumptions.toml body_diameter: 6 mm clearance at the shoulder (8.5 m/s), > 0 at every map speed."""
-    assert margins[8.5].shoulder_clearance == pytest.approx(0.0064, abs=1e-3)
+    """rig_assumptions.toml body_diameter: 6 mm clearance at the shoulder (8.5 m/s), > 0 at every map speed
+    (6.7 mm since the consistent twin-vortex fit of docs/rig-runs.md section 26; 6.4 mm before)."""
+    assert margins[8.5].shoulder_clearance == pytest.approx(0.0067, abs=1e-3)
     assert all(m.shoulder_clearance > 0.0 for m in margins.values())
 
 
 def test_tail_gap_is_of_the_section5_order(margins):
     """Delta' at the transom between the section 5 vehicle's 0.28 and twice it (the old rig: 3.4);
-    rig_assumptions.toml quotes 0.46 at 8.5 m/s (0.01)."""
-    assert margins[8.5].gap_ratio == pytest.approx(0.46, abs=0.01)
+    rig_assumptions.toml quotes 0.46 at 8.5 m/s as sized (k_tv 0.0971), 0.51 since the consistent twin-vortex fit
+    (docs/rig-runs.md section 26; 0.01)."""
+    assert margins[8.5].gap_ratio == pytest.approx(0.51, abs=0.01)
     for m in margins.values():
         assert SECTION5_GAP_RATIO < m.gap_ratio < 2.0 * SECTION5_GAP_RATIO + 0.05
 
 
 def test_fins_pierce_the_wall_at_the_level_start_and_are_dry_on_the_axis(margins):
-    """rig_assumptions.toml fin_span: tips 16 mm beyond the wall at psi = 0, 8.5 m/s (2 mm); 45 mm at
-    7 m/s; just reaching it at 10 m/s (>= 0); inside the cavity at the tail-centred pitch."""
-    assert margins[8.5].fin_tip_immersion_level == pytest.approx(0.0156, abs=2e-3)
-    assert margins[7.0].fin_tip_immersion_level == pytest.approx(0.045, abs=2e-3)
-    assert margins[10.0].fin_tip_immersion_level >= 0.0
+    """rig_assumptions.toml fin_span, as sized (k_tv 0.0971): tips 16 mm beyond the wall at psi = 0, 8.5 m/s; 45 mm
+    at 7 m/s; just reaching it at 10 m/s; inside the cavity at the tail-centred pitch. Since the consistent twin-vortex
+    fit (docs/rig-runs.md section 26): 12.7 / 41.4 mm, and at 10 m/s the tips stop 2.1 mm short of the wall (2 mm)."""
+    assert margins[8.5].fin_tip_immersion_level == pytest.approx(0.0127, abs=2e-3)
+    assert margins[7.0].fin_tip_immersion_level == pytest.approx(0.0414, abs=2e-3)
+    assert margins[10.0].fin_tip_immersion_level == pytest.approx(-0.0021, abs=2e-3)
     assert all(m.fin_tip_immersion_centred < 0.0 for m in margins.values())
 
 
 def test_tail_centred_pitch_and_wall_band(margins):
     """The cavity rises by buoyancy (eq. 10) at the tail: centre 66 mm above the cavitator at 8.5 m/s
-    (3 mm), the tail centred at -3.2 deg (0.1 deg), the tail crosses the gap within 2.7 deg (0.1 deg)."""
+    (3 mm), the tail centred at -3.2 deg (0.1 deg), the tail crosses the gap within 2.7 deg as sized (k_tv 0.0971),
+    2.9 deg since the consistent twin-vortex fit's larger cavity (docs/rig-runs.md section 26; 0.1 deg)."""
     m = margins[8.5]
     assert m.tail_centre_height == pytest.approx(0.0665, abs=3e-3)
     assert math.degrees(m.centred_pitch) == pytest.approx(-3.2, abs=0.1)
-    assert math.degrees(m.wall_band) == pytest.approx(2.7, abs=0.1)
+    assert math.degrees(m.wall_band) == pytest.approx(2.94, abs=0.1)
 
 
 def test_tank_cavity_rejects_a_bad_speed(rig_data):

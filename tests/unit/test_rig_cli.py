@@ -1,7 +1,7 @@
 """``supercav rig`` (validation/rig_cli.py): one rig run, classified, written as CSV and PNG.
 
 No paper number: the command's plumbing. References: the report's map verdict of the same start
-(psi0 -6 deg, 8.5 m/s, 40 deg cone, 0 deg adapter: upper-wall planing, docs/rig-runs.md section 8), the
+(psi0 -6 deg, 10 m/s, 40 deg cone, -14 deg adapter: upper-wall planing, docs/rig-runs.md sections 8, 21, 26), the
 interface's ranges for the error messages, the classifier's "not classified" rule for a run that ends
 before the settled window.
 """
@@ -24,9 +24,10 @@ def test_the_rig_command_forwards_its_words(monkeypatch):
 
 
 def test_a_run_in_process_is_classified_and_written(tmp_path, capsys):
-    # the default rig's upper-wall planing: only with the -14 deg adapter (the report's map, docs/rig-runs.md
-    # section 21)
-    status = rig_cli.main(["--start-pitch", "-6", "--speed", "8.5", "--rotary-angle", "-14", "--in-process",
+    # the default rig's upper-wall planing: only with the nose-down adapters (the report's map, docs/rig-runs.md
+    # section 21); at 10 m/s since the consistent twin-vortex fit of section 26 (the 8.5 m/s start of this grid point
+    # was upper-wall planing with k_tv 0.0971, and is undetermined with it)
+    status = rig_cli.main(["--start-pitch", "-6", "--speed", "10", "--rotary-angle", "-14", "--in-process",
                            "--out", str(tmp_path)])
     assert status == 0
     out = capsys.readouterr().out

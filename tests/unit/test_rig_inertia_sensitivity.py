@@ -51,14 +51,15 @@ def test_the_scaled_matrices_are_a_rig_with_another_inertia(analysis, tmp_path, 
 
 
 def test_no_inertia_brings_the_mode_to_the_tank_frequency(analysis):
-    # reference: docs/rig-runs.md section 24 (measured 2026-12-13): 3.244 / 2.994 Hz at x 0.8 / x 1.25, at most 3.353 Hz
-    # at x 0.356 over x 0.02-2, 3.302 Hz at x 0.02; tolerance 0.001 Hz (printed digits)
-    assert lin.rig_inertia_frequency(analysis, 0.8) == pytest.approx(3.244, abs=1e-3)
-    assert lin.rig_inertia_frequency(analysis, 1.25) == pytest.approx(2.994, abs=1e-3)
+    # reference: docs/rig-runs.md section 24, re-measured 2026-12-13 with the consistent twin-vortex fit (section 26):
+    # 3.185 / 2.904 Hz at x 0.8 / x 1.25, at most 3.346 Hz at x 0.294 over x 0.02-2, 3.303 Hz at x 0.02 (with
+    # k_tv 0.0971: 3.244 / 2.994, 3.353 at x 0.356, 3.302); tolerance 0.001 Hz (printed digits)
+    assert lin.rig_inertia_frequency(analysis, 0.8) == pytest.approx(3.185, abs=1e-3)
+    assert lin.rig_inertia_frequency(analysis, 1.25) == pytest.approx(2.904, abs=1e-3)
     scan = lin.rig_inertia_scan(analysis)
     best = max(scan, key=scan.get)
-    assert scan[best] == pytest.approx(3.353, abs=1e-3) and best == pytest.approx(0.356, abs=1e-3)
-    assert scan[0.02] == pytest.approx(3.302, abs=1e-3)
+    assert scan[best] == pytest.approx(3.346, abs=1e-3) and best == pytest.approx(0.294, abs=1e-3)
+    assert scan[0.02] == pytest.approx(3.303, abs=1e-3)
     assert max(scan.values()) < lin.tank_ricochet_frequency().value
 
 
@@ -71,12 +72,13 @@ def test_bad_arguments_are_named(analysis):
 
 
 def test_the_delay_lowers_the_mode(analysis):
-    # reference: docs/rig-runs.md section 24 (measured 2026-12-13 at 8.5 m/s): 4.694 Hz with the transit delay taken to
-    # zero (eig of A0 + A1), 4.087 Hz at half the delay, 3.138 Hz at the model's; the delay factor's small limit is the
-    # quasi-steady value (0.02 x tau: 4.716 Hz, within 0.05 Hz); tolerances 0.001 Hz (printed digits)
+    # reference: docs/rig-runs.md section 24 at 8.5 m/s, re-measured 2026-12-13 with the consistent twin-vortex fit
+    # (section 26): 4.435 Hz with the transit delay taken to zero (eig of A0 + A1), 3.925 Hz at half the delay, 3.060 Hz
+    # at the model's (with k_tv 0.0971: 4.694, 4.087, 3.138); the delay factor's small limit is the quasi-steady value
+    # (0.02 x tau, within 0.05 Hz); tolerances 0.001 Hz (printed digits)
     quasi_steady = lin.rig_quasi_steady_frequency(analysis)
-    assert quasi_steady == pytest.approx(4.694, abs=1e-3)
-    assert lin.rig_scaled_frequency(analysis, delay_factor=0.5, steps=40) == pytest.approx(4.087, abs=1e-3)
+    assert quasi_steady == pytest.approx(4.435, abs=1e-3)
+    assert lin.rig_scaled_frequency(analysis, delay_factor=0.5, steps=40) == pytest.approx(3.925, abs=1e-3)
     assert lin.rig_scaled_frequency(analysis, delay_factor=0.02, steps=60) == pytest.approx(quasi_steady, abs=0.05)
     assert lin.rig_scaled_frequency(analysis) == pytest.approx(analysis.frequency, rel=1e-6)
     with pytest.raises(ParameterError, match="delay_factor = -1.0 is outside"):

@@ -1,15 +1,16 @@
 """The length rule of ``validation.rig_length`` (docs/rig-runs.md section 25): a sensitivity of the ASSUMED rig.
 
 What is verified (references: ``tank_data/rig_assumptions.toml``, the default rig, ALL ASSUMED; the report's check
-``linear/rig/8.5/40/pitch_mode_frequency``, 3.138 Hz measured 2026-12-13, docs/rig-runs.md section 24):
+``linear/rig/8.5/40/pitch_mode_frequency``, 3.060 Hz measured 2026-12-13 with the consistent twin-vortex fit,
+docs/rig-runs.md sections 24-26; 3.138 Hz with k_tv 0.0971):
 
 * at the default 1.2 m the rule gives the default rig's parameters (stations exact; mass to 0.01 kg, the file's
   rounding; inertia about the mass centre to 0.001 kg m^2, the file's 0.969 about the pivot being rounded);
 * at another length the stations scale, the fins stay at the tail, the diameters and fins do not change, the mass
   follows the body's volume and the inertia 0.060 m L^2;
 * a length outside 0.5-2 m is refused with its name, value and range;
-* at 1.2 m, 8.5 m/s the sweep's point is the report's: the lower-wall trim and its pitch mode within 0.5 % of 3.138 Hz,
-  the zero-delay probe of 4.694 Hz and the inertia scan's 3.353 Hz at x 0.356 (section 24; 0.5 %: the inertia's
+* at 1.2 m, 8.5 m/s the sweep's point is the report's: the lower-wall trim and its pitch mode within 0.5 % of 3.060 Hz,
+  the zero-delay probe of 4.435 Hz and the inertia scan's 3.346 Hz at x 0.294 (section 24; 0.5 %: the inertia's
   rounding in the file moves them by about 0.01 %);
 * the command line refuses a length out of range with the range.
 """
@@ -58,12 +59,12 @@ def test_a_length_out_of_range_is_refused_by_name(length):
 def test_the_default_length_reproduces_the_report_point():
     row = rig_length.length_point(1.2, 8.5)
     assert row["contact"] == "lower" and not row["problem"]
-    assert row["frequency_hz"] == pytest.approx(3.138, rel=0.005)
+    assert row["frequency_hz"] == pytest.approx(3.060, rel=0.005)
     assert row["transit_time_s"] == pytest.approx(0.14, abs=0.01)  # docs/rig-runs.md section 24: 0.14 s at 8.5 m/s
-    assert row["frequency_no_delay_hz"] == pytest.approx(4.694, rel=0.005)
-    # section 24: over x 0.02-2 of the inertia at most 3.353 Hz, at x 0.36
-    assert row["frequency_max_over_inertia_hz"] == pytest.approx(3.353, rel=0.005)
-    assert row["inertia_factor_at_max"] == pytest.approx(0.356, rel=0.01)
+    assert row["frequency_no_delay_hz"] == pytest.approx(4.435, rel=0.005)
+    # section 24: over x 0.02-2 of the inertia at most 3.346 Hz, at x 0.29
+    assert row["frequency_max_over_inertia_hz"] == pytest.approx(3.346, rel=0.005)
+    assert row["inertia_factor_at_max"] == pytest.approx(0.294, rel=0.01)
     assert "L = 1.20 m, V = 8.5 m/s: lower trim" in rig_length.format_row(row)
 
 

@@ -139,7 +139,8 @@ def test_the_command_line_writes_the_table_and_refuses_a_speed_outside_the_tank(
     out = tmp_path / "strip.csv"
     assert sp.main(["--cones", "40", "--speeds", "8.5", "--variants", "transom", "--csv", str(out)]) == 0
     table = pd.read_csv(out)
-    assert list(table["contact"]) == ["upper"] and table["pitch_deg"].iloc[0] == pytest.approx(-6.939, abs=1e-3)
+    # -7.218 deg since the consistent twin-vortex fit (docs/rig-runs.md section 26; -6.939 deg with k_tv 0.0971)
+    assert list(table["contact"]) == ["upper"] and table["pitch_deg"].iloc[0] == pytest.approx(-7.218, abs=1e-3)
     with pytest.raises(SystemExit) as raised:
         sp.main(["--cones", "40", "--speeds", "12", "--variants", "transom"])
     assert raised.value.code == 2
@@ -165,11 +166,12 @@ def test_the_changed_rig_keeps_the_assumed_rules_for_mass_and_inertia():
 def test_the_domain_criterion_fails_on_the_default_rig_and_holds_on_the_chosen_one():
     # Reference: docs/rig-runs.md section 20 (measured 2026-12-13, law "strip"): at 8.5 m/s, 40 deg the default rig
     # (pivot 0.60 m, 120 mm) has no restoring trim with the frustum dry; the rig chosen by the stated rule (pivot
-    # 0.55 m, 100 mm) has one, on the lower wall at -1.274 deg (tolerance 0.01 deg).
+    # 0.55 m, 100 mm) has one, on the lower wall at -1.274 deg, -1.093 deg since the consistent twin-vortex fit of
+    # section 26 (tolerance 0.01 deg).
     assert sp.in_domain_trims(8.5, 40.0, sp.domain_rig_overrides(0.60, 0.120)) == []
     trims = sp.in_domain_trims(8.5, 40.0, sp.domain_rig_overrides(0.55, 0.100))
     assert len(trims) == 1 and trims[0][1] == "lower"
-    assert trims[0][0] == pytest.approx(-1.274, abs=0.01)
+    assert trims[0][0] == pytest.approx(-1.093, abs=0.01)
 
 
 def test_the_choice_rule_takes_the_full_row_nearest_the_default():
@@ -186,11 +188,12 @@ def test_the_choice_rule_takes_the_full_row_nearest_the_default():
 def test_the_in_domain_rigs_pitch_mode_is_a_prediction_below_the_tanks_4_6_hz():
     # Reference: docs/rig-runs.md section 20 (measured 2026-12-13; nothing fitted, the geometry chosen by the stated
     # rule before this number was computed): at 8.5 m/s, 40 deg the linearised pitch mode is 3.168 Hz with p_c frozen
-    # (damped) and 2.910 Hz with the gas in equilibrium (growing); tolerance 1 %. The tank's 4.6 Hz ([P] section 10)
-    # lies above both: the model is 31-37 % below it, recorded as a prediction of this assumed rig.
+    # (damped) and 2.910 Hz with the gas in equilibrium (growing); re-measured with the consistent twin-vortex fit of
+    # section 26: 3.090 and 2.853 Hz; tolerance 1 %. The tank's 4.6 Hz ([P] section 10) lies above both: the model is
+    # 33-38 % below it, recorded as a prediction of this assumed rig.
     row, = sp.domain_rig_linear(0.55, 0.100, cones=(40.0,), speeds=(8.5,))
-    assert row["frequency_hz"] == pytest.approx(3.168, rel=0.01) and row["stable"]
-    assert row["frequency_gas_equilibrium_hz"] == pytest.approx(2.910, rel=0.01)
+    assert row["frequency_hz"] == pytest.approx(3.090, rel=0.01) and row["stable"]
+    assert row["frequency_gas_equilibrium_hz"] == pytest.approx(2.853, rel=0.01)
     assert not row["stable_gas_equilibrium"] and row["damping_gas_equilibrium"] < 0.0
 
 
@@ -199,8 +202,8 @@ def test_the_default_rig_file_is_the_studys_choice_by_the_earlier_rigs_rules():
     # section 20 and the default since section 21: tank_data/rig_assumptions.toml holds its diameter, pivot, mass
     # (10.90 kg, 0.1 %) and pitch inertia about the pivot (I_cg + m d^2, 0.969 kg m^2, 0.1 %), the other entries the
     # earlier default's (rig_assumptions_balanced_120mm.toml, selected for this module); with it
-    # selected, the rig's 8.5 m/s, 40 deg lower-wall trim under the default law is -1.263 deg (measured; 0.01 deg)
-    # with the nose frustum dry.
+    # selected, the rig's 8.5 m/s, 40 deg lower-wall trim under the default law is -1.263 deg (measured; -1.082 deg
+    # since the consistent twin-vortex fit of section 26; 0.01 deg) with the nose frustum dry.
     from validation import linear, tank_data
     from validation.body_wetting import forebody_wetted_length, trim_wetting
 
@@ -217,20 +220,21 @@ def test_the_default_rig_file_is_the_studys_choice_by_the_earlier_rigs_rules():
         assert getattr(variant, name) == getattr(default, name)
     with tank_data.selected_files(rig_assumptions=path):
         trim = linear.rig_trim_point(8.5, 40.0, "lower")
-        assert math.degrees(trim.pitch) == pytest.approx(-1.263, abs=0.01)
+        assert math.degrees(trim.pitch) == pytest.approx(-1.082, abs=0.01)
         assert forebody_wetted_length(trim_wetting(trim)) == 0.0
 
 
 def test_with_the_cavity_pressure_held_the_in_domain_rig_ricochets_at_120_deg():
     # Reference: docs/rig-runs.md section 20 (measured 2026-12-13; nothing fitted): the in-domain rig (pivot 0.55 m,
     # 100 mm), cavity_pressure_mode 1, 4 s from -4 deg at 8.5 m/s with the 120 deg cone is classified ricochet
-    # (validation.regimes.classify_run over the report map's window, 0.5 s to the end) at 1.749 Hz
-    # (rig.settled_frequency, spectral, the same window; tolerance 2 %), and from 0 deg
+    # (validation.regimes.classify_run over the report map's window, 0.5 s to the end) at 1.749 Hz, 1.683 Hz since
+    # the consistent twin-vortex fit of section 26 (rig.settled_frequency, spectral, the same window; tolerance 2 %),
+    # and from 0 deg
     # at 8.5 m/s with the 40 deg cone lower-wall planing with the frustum dry; with the gas balance (mode 0) the
     # ricochet start stops before 4 s (the pitch-breathing growth).
     ricochet, = sp.domain_rig_runs(cavity_pressure_mode=1, start_pitches=(-4.0,), speeds=(8.5,), cones=(120.0,))
     assert ricochet["regime"] == "ricochet" and not ricochet["stopped"]
-    assert ricochet["frequency_hz"] == pytest.approx(1.749, rel=0.02)
+    assert ricochet["frequency_hz"] == pytest.approx(1.683, rel=0.02)
     planing, = sp.domain_rig_runs(cavity_pressure_mode=1, start_pitches=(0.0,), speeds=(8.5,), cones=(40.0,))
     assert planing["regime"] == "lower_wall_planing" and planing["forebody_wetted_share"] == 0.0
     gas, = sp.domain_rig_runs(cavity_pressure_mode=0, start_pitches=(-4.0,), speeds=(8.5,), cones=(120.0,))

@@ -7,13 +7,13 @@ docs/rig-runs.md section 26. What is verified:
 
 * the speeds of the printed Fr_d: V = Fr_d sqrt(g D_n), 8.054 / 9.035 / 10.0 m/s (14.3 gives 10.02, clipped to the
   printed 7-10 m/s), to 1e-3 m/s;
-* the model's sigma is that of its rig start (0.0206 at 8.5 m/s, 40 deg, 6.8 l/s: tank_data/rig_assumptions.toml's
-  basis, 0.0005) and grows with the cone angle (a larger drag, a larger cavity at a sigma, more leakage);
-* the calibration point is not returned: the disk at the fit's own mid-points gives 0.0378 (0.0005), not the fitted
-  0.035, because the fit gave the law an ellipsoid's volume (86.7 l) and the model gives it its steady cavity's (99.7
-  l, +15 %, 1 %); a strict statement of the state section 26 documents: a change of the calibration must change it;
-* the checks: reference 0.035, tolerance 0.005 absolute (the printed range); 40 and 60 deg not reproduced (0.0195,
-  0.0246), 120 deg predicted and passing (0.0338), the disk calibrated (0.0378), each value to 0.0005.
+* the model's sigma is that of its rig start (0.0190 at 8.5 m/s, 40 deg, 6.8 l/s; 0.0206 until the consistent fit of
+  section 26; 0.0005) and grows with the cone angle (a larger drag, a larger cavity at a sigma, more leakage);
+* the calibration point is returned: the disk at the fit's own mid-points gives the fitted 0.035 (1e-9), the fit
+  giving the law the model's steady volume (99.7 l, 0.5 l); until 2026-12-13 it gave an ellipsoid's (86.7 l) and the
+  model returned 0.0378 there (section 26);
+* the checks: reference 0.035, tolerance 0.005 absolute (the printed range); 40 and 60 deg not reproduced (0.0181,
+  0.0228), 120 deg predicted and passing (0.0312), the disk calibrated (0.0350), each value to 0.0005.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ def test_the_printed_froude_numbers_give_the_speeds():
 
 
 def test_the_sigma_is_the_rig_starts_and_grows_with_the_cone_angle(rows):
-    assert tank_sigma.equilibrium_sigma(40.0, 8.5, 6.8e-3) == pytest.approx(0.0206, abs=5e-4)
+    assert tank_sigma.equilibrium_sigma(40.0, 8.5, 6.8e-3) == pytest.approx(0.0190, abs=5e-4)
     mids = [row.sigma_mid for row in rows]
     assert [row.cone_angle_deg for row in rows] == [40.0, 60.0, 120.0, 180.0]
     assert mids == sorted(mids)
@@ -48,19 +48,18 @@ def test_the_sigma_is_the_rig_starts_and_grows_with_the_cone_angle(rows):
         assert row.sigma_low < row.sigma_mid < row.sigma_high
 
 
-def test_the_calibration_point_is_not_returned_by_the_model():
+def test_the_calibration_point_is_returned_by_the_model():
     disk = tank_sigma.equilibrium_sigma(180.0, PAPER_TANK_RIG_CASE.speed, PAPER_TANK_RIG_CASE.supply_rate)
-    assert disk == pytest.approx(0.0378, abs=5e-4)
+    assert disk == pytest.approx(PAPER_TANK_RIG_CASE.sigma, abs=1e-9)
     assert PAPER_TANK_RIG_CASE.sigma == 0.035
     given, model = tank_sigma.calibration_volumes()
-    assert (given, model) == pytest.approx((0.0867, 0.0997), abs=5e-4)
-    assert model / given == pytest.approx(1.15, abs=0.01)
+    assert given == model == pytest.approx(0.0997, abs=5e-4)
 
 
 def test_the_checks_against_the_printed_range(rows):
     checks = {check.id: check for check in tank_sigma.tank_sigma_checks(rows)}
-    expected = {"40": (0.0195, "fail", "[not reproduced]"), "60": (0.0246, "fail", "[not reproduced]"),
-                "120": (0.0338, "pass", "[predicted]"), "180": (0.0378, "pass", "[calibrated]")}
+    expected = {"40": (0.0181, "fail", "[not reproduced]"), "60": (0.0228, "fail", "[not reproduced]"),
+                "120": (0.0312, "pass", "[predicted]"), "180": (0.0350, "pass", "[calibrated]")}
     assert set(checks) == {f"{tank_sigma.CHECK_PREFIX}/{cone}" for cone in expected}
     for cone, (value, status, tag) in expected.items():
         check = checks[f"{tank_sigma.CHECK_PREFIX}/{cone}"]
@@ -69,7 +68,7 @@ def test_the_checks_against_the_printed_range(rows):
         assert (check.reference, check.tolerance) == pytest.approx((0.035, 0.005), abs=1e-12), cone
         assert check.note.startswith(tag), check.note
         assert "section 26" in check.note
-    assert "+15 %" in checks[f"{tank_sigma.CHECK_PREFIX}/180"].note
+    assert "returns the fitted value at the fit's point" in checks[f"{tank_sigma.CHECK_PREFIX}/180"].note
 
 
 def test_a_tank_file_with_two_base_diameters_is_refused():

@@ -167,15 +167,21 @@ def test_twin_vortex_leakage_at_a_hand_value():
 
 def test_twin_vortex_constant_reproduces_tank_rig_supply():
     # Reference: Q_in = 6.8 l/s, mid-point of 6.4-7.2 l/s at sigma 0.03-0.04 ([P] section 2). The
-    # constant is CALIBRATED on that point; the law must give it back (tolerance 1e-12 relative) and
-    # the rig must lie in the twin-vortex regime (sigma Fr_d < 1, [CH1958]).
+    # constant is CALIBRATED on that point; the law must give it back (tolerance 1e-12 relative) with the
+    # volume the simulation gives it, the steady cavity of eqs. (6)-(8) (docs/rig-runs.md section 26: until
+    # 2026-12-13 the fit used an ellipsoid, 15 % smaller, and k_tv was 0.0971), and the rig must lie in the
+    # twin-vortex regime (sigma Fr_d < 1, [CH1958]).
+    from supercav_fmu.cavity_steady import steady_cavity_volume
+
     k_tv = vent.calibrate_twin_vortex_constant()
     case = vent.PAPER_TANK_RIG_CASE
     c_x0 = 0.8275
     d_c = float(vent.steady_cavity_max_diameter(case.cavitator_diameter, c_x0, case.sigma))
-    l_c = float(vent.steady_cavity_length(case.cavitator_diameter, c_x0, case.sigma))
-    q = vent.twin_vortex_leakage(case.speed, vent.ellipsoid_cavity_volume(d_c, l_c), d_c, case.sigma, k_tv)
+    volume = steady_cavity_volume(case.cavitator_diameter, case.cone_angle, case.sigma)
+    assert vent.calibration_cavity_volume(case) == volume
+    q = vent.twin_vortex_leakage(case.speed, volume, d_c, case.sigma, k_tv)
     assert q == pytest.approx(6.8e-3, rel=1e-12)
+    assert k_tv == pytest.approx(0.0735, abs=5e-5)
     fr = vent.froude_number(case.speed, case.cavitator_diameter)
     assert 11.5 <= fr <= 14.3  # [P] section 2 range
     assert vent.closure_regime(case.sigma, fr) == "twin-vortex"
