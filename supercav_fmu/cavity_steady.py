@@ -341,9 +341,10 @@ STEADY_VOLUME_POINTS = 201
 def steady_cavity_volume(base_diameter, cone_angle, sigma):
     """Volume of the steady composite cavity, eqs. (6)-(8), from the cavitator base to the closure [m^3].
 
-    The trapezoid rule over :data:`STEADY_VOLUME_POINTS` points of :func:`section_area` (relative error about
-    1e-5 against the profile's integral). It is the volume the simulation gives the twin-vortex leakage law
-    (``Simulation._steady_volume``).
+    The trapezoid rule over :data:`STEADY_VOLUME_POINTS` points of :func:`section_area` (within 1e-4 of the
+    profile's integral by adaptive quadrature, tested at 40 deg and the disk). It is the volume the simulation gives
+    the twin-vortex leakage law (``Simulation._steady_volume``) and the one its constant is fitted with
+    (``ventilation.calibration_cavity_volume``).
     """
     length = float(closure_length(base_diameter, cone_angle, sigma))
     x = np.linspace(0.0, length, STEADY_VOLUME_POINTS)

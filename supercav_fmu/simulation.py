@@ -74,14 +74,16 @@ class RecordedRows:
     """The rows behind :meth:`Simulation.results`: float64 blocks of ``BLOCK_ROWS`` rows of ``columns`` values.
 
     A row costs ``8 * columns`` bytes (80 B for :data:`RESULT_COLUMNS`; until 2026-12-13 the rows were Python lists of
-    floats, about 360 B a row, measured by ``benchmarks/bench_memory.py``). Filled block by block, so a long run
-    allocates ``8 * columns * BLOCK_ROWS`` bytes at a time and never copies what it already holds.
+    floats, about 360 B a row, measured by ``benchmarks/bench_memory.py``), plus the unfilled rest of the last block
+    (at most ``8 * columns * BLOCK_ROWS`` bytes, 82 kB). Filled block by block, so a long run allocates one block at a
+    time and never copies what it already holds. The block size is read at construction (``BLOCK_ROWS``).
     """
 
     BLOCK_ROWS = 1024
 
     def __init__(self, columns: int):
         self.columns = int(columns)
+        self.block_rows = int(self.BLOCK_ROWS)
         self._blocks: list[np.ndarray] = []
         self._count = 0  # rows held
 
@@ -90,24 +92,24 @@ class RecordedRows:
 
     def append(self, row) -> None:
         """Append one row (a sequence of ``columns`` numbers)."""
-        index = self._count % self.BLOCK_ROWS
-        if index == 0 and self._count // self.BLOCK_ROWS == len(self._blocks):
-            self._blocks.append(np.empty((self.BLOCK_ROWS, self.columns)))
-        self._blocks[self._count // self.BLOCK_ROWS][index] = row
+        block, index = divmod(self._count, self.block_rows)
+        if block == len(self._blocks):
+            self._blocks.append(np.empty((self.block_rows, self.columns)))
+        self._blocks[block][index] = row
         self._count += 1
 
     def last(self) -> np.ndarray:
         """The last row, as a writable view (IndexError when empty)."""
         if not self._count:
             raise IndexError("RecordedRows.last: no row recorded")
-        k = self._count - 1
-        return self._blocks[k // self.BLOCK_ROWS][k % self.BLOCK_ROWS]
+        block, index = divmod(self._count - 1, self.block_rows)
+        return self._blocks[block][index]
 
     def drop_after(self, time: float) -> None:
         """Drop the rows whose first value (the time [s]) is later than ``time`` (a rewind by ``set_state``)."""
         while self._count and self.last()[0] > time:
             self._count -= 1
-        blocks_needed = -(-self._count // self.BLOCK_ROWS)  # ceil
+        blocks_needed = -(-self._count // self.block_rows)  # ceil
         del self._blocks[blocks_needed:]
 
     def clear(self) -> None:
@@ -115,10 +117,11 @@ class RecordedRows:
         self._blocks, self._count = [], 0
 
     def array(self) -> np.ndarray:
-        """The rows as one ``(len, columns)`` array (a copy)."""
+        """The rows as one ``(len, columns)`` array (a new array of exactly those rows)."""
         if not self._count:
             return np.zeros((0, self.columns))
-        return np.concatenate(self._blocks)[:self._count]
+        filled = self._count - (len(self._blocks) - 1) * self.block_rows  # rows in the last block
+        return np.concatenate(self._blocks[:-1] + [self._blocks[-1][:filled]])
 
 
 #: ``cavity_pressure_mode`` values (interface): the gas balance, p_c held at the start's value, sigma held
@@ -175,9 +178,10 @@ class Simulation:
         Gas supply rate that sets up the initial steady cavity [m^3/s].
     water : Water
     record : bool
-        Keep a row of results every internal step (for :meth:`results`): 80 B a step (:class:`RecordedRows`),
-        e.g. 0.33 MB for the paper's 500 m run (4167 steps of the default 1 ms). A long run that needs only the end state
-        or a few samples is cheaper with ``record=False`` and :meth:`outputs` at the times it needs.
+        Keep a row of results every internal step (for :meth:`results`): 80 B a step in blocks of 1024 rows
+        (:class:`RecordedRows`), e.g. 0.41 MB for the paper's 500 m run (4167 steps of the default 1 ms, 5 blocks).
+        A long run that needs only the end state or a few samples is cheaper with ``record=False`` and
+        :meth:`outputs` at the times it needs.
     """
 
     def __init__(self, vehicle: Vehicle = Vehicle(), settings: SimulationSettings | None = None,

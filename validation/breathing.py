@@ -19,7 +19,8 @@ Cases (:data:`CASES`)
 ``"vehicle"``
     The section 5 vehicle, ``Simulation`` defaults (re-entrant-jet leakage).
 ``"rig-lower-trim"``
-    Tank rig, 8.5 m/s, delta_z 0, started at the selected rig's lower-wall trim (-1.263 deg on the default rig;
+    Tank rig, 8.5 m/s, delta_z 0, started at the selected rig's lower-wall trim (-1.082 deg on the default rig, -1.263
+    deg before the consistent twin-vortex fit of docs/rig-runs.md section 26;
     docs/rig-runs.md section 22).
 
 Run: ``python -m validation.breathing [--steps 5e-4 2.5e-4 1.25e-4] [--duration 0.4]``; with ``--vortex-spacing``
@@ -54,8 +55,15 @@ from .tank_data import load_rig_assumptions
 CASES = {"rig-trim": (-6.9, 8.5, 0.0), "rig-swing": (2.0, 7.0, 7.5), "vehicle": None,
          "rig-lower-trim": (None, 8.5, 0.0)}
 #: Length of the measured response [s] per case: the rig's mode grows ~7/s (0.6 s: x 70 from a 1e-6
-#: mass perturbation, still linear); the vehicle's decays ~25/s (0.25 s: e^-6).
-DURATIONS = {"rig-trim": 0.6, "rig-swing": 0.6, "vehicle": 0.25, "rig-lower-trim": 0.6}
+#: mass perturbation, still linear); the vehicle's decays ~25/s (0.25 s: e^-6). The two rig trims 0.8 s since the
+#: consistent twin-vortex fit of 2026-12-13 (docs/rig-runs.md section 26), because on 0.6 s the matrix pencil no
+#: longer resolves their mode from its ladder neighbours (3.6 Hz apart):
+#: * "rig-trim": 0.6 s split it into 23.35 and 25.10 Hz either side of the predicted 24.41 Hz; from 0.7 s on one
+#:   mode (x 340 at 0.8 s, largest |d sigma| 2.5e-4, still linear);
+#: * "rig-lower-trim" (h = 0.5 ms): growth +5.36 / +6.74 / +6.82 1/s on 0.6 / 0.7 / 0.8 s against the predicted
+#:   +6.25 (24.12 Hz), at 23.97 / 24.04 / 24.03 Hz.
+#: Section 12's table was measured on 0.6 s.
+DURATIONS = {"rig-trim": 0.8, "rig-swing": 0.6, "vehicle": 0.25, "rig-lower-trim": 0.8}
 
 
 def build_simulation(case: str, internal_step: float) -> Simulation:

@@ -401,8 +401,30 @@ def _spectrum_inputs(table, frames, spectrum_case):
                               f"2 Hz", None)
 
 
+def tank_sigma_figure(rows, printed: tuple[float, float], calibrated: str = "disk"):
+    """The model's cavitation number at the tank's air supply per cavitator (:mod:`validation.tank_sigma` rows:
+    marker at the printed mid-points, bar over the printed supplies and Fr_d speeds) against the printed range
+    ``printed`` = (low, high) [1], shaded; ``calibrated`` names the cavitator the leakage constant is fitted on."""
+    figure, axis = plt.subplots(figsize=(6.4, 3.6))
+    axis.axhspan(*printed, color="0.85", label=f"[P] section 2: sigma ~ {printed[0]:g}-{printed[1]:g}")
+    for k, row in enumerate(rows):
+        axis.errorbar([k], [row.sigma_mid], yerr=[[row.sigma_mid - row.sigma_low], [row.sigma_high - row.sigma_mid]],
+                      fmt="s" if row.name == calibrated else "o", color="C1" if row.name == calibrated else "C0",
+                      capsize=4)
+        axis.annotate(f"{row.sigma_mid:.4f}", (k, row.sigma_mid), textcoords="offset points", xytext=(8, -3),
+                      fontsize=8)
+    axis.set_xticks(range(len(rows)), [row.name + (" *" if row.name == calibrated else "") for row in rows])
+    axis.set_xlim(-0.5, len(rows) - 0.5)
+    axis.set_ylabel("cavitation number sigma [1]")
+    axis.set_title("The model's sigma at the tank's air supply (gas equilibrium, twin-vortex law)", fontsize=9)
+    axis.legend(loc="upper left", fontsize=8)
+    axis.grid(True, axis="y", alpha=0.3)
+    figure.tight_layout()
+    return figure
+
+
 def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, mass_balance=None,
-                  long_ricochets=None, long_rows=None, mass_balance_own_offset: float = 0.0):
+                  long_ricochets=None, long_rows=None, mass_balance_own_offset: float = 0.0, sigma_rows=None):
     """Draw and register the rig figures; returns the :class:`validation.report.FigureRecord` list.
 
     ``pulsation``: ``(case, {treatment: frame})`` of :mod:`validation.rig_pulsation` for the figure
@@ -410,7 +432,8 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
     figure ``rig_mass_balance`` (``mass_balance_own_offset`` [m]: the report's rig's own offset,
     :func:`validation.rig_mass_balance.own_offset`); ``long_ricochets``: the frames :func:`validation.rig_pulsation.long_runs`
     kept for the figure ``rig_long_runs`` (None or empty: not drawn), ``long_rows`` its table (the frequencies
-    written in that figure)."""
+    written in that figure); ``sigma_rows``: :func:`validation.tank_sigma.tank_sigma_rows` for the figure
+    ``tank_sigma`` (None: not drawn)."""
     from .rig import FREQUENCY_TOLERANCE, SETTLE_TIME
 
     reference = tank.regime(rg.RICOCHET).frequency.value
@@ -501,5 +524,22 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
                     "docs/rig-runs.md sections 16, 21. " + ASSUMED_CAPTION,
             compared_with="the tank's ricochet at 4.6 Hz (paper section 10)", tolerance="not checked",
             source="paper section 10 (regime 3)"))
+        plt.close(figure)
+    if sigma_rows:
+        from .tank_sigma import is_calibration_point
+
+        printed = tank.conditions.cavitation_number
+        calibrated = next((row.name for row in sigma_rows if is_calibration_point(row)), "")
+        figure = tank_sigma_figure(sigma_rows, (printed.low, printed.high), calibrated)
+        records.append(report.register_figure(
+            out_dir, PART, "tank_sigma", figure=figure,
+            caption="The model's cavitation number at the tank's air supply for each tank cavitator: the gas "
+                    "equilibrium of the twin-vortex law with the steady cavity (markers at the printed mid-points, "
+                    "6.8 l/s and Fr_d 12.9; bars over the printed 6.4-7.2 l/s and the Fr_d-consistent 8.05-10 m/s), "
+                    "against the printed range (shaded; read as holding for each cavitator, an ASSUMPTION of "
+                    f"reading). *: the calibration point of the leakage constant ({calibrated}). The checks "
+                    "tank/conditions/cavitation_number/<cone>; table tank_sigma.csv; docs/rig-runs.md section 26",
+            compared_with=f"sigma ~ {printed.low:g}-{printed.high:g} at Q_in ~ 6.4-7.2 l/s",
+            tolerance="the printed range", source="paper section 2"))
         plt.close(figure)
     return records

@@ -1210,5 +1210,5 @@ def run(out_dir) -> list[Check]:
 
     figures_rig.write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=pulsation_case,
                               mass_balance=balance_rows, long_ricochets=long_ricochets, long_rows=long_rows,
-                              mass_balance_own_offset=own_offset)
+                              mass_balance_own_offset=own_offset, sigma_rows=sigma_rows)
     return checks + recorded_checks

@@ -135,7 +135,7 @@ def tank_sigma_checks(rows: list[TankSigma], tank=None) -> list:
                     f"ventilation.calibrate_twin_vortex_constant). {text}. The fit gives the law "
                     + ("the volume the model gives it, its steady cavity's (eqs. 6-8, "
                        f"{1e3 * model:.1f} l), so the model returns the fitted value at the fit's point; until "
-                       "2026-12-13 the fit used an ellipsoid 15 % smaller and the model gave 0.0378 here"
+                       "2026-12-13 the fit used an ellipsoid 13 % smaller (86.7 l) and the model gave 0.0378 here"
                        if same else
                        f"{1e3 * given:.1f} l, the model {1e3 * model:.1f} l ({100 * (model / given - 1):+.0f} %): the "
                        "model does not return the fitted value at the fit's point")

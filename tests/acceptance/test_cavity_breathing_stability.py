@@ -30,7 +30,8 @@ mode: it splits it into 23.35 Hz (+4.64 1/s) and 25.10 Hz (+5.57 1/s) of equal a
 (+2.8 %; 0.5 s: -2.3 %), while the zero crossings of the same difference signal give 24.34 Hz over 0.1-1 s. From
 0.7 s on the pencil resolves one mode: 24.39 / 24.40 / 24.37 / 24.37 Hz at 0.7 / 0.8 / 0.9 / 1.0 s (rates +6.95 to
 +7.26 1/s, within 0.2 % and 7 % of the prediction; the same at the -7.22 deg trim: 24.39 Hz, +7.10 1/s at 0.8 s).
-The rig case therefore uses a 0.8 s record (:data:`RIG_TRIM_DURATION`; growth x 340 from the 1e-6 perturbation,
+The rig case therefore uses a 0.8 s record (``breathing.DURATIONS["rig-trim"]``, since then also the study command's;
+growth x 340 from the 1e-6 perturbation,
 largest |d sigma| 2.5e-4, still linear): measured 24.40 Hz, +7.26 1/s against 24.41 Hz, +6.78 1/s (-0.04 %, +7.0 %).
 The tolerances are unchanged; the note above on the 0.6 s record's pencil error held for the old numbers only.
 """
@@ -47,15 +48,11 @@ from validation import breathing
 pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 INTERNAL_STEP = 2.5e-4  # [s] (the rig's step-converged ringing, docs/rig-runs.md section 10)
-#: [s] record of the rig case: 0.8 s, not breathing.DURATIONS' 0.6 s, on which the pencil splits the mode in two
-#: since the consistent k_tv of 2026-12-13 (module docstring)
-RIG_TRIM_DURATION = 0.8
 
 
 @pytest.mark.parametrize("case", ["rig-trim", "vehicle"])
 def test_breathing_eigenvalue_matches_the_time_loop(case):
-    duration = RIG_TRIM_DURATION if case == "rig-trim" else breathing.DURATIONS[case]
-    result, linear, _ = breathing.measure(case, INTERNAL_STEP, duration)
+    result, linear, _ = breathing.measure(case, INTERNAL_STEP, breathing.DURATIONS[case])
     frequency, rate = breathing.prediction(linear)
     nearest = min(result.modes, key=lambda mode: abs(mode[0] - frequency))
     # the predicted (least stable oscillatory) root is the least stable of the measured oscillatory modes

@@ -27,8 +27,9 @@ Re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735 (
 numbers above are those of k_tv 0.0971), only the 0.1 m run over the other adapters: upper-wall planing 1 (at -14
 deg, -6 deg start, 10 m/s), lower-wall planing 8: 4 at +14, 3 at +7.5 and 1 at -7.5 deg (-4 deg start, 7 m/s:
 lower 84 % of the window, range 0.84 deg; with k_tv 0.0971 undetermined, lower 80 %, range 2.99 deg). The stated
-thresholds hold; that every lower-wall run is at a nose-up adapter, which the test also asserted, no longer
-holds: it is now a strict xfail of its own.
+thresholds hold. That every lower-wall run is at a nose-up adapter, which the test also asserted, no longer holds;
+it rested on one run near the classifier's threshold, so it is no longer asserted (a review of 2026-12-13: a strict
+xfail of it would flip on unrelated changes).
 """
 
 from __future__ import annotations
@@ -83,14 +84,3 @@ def test_a_slightly_tail_heavy_rig_shows_both_planing_regimes(tail_heavy_at_the_
     lower = rows[rows["regime"] == rg.LOWER_WALL_PLANING]
     assert len(upper) >= 1 and (upper["rotary_angle_deg"] < 0).all(), upper
     assert int((lower["rotary_angle_deg"] > 0).sum()) >= 3, lower
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "changed with the consistent k_tv 0.0735 (docs/rig-runs.md section 26): one lower-wall planing run is at a "
-    "nose-down adapter (-4 deg, 7 m/s, delta_z -7.5 deg: lower 84 % of the window, range 0.84 deg), beside 7 at "
-    "+7.5 / +14 deg; with k_tv 0.0971 that run was undetermined (lower 80 %, range 2.99 deg) and all 6 lower-wall "
-    "runs were at the nose-up adapters"))
-def test_the_tail_heavy_rig_planes_on_the_lower_wall_only_at_nose_up_adapters(tail_heavy_at_the_other_adapters):
-    rows = tail_heavy_at_the_other_adapters
-    lower = rows[rows["regime"] == rg.LOWER_WALL_PLANING]
-    assert len(lower) >= 3 and (lower["rotary_angle_deg"] > 0).all(), lower

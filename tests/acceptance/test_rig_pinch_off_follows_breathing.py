@@ -44,7 +44,10 @@ def test_the_linear_breathing_theory_gives_the_growth_at_the_default_rig_trim():
     on the default rig too. Measured 2026-12-13 (``python -m validation.breathing --cases rig-lower-trim``, 8.5 m/s,
     delta_z 0, start at the lower-wall trim, gas mass x (1 + 1e-6), 0.6 s, h = 0.5 ms): 23.05 Hz, +7.32 1/s against
     the predicted 23.07 Hz, +6.52 1/s. Tolerances section 12's, stated there before its runs: frequency 2 %, growth
-    rate 15 % (the O(h) growth of the explicit section update; +6.99 1/s at 0.25 ms)."""
+    rate 15 % (the O(h) growth of the explicit section update; +6.99 1/s at 0.25 ms). Re-measured 2026-12-13 with the
+    consistent twin-vortex fit (docs/rig-runs.md section 26) on the 0.8 s record ``breathing.DURATIONS`` now gives:
+    24.03 Hz, +6.82 1/s against the predicted 24.12 Hz, +6.25 1/s (on 0.6 s the pencil's growth was +5.36, -14 %, its
+    fit not converged in the record's length)."""
     from validation import breathing
 
     result, linear, _ = breathing.measure("rig-lower-trim", 5e-4, breathing.DURATIONS["rig-lower-trim"])

@@ -221,3 +221,26 @@ def test_long_runs_caption_says_whether_the_map_has_a_ricochet(tmp_path):
         records = {r.name: r for r in fr.write_figures(tmp_path, table, frames, None, tank,
                                                        long_ricochets=ricochets, long_rows=_long_rows())}
         assert expected in records["long_runs"].caption
+
+
+def test_the_tank_sigma_figure_draws_each_cavitator_against_the_printed_range(tmp_path):
+    # Reference: [P] section 2, sigma ~ 0.03-0.04 (tank_test.toml), drawn as the shaded band; one marker per cavitator
+    # row at its mid-point value with its bar from the lowest to the highest value; the calibration point marked
+    # (synthetic rows, no simulation); write_figures registers it with its caption and a PNG
+    from validation.tank_sigma import TankSigma
+
+    rows = [TankSigma("cone40", 40.0, 0.018, 0.016, 0.020, 9.03, (8.05, 10.0), (0.0064, 0.0072)),
+            TankSigma("disk", 180.0, 0.035, 0.032, 0.039, 9.03, (8.05, 10.0), (0.0064, 0.0072))]
+    figure = fr.tank_sigma_figure(rows, (0.03, 0.04), "disk")
+    axis = figure.axes[0]
+    band = [patch for patch in axis.patches if "0.03-0.04" in str(patch.get_label())]
+    assert len(band) == 1
+    markers = [line for line in axis.lines if line.get_marker() in ("o", "s")]  # not the bars' caps
+    assert [(float(line.get_ydata()[0]), line.get_marker()) for line in markers] == [(0.018, "o"), (0.035, "s")]
+    bars = [segments for collection in axis.collections for segments in collection.get_segments()]
+    assert sorted((float(seg[0][1]), float(seg[1][1])) for seg in bars) == [(0.016, 0.020), (0.032, 0.039)]
+    assert [tick.get_text() for tick in axis.get_xticklabels()] == ["cone40", "disk *"]
+    table, frames = _map()
+    records = {r.name: r for r in fr.write_figures(tmp_path, table, frames, None, load_tank_test(), sigma_rows=rows)}
+    assert "calibration point of the leakage constant (disk)" in records["tank_sigma"].caption
+    assert "tank_sigma" not in {r.name for r in fr.write_figures(tmp_path, table, frames, None, load_tank_test())}

@@ -41,6 +41,22 @@ def test_rows_cross_block_boundaries_and_cost_eight_bytes_a_value():
     np.testing.assert_array_equal(rows.array()[-1], (7, -1, -2, 28))
 
 
+def test_the_block_size_is_the_instances_and_the_array_holds_only_the_rows():
+    # review of 2026-12-13: the class attribute was read at every call, so changing it broke a live record; and a
+    # one-row record's array was a view on a whole block (82 kB)
+    rows = RecordedRows(3)
+    rows.append((1.0, 2.0, 3.0))
+    RecordedRows.BLOCK_ROWS, saved = 2, RecordedRows.BLOCK_ROWS
+    try:
+        for k in range(5):
+            rows.append((k, k, k))
+    finally:
+        RecordedRows.BLOCK_ROWS = saved
+    assert rows.block_rows == saved and len(rows._blocks) == 1 and len(rows) == 6
+    table = rows.array()
+    assert table.shape == (6, 3) and table.base is None and table.nbytes == 6 * 3 * 8
+
+
 def test_drop_after_rewinds_and_frees_the_blocks_it_empties():
     rows = _SmallBlocks(2)
     for k in range(8):

@@ -169,7 +169,7 @@ def test_twin_vortex_constant_reproduces_tank_rig_supply():
     # Reference: Q_in = 6.8 l/s, mid-point of 6.4-7.2 l/s at sigma 0.03-0.04 ([P] section 2). The
     # constant is CALIBRATED on that point; the law must give it back (tolerance 1e-12 relative) with the
     # volume the simulation gives it, the steady cavity of eqs. (6)-(8) (docs/rig-runs.md section 26: until
-    # 2026-12-13 the fit used an ellipsoid, 15 % smaller, and k_tv was 0.0971), and the rig must lie in the
+    # 2026-12-13 the fit used an ellipsoid, 13 % smaller, and k_tv was 0.0971), and the rig must lie in the
     # twin-vortex regime (sigma Fr_d < 1, [CH1958]).
     from supercav_fmu.cavity_steady import steady_cavity_volume
 
