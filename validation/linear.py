@@ -2791,11 +2791,19 @@ def _cached_rig_analysis(speed: float, cone_angle_deg: float, contact: str, orde
     return None if trim is None else rig_analyse(trim, order, gas)
 
 
-def rig_point_trim(speed: float, cone_angle_deg: float) -> RigTrimPoint | None:
+def rig_point_trim(speed: float, cone_angle_deg: float, overrides: dict | None = None) -> RigTrimPoint | None:
     """The rig point's trim at delta_z = 0 that the report analyses: the upper-wall trim if it exists, else the
-    lower-wall one, else the free one (:data:`RIG_CONTACTS` order); None when the rig has none there."""
-    return next((trim for trim in (cached_rig_trim(speed, cone_angle_deg, c) for c in RIG_CONTACTS)
-                 if trim is not None), None)
+    lower-wall one, else the free one (:data:`RIG_CONTACTS` order); None when the rig has none there.
+    ``overrides``: further interface parameters (studies, e.g. ``validation.rig_length``; not cached)."""
+    def trim_on(contact):
+        if overrides is None:
+            return cached_rig_trim(speed, cone_angle_deg, contact)
+        try:
+            return rig_trim_point(speed, cone_angle_deg, contact, overrides=overrides)
+        except RigTrimError:
+            return None
+
+    return next((trim for trim in map(trim_on, RIG_CONTACTS) if trim is not None), None)
 
 
 def rig_point_analysis(speed: float, cone_angle_deg: float) -> RigAnalysis | None:

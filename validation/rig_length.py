@@ -65,43 +65,25 @@ def length_rig_overrides(model_length: float, planing_model: int = 0) -> dict:
         ``body_length``, ``pivot_station``, ``x_cg``, ``fin_station`` [m], ``mass`` [kg], ``inertia_y`` about the mass
         centre and ``inertia_x`` [kg m^2], ``planing_model``: for ``rig.rig_parameters(**overrides)``.
     """
-    from .rig_geometry import model_volume
-    from .strip_planing import RIG_DENSITY, RIG_INERTIA_RATIO
+    from .strip_planing import rig_mass_overrides
     from .tank_data import load_rig_assumptions
 
     where = "rig_length.length_rig_overrides"
     check_range("model_length", model_length, *LENGTH_RANGE, where, "m")
     default = load_rig_assumptions()
     scale = float(model_length) / default.model_length
-    rig = dataclasses.replace(default, model_length=float(model_length))
-    mass = RIG_DENSITY * model_volume(rig)
     return {"planing_model": int(planing_model), "body_length": float(model_length),
             "pivot_station": default.pivot_station * scale, "x_cg": default.mass_centre_station * scale,
-            "fin_station": float(model_length) - (default.model_length - default.fin_station), "mass": mass,
-            "inertia_y": RIG_INERTIA_RATIO * mass * float(model_length) ** 2,
-            "inertia_x": 0.5 * mass * (0.5 * default.body_diameter) ** 2}
+            "fin_station": float(model_length) - (default.model_length - default.fin_station),
+            **rig_mass_overrides(dataclasses.replace(default, model_length=float(model_length)))}
 
 
 def in_domain_cases(model_length: float) -> int:
     """How many of the nine (cone, speed) cases of docs/rig-runs.md section 20's criterion the rig of that length
     meets (law "strip": a restoring trim with the nose frustum dry; ``strip_planing.in_domain_trims``)."""
-    from .strip_planing import DOMAIN_CONES, DOMAIN_SPEEDS, in_domain_trims
+    from .strip_planing import domain_cases
 
-    overrides = length_rig_overrides(model_length, planing_model=3)
-    return sum(bool(in_domain_trims(speed, cone, overrides)) for cone in DOMAIN_CONES for speed in DOMAIN_SPEEDS)
-
-
-def report_trim(speed: float, cone_angle_deg: float, overrides: dict):
-    """The trim the report's check would analyse on that rig (``linear.rig_point_trim``'s order: upper, lower,
-    free), or None when it has none."""
-    from . import linear
-
-    for contact in linear.RIG_CONTACTS:
-        try:
-            return linear.rig_trim_point(speed, cone_angle_deg, contact, overrides=overrides)
-        except linear.RigTrimError:
-            continue
-    return None
+    return sum(bool(trims) for trims in domain_cases(length_rig_overrides(model_length, planing_model=3)).values())
 
 
 def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE_ANGLE_DEG,
@@ -110,7 +92,7 @@ def length_point(model_length: float, speed: float, cone_angle_deg: float = CONE
     when ``inertia_scan``, the largest frequency over the pivot-inertia scan with its factor (about 1.5 s)."""
     from . import linear
 
-    trim = report_trim(speed, cone_angle_deg, length_rig_overrides(model_length))
+    trim = linear.rig_point_trim(speed, cone_angle_deg, overrides=length_rig_overrides(model_length))
     row = {"length_m": float(model_length), "speed": float(speed), "cone_angle": float(cone_angle_deg),
            "contact": None, "pitch_deg": math.nan, "frequency_hz": math.nan, "damping": math.nan,
            "transit_time_s": math.nan, "frequency_no_delay_hz": math.nan,

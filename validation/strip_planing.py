@@ -296,22 +296,29 @@ RIG_DENSITY = _SECTION5.mass / (math.pi / 4.0 * _SECTION5.body_diameter ** 2 * _
 RIG_INERTIA_RATIO = _SECTION5.inertia_y / (_SECTION5.mass * _SECTION5.length ** 2)
 
 
+def rig_mass_overrides(rig) -> dict:
+    """``mass`` [kg], ``inertia_y`` about the mass centre and ``inertia_x`` [kg m^2] of a changed rig body by the rules
+    of ``tank_data/rig_assumptions.toml`` (ASSUMED): mass = :data:`RIG_DENSITY` times ``rig_geometry.model_volume``;
+    I_y = :data:`RIG_INERTIA_RATIO` m L^2 (the pivot's offset then adds m d^2 in the dynamics); I_x a solid
+    cylinder's m R^2 / 2 (as ``rig.rig_parameters``). ``rig``: a ``RigAssumptions`` with the changed body."""
+    from .rig_geometry import model_volume
+
+    mass = RIG_DENSITY * model_volume(rig)
+    return {"mass": mass, "inertia_y": RIG_INERTIA_RATIO * mass * rig.model_length ** 2,
+            "inertia_x": 0.5 * mass * (0.5 * rig.body_diameter) ** 2}
+
+
 def domain_rig_overrides(pivot_station: float, body_diameter: float, planing_model: int = 3) -> dict:
     """Interface parameters of the assumed rig with another pivot [m] and body diameter [m] (ASSUMED, see the module).
 
-    Mass and inertia follow the rules of ``tank_data/rig_assumptions.toml`` for the changed body (mass = the assumed
-    density times ``rig_geometry.model_volume``; I about the mass centre = 0.060 m L^2, the pivot's offset then adds
-    m d^2 in the dynamics); the rest of the rig as in that file; ``planing_model`` 3 is the law "strip".
+    Mass and inertia by :func:`rig_mass_overrides` for the changed body; the rest of the rig as in
+    ``tank_data/rig_assumptions.toml``; ``planing_model`` 3 is the law "strip".
     """
-    from .rig_geometry import model_volume
     from .tank_data import load_rig_assumptions
 
     rig = dataclasses.replace(load_rig_assumptions(), body_diameter=float(body_diameter))
-    mass = RIG_DENSITY * model_volume(rig)
     return {"planing_model": int(planing_model), "pivot_station": float(pivot_station),
-            "body_diameter": float(body_diameter), "mass": mass,
-            "inertia_y": RIG_INERTIA_RATIO * mass * rig.model_length ** 2,
-            "inertia_x": 0.5 * mass * (0.5 * float(body_diameter)) ** 2}
+            "body_diameter": float(body_diameter), **rig_mass_overrides(rig)}
 
 
 def in_domain_trims(speed: float, cone_angle_deg: float, overrides: dict) -> list[tuple[float, str]]:
@@ -335,16 +342,22 @@ def in_domain_trims(speed: float, cone_angle_deg: float, overrides: dict) -> lis
     return found
 
 
+def domain_cases(overrides: dict) -> dict[str, list]:
+    """"<cone>/<speed>" -> :func:`in_domain_trims` of the rig with ``overrides`` for every case of the criterion
+    (:data:`DOMAIN_CONES` x :data:`DOMAIN_SPEEDS`); the rig meets it where every list is non-empty."""
+    return {f"{cone:g}/{speed:g}": in_domain_trims(speed, cone, overrides)
+            for cone in DOMAIN_CONES for speed in DOMAIN_SPEEDS}
+
+
 def domain_sweep(pivots=DOMAIN_PIVOTS, diameters=DOMAIN_DIAMETERS, planing_model: int = 3) -> list[dict]:
     """One row per (pivot, diameter): the mass, the cases meeting the criterion (of 9) and each case's trims."""
     rows = []
     for pivot in pivots:
         for diameter in diameters:
             overrides = domain_rig_overrides(pivot, diameter, planing_model)
-            cases = {f"{cone:g}/{speed:g}": in_domain_trims(speed, cone, overrides)
-                     for cone in DOMAIN_CONES for speed in DOMAIN_SPEEDS}
+            cases = domain_cases(overrides)
             rows.append({"pivot_m": pivot, "diameter_m": diameter, "mass_kg": overrides["mass"],
-                         "cases_in_domain": sum(bool(v) for v in cases.values()), **{k: v for k, v in cases.items()}})
+                         "cases_in_domain": sum(bool(v) for v in cases.values()), **cases})
     return rows
 
 
