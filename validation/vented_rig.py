@@ -140,6 +140,97 @@ def candidate_runs(overrides: dict, progress=None) -> list[dict]:
     return domain_rig_runs(planing_model=0, cavity_pressure_mode=VENTED_MODE, overrides=overrides, progress=progress)
 
 
+#: The case of :func:`pivot_moment_budget` (docs/rig-runs.md section 29): cone [deg], towing speed [m/s], start pitch
+#: [deg]; the candidate's 40 deg case at 8.5 m/s, which ricochets from every start with the transom law and stops
+#: with law "strip".
+BUDGET_CASE = (40.0, 8.5, 0.0)
+#: Its sampled times [s]: before the first upper-wall contact (0.15 s), through it, past the strip run's stop (0.244 s).
+BUDGET_TIMES = (0.10, 0.16, 0.18, 0.20, 0.22, 0.24, 0.25)
+
+
+def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, times=BUDGET_TIMES) -> list[dict]:
+    """Why the candidate's runs under law "strip" stop: the pitch moments about the pivot along one run, by load group.
+
+    The run: the rig of ``overrides`` (:func:`vented_rig_overrides`), vented, with ``planing_model`` (0 transom, 3
+    strip), at ``case`` = (cone [deg], towing speed [m/s], start pitch [deg]); the model's own
+    ``VehicleDynamics.load_groups`` at each of ``times`` [s] (``rig_energy.load_groups`` / ``pivot_moment``), and,
+    as an independent steady reading of where the strip load acts, ``strip_planing.side_profiles`` /
+    ``strip_load`` (floored) on the body's upper and lower generatrix split at the cylinder's start: the nose
+    frustum's share and the cylinder's, force [N] and moment about the pivot [N m]. Moments are positive nose-up.
+
+    Returns
+    -------
+    list of dict
+        One row per time reached: ``time`` [s], ``pitch_deg``, ``contact`` (wall code), ``<group>_Nm`` for each
+        of ``rig_energy.GROUPS``, ``total_Nm``, and for ``side`` in upper / lower ``<side>_first_wetted_m`` (the
+        foremost wetted station, nan if dry), ``<side>_frustum_N``, ``<side>_frustum_Nm``, ``<side>_cylinder_N``,
+        ``<side>_cylinder_Nm``; a run the model stops ends the list with a row holding only ``time`` and ``stop``.
+    """
+    import numpy as np
+
+    from supercav_fmu.simulation import Simulation, SimulationStop
+
+    from . import rig as rig_module
+    from .rig_energy import GROUPS, load_groups, pivot_moment
+    from .strip_planing import side_profiles, strip_load
+    from .tank_data import load_rig_assumptions, load_tank_test
+
+    cone, speed, start = case
+    rig, tank = load_rig_assumptions(), load_tank_test()
+    parameters = rig_module.rig_parameters(rig, tank, start_pitch_deg=start, towing_speed=speed,
+                                           **{**overrides, "planing_model": int(planing_model),
+                                              "cavity_pressure_mode": VENTED_MODE})
+    simulation = Simulation.from_parameters(dict(parameters))
+    simulation.set_inputs(dict(rig_module.rig_inputs(rig, tank, cone_angle_deg=cone)))
+    simulation.initialize()
+    pivot = simulation.pivot_body
+    pivot_station = simulation.vehicle.x_cg - pivot[0]
+    cylinder_start = simulation.vehicle.cylinder_start
+    rows = []
+    for time in times:
+        try:
+            simulation.advance_to(time)
+        except SimulationStop as stop:
+            rows.append({"time": float(time), "stop": stop.reason})
+            break
+        state = simulation.state
+        groups = load_groups(simulation.dynamics, state, simulation._controls(state), simulation.cavity,
+                             simulation.cavity_pressure())
+        row = {"time": float(time), "pitch_deg": simulation.outputs()["pitch"], "contact": int(groups["contact"])}
+        for group in GROUPS:
+            row[f"{group}_Nm"] = pivot_moment(*groups[group], pivot)
+        row["total_Nm"] = sum(row[f"{group}_Nm"] for group in GROUPS)
+        body_speed = float(np.linalg.norm(state[3:6]))
+        for side, sign in (("upper", 1.0), ("lower", -1.0)):
+            profile = side_profiles(simulation.dynamics, state, simulation.cavity)[side]
+            load = strip_load(profile.stations, profile.immersion, profile.gap, profile.radius, body_speed,
+                              simulation.water.density, suction=False)
+            wetted = profile.stations[profile.immersion > 0.0]
+            row[f"{side}_first_wetted_m"] = float(wetted[0]) if wetted.size else math.nan
+            # the force acts along -sign y_b (away from the wall) at the segment's station s
+            moment = -sign * (pivot_station - load.segment_station) * load.segment_force
+            forebody = load.segment_station < cylinder_start
+            for part, where in (("frustum", forebody), ("cylinder", ~forebody)):
+                row[f"{side}_{part}_N"] = float(np.sum(load.segment_force[where]))
+                row[f"{side}_{part}_Nm"] = float(np.sum(moment[where]))
+        rows.append(row)
+    return rows
+
+
+def format_budget_row(row: dict) -> str:
+    """One printed line of :func:`pivot_moment_budget`."""
+    from .rig_energy import GROUPS
+
+    if "stop" in row:
+        return f"t {row['time']:.2f} s: stopped ({row['stop']})"
+    return (f"t {row['time']:.2f} s, pitch {row['pitch_deg']:+.2f} deg, contact {row['contact']}: pivot moments "
+            + ", ".join(f"{group} {row[f'{group}_Nm']:+.2f}" for group in GROUPS) + f", total {row['total_Nm']:+.2f}"
+            " N m; strip probe, upper side from " + (f"{row['upper_first_wetted_m']:.3f} m" if
+                                                     math.isfinite(row["upper_first_wetted_m"]) else "(dry)")
+            + f": frustum {row['upper_frustum_N']:.1f} N ({row['upper_frustum_Nm']:+.2f} N m), cylinder "
+              f"{row['upper_cylinder_N']:.1f} N ({row['upper_cylinder_Nm']:+.2f} N m)")
+
+
 def format_row(row: dict) -> str:
     """One printed line of the sweep."""
     missed = [key for key in row if "/" in key and not row[key]]
@@ -154,12 +245,26 @@ def main(argv=None) -> int:
     parser.add_argument("--candidate", type=float, nargs=3, metavar=("LENGTH", "PIVOT_FRACTION", "DIAMETER"),
                         help="instead of the sweep: the predictions of one geometry (trims, pitch modes, the map's "
                              "runs), e.g. the sweep's choice 0.9 0.5 0.08 (docs/rig-runs.md section 29)")
+    parser.add_argument("--budget", action="store_true",
+                        help="with --candidate: instead of its predictions, the pitch-moment budget of its 40 deg, "
+                             "8.5 m/s run from 0 deg under the transom law and law 'strip' (why the latter stops)")
     args = parser.parse_args(argv)
+    if args.budget and args.candidate is None:
+        parser.error("--budget needs --candidate LENGTH PIVOT_FRACTION DIAMETER")
     if args.candidate is not None:
         try:
             overrides = vented_rig_overrides(*args.candidate)
         except ParameterError as error:
             parser.exit(2, f"python -m validation.vented_rig: {error}\n")
+        if args.budget:
+            rows = []
+            for law, name in ((0, "transom"), (3, "strip")):
+                print(f"law {name}:", flush=True)
+                for row in pivot_moment_budget(overrides, law):
+                    print("  " + format_budget_row(row), flush=True)
+                    rows.append({"law": name, **row})
+            write_study_rows(rows, args.csv)
+            return 0
         for row in candidate_trims(overrides):
             print(f"{row['cone_angle']:g} deg, {row['speed']:g} m/s: "
                   + (f"{row['contact']} trim {row['pitch_deg']:+.2f} deg (k {row['stiffness']:+.0f} 1/s^2), pitch "

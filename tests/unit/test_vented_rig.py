@@ -13,6 +13,8 @@ value):
   diameter, the pivot further aft); else the fallback's six at 8.5 and 10 m/s; else none (synthetic rows);
 * the candidate's predictions at 40 deg, 8.5 m/s (measured 2026-12-13, docs/rig-runs.md section 29): the transom
   law's upper-wall trim and its pitch mode, and the ricochet of the run from 0 deg;
+* why the candidate's runs under law "strip" stop (the pitch-moment budget of its 40 deg, 8.5 m/s run, measured
+  2026-12-13): the frustum's share of the strip load cancels the cylinder's restoring moment;
 * an out-of-range pivot fraction is refused with its range.
 """
 
@@ -105,3 +107,26 @@ def test_the_candidate_predictions_at_8_5_m_s():
     (run,) = domain_rig_runs(planing_model=0, cavity_pressure_mode=3, overrides=overrides, start_pitches=(0.0,),
                              speeds=(8.5,), cones=(40.0,))
     assert run["regime"] == regimes.RICOCHET and run["frequency_hz"] == pytest.approx(2.657, rel=0.01)
+
+
+def test_the_strip_runs_stop_because_the_frustum_cancels_the_tails_moment():
+    # measured 2026-12-13 (docs/rig-runs.md section 29, "Why law strip's runs stop"), the candidate's 40 deg run at
+    # 8.5 m/s from 0 deg; moments about the pivot, positive nose-up. With law "strip", at 0.20 s (pitch -9.05 deg,
+    # upper wall): the steady probe's frustum share is -3.45 N m against the cylinder's +3.31 N m, the model's strip
+    # planing moment only +0.49 N m (it was +7.97 at 0.16 s) and the total -1.42 N m (the cavitator's -3.88 wins over
+    # the fins' +1.97); the run stops by 0.25 s with the transom a body diameter into the wall. With the transom law,
+    # at the same time the planing moment is +8.50 N m, the total +4.93 N m, and the run goes on (tolerance 0.05 N m
+    # on each measured moment, 0.05 deg on the pitch)
+    overrides = vented_rig.vented_rig_overrides(0.9, 0.5, 0.080)
+    strip = {row["time"]: row for row in vented_rig.pivot_moment_budget(overrides, 3)}
+    at = strip[0.20]
+    assert at["contact"] == 2 and at["pitch_deg"] == pytest.approx(-9.05, abs=0.05)
+    assert at["upper_frustum_Nm"] == pytest.approx(-3.45, abs=0.05)
+    assert at["upper_cylinder_Nm"] == pytest.approx(3.31, abs=0.05)
+    assert at["planing_Nm"] == pytest.approx(0.49, abs=0.05)
+    assert strip[0.16]["planing_Nm"] == pytest.approx(7.97, abs=0.05)
+    assert at["total_Nm"] == pytest.approx(-1.42, abs=0.05) and at["cavitator_Nm"] == pytest.approx(-3.88, abs=0.05)
+    assert "into the cavity wall (more than the body diameter)" in strip[0.25]["stop"]
+    transom = {row["time"]: row for row in vented_rig.pivot_moment_budget(overrides, 0)}
+    assert transom[0.20]["planing_Nm"] == pytest.approx(8.50, abs=0.05)
+    assert transom[0.20]["total_Nm"] == pytest.approx(4.93, abs=0.05) and "stop" not in transom[0.25]
