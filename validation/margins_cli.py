@@ -220,9 +220,10 @@ def _depth_loop_rows(result, gas: str) -> list:
         return [("depth-mode loop (fast modes residualised):", "not given",
                  "with sigma held the loads do not see the depth: its poles near s = 0 and margins say nothing "
                  "(docs/linearisation.md section 8); the full loop below holds")]
-    stable, gains = _depth_stable_gains(result)
+    plant = depth_mode_plant(result.longitudinal)
+    stable, gains = _depth_stable_gains(result, plant)
     how = "(pole scan, 200 factors a decade: each end is the last stable factor scanned, to within 1.2 %)"
-    artefact = _feedthrough_factor(result)
+    artefact = _feedthrough_factor(result, plant)
     if math.isfinite(gains[1]) and math.isfinite(artefact) and abs(gains[1] / artefact - 1.0) < 0.05:
         how += (f"; the upper end is where the residualised plant's feedthrough gives 1 - a K D = 0 (a = "
                 f"{artefact:.4g}): an artefact of the reduction, not a margin of the vehicle")
@@ -234,21 +235,21 @@ def _depth_loop_rows(result, gas: str) -> list:
             _gain_range_row(stable, gains, how)]
 
 
-def _feedthrough_factor(result) -> float:
-    """The factor a at which 1 - a K D of the depth-mode plant is singular (nan when K D is 0): where a closed-loop
-    pole of the residualised loop passes through infinity."""
-    plant = depth_mode_plant(result.longitudinal)
+def _feedthrough_factor(result, plant) -> float:
+    """The factor a at which 1 - a K D of the depth-mode ``plant`` (``linear.depth_mode_plant``) is singular (nan when
+    K D is 0): where a closed-loop pole of the residualised loop passes through infinity."""
     loop_gain = float((np.asarray(result.gain, dtype=float) @ np.asarray(plant.D, dtype=float)[:, :1]).item())
     return 1.0 / loop_gain if loop_gain != 0.0 else math.nan
 
 
-def _depth_stable_gains(result) -> tuple[bool, tuple[float, float]]:
+def _depth_stable_gains(result, plant) -> tuple[bool, tuple[float, float]]:
     """(the depth-mode loop stable at K, its stable-gain range): the analysis's range, or, when K itself is unstable,
-    the scan's stable interval nearest to 1 (:func:`validation.linear.stable_gain_range` with ``nearest``)."""
+    the scan's stable interval nearest to 1 of the depth-mode ``plant`` (:func:`validation.linear.stable_gain_range`
+    with ``nearest``)."""
     stable = bool(np.max(result.depth_closed_loop_poles.real) < 0.0)
     if stable:
         return True, result.depth_stable_gains
-    return False, stable_gain_range(depth_mode_plant(result.longitudinal), result.gain, nearest=True)
+    return False, stable_gain_range(plant, result.gain, nearest=True)
 
 
 def _full_loop_stable_gains(result) -> tuple[bool, tuple[float, float]]:

@@ -52,7 +52,7 @@ SPEEDS = (7.0, 8.5, 10.0)
 LENGTH_RANGE = (0.5, 2.0)
 
 
-def length_rig_overrides(model_length: float, planing_model: int = 0) -> dict:
+def length_rig_overrides(model_length: float, planing_model: int = 0, body_diameter: float | None = None) -> dict:
     """Interface parameters of the default rig at another length [m], by the module's rule (ALL ASSUMED).
 
     Parameters
@@ -61,12 +61,16 @@ def length_rig_overrides(model_length: float, planing_model: int = 0) -> dict:
         The model's length from the cavitator base plane to the transom [m], in :data:`LENGTH_RANGE`.
     planing_model : int
         The interface's ``planing_model`` (0, the report's law; 3, "strip", for the domain criterion).
+    body_diameter : float, optional
+        Another body diameter [m] (``validation.vented_rig``), the mass and inertia following it by the same rule;
+        default the rig's.
 
     Returns
     -------
     dict
         ``body_length``, ``pivot_station``, ``x_cg``, ``fin_station`` [m], ``mass`` [kg], ``inertia_y`` about the mass
-        centre and ``inertia_x`` [kg m^2], ``planing_model``: for ``rig.rig_parameters(**overrides)``.
+        centre and ``inertia_x`` [kg m^2], ``planing_model`` (and ``body_diameter`` [m] when given): for
+        ``rig.rig_parameters(**overrides)``.
     """
     from .strip_planing import rig_mass_overrides
     from .tank_data import load_rig_assumptions
@@ -75,10 +79,14 @@ def length_rig_overrides(model_length: float, planing_model: int = 0) -> dict:
     check_range("model_length", model_length, *LENGTH_RANGE, where, "m")
     default = load_rig_assumptions()
     scale = float(model_length) / default.model_length
+    body = dataclasses.replace(default, model_length=float(model_length))
+    diameter = {} if body_diameter is None else {"body_diameter": float(body_diameter)}
+    if diameter:
+        body = dataclasses.replace(body, **diameter)
     return {"planing_model": int(planing_model), "body_length": float(model_length),
             "pivot_station": default.pivot_station * scale, "x_cg": default.mass_centre_station * scale,
             "fin_station": float(model_length) - (default.model_length - default.fin_station),
-            **rig_mass_overrides(dataclasses.replace(default, model_length=float(model_length)))}
+            **diameter, **rig_mass_overrides(body)}
 
 
 def in_domain_cases(model_length: float) -> int:

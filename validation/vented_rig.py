@@ -55,20 +55,13 @@ FALLBACK_SPEEDS = (8.5, 10.0)
 def vented_rig_overrides(model_length: float, pivot_fraction: float, body_diameter: float) -> dict:
     """Interface parameters of the rule's rig (ALL ASSUMED): ``validation.rig_length``'s rig at ``model_length`` [m]
     with its pivot at ``pivot_fraction`` of the length and the body ``body_diameter`` [m], vented, law "strip"."""
-    import dataclasses
-
     from .rig_length import length_rig_overrides
-    from .strip_planing import rig_mass_overrides
-    from .tank_data import load_rig_assumptions
 
     where = "vented_rig.vented_rig_overrides"
     check_range("pivot_fraction", pivot_fraction, 0.1, 0.9, where, "1")
     check_range("body_diameter", body_diameter, 0.06, 0.2, where, "m")
-    overrides = length_rig_overrides(model_length, planing_model=3)
-    rig = dataclasses.replace(load_rig_assumptions(), model_length=float(model_length),
-                              body_diameter=float(body_diameter))
-    overrides.update(pivot_station=float(pivot_fraction) * float(model_length), body_diameter=float(body_diameter),
-                     cavity_pressure_mode=VENTED_MODE, **rig_mass_overrides(rig))
+    overrides = length_rig_overrides(model_length, planing_model=3, body_diameter=body_diameter)
+    overrides.update(pivot_station=float(pivot_fraction) * float(model_length), cavity_pressure_mode=VENTED_MODE)
     return overrides
 
 
