@@ -130,3 +130,10 @@ def test_the_strip_runs_stop_because_the_frustum_cancels_the_tails_moment():
     transom = {row["time"]: row for row in vented_rig.pivot_moment_budget(overrides, 0)}
     assert transom[0.20]["planing_Nm"] == pytest.approx(8.50, abs=0.05)
     assert transom[0.20]["total_Nm"] == pytest.approx(4.93, abs=0.05) and "stop" not in transom[0.25]
+
+
+def test_the_budget_needs_a_candidate(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        vented_rig.main(["--budget"])
+    assert exit_info.value.code == 2
+    assert "--budget needs --candidate LENGTH PIVOT_FRACTION DIAMETER" in capsys.readouterr().err
