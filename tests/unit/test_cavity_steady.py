@@ -68,7 +68,9 @@ def test_eq4_formulae(d_n, c_x0, sigma):
 def test_profile_maximum_close_to_eq4_diameter():
     """Consistency of the composite profile with eq. (4): at the paper's section 5 case (disk,
     70 mm, sigma = 0.02) the largest diameter of (6)+(7), 0.4698 m, is within 2 % of D_c of
-    eq. (4), 0.4641 m ([derived]: eq. (7) uses c_x0, eq. (4) c_x0 (1+sigma)/kappa).  Tolerance 2 %."""
+    eq. (4), 0.4641 m ([derived]: the frontal area S1 of eq. (6) adds to the main part of eq. (7); the coefficients
+    alone, sqrt(c_x0) in eq. (7) against sqrt(c_x0 (1+sigma)/kappa) in eq. (4), would make it 3 % smaller;
+    docs/physics-cavity.md section 1.1).  Tolerance 2 %."""
     x = np.linspace(0.0, 7.0, 20001)
     d_max = 2 * np.sqrt(cs.section_area(x, D_DISK, DISK, SIGMA_5).max() / math.pi)
     d_c = cs.cavity_max_diameter(D_DISK, drag_coefficient_zero_sigma(DISK), SIGMA_5)
