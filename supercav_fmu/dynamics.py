@@ -74,8 +74,9 @@ class Controls:
     delta_z, delta_y : float
         Cavitator rotary angles [rad] (docs/architecture.md).
     fin_deflection : float
-        Deflection of the vertical fins [rad], positive turns the fin trailing edge to port
-        (yawing the nose to starboard... see docs/vehicle.md).
+        Deflection of the vertical fins [rad], positive turns the fins' leading edges to port (trailing edges to
+        starboard): the fin force pushes the tail to port and yaws the nose to starboard (``autopilot``
+        ``ProgramPathController.fin_deflection``; docs/vehicle.md).
     cone_angle : float
         Cone angle beta_n [rad].
     """
@@ -710,7 +711,8 @@ def cavitator_force_body_components(fx, fy, fz, drag, lift, lx, ly, lz, flow_axe
     inclination of the cavitator axis to the inflow). "flow": drag along the inflow, lift normal
     to it (``Cavitator.loads().force``). Evidence for "body" (docs/vehicle.md): Table 3 implies
     through eq. (1) at delta = delta_z* + psi* the same cavitator lift (2331-2343 N) for every
-    cone column, and the "body" balance needs 2360 N for all of them (1 %); with "flow" the
+    cone column, and the "body" balance needs 2334 / 2337 / 2342 N at 40 / 60 / 180 deg with the cross of fins
+    (0.4 %; 2360 N with the earlier vertical fins; docs/vehicle.md "Loads"); with "flow" the
     drag's moment arm makes the needed lift differ by +/-6 % between cone angles.
     """
     if flow_axes:

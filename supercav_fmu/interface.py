@@ -160,7 +160,8 @@ INPUTS: tuple[Variable, ...] = (
        "delta_z_from_balance), an offset added to the autopilot's command when it is on"),
     _i("delta_y", "deg", 0.0, -20.0, 20.0,
        "Rotary angle in the horizontal plane (course control), absolute"),
-    _i("fin_deflection", "deg", 0.0, -30.0, 30.0, "Deflection of the vertical fins (course)"),
+    _i("fin_deflection", "deg", 0.0, -30.0, 30.0, "Deflection of the vertical fins (course): positive turns their "
+       "leading edges to port, pushing the tail to port and turning the vehicle to starboard"),
     _i("gas_supply_rate", "m3/s", 0.072125, 0.0, 10.0, "Gas supply rate Q_in into the cavity"),
     _i("path_depth", "m", 10.0, 0.0, 1000.0, "Program path: commanded depth of the mass centre"),
     _i("path_course", "deg", 0.0, -180.0, 180.0,
