@@ -73,7 +73,11 @@ class DepthStabilizer:
         pitch : float
             psi [rad].
         pitch_rate : float
-            d psi / dt [rad/s] (our omega_z, positive nose up).
+            The pitch rate [rad/s], positive nose up. ``Simulation`` passes the angular velocity's component about
+            the earth's horizontal z_E axis, (R omega_B)_z = dpsi/dt cos(phi) - dgamma/dt sin(phi) cos(psi) for the
+            yaw-pitch-roll angles of docs/frames.md (checked by finite differences): d psi / dt when the yaw phi is
+            0; with no roll rate it differs from it by the factor cos(phi), 0.5 % at 6 deg of yaw (a choice: the
+            paper does not define its omega_z's axis).
         speed : float
             V [m/s].
         """
