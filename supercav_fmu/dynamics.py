@@ -446,12 +446,19 @@ class VehicleDynamics:
             self._deflected_fins = cached
         return cached[1]
 
+    def pivot_inertia(self, pivot_body) -> float:
+        """The rig's moment of inertia about the pivot's z_b axis, ``I_zz + m (d_x^2 + d_y^2)`` [kg m^2] (parallel
+        axes; ``pivot_body`` the pivot relative to the mass centre in body axes [m], d = -pivot_body)."""
+        d_x, d_y = -float(pivot_body[0]), -float(pivot_body[1])
+        return float(self.inertia[2, 2] + self.vehicle.mass * (d_x * d_x + d_y * d_y))
+
     def pivot_derivative(self, state, loads: Loads, pivot_body) -> np.ndarray:
         """d state / dt of the towing-tank rig: free in pitch only about a pivot towed at constant velocity.
 
         Paper section 10, Fig. 14. The pivot moves with a constant velocity; the body rotates about
         the pivot's z axis (body z_b, horizontal). With ``d`` the vector from the pivot to the mass
-        centre, ``I_P = I_zz + m |d|^2`` (parallel axes), the moment of all loads about the pivot
+        centre, ``I_P = I_zz + m (d_x^2 + d_y^2)`` (parallel axes, about z_b; = I_zz + m |d|^2 for the
+        rig's pivot on the body axis), the moment of all loads about the pivot
         ``M_P = M_G + d x F`` gives ``d omega_z / dt = M_P,z / I_P``; ``omega_x = omega_y = 0``; the
         mass centre follows the constraint ``v = v_pivot + omega x d``,
         ``dv/dt = domega/dt x d + omega x (omega x d)``. The reaction of the rig carries the rest.
@@ -468,7 +475,7 @@ class VehicleDynamics:
         force_b = rot.T @ loads.force_earth
         d_b = -np.asarray(pivot_body, dtype=float)
         moment_pivot = loads.moment_body + _cross(d_b, force_b)
-        inertia_pivot = self.inertia[2, 2] + self.vehicle.mass * float(d_b @ d_b)
+        inertia_pivot = self.pivot_inertia(pivot_body)
         omega_z = float(state[12])
         alpha_z = float(moment_pivot[2]) / inertia_pivot
         omega_b = np.array([0.0, 0.0, omega_z])

@@ -2243,13 +2243,12 @@ def rig_trim_point(speed: float = 8.5, cone_angle_deg: float = 40.0, contact: st
     chosen = min(matching, key=lambda e: (e.stiffness >= 0.0, abs(e.pitch)))
     _, loads, _, pressure = curve.evaluate(chosen.pitch)
     c_y, direction = sim.dynamics.cavity_lift_input(loads)
-    offset = -np.asarray(sim.pivot_body, dtype=float)
     return RigTrimPoint(
         cone_angle=sim.initial_cone_angle, dynamics=sim.dynamics, delta_z=math.radians(delta_z_deg),
         pitch=chosen.pitch, speed=sim.initial_speed, depth=sim.initial_depth,
         sigma=sim.start_sigma(curve.state(chosen.pitch)), spacing=sim.spacing, cavity_pressure=pressure,
         lift_vector=c_y * np.asarray(direction, dtype=float), stabilizer=None, pivot_body=np.asarray(sim.pivot_body, dtype=float).copy(), contact=contact,
-        pivot_inertia=float(sim.dynamics.inertia[2, 2] + sim.vehicle.mass * float(offset @ offset)),
+        pivot_inertia=sim.dynamics.pivot_inertia(sim.pivot_body),
         stiffness=chosen.stiffness)
 
 

@@ -251,7 +251,7 @@ def energy_run(parameters, inputs, duration: float = rig.RUN_DURATION,
     simulation.initialize()
     h = simulation.settings.internal_step
     pivot_body = np.array(simulation.pivot_body, dtype=float)
-    inertia_pivot = float(simulation.dynamics.inertia[2, 2] + simulation.vehicle.mass * float(pivot_body @ pivot_body))
+    inertia_pivot = simulation.dynamics.pivot_inertia(pivot_body)
     rows, times, frame_rows, stop_reason = [], [], [], ""
     def groups(state, controls, cavity, cavity_pressure, cavity_shift):
         parts = load_groups(simulation.dynamics, state, controls, cavity, cavity_pressure, cavity_shift)

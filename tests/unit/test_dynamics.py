@@ -115,6 +115,14 @@ def test_pivot_derivative_keeps_the_pivot_fixed_in_the_towed_frame():
     assert derivative[10] == derivative[11] == 0.0
 
 
+
+def test_pivot_inertia_is_the_parallel_axis_term_about_z_b():
+    """I_P = I_zz + m (d_x^2 + d_y^2) about the pivot's z_b axis (parallel axes): the section 5 vehicle's I_z = 900
+    kg m^2, m = 600 kg; an offset along z_b (parallel to the axis) adds nothing (exact to round-off)."""
+    dynamics = dynamics_for(40.0)
+    assert dynamics.pivot_inertia(np.array([0.4, 0.0, 0.0])) == pytest.approx(900.0 + 600.0 * 0.16, rel=1e-15)
+    assert dynamics.pivot_inertia(np.array([0.3, -0.4, 0.7])) == pytest.approx(900.0 + 600.0 * 0.25, rel=1e-15)
+
 # ----------------------------------------------------------------------------------------------
 def test_law_choice_by_the_sign_of_the_lift_slope():
     """Section 7: law (16) for beta_n > beta_cr, law (17) for beta_n < beta_cr = 86.85 deg."""
