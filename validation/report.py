@@ -522,8 +522,8 @@ def basis_label(note: str) -> str:
 
     The tag wins (:func:`tagged_note`; "verification" is set by its tag only). Without a tag:
     "predicted" when it denies a calibration ("not calibrated", "nothing calibrated on ...",
-    "no rig parameter was calibrated": a negation up to four words before the verb, or
-    "uncalibrated"), "calibrated" when it says calibrated / fitted, "predicted" when it says predicted.
+    "no rig parameter was calibrated", "nothing fitted on this cavitator": a negation up to four words before the
+    verb, or "uncalibrated"), "calibrated" when it says calibrated / fitted, "predicted" when it says predicted.
     Keywords cannot read a note that both affirms and denies a calibration ("c_x0 fitted on Table 2;
     not calibrated on this value" reads as predicted): such a note must carry its tag (the report's
     parts tag every note that speaks of a calibration).
@@ -532,7 +532,7 @@ def basis_label(note: str) -> str:
     if tag in BASIS_TAGS:
         return tag
     text = (note or "").lower()
-    negated = re.search(r"\b(?:not|nothing|never|no)\s+(?:[\w.]+\s+){0,4}calibrat|\bun-?calibrat", text)
+    negated = re.search(r"\b(?:not|nothing|never|no)\s+(?:[\w.]+\s+){0,4}(?:calibrat|fitted)|\bun-?calibrat", text)
     if negated:
         return "predicted"
     if re.search(r"\b(calibrat\w*|fitted)\b", text):
@@ -936,8 +936,8 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
              f'<tr><th>passed</th><td class="pass">{counts[OUTCOME_PASS]}</td></tr>',
              f'<tr><th>failed</th><td class="{"fail" if counts[OUTCOME_FAIL] else "pass"}">'
              f"{counts[OUTCOME_FAIL]}</td></tr>",
-             f'<tr><th>not reproduced (known, documented)</th><td class="not-reproduced">'
-             f"{counts[OUTCOME_NOT_REPRODUCED]}</td></tr>",
+             f'<tr><th>not reproduced (known, documented; status "fail" in {RESULTS_FILE}, where "outcome" '
+             f'says "not reproduced")</th><td class="not-reproduced">{counts[OUTCOME_NOT_REPRODUCED]}</td></tr>',
              f'<tr><th>parts with errors</th><td class="{"error" if errors else "pass"}">'
              + (", ".join(f'<a href="#{_anchor("part", n)}">{_e(n)}</a>' for n in errors) or "none")
              + "</td></tr>",

@@ -11,6 +11,11 @@ list of :class:`Check` and merges it into one file::
 ``criterion`` is "" for a comparison within the tolerance, or the pass rule in words when the check is
 not one (a threshold the value must cross, a yes/no statement): the report shows it instead of the
 tolerance. Files written before it existed have no ``criterion`` (read as "").
+
+``outcome`` is the report page's word for the check, written with every record (files before 2026-12-13 lack it):
+"pass", "fail" or "not reproduced", the last a failing check (``status`` "fail") that its note tags as a known,
+documented disagreement (:func:`validation.report.check_outcome`). A top-level ``"outcomes"`` counts them over
+the whole file (``{"total", "pass", "fail", "not reproduced"}``), as the page's summary does.
 Merging replaces checks of the same id and keeps all others, so the parts may run separately.
 
 A top-level ``"inputs"`` (written by ``python -m validation``; absent in files written before it) names the two
@@ -156,10 +161,15 @@ def merge_results(out_dir, checks: Iterable[Check], inputs: Mapping | None = Non
         else:
             index[check.id] = len(records)
             records.append(record)
+    from .report import check_outcome, count_outcomes
+
+    for record in records:  # older records too: the outcome follows the status and the note as they are now
+        record["outcome"] = check_outcome(record)
     path = out_dir / RESULTS_FILE
     handle, temporary = tempfile.mkstemp(dir=out_dir, prefix=".results.", suffix=".json")
     with os.fdopen(handle, "w", encoding="utf-8") as stream:
-        json.dump({"checks": records, **({"inputs": inputs} if inputs is not None else {})}, stream, indent=2)
+        json.dump({"checks": records, "outcomes": count_outcomes(records),
+                   **({"inputs": inputs} if inputs is not None else {})}, stream, indent=2)
         stream.write("\n")
     os.replace(temporary, path)
     return path

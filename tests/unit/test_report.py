@@ -133,6 +133,9 @@ def test_check_outcome(record, expected):
     ("no rig parameter was calibrated on the frequency", "predicted"),
     ("nothing of the rig was calibrated on the 4.6 Hz", "predicted"),
     ("frequency predicted from the rig assumptions", "predicted"),
+    # "nothing fitted" denies a fit too (the tank sigma checks of the 40 and 60 deg cones, whose notes go on to name
+    # the k_tv fit on the disk, read "calibrated" until a review of 2026-12-13)
+    ("[not reproduced] nothing fitted on this cavitator; k_tv fitted on the disk", "predicted"),
     ("disk: eq. (13) c_x0 = 0.8275, no friction", ""),
     ("", ""),
 ])
@@ -265,7 +268,8 @@ def test_page_summary_rows_and_labels(fake_run):
     assert re.search(r"<th>checks</th><td>4</td>", text)
     assert re.search(r"<th>passed</th><td class=\"pass\">2</td>", text)
     assert re.search(r"<th>failed</th><td class=\"fail\">1</td>", text)
-    assert re.search(r"not reproduced \(known, documented\)</th><td class=\"not-reproduced\">1</td>", text)
+    assert re.search(r"not reproduced \(known, documented; status \"fail\" in results.json, where \"outcome\" "
+                     r"says \"not reproduced\"\)</th><td class=\"not-reproduced\">1</td>", text)
     check_rows = {row[0]: row for row in parsed.rows if len(row) == 10}
     assert set(check_rows) == {"fake/pass", "fake/fail", "fake/known", "fake/fitted"}
     assert check_rows["fake/fail"][6] == "fail"

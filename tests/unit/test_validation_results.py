@@ -39,6 +39,19 @@ def test_merge_replaces_same_id_and_keeps_others(tmp_path):
         assert key in records[0]
 
 
+
+def test_every_record_carries_the_pages_outcome_and_the_file_counts_them(tmp_path):
+    # a pass, a failure, and a failure whose note tags it "[not reproduced]" (validation.report.check_outcome): the
+    # JSON says which failing checks the page shows as documented disagreements, and counts them as the page does
+    merge_results(tmp_path, [compare("o/pass", 1.0, 1.0, "1", 0.1, "s"), compare("o/fail", 5.0, 1.0, "1", 0.1, "s"),
+                             compare("o/known", 5.0, 1.0, "1", 0.1, "s", note="[not reproduced] documented")])
+    merge_results(tmp_path, [compare("o/later", 1.0, 1.0, "1", 0.1, "s")])  # a later part keeps the others' outcomes
+    data = json.loads((tmp_path / "results.json").read_text())
+    assert {r["id"]: (r["status"], r["outcome"]) for r in data["checks"]} == {
+        "o/pass": ("pass", "pass"), "o/fail": ("fail", "fail"), "o/known": ("fail", "not reproduced"),
+        "o/later": ("pass", "pass")}
+    assert data["outcomes"] == {"total": 4, "pass": 2, "fail": 1, "not reproduced": 1}
+
 def test_non_finite_values_are_written_as_null(tmp_path):
     merge_results(tmp_path, [Check("n/1", math.nan, 1.0, "1", 0.1, "s", "fail")])
     data = json.loads((tmp_path / "results.json").read_text())
