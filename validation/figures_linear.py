@@ -275,10 +275,12 @@ def _plot_bode(result, beta):
     """
     omega = BODE_FREQUENCIES
     figure, axes = plt.subplots(2, 1, figsize=(9, 8.5), sharex=True)
+    phase_range = [math.inf, -math.inf]
     for loop, name, style, color in ((result.loop, "full", "-", "C0"), (result.depth_loop, "depth", "--", "C1")):
         marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
         phase = np.degrees(np.unwrap(np.angle(response)))
+        phase_range = [min(phase_range[0], float(np.min(phase))), max(phase_range[1], float(np.max(phase)))]
         axes[0].loglog(omega, np.abs(response), style, color=color, label=f"{name} loop")
         axes[1].semilogx(omega, phase, style, color=color)
         if not math.isnan(marks.phase_crossover):  # GM: |L| at arg L = -180 deg
@@ -303,8 +305,14 @@ def _plot_bode(result, beta):
                           f"not trusted") if k == 0 else None)
     axes[0].axhline(1.0, color="k", lw=0.6)
     axes[0].set_ylabel("|L(j omega)| [1]")
-    for line in (-180.0, 180.0):
-        axes[1].axhline(line, color="k", lw=0.6)
+    # every phase crossover line the unwrapped phase reaches, -180 deg + k 360 deg (a review of 2026-12-13: only
+    # +-180 deg were drawn while the phase ran to +630 deg and a GM mark sat at +540 deg)
+    lowest, highest = math.ceil((phase_range[0] - 180.0) / 360.0), math.floor((phase_range[1] - 180.0) / 360.0)
+    for k in range(min(lowest, 0), max(highest, 0) + 1):
+        axes[1].axhline(180.0 + 360.0 * k, color="k", lw=0.6)
+    axes[1].plot([], [], ":", color="0.4", lw=0.8, label="dotted verticals: the loop's crossover frequencies (gain "
+                                                         "crossover on the phase axes, phase crossover on the magnitude)")
+    axes[1].plot([], [], "-", color="k", lw=0.6, label="black: |L| = 1; arg L = -180 deg + k 360 deg")
     axes[1].set_ylabel("arg L [deg]")
     axes[1].set_xlabel("omega [rad/s]")
     # one legend below the axes, not over the curves (a review of 2026-12-13: the two legends hid the full loop's
@@ -323,14 +331,48 @@ def _plot_bode(result, beta):
                                f"({result.trim.stabilizer.law}), k = (2, 5, 10), Pade order {result.order}\nmargins of "
                                f"ct.stability_margins on the plotted Pade loop (v: GM at the phase crossover, o: PM at "
                                f"the gain crossover); beyond the Pade range supercav margins prints the exact-delay "
-                               f"value, named in the legend", figure.get_figwidth(), 8), fontsize=8)
+                               f"value, named in the legend. A GM below 1 (the plant is open-loop unstable) is the "
+                               f"factor by which the gains may be reduced before the loop loses stability",
+                               figure.get_figwidth(), 8), fontsize=8)
     figure.tight_layout(rect=(0.0, 0.02 + 0.022 * len(labels), 1.0, 1.0))
     return figure
 
 
+#: Half-width of the Nyquist figure's lower row, about the critical point -1 [1]: where the encirclements that the
+#: open- and closed-loop RHP counts rest on are seen (the upper row's axes run to the gain-margin point).
+NYQUIST_ZOOM = 2.5
+
+
+def _nyquist_curves(ax, response, trusted, marks, name, order, tagged):
+    """Draw one loop's Nyquist curve (trusted part, Pade-untrusted part in grey), the unit circle, -1 and the
+    margin marks on ``ax``; ``tagged``: give the artists the gids the tests read (one axes per loop only)."""
+    circle = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, 400))
+    gid = (lambda kind: f"{kind}:{name}") if tagged else (lambda kind: None)
+    ax.plot(response.real[trusted], response.imag[trusted], color="C0", label="omega > 0")
+    ax.plot(response.real[trusted], -response.imag[trusted], color="C0", ls="--", label="omega < 0")
+    ax.plot(response.real[~trusted], response.imag[~trusted], color="0.6", lw=0.8, gid=gid("pade_untrusted"),
+            label=f"omega tau > {order} (omega > {marks.pade_limit:.4g} rad/s): Pade not trusted")
+    ax.plot(response.real[~trusted], -response.imag[~trusted], color="0.6", lw=0.8, ls="--")
+    ax.plot(circle.real, circle.imag, color="k", lw=0.5, ls=":")
+    ax.plot([-1.0], [0.0], "r+", ms=12, label="-1")
+    if not math.isnan(marks.phase_crossover):
+        point = marks.phase_crossover_value
+        ax.plot([point.real], [point.imag], "v", color="C3", ms=8, gid=gid("gain_margin"),
+                label=marks.gain_margin_label())
+    if not math.isnan(marks.gain_crossover):
+        point = marks.gain_crossover_value
+        ax.plot([point.real], [point.imag], "o", color="C2", ms=7, mfc="none", gid=gid("phase_margin"),
+                label=marks.phase_margin_label())
+    else:
+        ax.plot([], [], " ", label=marks.phase_margin_label())
+    ax.set_xlabel("Re L")
+    ax.set_ylabel("Im L")
+    ax.grid(True, alpha=0.3)
+
+
 def _plot_nyquist(result, beta):
     """Nyquist plots of the full and depth-mode loops: the crossover points with the margins, the unit
-    circle, and the part of the curve with omega tau > order drawn apart.
+    circle, and the part of the curve with omega tau > order drawn apart; below each, the same curve near -1.
 
     Parameters
     ----------
@@ -342,53 +384,41 @@ def _plot_nyquist(result, beta):
     Returns
     -------
     matplotlib.figure.Figure
-        Artists carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``, ``pade_untrusted:<loop>``) for the
-        tests.
+        Artists of the upper row carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``,
+        ``pade_untrusted:<loop>``) for the tests.
     """
     omega = NYQUIST_FREQUENCIES
-    figure, axes = plt.subplots(1, 2, figsize=(12, 5.8))
+    figure, grid = plt.subplots(2, 2, figsize=(12, 11), gridspec_kw={"height_ratios": (1.0, 0.8)})
     largest = 0.0
-    circle = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, 400))
-    for ax, loop, poles, name, title in (
-            (axes[0], result.loop, result.closed_loop_poles, "full", "full loop (planing-delay modes included)"),
-            (axes[1], result.depth_loop, result.depth_closed_loop_poles, "depth",
-             "depth-mode loop (fast modes residualised)")):
+    for column, (loop, poles, name, title) in enumerate((
+            (result.loop, result.closed_loop_poles, "full", "full loop (planing-delay modes included)"),
+            (result.depth_loop, result.depth_closed_loop_poles, "depth", "depth-mode loop (fast modes residualised)"))):
+        ax, zoom = grid[0, column], grid[1, column]
         marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
         largest = max(largest, float(np.max(np.abs(response))))
         trusted = omega <= marks.pade_limit
-        ax.plot(response.real[trusted], response.imag[trusted], color="C0", label="omega > 0")
-        ax.plot(response.real[trusted], -response.imag[trusted], color="C0", ls="--", label="omega < 0")
-        ax.plot(response.real[~trusted], response.imag[~trusted], color="0.6", lw=0.8, gid=f"pade_untrusted:{name}",
-                label=f"omega tau > {result.order} (omega > {marks.pade_limit:.4g} rad/s): Pade not trusted")
-        ax.plot(response.real[~trusted], -response.imag[~trusted], color="0.6", lw=0.8, ls="--")
-        ax.plot(circle.real, circle.imag, color="k", lw=0.5, ls=":")
-        ax.plot([-1.0], [0.0], "r+", ms=12, label="-1")
+        _nyquist_curves(ax, response, trusted, marks, name, result.order, tagged=True)
+        _nyquist_curves(zoom, response, trusted, marks, name, result.order, tagged=False)
         shown = [5.0]
         if not math.isnan(marks.phase_crossover):
-            point = marks.phase_crossover_value
-            ax.plot([point.real], [point.imag], "v", color="C3", ms=8, gid=f"gain_margin:{name}",
-                    label=marks.gain_margin_label())
-            shown.append(1.2 * abs(point))
-        if not math.isnan(marks.gain_crossover):
-            point = marks.gain_crossover_value
-            ax.plot([point.real], [point.imag], "o", color="C2", ms=7, mfc="none", gid=f"phase_margin:{name}",
-                    label=marks.phase_margin_label())
-        else:
-            ax.plot([], [], " ", label=marks.phase_margin_label())
+            shown.append(1.2 * abs(marks.phase_crossover_value))
         open_rhp = int(np.sum(np.real(np.linalg.eigvals(np.asarray(loop.A))) > 0.0))
         closed_rhp = int(np.sum(np.real(poles) > 0.0))
         ax.set_title(f"{title}\n{open_rhp} open-loop, {closed_rhp} closed-loop RHP pole(s)", fontsize=9)
         limit = max(shown)
         ax.set_xlim(-limit, limit)
         ax.set_ylim(-limit, limit)
-        ax.set_xlabel("Re L")
-        ax.set_ylabel("Im L")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=6, loc="upper right")
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.1), frameon=False)
+        zoom.set_xlim(-1.0 - NYQUIST_ZOOM, -1.0 + NYQUIST_ZOOM)
+        zoom.set_ylim(-NYQUIST_ZOOM, NYQUIST_ZOOM)
+        zoom.set_aspect("equal")
+        zoom.set_title(f"{name} loop near -1 (zoom, +-{NYQUIST_ZOOM:g})", fontsize=9)
     figure.suptitle(f"Nyquist plots, beta_n = {beta:g} deg, law ({result.trim.stabilizer.law}), k = (2, 5, 10), Pade "
-                    f"order {result.order}; marks on the Pade loop, the printed exact-delay values in the legend\n(axes cut at 5 or 1.2 x the "
-                    f"gain-margin point; |L| reaches {largest:.3g} over the plotted band)", fontsize=8)
+                    f"order {result.order}; marks on the Pade loop, the printed exact-delay values in the legend\n(upper "
+                    f"axes cut at 5 or 1.2 x the gain-margin point; |L| reaches {largest:.3g} over the plotted band; "
+                    f"the loop is broken at delta_z, L = -K G)\nlower row: the same curves near -1, where the "
+                    f"encirclements that the RHP counts rest on are seen", fontsize=8)
     figure.tight_layout()
     return figure
 
