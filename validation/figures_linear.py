@@ -423,7 +423,7 @@ def _plot_nyquist(result, beta):
     return figure
 
 
-def _plot_rig(analyses, reference_hz):
+def _plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
     """The rig's modes (Re s [1/s], Im s / 2 pi [Hz]) at its trims and the Bode plot delta_z -> pitch at 40 deg
     (p_c frozen), with the tank's ricochet frequency marked.
 
@@ -433,25 +433,51 @@ def _plot_rig(analyses, reference_hz):
         (speed [m/s], cone angle [deg]) -> :class:`validation.linear.RigAnalysis` (p_c frozen).
     reference_hz : float
         The tank's ricochet frequency [Hz] (:func:`validation.linear.tank_ricochet_frequency`).
+    equilibrium : dict, optional
+        The same keys -> the analyses with the gas in equilibrium (the ``lower_wall_trim_stable`` checks' poles),
+        drawn as filled markers.
+    tolerance : float, optional
+        The frequency checks' relative tolerance [1] (``rig.FREQUENCY_TOLERANCE``), drawn as a band about
+        ``reference_hz``.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    figure, axes = plt.subplots(1, 3, figsize=(15, 4.8))
-    for k, ((speed, cone), result) in enumerate(sorted(analyses.items())):
+    figure, axes = plt.subplots(1, 3, figsize=(15, 5.4))
+    markers = {40.0: "x", 60.0: "+", 120.0: "^"}
+    highest = 8.0
+    for (speed, cone), result in sorted(analyses.items()):
+        color, marker = f"C{RIG_SPEEDS.index(speed)}", markers.get(cone, "o")
         poles = result.roots
-        marker = {40.0: "x", 60.0: "+", 120.0: "^"}.get(cone, "o")
-        axes[0].plot(poles.real, poles.imag / (2.0 * math.pi), marker, color=f"C{RIG_SPEEDS.index(speed)}",
-                     label=f"{speed:g} m/s, {cone:g} deg ({result.trim.contact})")
+        axes[0].plot(poles.real, poles.imag / (2.0 * math.pi), marker, color=color, ms=7)
+        highest = max(highest, float(np.max(poles.imag, initial=0.0)) / (2.0 * math.pi))
+        if equilibrium is not None and (speed, cone) in equilibrium:
+            gas = equilibrium[(speed, cone)].roots
+            axes[0].plot(gas.real, gas.imag / (2.0 * math.pi), "o", color=color, ms=4, alpha=0.7)
+    highest = min(highest, 12.0)
+    # two legends' worth in one: colour = speed, marker = cone, filled dot = the gas in equilibrium
+    for speed in RIG_SPEEDS:
+        axes[0].plot([], [], "s", color=f"C{RIG_SPEEDS.index(speed)}", label=f"{speed:g} m/s")
+    for cone in sorted({cone for _, cone in analyses}):
+        axes[0].plot([], [], markers.get(cone, "o"), color="0.3", label=f"{cone:g} deg, p_c frozen")
+    if equilibrium is not None:
+        axes[0].plot([], [], "o", color="0.3", ms=4, label="dot: the same trim, gas in equilibrium")
     axes[0].axhline(reference_hz, color="r", ls="--", lw=0.8, label=f"tank ricochet {reference_hz:g} Hz ([P] section 10)")
+    if tolerance is not None:
+        axes[0].axhspan(reference_hz * (1.0 - tolerance), reference_hz * (1.0 + tolerance), color="r", alpha=0.08,
+                        label=f"the checks' tolerance (+-{100 * tolerance:.1f} %)")
     axes[0].axvline(0.0, color="k", lw=0.6)
+    left, right = axes[0].get_xlim()
+    axes[0].axvspan(0.0, max(right, 1.0), color="C3", alpha=0.05, zorder=0)
+    axes[0].set_xlim(left, max(right, 1.0))
+    axes[0].text(0.98, 0.02, "Re s > 0: growing", transform=axes[0].transAxes, ha="right", fontsize=7, color="C3")
     axes[0].set_xlabel("Re s [1/s]")
     axes[0].set_ylabel("Im s / 2 pi [Hz]")
-    axes[0].set_ylim(-1.0, 8.0)
-    axes[0].set_title("rig modes (p_c frozen; Pade order %d poles confirmed with the exact delay)"
-                      % DEFAULT_PADE_ORDER, fontsize=9)
-    axes[0].legend(fontsize=6)
+    axes[0].set_ylim(-1.0, highest + 1.0)
+    axes[0].set_title("rig modes (markers: p_c frozen" + ("; dots: the gas in equilibrium" if equilibrium else "")
+                      + "; Pade order %d poles confirmed with the exact delay)" % DEFAULT_PADE_ORDER, fontsize=8)
+    axes[0].legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
     hertz = np.logspace(-1, 1.3, 400)
     for speed in RIG_SPEEDS:
         result = analyses.get((speed, 40.0))

@@ -3452,8 +3452,14 @@ def run(out_dir) -> list:
                     "the rig's linearised trims (each in its own developed steady cavity); table: body_wetting.csv",
                     "the transom planing law's domain: wetted at the transom only, nose frustum dry", "exact",
                     "supercav_fmu.planing (Logvinovich's relation, Dzielski & Kurdila 2003)"))
-    figures.append(("rig", figures_linear._plot_rig(rig_analyses, reference.value),
-                    f"Rig trims at delta_z = 0 ({_rig_contact_text(rig_analyses)}): resolved poles "
+    from .rig import FREQUENCY_TOLERANCE as rig_frequency_tolerance
+
+    gas_analyses = {key: cached_rig_analysis(key[0], key[1], result.trim.contact, result.order, "equilibrium")
+                    for key, result in rig_analyses.items()}
+    figures.append(("rig", figures_linear._plot_rig(rig_analyses, reference.value, gas_analyses,
+                                                    rig_frequency_tolerance),
+                    f"Rig trims at delta_z = 0 ({_rig_contact_text(rig_analyses)}): resolved poles (markers: "
+                    "p_c frozen, the pitch-mode checks; dots: the gas in equilibrium, the trim-stability checks) "
                     "and the Bode plot delta_z -> pitch at 40 deg; table: linear_rig_points.csv",
                     "the tank's ricochet frequency", "9 % (one video frame per period)", "paper section 10"))
     for name, figure, caption, compared, tolerance, source in figures:

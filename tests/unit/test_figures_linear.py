@@ -157,6 +157,31 @@ def test_rig_bode_names_the_cavity_pressure_treatment():
     assert "p_c frozen" in figure.axes[0].get_title()
 
 
+
+def test_rig_poles_show_the_gas_equilibrium_and_the_tolerance_band():
+    # a review of 2026-12-13: the trim-stability checks (gas in equilibrium) had no poles in the figure and the
+    # frequency checks' band (rig.FREQUENCY_TOLERANCE, 9.2 %) was not drawn; reference: the values passed in, exact
+    from validation.rig import FREQUENCY_TOLERANCE
+
+    trim = SimpleNamespace(contact="lower")
+    frozen = SimpleNamespace(roots=np.array([-1.6 + 20.0j, -1.6 - 20.0j]), trim=trim,
+                             pitch_transfer=lambda s: 1.0 / (s * s + 3.2 * s + 400.0))
+    gas = SimpleNamespace(roots=np.array([1.3 + 16.0j, 1.3 - 16.0j]), trim=trim)
+    figure = figures_linear._plot_rig({(8.5, 40.0): frozen}, 4.6, {(8.5, 40.0): gas}, FREQUENCY_TOLERANCE)
+    lines = [line for line in figure.axes[0].get_lines() if len(line.get_xdata()) == 2]
+    assert any(np.allclose(line.get_xdata(), gas.roots.real) and np.allclose(line.get_ydata(),
+                                                                              gas.roots.imag / (2 * np.pi))
+               for line in lines)
+    def vertical_extent(patch):  # axhspan: a Rectangle (matplotlib >= 3.9) or a Polygon
+        if hasattr(patch, "get_height"):
+            return [patch.get_y(), patch.get_y() + patch.get_height()]
+        return sorted({round(y, 9) for y in np.asarray(patch.get_xy())[:, 1]})
+
+    bands = [patch for patch in figure.axes[0].patches
+             if np.allclose(vertical_extent(patch), [4.6 * (1 - FREQUENCY_TOLERANCE), 4.6 * (1 + FREQUENCY_TOLERANCE)])]
+    assert len(bands) == 1
+    assert any("gas in equilibrium" in text for text in _legend_texts(figure.axes[0]))
+
 def test_body_wetting_draws_each_profile_in_its_own_panel_with_the_frustum_shaded():
     # Reference: the synthetic clearances themselves (mm on the axis, m in the data) and the frustum
     # 0 .. cylinder start / L shaded (validation.body_wetting: the transom law's domain).
