@@ -282,14 +282,18 @@ def long_run_frequencies(rows):
             for _, row in ricochets.iterrows()}
 
 
+#: Runs a row in :func:`long_run_figure`.
+LONG_RUN_COLUMNS = 4
+
+
 def _period_bar(axis, start, reference):
     """A bar one period of the paper's ``reference`` frequency [Hz] long, from ``start`` [s], above the data."""
     low, high = axis.get_ylim()
     level = high + 0.08 * (high - low)
     label = f"one period at {reference:g} Hz (paper section 10)"
     axis.plot([start, start + 1.0 / reference], [level, level], color="k", lw=3, solid_capstyle="butt", label=label)
-    axis.annotate(label, (start + 1.0 / reference, level), xytext=(4, 0), textcoords="offset points",
-                  va="center", fontsize=7)
+    # above the bar from its start, inside the panel (beside its end it ran past narrow panels' right edge)
+    axis.annotate(label, (start, level), xytext=(0, 3), textcoords="offset points", va="bottom", fontsize=7)
     axis.set_ylim(low, high + 0.2 * (high - low))
 
 
@@ -314,7 +318,22 @@ def long_run_figure(ricochets, settle_time, frequencies=None, reference=None):
     """
     count = len(ricochets)
     frequencies = frequencies or {}
-    figure, axes = plt.subplots(2, count, figsize=(4.2 * count, 5.4), sharex=True, squeeze=False)
+    # at most LONG_RUN_COLUMNS runs a row (a review of 2026-12-13: eight runs in one row made a 37 x 6 inch figure whose
+    # titles could not be read at a browser's width)
+    columns = max(1, min(count, LONG_RUN_COLUMNS))
+    rows = max(1, math.ceil(count / columns))
+    # one subfigure a row of runs, so that the titles of one row do not set the gap between pitch and contact
+    figure = plt.figure(figsize=(4.2 * columns, 5.0 * rows + 0.6), layout="constrained")
+    blocks = [block.subplots(2, columns, sharex=True, squeeze=False, gridspec_kw={"height_ratios": (2.0, 1.0)})
+              for block in (figure.subfigures(rows, 1, squeeze=False)[:, 0])]
+    axes = [[None] * count, [None] * count]
+    for index in range(rows * columns):
+        row, column = divmod(index, columns)
+        if index < count:
+            axes[0][index], axes[1][index] = blocks[row][0][column], blocks[row][1][column]
+        else:
+            blocks[row][0][column].set_visible(False)
+            blocks[row][1][column].set_visible(False)
     for column, ((treatment, key), frame) in enumerate(ricochets.items()):
         title = (f"{treatment}: psi0 {key[0]:+g} deg, V {key[1]:g} m/s,\nbeta_n {key[2]:g} deg, "
                  f"delta_z {key[3]:+g} deg")
@@ -327,9 +346,14 @@ def long_run_figure(ricochets, settle_time, frequencies=None, reference=None):
         if reference:
             _period_bar(axes[0][column], settle_time, reference)
     end = max(float(frame["time_s"].iloc[-1]) for frame in ricochets.values())
-    return _finish_columns(figure, axes, f"Simulated {end:g} s runs classified a ricochet over {settle_time:g}-{end:g} "
-                                         f"s (a diagnostic outside the checks; 'p_c held' is an option of the model, "
-                                         f"not its gas balance); {ASSUMED_RIG}. Dotted: start of the classified window")
+    for block in blocks:
+        block[0][0].set_ylabel("pitch psi [deg]")
+        block[1][0].set_ylabel("wall contact")
+    title = (f"Simulated {end:g} s runs classified a ricochet over {settle_time:g}-{end:g} s (a diagnostic outside the "
+             f"checks; 'p_c held' is an option of the model, not its gas balance); {ASSUMED_RIG}. Dotted: start of "
+             f"the classified window")
+    figure.suptitle(textwrap.fill(title, int(SUPTITLE_CHARACTERS_PER_INCH * figure.get_figwidth())), fontsize=9)
+    return figure
 
 
 def recorded_run_figure(comparison, settle_time):
