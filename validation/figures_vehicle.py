@@ -94,7 +94,8 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
     -------
     matplotlib.figure.Figure
     """
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True)
+    figure, (top, bottom, deviation) = plt.subplots(3, 1, figsize=(7, 9.0), sharex=True,
+                                                    gridspec_kw={"height_ratios": (1.0, 1.0, 0.8)})
     _table3_panel(top, frame, "delta_z*", 0.10, sign_only, critical, "paper Table 3 (sign checked)")
     _table3_panel(bottom, frame, "psi*", 0.05, sign_only, critical, "paper Table 3 (not checked)")
     low, high = TABLE3_DELTA_RANGE
@@ -104,8 +105,27 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
     bottom.set_ylabel("psi* [deg]")
     top.legend(fontsize=7, loc="upper left")
     bottom.legend(fontsize=7, loc="upper right")
-    bottom.set_xlabel("cone angle beta_n [deg]")
+    # the checked columns' relative deviations against their tolerances (a review of 2026-12-13: the disk's delta_z*,
+    # 11 % off, could not be seen on the -20..30 deg axis)
+    beta = frame["cone_angle [deg]"]
+    checked = ~beta.isin(sign_only)
+    for column, tolerance, marker, color in (("delta_z*", 0.10, "o", "C0"), ("psi*", 0.05, "s", "C3")):
+        paper = frame[f"{column} paper [deg]"][checked]
+        error = 100.0 * (frame[f"{column} [deg]"][checked] / paper - 1.0)
+        outside = error.abs() > 100.0 * tolerance
+        deviation.axhspan(-100.0 * tolerance, 100.0 * tolerance, color=color, alpha=0.08)
+        deviation.plot(beta[checked], error, marker, color=color, mfc="none",
+                       label=f"{column}: supercav / paper - 1 (band: the check's +-{tolerance:.0%})")
+        deviation.plot(beta[checked][outside], error[outside], marker, color=color, ms=9,
+                       label=f"{column} outside its tolerance (not reproduced)" if outside.any() else None)
+    deviation.axhline(0.0, color="k", lw=0.6)
+    deviation.axvline(critical, color="grey", ls=":")
+    deviation.set_ylabel("deviation [%]")
+    deviation.grid(alpha=0.3)
+    deviation.legend(fontsize=6, loc="upper left", ncol=2)
+    deviation.set_xlabel("cone angle beta_n [deg]")
     top.set_title("Balanced motion: supercav vs paper Table 3 (section 6)")
+    figure.tight_layout()
     return figure
 
 
