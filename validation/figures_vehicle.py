@@ -94,10 +94,11 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
     -------
     matplotlib.figure.Figure
     """
+    tolerances = {"delta_z*": 0.10, "psi*": 0.05}  # the checks' (validation.vehicle.TABLE3_TOLERANCE_DELTA, _PSI)
     figure, (top, bottom, deviation) = plt.subplots(3, 1, figsize=(7, 9.0), sharex=True,
                                                     gridspec_kw={"height_ratios": (1.0, 1.0, 0.8)})
-    _table3_panel(top, frame, "delta_z*", 0.10, sign_only, critical, "paper Table 3 (sign checked)")
-    _table3_panel(bottom, frame, "psi*", 0.05, sign_only, critical, "paper Table 3 (not checked)")
+    _table3_panel(top, frame, "delta_z*", tolerances["delta_z*"], sign_only, critical, "paper Table 3 (sign checked)")
+    _table3_panel(bottom, frame, "psi*", tolerances["psi*"], sign_only, critical, "paper Table 3 (not checked)")
     low, high = TABLE3_DELTA_RANGE
     top.set_ylim(low, high)
     _mark_off_scale(top, frame, "delta_z*", low, high)
@@ -109,7 +110,8 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
     # 11 % off, could not be seen on the -20..30 deg axis)
     beta = frame["cone_angle [deg]"]
     checked = ~beta.isin(sign_only)
-    for column, tolerance, marker, color in (("delta_z*", 0.10, "o", "C0"), ("psi*", 0.05, "s", "C3")):
+    for column, marker, color in (("delta_z*", "o", "C0"), ("psi*", "s", "C3")):
+        tolerance = tolerances[column]
         paper = frame[f"{column} paper [deg]"][checked]
         error = 100.0 * (frame[f"{column} [deg]"][checked] / paper - 1.0)
         outside = error.abs() > 100.0 * tolerance

@@ -80,11 +80,27 @@ def test_table3_tolerance_bars_only_where_a_tolerance_is_checked():
 
 def test_table3_each_panel_has_its_own_legend_with_its_tolerance():
     # reference: the checks' tolerances (validation.vehicle.TABLE3_TOLERANCE_DELTA, _PSI), written as printed
-    top, bottom = fv.draw_table3(_table3_frame()).axes
+    top, bottom, deviation = fv.draw_table3(_table3_frame()).axes
     assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_DELTA:.0%} checked)" in _legend_texts(top)
     assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_PSI:.0%} checked)" in _legend_texts(bottom)
     assert any("not checked" in text for text in _legend_texts(bottom))
     assert any("sign checked" in text for text in _legend_texts(top))
+    # the deviation panel (since 2026-12-13): each checked column's supercav / paper - 1 [%] with its band; the frame's
+    # computed columns are 1.03 x the paper's, so every point lies at +3 %, inside both bands, and no "outside"
+    # marker is drawn
+    texts = _legend_texts(deviation)
+    assert any(f"delta_z*: supercav / paper - 1 (band: the check's +-{vehicle.TABLE3_TOLERANCE_DELTA:.0%})" in t
+               for t in texts)
+    assert any(f"psi*: supercav / paper - 1 (band: the check's +-{vehicle.TABLE3_TOLERANCE_PSI:.0%})" in t for t in texts)
+    assert not any("outside its tolerance" in t for t in texts)
+    plotted = [y for line in deviation.get_lines() for y in line.get_ydata() if len(line.get_xdata()) > 2]
+    assert plotted and np.allclose(plotted, 100.0 * (COMPUTED_FACTOR - 1.0))
+    # a disk delta_z* 20 % off its paper value is drawn again, filled, as outside its tolerance
+    frame = _table3_frame()
+    frame.loc[frame["cone_angle [deg]"] == 180.0, "delta_z* [deg]"] *= 1.2 / COMPUTED_FACTOR
+    deviation = fv.draw_table3(frame).axes[2]
+    (outside,) = [line for line in deviation.get_lines() if line.get_label().startswith("delta_z* outside")]
+    assert list(outside.get_xdata()) == [180.0] and outside.get_ydata()[0] == pytest.approx(20.0)
 
 
 def test_table3_simulated_line_is_not_joined_across_beta_cr():
