@@ -335,11 +335,17 @@ def run_stamp(now: datetime | None = None) -> str:
 def input_line(record: Mapping) -> str:
     """One input file in words: ``"rig assumptions: <path> (user-supplied, sha256 <hex>)"``, ``"(a variant in
     tank_data/, not the default, ...)"`` or ``"(the repository's default, sha256 <hex>)"`` (``record``: an entry of
-    :func:`validation.tank_data.input_files`)."""
+    :func:`validation.tank_data.input_files`). The repository's own files are named by their path in it (e.g.
+    ``tank_data/rig_assumptions.toml``), a user's file by its absolute path."""
     kind = ("the repository's default" if record.get("default") else
             "a variant in tank_data/, not the default" if record.get("repository") else "user-supplied")
-    return (f"{record.get('label', '?')}: {record.get('path', '?')} "
-            f"({kind}, sha256 {record.get('sha256') or 'not readable'})")
+    shown = record.get("path", "?")
+    if record.get("default") or record.get("repository"):  # the repository's files by their place in it (portable)
+        try:
+            shown = Path(shown).resolve().relative_to(Path(__file__).resolve().parents[1]).as_posix()
+        except (TypeError, ValueError, OSError):
+            pass
+    return f"{record.get('label', '?')}: {shown} ({kind}, sha256 {record.get('sha256') or 'not readable'})"
 
 
 def run_on_input_files(prog: str, rig_assumptions, tank_test, run, *, error_exit: int, error_file=None,

@@ -208,7 +208,8 @@ def test_results_json_and_the_page_name_the_files_with_their_sha256(stand_in_par
     page = (out / "index.html").read_text()
     line = f"rig assumptions: {user_rig.resolve()} (user-supplied, sha256 {sha})"
     assert line in page and page.index(line) < page.index('<h2 id="summary">')
-    assert f"tank test: {tank_data.TANK_TEST_FILE.resolve()} (the repository&#x27;s default, sha256 " in page
+    # the repository's files by their place in it (portable; results.json keeps the absolute path)
+    assert "tank test: tank_data/tank_test.toml (the repository&#x27;s default, sha256 " in page
 
 
 def test_the_page_says_when_the_default_is_used_and_warns_when_parts_used_different_files(stand_in_parts, user_rig,
@@ -218,7 +219,7 @@ def test_the_page_says_when_the_default_is_used_and_warns_when_parts_used_differ
     out = tmp_path / "out"
     assert validation_main.main(["linear", "--out", str(out)]) == 0
     page = (out / "index.html").read_text()
-    assert f"rig assumptions: {tank_data.RIG_ASSUMPTIONS_FILE.resolve()} (the repository&#x27;s default" in page
+    assert "rig assumptions: tank_data/rig_assumptions.toml (the repository&#x27;s default" in page
     assert "ran on different input files" not in page
     assert validation_main.main(["rig", "--rig-assumptions", str(user_rig), "--out", str(out)]) in (0, 3)
     page = (out / "index.html").read_text()
