@@ -27,6 +27,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 from . import regimes as rg  # noqa: E402
 from . import report  # noqa: E402
@@ -140,7 +141,12 @@ def draw_spectrum(spectrum, reference, tolerance, title, estimate=None):
     figure, axis = plt.subplots(figsize=(7.5, 4.4))
     if spectrum is not None:
         axis.plot(spectrum.frequency, spectrum.amplitude, color="C0",
-                  label=f"simulated pitch, {spectrum.duration:.2f} s window")
+                  label=f"simulated pitch, {spectrum.duration:.2f} s window (zero-padded: a smooth interpolation)")
+        # the record's own resolution, 1 / window: the zero-padded curve between these bins carries no new
+        # information (a review of 2026-12-13)
+        bins = np.arange(0.0, min(20.0, float(spectrum.frequency[-1])) + 1e-9, 1.0 / spectrum.duration)
+        axis.plot(bins, np.interp(bins, spectrum.frequency, spectrum.amplitude), "o", color="C0", ms=4,
+                  label=f"independent bins, every 1 / window = {1.0 / spectrum.duration:.2f} Hz")
         axis.axvspan(0.0, spectrum.search_floor, color="grey", alpha=0.15,
                      label=f"below {spectrum.search_floor:.2f} Hz (1.5 / window): not searched by the estimate")
     axis.axvline(reference, color="C3", ls="--", label=f"paper {reference:g} Hz (section 10)")
