@@ -1272,14 +1272,20 @@ class ExactDelayMargins:
     phase_margins: np.ndarray
     gain_crossovers: np.ndarray
 
-    def nearest(self, kind: str, omega: float) -> tuple[float, float]:
-        """``(margin, crossover)`` of ``kind`` ("gain" or "phase" margin) nearest to ``omega`` [rad/s] on a
-        log scale, or ``(nan, nan)`` when the exact loop has no such crossover."""
+    def binding(self, kind: str) -> tuple[float, float]:
+        """``(margin, crossover)`` of ``kind`` ("gain" or "phase" margin) that binds, by ``ct.stability_margins``' own
+        rule: the gain margin closest to 1 on a log scale, the phase margin smallest in magnitude; ``(nan, nan)`` when
+        the exact loop has no such crossover. (Until an audit of 2026-12-13 the crossover nearest in frequency to the
+        Pade loop's was taken, which at Pade orders other than the default, where that crossover is spurious, printed
+        a margin unrelated to the loop's: 132.1 deg for -8.5 deg at 80 deg, order 4.)"""
         margins, frequencies = ((self.gain_margins, self.phase_crossovers) if kind == "gain"
                                 else (self.phase_margins, self.gain_crossovers))
-        if not len(frequencies) or not math.isfinite(omega) or omega <= 0.0:
+        finite = np.isfinite(margins) & ((margins > 0.0) if kind == "gain" else True)
+        if not np.any(finite):
             return math.nan, math.nan
-        index = int(np.argmin(np.abs(np.log(frequencies / omega))))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            closeness = np.abs(np.log(margins)) if kind == "gain" else np.abs(margins)
+        index = int(np.argmin(np.where(finite, closeness, np.inf)))
         return float(margins[index]), float(frequencies[index])
 
 
@@ -1307,8 +1313,8 @@ def _by_frequency(margins, frequencies) -> tuple[np.ndarray, np.ndarray]:
 
 def trusted_margins(result: TrimAnalysis, exact: ExactDelayMargins | None = None) -> dict:
     """The full loop's gain and phase margins, each from the Pade loop (:func:`loop_margins`) where its
-    crossover lies within the approximant's range (omega tau <= order), else from the exact-delay loop's
-    crossover nearest to it (:func:`exact_loop_margins`).
+    crossover lies within the approximant's range (omega tau <= order), else the exact-delay loop's binding one
+    (:func:`exact_loop_margins`, :meth:`ExactDelayMargins.binding`).
 
     Returns
     -------
@@ -1322,7 +1328,7 @@ def trusted_margins(result: TrimAnalysis, exact: ExactDelayMargins | None = None
                                 ("phase", result.phase_margin, result.gain_crossover)):
         if math.isfinite(omega) and omega > limit:
             exact = exact_loop_margins(result) if exact is None else exact
-            found[kind] = (*exact.nearest(kind, omega), "exact delay")
+            found[kind] = (*exact.binding(kind), "exact delay")
         else:
             found[kind] = (float(margin), float(omega), "pade")
     return found
@@ -1996,7 +2002,8 @@ def cached_analysis(cone_angle_deg: float, order: int = DEFAULT_PADE_ORDER, gas:
 
 
 def equilibrium_residual(trim: TrimPoint) -> float:
-    """Largest |dx/dt| component of the core at the trim (m/s^2 or rad/s^2): ~0 at a true balance."""
+    """Largest |dx/dt| component of the core at the trim, in each state's SI unit per second (m/s, m/s^2, rad/s or
+    rad/s^2): ~0 at a true balance."""
     x_dot, _ = TrimLinearisation(trim).evaluate(np.zeros(len(STATES)), np.zeros(len(INPUTS)), np.zeros(len(SIGNALS)))
     return float(np.max(np.abs(x_dot)))
 
@@ -2030,7 +2037,7 @@ def results_table(analyses: dict):
             "dM/d(delta_z) [kN m/rad]": 1e-3 * result.moment_effectiveness,
             "dF_y/d(delta_z) [kN/rad]": 1e-3 * result.force_effectiveness,
             "lateral max Re [1/s]": float(np.max(result.lateral_poles.real)),
-            "trim residual [1/s^2]": equilibrium_residual(trim),
+            "trim residual max|dx/dt| [SI]": equilibrium_residual(trim),
         })
     return pd.DataFrame(rows)
 
@@ -3362,7 +3369,20 @@ def run(out_dir) -> list:
     checks.append(compare("linear/pade_convergence/40", low, high, "1/s", 0.01,
                           f"Pade order {DEFAULT_PADE_ORDER} against {DEFAULT_PADE_ORDER + 2}: rightmost closed-loop "
                           f"pole, beta_n = 40 deg (numerical convergence, no paper value)", tolerance_kind="relative",
-                          note=tagged_note("verification", "Pade approximation of the cavity transit delay")))
+                          note=tagged_note("verification", "Pade approximation of the cavity transit delay; this pole "
+                                                           "is the closed loop's depth mode (|s| tau ~ 0.3), which "
+                                                           "hardly depends on the order (even order 1 is within 0.4 "
+                                                           "%): the open-loop check beside it is the one that moves")))
+    # the open loop's rightmost resolved pole is the planing-delay mode, which does depend on the order (20.3 / 4.30
+    # / 2.69 / 2.58 1/s at orders 1 / 2 / 3 / 4, 2.5787 at 6 and 8; an audit of 2026-12-13 found the closed-loop check
+    # above unable to fail)
+    low, high = convergence["open_loop_max_real [1/s]"]
+    checks.append(compare("linear/pade_convergence/open_loop/40", low, high, "1/s", 0.01,
+                          f"Pade order {DEFAULT_PADE_ORDER} against {DEFAULT_PADE_ORDER + 2}: rightmost open-loop "
+                          f"pole with |s| tau <= {DEFAULT_PADE_ORDER}, beta_n = 40 deg (numerical convergence, no "
+                          f"paper value)", tolerance_kind="relative",
+                          note=tagged_note("verification", "Pade approximation of the cavity transit delay: the "
+                                                           "planing-delay mode, which at orders 1-3 lies 4-690 % off")))
     print(pade_convergence(cached_trim(40.0)).to_string(index=False), flush=True)
 
     study = gain_study(cached_trim(40.0), jacobians=analyses[40.0].jacobians)

@@ -82,8 +82,9 @@ _DESCRIPTION = (
     "pade_order (and, with gas = 'balance', the gas balance's states), outputs = the block's states. "
     "Vehicle: the law (16)/(17) is delta_z - delta_z* = gain_K @ y, y = longitudinal outputs; the loop broken at "
     "delta_z is L = -K G. Exact-delay transfer function: G(s) = (s I - A - exp(-s tau) E C)^-1 (B + exp(-s tau) E D). "
-    "Modes *_roots: roots of the exact-delay characteristic equation det(s I - A - exp(-s tau) E C) = 0 that Pade "
-    "poles stand for, Newton-refined [1/s]; *_poles: the eigenvalues of the Pade form. "
+    "Modes *_roots: roots of the exact-delay characteristic equation that Pade poles stand for, Newton-refined "
+    "[1/s]: open_loop_roots of det(s I - A - exp(-s tau) E C) = 0, closed_loop_roots of det(s I - (A + B K) - "
+    "exp(-s tau) (E C + E D K)) = 0; *_poles: the eigenvalues of the Pade form. "
     "Conventions: docs/linearisation.md sections 1 and 9 of the supercav repository.")
 
 

@@ -80,15 +80,16 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
     phase_crossover, gain_crossover : float
         [rad/s]; nan where the loop has no such crossover.
     closed_loop_stable : bool
-        The verdict of the poles; margins of an unstable closed loop are said to be no stability margins.
+        The verdict (:func:`_closed_loop_verdict`); margins of an unstable closed loop are said to be no stability
+        margins.
     transit_time : float
         tau [s]; a crossover with omega tau > ``order`` lies beyond the Pade approximant's range.
     order : int
         Pade order [1].
     exact : ExactDelayMargins, optional
         The loop's margins with the exact delay (:func:`validation.linear.exact_loop_margins`): a margin whose crossover lies
-        beyond the Pade range is printed from it (the crossover nearest to the Pade one), the Pade value
-        beside it; without it such a margin is "not resolved" (the depth loop has no exact counterpart).
+        beyond the Pade range is printed from it (its binding crossover, :meth:`ExactDelayMargins.binding`), the
+        Pade value beside it; without it such a margin is "not resolved" (the depth loop has no exact counterpart).
     valid_below : float, optional
         [rad/s] For a loop without the delay's states (the depth-mode loop, its fast modes and the Pade states
         residualised): its range is |s| < ``valid_below`` (:data:`validation.linear.DEPTH_MODE_LIMIT`), and a
@@ -105,9 +106,12 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
             return f"{omega:.4g} rad/s > {valid_below:g}: beyond the depth-mode reduction's range"
         return f"{omega:.4g} rad/s, omega tau = {omega * transit_time:.3g} > {order}: beyond the Pade order's range"
 
+    # the kind of the gain margin as printed: the exact-delay loop's where the Pade crossover lies beyond its range
+    # (an audit of 2026-12-13: the label followed the Pade value while the exact one was printed)
+    printed_gain = (exact.binding("gain")[0] if exact is not None and beyond(phase_crossover) else gain_margin)
     if not closed_loop_stable:
         kind = "closed loop unstable: not a stability margin"
-    elif gain_margin < 1.0:
+    elif printed_gain < 1.0:
         kind = "lower margin: K may be scaled down to this factor"
     else:
         kind = "upper margin: K may be scaled up to this factor"
@@ -129,7 +133,7 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
         if not beyond(omega):
             return [(f"  {kind} margin", text(value), unit), (f"    at ({crossover} crossover)",
                                                                 *frequency(omega, crossover))]
-        exact_value, exact_omega = (math.nan, math.nan) if exact is None else exact.nearest(kind, omega)
+        exact_value, exact_omega = (math.nan, math.nan) if exact is None else exact.binding(kind)
         if math.isnan(exact_omega):
             owner = "the reduced loop's" if valid_below is not None else "the Pade loop's"
             return [(f"  {kind} margin", "not resolved", f"({owner} {text(value)} at {why(omega)})")]
@@ -145,8 +149,8 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
         # the Pade range (until the review of 2026-12-12 this row then still called it one of these)
         read_exactly = exact is not None and beyond(phase_crossover)
         rows.append(("    every phase crossover", "; ".join(f"{g:.4g} at {w:.4g}" for g, w in crossovers),
-                     "1 at rad/s (the Pade loop's; the gain margin above is the exact-delay loop's, at the crossover "
-                     "nearest to the one of these closest to 1)" if read_exactly
+                     "1 at rad/s (the Pade loop's; the gain margin above is the exact-delay loop's binding one, "
+                     "closest to 1)" if read_exactly
                      else "1 at rad/s (the gain margin above is the one closest to 1)"))
     return rows + margin("phase", phase_margin, gain_crossover, lambda value: f"{value:.3f}", "deg")
 
@@ -157,6 +161,20 @@ NEUTRAL_POLE = 1.0e-3
 #: Relative distance [1] within which a pole is one of the delay's Pade approximant (the two delay chains' copies
 #: of a Pade pole split by ~1e-6 at order 10; ASSUMPTION of the printout).
 PADE_POLE_TOLERANCE = 1.0e-4
+
+
+def _closed_loop_verdict(result) -> tuple[bool, str, str]:
+    """(stable, the verdict's word, its note) of the full closed loop: the confirmed Pade poles' verdict
+    (``TrimAnalysis.closed_loop_stable``), unless the argument principle on the exact-delay characteristic equation
+    (``closed_loop_root_count``) resolves roots with Re > 0 that those poles miss. An audit of 2026-12-13 found
+    "stable" printed beside a count of 2 such roots at 80 deg with Pade orders 1-3 (at the default order 6 the two
+    agree at every Table 3 balance)."""
+    confirmed = bool(result.closed_loop_stable)
+    count = result.closed_loop_root_count
+    if confirmed and count.resolved and count.count:
+        return False, "UNSTABLE", (f"(the argument principle counts {count.count} root(s) with Re > 0 that the Pade "
+                                   f"poles of order {result.order} miss: raise --pade-order)")
+    return confirmed, "stable" if confirmed else "UNSTABLE", ""
 
 
 def _format_poles(poles, transit_time: float | None = None, order: int | None = None) -> str:
@@ -509,7 +527,7 @@ def margins_main(argv=None) -> int:
         *_depth_loop_rows(result, gas),
         ("full loop (all modes, planing-delay modes included):", "", ""),
         ("  open loop", "unstable" if result.open_loop_unstable else "stable", ""),
-        (f"  closed loop law ({trim.stabilizer.law})", "stable" if result.closed_loop_stable else "UNSTABLE", ""),
+        (f"  closed loop law ({trim.stabilizer.law})", *_closed_loop_verdict(result)[1:]),
         ("  unstable closed-loop modes", _pole_text(roots_closed[roots_closed.real > 0.0]),
          "1/s (Pade poles confirmed as roots with the exact delay)"),
         ("  roots Re > 0, open loop", _root_count_text(result.open_loop_roots, result.open_loop_root_count),
@@ -517,7 +535,7 @@ def margins_main(argv=None) -> int:
         ("  roots Re > 0, closed loop", _root_count_text(result.closed_loop_roots, result.closed_loop_root_count),
          f"confirmed / argument principle (R = {result.closed_loop_root_count.radius:.4g} 1/s)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
-                      result.gain_crossover, result.closed_loop_stable, trim.transit_time, result.order,
+                      result.gain_crossover, _closed_loop_verdict(result)[0], trim.transit_time, result.order,
                       exact=None if gas == "balance" else exact_loop_margins(result)),
         ("  stable for K times", "not computed", "(the exact loop with the gas balance is counted at K only)")
         if gas == "balance" else

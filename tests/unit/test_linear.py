@@ -502,20 +502,30 @@ def test_a_margin_beyond_the_pade_range_is_read_on_the_exact_delay_loop(capsys):
     assert "exact delay" in rows[-1]
 
 
-def test_exact_loop_crossover_nearest_to_the_pade_one_is_chosen_on_a_log_scale():
-    """lin.ExactDelayMargins.nearest (its docstring): of several crossovers the one nearest on a log scale, by kind;
-    (nan, nan) without a crossover of that kind or for a Pade crossover that is not a positive number. Reference:
-    the docstring, on hand-made crossovers (the 40 deg loop has one gain crossover, which cannot tell nearest from
-    any other choice): at 100 rad/s, 700 (log distance 1.95) and not 10 (2.30, nearer on a linear scale). Exact.
-    Review of 2026-12-12."""
+def test_the_exact_loops_binding_margin_is_chosen_by_the_stability_margins_rule():
+    """lin.ExactDelayMargins.binding (its docstring): of several crossovers the margin ct.stability_margins itself
+    would return, the gain margin closest to 1 on a log scale, the phase margin smallest in magnitude; (nan, nan)
+    without a crossover of that kind. Reference: hand-made crossovers, and ct.stability_margins on a loop with two
+    of each (exact). An audit of 2026-12-13 found the nearest-in-frequency choice it replaces printing 132.1 deg for
+    the -8.5 deg that binds at 80 deg, Pade order 4."""
+    import control as ct
+
     margins = lin.ExactDelayMargins(gain_margins=np.array([0.5, 0.25, 4.0]),
                                     phase_crossovers=np.array([10.0, 700.0, 5000.0]),
-                                    phase_margins=np.array([]), gain_crossovers=np.array([]))
-    assert margins.nearest("gain", 100.0) == (0.25, 700.0)
-    assert margins.nearest("gain", 3000.0) == (4.0, 5000.0)
-    assert margins.nearest("gain", 12.0) == (0.5, 10.0)
-    for kind, omega in (("phase", 100.0), ("gain", math.nan), ("gain", 0.0)):
-        assert all(math.isnan(x) for x in margins.nearest(kind, omega)), (kind, omega)
+                                    phase_margins=np.array([132.1, -8.5]), gain_crossovers=np.array([75.7, 71.1]))
+    assert margins.binding("gain") == (0.5, 10.0)          # |log 0.5| < |log 0.25|, |log 4|
+    assert margins.binding("phase") == (-8.5, 71.1)
+    empty = lin.ExactDelayMargins(*(np.array([]),) * 4)
+    for kind in ("gain", "phase"):
+        assert all(math.isnan(x) for x in empty.binding(kind)), kind
+    # the same rule as ct.stability_margins on a frequency response with several crossovers
+    omega = np.logspace(-1, 3, 4000)
+    loop = ct.tf([40.0, 40.0], [1.0, 2.0, 100.0, 0.0]) * ct.tf([1.0], [0.01, 1.0])
+    frd = ct.frd(loop(1j * omega), omega)
+    gms, pms, _, wpcs, wgcs, _ = ct.stability_margins(frd, returnall=True)
+    every = lin.ExactDelayMargins(np.asarray(gms), np.asarray(wpcs), np.asarray(pms), np.asarray(wgcs))
+    gm, pm, _, wpc, wgc, _ = ct.stability_margins(frd)
+    assert every.binding("gain") == pytest.approx((gm, wpc)) and every.binding("phase") == pytest.approx((pm, wgc))
 
 
 def test_a_margin_beyond_the_pade_range_without_an_exact_loop_is_not_resolved():
@@ -587,3 +597,15 @@ def test_margins_set_is_refused_with_the_rig(capsys):
         margins_cli.margins_main(["--rig", "--set", "x_cg=3"])
     assert stop.value.code == 2
     assert "tank_data/rig_assumptions.toml" in capsys.readouterr().err
+
+
+def test_the_closed_loop_verdict_follows_the_exact_root_count_when_the_pade_poles_miss_roots():
+    """margins_cli._closed_loop_verdict (its docstring). Reference, measured by an audit of 2026-12-13 and here: at the
+    extrapolated 80 deg balance with Pade order 2 the confirmed Pade poles are all stable while the argument principle
+    on the exact-delay characteristic equation resolves 2 closed-loop roots with Re > 0 (exact counts); the verdict
+    is then "UNSTABLE" with the count named. At the default order 6 the two agree at 40 deg: "stable", no note."""
+    low = lin.cached_analysis(80.0, order=2)
+    assert low.closed_loop_stable and low.closed_loop_root_count.resolved and low.closed_loop_root_count.count == 2
+    stable, word, note = margins_cli._closed_loop_verdict(low)
+    assert (stable, word) == (False, "UNSTABLE") and "counts 2 root(s) with Re > 0" in note and "order 2" in note
+    assert margins_cli._closed_loop_verdict(lin.cached_analysis(40.0)) == (True, "stable", "")
