@@ -185,10 +185,27 @@ def draw_fig8(frame, table3=None, table3_position=0.6, critical=ref.CRITICAL_CON
         axes[1, column].set_xlabel("mass centre x_c / L [1]")
         for row in range(2):
             axes[row, column].grid(alpha=0.3)
-            if axes[row, column].get_legend_handles_labels()[0]:
-                axes[row, column].legend(fontsize=7)
+    # one legend below the panels, the markers' meaning in grey (a review of 2026-12-13: the panels' legends sat on
+    # the 60 deg curve and its Table 3 square, with the markers' entries in the first cone's colour)
+    from matplotlib.lines import Line2D
+
+    handles, labels = [], []
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            if label.endswith(" deg") or label == "disk":
+                handles.append(handle)
+                labels.append(label)
+    fin_borne = ~frame["planing contact"].to_numpy(dtype=bool) & np.isfinite(frame["psi* [deg]"].to_numpy(dtype=float))
+    if fin_borne.any():  # a missing balance (NaN) is no fin-borne point
+        handles.append(Line2D([], [], ls="", marker="o", mfc="none", color="0.3", ms=5))
+        labels.append("open: no planing, the fins carry the tail")
+    if table3 is not None:
+        handles.append(Line2D([], [], ls="", marker="s", mfc="none", color="0.3", ms=8))
+        labels.append(f"square: paper Table 3 (x_c / L = {table3_position:g})")
+    figure.legend(handles, labels, loc="lower center", ncol=min(len(labels), 5), fontsize=8, frameon=False)
     figure.suptitle("Balanced delta_z*, psi* against the mass-centre position: supercav (Fig. 8's statement: "
                     "linear for any cone angle)", fontsize=10)
+    figure.tight_layout(rect=(0.0, 0.07 if len(labels) <= 5 else 0.11, 1.0, 1.0))
     return figure
 
 

@@ -278,9 +278,12 @@ def test_fig8_panels_split_at_beta_cr_and_mark_fin_borne_points():
     axes = figure.axes
     (a_delta, b_delta), (a_psi, b_psi) = (axes[0], axes[1]), (axes[2], axes[3])
     assert "beta_n >" in a_delta.get_title() and "beta_n <" in b_delta.get_title()
-    assert _legend_texts(a_delta) == ["disk", "paper Table 3 (x_c / L = 0.6)"]
-    assert _legend_texts(b_delta) == ["30 deg", "no planing: the fins carry the tail", "paper Table 3 (x_c / L = 0.6)",
-                                      "40 deg"]
+    # one legend below the panels (since 2026-12-13): the cones in their colours, the markers' meaning in grey
+    (legend,) = figure.legends
+    assert [t.get_text() for t in legend.get_texts()] == ["disk", "30 deg", "40 deg",
+                                                          "open: no planing, the fins carry the tail",
+                                                          "square: paper Table 3 (x_c / L = 0.6)"]
+    assert all(ax.get_legend() is None for ax in axes)
     lines = [line for line in b_psi.get_lines() if line.get_linestyle() == "-"]
     np.testing.assert_array_equal(lines[0].get_ydata(), frame[frame["cone_angle [deg]"] == 30.0]["psi* [deg]"])
     open_markers = [line for line in b_psi.get_lines() if line.get_markerfacecolor() == "none"
@@ -288,7 +291,6 @@ def test_fig8_panels_split_at_beta_cr_and_mark_fin_borne_points():
     assert len(open_markers) == 1 and list(open_markers[0].get_xdata()) == [0.5]
     squares = [line for line in a_psi.get_lines() if line.get_marker() == "s"]
     assert [(list(s.get_xdata()), list(s.get_ydata())) for s in squares] == [([0.6], [ref.TABLE3_PSI_DEG[180.0].value])]
-    assert "no planing: the fins carry the tail" in _legend_texts(b_psi)
 
 
 def test_fig8_draws_no_marker_for_a_missing_balance():
@@ -302,3 +304,7 @@ def test_fig8_draws_no_marker_for_a_missing_balance():
     open_markers = [line for line in b_psi.get_lines() if line.get_markerfacecolor() == "none"
                     and line.get_marker() == "o"]
     assert [list(line.get_xdata()) for line in open_markers] == [[0.5]]
+    # and without the fin-borne point, no legend entry for it
+    frame.loc[frame["cone_angle [deg]"] == 30.0, "planing contact"] = True
+    (legend,) = fv.draw_fig8(frame).legends
+    assert not any("no planing" in t.get_text() for t in legend.get_texts())
