@@ -516,20 +516,27 @@ def _plot_body_wetting(profiles, table):
     -------
     matplotlib.figure.Figure
     """
-    figure, axes = plt.subplots(1, 2, figsize=(13, 4.8))
+    figure, axes = plt.subplots(1, 2, figsize=(13, 6.2))
     rows = {row["point"]: row for _, row in table.iterrows()}
+    speed_styles = ("-", "--", ":", "-.")
     for ax, kind, title in ((axes[0], "vehicle", "section 5 vehicle at the Table 3 balances"),
                             (axes[1], "rig", "tank rig at its linearised trims (ASSUMED rig)")):
         points = sorted((p for p in profiles if p.startswith(kind)),
                         key=lambda p: (float(rows[p]["speed [m/s]"]), float(rows[p]["beta_n [deg]"])))
+        cones = sorted({float(rows[p]["beta_n [deg]"]) for p in points})
+        speeds = sorted({float(rows[p]["speed [m/s]"]) for p in points})
         for k, point in enumerate(points):
             x, clearance = profiles[point]
             row = rows[point]
+            # the rig: colour by cone, line style by speed (a review of 2026-12-13: nine default colours said neither)
+            colour, style = ((f"C{k % 10}", "-") if kind == "vehicle" else
+                             (f"C{cones.index(float(row['beta_n [deg]'])) % 10}",
+                              speed_styles[speeds.index(float(row["speed [m/s]"])) % len(speed_styles)]))
             wall = "no wall contact" if row["contact"] == "free" else f"{row['contact']} wall"
             label = (f"{row['beta_n [deg]']:g} deg" if kind == "vehicle" else
                      f"{row['speed [m/s]']:g} m/s, {row['beta_n [deg]']:g} deg, {wall}")
             label += f", psi* {row['psi* [deg]']:+.2f} deg"
-            ax.plot(x, 1e3 * clearance, color=f"C{k % 10}", lw=1.2, label=label)
+            ax.plot(x, 1e3 * clearance, style, color=colour, lw=1.2, label=label)
         cylinder = [float(rows[p]["cylinder start [m]"]) / float(rows[p]["length [m]"]) for p in points]
         if cylinder:
             ax.axvspan(0.0, min(cylinder), color="0.9", zorder=0, label="nose frustum (no pressure load modelled)")
@@ -539,7 +546,7 @@ def _plot_body_wetting(profiles, table):
         lengths = sorted({float(rows[p]["length [m]"]) for p in points})
         ax.set_title(title + "".join(f", L = {length:g} m" for length in lengths), fontsize=9)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=6)
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)  # off the curves
     figure.suptitle("The body in its steady cavity at the trims: the transom planing law describes a wetted strip at "
                     "the transom, the rest dry (the checks: the nose frustum dry)", fontsize=10)
     figure.tight_layout()
