@@ -469,28 +469,39 @@ def tank_free_surface_figure(rows, depth: float, model_length: float, body_diame
     figure, axes = plt.subplots(len(cavitators), 1, figsize=(7.0, 1.9 * len(cavitators) + 0.6), sharex=True,
                                 squeeze=False)
     styles = {0: ("C0", "-", "gas balance"), 3: ("C1", "--", "vented, p_c = p_atm")}
-    for axis, name in zip(axes[:, 0], cavitators):
-        axis.axhspan(0.0, 250.0, color="#dceefc", zorder=0)
-        axis.axhline(0.0, color="C9", lw=1.2, label="free surface")
+    for index, (axis, name) in enumerate(zip(axes[:, 0], cavitators)):
+        first = index == 0  # the entries common to every panel go once into the figure's legend
+        axis.axhspan(0.0, 250.0, color="#dceefc", zorder=0, label="above the free surface" if first else None)
+        axis.axhline(0.0, color="C9", lw=1.2, label="free surface" if first else None)
         axis.add_patch(matplotlib.patches.Rectangle((0.0, 1e3 * (-depth - 0.5 * body_diameter)), model_length,
                                                     1e3 * body_diameter, color="0.6", alpha=0.6,
-                                                    label=f"rig model, {model_length:g} m (ASSUMED)"))
+                                                    label=f"rig model, {model_length:g} m (ASSUMED)" if first else None))
+        if first:
+            axis.plot([], [], "v", color="0.3", ls="", label="where the upper wall reaches the surface")
+        cone = next(r.cone_angle_deg for r in rows if r.name == name)
+        title = "disk" if cone >= 180.0 else f"{cone:g} deg cone"
         for row in (r for r in rows if r.name == name):
             colour, line, label = styles.get(row.cavity_pressure_mode, ("k", ":", str(row.cavity_pressure_mode)))
             profile = row.profile
-            axis.plot(profile.distance, 1e3 * profile.top, color=colour, ls=line,
+            axis.plot(profile.distance, 1e3 * profile.top, color=colour, ls=line, gid="panel",
                       label=f"{label}: sigma {row.sigma:.4f}")
             axis.plot(profile.distance, 1e3 * profile.bottom, color=colour, ls=line)
             if not math.isnan(row.breach_distance):
                 axis.plot([row.breach_distance], [0.0], marker="v", color=colour)
         axis.set_ylim(-1e3 * depth - 160.0, 230.0)
-        axis.set_ylabel(f"{name}\nheight [mm]", fontsize=8)
+        axis.set_ylabel(f"{title}\nheight [mm]", fontsize=8)
         axis.grid(True, alpha=0.3)
-        axis.legend(loc="lower left", fontsize=6.5, ncol=2)
+        # the panel's own curves (their sigma) upper left, where the cavities leave the axes empty
+        handles = [(h, l) for h, l in zip(*axis.get_legend_handles_labels()) if getattr(h, "get_gid", lambda: "")()
+                   == "panel"]
+        axis.legend(*zip(*handles), loc="upper left", fontsize=6.5, ncol=2) if handles else None
     axes[-1, 0].set_xlabel("distance behind the cavitator [m]")
-    axes[0, 0].set_title("The model's steady tank cavity against the free surface (printed mid-points, zero pitch)",
-                         fontsize=9)
-    figure.tight_layout()
+    axes[0, 0].set_title("The model's steady tank cavity against the free surface (printed mid-points, zero pitch)\n"
+                         "heights in mm against distances in m: not to scale", fontsize=8)
+    common = [(h, l) for h, l in zip(*axes[0, 0].get_legend_handles_labels())
+              if getattr(h, "get_gid", lambda: "")() != "panel"]
+    figure.legend(*zip(*common), loc="lower center", ncol=len(common), fontsize=7, frameon=False)
+    figure.tight_layout(rect=(0.0, 0.035, 1.0, 1.0))
     return figure
 
 

@@ -261,14 +261,21 @@ def test_the_free_surface_figure_draws_each_cavitator_against_the_surface(tmp_pa
     figure = fr.tank_free_surface_figure(rows, 0.15, 1.2, 0.1)
     assert len(figure.axes) == 2
     first = figure.axes[0]
-    assert first.get_ylabel().startswith("cone40")
+    assert first.get_ylabel().startswith("40 deg cone") and figure.axes[1].get_ylabel().startswith("disk")
     (box,) = [patch for patch in first.patches if "rig model" in str(patch.get_label())]
     assert box.get_y() == pytest.approx(-200.0) and box.get_height() == pytest.approx(100.0)
     assert box.get_width() == pytest.approx(1.2)
     walls = [line for line in first.lines if line.get_linestyle() in ("-", "--") and len(line.get_xdata()) == 40]
     assert len(walls) == 4  # two walls of each treatment
-    breaches = [line for line in first.lines if line.get_marker() == "v"]
+    breaches = [line for line in first.lines if line.get_marker() == "v" and len(line.get_xdata())]
     assert len(breaches) == 1 and float(breaches[0].get_xdata()[0]) == pytest.approx(0.7)
+    # the entries common to the panels once, in the figure's legend; each panel's legend holds only its own curves
+    (legend,) = figure.legends
+    common = [t.get_text() for t in legend.get_texts()]
+    assert common == ["above the free surface", "free surface", "rig model, 1.2 m (ASSUMED)",
+                      "where the upper wall reaches the surface"]
+    assert [t.get_text() for t in first.get_legend().get_texts()] == ["gas balance: sigma 0.0180",
+                                                                      "vented, p_c = p_atm: sigma 0.0360"]
     table, frames = _map()
     tank = load_tank_test()
     names = {r.name for r in fr.write_figures(tmp_path, table, frames, None, tank, surface_rows=rows,
