@@ -227,15 +227,15 @@ def pulsation_figure(case, frames_by_treatment, settle_time, tank_sigma=None):
     return figure
 
 
-#: Horizontal spacing of the adapters' points at one offset in ``rig_mass_balance`` [share of the offset range]:
+#: Horizontal spacing of the adapters' points at one offset in ``rig_mass_balance`` [share of one offset's category]:
 #: equal counts would otherwise hide one another.
-MASS_BALANCE_DODGE = 0.04
+MASS_BALANCE_DODGE = 0.15
 
 
-def _dodged(offsets, index, count):
-    """``offsets`` [m] shifted for the ``index``-th of ``count`` lines by :data:`MASS_BALANCE_DODGE`, centred."""
-    span = (max(offsets) - min(offsets)) or 1.0
-    return [offset + (index - 0.5 * (count - 1)) * MASS_BALANCE_DODGE * span for offset in offsets]
+def _dodged(positions, index, count):
+    """``positions`` (the offsets' category positions 0, 1, ...) shifted for the ``index``-th of ``count`` adapters by
+    :data:`MASS_BALANCE_DODGE` of a category, centred."""
+    return [position + (index - 0.5 * (count - 1)) * MASS_BALANCE_DODGE for position in positions]
 
 
 def mass_balance_figure(rows, own_offset: float = 0.0):
@@ -256,6 +256,9 @@ def mass_balance_figure(rows, own_offset: float = 0.0):
     """
     figure, axes = plt.subplots(1, 2, figsize=(9, 3.8), sharey=True)
     offsets = sorted(set(rows["mass_centre_offset_m"]))
+    # the offsets as categories, evenly spaced and labelled with their values, the adapters side by side in each and
+    # not joined (a review of 2026-12-13: dodged on a numeric axis, the joined points read as other offsets)
+    positions = list(range(len(offsets)))
     groups = list(rows.groupby("rotary_angle_deg"))
     markers = "osD^v<>p"
     for axis, regime in zip(axes, (rg.LOWER_WALL_PLANING, rg.UPPER_WALL_PLANING)):
@@ -263,17 +266,21 @@ def mass_balance_figure(rows, own_offset: float = 0.0):
             counts = [int(((group["mass_centre_offset_m"] == offset) & (group["regime"] == regime)).sum())
                       for offset in offsets]
             total = int((group["mass_centre_offset_m"] == offsets[0]).sum())
-            axis.plot(_dodged(offsets, index, len(groups)), counts, marker=markers[index % len(markers)], ms=5, ls="-",
-                      color=f"C{index}", label=f"delta_z {rotary:+g} deg (of {total})")
+            axis.plot(_dodged(positions, index, len(groups)), counts, marker=markers[index % len(markers)], ms=6,
+                      ls="none", color=f"C{index}", label=f"delta_z {rotary:+g} deg (of {total})")
+        for position, offset in zip(positions, offsets):
+            if math.isclose(offset, own_offset, abs_tol=1e-9):
+                axis.axvspan(position - 0.45, position + 0.45, color="0.9", zorder=0)
         axis.set_title(f"{regime.replace('_', ' ')} (simulated)", fontsize=9)
         axis.set_xlabel("mass centre aft of the pivot d [m]")
-        axis.set_xticks(offsets)
-        axis.grid(alpha=0.3)
+        axis.set_xticks(positions, [f"{offset:g}" for offset in offsets])
+        axis.set_xlim(-0.5, len(offsets) - 0.5)
+        axis.grid(alpha=0.3, axis="y")
     axes[0].set_ylabel("grid starts classified")
     axes[1].legend(fontsize=7)
     figure.suptitle(f"Sensitivity: the ASSUMED rig with a gravity moment m g d about its pivot, the model's gas "
-                    f"balance; d = {own_offset:g} m is the report's rig.\nThe adapters' points at one d are drawn side "
-                    f"by side", fontsize=8)
+                    f"balance; d = {own_offset:g} m (shaded) is the report's rig.\nThe adapters' points at one d are "
+                    f"drawn side by side", fontsize=8)
     figure.tight_layout()
     return figure
 

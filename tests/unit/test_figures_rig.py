@@ -178,9 +178,11 @@ def test_mass_balance_lines_of_equal_counts_do_not_hide_one_another():
         assert len(lines) == 3
         firsts = [float(line.get_xdata()[0]) for line in lines]
         assert len(set(firsts)) == 3  # drawn side by side, not on top of each other
-        assert max(firsts) - min(firsts) < 0.1 * 0.1  # ... close to the offset they stand for
+        assert max(firsts) - min(firsts) < 0.5  # ... within the category of the offset they stand for
         assert len({line.get_marker() for line in lines}) == 3
-        assert list(axis.get_xticks()) == pytest.approx([0.0, 0.1])
+        assert all(line.get_linestyle() == "None" for line in lines)  # not joined across offsets (review 2026-12-13)
+        # the offsets as evenly spaced categories labelled with their values [m]
+        assert list(axis.get_xticks()) == [0, 1] and [t.get_text() for t in axis.get_xticklabels()] == ["0", "0.1"]
     assert "(simulated)" in figure.axes[0].get_title()
     assert len(_legend_texts(figure.axes[1])) == 3
 
