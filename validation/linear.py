@@ -3433,15 +3433,19 @@ def run(out_dir) -> list:
                     "Simulation runs (true unsteady cavity), both with p_c frozen at the trim",
                     "difference of two nonlinear runs", "2 % (height), 10 % (pitch) of the peak",
                     "supercav_fmu.simulation (the model itself)"))
+    # what the loop figures show beside the curves (a review of 2026-12-13 found their captions' fields empty)
+    margin_figure_fields = ("the margins supercav margins prints (the checks linear/closed_loop*)",
+                            "the same numbers (marks drawn from linear.margin_marks)",
+                            "paper section 7 (laws (16)/(17), k = (2, 5, 10)); ct.stability_margins")
     for beta in (40.0, 180.0):
         result = analyses.get(beta)
         if result is not None:
             figures.append((f"bode_{beta:g}", figures_linear._plot_bode(result, beta),
                             f"Bode plot of the loop broken at delta_z (full and depth-mode loops), beta_n = {beta:g} deg",
-                            "", "", ""))
+                            *margin_figure_fields))
             figures.append((f"nyquist_{beta:g}", figures_linear._plot_nyquist(result, beta),
                             f"Nyquist plots of the loop broken at delta_z (full and depth-mode loops), "
-                            f"beta_n = {beta:g} deg", "", "", ""))
+                            f"beta_n = {beta:g} deg; below, the same curves near -1", *margin_figure_fields))
     rig_analyses = {}
     for speed in RIG_SPEEDS:
         for cone in RIG_CONE_ANGLES_DEG:
