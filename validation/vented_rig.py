@@ -194,8 +194,9 @@ def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, t
             row[f"{group}_Nm"] = pivot_moment(*groups[group], pivot)
         row["total_Nm"] = sum(row[f"{group}_Nm"] for group in GROUPS)
         body_speed = float(np.linalg.norm(state[3:6]))
+        profiles = side_profiles(simulation.dynamics, state, simulation.cavity)
         for side, sign in (("upper", 1.0), ("lower", -1.0)):
-            profile = side_profiles(simulation.dynamics, state, simulation.cavity)[side]
+            profile = profiles[side]
             load = strip_load(profile.stations, profile.immersion, profile.gap, profile.radius, body_speed,
                               simulation.water.density, suction=False)
             wetted = profile.stations[profile.immersion > 0.0]
