@@ -503,6 +503,7 @@ def margins_main(argv=None) -> int:
     print("  loop broken at the cavitator's rotary angle delta_z: L(s) = -K G(s), G the plant from delta_z to "
           "(y, v_y, psi, dpsi/dt), K the law's gains; margins are those of L (docs/linearisation.md section 2)")
     roots_closed = result.closed_loop_roots
+    verdict = _closed_loop_verdict(result)  # the confirmed poles, or the exact root count where they miss roots
     rows = [
         ("delta_z*", f"{math.degrees(trim.delta_z):.4f}", "deg" + (" (eq. 1 extrapolated)" if trim.extrapolated else "")),
         ("psi*", f"{math.degrees(trim.pitch):.4f}", "deg"),
@@ -527,7 +528,7 @@ def margins_main(argv=None) -> int:
         *_depth_loop_rows(result, gas),
         ("full loop (all modes, planing-delay modes included):", "", ""),
         ("  open loop", "unstable" if result.open_loop_unstable else "stable", ""),
-        (f"  closed loop law ({trim.stabilizer.law})", *_closed_loop_verdict(result)[1:]),
+        (f"  closed loop law ({trim.stabilizer.law})", *verdict[1:]),
         ("  unstable closed-loop modes", _pole_text(roots_closed[roots_closed.real > 0.0]),
          "1/s (Pade poles confirmed as roots with the exact delay)"),
         ("  roots Re > 0, open loop", _root_count_text(result.open_loop_roots, result.open_loop_root_count),
@@ -535,7 +536,7 @@ def margins_main(argv=None) -> int:
         ("  roots Re > 0, closed loop", _root_count_text(result.closed_loop_roots, result.closed_loop_root_count),
          f"confirmed / argument principle (R = {result.closed_loop_root_count.radius:.4g} 1/s)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
-                      result.gain_crossover, _closed_loop_verdict(result)[0], trim.transit_time, result.order,
+                      result.gain_crossover, verdict[0], trim.transit_time, result.order,
                       exact=None if gas == "balance" else exact_loop_margins(result)),
         ("  stable for K times", "not computed", "(the exact loop with the gas balance is counted at K only)")
         if gas == "balance" else
