@@ -211,6 +211,49 @@ def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, t
     return rows
 
 
+#: The pitches [deg] of :func:`frustum_dry_window`'s scan (0.5 deg apart).
+WINDOW_PITCHES = tuple(-10.0 + 0.5 * k for k in range(33))
+
+
+def frustum_dry_window(overrides: dict, case=BUDGET_CASE, pitches=WINDOW_PITCHES) -> list[dict]:
+    """The body in its steady vented cavity over a scan of pitch, with the report's (transom) law: for each pitch
+    [deg] of ``pitches`` at ``case`` = (cone [deg], towing speed [m/s], start pitch, unused), the wall contact, the
+    transom immersion [m], whether the nose frustum lies beyond the wall (``VehicleDynamics.body_wetting``) and the
+    foremost wetted station [m] (``linear.RigMomentCurve``: the rig at rest at that pitch in the developed cavity, no
+    cavity memory). Where the frustum is dry the transom law is in its domain: a swing that stays in that window can
+    ricochet inside the domain; one beyond it cannot (docs/rig-runs.md section 29). About 2 s."""
+    from . import linear
+
+    cone, speed, _ = case
+    sim, _, _ = linear._rig_simulation(speed, cone, 0.0, overrides={**overrides, "planing_model": 0,
+                                                                     "cavity_pressure_mode": VENTED_MODE})
+    curve = linear.RigMomentCurve(sim, 0.0)
+    rows = []
+    for pitch in pitches:
+        _, loads, cavity, _ = curve.evaluate(math.radians(pitch))
+        if loads is None:
+            rows.append({"pitch_deg": float(pitch), "contact": None})
+            continue
+        wetting = sim.dynamics.body_wetting(curve.state(math.radians(pitch)), cavity)
+        rows.append({"pitch_deg": float(pitch), "contact": int(loads.wall_contact), "immersion_m": loads.immersion,
+                     "frustum_wetted": bool(wetting.forebody_wetted),
+                     "first_wetted_m": float(wetting.first_wetted_station)})
+    return rows
+
+
+def dry_window_text(rows: list[dict]) -> str:
+    """The frustum-dry window of :func:`frustum_dry_window`'s rows in words: its pitch range and where each wall is
+    reached (the scan's own resolution)."""
+    dry = [row["pitch_deg"] for row in rows if row.get("contact") is not None and not row["frustum_wetted"]]
+    upper = [row["pitch_deg"] for row in rows if row.get("contact") == 2]
+    lower = [row["pitch_deg"] for row in rows if row.get("contact") == 1]
+    if not dry:
+        return "the nose frustum is wetted at every pitch scanned"
+    return (f"frustum dry from {min(dry):+g} to {max(dry):+g} deg; the tail on the upper wall at and below "
+            f"{max(upper):+g} deg, on the lower wall at and above {min(lower):+g} deg" if upper and lower else
+            f"frustum dry from {min(dry):+g} to {max(dry):+g} deg")
+
+
 def format_budget_row(row: dict) -> str:
     """One printed line of :func:`pivot_moment_budget`."""
     from .rig_energy import GROUPS
@@ -251,6 +294,9 @@ def main(argv=None) -> int:
         except ParameterError as error:
             parser.exit(2, f"python -m validation.vented_rig: {error}\n")
         if args.budget:
+            window = frustum_dry_window(overrides)
+            print(f"steady vented cavity, {BUDGET_CASE[0]:g} deg, {BUDGET_CASE[1]:g} m/s, transom law: "
+                  f"{dry_window_text(window)}", flush=True)
             rows = []
             for law, name in ((0, "transom"), (3, "strip")):
                 print(f"law {name}:", flush=True)

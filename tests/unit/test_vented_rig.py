@@ -137,3 +137,15 @@ def test_the_budget_needs_a_candidate(capsys):
         vented_rig.main(["--budget"])
     assert exit_info.value.code == 2
     assert "--budget needs --candidate LENGTH PIVOT_FRACTION DIAMETER" in capsys.readouterr().err
+
+
+def test_the_candidates_frustum_dry_window_in_its_steady_vented_cavity():
+    # measured 2026-12-13 (docs/rig-runs.md section 29): at 40 deg, 8.5 m/s, scanned every 0.5 deg with the transom law,
+    # the nose frustum is dry from -5.0 to +3.5 deg, the tail on the upper wall at and below -3.5 deg and on the lower
+    # wall at and above -1.5 deg (exact on the scan's grid); the transom law's limit cycle reaches -9.3 deg, outside it
+    rows = vented_rig.frustum_dry_window(vented_rig.vented_rig_overrides(0.9, 0.5, 0.080))
+    assert vented_rig.dry_window_text(rows) == ("frustum dry from -5 to +3.5 deg; the tail on the upper wall at and "
+                                                "below -3.5 deg, on the lower wall at and above -1.5 deg")
+    by_pitch = {row["pitch_deg"]: row for row in rows}
+    assert by_pitch[-5.5]["frustum_wetted"] and by_pitch[4.0]["frustum_wetted"]
+    assert by_pitch[-2.5]["contact"] == 0  # between the walls
