@@ -265,7 +265,15 @@ def compare_recorded(path, regime: str, run, assumptions: RigAssumptions, tank: 
         result.simulated_regime, result.simulated_reason = rg.UNDETERMINED, f"stopped by the model: {stop}"
     else:
         result.simulated_regime, result.simulated_reason = classify_recorded(simulated)
-    result.frequency_simulated, simulated_reason = _frequency(simulated)
+    if stop:  # a truncated run is not classified, so its frequency is not estimated either (an audit of 2026-12-13:
+        # a run stopped at 0.75 s gave 4.40 Hz against a 4.6 Hz record, a pass, its note silent on the stop)
+        result.frequency_simulated, simulated_reason = math.nan, f"the run stopped early ({stop})"
+    else:
+        result.frequency_simulated, simulated_reason = _frequency(simulated)
+        if not simulated_reason and result.simulated_regime and result.simulated_regime != rg.RICOCHET:
+            # the map estimates a frequency for ricochets only; here the record is one, the run is not: say so
+            simulated_reason = (f"the run is classified {result.simulated_regime}, not a ricochet: the frequency is "
+                                f"that of its pitch swing")
     if simulated_reason:
         result.frequency_reason = "; ".join(filter(None, [result.frequency_reason, f"simulated: {simulated_reason}"]))
     result.not_compared = not_compared(recorded, simulated)

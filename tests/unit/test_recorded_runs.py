@@ -396,3 +396,20 @@ def test_the_comparison_alone_with_no_listed_series_says_so_and_builds_no_fmu(tm
     assert "validation: recorded series only: 0 checks, 0 passed, 0 failed, 0 not reproduced" in text
     assert not (out / "recorded_series.csv").exists()
     assert validation_main.main(["rig", "--recorded-only", "--strict", "--out", str(out)]) == 0  # nothing failed
+
+
+def test_a_run_the_model_stopped_gets_no_frequency(listed_series, simulated_upper):
+    """An audit of 2026-12-13: a simulated run stopped at 0.75 s was classified "undetermined" (stopped), yet its
+    frequency check compared the truncated record with the series and could pass. Now a stopped run has no frequency:
+    the check fails with the value NaN and its note names the stop. Reference: the stub's stop reason, exact."""
+    def stopped_run(parameters, inputs, duration, step):
+        frame = simulated_upper[simulated_upper["time_s"] <= 0.75].copy()
+        frame.attrs["stop_reason"] = "SimulationStop: a stub stop at 0.75 s"
+        return frame
+
+    toml = listed_series("ricochet", "run_stop", simulated_upper, ["# towing_speed_m_s: 7"])
+    (comparison,) = recorded_runs.comparisons(load_tank_test(toml), stopped_run, ASSUMED)
+    assert comparison.simulated_regime == rg.UNDETERMINED
+    _, frequency = recorded_runs.checks(comparison)
+    assert frequency.status == "fail" and math.isnan(frequency.value) and math.isfinite(frequency.reference)
+    assert "the run stopped early (SimulationStop: a stub stop at 0.75 s)" in frequency.note
