@@ -228,9 +228,13 @@ def _frequency(frame: pd.DataFrame) -> tuple[float, str]:
         return math.nan, "no pitch_deg column"
     settled = frame[frame["time_s"] >= rig.SETTLE_TIME]
     try:
-        return float(rg.oscillation_frequency(settled["time_s"].to_numpy(), settled["pitch_deg"].to_numpy()).spectral), ""
+        estimate = rg.oscillation_frequency(settled["time_s"].to_numpy(), settled["pitch_deg"].to_numpy())
     except ParameterError as error:
         return math.nan, f"not estimated: {error}"
+    if math.isnan(estimate.spectral):
+        return math.nan, (f"not estimated: no spectral peak inside the search band (from 1.5 cycles per "
+                          f"{estimate.duration:.2f} s window): the pitch's dominant content lies outside it")
+    return float(estimate.spectral), ""
 
 
 def compare_recorded(path, regime: str, run, assumptions: RigAssumptions, tank: TankTest) -> RecordedComparison:

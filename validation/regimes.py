@@ -140,13 +140,16 @@ class ClassificationThresholds:
         a contact made by one ringing cycle lasts less than its period. A tail that stays on a wall for
         a ringing period or more is a wall contact of the swing. The number is the ringing period, not
         a fit to any case's verdict or to the paper's 4.6 Hz; a ricochet at 4.6 Hz whose contacts last
-        a quarter of its period (54 ms) passes it. It also drops the contacts of a genuine wall-to-wall
+        a quarter of its period (54 ms) passes it. (Whether such a ricochet is then counted depends on the
+        window: in the map's 0.5 s, 14 of 24 phases, docs/tank-rig.md section 4.) It also drops the contacts of a
+        genuine wall-to-wall
         oscillation so fast that they last under 39 ms (above about 6.5 Hz at that quarter period).
         0 counts every contact sample: the earlier rule (docs/rig-runs.md sections 4-10).
     steady_pitch_range : float
         Largest pitch range (max - min) over the settled window of a *steady* planing [rad];
-        default 1 deg, about a sixth of the tail-to-wall angle of the assumed rig (6 deg,
-        ``tank_data/rig_assumptions.toml``).
+        default 1 deg, chosen as about a sixth of the angle through which the first assumed tail crossed the
+        cavity gap (6 deg); on the default rig (``tank_data/rig_assumptions.toml``) that band is 3.9 deg at
+        8.5 m/s (``validation.rig_geometry``; re-measured 2026-12-13), so 1 deg is about a quarter of it.
     min_settled_samples : int
         Fewest samples in the settled window for any verdict but "undetermined" [1]; default 10
         (0.2 s of the paper's 50 frame/s video).
@@ -307,10 +310,8 @@ def regime_diagnostics(time, pitch, wall_contact, *, settle_time: float | None =
                                  0, math.nan, math.nan, math.nan, 0, math.nan, math.nan)
     codes = contact[inside]
     window_pitch = pitch[inside]
-    lower = float(np.mean(codes == LOWER_WALL))
-    upper = float(np.mean(codes == UPPER_WALL))
-    free = float(np.mean(codes == NO_WALL))
     window_time = time[inside]
+    lower, upper, free = (_time_share(codes == code, window_time) for code in (LOWER_WALL, UPPER_WALL, NO_WALL))
     alternations = (count_wall_alternations(codes, window_time, min_dwell=thresholds.min_contact_dwell)
                     if n >= 2 else 0)
     all_alternations = count_wall_alternations(codes)
@@ -440,6 +441,25 @@ def _uniform(time: np.ndarray, values: np.ndarray, rtol: float = 1e-6) -> tuple[
     return grid, np.interp(grid, time, values)
 
 
+def _time_share(flags: np.ndarray, time: np.ndarray) -> float:
+    """Share of the time [1] during which ``flags`` hold, each sample holding until the next (the last for the
+    step before it); on a uniform grid the share of samples, exactly (an audit of 2026-12-13: the shares counted
+    samples, so 0.5 s at 1 ms then 0.5 s at 50 ms read 98 % for a 50 % share)."""
+    if flags.size < 2:
+        return float(np.mean(flags))
+    steps = np.diff(time)
+    step = float(np.median(steps))
+    if np.max(np.abs(steps - step)) <= 1e-6 * step:
+        return float(np.mean(flags))
+    weights = np.append(steps, steps[-1])
+    return float(np.sum(weights * flags) / np.sum(weights))
+
+
+#: Detrended amplitude below which :func:`spectral_peak_frequency` finds no oscillation, as a share of the signal's
+#: peak-to-peak range [1] (round-off of the linear detrending is ~1e-16 of it; a real oscillation is far above).
+NO_OSCILLATION = 1.0e-9
+
+
 def spectral_peak_frequency(time, values, *, min_frequency: float | None = None,
                             max_frequency: float | None = None, zero_padding: int = 16) -> float:
     """Dominant frequency by a Hann-windowed, zero-padded FFT with parabolic peak interpolation [Hz].
@@ -463,6 +483,19 @@ def spectral_peak_frequency(time, values, *, min_frequency: float | None = None,
         Highest frequency searched [Hz]; default the Nyquist frequency.
     zero_padding : int
         Minimum padding factor [1].
+
+    Returns
+    -------
+    float
+        The peak [Hz]; NaN when the band holds no peak: its largest component sits at an edge of the band with the
+        spectrum still rising beyond it, i.e. the dominant content lies outside the band (an audit of 2026-12-13:
+        a 0.4 Hz tone searched from 1 Hz returned 0.90 Hz, the band's edge).
+
+    Raises
+    ------
+    ParameterError
+        Fewer than 8 samples, or no oscillation (a constant or linear signal: nothing left after the detrending,
+        which until that audit returned 0.56 Hz for a constant).
     """
     where = "spectral_peak_frequency"
     time = _as_series("time", time, where)
@@ -478,7 +511,12 @@ def spectral_peak_frequency(time, values, *, min_frequency: float | None = None,
     high = nyquist if max_frequency is None else float(max_frequency)
     check_range("min_frequency", low, 0.0, nyquist, where, "Hz")
     check_range("max_frequency", high, low, nyquist, where, "Hz", low_inclusive=False)
-    x = sps.detrend(values, type="linear") * np.hanning(n)
+    detrended = sps.detrend(values, type="linear")
+    spread = float(np.ptp(values))
+    if not spread > 0.0 or float(np.max(np.abs(detrended))) <= NO_OSCILLATION * spread:
+        raise ParameterError(f"{where}: no spectral content in [{low:g}, {high:g}] Hz (a constant or linear signal: "
+                             f"nothing oscillates once its linear trend is removed)")
+    x = detrended * np.hanning(n)
     nfft = 1 << int(math.ceil(math.log2(max(n * zero_padding, 2 * n))))
     magnitude = np.abs(np.fft.rfft(x, nfft))
     freqs = np.fft.rfftfreq(nfft, step)
@@ -486,6 +524,10 @@ def spectral_peak_frequency(time, values, *, min_frequency: float | None = None,
     if band.size == 0 or not np.any(magnitude[band] > 0):
         raise ParameterError(f"{where}: no spectral content in [{low:g}, {high:g}] Hz")
     k = int(band[np.argmax(magnitude[band])])
+    rises_below = k == band[0] and k > 0 and magnitude[k - 1] > magnitude[k]
+    rises_above = k == band[-1] and k + 1 < magnitude.size and magnitude[k + 1] > magnitude[k]
+    if rises_below or rises_above:
+        return math.nan
     if 0 < k < magnitude.size - 1 and np.all(magnitude[k - 1:k + 2] > 0):
         a, b, c = np.log(magnitude[k - 1:k + 2])
         denominator = a - 2.0 * b + c

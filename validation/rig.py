@@ -961,10 +961,16 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
                        reference.source, "relative",
                        note=f"[not reproduced] no ricochet in the regime map, so no frequency; {tolerance_text}. "
                             f"{assumptions_note}")
-    comparison = rg.compare_ricochet_frequency(estimate, status="predicted", tank_test=tank)
-    note = (f"[predicted] {case_text}: spectral {estimate.spectral:.3f} Hz, crossings {estimate.crossings:.3f} Hz "
+    peak = (f"spectral {estimate.spectral:.3f} Hz" if math.isfinite(estimate.spectral) else
+            "no spectral peak inside the search band (from 1.5 cycles per window to the Nyquist frequency: the "
+            "dominant content lies outside it)")
+    note = (f"[predicted] {case_text}: {peak}, crossings {estimate.crossings:.3f} Hz "
             f"({estimate.n_cycles} cycles over {estimate.duration:.2f} s); no rig parameter "
             f"was fitted on the 4.6 Hz; {tolerance_text}. {assumptions_note}")
+    if not math.isfinite(estimate.spectral):  # no frequency: a failing check that says why (not an error of the part)
+        return compare(check_id, math.nan, reference.value, "Hz", FREQUENCY_TOLERANCE, reference.source, "relative",
+                       note=note)
+    comparison = rg.compare_ricochet_frequency(estimate, status="predicted", tank_test=tank)
     return compare(check_id, comparison.computed, comparison.reference, "Hz",
                    FREQUENCY_TOLERANCE, reference.source, "relative", note=note)
 

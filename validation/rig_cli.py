@@ -242,8 +242,10 @@ def summary(frame, duration: float) -> list[str]:
     except ParameterError as error:
         lines.append(f"  pitch frequency: not estimated ({error})")
     else:
+        spectral = (f"{estimate.spectral:.2f} Hz" if math.isfinite(estimate.spectral) else
+                    "n/a (no peak inside the search band, from 1.5 cycles per window)")
         lines.append(f"  dominant pitch frequency of the settled window (meaningful for an oscillating run): spectral "
-                     f"{estimate.spectral:.2f} Hz, crossings "
+                     f"{spectral}, crossings "
                      + ("n/a" if not math.isfinite(estimate.crossings) else f"{estimate.crossings:.2f} Hz")
                      + f" over {estimate.n_cycles} whole cycles (the tank's ricochet: 4.6 Hz, [P] section 10)")
     return lines

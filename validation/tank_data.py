@@ -1200,6 +1200,8 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
         row = []
         for column, cell in zip(columns, cells):
             try:
+                if "_" in cell:  # float() reads "1_0" as 10 (an audit of 2026-12-13): not a number a CSV writes
+                    raise ValueError(cell)
                 value = float(cell)
             except ValueError:
                 raise TankDataError(path, index + 1, column, f"{cell!r} is not a number") from None

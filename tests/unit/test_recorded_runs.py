@@ -71,10 +71,12 @@ def test_listed_under_another_regime_the_check_fails_and_a_ricochet_gets_a_frequ
     assert regime_check.id == "tank/series/run_b/regime" and regime_check.status == "fail"
     assert frequency_check.id == "tank/series/run_b/frequency" and frequency_check.unit == "Hz"
     assert frequency_check.tolerance == rig.FREQUENCY_TOLERANCE
-    # the same pitch signal on both sides: the same estimate (2.47 Hz, the swing of the upper-wall run)
-    assert math.isfinite(frequency_check.value)
-    assert frequency_check.value == pytest.approx(frequency_check.reference, rel=1e-9)
-    assert frequency_check.status == "pass"
+    # the same pitch signal on both sides; the upper-wall run's swing lies below the 0.5 s window's search band (from
+    # 1.5 cycles per window, 2.94 Hz): no peak inside it, so no frequency on either side, and the note says why (until
+    # an audit of 2026-12-13 both read 2.47 Hz, the band's edge moved by the peak interpolation, and passed)
+    assert math.isnan(frequency_check.value) and math.isnan(frequency_check.reference)
+    assert frequency_check.status == "fail"
+    assert frequency_check.note.count("no spectral peak inside the search band") == 2
 
 
 def test_a_series_without_a_speed_is_not_compared_and_says_why(listed_series, simulated_upper):
@@ -398,18 +400,29 @@ def test_the_comparison_alone_with_no_listed_series_says_so_and_builds_no_fmu(tm
     assert validation_main.main(["rig", "--recorded-only", "--strict", "--out", str(out)]) == 0  # nothing failed
 
 
-def test_a_run_the_model_stopped_gets_no_frequency(listed_series, simulated_upper):
+def test_a_run_the_model_stopped_gets_no_frequency(listed_series):
     """An audit of 2026-12-13: a simulated run stopped at 0.75 s was classified "undetermined" (stopped), yet its
     frequency check compared the truncated record with the series and could pass. Now a stopped run has no frequency:
-    the check fails with the value NaN and its note names the stop. Reference: the stub's stop reason, exact."""
+    the check fails with the value NaN and its note names the stop. Reference: a synthetic 4.6 Hz ricochet (pitch
+    3 deg sin, contact upper / lower by its sign) recorded over 1 s, whose own estimate is 4.6 Hz within 2 %, and the
+    same signal as the stub's run, stopped at 0.95 s (its truncated window would still give a finite frequency)."""
+    time = np.round(np.arange(0.0, 1.0 + 1e-9, 0.01), 10)
+    pitch = 3.0 * np.sin(2.0 * np.pi * 4.6 * time)
+    ricochet = pd.DataFrame({"time_s": time, "pitch_deg": pitch, "wall_contact": np.where(pitch > 0.0, 1, 2),
+                             "cavitation_number": np.full(time.size, 0.035)})
+
     def stopped_run(parameters, inputs, duration, step):
-        frame = simulated_upper[simulated_upper["time_s"] <= 0.75].copy()
-        frame.attrs["stop_reason"] = "SimulationStop: a stub stop at 0.75 s"
+        frame = ricochet[ricochet["time_s"] <= 0.95].copy()
+        frame.attrs["stop_reason"] = "SimulationStop: a stub stop at 0.95 s"
         return frame
 
-    toml = listed_series("ricochet", "run_stop", simulated_upper, ["# towing_speed_m_s: 7"])
+    truncated = ricochet[ricochet["time_s"] <= 0.95]
+    assert math.isfinite(rg.oscillation_frequency(truncated["time_s"][truncated["time_s"] >= 0.5],
+                                                  truncated["pitch_deg"][truncated["time_s"] >= 0.5]).spectral)
+    toml = listed_series("ricochet", "run_stop", ricochet, ["# towing_speed_m_s: 7"])
     (comparison,) = recorded_runs.comparisons(load_tank_test(toml), stopped_run, ASSUMED)
     assert comparison.simulated_regime == rg.UNDETERMINED
     _, frequency = recorded_runs.checks(comparison)
-    assert frequency.status == "fail" and math.isnan(frequency.value) and math.isfinite(frequency.reference)
-    assert "the run stopped early (SimulationStop: a stub stop at 0.75 s)" in frequency.note
+    assert frequency.reference == pytest.approx(4.6, rel=0.02)  # the 0.5 s window's bias: -1.3..+0.3 % (the audit)
+    assert frequency.status == "fail" and math.isnan(frequency.value)
+    assert "the run stopped early (SimulationStop: a stub stop at 0.95 s)" in frequency.note

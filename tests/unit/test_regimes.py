@@ -550,3 +550,40 @@ def test_amplitude_spectrum_peaks_where_the_estimate_is_with_the_sine_amplitude(
     assert peak == pytest.approx(estimate, abs=spectrum.frequency[1])
     assert spectrum.amplitude.max() == pytest.approx(2.0, rel=0.02)
     assert spectrum.duration == pytest.approx(2.5) and spectrum.search_floor == pytest.approx(1.5 / 2.5)
+
+
+def test_the_spectral_peak_refuses_a_signal_without_oscillation_and_a_band_without_a_peak():
+    """An audit of 2026-12-13: a constant returned 0.557 Hz, a ramp 0.379 Hz, and a 0.4 Hz tone searched from 1 Hz
+    returned 0.90 Hz (the band's edge). Reference: the docstring. A constant or linear signal raises "no spectral
+    content"; a band whose largest component sits at its edge with the spectrum rising beyond it gives NaN; a tone
+    inside the band is unchanged (4.6 Hz over 2 s at 100 Hz: within 0.01 %)."""
+    import math
+
+    import numpy as np
+
+    from supercav_fmu.checks import ParameterError
+
+    time = np.arange(0.0, 2.0, 0.01)
+    for flat in (np.full(time.size, 2.0), 0.5 * time):
+        with pytest.raises(ParameterError, match="no spectral content"):
+            rg.spectral_peak_frequency(time, flat)
+    assert math.isnan(rg.spectral_peak_frequency(time, np.sin(2 * np.pi * 0.4 * time), min_frequency=1.0))
+    assert math.isnan(rg.spectral_peak_frequency(time, np.sin(2 * np.pi * 30.0 * time), max_frequency=10.0))
+    assert rg.spectral_peak_frequency(time, np.sin(2 * np.pi * 4.6 * time)) == pytest.approx(4.6, rel=1e-4)
+
+
+def test_contact_shares_are_time_shares_for_a_non_uniform_record():
+    """An audit of 2026-12-13: 0.5 s on the lower wall at 1 ms, then 0.5 s free at 50 ms, settle time 0, read 98 %
+    lower and was classified lower-wall planing. Reference: each sample holds until the next, so the shares are the
+    times, 50 % each (to the last sample's step), and no planing regime is named on half the window."""
+    import numpy as np
+
+    planing = np.arange(0.0, 0.5, 0.001)
+    free = np.arange(0.5, 1.0 + 1e-9, 0.05)
+    time = np.concatenate([planing, free])
+    contact = np.concatenate([np.full(planing.size, rg.LOWER_WALL), np.full(free.size, rg.NO_WALL)])
+    pitch = np.zeros(time.size)
+    diagnostics = rg.regime_diagnostics(time, pitch, contact, settle_time=0.0)
+    assert diagnostics.lower_fraction == pytest.approx(0.5, abs=0.05)
+    assert diagnostics.free_fraction == pytest.approx(0.5, abs=0.05)
+    assert diagnostics.regime != rg.LOWER_WALL_PLANING

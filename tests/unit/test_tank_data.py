@@ -370,6 +370,9 @@ CSV_CASES = [
      "outside the valid range"),
     ("not a number", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1.5deg,0"), "pitch_deg", 6,
      "not a number"),
+    # float() reads "1_5" as 15 (an audit of 2026-12-13): refused, not loaded as another number
+    ("underscore in a number", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1_5,0"), "pitch_deg", 6,
+     "'1_5' is not a number"),
     ("wall contact code", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1.5,0.5"), "wall_contact", 6,
      "not a contact code"),
     ("short row", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1.5"), "<row>", 6, "2 values for 3"),
