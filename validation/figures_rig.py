@@ -538,13 +538,14 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
         compared_with="the three regimes named in the paper (no recorded series exists)", tolerance="",
         source=SOURCE))
     figure = rg.plot_regime_map(table, title="Regime map of the pitch-free rig (simulated through the FMU, "
-                                             "rig ASSUMED)", reference_frequency=reference)
+                                             "rig ASSUMED)")
     records.append(_saved(
         out_dir, "regime_map", figure,
         caption="Regime of every case of the map (starting pitch x towing speed, one panel per cone angle and "
                 "rotary-angle adapter delta_z: the tank's adapters of paper section 2, their use on the section 10 "
-                "rig ASSUMED); circled: starts at the model's own wall trim (centre) and 0.1 deg below / above it "
-                "(drawn left / right of it); runs stopped by the model (classified 'undetermined' in the table) "
+                "rig ASSUMED); in dashed rings, drawn right of their speed's column: starts at the model's own wall "
+                "trim (centre) and 0.1 deg below / above it (drawn left / right of it); a panel with one towing "
+                "speed is drawn over a narrow speed range; runs stopped by the model (classified 'undetermined' in the table) "
                 "drawn as open squares; a recorded regime no case shows is listed in the legend as 'no case'. "
                 + ASSUMED_CAPTION,
         compared_with="the paper's three regimes", tolerance="", source=SOURCE))

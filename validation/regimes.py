@@ -889,7 +889,7 @@ REGIME_STYLE = {
     LOWER_WALL_PLANING: ("v", "tab:blue"),
     UPPER_WALL_PLANING: ("^", "tab:orange"),
     RICOCHET: ("D", "tab:red"),
-    NO_CONTACT: ("o", "tab:green"),
+    NO_CONTACT: ("*", "tab:green"),  # not a circle: the circle is the trim starts' ring (TRIM_RING_STYLE)
     UNDETERMINED: ("x", "tab:gray"),
 }
 #: Marker, colour and legend label of the map's cases whose run failed or was stopped by the model (a
@@ -899,6 +899,18 @@ STOPPED_STYLE = ("s", "black", "stopped by the model or failed (see the table's 
 
 #: Horizontal shift of a trim start's neighbours in :func:`plot_regime_map` [share of the speed range].
 TRIM_NEIGHBOUR_SHIFT = 0.04
+#: Where the trim starts are drawn in :func:`plot_regime_map`: their column's speed plus this many
+#: :data:`TRIM_NEIGHBOUR_SHIFT` (the trim itself; its neighbours one shift left / right), so that neither they nor
+#: their rings hide a grid start of the same speed.
+TRIM_COLUMN_OFFSET = 2.5
+#: Size [pt^2], edge colour, line width and line style of the open ring drawn under each trim start.
+TRIM_RING_STYLE = (170, "0.3", 0.8, (0, (2.0, 1.5)))
+#: Legend label of the trim starts' rings.
+TRIM_RING_LABEL = "start at a model trim (dashed ring, right of its speed; left/right: 0.1 deg below/above)"
+#: Entries per row of the map's legend.
+MAP_LEGEND_COLUMNS = 4
+#: Half-width [m/s] of the speed range of a panel with a single towing speed.
+SINGLE_SPEED_MARGIN = 0.5
 
 
 def map_panels(table: pd.DataFrame) -> list[tuple[float, float | None]]:
@@ -914,17 +926,22 @@ def map_panels(table: pd.DataFrame) -> list[tuple[float, float | None]]:
 
 
 def _speed_limits(speeds: np.ndarray, shift: float) -> tuple[float, float]:
-    """Common towing-speed range of the map's panels [m/s]: every speed of the table, trim neighbours
-    (drawn ``shift`` [m/s] beside their trim) included, with a margin (0.5 m/s for a single speed)."""
+    """Towing-speed range of a map panel [m/s]: every speed of ``speeds`` and the trim starts drawn up to
+    ``(TRIM_COLUMN_OFFSET + 1) * shift`` [m/s] right of their speed, with a margin (10 % of the speed range,
+    at least two shifts left and ``(TRIM_COLUMN_OFFSET + 2) * shift`` right; a single speed: centred on it,
+    1.2 times the larger of :data:`SINGLE_SPEED_MARGIN` and that right reach either side)."""
     low, high = float(np.min(speeds)), float(np.max(speeds))
-    margin = max(0.1 * (high - low), 2.0 * shift) if high > low else 0.5
-    return low - margin, high + margin
+    reach = (TRIM_COLUMN_OFFSET + 2.0) * shift
+    if high <= low:
+        half = 1.2 * max(SINGLE_SPEED_MARGIN, reach)
+        return low - half, high + half
+    return low - max(0.1 * (high - low), 2.0 * shift), high + max(0.1 * (high - low), reach)
 
 
 def _map_legend_handles(axes) -> dict:
     """Legend entries of :func:`plot_regime_map`, label -> handle, in the order of :data:`REGIME_STYLE`, then
     the others; a recorded regime ([P] section 10) that no case shows is listed as "<regime>: no case"
-    with its marker, so that its absence is read off the legend."""
+    with an empty handle (no marker: nothing of it is drawn), so that its absence is read off the legend."""
     from matplotlib.lines import Line2D
 
     found = {}
@@ -932,34 +949,36 @@ def _map_legend_handles(axes) -> dict:
         for handle, label in zip(*ax.get_legend_handles_labels()):
             found.setdefault(label, handle)
     handles = {}
-    for regime, (marker, colour) in REGIME_STYLE.items():
+    for regime in REGIME_STYLE:
         name = regime.replace("_", " ")
         if name in found:
             handles[name] = found.pop(name)
         elif regime in RECORDED_REGIMES:
-            handles[f"{name}: no case"] = Line2D([], [], marker=marker, color=colour, ls="none", markersize=7)
+            handles[f"{name}: no case"] = Line2D([], [], marker="None", ls="None", gid="no case")
     handles.update(found)
     return handles
 
 
 def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitch-free rig (simulated)",
-                    reference_frequency: float | None = None, columns: int = 4):
+                    columns: int = 4):
     """Figure of a regime map: one panel per cone angle (and rotary angle), towing speed x starting pitch.
 
-    The panels share the map's towing-speed range; the legend lists every recorded regime ([P] section 10),
-    one no case shows as "<regime>: no case".
+    The panels with more than one towing speed share the map's speed range; a panel with a single speed gets a
+    narrow range around it (:data:`SINGLE_SPEED_MARGIN`). Each regime has its own marker (:data:`REGIME_STYLE`;
+    runs the model stopped :data:`STOPPED_STYLE`). The starts derived from a model trim are drawn right of their
+    speed's column (:data:`TRIM_COLUMN_OFFSET`: the trim, its neighbours 0.1 deg below / above left / right of it),
+    each over a dashed open ring (:data:`TRIM_RING_STYLE`), so that they hide no grid start. The legend lists
+    every recorded regime ([P] section 10); one no case shows as "<regime>: no case", without a marker.
 
     Parameters
     ----------
     table : pandas.DataFrame
         From :func:`regime_map`; optional columns ``rotary_angle_deg`` [deg] (one panel per cone and
-        rotary angle, :func:`map_panels`) and ``start_data`` (rows other than "grid" are starts derived
-        from a model trim: drawn circled).
+        rotary angle, :func:`map_panels`), ``start_data`` (rows other than "grid" are starts derived
+        from a model trim: drawn ringed, beside the column) and ``trim_pitch_deg`` [deg] (the trim they derive
+        from: a start below it is drawn left of the trim, one above it right).
     title : str
         Figure title; it should say what is simulated and what it is compared with.
-    reference_frequency : float, optional
-        The paper's ricochet frequency [Hz] (4.6 Hz, [P] section 10), written in the caption line
-        beside the simulated ricochet frequencies.
     columns : int
         Panels per row.
 
@@ -981,30 +1000,34 @@ def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitc
     speeds = table["towing_speed_m_s"].to_numpy(dtype=float)
     spread = np.ptp(speeds) if speeds.size else 0.0
     shift = TRIM_NEIGHBOUR_SHIFT * (spread if spread > 0.0 else 1.0)
+    common = _speed_limits(speeds, shift)
+    ring_size, ring_colour, ring_width, ring_style = TRIM_RING_STYLE
     for ax, (cone, rotary) in zip(flat, panels):
         part = table[table["cone_angle_deg"] == cone]
         if rotary is not None:
             part = part[part["rotary_angle_deg"] == rotary]
         x = part["towing_speed_m_s"].astype(float)
-        if "trim_pitch_deg" in part:  # neighbours of a trim start drawn beside it (below: left, above: right)
-            offset = (part["start_pitch_deg"] - part["trim_pitch_deg"]).fillna(0.0).to_numpy(dtype=float)
-            x = x + shift * np.sign(np.round(offset, 9))
+        derived = (part["start_data"] != "grid") if "start_data" in part else pd.Series(False, part.index)
+        # trim starts right of their speed's column (below the trim: left of it, above: right), off the grid starts
+        offset = pd.Series(0.0, part.index)
+        if "trim_pitch_deg" in part:
+            offset = (part["start_pitch_deg"] - part["trim_pitch_deg"]).fillna(0.0)
+        x = x + np.where(derived, shift * (TRIM_COLUMN_OFFSET + np.sign(np.round(offset.to_numpy(dtype=float), 9))),
+                         0.0)
         stopped = (part["error"].fillna("").astype(str) != "") if "error" in part else pd.Series(False, part.index)
+        if derived.any():
+            ax.scatter(x[derived], part.loc[derived, "start_pitch_deg"], marker="o", s=ring_size, facecolors="none",
+                       edgecolors=ring_colour, linewidths=ring_width, linestyles=[ring_style], label=TRIM_RING_LABEL,
+                       zorder=1)
         for regime, (marker, colour) in REGIME_STYLE.items():
             cases = (part["regime"] == regime) & ~stopped
             if cases.any():
-                ax.scatter(x[cases], part.loc[cases, "start_pitch_deg"], marker=marker,
-                           color=colour, s=60, label=regime.replace("_", " "), zorder=3)
+                ax.scatter(x[cases], part.loc[cases, "start_pitch_deg"], marker=marker, color=colour,
+                           s=90 if marker == "*" else 60, label=regime.replace("_", " "), zorder=3)
         if stopped.any():
             marker, colour, label = STOPPED_STYLE
             ax.scatter(x[stopped], part.loc[stopped, "start_pitch_deg"], marker=marker, s=28, facecolors="none",
                        edgecolors=colour, linewidths=1.0, label=label, zorder=3)
-        if "start_data" in part:
-            derived = part["start_data"] != "grid"
-            if derived.any():
-                ax.scatter(x[derived], part.loc[derived, "start_pitch_deg"], marker="o", s=150,
-                           facecolors="none", edgecolors="black", linewidths=0.7,
-                           label="start at a model trim (left/right: 0.1 deg below/above)", zorder=2)
         for index, case in part[part["regime"] == RICOCHET].iterrows():
             if np.isfinite(case["frequency_Hz"]):
                 ax.annotate(f"{case['frequency_Hz']:.2f} Hz", (x[index],
@@ -1014,18 +1037,24 @@ def plot_regime_map(table: pd.DataFrame, *, title: str = "Regime map of the pitc
         ax.set_title(name if rotary is None else f"{name}, delta_z {rotary:+g} deg", fontsize=9)
         ax.set_xlabel("towing speed [m/s]")
         ax.grid(True, alpha=0.3)
+        own = np.unique(part["towing_speed_m_s"].to_numpy(dtype=float))
+        if own.size == 1:  # one speed: a narrow range around it, not the map's empty one
+            ax.set_xlim(*_speed_limits(own, shift))
+            ax.set_xticks([own[0] - SINGLE_SPEED_MARGIN, own[0], own[0] + SINGLE_SPEED_MARGIN])
+        else:
+            ax.set_xlim(*common)
     for ax in flat[len(panels):]:
         ax.set_visible(False)
     for row in axes:
         row[0].set_ylabel("starting pitch [deg]")
-    low, high = _speed_limits(speeds, shift)
-    for ax in flat[:len(panels)]:
-        ax.set_xlim(low, high)
-    handles = _map_legend_handles(flat)
-    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles), fontsize=8)
-    caption = title
-    if reference_frequency is not None:
-        caption += f"; paper's ricochet frequency {reference_frequency:g} Hz (section 10)"
-    fig.suptitle(caption, fontsize=10)
-    fig.tight_layout(rect=(0, 0.6 / (3.6 * n_rows + 0.6) + 0.02, 1, 0.95))
+    handles = list(_map_legend_handles(flat).items())
+    legend_columns = min(len(handles), MAP_LEGEND_COLUMNS)
+    legend_rows = -(-len(handles) // legend_columns)
+    # matplotlib fills a legend column by column: reordered so that the entries read row by row
+    ordered = [handles[r * legend_columns + c] for c in range(legend_columns) for r in range(legend_rows)
+               if r * legend_columns + c < len(handles)]
+    fig.legend([handle for _, handle in ordered], [label for label, _ in ordered], loc="lower center",
+               ncol=legend_columns, fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, (0.25 * legend_rows + 0.1) / (3.6 * n_rows + 0.6) + 0.02, 1, 0.95))
     return fig

@@ -413,7 +413,7 @@ def test_default_map_grid_comes_from_the_rig_assumptions():
 
 def test_regime_map_figure_is_a_png(tmp_path):
     table = rg.regime_map(fake_rig, [-4.0, 0.0, 4.0], [8.0, 10.0], [40.0, 60.0])
-    fig = rg.plot_regime_map(table, reference_frequency=RICOCHET_FREQUENCY)
+    fig = rg.plot_regime_map(table)
     assert isinstance(fig, matplotlib.figure.Figure)
     assert len(fig.axes) == 2
     path = tmp_path / "map.png"
@@ -518,25 +518,64 @@ def test_ends_before_window_names_a_nan_settle_time():
         rg.ends_before_window(pd.DataFrame({"time_s": [0.0, 1.0]}), math.nan)
 
 
-def test_regime_map_legend_lists_every_recorded_regime_and_panels_share_the_speed_range():
+def test_regime_map_legend_lists_every_recorded_regime_and_a_single_speed_panel_has_a_narrow_range():
     """A recorded regime ([P] section 10) no case shows is in the legend as 'no case' (its absence is read off
-    the figure, not guessed from a missing entry); a panel with one speed keeps the map's speed range."""
+    the figure, not guessed from a missing entry), with no marker (a review of the report's figures, 2026-12-13:
+    it had the ricochet's red diamond, which no case shows); the panels of several speeds share the map's speed
+    range, a panel of one speed gets a narrow range around it (the review: the 60 and 120 deg panels were one
+    column in the 7-10 m/s range)."""
     import matplotlib.pyplot as plt
 
     table = rg.regime_map(fake_rig, [-4.0, 0.0], [8.0, 10.0], [40.0])
     table = pd.concat([table, rg.regime_map(fake_rig, [-4.0], [9.0], [60.0])], ignore_index=True)
     table = table[table["regime"] != rg.RICOCHET]
     fig = rg.plot_regime_map(table)
-    labels = [text.get_text() for text in fig.legends[0].get_texts()]
+    legend = fig.legends[0]
+    labels = [text.get_text() for text in legend.get_texts()]
     assert "ricochet: no case" in labels
     recorded = [label for label in labels if label.split(":")[0] in ("lower wall planing", "upper wall planing",
                                                                       "ricochet")]
     assert len(recorded) == 3
     assert labels.index(recorded[0]) < labels.index(recorded[1]) < labels.index(recorded[2])
-    limits = {ax.get_xlim() for ax in fig.axes if ax.get_visible()}
-    assert len(limits) == 1
-    (low, high), = limits
+    (no_case,) = [h for h, label in zip(legend.legend_handles, labels) if label == "ricochet: no case"]
+    assert no_case.get_marker() in ("None", "", None) and no_case.get_linestyle() in ("None", "none", "")
+    several, single = [ax for ax in fig.axes if ax.get_visible()]
+    low, high = several.get_xlim()
     assert low < 8.0 and high > 10.0
+    shared = high - low
+    low, high = single.get_xlim()
+    assert low < 9.0 < high and high - low < 0.6 * shared
+    assert 9.0 - low == pytest.approx(high - 9.0)
+    plt.close(fig)
+
+
+def test_regime_map_markers_are_distinct_and_trim_starts_hide_no_grid_start():
+    """A review of the report's figures, 2026-12-13: "no contact" and the trim starts' ring were both circles, the
+    ring and trim marker lay on the grid start of the same speed, and the title quoted the paper's 4.6 Hz. Now each
+    regime, the stopped runs and the ring have their own marker; the trim starts are drawn right of their speed's
+    column (trim at +TRIM_COLUMN_OFFSET shifts, neighbours one shift left / right), their rings under them; the
+    grid starts stay on the column. Exact: the offsets of the synthetic cases."""
+    import matplotlib.pyplot as plt
+
+    markers = [marker for marker, _ in rg.REGIME_STYLE.values()] + [rg.STOPPED_STYLE[0], "o"]  # "o": the ring
+    assert len(set(markers)) == len(markers)
+    grid = rg.regime_map(fake_rig, [-4.0, 0.0], [8.0, 10.0], [40.0]).assign(start_data="grid", trim_pitch_deg=np.nan)
+    trims = rg.regime_map(fake_rig, [-0.1, 0.0, 0.1], [8.0], [40.0])
+    trims = trims.assign(start_data=["lower-wall trim -0.1 deg", "lower-wall trim", "lower-wall trim +0.1 deg"],
+                         trim_pitch_deg=0.0)
+    fig = rg.plot_regime_map(pd.concat([grid, trims], ignore_index=True))
+    ax = fig.axes[0]
+    shift = rg.TRIM_NEIGHBOUR_SHIFT * 2.0  # of the 2 m/s speed range
+    lower = [c for c in ax.collections if c.get_label() == "lower wall planing"][0].get_offsets().tolist()
+    expected = [8.0 + shift * (rg.TRIM_COLUMN_OFFSET + k) for k in (-1, 0, 1)]
+    drawn = np.array(sorted(lower))
+    wanted = np.array(sorted([[8.0, 0.0], [10.0, 0.0]] + [[x, p] for x, p in zip(expected, (-0.1, 0.0, 0.1))]))
+    np.testing.assert_allclose(drawn, wanted, rtol=0.0, atol=1e-12)
+    (ring,) = [c for c in ax.collections if c.get_label() == rg.TRIM_RING_LABEL]
+    assert ring.get_offsets()[:, 0].tolist() == pytest.approx(expected)
+    assert ring.get_zorder() < min(c.get_zorder() for c in ax.collections if c is not ring)
+    assert all(x > 8.0 + 0.5 * shift for x in ring.get_offsets()[:, 0])  # off the 8 m/s column of the grid
+    assert "Hz" not in fig._suptitle.get_text()
     plt.close(fig)
 
 
