@@ -175,14 +175,21 @@ def _rightmost_text(poles) -> str:
     return "none" if not np.size(poles) else f"{float(np.max(np.real(poles))):+.3f} 1/s"
 
 
+#: Markers of the balances in the pole map, one per cone angle (in ascending order), drawn open: overlapping poles
+#: of two balances stay readable (colours alone did not tell 8 cones apart).
+POLE_MARKERS = ("o", "s", "^", "v", "D", "x", "P", "*", "h", "<")
+
+
 def _plot_pole_map(analyses):
     """Longitudinal Pade poles of the balances, open loop (delta_z held) and closed loop (law (16)/(17)).
 
     Upper row: the poles up to the Pade range of the delay (the far-left Pade poles are cut; how many,
-    the suptitle says); lower row: the depth modes (|s| < :data:`DEPTH_MODE_LIMIT`), those of the checks
+    the suptitle says), with the circle |s| tau = :data:`DEFAULT_PADE_ORDER` (a circle in s, drawn as an ellipse:
+    the axes' scales differ); lower row: the depth modes (|s| < :data:`DEPTH_MODE_LIMIT`), those of the checks
     ``linear/depth_mode_open_loop_unstable`` and ``..._closed_loop_stable`` (paper section 7), with each
-    balance's rightmost depth mode in the legend and the right half-plane shaded. Legends sit outside the
-    axes.
+    balance's rightmost depth mode in the legend. Each balance has its own colour and open marker
+    (:data:`POLE_MARKERS`); the right half-plane is shaded in every panel and each closed-loop root in it is ringed
+    in red. Legends sit outside the axes.
 
     Parameters
     ----------
@@ -192,7 +199,8 @@ def _plot_pole_map(analyses):
     Returns
     -------
     matplotlib.figure.Figure
-        Artists carry gids (``poles:<open|closed>:<beta>``, ``depth:<open|closed>:<beta>``, ``rhp``) for the tests.
+        Artists carry gids (``poles:<open|closed>:<beta>``, ``depth:<open|closed>:<beta>``, ``rhp``,
+        ``unstable:<poles|depth>``) for the tests.
     """
     figure, axes = plt.subplots(2, 2, figsize=(13, 9.5))
     shown = [(beta, result) for beta, result in sorted(analyses.items()) if result is not None]
@@ -203,19 +211,29 @@ def _plot_pole_map(analyses):
     re_span = 1.2 * max(float(np.max(np.abs(every_depth.real))), 0.5)
     im_span = 1.2 * max(float(np.max(np.abs(every_depth.imag))), 0.5)
     cut = {}
-    for column, kind, marker in ((0, "open", "x"), (1, "closed", "o")):
+    for column, kind in enumerate(("open", "closed")):
         cut[kind] = 0
         for k, (beta, result) in enumerate(shown):
-            color = f"C{k % 10}"
+            marker = POLE_MARKERS[k % len(POLE_MARKERS)]
+            size = 1.4 if marker == "*" else 1.0  # the star reads small beside the others
+            style = dict(color=f"C{k % 10}", marker=marker, ls="none", mfc="none", mew=1.1)
             poles = getattr(result, f"{kind}_loop_poles")
             label = f"{beta:g} deg" + (f", law ({result.trim.stabilizer.law})" if kind == "closed" else "")
-            style = dict(color=color, mfc="none") if marker == "o" else dict(color=color)
-            axes[0, column].plot(poles.real, poles.imag, marker, gid=f"poles:{kind}:{beta:g}", label=label, **style)
+            axes[0, column].plot(poles.real, poles.imag, ms=7 * size, gid=f"poles:{kind}:{beta:g}", label=label,
+                                 **style)
             cut[kind] += int(np.sum((poles.real < full_window[0]) | (poles.real > full_window[1])
                                     | (np.abs(poles.imag) > full_window[2])))
             slow = depth[kind][k]
-            axes[1, column].plot(slow.real, slow.imag, marker, ms=8, gid=f"depth:{kind}:{beta:g}",
+            axes[1, column].plot(slow.real, slow.imag, ms=8 * size, gid=f"depth:{kind}:{beta:g}",
                                  label=f"{label}: rightmost {_rightmost_text(slow)}", **style)
+    # the closed-loop roots in the right half-plane, ringed (the law should leave none there)
+    for row, (ax, sets) in enumerate(((axes[0, 1], [result.closed_loop_poles for _, result in shown]),
+                                      (axes[1, 1], depth["closed"]))):
+        every = np.concatenate([np.ravel(p) for p in sets] + [np.zeros(0, dtype=complex)])
+        unstable = every[every.real > 0.0]
+        ax.plot(unstable.real, unstable.imag, "o", ms=15, mfc="none", mec="r", mew=1.4, ls="none", zorder=4,
+                gid=f"unstable:{'poles' if row == 0 else 'depth'}",
+                label=f"closed-loop roots in Re s > 0 (ringed): {unstable.size}")
     limits = [DEFAULT_PADE_ORDER / result.trim.transit_time for _, result in shown]
     angle = np.linspace(0.0, 2.0 * np.pi, 400)
     law_text = "law (17) below beta_cr = 86.85 deg, (16) above, k = (2, 5, 10)"
@@ -227,12 +245,14 @@ def _plot_pole_map(analyses):
         top, bottom = axes[0, column], axes[1, column]
         if limits:
             top.plot(min(limits) * np.cos(angle), min(limits) * np.sin(angle), color="0.6", lw=0.8, ls=":",
-                     label=f"|s| tau = {DEFAULT_PADE_ORDER} (Pade range)")
+                     label=f"|s| tau = {DEFAULT_PADE_ORDER} (Pade range): a circle in s,\n"
+                           f"an ellipse here (unequal axis scales)")
         top.set_xlim(full_window[0], full_window[1])
         top.set_ylim(-full_window[2], full_window[2])
         bottom.set_xlim(-re_span, re_span)
         bottom.set_ylim(-im_span, im_span)
-        bottom.axvspan(0.0, re_span, color="r", alpha=0.07, zorder=0, gid="rhp", label="Re s > 0: unstable")
+        for ax, high in ((top, full_window[1]), (bottom, re_span)):
+            ax.axvspan(0.0, high, color="r", alpha=0.07, zorder=0, gid="rhp", label="Re s > 0: unstable")
         for row, ax in enumerate((top, bottom)):
             ax.axvline(0.0, color="k", lw=0.6)
             ax.axhline(0.0, color="k", lw=0.6)
@@ -242,7 +262,8 @@ def _plot_pole_map(analyses):
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     figure.suptitle(f"Longitudinal poles at the balanced points: linear model, cavity transit delay as Pade order "
-                    f"{DEFAULT_PADE_ORDER}, p_c frozen (x open loop, o closed loop)\nupper row: {cut['open']} open- "
+                    f"{DEFAULT_PADE_ORDER}, p_c frozen (left open loop, right closed loop; a marker per cone angle)"
+                    f"\nupper row: {cut['open']} open- "
                     f"and {cut['closed']} closed-loop Pade poles lie outside the window (far left); beyond |s| tau = "
                     f"{DEFAULT_PADE_ORDER} the Pade poles are not trusted\n(the all-mode verdicts count the roots "
                     f"confirmed with the exact delay)", fontsize=9)

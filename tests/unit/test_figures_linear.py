@@ -103,6 +103,28 @@ def test_pole_map_names_the_law_only_for_the_closed_loop_and_counts_the_cut_pole
     assert f"Pade order {linear.DEFAULT_PADE_ORDER}" in title and "p_c frozen" in title
 
 
+def test_pole_map_tells_the_cones_apart_shades_the_right_half_plane_and_rings_unstable_closed_loop_roots():
+    # a review of the report's figures, 2026-12-13: 8 cones told apart by colour only (120 / 180 deg on top of each
+    # other), the closed-loop roots in Re s > 0 not marked and the upper row not shaded, the |s| tau circle drawn as
+    # an ellipse without a word; reference: the synthetic poles (one closed-loop pair at Re s = +2 1/s, added here)
+    analyses = _analyses()
+    analyses[120.0].closed_loop_poles = np.concatenate([analyses[120.0].closed_loop_poles, [2 + 150j, 2 - 150j]])
+    figure = figures_linear._plot_pole_map(analyses)
+    for kind in ("open", "closed"):
+        markers = [_by_gid(figure, f"poles:{kind}:{beta:g}")[0].get_marker() for beta in (40.0, 120.0)]
+        assert len(set(markers)) == 2
+        assert [_by_gid(figure, f"depth:{kind}:{beta:g}")[0].get_marker() for beta in (40.0, 120.0)] == markers
+    assert len(set(figures_linear.POLE_MARKERS)) == len(figures_linear.POLE_MARKERS)
+    assert {patch.axes for patch in _by_gid(figure, "rhp")} == set(figure.axes)  # every panel shaded
+    (ring,) = _by_gid(figure, "unstable:poles")
+    np.testing.assert_array_equal(ring.get_xdata(), [2.0, 2.0])
+    np.testing.assert_array_equal(sorted(ring.get_ydata()), [-150.0, 150.0])
+    assert ring.axes is _by_gid(figure, "poles:closed:40")[0].axes
+    (depth_ring,) = _by_gid(figure, "unstable:depth")
+    assert not len(depth_ring.get_xdata())  # the synthetic closed-loop depth modes are all stable
+    assert any("a circle in s" in text for text in _legend_texts(ring.axes))
+
+
 # -- control effectiveness -------------------------------------------------------------------------
 def test_effectiveness_draws_each_root_in_its_own_panel_with_the_check_band():
     # reference: the checks linear/effectiveness_root/{moment,force} compare two different roots with
