@@ -179,8 +179,17 @@ def _case_caption(case) -> str:
             f"cone, delta_z {case.rotary_angle_deg:+g} deg{trim}")
 
 
+#: Line style and width of the gas treatments in ``rig_pulsation``, in the order given: the diagnostics' curves can
+#: coincide (sigma with p_c or sigma held), so they differ in dash as well as colour.
+PULSATION_STYLES = (("-", 1.0), ("--", 1.6), (":", 2.0))
+
+
 def pulsation_figure(case, frames_by_treatment, settle_time, tank_sigma=None):
     """Pitch deviation from the trim and cavitation number of one rig case under each gas treatment.
+
+    Each treatment has its own colour and line style (:data:`PULSATION_STYLES`: solid, dashed, dotted), so that
+    curves that coincide stay apart; one legend for both panels, below them, also names the starting offset
+    (dash-dotted), the start of the classified window (dotted vertical) and the tank's sigma band.
 
     Parameters
     ----------
@@ -200,30 +209,37 @@ def pulsation_figure(case, frames_by_treatment, settle_time, tank_sigma=None):
     """
     from .rig_pulsation import GAS_BALANCE
 
-    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5.8), sharex=True)
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6.4), sharex=True)
     for index, (treatment, frame) in enumerate(frames_by_treatment.items()):
         label = f"{treatment} (shipped model)" if treatment == GAS_BALANCE else f"{treatment} (diagnostic)"
-        style = {"color": f"C{index}", "lw": 1.2 if index else 0.9, "label": label}
+        line, width = PULSATION_STYLES[index % len(PULSATION_STYLES)]
+        style = {"color": f"C{index}", "ls": line, "lw": width, "label": label}
         top.plot(frame["time_s"], frame["pitch_deg"] - case.trim_pitch_deg, **style)
         bottom.plot(frame["time_s"], frame["cavitation_number"], **style)
     offset = case.start_pitch_deg - case.trim_pitch_deg
     for sign in (-1.0, 1.0):
-        top.axhline(sign * abs(offset), color="grey", ls="--", lw=0.8)
+        top.axhline(sign * abs(offset), color="grey", ls="-.", lw=0.8,
+                    label=f"+/- the starting offset |psi0 - psi*| = {abs(offset):.2g} deg" if sign > 0 else None)
     if tank_sigma is not None:
         bottom.axhspan(*tank_sigma, color="grey", alpha=0.2,
                        label=f"tank tests {tank_sigma[0]:g}-{tank_sigma[1]:g} ([P] section 2)")
     for axis in (top, bottom):
-        axis.axvline(settle_time, color="grey", ls=":", lw=1)
+        axis.axvline(settle_time, color="grey", ls=":", lw=1,
+                     label=f"start of the classified window ({settle_time:g} s)" if axis is top else None)
         axis.grid(alpha=0.3)
-        axis.legend(fontsize=7)
     top.set_ylabel("psi - psi* [deg]")
     bottom.set_ylabel("cavitation number sigma [1]")
     bottom.set_xlabel("time [s]")
     top.set_title(f"Simulated, {ASSUMED_RIG}\n{case.start_data}: psi0 {case.start_pitch_deg:.4g} deg, psi* (the "
                   f"model's trim) {case.trim_pitch_deg:.4g} deg, V {case.speed:g} m/s, beta_n {case.cone_angle_deg:g} "
-                  f"deg, delta_z {case.rotary_angle_deg:+g} deg\ndashed: the starting offset; 'p_c held' / "
-                  f"'sigma held' (cavity_pressure_mode 1 / 2) are diagnostics, not the shipped model", fontsize=8)
-    figure.tight_layout()
+                  f"deg, delta_z {case.rotary_angle_deg:+g} deg\n'p_c held' / 'sigma held' (cavity_pressure_mode "
+                  f"1 / 2) are diagnostics, not the shipped model", fontsize=8)
+    entries = {}
+    for axis in (top, bottom):  # one legend for both panels, below them (the curves fill the panels)
+        for handle, label in zip(*axis.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
+    figure.legend(list(entries.values()), list(entries), loc="lower center", ncol=2, fontsize=7, frameon=False)
+    figure.tight_layout(rect=(0.0, 0.11, 1.0, 1.0))
     return figure
 
 

@@ -156,15 +156,40 @@ def test_regime_map_caption_says_how_stopped_runs_are_drawn_and_that_the_adapter
 def test_pulsation_names_the_trim_the_shipped_model_and_draws_the_tank_sigma():
     case = rig.MapCase(-1.314, 8.5, 40.0, 7.5, "lower-wall trim +0.1 deg", -1.414)
     frames = {"gas balance": _sine(4.5), "p_c held": _sine(3.0), "sigma held": _sine(2.0)}
-    top, bottom = fr.pulsation_figure(case, frames, rig.SETTLE_TIME, (0.03, 0.04)).axes
+    figure = fr.pulsation_figure(case, frames, rig.SETTLE_TIME, (0.03, 0.04))
+    top, bottom = figure.axes
     assert "psi* (the model's trim) -1.414 deg" in top.get_title()
     assert "Simulated" in top.get_title() and "ASSUMED" in top.get_title()
-    assert _legend_texts(top)[0] == "gas balance (shipped model)"
-    assert "p_c held (diagnostic)" in _legend_texts(top)
+    (legend,) = figure.legends  # one legend for both panels (a review of the report's figures, 2026-12-13)
+    texts = [text.get_text() for text in legend.get_texts()]
+    assert texts[0] == "gas balance (shipped model)"
+    assert "p_c held (diagnostic)" in texts
     (band,) = bottom.patches
     assert _span_limits(band)[2:] == pytest.approx((0.03, 0.04))
-    assert any("[P] section 2" in text for text in _legend_texts(bottom))
+    assert any("[P] section 2" in text for text in texts)
     assert bottom.get_ylabel().endswith("[1]")
+
+
+def test_pulsation_tells_coinciding_treatments_apart_and_has_one_legend_below_the_curves():
+    # a review of the report's figures, 2026-12-13: 'p_c held' and 'sigma held' coincided in the sigma panel (same
+    # style), the legend was repeated in each panel over the curves, the dotted window start had no entry;
+    # reference: identical synthetic sigma series for the three treatments, the settle time 0.5 s
+    case = rig.MapCase(-1.314, 8.5, 40.0, 7.5, "lower-wall trim +0.1 deg", -1.414)
+    frames = {"gas balance": _sine(4.5), "p_c held": _sine(3.0), "sigma held": _sine(2.0)}
+    figure = fr.pulsation_figure(case, frames, rig.SETTLE_TIME, (0.03, 0.04))
+    top, bottom = figure.axes
+    curves = [line for line in bottom.get_lines() if len(line.get_xdata()) > 2]
+    assert len(curves) == 3 and len({line.get_linestyle() for line in curves}) == 3
+    assert len({line.get_color() for line in curves}) == 3
+    assert top.get_legend() is None and bottom.get_legend() is None
+    (legend,) = figure.legends
+    texts = [text.get_text() for text in legend.get_texts()]
+    assert len(texts) == len(set(texts)) == 6
+    assert f"start of the classified window ({rig.SETTLE_TIME:g} s)" in texts
+    assert any("starting offset" in text for text in texts)
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    assert legend.get_window_extent(renderer).y1 <= bottom.get_window_extent(renderer).y0
 
 
 # -- rig_mass_balance ----------------------------------------------------------------------------
