@@ -462,23 +462,51 @@ def _spectrum_inputs(table, frames, spectrum_case):
                               f"2 Hz", None)
 
 
+def cavitator_name(cone_angle_deg: float) -> str:
+    """A tank cavitator in words for a figure: "disk" (180 deg) or "<beta> deg cone"."""
+    return "disk" if cone_angle_deg >= 180.0 else f"{cone_angle_deg:g} deg cone"
+
+
 def tank_sigma_figure(rows, printed: tuple[float, float], calibrated: str = "disk"):
     """The model's cavitation number at the tank's air supply per cavitator (:mod:`validation.tank_sigma` rows:
     marker at the printed mid-points, bar over the printed supplies and Fr_d speeds) against the printed range
-    ``printed`` = (low, high) [1], shaded; ``calibrated`` names the cavitator the leakage constant is fitted on."""
-    figure, axis = plt.subplots(figsize=(6.4, 3.6))
+    ``printed`` = (low, high) [1], shaded; ``calibrated`` names the row (``name``) of the cavitator the leakage
+    constant is fitted on (orange square, "*" on its tick). A mid-point outside the printed range (the checks'
+    criterion, |sigma - mid| > half-width: the check fails) is a red cross labelled so; the others blue circles.
+    Every kind of marker drawn has a legend entry (below the axes); the ticks name the cavitators ("40 deg cone",
+    "disk")."""
+    from matplotlib.lines import Line2D
+
+    figure, axis = plt.subplots(figsize=(6.4, 4.2))
     axis.axhspan(*printed, color="0.85", label=f"[P] section 2: sigma ~ {printed[0]:g}-{printed[1]:g}")
+    reference, tolerance = 0.5 * (printed[0] + printed[1]), 0.5 * (printed[1] - printed[0])  # as tank_sigma_checks
+    kinds = {}
     for k, row in enumerate(rows):
+        outside = abs(row.sigma_mid - reference) > tolerance
+        marker = "s" if row.name == calibrated else ("X" if outside else "o")
+        colour = "C3" if outside else ("C1" if row.name == calibrated else "C0")
         axis.errorbar([k], [row.sigma_mid], yerr=[[row.sigma_mid - row.sigma_low], [row.sigma_high - row.sigma_mid]],
-                      fmt="s" if row.name == calibrated else "o", color="C1" if row.name == calibrated else "C0",
-                      capsize=4)
-        axis.annotate(f"{row.sigma_mid:.4f}", (k, row.sigma_mid), textcoords="offset points", xytext=(8, -3),
-                      fontsize=8)
-    axis.set_xticks(range(len(rows)), [row.name + (" *" if row.name == calibrated else "") for row in rows])
+                      fmt=marker, color=colour, capsize=4, ms=8 if marker == "X" else 6)
+        axis.annotate(f"{row.sigma_mid:.4f}" + (" outside" if outside else ""), (k, row.sigma_mid),
+                      textcoords="offset points", xytext=(8, -3), fontsize=8, color="C3" if outside else "k")
+        if row.name == calibrated:
+            kinds.setdefault(f"calibration point of the leakage constant ({cavitator_name(row.cone_angle_deg)} *)",
+                             (marker, colour))
+        if outside:
+            kinds.setdefault("outside the printed range: the check fails", (marker, colour))
+        elif row.name != calibrated:
+            kinds.setdefault("predicted, inside the printed range", (marker, colour))
+    axis.set_xticks(range(len(rows)), [cavitator_name(row.cone_angle_deg) + (" *" if row.name == calibrated else "")
+                                       for row in rows])
     axis.set_xlim(-0.5, len(rows) - 0.5)
     axis.set_ylabel("cavitation number sigma [1]")
     axis.set_title("The model's sigma at the tank's air supply (gas equilibrium, twin-vortex law)", fontsize=9)
-    axis.legend(loc="upper left", fontsize=8)
+    handles, labels = axis.get_legend_handles_labels()
+    for label, (marker, colour) in kinds.items():
+        handles.append(Line2D([], [], marker=marker, color=colour, ls="none", ms=7))
+        labels.append(label)
+    axis.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, fontsize=7.5,
+                frameon=False)  # below the axes: over the points it would hide a bar
     axis.grid(True, axis="y", alpha=0.3)
     figure.tight_layout()
     return figure
@@ -502,7 +530,7 @@ def tank_free_surface_figure(rows, depth: float, model_length: float, body_diame
         if first:
             axis.plot([], [], "v", color="0.3", ls="", label="where the upper wall reaches the surface")
         cone = next(r.cone_angle_deg for r in rows if r.name == name)
-        title = "disk" if cone >= 180.0 else f"{cone:g} deg cone"
+        title = cavitator_name(cone)
         for row in (r for r in rows if r.name == name):
             colour, line, label = styles.get(row.cavity_pressure_mode, ("k", ":", str(row.cavity_pressure_mode)))
             profile = row.profile
@@ -639,7 +667,8 @@ def write_figures(out_dir, table, frames, spectrum_case, tank, pulsation=None, m
                     "equilibrium of the twin-vortex law with the steady cavity (markers at the printed mid-points, "
                     "6.8 l/s and Fr_d 12.9; bars over the printed 6.4-7.2 l/s and the Fr_d-consistent 8.05-10 m/s), "
                     "against the printed range (shaded; read as holding for each cavitator, an ASSUMPTION of "
-                    f"reading). *: the calibration point of the leakage constant ({calibrated}). The checks "
+                    f"reading); red crosses: outside it (those checks fail). * and orange square: the calibration "
+                    f"point of the leakage constant ({calibrated}). The checks "
                     "tank/conditions/cavitation_number/<cone>; table tank_sigma.csv; docs/rig-runs.md section 26",
             compared_with=f"sigma ~ {printed.low:g}-{printed.high:g} at Q_in ~ 6.4-7.2 l/s",
             tolerance="the printed range", source="paper section 2"))

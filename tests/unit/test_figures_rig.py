@@ -262,15 +262,40 @@ def test_the_tank_sigma_figure_draws_each_cavitator_against_the_printed_range(tm
     axis = figure.axes[0]
     band = [patch for patch in axis.patches if "0.03-0.04" in str(patch.get_label())]
     assert len(band) == 1
-    markers = [line for line in axis.lines if line.get_marker() in ("o", "s")]  # not the bars' caps
-    assert [(float(line.get_ydata()[0]), line.get_marker()) for line in markers] == [(0.018, "o"), (0.035, "s")]
+    markers = [line for line in axis.lines if line.get_marker() in ("o", "s", "X")]  # not the bars' caps
+    # the 40 deg cone's 0.018 lies outside 0.03-0.04 (its check fails): a cross (a review of 2026-12-13)
+    assert [(float(line.get_ydata()[0]), line.get_marker()) for line in markers] == [(0.018, "X"), (0.035, "s")]
     bars = [segments for collection in axis.collections for segments in collection.get_segments()]
     assert sorted((float(seg[0][1]), float(seg[1][1])) for seg in bars) == [(0.016, 0.020), (0.032, 0.039)]
-    assert [tick.get_text() for tick in axis.get_xticklabels()] == ["cone40", "disk *"]
+    assert [tick.get_text() for tick in axis.get_xticklabels()] == ["40 deg cone", "disk *"]
     table, frames = _map()
     records = {r.name: r for r in fr.write_figures(tmp_path, table, frames, None, load_tank_test(), sigma_rows=rows)}
     assert "calibration point of the leakage constant (disk)" in records["tank_sigma"].caption
     assert "tank_sigma" not in {r.name for r in fr.write_figures(tmp_path, table, frames, None, load_tank_test())}
+
+
+def test_the_tank_sigma_figure_flags_the_points_outside_the_range_and_explains_every_marker():
+    # a review of the report's figures, 2026-12-13: the failing 40 and 60 deg points looked like the passing 120 deg
+    # one and the orange calibration square had no legend entry; reference: the checks' criterion
+    # |sigma - 0.035| <= 0.005 (validation.tank_sigma.tank_sigma_checks) on synthetic rows, the 120 deg one inside
+    from validation.tank_sigma import TankSigma
+
+    rows = [TankSigma(name, cone, mid, mid - 0.002, mid + 0.002, 9.03, (8.05, 10.0), (0.0064, 0.0072))
+            for name, cone, mid in (("cone40", 40.0, 0.018), ("cone60", 60.0, 0.0228), ("cone120", 120.0, 0.0312),
+                                    ("disk", 180.0, 0.035))]
+    axis = fr.tank_sigma_figure(rows, (0.03, 0.04), "disk").axes[0]
+    markers = {float(line.get_ydata()[0]): (line.get_marker(), line.get_color()) for line in axis.lines
+               if line.get_marker() in ("o", "s", "X")}
+    assert markers[0.018] == markers[0.0228] == ("X", "C3")
+    assert markers[0.0312] == ("o", "C0") and markers[0.035] == ("s", "C1")
+    assert [t.get_text() for t in axis.texts] == ["0.0180 outside", "0.0228 outside", "0.0312", "0.0350"]
+    legend = axis.get_legend()
+    entries = {text.get_text(): handle for text, handle in zip(legend.get_texts(), legend.legend_handles)}
+    assert entries["outside the printed range: the check fails"].get_marker() == "X"
+    assert entries["calibration point of the leakage constant (disk *)"].get_marker() == "s"
+    assert entries["predicted, inside the printed range"].get_marker() == "o"
+    assert [tick.get_text() for tick in axis.get_xticklabels()] == ["40 deg cone", "60 deg cone", "120 deg cone",
+                                                                    "disk *"]
 
 
 def test_the_free_surface_figure_draws_each_cavitator_against_the_surface(tmp_path):
