@@ -15,7 +15,8 @@ the figure; :func:`write_figures` saves and registers them.
   beta_n with the Table 2 points, and the relative deviation of F_nx with its +/- 1 % band. The
   disk (no friction term) is drawn as a point of its own, not joined to the cones.
 * ``tables_cavity_shape``: the steady cavity (eqs. 6-8, 7) of cones equivalent to the 70 mm disk at
-  sigma = 0.02, with the closure lengths, eq. (4)'s L_c and D_c, and the paper's L_c = 6.565 m.
+  sigma = 0.02, with the closure lengths, eq. (4)'s L_c and D_c, and the paper's L_c = 6.565 m with the
+  check's band, zoomed in an inset.
 * ``tables_fig4_relations``: c_y (eq. 1) and c_x (eqs. 3, 12) against delta_z at the conditions of
   the paper's Fig. 4 (sigma = 0.05, beta_n = 40 deg and the disk); illustrative, Fig. 4 is not tabulated.
 """
@@ -278,6 +279,35 @@ def draw_table2(case: Case = PAPER_CASE, cone_angles_deg=CURVE_CONE_ANGLES_DEG):
     return figure
 
 
+#: Half-width [m] of the closure inset of the cavity-shape figure around the paper's L_c, and its height [m].
+CLOSURE_INSET_HALF_WIDTH_M = 0.12
+CLOSURE_INSET_HEIGHT_M = 0.09
+
+
+def _closure_inset(whole, data, band, paper_length):
+    """Zoom of ``whole`` (the cavity-shape panel) on the closures near the paper's L_c: the profiles, their closure
+    ticks, the check's ``band`` (low, high) [m] and the paper's L_c [m]; drawn above the profiles' closing part,
+    under the legend, with the zoomed window outlined in ``whole``. Returns the inset axes (gid ``closure inset``)."""
+    low, high = paper_length - CLOSURE_INSET_HALF_WIDTH_M, paper_length + CLOSURE_INSET_HALF_WIDTH_M
+    inset = whole.inset_axes((0.56, 0.435, 0.41, 0.33), xlim=(low, high), ylim=(0.0, CLOSURE_INSET_HEIGHT_M))
+    inset.set_gid("closure inset")
+    for index, profile in enumerate(data["profiles"].values()):
+        color = f"C{index}"
+        inset.plot(profile["x_m"], profile["radius_m"], color=color)
+        inset.plot([profile["closure_m"]], [0.0], "|", color=color, ms=12, mew=2)
+    inset.axvspan(*band, color="k", alpha=0.12, gid="check band")
+    inset.axvline(paper_length, color="k", lw=0.8)
+    disk = data["profiles"].get(DISK_DEG)
+    if disk is not None:
+        inset.annotate(f"disk closure {disk['closure_m']:.3f} m", (disk["closure_m"], 0.0), xytext=(6, 28),
+                       textcoords="offset points", fontsize=6.5, arrowprops=dict(arrowstyle="-", lw=0.6))
+    inset.set_title(f"closures: band {band[0]:.3f}-{band[1]:.3f} m", fontsize=7, pad=2)
+    inset.tick_params(labelsize=6.5)
+    inset.grid(alpha=0.3)
+    whole.indicate_inset_zoom(inset, edgecolor="0.4")
+    return inset
+
+
 def draw_cavity_shape(case: Case = PAPER_CASE, cone_angles_deg=CAVITY_CONE_ANGLES_DEG):
     """Figure: steady cavity radius against the distance behind the base, cones equivalent to one disk.
 
@@ -292,14 +322,16 @@ def draw_cavity_shape(case: Case = PAPER_CASE, cone_angles_deg=CAVITY_CONE_ANGLE
     -------
     matplotlib.figure.Figure
         Left: the whole cavity [m] with the closures, eq. (4)'s L_c and D_c / 2 and the paper's
-        L_c with the checked band; right: the frontal part (eqs. 6, 8) and the start of eq. (7) [mm].
+        L_c (solid line) with the checked band, and an inset under the profiles zooming on the closures
+        around that band (:func:`_closure_inset`); right: the frontal part (eqs. 6, 8) and the start of
+        eq. (7) [mm].
     """
     import matplotlib.pyplot as plt
 
     data = cavity_profiles(case, cone_angles_deg)
     tolerance, _ = TOLERANCES["text/cavity_length"]
     paper_length = ref.CAVITY_LENGTH_M.value
-    figure, (whole, front) = plt.subplots(1, 2, figsize=(13.5, 4.6), constrained_layout=True,
+    figure, (whole, front) = plt.subplots(1, 2, figsize=(13.5, 5.4), constrained_layout=True,
                                           gridspec_kw={"width_ratios": [2.0, 1.0]})
     for index, (beta_deg, profile) in enumerate(data["profiles"].items()):
         color = f"C{index}"
@@ -313,20 +345,23 @@ def draw_cavity_shape(case: Case = PAPER_CASE, cone_angles_deg=CAVITY_CONE_ANGLE
         x_1 = profile["base_diameter_m"]
         front.plot([1e3 * x_1], [1e3 * cavity_steady.section_radius(x_1, x_1, math.radians(beta_deg), case.sigma)],
                    "o", color=color, ms=4)
-    whole.axvspan(paper_length * (1 - tolerance), paper_length * (1 + tolerance), color="k", alpha=0.12,
-                  label=f"paper L_c = {paper_length:g} m (section 5) ± {100 * tolerance:g} % (checked on the disk)")
-    whole.axvline(paper_length, color="k", lw=0.8)
+    band = (paper_length * (1 - tolerance), paper_length * (1 + tolerance))
+    whole.axvspan(*band, color="k", alpha=0.12, gid="check band",
+                  label=f"the check's band: paper L_c ± {100 * tolerance:g} % (compared with the disk's closure)")
+    whole.axvline(paper_length, color="k", lw=0.8, gid="paper length",
+                  label=f"paper L_c = {paper_length:g} m (section 5)")
     whole.axvline(data["length_eq4_m"], color="0.4", ls=":",
                   label=f"model eq. (4): L_c = {data['length_eq4_m']:.3f} m (not the reported length)")
     whole.axhline(0.5 * data["max_diameter_eq4_m"], color="0.4", ls="--",
                   label=f"model eq. (4): D_c / 2 = {0.5 * data['max_diameter_eq4_m']:.3f} m")
     whole.set_xlabel("distance behind the cavitator base x [m]")
     whole.set_ylabel("cavity radius R = sqrt(S / pi) [m]")
-    whole.set_ylim(0.0, 1.2 * data["max_diameter_eq4_m"])  # room for the legend above the profiles
+    whole.set_ylim(0.0, 1.35 * data["max_diameter_eq4_m"])  # room for the legend and the inset above the profiles
     whole.legend(fontsize=7, loc="upper center", ncol=2)
+    _closure_inset(whole, data, band, paper_length)
     front.set_xlabel("x [mm]")
     front.set_ylabel("cavity radius R [mm]")
-    front.set_title("frontal part: eq. (8) below 90 deg, eq. (6) from 90 deg; dots: x_1 = D_n", fontsize=8.5)
+    front.set_title("frontal part: eq. (8) below 90 deg, eq. (6) from 90 deg;\ndots: x_1 = D_n", fontsize=8.5)
     front.legend(fontsize=7, loc="lower right")
     for axis in (whole, front):
         axis.grid(alpha=0.3)
@@ -422,8 +457,9 @@ def write_figures(out_dir: Path | str) -> list[report.FigureRecord]:
             caption="Steady cavity radius of the composite profile (frontal part eq. (8) below 90 deg, eq. (6) from "
                     "90 deg, main part eq. (7)) behind cavitators equivalent to the 70 mm disk at sigma = 0.02, with "
                     "each closure (the length the model reports), eq. (4)'s L_c and D_c / 2 (equal for all equivalent "
-                    "cavitators) and the paper's L_c = 6.565 m with the band of the check, which compares the disk's "
-                    "closure only. Right: the first 3 D_n behind the base.",
+                    "cavitators) and the paper's L_c = 6.565 m (solid line) with the band of the check, which compares the disk's "
+                    "closure only; the inset zooms on the closures around that band. Right: the first 3 D_n behind "
+                    "the base.",
             compared_with="section 5: L_c = 6.565 m (the disk's closure; the cones' profiles are not compared)",
             tolerance=_tolerance_text("text/cavity_length", "m"),
             source="paper section 5 (L_c), section 3 (eqs. 4, 6-8)"),

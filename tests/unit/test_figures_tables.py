@@ -110,6 +110,27 @@ def test_cavity_shape_profiles_end_at_their_closure_and_the_paper_length_has_the
     assert not front.patches
 
 
+def test_cavity_shape_zooms_on_the_checked_closure_and_labels_the_paper_length():
+    # a review of the report's figures, 2026-12-13: the check's band (6.565 m +/- 0.5 %) was a hairline at the scale of
+    # the cavity and the solid line of the paper's L_c had no legend entry; reference: paper section 5, L_c = 6.565 m,
+    # the tolerance of text/cavity_length, the disk's closure of the model (inside the band)
+    whole = ft.draw_cavity_shape().axes[0]
+    (inset,) = whole.child_axes
+    assert inset.get_gid() == "closure inset"
+    tolerance, _ = TOLERANCES["text/cavity_length"]
+    band = (6.565 * (1 - tolerance), 6.565 * (1 + tolerance))
+    (zoomed,) = inset.patches
+    assert _span_limits(zoomed, along="x") == pytest.approx(band)
+    low, high = inset.get_xlim()
+    closure = cavity_steady.closure_length(PAPER_CASE.equivalent_disk_diameter, math.pi, PAPER_CASE.sigma)
+    assert low < band[0] and band[1] < high and low < closure < high
+    assert (band[1] - band[0]) / (high - low) > 0.2  # the band is no hairline in the inset
+    assert any(line.get_xdata()[0] == 6.565 for line in inset.get_lines())
+    (paper,) = [line for line in whole.get_lines() if line.get_gid() == "paper length"]
+    assert paper.get_xdata()[0] == 6.565 and "paper L_c = 6.565 m" in paper.get_label()
+    assert any("paper L_c = 6.565 m" in text for text in _legend_texts(whole))
+
+
 def test_cavity_shape_frontal_panel_starts_at_the_base_radius_of_each_cone():
     front = ft.draw_cavity_shape().axes[1]
     for beta in ft.CAVITY_CONE_ANGLES_DEG:
