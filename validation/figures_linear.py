@@ -59,7 +59,8 @@ EFFECTIVENESS_ZOOM_DEG = 1.0
 def _plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, tolerance_deg=0.05,
                         reference_deg=40.0):
     """dM_z/d(delta_z) [N m/rad] and dF_y/d(delta_z) [N/rad] against beta_n (left) and zoomed on beta_cr (right),
-    each with its own computed root and the paper's beta_cr with the checks' tolerance band.
+    each with its own computed root and the paper's beta_cr with the checks' tolerance band; each row's legend
+    sits in the upper right of its full-range panel, where the curve leaves room (not over the zoomed curve).
 
     Parameters
     ----------
@@ -110,7 +111,9 @@ def _plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, t
         if window.size:
             span = 1.1 * max(float(np.max(np.abs(window))), 1e-9)
             axes[row, 1].set_ylim(-span, span)
-        axes[row, 1].legend(fontsize=7, loc="upper right")
+        # the legend (of the zoom's artists) in the full-range panel's empty upper right: in the zoom, whose
+        # curve crosses it corner to corner, any place covers a part of the curve
+        axes[row, 0].legend(*axes[row, 1].get_legend_handles_labels(), fontsize=7.5, loc="upper right")
     axes[0, 0].set_title("30-180 deg", fontsize=9)
     axes[0, 1].set_title(f"zoom: beta_cr +/- {EFFECTIVENESS_ZOOM_DEG:g} deg", fontsize=9)
     for ax in axes[1]:

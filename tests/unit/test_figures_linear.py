@@ -149,6 +149,31 @@ def test_effectiveness_draws_each_root_in_its_own_panel_with_the_check_band():
     assert "40 deg balance" in figure._suptitle.get_text()
 
 
+def test_effectiveness_legends_cover_no_curve():
+    # a review of the report's figures, 2026-12-13: the zoom panel's legend covered the curve at 86.0-86.4 deg;
+    # reference: a synthetic decaying curve through beta_cr (the shape of the report's), every point of the drawn
+    # polyline outside the legend's box, in each panel
+    grid = np.arange(30.0, 180.0 + 1e-9, 0.5)
+    moment = 1e3 * (560.0 * np.exp(-(grid - 30.0) / 14.0) - 65.0)
+    moment -= np.interp(86.85, grid, moment)
+    figure = figures_linear._plot_effectiveness(grid, moment, moment / 3.0, (86.85, 86.85))
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    for ax in figure.axes:
+        legend = ax.get_legend()
+        if legend is None:
+            continue
+        box = legend.get_window_extent(renderer)
+        (curve,) = [line for line in ax.get_lines() if line.get_label() == "computed on the grid"]
+        x = np.linspace(*ax.get_xlim(), 2000)  # the drawn polyline, densely (not only its grid points)
+        points = ax.transData.transform(np.column_stack([x, np.interp(x, curve.get_xdata(), curve.get_ydata())]))
+        inside = (points[:, 0] >= box.x0) & (points[:, 0] <= box.x1) & (points[:, 1] >= box.y0) & (points[:, 1] <= box.y1)
+        assert not inside.any(), f"the legend of {ax.get_title()!r} covers the curve"
+    legends = [ax.get_legend() for ax in figure.axes]
+    assert sum(legend is not None for legend in legends) == 2  # one per row
+    assert all(any("check tolerance" in t.get_text() for t in legend.get_texts()) for legend in legends if legend)
+
+
 # -- pitch-rate perturbation -----------------------------------------------------------------------
 def test_perturbation_names_the_loop_the_cavity_and_the_agreement_against_its_tolerance():
     # reference: the checks linear/nonlinear_agreement/{height,pitch}/40 (tolerances 2 % and 10 %, runs and
