@@ -1173,6 +1173,9 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
         raise TankDataError(path, column_line, "time_s", "required column is missing" + separator)
     if len(set(columns)) != len(columns):
         raise TankDataError(path, column_line, "<columns>", f"column names repeat: {columns}")
+    if columns == ["time_s"]:  # a record of nothing (an audit of 2026-12-13 found it loaded)
+        raise TankDataError(path, column_line, "<columns>",
+                            f"no recorded quantity besides time_s (known: {', '.join(SERIES_COLUMNS)})")
     for column in columns:
         if column not in SERIES_COLUMNS:
             raise TankDataError(path, column_line, column,

@@ -370,6 +370,8 @@ CSV_CASES = [
      "outside the valid range"),
     ("not a number", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1.5deg,0"), "pitch_deg", 6,
      "not a number"),
+    ("time only", HEADER.replace(", pitch_deg=deg, wall_contact=1", "") + "time_s\n0.0\n0.01\n", "<columns>", 4,
+     "no recorded quantity besides time_s"),
     # float() reads "1_5" as 15 (an audit of 2026-12-13): refused, not loaded as another number
     ("underscore in a number", HEADER + GOOD_ROWS.replace("0.02,1.5,0", "0.02,1_5,0"), "pitch_deg", 6,
      "'1_5' is not a number"),
