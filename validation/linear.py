@@ -3423,7 +3423,8 @@ def run(out_dir) -> list:
         ("poles", figures_linear._plot_pole_map(analyses),
          "Open-loop (delta_z held) and closed-loop (law (17) below beta_cr, (16) above, k = (2, 5, 10)) "
          f"longitudinal Pade poles (order {DEFAULT_PADE_ORDER}, p_c frozen) at the Table 3 balances; lower row: "
-         f"the depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s) the section 7 checks read",
+         f"the depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s) the section 7 checks read; a marker per cone angle, "
+         f"Re s > 0 shaded, closed-loop roots with Re s > 0 ringed in red",
          "section 7: depth modes open loop unstable (Re > 0), closed loop stable (Re < 0)", "sign of Re",
          "paper section 7, Fig. 9 (open loop unstable for any beta_n, law (16)/(17) stabilises)"),
     ]
