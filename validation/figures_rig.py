@@ -472,7 +472,8 @@ def tank_sigma_figure(rows, printed: tuple[float, float], calibrated: str = "dis
     marker at the printed mid-points, bar over the printed supplies and Fr_d speeds) against the printed range
     ``printed`` = (low, high) [1], shaded; ``calibrated`` names the row (``name``) of the cavitator the leakage
     constant is fitted on (orange square, "*" on its tick). A mid-point outside the printed range (the checks'
-    criterion, |sigma - mid| > half-width: the check fails) is a red cross labelled so; the others blue circles.
+    criterion, |sigma - mid| > half-width: the check does not pass, a documented "not reproduced") is a red cross
+    labelled so; the others blue circles.
     Every kind of marker drawn has a legend entry (below the axes); the ticks name the cavitators ("40 deg cone",
     "disk")."""
     from matplotlib.lines import Line2D
@@ -493,7 +494,7 @@ def tank_sigma_figure(rows, printed: tuple[float, float], calibrated: str = "dis
             kinds.setdefault(f"calibration point of the leakage constant ({cavitator_name(row.cone_angle_deg)} *)",
                              (marker, colour))
         if outside:
-            kinds.setdefault("outside the printed range: the check fails", (marker, colour))
+            kinds.setdefault("outside the printed range: not reproduced", (marker, colour))
         elif row.name != calibrated:
             kinds.setdefault("predicted, inside the printed range", (marker, colour))
     axis.set_xticks(range(len(rows)), [cavitator_name(row.cone_angle_deg) + (" *" if row.name == calibrated else "")

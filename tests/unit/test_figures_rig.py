@@ -291,7 +291,7 @@ def test_the_tank_sigma_figure_flags_the_points_outside_the_range_and_explains_e
     assert [t.get_text() for t in axis.texts] == ["0.0180 outside", "0.0228 outside", "0.0312", "0.0350"]
     legend = axis.get_legend()
     entries = {text.get_text(): handle for text, handle in zip(legend.get_texts(), legend.legend_handles)}
-    assert entries["outside the printed range: the check fails"].get_marker() == "X"
+    assert entries["outside the printed range: not reproduced"].get_marker() == "X"
     assert entries["calibration point of the leakage constant (disk *)"].get_marker() == "s"
     assert entries["predicted, inside the printed range"].get_marker() == "o"
     assert [tick.get_text() for tick in axis.get_xticklabels()] == ["40 deg cone", "60 deg cone", "120 deg cone",
