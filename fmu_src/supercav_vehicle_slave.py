@@ -137,8 +137,7 @@ class SupercavVehicle(Fmi2Slave):
         self._inputs = interface.default_inputs()
         # output values, one list per FMI type in the order of _OUTPUT_NAMES (replaced as a whole
         # by _accept_outputs), and the index in its list of each output's value reference
-        self._output_values = {kind: [_PYTHON_TYPES[kind](0)] * len(names)
-                               for kind, names in _OUTPUT_NAMES.items()}
+        self._reset_outputs()
         self._output_slots = {kind: {} for kind in _OUTPUT_NAMES}
         self._output_refs = {kind: [] for kind in _OUTPUT_NAMES}   # value references in list order
         self._simulation = None
@@ -220,7 +219,8 @@ class SupercavVehicle(Fmi2Slave):
             getter=lambda _name=name, _store=store: _store[_name], setter=setter))
 
     def _register_output(self, variable: interface.Variable) -> None:
-        """Declare an output (initial=exact: docs/fmi.md), read from its type's value list."""
+        """Declare an output (written initial="calculated" by fmu_build: docs/fmi.md), read from its type's value
+        list."""
         kind = variable.type
         index = _OUTPUT_NAMES[kind].index(variable.name)
         scalar = _FMI_TYPES[kind](
@@ -416,6 +416,10 @@ class SupercavVehicle(Fmi2Slave):
         simulation.initialize()
         return simulation, simulation.outputs()
 
+    def _reset_outputs(self) -> None:
+        """Every output at its placeholder 0 (before a model is built, and after its initialisation failed)."""
+        self._output_values = {kind: [_PYTHON_TYPES[kind](0)] * len(names) for kind, names in _OUTPUT_NAMES.items()}
+
     def _initial_outputs(self, kind: str, vrs) -> None:
         """In Initialization Mode, the outputs of the model the current values would build (FMI 2.0: outputs with
         initial="calculated" may be read there, after the parameters and inputs are set; a review of 2026-12-13 found
@@ -448,6 +452,7 @@ class SupercavVehicle(Fmi2Slave):
             return
         if self._problems:
             self._stop_reason = "; ".join(self._problems)
+            self._reset_outputs()
             return
         try:
             if (provisional is not None and provisional[2] is not None
@@ -459,6 +464,9 @@ class SupercavVehicle(Fmi2Slave):
         except Exception as error:  # ParameterError, SimulationStop or a bug: never raise
             self._stop_reason = f"initialisation failed: {type(error).__name__}: {error}"
             self._log_error(self._stop_reason)
+            # no model: the outputs at their placeholder 0, not a provisional model's read in Initialization Mode
+            # with other values (a second audit of 2026-12-13: depth 10, speed 120 after a failed exit)
+            self._reset_outputs()
             return
         self._initial_inputs = dict(self._inputs)
         self._built_parameters = dict(self._parameters)
@@ -611,27 +619,45 @@ class SupercavVehicle(Fmi2Slave):
                 self._stop_reason = f"restored an invalid FMU state: {problem}"
                 self._log_error(self._stop_reason)
                 return
-            self._parameters.update(state["parameters"])
-            self._inputs.update(state["inputs"])
-            self._restore_outputs(state["outputs"])
-            self._problems = list(state["problems"])
-            self._stop_reason = state["stop_reason"]
-            self._start_time = float(state["start_time"])
-            self._communication_time = float(state["communication_time"])
-            self._initial_inputs_of_simulation = self._initial_inputs
-            self._initial_inputs = None if state["initial_inputs"] is None else dict(state["initial_inputs"])
-            if state["simulation"] is None:
-                self._simulation = None
-            else:
-                built_differently = (self._built_parameters != state["parameters"]
-                                     or self._initial_inputs_of_simulation != self._initial_inputs)
-                if self._simulation is None or built_differently:
-                    self._simulation = self._rebuild_simulation()
-                self._simulation.set_state(copy.deepcopy(state["simulation"]))
-            self._inputs_dirty = True
+            # all or nothing: the instance's own values, put back if the model refuses the state (a second audit of
+            # 2026-12-13: a refused state left the snapshot's outputs, e.g. distance 24 m at 0.5 s, over the model's)
+            kept = (dict(self._parameters), dict(self._inputs), {k: list(v) for k, v in self._output_values.items()},
+                    list(self._problems), self._stop_reason, self._start_time, self._communication_time,
+                    getattr(self, "_initial_inputs_of_simulation", None), self._initial_inputs, self._simulation,
+                    dict(self._built_parameters) if self._built_parameters is not None else None,
+                    self._inputs_dirty)
+            try:
+                self._restore_snapshot(state)
+            except Exception:
+                (self._parameters, self._inputs, self._output_values, self._problems, self._stop_reason,
+                 self._start_time, self._communication_time, self._initial_inputs_of_simulation, self._initial_inputs,
+                 self._simulation, self._built_parameters, self._inputs_dirty) = kept
+                raise
         except Exception as error:
             self._stop_reason = f"restoring the FMU state failed: {type(error).__name__}: {error}"
             self._log_error(self._stop_reason)
+
+    def _restore_snapshot(self, state):
+        """The restore of :meth:`_set_fmu_state` once the snapshot's values are checked; raises when the model
+        refuses its state (the caller puts the instance's values back)."""
+        self._parameters.update(state["parameters"])
+        self._inputs.update(state["inputs"])
+        self._restore_outputs(state["outputs"])
+        self._problems = list(state["problems"])
+        self._stop_reason = state["stop_reason"]
+        self._start_time = float(state["start_time"])
+        self._communication_time = float(state["communication_time"])
+        self._initial_inputs_of_simulation = self._initial_inputs
+        self._initial_inputs = None if state["initial_inputs"] is None else dict(state["initial_inputs"])
+        if state["simulation"] is None:
+            self._simulation = None
+        else:
+            built_differently = (self._built_parameters != state["parameters"]
+                                 or self._initial_inputs_of_simulation != self._initial_inputs)
+            if self._simulation is None or built_differently:
+                self._simulation = self._rebuild_simulation()
+            self._simulation.set_state(copy.deepcopy(state["simulation"]))
+        self._inputs_dirty = True
 
     @staticmethod
     def _fmu_state_from_bytes(state):

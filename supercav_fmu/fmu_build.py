@@ -7,7 +7,7 @@
    in the host's environment), with get/set and serialisation of the FMU state enabled;
 2. rewrites ``modelDescription.xml`` from :mod:`supercav_fmu.interface` (pythonfmu 0.7.0 writes no
    units, no ``min``/``max``, no ``initial`` for outputs): ``<UnitDefinitions>``, ``unit``,
-   ``displayUnit``, ``min``, ``max``, ``initial="exact"`` on every output, ``variability`` fixed /
+   ``displayUnit``, ``min``, ``max``, ``initial="calculated"`` on every output (listed in ``<InitialUnknowns>``), ``variability`` fixed /
    continuous / discrete (docs/fmi.md, pitfalls 5 and "Integer outputs");
 3. validates the result with ``fmpy.validation.validate_fmu`` and refuses to leave an invalid FMU.
 

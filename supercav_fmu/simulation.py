@@ -17,7 +17,8 @@ of sections), the gas in the cavity, the controller and the time. One internal s
 Events stop the run with :class:`SimulationStop` and a reason: the cavitator or the mass centre,
 whichever first, reaches the water surface ("surface"), the cavity closes on the forebody ("cavity
 collapse"), the afterbody leaves the cavity ("afterbody out of the cavity"), a load law leaves its
-validity ("model range"), or a non-finite state.
+validity ("model range"), a non-finite state, or any other failure inside a step ("model failure", e.g. the gas
+balance's solver not converging).
 
 The parameter, input and output names and units are those of ``supercav_fmu.interface`` (the FMU's
 interface): degrees at that edge, SI and radians inside.
@@ -138,7 +139,13 @@ SUPPLY_AT_CAVITY, SUPPLY_AT_ATMOSPHERE = 0, 1
 
 @dataclass
 class SimulationSettings:
-    """Model options (all SI/radians; see ``interface`` for the user-facing names)."""
+    """Model options (all SI/radians; see ``interface`` for the user-facing names).
+
+    The defaults are the interface's (``Simulation()`` runs the model ``Simulation.from_parameters({})`` and the FMU
+    run by default), except ``pivot_station``: here the rig's pivot station from the cavitator base [m] as it is,
+    where the interface's 0 ("at the mass centre") is resolved by :meth:`Simulation.from_parameters`. (Until an
+    audit of 2026-12-13 ``cavity_axis_lift`` defaulted here to "section", the interface to "current".)
+    """
 
     internal_step: float = 1.0e-3
     speed_mode: int = 0
@@ -159,7 +166,7 @@ class SimulationSettings:
     program_path: bool = False
     roll_control: bool = True
     planing_rate_factor: float = 1.0
-    cavity_axis_lift: str = "section"
+    cavity_axis_lift: str = CAVITY_AXIS_LIFT[int(interface.default_parameters()["cavity_axis_lift"])]
     rig_mode: bool = False
     pivot_station: float = 0.0
     initial_pitch: float = 0.0
@@ -577,7 +584,8 @@ class Simulation:
         SimulationStop
             An event ends the run (kept as :attr:`stop_event`); once stopped, every later step raises it again
             without stepping (the state beyond an event is outside the model; API audit, 2026-12-13) until
-            :meth:`initialize` or :meth:`set_state`.
+            :meth:`initialize` or :meth:`set_state`. Also ``"model failure"``: any other error inside the step
+            (``ValueError``, ``RuntimeError``, ``ArithmeticError``), with its type and message.
         RuntimeError
             Before :meth:`initialize`.
         """
@@ -591,6 +599,15 @@ class Simulation:
         except SimulationStop as stop:
             self.stop_event = stop
             raise
+        except (ValueError, RuntimeError, ArithmeticError) as error:
+            # any other failure inside the step (the gas balance's solver, the cavity's section store, a law's own
+            # check): a stop with the reason, as the events, not an exception of the caller's (an audit of
+            # 2026-12-13: a gas-balance ValueError escaped run() with run_end and stop_event None, and the next
+            # step went on). The step may be partly applied (the cavity advances in place); the run cannot go on.
+            stop = SimulationStop("model failure", f"Simulation.step at t = {self.time:.6g} s: "
+                                                   f"{type(error).__name__}: {error}")
+            self.stop_event = stop
+            raise stop from error
 
     def _require_initialized(self, where: str) -> None:
         if not self.initialized:
@@ -936,12 +953,16 @@ class Simulation:
 
     def model_fingerprint(self) -> str:
         """sha256 of what a state belongs to: the vehicle, the settings, the water, the start's speed, depth and
-        supply, and the cavitator sized at initialisation. :meth:`set_state` refuses a state of another (a state
-        of a 0.5 ms run read into a 1 ms one came back at twice its time; API audit, 2026-12-13)."""
+        supply, the cavitator sized at initialisation, the initial cone angle and the balance (delta_z*, psi*) the
+        stabiliser holds. :meth:`set_state` refuses a state of another (a state of a 0.5 ms run read into a 1 ms one
+        came back at twice its time; API audit, 2026-12-13; with a fixed cavitator_diameter a 40 deg run's state
+        was accepted into a 60 deg run until a second audit of that day added the cone angle and the balance)."""
         import hashlib
 
         text = repr((self.vehicle, self.settings, self.water, self.initial_speed, self.initial_depth,
-                     self.initial_supply_rate, float(self.cavitator.base_diameter), self.leakage_law))
+                     self.initial_supply_rate, float(self.cavitator.base_diameter), self.leakage_law,
+                     float(getattr(self, "initial_cone_angle", math.nan)),
+                     float(getattr(self, "delta_z_balanced", math.nan)), float(getattr(self, "pitch_balanced", math.nan))))
         return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
     def set_state(self, saved: dict) -> None:
@@ -1005,6 +1026,10 @@ class Simulation:
                 raise ParameterError(f"{where}: inputs has {name!r}, not an input of the interface "
                                      f"({', '.join(by_name)})")
             _checked_value(by_name[name], value, where)
+        missing = [name for name in by_name if name not in saved["inputs"]]
+        if missing:  # the next step would raise a KeyError (an audit of 2026-12-13)
+            raise ParameterError(f"{where}: inputs lacks {', '.join(missing)} (a state holds every input of the "
+                                 f"interface: {', '.join(by_name)})")
         cone = by_name["cone_angle"]
         cone_deg = math.degrees(float(saved["cone_angle"]))
         if not cone.minimum - 1e-9 <= cone_deg <= cone.maximum + 1e-9:

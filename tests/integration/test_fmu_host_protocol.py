@@ -104,6 +104,14 @@ for label, edit in (("state cut", ("simulation", "state", [1.0, 2.0])), ("nan in
 fmu.setFMUstate(good)
 call(record, "restored good", lambda: fmu.doStep(0.01, 0.01))
 result["edited state"] = record
+# a state the model refuses leaves the instance's outputs as they were (a second audit of 2026-12-13: the snapshot's
+# outputs were restored before the model refused its state): the distance after 0.02 s, not the snapshot's 0.01 s
+before = fmu.getReal([vr["distance"]])[0]
+edited = json.loads(json.dumps(snapshot))
+edited["simulation"]["state"] = [1.0, 2.0]
+fmu.setFMUstate(fmu.deSerializeFMUstate(json.dumps(edited).encode()))
+result["refused state outputs"] = {"before": before, "after": fmu.getReal([vr["distance"]])[0],
+                                   "snapshot": snapshot["outputs"]["distance"]}
 fmu.freeInstance()
 print("RESULT" + json.dumps(result))
 sys.stdout.flush()
@@ -167,3 +175,5 @@ def test_the_host_protocol_cases_are_refused_named_and_survived(fmu_path, fmu_wo
     assert _logged(nan_input, "restored an invalid FMU state: input delta_z = nan"), nan_input
     assert nan_step["status"] == DISCARD
     assert restored["status"] == "ok", restored               # a valid state brings the instance back
+    outputs = result["refused state outputs"]                 # all or nothing: the instance's own outputs kept
+    assert outputs["after"] == outputs["before"] != outputs["snapshot"], outputs

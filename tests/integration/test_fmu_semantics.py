@@ -515,3 +515,17 @@ def test_outputs_are_calculated_in_initialization_mode(make):
     assert refused.get("depth") == 0.0 and refused.messages == []
     refused.fmu.exitInitializationMode()
     assert any("initialisation failed" in m for m in refused.messages), refused.messages
+
+
+def test_a_failed_initialisation_leaves_no_provisional_outputs(make):
+    """A second audit of 2026-12-13: outputs read in Initialization Mode (a provisional model: depth 10 m, speed 120
+    m/s) stayed after a later value made fmi2ExitInitializationMode fail, while fmu-interface.md says every output is
+    at the placeholder 0 when the model never ran. Reference: that statement; exact 0 after the failed exit."""
+    vehicle = make("initlater")
+    vehicle.fmu.setupExperiment(startTime=0.0)
+    vehicle.fmu.enterInitializationMode()
+    assert vehicle.get("depth") == pytest.approx(10.0) and vehicle.get("speed") == pytest.approx(120.0)
+    vehicle.set("cone_angle", 87.0)  # no balance near beta_cr: the exit fails
+    vehicle.fmu.exitInitializationMode()
+    assert any("initialisation failed" in m for m in vehicle.messages), vehicle.messages
+    assert vehicle.get("depth") == 0.0 and vehicle.get("speed") == 0.0

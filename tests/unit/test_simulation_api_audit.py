@@ -44,6 +44,24 @@ def test_a_state_of_another_model_is_refused():
     assert sim.time == pytest.approx(0.01, abs=1e-12)
 
 
+
+def test_a_state_of_another_cone_angle_is_refused():
+    """A second audit of 2026-12-13: with a fixed cavitator_diameter a 40 deg run's state was accepted into a 60 deg
+    run (the fingerprint left out the initial cone angle and the balance; at 0.5 s the depth was 10.0002 against
+    9.4975 m). Reference: Simulation.model_fingerprint's docstring; the same cone angle is accepted."""
+    def started(cone):
+        sim = Simulation.from_parameters({"cavitator_diameter": 0.06})
+        sim.set_inputs({"cone_angle": cone})
+        sim.initialize()
+        return sim
+
+    forty = started(40.0)
+    forty.advance_to(0.01)
+    sixty = started(60.0)
+    with pytest.raises(ParameterError, match="the state belongs to another model"):
+        sixty.set_state(forty.get_state())
+    started(40.0).set_state(forty.get_state())
+
 def test_no_step_beyond_a_stop_event():
     # reference: section 8's 60 deg delta-control run reaches the surface (docs/vehicle.md: 454 m, t = 3.788 s)
     sim = Simulation.from_parameters({"autopilot": False})
@@ -116,3 +134,58 @@ def test_the_fmu_driver_checks_types_and_the_step():
         "fin_layout": 1, "autopilot": True, "mass": 600}
     with pytest.raises(ParameterError, match=r"communication_step = 1000000000.0 s is longer than the run"):
         fmu_driver.simulate("no.fmu", stop_distance=10.0, communication_step=1e9)
+
+
+def test_the_default_settings_are_the_interfaces():
+    """An audit of 2026-12-13: Simulation() ran the per-section axis memory ("section") while the interface and the FMU
+    default to the current lift ("current"), so a 2 s run differed (depth 9.99555 against 10.00012 m). Reference: the
+    settings Simulation.from_parameters({}) builds from the interface's defaults, field by field, exact; only
+    pivot_station differs by its documented meaning (here a station, there 0 = the mass centre, resolved to x_cg)."""
+    import dataclasses
+
+    built = Simulation.from_parameters({}).settings
+    default = sim_module.SimulationSettings()
+    differing = {f.name for f in dataclasses.fields(default) if getattr(built, f.name) != getattr(default, f.name)}
+    assert differing == {"pivot_station"}
+    assert built.pivot_station == Simulation.from_parameters({}).vehicle.x_cg and default.pivot_station == 0.0
+
+
+def test_a_failure_inside_a_step_is_a_stop_with_its_reason(monkeypatch):
+    """An audit of 2026-12-13: a ValueError of the gas balance inside a step escaped Simulation.run with run_end and
+    stop_event None, and the next step went on. Reference: Simulation.step's docstring: any ValueError, RuntimeError
+    or ArithmeticError inside the step is a SimulationStop "model failure" naming the error; the run ends by the model
+    and a later step raises the same stop without stepping."""
+    sim = Simulation.from_parameters({})
+    sim.set_inputs({"cone_angle": 40.0})
+    sim.initialize()
+    calls = {"n": 0}
+    original = sim.gas.accept_step
+
+    def failing(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 5:
+            raise ValueError("the gas balance is nan (injected by the test)")
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(sim.gas, "accept_step", failing)
+    event = sim.run(stop_time=0.02)
+    assert event == "model failure" and sim.stop_event.event == "model failure"
+    assert "ValueError: the gas balance is nan (injected by the test)" in sim.stop_event.reason
+    assert sim.run_end["how"] == "model"
+    time = sim.time
+    with pytest.raises(sim_module.SimulationStop, match="model failure|the run stopped"):
+        sim.step()
+    assert sim.time == time
+
+
+def test_a_state_without_an_input_is_refused():
+    """An audit of 2026-12-13: a state with delta_z deleted from its inputs was accepted, and the next step raised
+    KeyError. Reference: set_state refuses it, naming the missing input; nothing is restored."""
+    sim = _started()
+    sim.advance_to(0.01)
+    saved = sim.get_state()
+    del saved["inputs"]["delta_z"]
+    fresh = _started()
+    with pytest.raises(ParameterError, match="inputs lacks delta_z"):
+        fresh.set_state(saved)
+    assert fresh.time == 0.0
