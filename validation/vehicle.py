@@ -131,8 +131,13 @@ def table3_frame(cone_angles_deg=ref.TABLE_CONE_ANGLES_DEG) -> pd.DataFrame:
 
 
 #: Documented disagreement of the disk column (docs/vehicle.md, "Table 3 and the inflow angle").
-DISK_NOTE = ("prediction; Table 3's disk column implies a lift 11 % below its cone columns with one inflow "
+DISK_NOTE = ("calibrated; Table 3's disk column implies a lift 11 % below its cone columns with one inflow "
              "convention (docs/vehicle.md): not reproduced within 10 %")
+#: Basis of the Table 3 checks: no parameter is fitted on Table 3, but one model choice was made on its evidence (the
+#: project's rule for "calibrated", validation.tables.BASIS; an audit of 2026-12-13 found them labelled predicted).
+TABLE3_BASIS = ("a choice calibrated on Table 3: the cavitator's coefficients resolved in body axes (the default "
+                "cavitator_force_axes), taken because the cone columns then need one lift (docs/vehicle.md "
+                "'Loads', docs/architecture.md); the vehicle's parameters are the paper's and Fig. 7's reconstruction")
 
 
 def table3_checks(frame: pd.DataFrame) -> list[Check]:
@@ -149,12 +154,12 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
                                   note=f"delta_z* = {row['delta_z* [deg]']:.2f} deg; {row['note']}",
                                   criterion="exact: the same sign (+1 or -1) as the paper's delta_z*"))
             continue
-        note = DISK_NOTE if beta == 180.0 else "prediction (nothing calibrated on Table 3)"
+        note = f"{DISK_NOTE}; {TABLE3_BASIS}" if beta == 180.0 else f"calibrated; {TABLE3_BASIS}"
         checks.append(compare(f"table3/delta_z/{key}", row["delta_z* [deg]"], row["delta_z* paper [deg]"], "deg",
                               TABLE3_TOLERANCE_DELTA, ref.TABLE3_DELTA_Z_DEG[beta].source, "relative", note))
         checks.append(compare(f"table3/psi/{key}", row["psi* [deg]"], row["psi* paper [deg]"], "deg",
                               TABLE3_TOLERANCE_PSI, ref.TABLE3_PSI_DEG[beta].source, "relative",
-                              "prediction (nothing calibrated on Table 3)"))
+                              f"calibrated; {TABLE3_BASIS}"))
     return checks
 
 
@@ -567,6 +572,10 @@ def fig11_checks(runs: dict) -> list[Check]:
 # ----------------------------------------------------------------------------------------------
 FIG12_STEP_TIME = 0.5  # [s] time of the beta_n step (ASSUMPTION: the paper's timing is not readable)
 FIG12_TIME_STEP = 4.0e-3  # [s]
+#: fig12/delay: L_c's 90 % settling time must be at least this many cavity transit times L_c / V [1] (CHOICE, made on
+#: 2026-12-13 after the value had been seen: a quasi-steady cavity settles at once, one laid section by section
+#: without the gas balance within about one transit time).
+FIG12_DELAY_TRANSITS = 10.0
 
 
 def fig12_run():
@@ -600,13 +609,24 @@ def fig12_checks(frame) -> list[Check]:
     """Section 9 statements on Fig. 12 (qualitative: the paper prints no numbers)."""
     source = "section 9, Fig. 12 (beta_n 60 -> 90 deg at fixed D_n)"
     before = _row_at(frame, FIG12_STEP_TIME - FIG12_TIME_STEP)
-    after = _row_at(frame, FIG12_STEP_TIME)
     final = frame.iloc[-1]
-    change = abs(after["cavity_length_m"] / before["cavity_length_m"] - 1.0)
+    # "delayed": L_c's 90 % settling time after the step against ten transit times L_c / V of the cavity before it.
+    # A quasi-steady cavity would settle at once and one laid section by section without the gas balance within
+    # about a transit time; the factor 10 was chosen on 2026-12-13 after the 6.6 s had been seen. Until then the
+    # check was L_c's change one step after the step, 0 by the order of the step's updates: it could not fail
+    # (an audit of 2026-12-13).
+    from supercav_fmu import cone_control as cc
+
+    settling = cc.response_time(frame, "cavity_length_m", FIG12_STEP_TIME)
+    transit = float(before["cavity_length_m"]) / float(before["speed_m_s"])
+    threshold = FIG12_DELAY_TRANSITS * transit
     return [
-        Check("fig12/delay", change, 0.0, "1", 0.01, source + ": 'the cavity reaction ... is of a delayed nature'",
-              "pass" if change < 0.01 else "fail", "absolute",
-              f"relative change of L_c one {FIG12_TIME_STEP * 1e3:g} ms step after the step"),
+        Check("fig12/delay", settling, threshold, "s", 0.0, source + ": 'the cavity reaction ... is of a delayed nature'",
+              "pass" if settling >= threshold else "fail", "absolute",
+              f"L_c settles (90 %) {settling:.2f} s after the beta_n step; the transit time L_c / V before it is "
+              f"{1e3 * transit:.1f} ms (the factor {FIG12_DELAY_TRANSITS:g} chosen after the value was seen)",
+              f"value >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
+
         _flag("fig12/cavitator_drag_up", final["c_nx"] > before["c_nx"], source,
               f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f}"),
         _flag("fig12/friction_drag_down", final["c_bx"] < before["c_bx"], source,
@@ -676,10 +696,12 @@ def _tagged(check: Check) -> Check:
     from .report import basis_label, tagged_note
 
     known = check.status == "fail" and check.id in KNOWN_DISAGREEMENTS
-    text = check.note.removeprefix("prediction; ").removeprefix("prediction ")
-    if known:  # the tag says "not reproduced"; the report reads the basis from the words (predicted)
+    calibrated = check.note.startswith("calibrated; ")  # a model choice made on this reference (TABLE3_BASIS)
+    text = check.note.removeprefix("calibrated; ").removeprefix("prediction; ").removeprefix("prediction ")
+    if known:  # the tag says "not reproduced"; the report reads the basis from the words
         text = f"{'' if basis_label(text) else 'predicted, nothing calibrated in this part: '}{text}; see docs/vehicle.md"
-    return replace(check, note=tagged_note("not reproduced" if known else "predicted", text))
+    return replace(check, note=tagged_note("not reproduced" if known else ("calibrated" if calibrated else
+                                                                           "predicted"), text))
 
 
 def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame=None,

@@ -122,3 +122,30 @@ def test_threshold_checks_state_their_criterion_from_the_constants_they_use(monk
     assert "(= 20 × the stabilised run's)" in checks["fig9/open_loop_depth_change/40"].criterion
     assert "(= 0.02 m)" in checks["fig9/closed_loop_depth_error/40"].criterion
     assert "(= 900 m)" in vehicle.departure_checks({40.0: flat})[0].criterion
+
+
+def test_the_fig12_delay_check_can_fail():
+    """An audit of 2026-12-13: fig12/delay compared L_c one step after the beta_n step, which is unchanged by the order
+    of the step's updates, so it could not fail. Reference: validation.vehicle.fig12_checks: L_c's 90 % settling time
+    against FIG12_DELAY_TRANSITS transit times L_c / V. A synthetic cavity of 4.6 m at 120 m/s (transit 38.3 ms) that
+    jumps to its new length at the step fails; one that settles over 2 s passes (exact)."""
+    import numpy as np
+    import pandas as pd
+
+    from validation import vehicle
+
+    time = np.arange(0.0, 4.0, vehicle.FIG12_TIME_STEP)
+    step = vehicle.FIG12_STEP_TIME
+
+    def frame(length):
+        return pd.DataFrame({"time_s": time, "cavity_length_m": length, "speed_m_s": np.full(time.size, 120.0),
+                             "c_nx": np.where(time < step, 0.35, 0.5), "c_bx": np.where(time < step, 0.5, 0.1),
+                             "c_x": np.where(time < step, 0.85, 0.6)})
+
+    jump = frame(np.where(time < step, 4.6, 4.9))
+    slow = frame(np.where(time < step, 4.6, 4.9 - 0.3 * np.exp(-(time - step) / 0.8)))
+    (jumped,) = [c for c in vehicle.fig12_checks(jump) if c.id == "fig12/delay"]
+    (delayed,) = [c for c in vehicle.fig12_checks(slow) if c.id == "fig12/delay"]
+    assert jumped.status == "fail" and jumped.value == 0.0
+    assert jumped.reference == pytest.approx(vehicle.FIG12_DELAY_TRANSITS * 4.6 / 120.0, rel=1e-12)
+    assert delayed.status == "pass" and delayed.value > 1.0
