@@ -564,7 +564,11 @@ def fig11_checks(runs: dict) -> list[Check]:
                      for (beta, value), run in zip(offsets.items(), runs.values()))
     return [Check("fig11/course_order", 1.0 if ordered else 0.0, 1.0, "1", 0.0,
                   "section 8, Figs. 10-11: beta_n = 40 deg turns more than 60 deg, which turns more than the disk",
-                  "pass" if ordered else "fail", "absolute", f"|lateral offset|: {text}")]
+                  "pass" if ordered else "fail", "absolute",
+                  f"calibrated; |lateral offset|: {text}; a choice calibrated on section 7-8's statements: the default "
+                  f"cavity_axis_lift = 1 (current lift) was taken because it reproduces them; with the per-section "
+                  f"memory the disk leaves its cavity at 298 m and this order fails (docs/vehicle.md, an audit of "
+                  f"2026-12-13)")]
 
 
 # ----------------------------------------------------------------------------------------------
