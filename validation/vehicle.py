@@ -17,7 +17,7 @@ id                                  unit  what                                  
 ``fig10/surface_distance/40``       m     delta_z = 1.2 deg: distance to the surface    10 % rel.
 ``fig10/surface_distance/60``       m     delta_z = 4.3 deg: distance to the surface    10 % rel.
 ``fig11/course_order``              1     |lateral offset| 40 deg > 60 deg > disk        ordering
-``fig12/delay``                     1     |L_c change| one step after the beta_n step    < 1 %
+``fig12/delay``                     s     L_c's 90 % settling time after the beta_n step >= 10 L_c / V
 ``fig12/cavitator_drag_up``         1     c_nx after > before (beta_n 60 -> 90 deg)      sign
 ``fig12/friction_drag_down``        1     c_bx after < before                           sign
 ``fig12/total_drag_down``           1     c_x after < before                            sign
