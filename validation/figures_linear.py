@@ -447,6 +447,10 @@ def _plot_nyquist(result, beta):
     return figure
 
 
+#: Highest frequency [Hz] of the rig's pole panel: the pitch modes (3-8 Hz) in view, not the 20-30 Hz delay modes.
+RIG_POLE_PLOT_MAX_HZ = 12.0
+
+
 def _plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
     """The rig's modes (Re s [1/s], Im s / 2 pi [Hz]) at its trims and the Bode plot delta_z -> pitch at 40 deg
     (p_c frozen), with the tank's ricochet frequency marked.
@@ -479,7 +483,7 @@ def _plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
         if equilibrium is not None and (speed, cone) in equilibrium:
             gas = equilibrium[(speed, cone)].roots
             axes[0].plot(gas.real, gas.imag / (2.0 * math.pi), "o", color=color, ms=4, alpha=0.7)
-    highest = min(highest, 12.0)
+    highest = min(highest, RIG_POLE_PLOT_MAX_HZ)
     # two legends' worth in one: colour = speed, marker = cone, filled dot = the gas in equilibrium
     for speed in RIG_SPEEDS:
         axes[0].plot([], [], "s", color=f"C{RIG_SPEEDS.index(speed)}", label=f"{speed:g} m/s")

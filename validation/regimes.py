@@ -431,11 +431,17 @@ class FrequencyEstimate:
         return self.spectral
 
 
-def _uniform(time: np.ndarray, values: np.ndarray, rtol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
-    """The samples on a uniform grid (linear interpolation at the median step if not uniform)."""
+def _median_step(time: np.ndarray, rtol: float = 1e-6) -> tuple[float, bool]:
+    """(the median sample step [s], whether every step is within ``rtol`` of it: a uniform grid)."""
     steps = np.diff(time)
     step = float(np.median(steps))
-    if np.max(np.abs(steps - step)) <= rtol * step:
+    return step, bool(np.max(np.abs(steps - step)) <= rtol * step)
+
+
+def _uniform(time: np.ndarray, values: np.ndarray, rtol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """The samples on a uniform grid (linear interpolation at the median step if not uniform)."""
+    step, uniform = _median_step(time, rtol)
+    if uniform:
         return time, values
     grid = time[0] + step * np.arange(int(math.floor((time[-1] - time[0]) / step)) + 1)
     return grid, np.interp(grid, time, values)
@@ -445,12 +451,9 @@ def _time_share(flags: np.ndarray, time: np.ndarray) -> float:
     """Share of the time [1] during which ``flags`` hold, each sample holding until the next (the last for the
     step before it); on a uniform grid the share of samples, exactly (an audit of 2026-12-13: the shares counted
     samples, so 0.5 s at 1 ms then 0.5 s at 50 ms read 98 % for a 50 % share)."""
-    if flags.size < 2:
+    if flags.size < 2 or _median_step(time)[1]:
         return float(np.mean(flags))
     steps = np.diff(time)
-    step = float(np.median(steps))
-    if np.max(np.abs(steps - step)) <= 1e-6 * step:
-        return float(np.mean(flags))
     weights = np.append(steps, steps[-1])
     return float(np.sum(weights * flags) / np.sum(weights))
 

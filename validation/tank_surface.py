@@ -23,10 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+# ``cavity_pressure_mode`` of the two treatments: the report's gas balance, the cavity open to the atmosphere
+from supercav_fmu.simulation import GAS_BALANCE, VENTED  # noqa: F401 (GAS_BALANCE, VENTED: this module's names too)
+
 #: The checks' id prefix; a cavitator's id ends in its cone angle [deg] (180 for the disk).
 CHECK_PREFIX = "tank/cavity/below_free_surface"
-#: ``cavity_pressure_mode`` of the two treatments: the report's gas balance, the cavity open to the atmosphere.
-GAS_BALANCE, VENTED = 0, 3
 
 
 @dataclass(frozen=True)

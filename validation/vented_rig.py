@@ -35,6 +35,8 @@ import math
 import sys
 
 from supercav_fmu.checks import ParameterError, check_range
+from supercav_fmu.planing import LOWER_WALL, UPPER_WALL
+from supercav_fmu.simulation import VENTED
 
 from .results import write_study_rows
 
@@ -46,8 +48,8 @@ PIVOT_FRACTIONS = (0.60 / 1.2, 0.55 / 1.2, 0.50 / 1.2, 0.45 / 1.2)
 DIAMETERS = (0.120, 0.100, 0.080)
 #: The default rig's place in the grid (1.2 m, 0.55 m, 100 mm), for the choice's distance.
 DEFAULT_INDEX = (LENGTHS.index(1.2), 1, 1)
-#: The cavity treatment of the rule: vented, p_c = p_atm (``supercav_fmu.simulation.VENTED``).
-VENTED_MODE = 3
+#: The cavity treatment of the rule: vented, p_c = p_atm (``cavity_pressure_mode``).
+VENTED_MODE = VENTED
 #: The speeds the fallback keeps [m/s] (the printed Fr_d's 8.05-10 m/s).
 FALLBACK_SPEEDS = (8.5, 10.0)
 
@@ -161,21 +163,16 @@ def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, t
     """
     import numpy as np
 
-    from supercav_fmu.simulation import Simulation, SimulationStop
+    from supercav_fmu.simulation import SimulationStop
 
-    from . import rig as rig_module
+    from . import linear
     from .rig_energy import GROUPS, load_groups, pivot_moment
     from .strip_planing import side_profiles, strip_load
-    from .tank_data import load_rig_assumptions, load_tank_test
 
     cone, speed, start = case
-    rig, tank = load_rig_assumptions(), load_tank_test()
-    parameters = rig_module.rig_parameters(rig, tank, start_pitch_deg=start, towing_speed=speed,
-                                           **{**overrides, "planing_model": int(planing_model),
-                                              "cavity_pressure_mode": VENTED_MODE})
-    simulation = Simulation.from_parameters(dict(parameters))
-    simulation.set_inputs(dict(rig_module.rig_inputs(rig, tank, cone_angle_deg=cone)))
-    simulation.initialize()
+    simulation, _, _ = linear._rig_simulation(speed, cone, 0.0, start_pitch_deg=start,
+                                              overrides={**overrides, "planing_model": int(planing_model),
+                                                         "cavity_pressure_mode": VENTED_MODE})
     pivot = simulation.pivot_body
     pivot_station = simulation.vehicle.x_cg - pivot[0]
     cylinder_start = simulation.vehicle.cylinder_start
@@ -245,8 +242,8 @@ def dry_window_text(rows: list[dict]) -> str:
     """The frustum-dry window of :func:`frustum_dry_window`'s rows in words: its pitch range and where each wall is
     reached (the scan's own resolution)."""
     dry = [row["pitch_deg"] for row in rows if row.get("contact") is not None and not row["frustum_wetted"]]
-    upper = [row["pitch_deg"] for row in rows if row.get("contact") == 2]
-    lower = [row["pitch_deg"] for row in rows if row.get("contact") == 1]
+    upper = [row["pitch_deg"] for row in rows if row.get("contact") == UPPER_WALL]
+    lower = [row["pitch_deg"] for row in rows if row.get("contact") == LOWER_WALL]
     if not dry:
         return "the nose frustum is wetted at every pitch scanned"
     return (f"frustum dry from {min(dry):+g} to {max(dry):+g} deg; the tail on the upper wall at and below "
