@@ -614,8 +614,9 @@ class UnsteadyCavity:
     # ---------------------------------------------------------------------------------------
     # helpers
     # ---------------------------------------------------------------------------------------
-    def _cone_parameters(self, cone_angle):
-        """(c_x0, sqrt(c_x0), frontal factor, gamma) of a cone angle, cached."""
+    def cone_parameters(self, cone_angle):
+        """(c_x0, sqrt(c_x0), frontal factor, gamma) [1] of a cone angle [rad], cached: eq. (13)'s c_x0, the
+        frontal-area factor of eqs. (6)/(8) (tan(beta_n / 2) below 90 deg, else 1) and eq. (5)'s gamma."""
         cached = self._cx0_cache.get(cone_angle)
         if cached is None:
             c_x0 = float(drag_coefficient_zero_sigma(cone_angle))
@@ -636,7 +637,7 @@ class UnsteadyCavity:
     def _section_row(self, time, path, position, direction, speed, base_diameter, cone_angle,
                      sigma, lift_coefficient, lift_dir, gravity, distance_behind, area, area_rate):
         """One column of the section array, as a list of floats in FIELD_NAMES order."""
-        c_x0, sqrt_cx0, factor, gamma = self._cone_parameters(cone_angle)
+        c_x0, sqrt_cx0, factor, gamma = self.cone_parameters(cone_angle)
         row, offsets = _section_values(time, path, position, direction, speed, base_diameter, cone_angle, sigma,
                                        lift_coefficient, lift_dir, gravity, distance_behind, area, area_rate,
                                        sqrt_cx0, gamma)
@@ -725,7 +726,7 @@ class UnsteadyCavity:
         if count > self.max_sections:
             minimum = (closure - x_1) / (self.max_sections - 1)
             check_range("spacing", spacing, minimum, math.inf, where, "m")
-        c_x0, sqrt_cx0, factor, gamma = self._cone_parameters(cone_angle)
+        c_x0, sqrt_cx0, factor, gamma = self.cone_parameters(cone_angle)
         radius = 0.5 * base_diameter
         s_1 = steady._frontal_area(x_1, radius, factor)
         if steady._main_area((count - 1) * spacing, s_1, radius, sqrt_cx0, sigma) > 0.0:
@@ -910,7 +911,7 @@ class UnsteadyCavity:
         gravity = water.gravity
         p_atm = water.atmospheric_pressure
 
-        _, sqrt_cx0, factor, gamma = self._cone_parameters(cone_angle)
+        _, sqrt_cx0, factor, gamma = self.cone_parameters(cone_angle)
         start, end, time, path, status = _advance_sections(
             self._sections, self._cavitator, self._start, self._end, self.max_sections, float(self.time),
             float(self.path), dt, position, direction, speed, base_diameter, cone_angle, cavity_pressure, float(rho),

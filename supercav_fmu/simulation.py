@@ -549,7 +549,11 @@ class Simulation:
         return self.gas.relaxation_time(self.inputs["gas_supply_rate"], self.cavity.volume, self._free_volume(),
                                         speed, depth, diameter)
 
-    def _controls(self, state) -> Controls:
+    def controls(self, state) -> Controls:
+        """The control angles [rad] the model applies at rigid-body ``state`` (13,): the inputs ``delta_z``,
+        ``delta_y``, ``fin_deflection`` and ``cone_angle``, with the program-path controller's, the stabiliser's
+        (laws (16)/(17)) or the balanced delta_z* added to ``delta_z`` (and the program path's to the fins) as the
+        settings select. No checks on ``state``: it is the simulation's own (docs/performance.md)."""
         inputs = self.inputs
         delta_z = math.radians(inputs["delta_z"])
         fin_deflection = math.radians(inputs["fin_deflection"])
@@ -616,7 +620,7 @@ class Simulation:
     def _step(self) -> None:
         h = self.settings.internal_step
         state = self.state
-        controls = self._controls(state)
+        controls = self.controls(state)
         pressure = self.cavity_pressure()
         cavity = self.cavity
         dynamics = self.dynamics
@@ -648,7 +652,7 @@ class Simulation:
         # balance with the new cavity volume (compiled: _after_rigid_step)
         where = "UnsteadyCavity.advance"
         cone_angle = _cone(controls.cone_angle, where)
-        _, sqrt_cx0, factor, gamma = cavity._cone_parameters(cone_angle)
+        _, sqrt_cx0, factor, gamma = cavity.cone_parameters(cone_angle)
         gas = self.gas
         ventilated = self.settings.ventilated and self.settings.cavity_pressure_mode == GAS_BALANCE  # integrate?
         (start, end, cavity_time, cavity_path, cavity_status, gas_mass, gas_status, free_volume, depth_n,
@@ -849,7 +853,7 @@ class Simulation:
         self._require_initialized("current_loads")
         if self._last_loads is None:
             try:
-                self._last_loads = self.dynamics.loads(self.state, self._controls(self.state), self.cavity,
+                self._last_loads = self.dynamics.loads(self.state, self.controls(self.state), self.cavity,
                                                        self.cavity_pressure())
             except ParameterError as error:
                 raise SimulationStop("model range", f"Simulation.current_loads at t = {self.time:.4f} s: "
@@ -868,7 +872,7 @@ class Simulation:
         speed = math.sqrt(float(state[3:6] @ state[3:6]))
         pressure = self.cavity_pressure()
         sigma = self.cavitation_number()
-        controls = self._controls(state)
+        controls = self.controls(state)
         wetting = self.dynamics.body_wetting(state, self.cavity)
         return {
             "distance": float(state[0]),

@@ -15,7 +15,7 @@ body; this module does it at the trims the report linearises (the Table 3 balanc
   the domain, not a sufficient one (a transom immersion beyond about one body radius is outside it too; the
   table gives h/R); and it is resolved to one station spacing (L / 100).
 
-The table's columns are :data:`WETTING_COLUMNS`; the figure is ``figures_linear._plot_body_wetting``.
+The table's columns are :data:`WETTING_COLUMNS`; the figure is ``figures_linear.plot_body_wetting``.
 """
 
 from __future__ import annotations

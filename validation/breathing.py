@@ -87,7 +87,7 @@ def breathing_case(sim: Simulation, memory: bool = True) -> BreathingCase:
 
     * lifetime T: the cavity time minus the birth time of the closure (interpolated between the
       closing and the oldest living section as ``UnsteadyCavity.length`` does);
-    * speed V: the mean birth speed of the living sections; W: ``sim._free_volume()``;
+    * speed V: the mean birth speed of the living sections; W: ``sim.free_gas_volume()``;
       p_g: ``sim.gas.gas_pressure``;
     * leakage derivatives of the simulation's law at the cavitator's sigma, with the cavity volume
       W_c and the leakage Q_out of the current state (:func:`cavity_breathing.twin_vortex_derivatives`,
@@ -124,7 +124,7 @@ def breathing_case(sim: Simulation, memory: bool = True) -> BreathingCase:
     if cavity.length < sim.vehicle.length:
         radius = float(sim.vehicle.radius_at(cavity.length, 0.5 * sim.cavitator.base_diameter))
         body_area = math.pi * radius * radius
-    return BreathingCase(lifetime=lifetime, speed=speed, free_volume=sim._free_volume(),
+    return BreathingCase(lifetime=lifetime, speed=speed, free_volume=sim.free_gas_volume(),
                          gas_pressure=gas.gas_pressure, leakage_pressure_derivative=d_pressure,
                          leakage_volume_derivative=d_volume, body_area_at_closure=body_area,
                          closure_area_rate=max(closure_rate, 1e-12), density=water.density,

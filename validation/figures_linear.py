@@ -56,7 +56,7 @@ def _loop_response(loop, omega) -> np.ndarray:
 EFFECTIVENESS_ZOOM_DEG = 1.0
 
 
-def _plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, tolerance_deg=0.05,
+def plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, tolerance_deg=0.05,
                         reference_deg=40.0):
     """dM_z/d(delta_z) [N m/rad] and dF_y/d(delta_z) [N/rad] against beta_n (left) and zoomed on beta_cr (right),
     each with its own computed root and the paper's beta_cr with the checks' tolerance band; each row's legend
@@ -125,7 +125,7 @@ def _plot_effectiveness(grid_deg, moment, force, roots_deg, critical_deg=None, t
     return figure
 
 
-def _plot_perturbation(frame, agreement=None, duration=PERTURBATION_DURATION, step=PERTURBATION_STEP,
+def plot_perturbation(frame, agreement=None, duration=PERTURBATION_DURATION, step=PERTURBATION_STEP,
                        order=DEFAULT_PADE_ORDER, cone_angle_deg=40.0):
     """Height and pitch deviations after a pitch-rate perturbation, open loop: the difference of two
     nonlinear runs and the linear model.
@@ -183,7 +183,7 @@ def _rightmost_text(poles) -> str:
 POLE_MARKERS = ("o", "s", "^", "v", "D", "x", "P", "*", "h", "<")
 
 
-def _plot_pole_map(analyses):
+def plot_pole_map(analyses):
     """Longitudinal Pade poles of the balances, open loop (delta_z held) and closed loop (law (16)/(17)).
 
     Upper row: the poles up to the Pade range of the delay (the far-left Pade poles are cut; how many,
@@ -280,7 +280,7 @@ BODE_FREQUENCIES = np.logspace(-1, 3, 800)
 NYQUIST_FREQUENCIES = np.logspace(-2, 3.5, 3000)
 
 
-def _plot_bode(result, beta):
+def plot_bode(result, beta):
     """Bode plot of the full and depth-mode loops with the margins marked at their crossovers and the band
     omega tau > order shaded.
 
@@ -394,7 +394,7 @@ def _nyquist_curves(ax, response, trusted, marks, name, order, tagged):
     ax.grid(True, alpha=0.3)
 
 
-def _plot_nyquist(result, beta):
+def plot_nyquist(result, beta):
     """Nyquist plots of the full and depth-mode loops: the crossover points with the margins, the unit
     circle, and the part of the curve with omega tau > order drawn apart; below each, the same curve near -1.
 
@@ -451,7 +451,7 @@ def _plot_nyquist(result, beta):
 RIG_POLE_PLOT_MAX_HZ = 12.0
 
 
-def _plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
+def plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
     """The rig's modes (Re s [1/s], Im s / 2 pi [Hz]) at its trims and the Bode plot delta_z -> pitch at 40 deg
     (p_c frozen), with the tank's ricochet frequency marked.
 
@@ -529,7 +529,7 @@ def _plot_rig(analyses, reference_hz, equilibrium=None, tolerance=None):
     return figure
 
 
-def _plot_body_wetting(profiles, table):
+def plot_body_wetting(profiles, table):
     """Clearance of the body to its cavity wall along the body at the Table 3 balances and the rig's trims.
 
     Parameters

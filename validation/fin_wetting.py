@@ -31,8 +31,10 @@ import pandas as pd
 
 from supercav_fmu import fins
 
+from .rig import RIG_SPEEDS
+
 #: Towing speeds of the report's rig pitch-mode checks [m/s] (validation.linear, 40 deg cone).
-FREQUENCY_SPEEDS = (7.0, 8.5, 10.0)
+FREQUENCY_SPEEDS = RIG_SPEEDS
 #: Cone angle of those checks [deg].
 FREQUENCY_CONE_DEG = 40.0
 

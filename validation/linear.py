@@ -82,6 +82,8 @@ from supercav_fmu.frames import quaternion_from_euler, rotation_matrix
 from supercav_fmu.rigid_body import ANGULAR_VELOCITY_B, ATTITUDE, make_state
 from supercav_fmu.simulation import GAS_BALANCE, PRESSURE_HELD, SIGMA_HELD
 
+from .rig import RIG_CONE_ANGLES_DEG, RIG_ROTARY_ANGLES_DEG, RIG_SPEEDS
+
 #: Cone angles of Table 3 [deg] (paper section 6); 80 and 90 deg are used when a balance exists.
 TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
 
@@ -422,7 +424,7 @@ def _add_birth_sigma(cavity: UnsteadyCavity, pressure: float, rate: float, trans
     block[field("sigma")] += d_sigma
     # a laid cavity (``initialize_steady``): every section has the newest one's diameter, speed and lift
     newest = block[:, -1]
-    _, sqrt_cx0, _, gamma = cavity._cone_parameters(float(newest[field("cone_angle")]))
+    _, sqrt_cx0, _, gamma = cavity.cone_parameters(float(newest[field("cone_angle")]))
     args = (float(newest[field("base_diameter")]), gamma, sqrt_cx0)
     rest = (float(newest[field("speed")]), float(water.gravity), float(newest[field("lift_coefficient")]),
             tuple(float(newest[field(f"lift_{c}")]) for c in "xyz"))
@@ -2065,12 +2067,6 @@ RIG_PITCH_SCAN_STEP = math.radians(0.25)
 #: Largest |d omega/dt| [rad/s^2] accepted at a root of the pivot moment: a sign change across a
 #: jump of the planing force at first contact is not an equilibrium (the moment curve is discontinuous there).
 RIG_TRIM_TOLERANCE = 1e-6
-#: Towing speeds [m/s] and cone angles [deg] of the report's rig points (paper section 2: 7-10 m/s;
-#: the cones 40, 60, 120 deg of the tank tests; the rig map of docs/rig-runs.md).
-RIG_SPEEDS = (7.0, 8.5, 10.0)
-RIG_CONE_ANGLES_DEG = (40.0, 60.0, 120.0)
-#: The rotary-angle adapters of the tank tests [deg] (paper section 2): delta_z is fixed in a run.
-RIG_ROTARY_ANGLES_DEG = (-14.0, -7.5, 0.0, 7.5, 14.0)
 
 
 class RigTrimError(BalanceError):
@@ -2109,24 +2105,9 @@ class RigTrimPoint(TrimPoint):
         return pivot_state(self.depth, self.speed, self.pitch, self.pivot_body)
 
 
-def _rig_simulation(speed: float, cone_angle_deg: float, delta_z_deg: float, start_pitch_deg: float = 0.0,
-                    overrides: dict | None = None):
-    """An initialised rig ``Simulation`` (``validation.rig``'s parameters and inputs) and its parameters/inputs."""
-    from supercav_fmu.simulation import Simulation
-
-    from .rig import rig_inputs, rig_parameters
-    from .tank_data import load_rig_assumptions, load_tank_test
-
-    rig, tank = load_rig_assumptions(), load_tank_test()
-    parameters = rig_parameters(rig, tank, start_pitch_deg=start_pitch_deg, towing_speed=speed, **(overrides or {}))
-    inputs = {**rig_inputs(rig, tank, cone_angle_deg=cone_angle_deg), "delta_z": float(delta_z_deg)}
-    sim = Simulation.from_parameters(parameters)
-    sim.set_inputs(inputs)
-    sim.initialize()
-    return sim, parameters, inputs
-
-
-def _check_rig_arguments(speed, cone_angle_deg, delta_z_deg, where):
+def check_rig_arguments(speed, cone_angle_deg, delta_z_deg, where):
+    """Refuse a towing speed [m/s] outside the tank's, a cone angle outside 30-180 deg or a rotary angle outside
+    +/-20 deg (``where`` in the message)."""
     from .tank_data import load_tank_test
 
     speeds = load_tank_test().conditions.towing_speed
@@ -2233,10 +2214,12 @@ def rig_trim_point(speed: float = 8.5, cone_angle_deg: float = 40.0, contact: st
         No equilibrium with that contact in the scanned pitch range (the message lists those found).
     """
     where = "linear.rig_trim_point"
-    _check_rig_arguments(speed, cone_angle_deg, delta_z_deg, where)
+    check_rig_arguments(speed, cone_angle_deg, delta_z_deg, where)
     if contact not in RIG_CONTACTS:
         raise ParameterError(f"{where}: contact = {contact!r} is not one of {list(RIG_CONTACTS)}")
-    sim, _, _ = _rig_simulation(speed, cone_angle_deg, delta_z_deg, overrides=overrides)
+    from .rig import MapCase, case_simulation
+
+    sim = case_simulation(MapCase(0.0, speed, cone_angle_deg, delta_z_deg), **(overrides or {}))
     curve = RigMomentCurve(sim, math.radians(delta_z_deg))
     equilibria = curve.equilibria()
     matching = [e for e in equilibria if e.contact == contact]
@@ -2304,9 +2287,10 @@ def rig_breathing_case(trim: RigTrimPoint):
     law's derivatives at the cavitator's sigma, the polytropic exponent.
     """
     from .breathing import breathing_case
+    from .rig import MapCase, case_simulation
 
-    sim, _, _ = _rig_simulation(trim.speed, math.degrees(trim.cone_angle), math.degrees(trim.delta_z),
-                                start_pitch_deg=math.degrees(trim.pitch))
+    sim = case_simulation(MapCase(math.degrees(trim.pitch), trim.speed, math.degrees(trim.cone_angle),
+                                  math.degrees(trim.delta_z)))
     return breathing_case(sim)
 
 
@@ -2972,11 +2956,13 @@ def rig_perturbation_response(speed: float = 8.5, cone_angle_deg: float = 40.0, 
     """
     import pandas as pd
 
+    from .rig import MapCase, case_setup
+
     check_range("duration", duration, 0.0, 2.0, "linear.rig_perturbation_response", "s", low_inclusive=False)
     trim = rig_trim_point(speed, cone_angle_deg, contact, delta_z_deg)
     overrides = None if internal_step is None else {"internal_step": float(internal_step)}
-    _, parameters, inputs = _rig_simulation(speed, cone_angle_deg, math.degrees(trim.delta_z),
-                                            start_pitch_deg=math.degrees(trim.pitch), overrides=overrides)
+    start = MapCase(math.degrees(trim.pitch), speed, cone_angle_deg, math.degrees(trim.delta_z))
+    parameters, inputs = case_setup(start, **(overrides or {}))
     base, difference, linear = _perturbed_runs(trim, rig_analyse(trim, order, gas).plant, parameters, inputs,
                                                pitch_rate_perturbation, duration, gas)
     return pd.DataFrame({
@@ -3415,12 +3401,12 @@ def run(out_dir) -> list:
                           note=tagged_note("predicted", "sign change of dF_y/d(delta_z) on a 0.5 deg grid")))
 
     figures = [
-        ("effectiveness", figures_linear._plot_effectiveness(np.degrees(grid), moment, force, (root, root_force)),
+        ("effectiveness", figures_linear.plot_effectiveness(np.degrees(grid), moment, force, (root, root_force)),
          "Control effectiveness dM_z/d(delta_z), dF_y/d(delta_z) against beta_n (cavity frozen, at the 40 deg "
          "balance's speed, depth, sigma and psi*), each with its own root, and zoomed on beta_cr with the checks' "
          "band",
          "beta_cr = 86.85 deg", "+/- 0.05 deg", "paper section 3, eq. (2)"),
-        ("poles", figures_linear._plot_pole_map(analyses),
+        ("poles", figures_linear.plot_pole_map(analyses),
          "Open-loop (delta_z held) and closed-loop (law (17) below beta_cr, (16) above, k = (2, 5, 10)) "
          f"longitudinal Pade poles (order {DEFAULT_PADE_ORDER}, p_c frozen) at the Table 3 balances; lower row: "
          f"the depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s) the section 7 checks read; a marker per cone angle, "
@@ -3428,7 +3414,7 @@ def run(out_dir) -> list:
          "section 7: depth modes open loop unstable (Re > 0), closed loop stable (Re < 0)", "sign of Re",
          "paper section 7, Fig. 9 (open loop unstable for any beta_n, law (16)/(17) stabilises)"),
     ]
-    figures.append(("perturbation", figures_linear._plot_perturbation(response, agreement),
+    figures.append(("perturbation", figures_linear.plot_perturbation(response, agreement),
                     "Response to a pitch-rate perturbation of 0.01 rad/s, beta_n = 40 deg, open loop (delta_z held "
                     f"at delta_z*): linear model (Pade order {DEFAULT_PADE_ORDER}) vs the difference of two nonlinear "
                     "Simulation runs (true unsteady cavity), both with p_c frozen at the trim",
@@ -3441,10 +3427,10 @@ def run(out_dir) -> list:
     for beta in (40.0, 180.0):
         result = analyses.get(beta)
         if result is not None:
-            figures.append((f"bode_{beta:g}", figures_linear._plot_bode(result, beta),
+            figures.append((f"bode_{beta:g}", figures_linear.plot_bode(result, beta),
                             f"Bode plot of the loop broken at delta_z (full and depth-mode loops), beta_n = {beta:g} deg",
                             *margin_figure_fields))
-            figures.append((f"nyquist_{beta:g}", figures_linear._plot_nyquist(result, beta),
+            figures.append((f"nyquist_{beta:g}", figures_linear.plot_nyquist(result, beta),
                             f"Nyquist plots of the loop broken at delta_z (full and depth-mode loops), "
                             f"beta_n = {beta:g} deg; below, the same curves near -1", *margin_figure_fields))
     rig_analyses = {}
@@ -3471,7 +3457,7 @@ def run(out_dir) -> list:
     forebody = {(float(row["speed [m/s]"]), float(row["beta_n [deg]"])): float(row["forebody wetted [m]"])
                 for _, row in wetting_table.iterrows() if row["kind"] == "rig"}
     checks.extend(_rig_checks(rig_analyses, reference, forebody))
-    figures.append(("body_wetting", figures_linear._plot_body_wetting(body_wetting.clearance_profiles(wetting_points),
+    figures.append(("body_wetting", figures_linear.plot_body_wetting(body_wetting.clearance_profiles(wetting_points),
                                                                        wetting_table),
                     "Clearance of the body surface to the cavity wall along the body at the Table 3 balances and at "
                     "the rig's linearised trims (each in its own developed steady cavity); table: body_wetting.csv",
@@ -3481,7 +3467,7 @@ def run(out_dir) -> list:
 
     gas_analyses = {key: cached_rig_analysis(key[0], key[1], result.trim.contact, result.order, "equilibrium")
                     for key, result in rig_analyses.items()}
-    figures.append(("rig", figures_linear._plot_rig(rig_analyses, reference.value, gas_analyses,
+    figures.append(("rig", figures_linear.plot_rig(rig_analyses, reference.value, gas_analyses,
                                                     rig_frequency_tolerance),
                     f"Rig trims at delta_z = 0 ({_rig_contact_text(rig_analyses)}): resolved poles (markers: "
                     "p_c frozen, the pitch-mode checks; dots: the gas in equilibrium, the trim-stability checks) "

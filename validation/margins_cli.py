@@ -635,11 +635,11 @@ def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .figures_linear import _plot_bode, _plot_nyquist
+    from .figures_linear import plot_bode, plot_nyquist
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    for name, draw in (("bode", _plot_bode), ("nyquist", _plot_nyquist)):
+    for name, draw in (("bode", plot_bode), ("nyquist", plot_nyquist)):
         figure = draw(result, beta)
         try:
             path = out_dir / f"linear_{name}_{beta:g}.png"

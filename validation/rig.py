@@ -117,6 +117,12 @@ COMMUNICATION_STEP = 0.01
 RUN_DURATION = 1.0
 #: Start of the settled window the regimes are classified on [s] (CHOICE).
 SETTLE_TIME = 0.5
+#: Towing speeds [m/s] and cone angles [deg] of the report's rig points and of the studies at them (paper section 2:
+#: 7-10 m/s, its low, middle and high; the cones 40, 60, 120 deg of the tank tests; the rig map of docs/rig-runs.md).
+RIG_SPEEDS = (7.0, 8.5, 10.0)
+RIG_CONE_ANGLES_DEG = (40.0, 60.0, 120.0)
+#: The rotary-angle adapters of the tank tests [deg] (paper section 2): delta_z is fixed in a run.
+RIG_ROTARY_ANGLES_DEG = (-14.0, -7.5, 0.0, 7.5, 14.0)
 #: Relative tolerance of the ricochet frequency against 4.6 Hz (one 50 frame/s video frame per cycle).
 FREQUENCY_TOLERANCE = 0.02 / (1.0 / 4.6)
 
@@ -272,7 +278,9 @@ def rig_inputs(rig: RigAssumptions, tank: TankTest, *, cone_angle_deg: float | N
             "fin_deflection": 0.0, "gas_supply_rate": mid_range(tank.conditions.air_supply_rate)}
 
 
-def _frame(times, rows, stop_reason: str, host: str) -> pd.DataFrame:
+def run_frame(times, rows, stop_reason: str, host: str) -> pd.DataFrame:
+    """A run frame (:data:`FRAME_COLUMNS`) from the sample times [s] and the rows of :data:`FMU_OUTPUTS`, with the
+    stop reason ("" for a run that reached its end) and the host ("in-process", "fmu") in its ``attrs``."""
     frame = pd.DataFrame(rows, columns=FMU_OUTPUTS)
     frame.columns = [column for column, _ in _OUTPUT_COLUMNS]
     frame.insert(0, "time_s", np.asarray(times, dtype=float))
@@ -284,23 +292,31 @@ def _frame(times, rows, stop_reason: str, host: str) -> pd.DataFrame:
     return frame
 
 
-def _check_run_arguments(duration, communication_step, where):
+def check_run_arguments(duration, communication_step, where):
+    """Refuse a non-positive run duration [s] or a communication step [s] outside 1e-5 s..duration (``where`` in the
+    message)."""
     check_positive("duration", duration, where, "s")
     check_range("communication_step", communication_step, 1e-5, duration, where, "s")
 
 
+def case_setup(case: "MapCase", internal_step: float = INTERNAL_STEP, **overrides) -> tuple[dict, dict]:
+    """FMU parameters and inputs of the selected rig file's run started at ``case`` (its start pitch, speed, cone
+    and adapter; :func:`rig_parameters`, :func:`rig_inputs`); ``overrides`` are extra interface parameters."""
+    assumptions, tank = load_rig_assumptions(), load_tank_test()
+    parameters = rig_parameters(assumptions, tank, start_pitch_deg=case.start_pitch_deg, towing_speed=case.speed,
+                                internal_step=internal_step, **overrides)
+    inputs = rig_inputs(assumptions, tank, cone_angle_deg=case.cone_angle_deg, rotary_angle_deg=case.rotary_angle_deg)
+    return parameters, inputs
+
+
 def case_simulation(case: "MapCase", internal_step: float = INTERNAL_STEP, **overrides):
-    """An initialised :class:`supercav_fmu.simulation.Simulation` of the selected rig file started at ``case``
-    (its start pitch, speed, cone and adapter; :func:`rig_parameters`, :func:`rig_inputs`), for studies that step
-    it themselves; ``overrides`` are extra interface parameters."""
+    """An initialised :class:`supercav_fmu.simulation.Simulation` of :func:`case_setup`'s parameters and inputs,
+    for studies that step it themselves; ``overrides`` are extra interface parameters."""
     from supercav_fmu.simulation import Simulation
 
-    assumptions, tank = load_rig_assumptions(), load_tank_test()
-    simulation = Simulation.from_parameters(rig_parameters(assumptions, tank, start_pitch_deg=case.start_pitch_deg,
-                                                           towing_speed=case.speed, internal_step=internal_step,
-                                                           **overrides))
-    simulation.set_inputs(rig_inputs(assumptions, tank, cone_angle_deg=case.cone_angle_deg,
-                                     rotary_angle_deg=case.rotary_angle_deg))
+    parameters, inputs = case_setup(case, internal_step, **overrides)
+    simulation = Simulation.from_parameters(parameters)
+    simulation.set_inputs(inputs)
     simulation.initialize()
     return simulation
 
@@ -316,7 +332,7 @@ def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float]
     """
     from supercav_fmu.simulation import Simulation, SimulationStop
 
-    _check_run_arguments(duration, communication_step, "rig.run_in_process")
+    check_run_arguments(duration, communication_step, "rig.run_in_process")
     simulation = Simulation.from_parameters(dict(parameters))
     simulation.set_inputs(dict(inputs))
     simulation.initialize()
@@ -324,7 +340,7 @@ def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float]
     try:
         values = simulation.outputs()
     except SimulationStop as stop:  # a load law out of range at the start itself
-        return _frame([], [], f"SimulationStop: {stop.reason}", "in-process")
+        return run_frame([], [], f"SimulationStop: {stop.reason}", "in-process")
     times, rows = [0.0], [[values[name] for name in FMU_OUTPUTS]]
     stop_reason = ""
     for k in range(1, n_steps + 1):
@@ -336,7 +352,7 @@ def run_in_process(parameters: Mapping[str, object], inputs: Mapping[str, float]
             break
         times.append(k * communication_step)
         rows.append([values[name] for name in FMU_OUTPUTS])
-    return _frame(times, rows, stop_reason, "in-process")
+    return run_frame(times, rows, stop_reason, "in-process")
 
 
 class FmuRig:
@@ -400,7 +416,7 @@ class FmuRig:
         """One rig run through the FMU; the frame of :func:`run_in_process` (``attrs["host"] = "fmu"``)."""
         from fmpy.fmi1 import FMICallException
 
-        _check_run_arguments(duration, communication_step, "rig.FmuRig.run")
+        check_run_arguments(duration, communication_step, "rig.FmuRig.run")
         self._driver._LOG_SINK["messages"] = self._messages
         self._messages.clear()
         if self._used:
@@ -428,7 +444,7 @@ class FmuRig:
             rows.append(self._outputs())
         if len(rows) == 1 and not stop_reason and any("failed" in m for m in self._messages):
             stop_reason = [m for m in self._messages if "failed" in m][-1]
-        return _frame(times, rows, stop_reason, "fmu")
+        return run_frame(times, rows, stop_reason, "fmu")
 
     def close(self) -> None:
         """Terminate and free the instance, remove the unzipped FMU."""

@@ -243,7 +243,7 @@ def energy_run(parameters, inputs, duration: float = rig.RUN_DURATION,
     from supercav_fmu.simulation import Simulation, SimulationStop
 
     where = "rig_energy.energy_run"
-    rig._check_run_arguments(duration, communication_step, where)
+    rig.check_run_arguments(duration, communication_step, where)
     simulation = Simulation.from_parameters(dict(parameters))
     if not simulation.settings.rig_mode:
         raise ParameterError(f"{where}: rig_mode = False; the energy of the pitch about a pivot needs the rig")
@@ -277,7 +277,7 @@ def energy_run(parameters, inputs, duration: float = rig.RUN_DURATION,
                 frame_rows.append([values[name] for name in rig.FMU_OUTPUTS])
         except SimulationStop as stop:
             stop_reason = f"SimulationStop: {stop.reason}"
-    frame = rig._frame(times, frame_rows, stop_reason, "in-process")
+    frame = rig.run_frame(times, frame_rows, stop_reason, "in-process")
     return EnergyRun(pd.DataFrame(rows), frame, inertia_pivot, h, stop_reason)
 
 

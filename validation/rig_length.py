@@ -40,12 +40,13 @@ import sys
 from supercav_fmu.checks import ParameterError, check_range
 
 from .results import write_study_rows
+from .rig import RIG_SPEEDS
 
 #: The lengths of the sweep [m] (the rule above).
 LENGTHS = (0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4)
 #: The sweep's cone [deg] and towing speeds [m/s]: those of the report's frequency checks.
 CONE_ANGLE_DEG = 40.0
-SPEEDS = (7.0, 8.5, 10.0)
+SPEEDS = RIG_SPEEDS
 #: The range of lengths :func:`length_rig_overrides` takes [m]: the cavity closes 2.0-2.4 m behind the cavitator at
 #: 40 deg (docs/rig-runs.md section 12), so a model past 2 m would not be in its cavity; below 0.5 m the 0.3 L frustum
 #: would end ahead of the fins' chord scale.

@@ -35,6 +35,7 @@ import sys
 from supercav_fmu.checks import ParameterError
 
 from .results import write_study_rows
+from .rig import RIG_SPEEDS
 
 #: name -> (interface overrides, what it is); the first is the report's model.
 VARIANTS = {
@@ -49,7 +50,7 @@ VARIANTS = {
 }
 #: The report's frequency checks' cone [deg] and towing speeds [m/s].
 CONE_ANGLE_DEG = 40.0
-SPEEDS = (7.0, 8.5, 10.0)
+SPEEDS = RIG_SPEEDS
 
 
 def law_point(variant: str, speed: float, cone_angle_deg: float = CONE_ANGLE_DEG) -> dict:

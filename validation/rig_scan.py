@@ -136,7 +136,7 @@ MODEL_SIZES = ((1.2, 0.12, 0.02), (1.0, 0.11, 0.035), (0.9, 0.10, 0.042), (0.8, 
 
 def _adapters_speeds():
     return [ScanCase("adapters x speeds", 2.0, v, r, cavity_pressure_mode=m)
-            for m in MODES for r in (0.0, 7.5, 14.0) for v in (7.0, 8.5, 10.0)]
+            for m in MODES for r in (0.0, 7.5, 14.0) for v in rig.RIG_SPEEDS]
 
 
 def _pivot_inertia():

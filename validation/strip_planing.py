@@ -45,7 +45,8 @@ from supercav_fmu import planing
 from supercav_fmu.checks import ParameterError, check_positive
 from supercav_fmu.vehicle import Vehicle
 
-from .linear import RIG_CONTACTS, RigMomentCurve, _check_rig_arguments, _rig_simulation
+from .linear import RIG_CONTACTS, RigMomentCurve, check_rig_arguments
+from .rig import RIG_CONE_ANGLES_DEG, RIG_SPEEDS, MapCase, case_simulation
 
 #: Stations along the body for the strip load (evenly spaced, cavitator base to transom) [1]: those of the model's
 #: planing law "strip" (``dynamics.STRIP_STATIONS`` = 48 segments, 25 mm on the rig). CHOICE, measured: the floored
@@ -56,8 +57,8 @@ from .linear import RIG_CONTACTS, RigMomentCurve, _check_rig_arguments, _rig_sim
 STRIP_STATIONS = 49
 
 #: The probe's cases: towing speeds [m/s] and cone angles [deg] (the report's rig trims, docs/rig-runs.md s. 18).
-PROBE_SPEEDS = (7.0, 8.5, 10.0)
-PROBE_CONES = (40.0, 60.0, 120.0)
+PROBE_SPEEDS = RIG_SPEEDS
+PROBE_CONES = RIG_CONE_ANGLES_DEG
 
 #: The strip load's variants (see the module docstring).
 VARIANTS = ("transom", "strip", "strip-no-suction")
@@ -253,8 +254,8 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
     """
     from .body_wetting import forebody_wetted_length
 
-    _check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.probe_case")
-    sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0)
+    check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.probe_case")
+    sim = case_simulation(MapCase(0.0, speed, cone_angle_deg, 0.0))
     curve = StripMomentCurve(sim, 0.0, variant)
     rows = []
     for equilibrium in curve.equilibria():
@@ -286,8 +287,8 @@ def probe_case(speed: float, cone_angle_deg: float, variant: str) -> list[dict]:
 DOMAIN_PIVOTS = (0.60, 0.55, 0.50, 0.45)
 DOMAIN_DIAMETERS = (0.120, 0.100, 0.080)
 #: The cases of the criterion: the tank's cones [deg] and towing speeds [m/s] (paper section 2).
-DOMAIN_CONES = (40.0, 60.0, 120.0)
-DOMAIN_SPEEDS = (7.0, 8.5, 10.0)
+DOMAIN_CONES = RIG_CONE_ANGLES_DEG
+DOMAIN_SPEEDS = RIG_SPEEDS
 #: The rules of tank_data/rig_assumptions.toml kept for a changed body: the section 5 vehicle's (``Vehicle()``, [P]
 #: section 5: m = 600 kg, D_b = 340 mm, L = 5.0 m, I_z = 900 kg m^2) mass per volume of its circumscribing cylinder
 #: [kg/m^3], times the body volume, and its I_z / (m L^2) [1], here about the mass centre.
@@ -329,8 +330,8 @@ def in_domain_trims(speed: float, cone_angle_deg: float, overrides: dict) -> lis
     """
     from .body_wetting import forebody_wetted_length
 
-    _check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.in_domain_trims")
-    sim, _, _ = _rig_simulation(speed, cone_angle_deg, 0.0, overrides=overrides)
+    check_rig_arguments(speed, cone_angle_deg, 0.0, "strip_planing.in_domain_trims")
+    sim = case_simulation(MapCase(0.0, speed, cone_angle_deg, 0.0), **(overrides or {}))
     curve = RigMomentCurve(sim, 0.0)
     found = []
     for equilibrium in curve.equilibria():

@@ -39,6 +39,7 @@ from supercav_fmu.planing import LOWER_WALL, UPPER_WALL
 from supercav_fmu.simulation import VENTED
 
 from .results import write_study_rows
+from .rig import RIG_CONE_ANGLES_DEG, RIG_SPEEDS, MapCase, case_simulation
 
 #: The sweep's model lengths [m] (the rule above; the default 1.2 m among them).
 LENGTHS = (0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
@@ -113,7 +114,7 @@ def choose(rows: list[dict]) -> tuple[dict | None, str]:
     return None, "none"
 
 
-def candidate_trims(overrides: dict, cones=(40.0, 60.0, 120.0), speeds=(7.0, 8.5, 10.0)) -> list[dict]:
+def candidate_trims(overrides: dict, cones=RIG_CONE_ANGLES_DEG, speeds=RIG_SPEEDS) -> list[dict]:
     """The candidate rig's report trims (``linear.rig_point_trim``, the report's planing law) and their pitch modes with
     p_c frozen, which vented is p_c = p_atm (``linear.rig_study_row``), by cone and speed (a few seconds)."""
     from . import linear
@@ -165,14 +166,12 @@ def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, t
 
     from supercav_fmu.simulation import SimulationStop
 
-    from . import linear
     from .rig_energy import GROUPS, load_groups, pivot_moment
     from .strip_planing import side_profiles, strip_load
 
     cone, speed, start = case
-    simulation, _, _ = linear._rig_simulation(speed, cone, 0.0, start_pitch_deg=start,
-                                              overrides={**overrides, "planing_model": int(planing_model),
-                                                         "cavity_pressure_mode": VENTED_MODE})
+    simulation = case_simulation(MapCase(start, speed, cone, 0.0), **{**overrides, "planing_model": int(planing_model),
+                                                                       "cavity_pressure_mode": VENTED_MODE})
     pivot = simulation.pivot_body
     pivot_station = simulation.vehicle.x_cg - pivot[0]
     cylinder_start = simulation.vehicle.cylinder_start
@@ -184,7 +183,7 @@ def pivot_moment_budget(overrides: dict, planing_model: int, case=BUDGET_CASE, t
             rows.append({"time": float(time), "stop": stop.reason})
             break
         state = simulation.state
-        groups = load_groups(simulation.dynamics, state, simulation._controls(state), simulation.cavity,
+        groups = load_groups(simulation.dynamics, state, simulation.controls(state), simulation.cavity,
                              simulation.cavity_pressure())
         row = {"time": float(time), "pitch_deg": simulation.outputs()["pitch"], "contact": int(groups["contact"])}
         for group in GROUPS:
@@ -222,8 +221,8 @@ def frustum_dry_window(overrides: dict, case=BUDGET_CASE, pitches=WINDOW_PITCHES
     from . import linear
 
     cone, speed, _ = case
-    sim, _, _ = linear._rig_simulation(speed, cone, 0.0, overrides={**overrides, "planing_model": 0,
-                                                                     "cavity_pressure_mode": VENTED_MODE})
+    sim = case_simulation(MapCase(0.0, speed, cone, 0.0), **{**overrides, "planing_model": 0,
+                                                             "cavity_pressure_mode": VENTED_MODE})
     curve = linear.RigMomentCurve(sim, 0.0)
     rows = []
     for pitch in pitches:

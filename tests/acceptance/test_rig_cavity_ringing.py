@@ -49,7 +49,7 @@ def _ringing(start_pitch_deg, speed, delta_z_deg, duration=1.0, settle=0.3):
         if k * SAMPLE > settle:
             sigma.append(sim.outputs()["cavitation_number"])
             length.append(sim.cavity.length)
-            volume.append(sim._free_volume())
+            volume.append(sim.free_gas_volume())
             pressure.append(sim.cavity_pressure())
     x = np.asarray(sigma) - np.mean(sigma)
     spectrum = np.abs(np.fft.rfft(x * np.hanning(x.size), 16 * x.size))

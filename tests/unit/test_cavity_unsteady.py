@@ -416,7 +416,7 @@ def test_offset_formulas_agree_with_steady_module():
     for beta in (math.radians(30.0), math.radians(60.0), DISK):
         for sigma in (0.01, 0.05, 0.2):
             cav = UnsteadyCavity(4)
-            c_x0, sqrt_cx0, factor, gamma = cav._cone_parameters(beta)
+            c_x0, sqrt_cx0, factor, gamma = cav.cone_parameters(beta)
             off0, off1, off2 = cav._offset_vectors(0.1, gamma, sqrt_cx0, sigma, 50.0, 9.81, 0.3, (0.0, 1.0, 0.0))
             c_0, c_1 = cs.lift_offset_coefficients(0.1, beta, sigma, 0.3)
             assert off0[1] == pytest.approx(c_0, rel=1e-14)

@@ -408,7 +408,7 @@ def test_vehicle_loads_match_the_public_function_assembly(balanced_simulation_pe
     state[6:10] = q
     state[12] += d_rate
     state[4] += d_vy
-    controls = simulation._controls(simulation.state)
+    controls = simulation.controls(simulation.state)
     controls.delta_z += d_delta
     pressure = simulation.cavity_pressure()
     loads = dynamics.loads(state, controls, simulation.cavity, pressure)

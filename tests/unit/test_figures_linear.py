@@ -59,7 +59,7 @@ def _analyses():
 def test_pole_map_zooms_on_the_depth_modes_the_section_7_checks_read():
     # reference: the checks linear/depth_mode_* read the poles with |s| < DEPTH_MODE_LIMIT (paper section 7:
     # open loop unstable, closed loop stable); the full window (Re >= -150 1/s) shrinks them to a dot
-    figure = figures_linear._plot_pole_map(_analyses())
+    figure = figures_linear.plot_pole_map(_analyses())
     for kind, depth in (("open", _OPEN_DEPTH), ("closed", _CLOSED_DEPTH)):
         for beta, poles in depth.items():
             (line,) = _by_gid(figure, f"depth:{kind}:{beta:g}")
@@ -79,7 +79,7 @@ def test_pole_map_zooms_on_the_depth_modes_the_section_7_checks_read():
 def test_pole_map_legends_do_not_cover_the_poles():
     # reference: the report's linear_poles.png of 2026-12-12, whose legends lay over the poles at
     # Im ~ +160..+215 rad/s; each legend must lie outside its axes' plotting area
-    figure = figures_linear._plot_pole_map(_analyses())
+    figure = figures_linear.plot_pole_map(_analyses())
     figure.canvas.draw()
     renderer = figure.canvas.get_renderer()
     for ax in figure.axes:
@@ -92,7 +92,7 @@ def test_pole_map_legends_do_not_cover_the_poles():
 def test_pole_map_names_the_law_only_for_the_closed_loop_and_counts_the_cut_poles():
     # reference: law (17) below beta_cr, (16) above (paper section 7); the open loop has no law;
     # the synthetic -400 1/s pole lies outside the full window of each balance (2 balances, 2 loops)
-    figure = figures_linear._plot_pole_map(_analyses())
+    figure = figures_linear.plot_pole_map(_analyses())
     (open_line,) = _by_gid(figure, "poles:open:40")
     (closed_line,) = _by_gid(figure, "poles:closed:120")
     assert "law" not in open_line.get_label()
@@ -109,7 +109,7 @@ def test_pole_map_tells_the_cones_apart_shades_the_right_half_plane_and_rings_un
     # an ellipse without a word; reference: the synthetic poles (one closed-loop pair at Re s = +2 1/s, added here)
     analyses = _analyses()
     analyses[120.0].closed_loop_poles = np.concatenate([analyses[120.0].closed_loop_poles, [2 + 150j, 2 - 150j]])
-    figure = figures_linear._plot_pole_map(analyses)
+    figure = figures_linear.plot_pole_map(analyses)
     for kind in ("open", "closed"):
         markers = [_by_gid(figure, f"poles:{kind}:{beta:g}")[0].get_marker() for beta in (40.0, 120.0)]
         assert len(set(markers)) == 2
@@ -132,7 +132,7 @@ def test_effectiveness_draws_each_root_in_its_own_panel_with_the_check_band():
     grid = np.arange(30.0, 180.0 + 1e-9, 0.5)
     moment, force = 1e3 * (86.8 - grid), 1e3 * (86.9 - grid)
     roots = (86.8, 86.9)
-    figure = figures_linear._plot_effectiveness(grid, moment, force, roots)
+    figure = figures_linear.plot_effectiveness(grid, moment, force, roots)
     for name, root, label in (("moment", 86.8, "dM_z"), ("force", 86.9, "dF_y")):
         (line,) = _by_gid(figure, f"root:{name}")
         assert line.get_xdata()[0] == root
@@ -156,7 +156,7 @@ def test_effectiveness_legends_cover_no_curve():
     grid = np.arange(30.0, 180.0 + 1e-9, 0.5)
     moment = 1e3 * (560.0 * np.exp(-(grid - 30.0) / 14.0) - 65.0)
     moment -= np.interp(86.85, grid, moment)
-    figure = figures_linear._plot_effectiveness(grid, moment, moment / 3.0, (86.85, 86.85))
+    figure = figures_linear.plot_effectiveness(grid, moment, moment / 3.0, (86.85, 86.85))
     figure.canvas.draw()
     renderer = figure.canvas.get_renderer()
     for ax in figure.axes:
@@ -181,7 +181,7 @@ def test_perturbation_names_the_loop_the_cavity_and_the_agreement_against_its_to
     time = np.linspace(0.0, 0.1, 11)
     frame = pd.DataFrame({"time [s]": time, "nonlinear height [m]": time, "linear height [m]": time,
                           "nonlinear pitch [rad]": time, "linear pitch [rad]": time})
-    figure = figures_linear._plot_perturbation(frame, {"height": (0.003, 0.02), "pitch": (0.0217, 0.10)})
+    figure = figures_linear.plot_perturbation(frame, {"height": (0.003, 0.02), "pitch": (0.0217, 0.10)})
     (height,) = _by_gid(figure, "agreement:height")
     (pitch,) = _by_gid(figure, "agreement:pitch")
     assert "0.30 %" in height.get_text() and "tolerance 2 %" in height.get_text()
@@ -199,7 +199,7 @@ def test_rig_bode_names_the_cavity_pressure_treatment():
     trim = SimpleNamespace(contact="upper")
     result = SimpleNamespace(roots=np.array([-1.6 + 10.2j, -1.6 - 10.2j]), trim=trim,
                              pitch_transfer=lambda s: 1.0 / (s * s + 3.2 * s + 106.0))
-    figure = figures_linear._plot_rig({(8.5, 40.0): result}, 4.6)
+    figure = figures_linear.plot_rig({(8.5, 40.0): result}, 4.6)
     assert "p_c frozen" in figure.axes[1].get_title()
     assert "p_c frozen" in figure.axes[0].get_title()
 
@@ -214,7 +214,7 @@ def test_rig_poles_show_the_gas_equilibrium_and_the_tolerance_band():
     frozen = SimpleNamespace(roots=np.array([-1.6 + 20.0j, -1.6 - 20.0j]), trim=trim,
                              pitch_transfer=lambda s: 1.0 / (s * s + 3.2 * s + 400.0))
     gas = SimpleNamespace(roots=np.array([1.3 + 16.0j, 1.3 - 16.0j]), trim=trim)
-    figure = figures_linear._plot_rig({(8.5, 40.0): frozen}, 4.6, {(8.5, 40.0): gas}, FREQUENCY_TOLERANCE)
+    figure = figures_linear.plot_rig({(8.5, 40.0): frozen}, 4.6, {(8.5, 40.0): gas}, FREQUENCY_TOLERANCE)
     lines = [line for line in figure.axes[0].get_lines() if len(line.get_xdata()) == 2]
     assert any(np.allclose(line.get_xdata(), gas.roots.real) and np.allclose(line.get_ydata(),
                                                                               gas.roots.imag / (2 * np.pi))
@@ -242,7 +242,7 @@ def test_body_wetting_draws_each_profile_in_its_own_panel_with_the_frustum_shade
         row.update({"point": point, "kind": kind, "speed [m/s]": speed, "beta_n [deg]": 40.0, "contact": contact,
                     "psi* [deg]": -6.9, "cylinder start [m]": 0.3, "length [m]": 1.0})
         rows.append(row)
-    figure = figures_linear._plot_body_wetting(profiles, pd.DataFrame(rows))
+    figure = figures_linear.plot_body_wetting(profiles, pd.DataFrame(rows))
     vehicle_axis, rig_axis = figure.axes
     for axis, point in ((vehicle_axis, "vehicle/40"), (rig_axis, "rig/8.5/40")):
         (line,) = [l for l in axis.get_lines() if len(l.get_xdata()) == x.size]

@@ -93,7 +93,7 @@ def test_compiled_and_python_loads_agree_at_identical_states(running_simulation,
     for _ in range(steps):
         simulation.step()
     dyn = simulation.dynamics
-    controls = simulation._controls(simulation.state)
+    controls = simulation.controls(simulation.state)
     inputs = dyn._kernel_inputs(controls, simulation.cavity, simulation.cavity_pressure())
     shift = np.array([1e-3, -2e-5, 0.0])
     compiled = dynamics_module._loads_entry(simulation.state, *inputs, shift)
@@ -123,7 +123,7 @@ def test_compiled_and_python_loads_agree_on_the_rig_with_fin_wetting_1(steps):
     for _ in range(steps):
         simulation.step()
     dyn = simulation.dynamics
-    inputs = dyn._kernel_inputs(simulation._controls(simulation.state), simulation.cavity,
+    inputs = dyn._kernel_inputs(simulation.controls(simulation.state), simulation.cavity,
                                 simulation.cavity_pressure())
     shift = np.array([1e-4, 0.0, 0.0])
     compiled = dynamics_module._loads_entry(simulation.state, *inputs, shift)

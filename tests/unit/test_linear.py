@@ -201,13 +201,13 @@ def test_margins_main_prints_the_table(capsys, tmp_path):
             and balance.planing_force > 0.0 and balance.fin_force > 0.0)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linear_bode_40.png", "linear_nyquist_40.png"]
     # and they are those figures (whose content test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit
-    # checks): the files are, byte for byte, _plot_bode and _plot_nyquist of the 40 deg analysis saved at the
+    # checks): the files are, byte for byte, plot_bode and plot_nyquist of the 40 deg analysis saved at the
     # CLI's 120 dpi (exact; a file that merely exists, or the same figure twice, fails), and each is printed
     import io
 
     import matplotlib.pyplot as plt
 
-    for name, draw in (("bode", figures_linear._plot_bode), ("nyquist", figures_linear._plot_nyquist)):
+    for name, draw in (("bode", figures_linear.plot_bode), ("nyquist", figures_linear.plot_nyquist)):
         path = tmp_path / f"linear_{name}_40.png"
         assert f"  figure: {path}" in text.splitlines()
         figure = draw(lin.cached_analysis(40.0), 40.0)
@@ -421,7 +421,7 @@ def test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit():
 
     result = lin.cached_analysis(40.0)
     limit = result.order / result.trim.transit_time
-    bode = figures_linear._plot_bode(result, 40.0)
+    bode = figures_linear.plot_bode(result, 40.0)
     try:
         gm = _artist(bode, "gain_margin:full")
         assert gm.get_xdata()[0] == pytest.approx(result.phase_crossover, rel=1e-9)
@@ -443,7 +443,7 @@ def test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit():
         assert any("depth loop: PM inf deg (no gain crossover)" in t for t in labels)  # 40 deg: |L| > 1 everywhere
     finally:
         plt.close(bode)
-    nyquist = figures_linear._plot_nyquist(result, 40.0)
+    nyquist = figures_linear.plot_nyquist(result, 40.0)
     try:
         gm = _artist(nyquist, "gain_margin:full")
         assert gm.get_xdata()[0] == pytest.approx(-1.0 / result.gain_margin, rel=1e-6)

@@ -173,7 +173,7 @@ def test_supply_excess_against_the_gas_model(trim):
     outputs = sim.outputs()
     c_x0 = float(drag_coefficient_zero_sigma(sim.cavitator.cone_angle))
     diameter = max_diameter_kernel(sim.cavitator.base_diameter, c_x0, min(outputs["cavitation_number"], 0.2))
-    free = sim._free_volume()
+    free = sim.free_gas_volume()
     rates = sim.gas.mass_rates(sim.gas.gas_mass, sim.inputs["gas_supply_rate"], sim.cavity.volume, free,
                                outputs["speed"], -float(sim.dynamics.cavitator_position(sim.state)[1]), float(diameter))
     reference = (rates[0] - rates[1]) / (sim.gas.gas_mass / free)

@@ -80,12 +80,13 @@ def test_on_the_rig_the_strip_law_leaves_no_upper_wall_trim_and_keeps_the_in_dom
     # strip law's equilibrium is the transom law's, within 0.01 deg (measured 0.0009 deg: on the 1.2 m rig the strip
     # law takes the wall slope over its 25 mm station spacing, the transom law over 0.1 m).
     from validation import linear
-    from validation.linear import RigMomentCurve, _rig_simulation
+    from validation.linear import RigMomentCurve
+    from validation.rig import MapCase, case_simulation
 
-    sim, _, _ = _rig_simulation(8.5, 40.0, 0.0, overrides={"planing_model": 3})
+    sim = case_simulation(MapCase(0.0, 8.5, 40.0, 0.0), planing_model=3)
     equilibria = RigMomentCurve(sim, 0.0).equilibria()
     assert equilibria and all(e.contact != "upper" and e.stiffness > 0.0 for e in equilibria)
-    sim, _, _ = _rig_simulation(7.0, 120.0, 0.0, overrides={"planing_model": 3})
+    sim = case_simulation(MapCase(0.0, 7.0, 120.0, 0.0), planing_model=3)
     restoring = [e for e in RigMomentCurve(sim, 0.0).equilibria() if e.stiffness < 0.0]
     assert len(restoring) == 1 and restoring[0].contact == "lower"
     reference = linear.cached_rig_trim(7.0, 120.0, "lower").pitch
@@ -100,13 +101,14 @@ def test_along_the_wetted_body_the_strip_law_agrees_with_the_independent_probe()
     # cavitator), so the moment about it is nose-down (M_z < 0), the opposite of the transom law's.
     from validation import linear
     from validation import strip_planing as sp
-    from validation.linear import RigMomentCurve, _rig_simulation
+    from validation.linear import RigMomentCurve
+    from validation.rig import MapCase, case_simulation
 
     trim = linear.cached_rig_trim(8.5, 40.0, "upper")
-    sim, _, _ = _rig_simulation(8.5, 40.0, 0.0, overrides={"planing_model": 3})
+    sim = case_simulation(MapCase(0.0, 8.5, 40.0, 0.0), planing_model=3)
     _, loads, cavity, pressure = RigMomentCurve(sim, 0.0).evaluate(trim.pitch)
     _, groups = sim.dynamics.load_groups(trim.state, trim.controls, cavity, pressure)
-    probe = sp.StripMomentCurve(_rig_simulation(8.5, 40.0, 0.0)[0], 0.0, "strip-no-suction")
+    probe = sp.StripMomentCurve(case_simulation(MapCase(0.0, 8.5, 40.0, 0.0)), 0.0, "strip-no-suction")
     _, probe_loads, probe_cavity, _ = probe.evaluate(trim.pitch)
     assert loads.wall_contact == 2
     assert loads.planing_force == pytest.approx(probe_loads.planing_force, rel=0.15)
@@ -123,10 +125,10 @@ def test_the_compiled_strip_law_equals_its_python_run():
     from supercav_fmu import dynamics as dynamics_module
     from supercav_fmu.fast_paths import python_function
     from validation import linear
-    from validation.linear import _rig_simulation
+    from validation.rig import MapCase, case_simulation
 
     trim = linear.cached_rig_trim(8.5, 40.0, "upper")
-    sim, _, _ = _rig_simulation(8.5, 40.0, 0.0, overrides={"planing_model": 3})
+    sim = case_simulation(MapCase(0.0, 8.5, 40.0, 0.0), planing_model=3)
     dynamics = sim.dynamics
     cavity, pressure = dynamics.steady_cavity(trim.state, trim.controls, trim.sigma, trim.spacing)
     state = np.array(trim.state, dtype=float)

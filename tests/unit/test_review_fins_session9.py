@@ -75,7 +75,7 @@ def test_compiled_and_python_rig_loads_agree_for_every_fin_model_and_wetting(mod
         simulation = _rig_simulation(model, wetting, steps)
         dyn = simulation.dynamics
         assert (dyn.fin_model, dyn.fin_wetting) == (fins.FIN_MODELS[model], wetting)
-        inputs = dyn._kernel_inputs(simulation._controls(simulation.state), simulation.cavity,
+        inputs = dyn._kernel_inputs(simulation.controls(simulation.state), simulation.cavity,
                                     simulation.cavity_pressure())
         shift = np.array([1e-4, 0.0, 0.0])
         compiled = dynamics_module._loads_entry(simulation.state, *inputs, shift)
@@ -98,7 +98,7 @@ def test_compiled_and_python_vehicle_step_agree_with_fin_wetting_1(model):
     simulation.set_inputs({"cone_angle": 40.0})
     simulation.initialize()
     dyn = simulation.dynamics
-    inputs = dyn._kernel_inputs(simulation._controls(simulation.state), simulation.cavity,
+    inputs = dyn._kernel_inputs(simulation.controls(simulation.state), simulation.cavity,
                                 simulation.cavity_pressure())
     state_c, _, _ = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
     state_p, _, _ = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)

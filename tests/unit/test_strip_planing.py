@@ -124,16 +124,16 @@ def test_inside_the_domain_the_strips_give_the_transom_laws_trim():
 
 
 def test_an_unknown_variant_is_refused():
-    from validation import linear
+    from validation import rig
 
-    sim, _, _ = linear._rig_simulation(8.5, 40.0, 0.0)
+    sim = rig.case_simulation(rig.MapCase(0.0, 8.5, 40.0, 0.0))
     with pytest.raises(ParameterError, match="variant"):
         sp.StripMomentCurve(sim, 0.0, "distributed")
 
 
 def test_the_command_line_writes_the_table_and_refuses_a_speed_outside_the_tank(tmp_path, capsys):
     # Reference: the tank's towing speeds 7-10 m/s (tank_data/tank_test.toml, paper section 2), checked by
-    # linear._check_rig_arguments; a refused value is a usage error (exit 2) naming it, not a traceback.
+    # linear.check_rig_arguments; a refused value is a usage error (exit 2) naming it, not a traceback.
     import pandas as pd
 
     out = tmp_path / "strip.csv"
