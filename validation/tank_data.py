@@ -660,6 +660,9 @@ class _TomlContext:
             raise self.error(dotted, f"{dotted}.unit: required key is missing "
                              f"(expected one of {list(UNITS[dimension])})")
         unit = spec["unit"]
+        if not isinstance(unit, str):   # a TOML array or table is not hashable: named, not a raw TypeError
+            raise self.error(f"{dotted}.unit", f"expected a string, got {unit!r} "
+                             f"(expected one of {list(UNITS[dimension])})")
         if unit not in UNITS[dimension]:
             raise self.error(f"{dotted}.unit", f"unit {unit!r} is not a unit of {dimension} "
                              f"(expected one of {list(UNITS[dimension])})")
@@ -984,6 +987,8 @@ def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
     ctx.table(data, "", {"schema", "status", "assumed", "regime_map"}, {"note"})
     if data["schema"] != RIG_ASSUMPTIONS_SCHEMA:
         raise ctx.error("schema", f"{data['schema']!r} is not {RIG_ASSUMPTIONS_SCHEMA!r}")
+    if not isinstance(data["status"], str):
+        raise ctx.error("status", f"expected a string, 'ASSUMED' or 'USER', got {data['status']!r}")
     if data["status"] not in RIG_STATUSES:
         raise ctx.error("status", f"must be 'ASSUMED' (these values are not from the paper) or 'USER' (a user's "
                         f"file whose reasons say ASSUMED or MEASURED), got {data['status']!r}")

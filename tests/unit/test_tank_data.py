@@ -536,3 +536,27 @@ def test_repository_files_are_shown_by_their_place_in_tank_data(tmp_path):
     assert not tank_data.is_repository_file(user)
     assert tank_data.shown_path(user) == str(user)
     assert not tank_data.is_repository_file(tank_data.TANK_DATA_DIR / "series" / "run.csv")  # not directly in it
+
+
+# A unit or status that is a TOML array (or table) is not hashable: the loader raised a raw TypeError
+# ("unhashable type: 'list'") instead of naming the file, the line and the field (an audit of 2026-12-13).
+NOT_A_STRING_CASES = [
+    ("tank unit list", "tank_test", 'length = { value = 140.0, unit = "m"', 'length = { value = 140.0, unit = ["m"]',
+     "tank.length.unit", 'unit = ["m"]'),
+    ("rig unit table", "rig", 'value = 1.2\nunit = "m"', 'value = 1.2\nunit = { si = "m" }',
+     "assumed.model_length.unit", 'unit = { si = "m" }'),
+    ("rig status list", "rig", 'status = "ASSUMED"', 'status = ["ASSUMED"]', "status", 'status = ["ASSUMED"]'),
+]
+
+
+@pytest.mark.parametrize("case", NOT_A_STRING_CASES, ids=[c[0] for c in NOT_A_STRING_CASES])
+def test_a_unit_that_is_not_a_string_names_file_line_and_field(tmp_path, case):
+    _, which, old, new, field_name, fragment = case
+    source, loader = ((td.TANK_TEST_FILE, td.load_tank_test) if which == "tank_test"
+                      else (td.RIG_ASSUMPTIONS_FILE, td.load_rig_assumptions))
+    path = _modified_copy(tmp_path, source, old, new)
+    with pytest.raises(TankDataError) as info:
+        loader(path)
+    error = info.value
+    assert (error.field, error.line) == (field_name, _line_containing(path, fragment)), str(error)
+    assert "expected a string" in str(error)
