@@ -733,6 +733,8 @@ class _TomlContext:
 _INF = math.inf
 _DEG = math.pi / 180.0
 REGIME_NAMES = ("lower_wall_planing", "upper_wall_planing", "ricochet", "no_contact", "undetermined")
+#: The recorded regime whose frequency the rig part compares with (required in a tank test, with its frequency).
+RICOCHET_NAME = REGIME_NAMES[2]
 
 
 #: Quantities a sensor may measure, and the dimension of its measuring range.
@@ -765,9 +767,19 @@ def _load_regime(ctx: _TomlContext, data: dict, dotted: str, base: Path) -> Reco
     kind = ctx.text(data, dotted, "kind")
     if kind not in ("steady", "oscillating"):
         raise ctx.error(f"{dotted}.kind", f"{kind!r} is not 'steady' or 'oscillating'")
+    expected_kind = "oscillating" if name == RICOCHET_NAME else "steady"
+    if kind != expected_kind:
+        raise ctx.error(f"{dotted}.kind", f"{kind!r}: the regime {name!r} is {expected_kind!r} ([P] section 10)")
     frequency = None
     if "frequency" in data:
+        if kind == "steady":
+            raise ctx.error(f"{dotted}.frequency", f"a steady regime ({name!r}) has no frequency; only the ricochet "
+                                                   f"has one")
         frequency = ctx.quantity(data["frequency"], f"{dotted}.frequency", "frequency", 0.0, 1.0e3)
+    elif name == RICOCHET_NAME:   # the rig part's frequency checks compare with it (validation/rig.py)
+        raise TankDataError(ctx.path, _line_of(ctx.lines, dotted), f"{dotted}.frequency",
+                            "required key is missing: the ricochet's frequency ([P] section 10: f = 4.6 Hz), "
+                            "with which the rig part compares the simulated one")
     series_raw = data["series"]
     if not isinstance(series_raw, list) or not all(isinstance(s, str) for s in series_raw):
         raise ctx.error(f"{dotted}.series", f"expected a list of CSV paths, got {series_raw!r}")
@@ -903,6 +915,9 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
     names = [reg.name for reg in regimes]
     if len(set(names)) != len(names):
         raise ctx.error("regimes", f"regime names repeat: {names}")
+    if RICOCHET_NAME not in names:
+        raise ctx.error("regimes", f"no {RICOCHET_NAME!r} regime (have {names}): the rig part compares with its "
+                                   f"frequency ([P] section 10)")
     stems: dict[str, str] = {}
     for i, regime in enumerate(regimes):
         listed = list(regime.series) + [item.path for item in regime.refused]

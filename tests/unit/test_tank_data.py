@@ -560,3 +560,38 @@ def test_a_unit_that_is_not_a_string_names_file_line_and_field(tmp_path, case):
     error = info.value
     assert (error.field, error.line) == (field_name, _line_containing(path, fragment)), str(error)
     assert "expected a string" in str(error)
+
+
+_RICOCHET_FREQUENCY_LINE = ('frequency = { value = 4.6, unit = "Hz", source = "paper section 10 (f = 4.6 Hz; no '
+                            'uncertainty, no amplitude given)" }\n')
+
+
+def test_a_tank_test_without_the_ricochet_frequency_or_with_a_wrong_kind_is_refused_at_load(tmp_path):
+    # The rig part reads tank.regime("ricochet").frequency.value (validation/rig.py, figures_rig.py): a user's
+    # --tank-test without it loaded and then stopped the rig part with a raw AttributeError / KeyError (an audit
+    # of 2026-12-13). Each is now the loader's error, naming the file, the line and the field.
+    text = td.TANK_TEST_FILE.read_text(encoding="utf-8")
+    no_frequency = tmp_path / "no_frequency.toml"
+    no_frequency.write_text(text.replace(_RICOCHET_FREQUENCY_LINE, ""), encoding="utf-8")
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(no_frequency)
+    assert info.value.field == "regimes[2].frequency" and "required key is missing" in str(info.value)
+    assert info.value.line == _line_containing(no_frequency, 'name = "ricochet"') - 1   # its [[regimes]] line
+
+    no_ricochet = tmp_path / "no_ricochet.toml"
+    no_ricochet.write_text(text[:text.index('[[regimes]]\nname = "ricochet"')], encoding="utf-8")
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(no_ricochet)
+    assert info.value.field == "regimes" and "'ricochet'" in str(info.value) and info.value.line is not None
+
+    wrong_kind = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'kind = "oscillating"', 'kind = "steady"')
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(wrong_kind)
+    assert info.value.field == "regimes[2].kind" and "'oscillating'" in str(info.value)
+    assert info.value.line == _line_containing(wrong_kind, 'name = "ricochet"') + 2   # the ricochet's kind line
+    steady_with_frequency = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'figure = ""\nstarting_data',
+                                           'figure = ""\nfrequency = { value = 1.0, unit = "Hz", source = "x" }'
+                                           '\nstarting_data')
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(steady_with_frequency)
+    assert info.value.field == "regimes[0].frequency" and "steady" in str(info.value)
