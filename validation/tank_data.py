@@ -602,10 +602,13 @@ def _line_of(lines: list[str], dotted: str) -> int | None:
         return start + 1
     line_index = None
     search_from = start
-    for name in remaining:
+    for position, name in enumerate(remaining):
         pattern = re.compile(r"(^|[{,\s])" + re.escape(name) + r"\s*=")
         found = None
-        for i in range(search_from, end):
+        if position == 0:   # a key of the table itself starts its line: not a key of an inline table above it
+            own = re.compile(r"^\s*" + re.escape(name) + r"\s*=")
+            found = next((i for i in range(search_from, end) if own.search(lines[i])), None)
+        for i in range(search_from, end) if found is None else ():
             if pattern.search(lines[i]):
                 found = i
                 break

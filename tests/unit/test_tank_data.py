@@ -595,3 +595,20 @@ def test_a_tank_test_without_the_ricochet_frequency_or_with_a_wrong_kind_is_refu
     with pytest.raises(TankDataError) as info:
         td.load_tank_test(steady_with_frequency)
     assert info.value.field == "regimes[0].frequency" and "steady" in str(info.value)
+
+
+def test_an_error_on_a_tables_own_key_names_its_line_not_an_inline_tables_key_of_that_name(tmp_path):
+    # [video] has `frame_rate = { ..., source = "..." }` (line 59) before its own `source = "..."` (line 62): an error
+    # on video.source was reported at the frame_rate line (an audit of 2026-12-13).
+    path = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'source = "paper section 2: remotely', 'source = 5 #: remotely')
+    path.write_text(path.read_text(encoding="utf-8").replace('5 #: remotely controlled camera with illuminators in an '
+                                                             'underwater container moved parallel to the model; '
+                                                             'recording in the towing-carriage frame"', '5'),
+                    encoding="utf-8")
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(path)
+    assert info.value.field == "video.source" and "expected a string" in str(info.value)
+    assert info.value.line == _line_containing(path, "source = 5"), str(info.value)
+    # a key inside an inline table is still found on its line
+    assert td._line_of(path.read_text(encoding="utf-8").splitlines(), "video.frame_rate.source") == \
+        _line_containing(path, "frame_rate = {")
