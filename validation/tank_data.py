@@ -1126,6 +1126,9 @@ def _parse_units(path: Path, text: str, line: int) -> dict[str, str]:
         if "=" not in item:
             raise TankDataError(path, line, "# units", f"{item!r} is not 'column=unit'")
         column, unit = (s.strip() for s in item.split("=", 1))
+        if column in units:   # "pitch_deg=rad, pitch_deg=deg": the last one would silently win
+            raise TankDataError(path, line, column, f"unit declared twice in '# units:' ({units[column]!r} and "
+                                                    f"{unit!r})")
         units[column] = unit
     return units
 

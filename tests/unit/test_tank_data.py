@@ -612,3 +612,14 @@ def test_an_error_on_a_tables_own_key_names_its_line_not_an_inline_tables_key_of
     # a key inside an inline table is still found on its line
     assert td._line_of(path.read_text(encoding="utf-8").splitlines(), "video.frame_rate.source") == \
         _line_containing(path, "frame_rate = {")
+
+
+def test_a_unit_declared_twice_for_one_column_is_refused(tmp_path):
+    # "# units: ..., pitch_deg=rad, pitch_deg=deg" loaded, the last declaration silently winning over the wrong
+    # one (an audit of 2026-12-13).
+    path = _write(tmp_path, HEADER.replace("pitch_deg=deg", "pitch_deg=rad, pitch_deg=deg") + GOOD_ROWS)
+    with pytest.raises(TankDataError) as info:
+        td.load_time_series(path)
+    assert (info.value.field, info.value.line) == ("pitch_deg", 3), str(info.value)
+    assert "declared twice" in str(info.value)
+
