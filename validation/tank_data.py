@@ -1104,7 +1104,10 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[dict[str, tuple[str, in
     """Read the ``# key: value`` header; returns {key: (value, line)} and the first data line index."""
     header: dict[str, tuple[str, int]] = {}
     index = 0
-    while index < len(lines) and lines[index].lstrip().startswith("#"):
+    while index < len(lines) and (lines[index].lstrip().startswith("#") or not lines[index].strip()):
+        if not lines[index].strip():   # a blank line inside the header does not end it
+            index += 1
+            continue
         body = lines[index].lstrip()[1:].strip()
         if ":" in body:
             key, value = body.split(":", 1)

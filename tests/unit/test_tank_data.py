@@ -623,3 +623,11 @@ def test_a_unit_declared_twice_for_one_column_is_refused(tmp_path):
     assert (info.value.field, info.value.line) == ("pitch_deg", 3), str(info.value)
     assert "declared twice" in str(info.value)
 
+
+def test_a_blank_line_inside_the_header_does_not_hide_the_header_lines_after_it(tmp_path):
+    # A blank line between '# source:' and '# recorded:' ended the header: the loader said '# recorded: required
+    # header line is missing' (no line), although the line is in the file (an audit of 2026-12-13).
+    path = _write(tmp_path, HEADER.replace("\n# recorded", "\n\n# recorded") + GOOD_ROWS)
+    frame = td.load_time_series(path)
+    assert frame.attrs["recorded"] is False and list(frame.columns) == ["time_s", "pitch_deg", "wall_contact"]
+    assert frame["time_s"].tolist() == [0.0, 0.02, 0.04]
