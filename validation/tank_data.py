@@ -877,8 +877,11 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
         cone = ctx.quantity(c["cone_angle"], f"{dotted}.cone_angle", "angle", 0.0, math.pi)
         if shape == "disk" and not math.isclose(cone.value, math.pi):
             raise ctx.error(f"{dotted}.cone_angle", f"a disk has cone angle 180 deg, got {cone.given}")
+        name = ctx.text(c, dotted, "name")
+        if name in (earlier.name for earlier in cavitators):   # TankTest.cavitator(name) would find the first only
+            raise ctx.error(f"{dotted}.name", f"cavitator names repeat: {name!r} is also an earlier cavitator's")
         cavitators.append(CavitatorModel(
-            ctx.text(c, dotted, "name"), shape, cone,
+            name, shape, cone,
             ctx.quantity(c["base_diameter"], f"{dotted}.base_diameter", "length", 1e-3, 1.0)))
 
     rotary = ctx.value_list(data["rotary_angles"], "rotary_angles", "angle", -45 * _DEG, 45 * _DEG)

@@ -631,3 +631,13 @@ def test_a_blank_line_inside_the_header_does_not_hide_the_header_lines_after_it(
     frame = td.load_time_series(path)
     assert frame.attrs["recorded"] is False and list(frame.columns) == ["time_s", "pitch_deg", "wall_contact"]
     assert frame["time_s"].tolist() == [0.0, 0.02, 0.04]
+
+
+def test_cavitator_names_must_differ_in_a_tank_test(tmp_path):
+    # Two [[cavitators]] called "cone40" loaded; TankTest.cavitator("cone40") then returned the first and the
+    # 60 deg cone could not be found by name (an audit of 2026-12-13).
+    path = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'name = "cone60"', 'name = "cone40"')
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(path)
+    assert info.value.field == "cavitators[1].name" and "repeat" in str(info.value)
+    assert info.value.line == _line_containing(path, 'cone_angle = { value = 60.0') - 2   # its name line
