@@ -642,6 +642,9 @@ class _TomlContext:
             name = f"{dotted}.{key}" if dotted else key
             raise TankDataError(self.path, _line_of(self.lines, dotted) if dotted else None, name,
                                 "required key is missing")
+        if "note" in allowed and "note" in data and not isinstance(data["note"], str):
+            name = f"{dotted}.note" if dotted else "note"
+            raise self.error(name, f"expected a string, got {data['note']!r}")
         return data
 
     def text(self, data: dict, dotted: str, key: str, required: bool = True) -> str:
@@ -1019,7 +1022,7 @@ def load_rig_assumptions(path: str | Path | None = None) -> RigAssumptions:
     values: dict[str, float] = {}
     for key, (dimension, low, high) in RIG_ASSUMPTION_FIELDS.items():
         dotted = f"assumed.{key}"
-        spec = ctx.table(assumed[key], dotted, {"value", "unit", "reason", "affects"}, {"basis"})
+        spec = ctx.table(assumed[key], dotted, {"value", "unit", "reason", "affects"}, {"basis", "note"})
         q = ctx.quantity({k: spec[k] for k in ("value", "unit", "reason")}, dotted, dimension,
                          low, high, source_key="reason")
         if not q.source.lstrip().startswith(tags):

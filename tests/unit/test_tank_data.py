@@ -641,3 +641,16 @@ def test_cavitator_names_must_differ_in_a_tank_test(tmp_path):
         td.load_tank_test(path)
     assert info.value.field == "cavitators[1].name" and "repeat" in str(info.value)
     assert info.value.line == _line_containing(path, 'cone_angle = { value = 60.0') - 2   # its name line
+
+
+def test_a_note_in_the_toml_files_is_text_and_an_assumed_entry_may_have_one(tmp_path):
+    # The README: "An optional `note` is allowed". A note that is not a string loaded unchecked (`note = 5`), and
+    # an [assumed.<name>] entry refused one ("unknown key") (an audit of 2026-12-13).
+    path = _modified_copy(tmp_path, td.TANK_TEST_FILE, 'shape = "disk"', 'shape = "disk"\nnote = 5')
+    with pytest.raises(TankDataError) as info:
+        td.load_tank_test(path)
+    assert (info.value.field, info.value.line) == ("cavitators[3].note", _line_containing(path, "note = 5"))
+    assert "expected a string" in str(info.value)
+    rig_file = _modified_copy(tmp_path, td.RIG_ASSUMPTIONS_FILE, 'affects = "the fin force (wetted area)"',
+                              'affects = "the fin force (wetted area)"\nnote = "a note"')
+    assert td.load_rig_assumptions(rig_file).fin_chord == pytest.approx(0.010)
