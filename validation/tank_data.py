@@ -1206,6 +1206,9 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
         separator = ("; the column line contains ';': the columns must be separated by ',' (save the file as "
                      "comma-separated, with '.' as the decimal mark)" if ";" in lines[first] else "")
         raise TankDataError(path, column_line, "time_s", "required column is missing" + separator)
+    if "" in columns:
+        raise TankDataError(path, column_line, "<columns>", f"column {columns.index('') + 1} has no name (a ',' at "
+                                                            f"the end of the column line?): {columns}")
     if len(set(columns)) != len(columns):
         raise TankDataError(path, column_line, "<columns>", f"column names repeat: {columns}")
     if columns == ["time_s"]:  # a record of nothing (an audit of 2026-12-13 found it loaded)

@@ -654,3 +654,13 @@ def test_a_note_in_the_toml_files_is_text_and_an_assumed_entry_may_have_one(tmp_
     rig_file = _modified_copy(tmp_path, td.RIG_ASSUMPTIONS_FILE, 'affects = "the fin force (wetted area)"',
                               'affects = "the fin force (wetted area)"\nnote = "a note"')
     assert td.load_rig_assumptions(rig_file).fin_chord == pytest.approx(0.010)
+
+
+def test_an_empty_column_name_says_so_instead_of_an_unnamed_unknown_column(tmp_path):
+    # "time_s,pitch_deg," (a spreadsheet's trailing comma) gave "run.csv:4: : unknown column": an empty field name
+    # (an audit of 2026-12-13).
+    path = _write(tmp_path, HEADER.replace(", wall_contact=1", "") + "time_s,pitch_deg,\n0,1,\n1,2,\n")
+    with pytest.raises(TankDataError) as info:
+        td.load_time_series(path)
+    assert (info.value.field, info.value.line) == ("<columns>", 4), str(info.value)
+    assert "column 3 has no name" in str(info.value)
