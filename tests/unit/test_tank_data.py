@@ -664,3 +664,19 @@ def test_an_empty_column_name_says_so_instead_of_an_unnamed_unknown_column(tmp_p
         td.load_time_series(path)
     assert (info.value.field, info.value.line) == ("<columns>", 4), str(info.value)
     assert "column 3 has no name" in str(info.value)
+
+
+def test_the_readmes_cavity_diameters_at_the_tank_sigma_are_eq4s():
+    # tank_data/README.md, "Cavity against the free surface": eq. (4) D_c = D_n sqrt(c_x0 (1 + sigma) / (kappa
+    # sigma)), D_n = 50 mm, sigma = 0.035, kappa = 0.96, c_x0 of eq. (13). It printed 222 mm for the 120 deg cone:
+    # eq. (4) gives 221.5 mm, i.e. 221 mm (an audit of 2026-12-13). Each printed value to the millimetre.
+    from supercav_fmu import cavitator as cav
+
+    sigma = 0.035
+    diameters = [0.050 * math.sqrt(cav.drag_coefficient_zero_sigma(math.radians(beta)) * (1 + sigma)
+                                   / (constants.CAVITY_KAPPA * sigma)) for beta in (40.0, 60.0, 120.0, 180.0)]
+    printed = [f"{round(1000 * d)} mm" for d in diameters]
+    assert printed == ["127 mm", "161 mm", "221 mm", "252 mm"]
+    readme = (td.TANK_DATA_DIR / "README.md").read_text(encoding="utf-8")
+    assert (f"D_c = {printed[0]} (40° cone), {printed[1]}\n  (60°), {printed[2]} (120°), {printed[3]} (disk)"
+            in readme)
