@@ -1246,9 +1246,10 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
                 value = float(cell)
             except ValueError:
                 raise TankDataError(path, index + 1, column, f"{cell!r} is not a number") from None
-            if not math.isfinite(value):
-                raise TankDataError(path, index + 1, column, f"{cell} is not finite")
             spec = SERIES_COLUMNS[column]
+            if not math.isfinite(value):
+                raise TankDataError(path, index + 1, column, f"{cell} is not finite (valid range "
+                                                             f"[{spec.low:g}, {spec.high:g}] {spec.unit})")
             if not spec.low <= value <= spec.high:
                 raise TankDataError(path, index + 1, column,
                                     f"{value:g} {spec.unit} is outside the valid range "

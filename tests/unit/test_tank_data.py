@@ -680,3 +680,14 @@ def test_the_readmes_cavity_diameters_at_the_tank_sigma_are_eq4s():
     readme = (td.TANK_DATA_DIR / "README.md").read_text(encoding="utf-8")
     assert (f"D_c = {printed[0]} (40° cone), {printed[1]}\n  (60°), {printed[2]} (120°), {printed[3]} (disk)"
             in readme)
+
+
+def test_a_non_finite_cell_is_named_with_the_columns_valid_range(tmp_path):
+    # An out-of-range value was named with the column's valid range, a NaN or inf only as "not finite" (an audit
+    # of 2026-12-13): both now say what the column accepts.
+    for cell in ("nan", "inf", "-inf"):
+        path = _write(tmp_path, HEADER + GOOD_ROWS.replace("0.02,1.5,0", f"0.02,{cell},0"))
+        with pytest.raises(TankDataError) as info:
+            td.load_time_series(path)
+        assert (info.value.field, info.value.line) == ("pitch_deg", 6)
+        assert "is not finite" in str(info.value) and "valid range [-90, 90] deg" in str(info.value)
