@@ -229,7 +229,7 @@ def deflection(frame, length):
     return -(depth - depth.iloc[0]) / length
 
 
-def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0):
+def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0, open_loop_criteria=None):
     """Fig. 9: pitch psi [deg] and deflection y / L [1] against distance [m], simulated.
 
     Parameters
@@ -245,17 +245,30 @@ def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0
         in panel b as +/- ``closed_loop_limit / length``.
     paper_case : float
         Cone angle [deg] of the paper's Fig. 9.
+    open_loop_criteria : dict, optional
+        Per cone angle [deg] of ``open_loop``: (threshold [m], growth [1], needed growth [1]) of the report's
+        divergence check (``validation.vehicle.fig9_checks``): the threshold on max |H - H0| is drawn in panel a
+        as +/- threshold / ``length`` (dotted, the run's colour) and the growth of |H - H0| over the last 100 m
+        against the 100 m before goes into the run's label.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
     figure, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    criteria = open_loop_criteria or {}
     for beta, run in open_loop.items():
         frame = run.frame
         label = f"beta_n = {beta:g} deg" + (" (the paper's case)" if beta == paper_case else "")
-        axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=label)
-        axes[1, 0].plot(frame["distance [m]"], deflection(frame, length))
+        if beta in criteria:
+            threshold, growth, needed = criteria[beta]
+            label += f"; growth {growth:.2f}× per 100 m (check: ≥ {needed:g}×)"
+        (line,) = axes[0, 0].plot(frame["distance [m]"], frame["pitch [deg]"], label=label)
+        axes[1, 0].plot(frame["distance [m]"], deflection(frame, length), color=line.get_color())
+        if beta in criteria:
+            distance = frame["distance [m]"]
+            axes[1, 0].hlines([-threshold / length, threshold / length], distance.iloc[0], distance.iloc[-1],
+                              colors=line.get_color(), linestyles=":", linewidth=1.0)
     frame = closed_loop.frame
     axes[0, 1].plot(frame["distance [m]"], frame["pitch [deg]"], color="C0")
     axes[1, 1].plot(frame["distance [m]"], deflection(frame, length), color="C0")
@@ -263,6 +276,9 @@ def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0
     axes[1, 1].axhspan(-band, band, color="C2", alpha=0.12,
                        label=f"check: |H - H0| < {closed_loop_limit:g} m (y / L within +/-{band:g})")
     axes[1, 1].legend(fontsize=8, loc="upper right")
+    if criteria:
+        axes[1, 0].text(0.02, 0.03, "dotted: the divergence check's threshold on |H - H0|, +/- threshold / L",
+                        transform=axes[1, 0].transAxes, fontsize=7, color="0.3")
     axes[0, 0].set_title("(a) supercav, without stabilisation")
     axes[0, 1].set_title(f"(b) supercav, law (17), k = (2, 5, 10), {paper_case:g} deg")
     for axis in axes[0]:
@@ -279,9 +295,10 @@ def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0
     return figure
 
 
-def fig9_figure(open_loop, closed_loop, path, length=5.0, closed_loop_limit=0.01):
+def fig9_figure(open_loop, closed_loop, path, length=5.0, closed_loop_limit=0.01, open_loop_criteria=None):
     """Save :func:`draw_fig9` to ``path`` (PNG); return ``path``."""
-    return _save(draw_fig9(open_loop, closed_loop, length, closed_loop_limit), path, layout=False)
+    return _save(draw_fig9(open_loop, closed_loop, length, closed_loop_limit,
+                           open_loop_criteria=open_loop_criteria), path, layout=False)
 
 
 #: Lowest |H - H0| shown on the departure figure, as a fraction of the departure threshold [1] (three

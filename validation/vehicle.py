@@ -22,10 +22,14 @@ id                                  unit  what                                  
 ``fig12/friction_drag_down``        1     c_bx after < before                           sign
 ``fig12/total_drag_down``           1     c_x after < before                            sign
 ``fig13/partial_compensation``      1     L_c with beta_n control > without, after 6 s   sign
+``fig13/cavitator_drag_up``         1     c_nx after 6 s > at the start (with control)  sign
+``fig13/total_drag_up``             1     c_x after 6 s > at the start (with control)   sign
 ==================================  ====  ==========================================  =========
 
-The tolerances are those of the project's acceptance plan (issue 3). Calibrations: none in this
-part (the model has no parameter fitted on Table 3 or Figs. 9-13); every value is a prediction. The
+The tolerances are those of the project's acceptance plan (issue 3). No parameter of the model is fitted on
+Table 3 or Figs. 9-13. The Table 3 checks and ``fig11/course_order`` are labelled calibrated all the same: a model
+choice was made on each reference (the body-axis resolution of the cavitator's coefficients; the default
+cavity-axis memory; README, "Fitted, and only these"). Every other value of this part is a prediction. The
 fin size of the section 5 vehicle was chosen after a sensitivity sweep of the section 7-8 runs
 (ASSUMPTION, ``supercav_fmu.vehicle``; docs/vehicle.md "The fins"), not fitted on a number.
 
@@ -400,6 +404,13 @@ def depth_error_growth(run: Run) -> float:
     return float(last / before) if before > 0.0 else math.inf
 
 
+def open_loop_criteria(open_loop: dict, closed_loop: dict) -> dict:
+    """Per cone angle [deg]: (threshold [m], growth [1], needed growth [1]) of :func:`fig9_checks`' divergence
+    criterion, for the figure."""
+    return {beta: (OPEN_LOOP_GROWTH_FACTOR * depth_change(closed_loop[beta]), depth_error_growth(run),
+                   OPEN_LOOP_GROWTH_PER_100M) for beta, run in open_loop.items()}
+
+
 def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
     """Fig. 9 checks for every cone angle run: open loop diverges, law (16)/(17) holds the depth.
 
@@ -422,11 +433,11 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                       f"growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m; or a divergence event")
     closed_criterion = f"value < reference (= {CLOSED_LOOP_LIMIT:g} m) and no event"
     checks = []
+    criteria = open_loop_criteria(open_loop, closed_loop)
     for beta, run in open_loop.items():
         held_run = closed_loop[beta]
         value, held = depth_change(run), depth_change(held_run)
-        growth = depth_error_growth(run)
-        reference = OPEN_LOOP_GROWTH_FACTOR * held
+        reference, growth, _ = criteria[beta]
         left = run.event in DIVERGENCE_EVENTS
         diverged = left or (value > reference and growth >= OPEN_LOOP_GROWTH_PER_100M)
         law = held_run.simulation.law
@@ -644,10 +655,17 @@ def fig12_checks(frame) -> list[Check]:
 def fig13_checks(runs) -> list[Check]:
     controlled, held = runs["with beta_n control"], runs["beta_n held at 60 deg"]
     length_c, length_h = controlled["cavity_length_m"].iloc[-1], held["cavity_length_m"].iloc[-1]
+    start, final = controlled.iloc[0], controlled.iloc[-1]
+    drag_source = ("section 9, Fig. 13: 'During the regulation, the total model drag increased due to the cavitation "
+                   "drag growth'")
     return [_flag("fig13/partial_compensation", length_c > length_h,
                   "section 9, Fig. 13: raising beta_n compensates the cavity shortening of a depth increase",
                   f"L_c after 6 s: {length_c:.2f} m with beta_n 60 -> 89 deg, {length_h:.2f} m at 60 deg "
-                  f"(start {controlled['cavity_length_m'].iloc[0]:.2f} m): partial compensation")]
+                  f"(start {controlled['cavity_length_m'].iloc[0]:.2f} m): partial compensation"),
+            _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,
+                  f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg"),
+            _flag("fig13/total_drag_up", final["c_x"] > start["c_x"], drag_source,
+                  f"c_x {start['c_x']:.3f} at the start -> {final['c_x']:.3f} after 6 s with beta_n 60 -> 89 deg")]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -722,11 +740,13 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
          "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
         ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path,
-                                                          Vehicle().length, CLOSED_LOOP_LIMIT),
+                                                          Vehicle().length, CLOSED_LOOP_LIMIT,
+                                                          open_loop_criteria(open_loop, closed_loop)),
          "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
          f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
          f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case)",
-         "Fig. 9 (qualitative: the paper shows curves only); panel b draws the closed-loop band",
+         "Fig. 9 (qualitative: the paper shows curves only); panel a draws each open loop's divergence threshold "
+         "and names its growth, panel b draws the closed-loop band",
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "
          f"(>= {OPEN_LOOP_GROWTH_PER_100M:g} x per 100 m); holds: < {CLOSED_LOOP_LIMIT:g} m",
          "section 7, Fig. 9"),

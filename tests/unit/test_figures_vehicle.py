@@ -308,3 +308,20 @@ def test_fig8_draws_no_marker_for_a_missing_balance():
     frame.loc[frame["cone_angle [deg]"] == 30.0, "planing contact"] = True
     (legend,) = fv.draw_fig8(frame).legends
     assert not any("no planing" in t.get_text() for t in legend.get_texts())
+
+
+def test_fig9_open_loop_panel_draws_each_divergence_threshold_and_names_the_growth():
+    # The report's fig9/open_loop_depth_change checks (validation.vehicle.fig9_checks) ask for max |H - H0| above a
+    # threshold and a growth >= 1.5x per 100 m; until 2026-12-13 the figure showed neither. Thresholds 0.05 m and
+    # 0.1 m on L = 5 m are drawn at +/-0.01 and +/-0.02 (exact); the growth is in the legend.
+    open_loop = {40.0: _run(_path_frame(depth_end=10.5)), 180.0: _run(_path_frame(depth_end=9.0))}
+    criteria = {40.0: (0.05, 0.96, 1.5), 180.0: (0.1, 1.42, 1.5)}
+    figure = fv.draw_fig9(open_loop, _run(_path_frame(depth_end=10.001)), length=5.0, closed_loop_limit=0.01,
+                          open_loop_criteria=criteria)
+    lower_left = figure.axes[2]
+    levels = sorted(float(y) for collection in lower_left.collections for y in
+                    np.asarray(collection.get_segments())[:, 0, 1])
+    assert levels == pytest.approx([-0.02, -0.01, 0.01, 0.02])
+    texts = [text.get_text() for text in figure.legends[0].get_texts()]
+    assert any("0.96×" in text and "≥ 1.5×" in text for text in texts)
+    assert len(lower_left.get_lines()) == 2

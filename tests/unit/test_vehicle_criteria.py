@@ -149,3 +149,34 @@ def test_the_fig12_delay_check_can_fail():
     assert jumped.status == "fail" and jumped.value == 0.0
     assert jumped.reference == pytest.approx(vehicle.FIG12_DELAY_TRANSITS * 4.6 / 120.0, rel=1e-12)
     assert delayed.status == "pass" and delayed.value > 1.0
+
+
+def test_the_fig13_drag_checks_follow_the_papers_statement_and_can_fail():
+    """[P] section 9, Fig. 13: "During the regulation, the total model drag increased due to the cavitation drag
+    growth". validation.vehicle.fig13_checks compares c_nx and c_x after the run with their start (exact, a sign).
+    Synthetic runs: drag rising passes both; c_x falling fails fig13/total_drag_up alone; c_nx falling fails
+    fig13/cavitator_drag_up alone. Until 2026-12-13 the statement was an acceptance test only, not in the report."""
+    import numpy as np
+    import pandas as pd
+
+    from validation import vehicle
+
+    time = np.linspace(0.0, 6.0, 7)
+
+    def run(c_nx_end, c_x_end, length_end):
+        return pd.DataFrame({"time_s": time, "cavity_length_m": np.linspace(5.6, length_end, time.size),
+                             "c_nx": np.linspace(0.40, c_nx_end, time.size),
+                             "c_x": np.linspace(0.60, c_x_end, time.size)})
+
+    held = run(0.40, 0.62, 4.6)
+
+    def statuses(controlled):
+        return {c.id: c.status for c in vehicle.fig13_checks({"with beta_n control": controlled,
+                                                               "beta_n held at 60 deg": held})}
+
+    assert statuses(run(0.55, 0.70, 4.9)) == {"fig13/partial_compensation": "pass", "fig13/cavitator_drag_up": "pass",
+                                             "fig13/total_drag_up": "pass"}
+    assert statuses(run(0.55, 0.58, 4.9))["fig13/total_drag_up"] == "fail"
+    assert statuses(run(0.55, 0.58, 4.9))["fig13/cavitator_drag_up"] == "pass"
+    assert statuses(run(0.35, 0.70, 4.9))["fig13/cavitator_drag_up"] == "fail"
+    assert statuses(run(0.55, 0.70, 4.5))["fig13/partial_compensation"] == "fail"
