@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -288,10 +290,13 @@ def draw_fig9(open_loop, closed_loop, length, closed_loop_limit, paper_case=40.0
         axis.set_xlabel("distance s [m]")
     for axis in axes.flat:
         axis.grid(alpha=0.3)
-    figure.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower left", ncol=3, fontsize=8,
+    # one run a row when the labels carry the growth (three to a row would leave the figure)
+    columns = 1 if criteria else 3
+    figure.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower left", ncol=columns, fontsize=8,
                   title="panel (a)", title_fontsize=8)
     figure.suptitle("Simulated Fig. 9 cases (paper section 7); the paper shows curves only, no numbers")
-    figure.tight_layout(rect=(0, 0.07, 1, 1))
+    rows = math.ceil(len(open_loop) / columns)
+    figure.tight_layout(rect=(0, 0.04 + 0.035 * rows, 1, 1))
     return figure
 
 
