@@ -132,6 +132,125 @@ def read_fmu_description(fmu_path: Path | str, where: str):
                              f"build one with supercav build-fmu") from None
 
 
+class FmuInstance:
+    """One instance of the vehicle FMU in this process, stepped by the caller through fmpy's ``FMU2Slave``.
+
+    For the loops ``fmpy.simulate_fmu`` cannot close: a controller outside the FMU that reads its outputs and
+    sets its inputs every communication step (``examples/external_autopilot.py``), the tank rig's runs
+    (:class:`validation.rig.FmuRig`). Names and units are those of :mod:`supercav_fmu.interface` (degrees at the
+    interface). The model's log messages (its stop reasons) collect in :attr:`messages` through the driver's
+    persistent callbacks (fmpy 0.3.32's logger proxy, above).
+
+    Parameters
+    ----------
+    fmu_path : path
+        ``SupercavVehicle.fmu`` (``supercav build-fmu``).
+    instance_name : str
+        The FMI instance name.
+
+    Examples
+    --------
+    >>> with FmuInstance("build/SupercavVehicle.fmu") as fmu:             # doctest: +SKIP
+    ...     fmu.start({"autopilot": False})
+    ...     while not fmu.do_step(0.001) and fmu.get(["distance"])[0] < 500.0:
+    ...         depth, pitch = fmu.get(["depth", "pitch"])
+    ...         fmu.set("delta_z", my_law(depth, pitch))
+    """
+
+    def __init__(self, fmu_path: Path | str, instance_name: str = "vehicle"):
+        import fmpy
+        from fmpy.fmi2 import FMU2Slave
+
+        self.fmu_path = Path(fmu_path)
+        description = read_fmu_description(self.fmu_path, "fmu_driver.FmuInstance")
+        self._unzipped = fmpy.extract(str(self.fmu_path))
+        self._references = {v.name: v.valueReference for v in description.modelVariables}
+        self._types = {v.name: v.type for v in description.modelVariables}
+        #: The FMU's log messages since the last :meth:`start` (formatted, '%%' undone).
+        self.messages: list[str] = []
+        #: Time of the last communication point [s].
+        self.time = 0.0
+        FMU_LOADED["value"] = True
+        self._fmu = FMU2Slave(guid=description.guid, unzipDirectory=self._unzipped,
+                              modelIdentifier=description.coSimulation.modelIdentifier, instanceName=instance_name)
+        _LOG_SINK["messages"] = self.messages
+        self._fmu.instantiate(callbacks=_persistent_callbacks(), loggingOn=True)
+        self._started = False
+
+    def _reference(self, name: str) -> int:
+        if name not in self._types:
+            close = difflib.get_close_matches(name, list(self._types), n=3)
+            hint = f" (did you mean {', '.join(close)}?)" if close else ""
+            raise ParameterError(f"fmu_driver.FmuInstance: {name!r} is not a variable of {self.fmu_path.name}{hint}")
+        return self._references[name]
+
+    def set(self, name: str, value) -> None:
+        """Set one variable by interface name (a parameter before :meth:`start` has exited initialisation is set
+        through ``start``'s values; during a run, an input)."""
+        reference = self._reference(name)
+        kind = self._types[name]
+        getattr(self._fmu, "set" + kind)([reference], [bool(value) if kind == "Boolean" else
+                                                       int(value) if kind == "Integer" else float(value)])
+
+    def get(self, names) -> list:
+        """The values of ``names`` (interface names), in that order: one get call per FMI type."""
+        references = [self._reference(name) for name in names]
+        kinds = [self._types[name] for name in names]
+        values = {}
+        for kind in set(kinds):
+            values[kind] = iter(getattr(self._fmu, "get" + kind)([r for r, k in zip(references, kinds) if k == kind]))
+        return [next(values[kind]) for kind in kinds]
+
+    def start(self, values: Mapping[str, object] | None = None) -> None:
+        """(Re)start a run at t = 0: reset a used instance, set ``values`` (parameters and inputs by interface name,
+        checked by :func:`start_values`' rules are the caller's) in initialisation mode, and leave it; the log is
+        cleared. A start the model refuses is seen at the first :meth:`do_step` (its reason in the log)."""
+        _LOG_SINK["messages"] = self.messages
+        self.messages.clear()
+        if self._started:
+            self._fmu.reset()
+        self._started = True
+        self.time = 0.0
+        self._fmu.setupExperiment(startTime=0.0)
+        self._fmu.enterInitializationMode()
+        for name, value in dict(values or {}).items():
+            self.set(name, value)
+        self._fmu.exitInitializationMode()
+
+    def do_step(self, step: float, time: float | None = None) -> str:
+        """One communication step of ``step`` [s] from ``time`` [s] (default :attr:`time`; a loop of equal steps
+        may pass k * step, free of the sum's round-off); returns "" when the FMU took it, :attr:`time` then its
+        end, else why it did not (the model's "discarded"/"failed" log message, or the FMI status)."""
+        from fmpy.fmi1 import FMICallException
+
+        start = self.time if time is None else float(time)
+        try:
+            self._fmu.doStep(currentCommunicationPoint=start, communicationStepSize=step)
+        except FMICallException as error:
+            found = [m for m in self.messages if "discarded" in m or "failed" in m]
+            return found[-1] if found else f"FMU status {error.status} at t = {start:g} s"
+        self.time = start + step
+        return ""
+
+    def close(self) -> None:
+        """Terminate and free the instance, remove the unzipped FMU."""
+        import shutil
+
+        try:
+            self._fmu.terminate()
+        except Exception:  # noqa: BLE001 - a stopped instance may refuse terminate; free it anyway
+            pass
+        self._fmu.freeInstance()
+        _LOG_SINK["messages"] = None
+        shutil.rmtree(self._unzipped, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
 def _input_signals(input_table):
     """fmpy input signals (structured array with a ``time`` column) from a DataFrame, or None."""
     if input_table is None:

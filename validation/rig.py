@@ -365,98 +365,42 @@ class FmuRig:
 
     Notes
     -----
-    Log messages (the model's stop reasons) are collected through the persistent callbacks of
-    :mod:`supercav_fmu.fmu_driver` (its private ``_persistent_callbacks``/``_LOG_SINK``, which avoid
-    fmpy 0.3.32's logger-proxy segfault, docs/fmi.md). A process that has imported ``supercav_fmu``
-    runs the FMU on that imported copy of the package (Python's module cache, docs/fmi.md), the same
-    source in this repository.
+    The instance is a :class:`supercav_fmu.fmu_driver.FmuInstance` (its log collects the model's stop reasons
+    through the driver's persistent callbacks, which avoid fmpy 0.3.32's logger-proxy segfault, docs/fmi.md). A
+    process that has imported ``supercav_fmu`` runs the FMU on that imported copy of the package (Python's module
+    cache, docs/fmi.md), the same source in this repository.
     """
 
     def __init__(self, fmu_path: Path | str):
-        import fmpy
-        from fmpy.fmi2 import FMU2Slave
-
-        from supercav_fmu import fmu_driver
+        from supercav_fmu.fmu_driver import FmuInstance
 
         self.fmu_path = Path(fmu_path)
-        description = fmu_driver.read_fmu_description(self.fmu_path, "rig.FmuRig")
-        self._unzipped = fmpy.extract(str(self.fmu_path))
-        self._references = {v.name: v.valueReference for v in description.modelVariables}
-        self._types = {v.name: v.type for v in description.modelVariables}
-        self._messages: list[str] = []
-        self._driver = fmu_driver
-        fmu_driver.FMU_LOADED["value"] = True
-        self._fmu = FMU2Slave(guid=description.guid, unzipDirectory=self._unzipped,
-                              modelIdentifier=description.coSimulation.modelIdentifier, instanceName="rig")
-        fmu_driver._LOG_SINK["messages"] = self._messages
-        self._fmu.instantiate(callbacks=fmu_driver._persistent_callbacks(), loggingOn=True)
-        self._used = False
-        self._output_references = [self._references[name] for name in FMU_OUTPUTS]
-        self._output_kinds = [self._types[name] for name in FMU_OUTPUTS]
+        self._instance = FmuInstance(self.fmu_path, instance_name="rig")
         self.runs = 0
-
-    def _set(self, name: str, value) -> None:
-        if name not in self._types:
-            raise ParameterError(f"rig.FmuRig: {name!r} is not a variable of {self.fmu_path.name}")
-        kind = self._types[name]
-        getattr(self._fmu, "set" + kind)([self._references[name]], [bool(value) if kind == "Boolean" else
-                                                                  int(value) if kind == "Integer" else
-                                                                  float(value)])
-
-    def _outputs(self) -> list:
-        """The values of :data:`FMU_OUTPUTS`, one get call per FMI type, in that order."""
-        values = {}
-        for kind in set(self._output_kinds):
-            references = [r for r, k in zip(self._output_references, self._output_kinds) if k == kind]
-            values[kind] = iter(getattr(self._fmu, "get" + kind)(references))
-        return [next(values[kind]) for kind in self._output_kinds]
 
     def run(self, parameters: Mapping[str, object], inputs: Mapping[str, float], duration: float = RUN_DURATION,
             communication_step: float = COMMUNICATION_STEP) -> pd.DataFrame:
         """One rig run through the FMU; the frame of :func:`run_in_process` (``attrs["host"] = "fmu"``)."""
-        from fmpy.fmi1 import FMICallException
-
         check_run_arguments(duration, communication_step, "rig.FmuRig.run")
-        self._driver._LOG_SINK["messages"] = self._messages
-        self._messages.clear()
-        if self._used:
-            self._fmu.reset()
-        self._used = True
         self.runs += 1
-        fmu = self._fmu
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        for name, value in {**parameters, **inputs}.items():
-            self._set(name, value)
-        fmu.exitInitializationMode()
-        times, rows = [0.0], [self._outputs()]
+        fmu = self._instance
+        fmu.start({**parameters, **inputs})
+        times, rows = [0.0], [fmu.get(FMU_OUTPUTS)]
         stop_reason = ""
         n_steps = int(round(duration / communication_step))
         for k in range(n_steps):
-            try:
-                fmu.doStep(currentCommunicationPoint=k * communication_step,
-                           communicationStepSize=communication_step)
-            except FMICallException as error:
-                found = [m for m in self._messages if "discarded" in m or "failed" in m]
-                stop_reason = found[-1] if found else f"FMU status {error.status} at t = {k * communication_step:g} s"
+            stop_reason = fmu.do_step(communication_step, time=k * communication_step)
+            if stop_reason:
                 break
             times.append((k + 1) * communication_step)
-            rows.append(self._outputs())
-        if len(rows) == 1 and not stop_reason and any("failed" in m for m in self._messages):
-            stop_reason = [m for m in self._messages if "failed" in m][-1]
+            rows.append(fmu.get(FMU_OUTPUTS))
+        if len(rows) == 1 and not stop_reason and any("failed" in m for m in fmu.messages):
+            stop_reason = [m for m in fmu.messages if "failed" in m][-1]
         return run_frame(times, rows, stop_reason, "fmu")
 
     def close(self) -> None:
         """Terminate and free the instance, remove the unzipped FMU."""
-        import shutil
-
-        try:
-            self._fmu.terminate()
-        except Exception:  # noqa: BLE001 - a stopped instance may refuse terminate; free it anyway
-            pass
-        self._fmu.freeInstance()
-        self._driver._LOG_SINK["messages"] = None
-        shutil.rmtree(self._unzipped, ignore_errors=True)
+        self._instance.close()
 
     def __enter__(self):
         return self

@@ -1,0 +1,60 @@
+"""examples/external_autopilot.py: law (16)/(17) closed outside the FMU through supercav_fmu.fmu_driver.FmuInstance.
+
+Reference: the model computes its controls once per internal step, at the step's start (Simulation._step), so the
+stabiliser sampled outside the FMU at the internal step (1 ms) is the same law as the FMU's own: the two runs agree
+to round-off, tolerance 1e-9 m in depth (measured 2026-12-13: 9e-15 m over 500 m). The stabilised run holds the
+depth within Fig. 9 b's band of the report (validation.vehicle.CLOSED_LOOP_LIMIT = 0.01 m, [P] section 7).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from supercav_fmu.checks import ParameterError
+from supercav_fmu.fmu_driver import FmuInstance
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "external_autopilot.py"
+
+
+@pytest.fixture(scope="module")
+def example():
+    spec = importlib.util.spec_from_file_location("external_autopilot", EXAMPLE)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_law_closed_outside_the_fmu_is_the_fmus_own_to_round_off(example, fmu_path):
+    options = dict(cone_angle=40.0, distance=100.0, supply_drop=0.2, drop_time=0.2)
+    internal = example.run(fmu_path, external=False, **options)
+    external = example.run(fmu_path, external=True, **options)
+    assert internal.attrs["stop_reason"] == "" and external.attrs["stop_reason"] == ""
+    assert len(internal) == len(external) and internal["distance"].iloc[-1] >= 100.0
+    result = example.compare(internal, external)
+    assert result["difference_m"] <= 1e-9
+    assert 0.0 < result["external_m"] < 0.01
+    # the external run sets delta_z itself, held over each step: its delta_z_applied after step k is the command of
+    # the state at the step's start, which the FMU's own stabiliser reports at that point (its output is the
+    # control of the current state)
+    assert external["delta_z_applied"].iloc[1:].to_numpy() == pytest.approx(
+        internal["delta_z_applied"].iloc[:-1].to_numpy(), abs=1e-9)
+
+
+def test_the_example_writes_its_table_and_figure_and_refuses_a_bad_option(example, fmu_path, tmp_path, capsys):
+    assert example.main([str(fmu_path), "--distance", "20", "--out", str(tmp_path / "run")]) == 0
+    assert (tmp_path / "run" / "runs.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    table = (tmp_path / "run" / "runs.csv").read_text().splitlines()
+    assert table[0].startswith("time,distance,depth") and any(",external" in line for line in table)
+    assert example.main([str(fmu_path), "--supply-drop", "1.5"]) == 2
+    assert "supply_drop = 1.5" in capsys.readouterr().err
+
+
+def test_an_fmu_instance_names_an_unknown_variable_with_the_nearest_ones(fmu_path):
+    with FmuInstance(fmu_path, instance_name="names") as fmu:
+        fmu.start({})
+        with pytest.raises(ParameterError, match=r"'dpeth' is not a variable of SupercavVehicle.fmu \(did you mean depth"):
+            fmu.get(["dpeth"])
+        assert fmu.do_step(0.001) == "" and fmu.time == pytest.approx(0.001)
