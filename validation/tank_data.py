@@ -1122,6 +1122,16 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[dict[str, tuple[str, in
                 raise TankDataError(path, index + 1, f"# {key}", "header key given twice")
             header[key] = (value.strip(), index + 1)
         index += 1
+    column = index
+    while column < len(lines) and not lines[column].strip():
+        column += 1
+    known = set(_HEADER_KEYS) | set(SERIES_RUN_KEYS)
+    for later in range(column + 1, len(lines)):   # '#' lines among the rows are comments, but not a header line
+        text = lines[later].strip()
+        if text.startswith("#") and ":" in text and text[1:].split(":", 1)[0].strip().lower() in known:
+            key = text[1:].split(":", 1)[0].strip().lower()
+            raise TankDataError(path, later + 1, f"# {key}", f"header line after the column line (line {column + 1}): "
+                                                             f"header lines must come before the column line")
     for key in _HEADER_KEYS:
         if key not in header:
             raise TankDataError(path, None, f"# {key}", "required header line is missing "
@@ -1160,7 +1170,8 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
     Raises
     ------
     TankDataError
-        Missing header line, unknown column, missing ``time_s``, undeclared or wrong unit, a
+        Missing header line, a header line after the column line, unknown column, missing ``time_s``, undeclared
+        or wrong unit, a
         non-number, NaN/inf, a value out of range, time not strictly increasing, a starting-data line
         that is not a number in its range; names the file, the line (1-based, of the file) and the column
         (or the header key).

@@ -691,3 +691,28 @@ def test_a_non_finite_cell_is_named_with_the_columns_valid_range(tmp_path):
             td.load_time_series(path)
         assert (info.value.field, info.value.line) == ("pitch_deg", 6)
         assert "is not finite" in str(info.value) and "valid range [-90, 90] deg" in str(info.value)
+
+
+def test_a_header_line_after_the_column_line_is_refused_with_its_line(tmp_path):
+    # A '# recorded: false' placed after the column line was skipped as a comment: the file loaded as recorded
+    # (an audit of 2026-12-13). A known header key there is refused at its line; other '#' lines stay comments.
+    text = RECORDED + GOOD_ROWS.replace("time_s,pitch_deg,wall_contact\n",
+                                        "time_s,pitch_deg,wall_contact\n# recorded: false\n")
+    path = _write(tmp_path, text)
+    with pytest.raises(TankDataError) as info:
+        td.load_time_series(path)
+    assert (info.value.field, info.value.line) == ("# recorded", 5), str(info.value)
+    assert str(info.value).startswith(f"{path}:5: # recorded: header line after the column line (line 4)")
+    # a required line given only after the column line is named there, not reported missing without a line
+    path = _write(tmp_path, HEADER.replace("# recorded: false\n", "") + GOOD_ROWS.replace(
+        "0.02,1.5,0\n", "0.02,1.5,0\n# recorded: false\n"))
+    with pytest.raises(TankDataError) as info:
+        td.load_time_series(path)
+    assert (info.value.field, info.value.line) == ("# recorded", 6), str(info.value)
+    # a starting-data line too; a free note or a plain comment between rows is still skipped
+    path = _write(tmp_path, HEADER + GOOD_ROWS.replace("0.02,1.5,0\n", "0.02,1.5,0\n#  Start_Pitch_Deg : 2\n"))
+    with pytest.raises(TankDataError) as info:
+        td.load_time_series(path)
+    assert (info.value.field, info.value.line) == ("# start_pitch_deg", 7), str(info.value)
+    path = _write(tmp_path, HEADER + GOOD_ROWS.replace("0.02,1.5,0\n", "0.02,1.5,0\n# operator: J. Doe\n# gap\n"))
+    assert td.load_time_series(path)["time_s"].tolist() == [0.0, 0.02, 0.04]
