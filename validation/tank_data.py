@@ -808,7 +808,13 @@ def _load_regime(ctx: _TomlContext, data: dict, dotted: str, base: Path) -> Reco
 
 def _check_listed_series(ctx: _TomlContext, dotted: str, item: str, path: Path, base: Path) -> None:
     """Raise TankDataError unless the listed series ``item`` (``path``) exists, loads in its schema and is
-    recorded."""
+    recorded. An absolute path, or one whose '..' leads out of ``base``, is refused before anything is read."""
+    if Path(item).is_absolute():
+        raise ctx.error(dotted, f"time-series path {item!r} is an absolute path: a series path is relative to the "
+                                f"folder of this file ({base}), e.g. 'series/<name>.csv'")
+    if os.path.normpath(item).split(os.sep)[0] == os.pardir:
+        raise ctx.error(dotted, f"time-series path {item!r} leaves the folder of this file ({base}): a series path "
+                                f"is relative to it and inside it, e.g. 'series/<name>.csv'")
     if not path.is_file():
         raise ctx.error(dotted, f"time-series file {item!r} not found in {base} (a series path is relative to the "
                                 f"folder of this file, e.g. 'series/<name>.csv')")
@@ -840,7 +846,8 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
 
     Notes
     -----
-    A listed series file that is missing, malformed or not recorded does not raise: the paper's data still load,
+    A listed series file that is missing, malformed or not recorded, or listed by an absolute path or one leaving
+    the file's folder, does not raise: the paper's data still load,
     and the series is in its regime's ``refused`` with the loader's error (every user of the tank test keeps
     working; the report's rig part makes it a failing check of that series, :mod:`validation.recorded_runs`).
     ``TankTest.refused_series()`` lists them all.

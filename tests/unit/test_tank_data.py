@@ -716,3 +716,30 @@ def test_a_header_line_after_the_column_line_is_refused_with_its_line(tmp_path):
     assert (info.value.field, info.value.line) == ("# start_pitch_deg", 7), str(info.value)
     path = _write(tmp_path, HEADER + GOOD_ROWS.replace("0.02,1.5,0\n", "0.02,1.5,0\n# operator: J. Doe\n# gap\n"))
     assert td.load_time_series(path)["time_s"].tolist() == [0.0, 0.02, 0.04]
+
+
+@pytest.mark.parametrize("written, words", [
+    ("/etc/passwd", "is an absolute path"),
+    ("{outside}", "is an absolute path"),
+    ("../outside.csv", "leaves the folder of this file"),
+    ("series/../../outside.csv", "leaves the folder of this file"),
+])
+def test_a_series_path_that_is_absolute_or_leaves_the_folder_is_refused_unread(listed_series, monkeypatch, written,
+                                                                              words):
+    # tank_data/README.md: a series path is relative to tank_data/. An absolute path or one with '..' out of the
+    # folder was followed: /etc/passwd was read (then refused for its content), a valid series outside the folder
+    # loaded as listed (an audit of 2026-12-13). Now refused before the file is opened, at the listing line.
+    toml = listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS)
+    outside = toml.parent.parent / "outside.csv"
+    outside.write_text(RECORDED + GOOD_ROWS, encoding="utf-8")   # loads, if it is read
+    written = written.format(outside=outside)
+    toml.write_text(toml.read_text(encoding="utf-8").replace('"series/run12.csv"', f'"{written}"'), encoding="utf-8")
+    opened = []
+    monkeypatch.setattr(td, "load_time_series", lambda path: opened.append(path))
+    tank = td.load_tank_test(toml)
+    (_, refused), = tank.refused_series()
+    assert tank.regimes[0].series == () and opened == []
+    error = refused.error
+    assert (error.path, error.field) == (str(toml), "regimes[0].series")
+    assert error.line == _line_containing(toml, f'series = ["{written}"]'), str(error)
+    assert words in str(error) and "e.g. 'series/<name>.csv'" in str(error)
