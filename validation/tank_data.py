@@ -539,8 +539,10 @@ def _read_text(path: Path) -> str:
     Raises
     ------
     TankDataError
-        No such file, or bytes that are not UTF-8 (their line and value named).
+        No such file, a directory, or bytes that are not UTF-8 (their line and value named).
     """
+    if path.is_dir():
+        raise TankDataError(path, None, "<file>", "is a directory, not a file")
     if not path.is_file():
         raise TankDataError(path, None, "<file>", "file not found")
     raw = path.read_bytes()
@@ -815,6 +817,9 @@ def _check_listed_series(ctx: _TomlContext, dotted: str, item: str, path: Path, 
     if os.path.normpath(item).split(os.sep)[0] == os.pardir:
         raise ctx.error(dotted, f"time-series path {item!r} leaves the folder of this file ({base}): a series path "
                                 f"is relative to it and inside it, e.g. 'series/<name>.csv'")
+    if path.is_dir():
+        raise ctx.error(dotted, f"time-series path {item!r} is a directory, not a CSV file (in {base}; a series path "
+                                f"names a file, e.g. 'series/<name>.csv')")
     if not path.is_file():
         raise ctx.error(dotted, f"time-series file {item!r} not found in {base} (a series path is relative to the "
                                 f"folder of this file, e.g. 'series/<name>.csv')")

@@ -743,3 +743,19 @@ def test_a_series_path_that_is_absolute_or_leaves_the_folder_is_refused_unread(l
     assert (error.path, error.field) == (str(toml), "regimes[0].series")
     assert error.line == _line_containing(toml, f'series = ["{written}"]'), str(error)
     assert words in str(error) and "e.g. 'series/<name>.csv'" in str(error)
+
+
+def test_a_listed_series_path_that_is_a_directory_is_said_to_be_one(listed_series, tmp_path):
+    # A listed 'series/run12.csv' that is a folder was reported "not found" (an audit of 2026-12-13): the file is
+    # there, it is a directory. Said so at the listing line, and by load_time_series itself.
+    toml = listed_series("lower_wall_planing", "run12", text=RECORDED + GOOD_ROWS)
+    listed = toml.parent / "series" / "run12.csv"
+    listed.unlink()
+    listed.mkdir()
+    (_, refused), = td.load_tank_test(toml).refused_series()
+    error = refused.error
+    assert (error.path, error.field) == (str(toml), "regimes[0].series")
+    assert error.line == _line_containing(toml, 'series = ["series/run12.csv"]'), str(error)
+    assert "'series/run12.csv' is a directory, not a CSV file" in str(error) and "not found" not in str(error)
+    with pytest.raises(TankDataError, match=r"run12\.csv: <file>: is a directory, not a file$"):
+        td.load_time_series(listed)
