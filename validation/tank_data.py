@@ -59,8 +59,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from supercav_fmu import interface
-
 #: Repository folder of the tank data.
 TANK_DATA_DIR = Path(__file__).resolve().parent.parent / "tank_data"
 TANK_TEST_FILE = TANK_DATA_DIR / "tank_test.toml"
@@ -740,6 +738,14 @@ class _TomlContext:
 
 _INF = math.inf
 _DEG = math.pi / 180.0
+#: Valid range of a towing speed of the tank [m/s], shared by every towing speed the tank data give: the tank
+#: test's ``conditions.towing_speed``, the rig file's ``towing_speed`` and regime-map speeds, a series'
+#: ``# towing_speed_m_s:`` line (and the upper bound of its column, :data:`SERIES_COLUMNS`). [P] section 2 tows at
+#: 7-10 m/s; 20 m/s is a plausibility bound (the rig file's since the first version, twice the paper's highest), not
+#: a carriage limit from a source; 1 m/s is the FMU's lowest ``initial_speed``. It is not the FMU's interface range of
+#: ``initial_speed`` (1-400 m/s, the full-scale vehicle of [P] section 5), which ``validation.rig.rig_parameters``
+#: (``supercav rig --speed``, studies) keeps accepting. tank_data/README.md, "Towing speed ranges".
+TOWING_SPEED_RANGE = (1.0, 20.0)
 REGIME_NAMES = ("lower_wall_planing", "upper_wall_planing", "ricochet", "no_contact", "undetermined")
 #: The recorded regime whose frequency the rig part compares with (required in a tank test, with its frequency).
 RICOCHET_NAME = REGIME_NAMES[2]
@@ -905,7 +911,7 @@ def load_tank_test(path: str | Path | None = None) -> TankTest:
                   {"towing_speed", "cavitation_number", "froude_number_diameter",
                    "air_supply_rate", "force_test_cavitation_number"})
     conditions = TestConditions(
-        ctx.interval(c["towing_speed"], "conditions.towing_speed", "speed", 0.0, 50.0),
+        ctx.interval(c["towing_speed"], "conditions.towing_speed", "speed", *TOWING_SPEED_RANGE),
         ctx.interval(c["cavitation_number"], "conditions.cavitation_number", "dimensionless", 0.0, 1.0),
         ctx.interval(c["froude_number_diameter"], "conditions.froude_number_diameter",
                      "dimensionless", 0.0, 1.0e3),
@@ -976,13 +982,13 @@ RIG_ASSUMPTION_FIELDS: dict[str, tuple[str, float, float]] = {
     "fin_span": ("length", 0.0, 0.5),
     "fin_chord": ("length", 0.0, 0.5),
     "fin_station": ("length", 0.0, 3.0),
-    "towing_speed": ("speed", 1.0, 20.0),
+    "towing_speed": ("speed", *TOWING_SPEED_RANGE),
 }
 
 #: Regime-map grid lists of rig_assumptions.toml: key -> (dimension, low, high) in SI.
 RIG_MAP_FIELDS: dict[str, tuple[str, float, float]] = {
     "start_pitch": ("angle", -30 * _DEG, 30 * _DEG),
-    "towing_speed": ("speed", 1.0, 20.0),
+    "towing_speed": ("speed", *TOWING_SPEED_RANGE),
     "cone_angle": ("angle", 30 * _DEG, math.pi),
 }
 
@@ -1089,7 +1095,8 @@ SERIES_COLUMNS: dict[str, SeriesColumn] = {
         "sensor vented to the atmosphere reads)"),
     "cavitation_number": SeriesColumn("1", 0.0, 10.0, "sigma = 2 (p_inf - p_c) / (rho V^2)"),
     "depth_m": SeriesColumn("m", -10.0, 100.0, "depth of the pivot below the free surface, > 0 below"),
-    "towing_speed_m_s": SeriesColumn("m/s", 0.0, 50.0, "carriage speed"),
+    "towing_speed_m_s": SeriesColumn("m/s", 0.0, TOWING_SPEED_RANGE[1],
+                                     "carriage speed (0 allowed: a record may hold the carriage at rest)"),
     "air_supply_rate_m3_s": SeriesColumn("m^3/s", 0.0, 1.0, "air supply rate Q_in"),
     "cavity_length_m": SeriesColumn("m", 0.0, 100.0, "cavity length from the cavitator"),
     "wall_contact": SeriesColumn(
@@ -1104,15 +1111,14 @@ _HEADER_KEYS = ("source", "recorded", "units")
 #: The file stems a listed series may have (they name its checks ``tank/series/<stem>/...`` and its figure).
 SERIES_STEM = re.compile(r"[A-Za-z0-9_.\-]+")
 
-_SPEED = interface.by_name()["initial_speed"]
 #: Optional header lines of a series: the starting data of the recorded run, with which the report's rig part
 #: simulates it for the comparison (:mod:`validation.recorded_runs`): name -> (unit, low, high). The ranges are
 #: the ones a rig run accepts, defined here once: ``validation.rig.rig_parameters`` / ``rig_inputs`` check
-#: the start pitch, cone and rotary angle against them; the speed's is the FMU's ``initial_speed``
-#: (supercav_fmu/interface.py).
+#: the start pitch, cone and rotary angle against them; the speed's is the tank's, :data:`TOWING_SPEED_RANGE`
+#: (a recorded run of the tank, not the FMU's wider ``initial_speed`` range that ``rig_parameters`` checks).
 SERIES_RUN_KEYS: dict[str, tuple[str, float, float]] = {
     "start_pitch_deg": ("deg", -30.0, 30.0),
-    "towing_speed_m_s": ("m/s", _SPEED.minimum, _SPEED.maximum),
+    "towing_speed_m_s": ("m/s", *TOWING_SPEED_RANGE),
     "rotary_angle_deg": ("deg", -20.0, 20.0),
     "cone_angle_deg": ("deg", 30.0, 180.0),
 }

@@ -120,7 +120,7 @@ def test_the_report_has_no_series_checks_while_tank_data_lists_none():
 
 def test_values_taken_from_columns_are_held_to_the_rigs_ranges(tmp_path):
     """The first recorded pitch (45 deg) and a speed column's mean (0.5 m/s) are outside what the rig run accepts
-    (+/-30 deg, 1-400 m/s, the interface's): not compared, and the reason names the value, its origin, the range."""
+    (+/-30 deg, 1-20 m/s, the tank's): not compared, and the reason names the value, its origin, the range."""
     path = tmp_path / "steep.csv"
     path.write_text(f"# source: {FIXTURE_SOURCE}\n# recorded: true\n"
                     "# units: time_s=s, pitch_deg=deg, towing_speed_m_s=m/s\n"
@@ -139,7 +139,7 @@ def test_a_header_speed_below_the_rigs_range_is_refused_at_load(tmp_path):
     path.write_text(f"# source: {FIXTURE_SOURCE}\n# recorded: true\n# units: time_s=s, pitch_deg=deg\n"
                     "# towing_speed_m_s: 0.5\ntime_s,pitch_deg\n0.0,1.0\n0.1,1.1\n", encoding="utf-8")
     with pytest.raises(TankDataError, match=r"slow.csv:4: # towing_speed_m_s: 0.5 m/s is outside the valid range "
-                                            r"\[1, 400\] m/s"):
+                                            r"\[1, 20\] m/s"):
         load_time_series(path)
 
 

@@ -759,3 +759,42 @@ def test_a_listed_series_path_that_is_a_directory_is_said_to_be_one(listed_serie
     assert "'series/run12.csv' is a directory, not a CSV file" in str(error) and "not found" not in str(error)
     with pytest.raises(TankDataError, match=r"run12\.csv: <file>: is a directory, not a file$"):
         td.load_time_series(listed)
+
+
+def test_the_towing_speed_ranges_are_the_tank_rigs(tmp_path):
+    # The towing speeds had three ranges (an audit of 2026-12-13): a series' '# towing_speed_m_s:' line took the
+    # FMU's initial_speed range, 1-400 m/s (the full-scale vehicle of [P] section 5), its column 0-50 m/s, the
+    # tank test's conditions 0-50 m/s, the rig file 1-20 m/s. All are a towing speed of the tank ([P] section 2:
+    # 7-10 m/s) and now share td.TOWING_SPEED_RANGE; a column may also hold 0 (the carriage at rest).
+    low, high = td.TOWING_SPEED_RANGE
+    assert (low, high) == (1.0, 20.0)
+    from supercav_fmu import interface
+    speed = interface.by_name()["initial_speed"]   # a rig run at any tank speed is a valid FMU parameter
+    assert speed.minimum <= low and high <= speed.maximum
+    assert td.SERIES_RUN_KEYS["towing_speed_m_s"] == ("m/s", low, high)
+    assert td.RIG_ASSUMPTION_FIELDS["towing_speed"] == ("speed", low, high) == td.RIG_MAP_FIELDS["towing_speed"]
+    column = td.SERIES_COLUMNS["towing_speed_m_s"]
+    assert (column.low, column.high) == (0.0, high)
+    header = HEADER.replace("pitch_deg=deg", "pitch_deg=deg, towing_speed_m_s=m/s")
+    rows = "time_s,pitch_deg,wall_contact,towing_speed_m_s\n0.00,1.0,1,0\n0.02,1.5,0,8.5\n"
+    assert td.load_time_series(_write(tmp_path, header + "# towing_speed_m_s: 20\n" + rows)).attrs["run"] == {
+        "towing_speed_m_s": 20.0}
+    for text, field_name, line, words in [
+            (header + "# towing_speed_m_s: 30\n" + rows, "# towing_speed_m_s", 4,
+             "30 m/s is outside the valid range [1, 20] m/s"),
+            (header + rows.replace("0.02,1.5,0,8.5", "0.02,1.5,0,30"), "towing_speed_m_s", 6,
+             "30 m/s is outside the valid range [0, 20] m/s")]:
+        path = _write(tmp_path, text)
+        with pytest.raises(TankDataError) as info:
+            td.load_time_series(path)
+        assert (info.value.field, info.value.line) == (field_name, line) and words in str(info.value), str(info.value)
+    path = _modified_copy(tmp_path, td.TANK_TEST_FILE, "towing_speed = { min = 7.0, max = 10.0",
+                          "towing_speed = { min = 7.0, max = 30.0")
+    with pytest.raises(TankDataError, match=r"conditions\.towing_speed\.max: 30 m/s is outside the valid range "
+                                            r"\[1, 20\] m/s"):
+        td.load_tank_test(path)
+    readme = (td.TANK_DATA_DIR / "README.md").read_text(encoding="utf-8")
+    for row in ("| `# towing_speed_m_s:` header line of a series | [1, 20] m/s |",
+                "| `towing_speed_m_s` column of a series | [0, 20] m/s |",
+                "| FMU parameter `initial_speed` (`supercav rig --speed`) | [1, 400] m/s |"):
+        assert row in readme, row
