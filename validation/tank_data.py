@@ -1220,7 +1220,10 @@ def load_time_series(path: str | Path) -> pd.DataFrame:
             value = float(text)
         except ValueError:
             raise TankDataError(path, line, f"# {key}", f"{text!r} is not a number [{unit}]") from None
-        if not (math.isfinite(value) and low <= value <= high):
+        if not math.isfinite(value):   # a NaN is in no range: said so, with the range (as a NaN cell)
+            raise TankDataError(path, line, f"# {key}", f"{text} is not finite (valid range [{low:g}, {high:g}] "
+                                                        f"{unit})")
+        if not low <= value <= high:
             raise TankDataError(path, line, f"# {key}", f"{text} {unit} is outside the valid range "
                                                         f"[{low:g}, {high:g}] {unit}")
         run[key] = value

@@ -100,7 +100,7 @@ def test_a_towing_speed_column_is_used_when_the_header_has_none(tmp_path):
 @pytest.mark.parametrize("line, message", [
     ("# towing_speed_m_s: fast", r"'fast' is not a number \[m/s\]"),
     ("# start_pitch_deg: 45", r"45 deg is outside the valid range \[-30, 30\] deg"),
-    ("# cone_angle_deg: nan", r"nan deg is outside the valid range \[30, 180\] deg"),
+    ("# cone_angle_deg: nan", r"nan is not finite \(valid range \[30, 180\] deg\)"),
 ])
 def test_a_bad_starting_data_line_is_named_with_its_line(tmp_path, line, message):
     path = tmp_path / "bad.csv"

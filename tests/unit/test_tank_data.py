@@ -798,3 +798,18 @@ def test_the_towing_speed_ranges_are_the_tank_rigs(tmp_path):
                 "| `towing_speed_m_s` column of a series | [0, 20] m/s |",
                 "| FMU parameter `initial_speed` (`supercav rig --speed`) | [1, 400] m/s |"):
         assert row in readme, row
+
+
+def test_a_non_finite_starting_data_header_value_is_named_with_its_valid_range(tmp_path):
+    # '# start_pitch_deg: nan' was reported "nan deg is outside the valid range [-30, 30] deg" (an audit of
+    # 2026-12-13); a NaN is in no range and not comparable. It is now "not finite", with the valid range, as a NaN
+    # cell is (test_a_non_finite_cell_is_named_with_the_columns_valid_range).
+    for key, low, high, unit in [("start_pitch_deg", -30, 30, "deg"), ("towing_speed_m_s", 1, 20, "m/s"),
+                                 ("cone_angle_deg", 30, 180, "deg")]:
+        for value in ("nan", "inf", "-inf"):
+            path = _write(tmp_path, HEADER + f"# {key}: {value}\n" + GOOD_ROWS)
+            with pytest.raises(TankDataError) as info:
+                td.load_time_series(path)
+            assert (info.value.field, info.value.line) == (f"# {key}", 4), str(info.value)
+            assert str(info.value) == (f"{path}:4: # {key}: {value} is not finite (valid range [{low}, {high}] "
+                                       f"{unit})")
