@@ -813,3 +813,24 @@ def test_a_non_finite_starting_data_header_value_is_named_with_its_valid_range(t
             assert (info.value.field, info.value.line) == (f"# {key}", 4), str(info.value)
             assert str(info.value) == (f"{path}:4: # {key}: {value} is not finite (valid range [{low}, {high}] "
                                        f"{unit})")
+
+
+def test_the_readme_documents_the_series_rules_the_loader_enforces(tmp_path):
+    # Three rules of load_time_series were not in tank_data/README.md (an audit of 2026-12-13): a series needs at
+    # least 2 data rows, '#' lines between data rows are skipped, an unknown column is refused. Each README
+    # sentence is checked against the loader's behaviour.
+    schema = (td.TANK_DATA_DIR / "README.md").read_text(encoding="utf-8").split("### Time series (CSV)")[1]
+    schema = " ".join(schema.split())
+    rules = ["A series needs at least 2 data rows",
+             "Lines starting with `#` between the data rows, and blank lines, are skipped as comments",
+             "A column not in this list is an error (`unknown column`, naming the known ones)"]
+    for rule in rules:
+        assert rule in schema, rule
+    with pytest.raises(TankDataError, match=r"run\.csv: <rows>: needs at least 2 data rows, has 1"):
+        td.load_time_series(_write(tmp_path, HEADER + "time_s,pitch_deg,wall_contact\n0.00,1.0,1\n"))
+    frame = td.load_time_series(_write(tmp_path, HEADER + GOOD_ROWS.replace("0.02,1.5,0\n",
+                                                                            "# carriage at speed\n\n0.02,1.5,0\n")))
+    assert frame["time_s"].tolist() == [0.0, 0.02, 0.04]
+    with pytest.raises(TankDataError, match=r"run\.csv:4: yaw_deg: unknown column \(known: time_s, pitch_deg"):
+        td.load_time_series(_write(tmp_path, HEADER.replace("wall_contact=1", "wall_contact=1, yaw_deg=deg")
+                                   + GOOD_ROWS.replace("wall_contact\n", "wall_contact,yaw_deg\n")))
