@@ -147,6 +147,8 @@ class FmuInstance:
         ``SupercavVehicle.fmu`` (``supercav build-fmu``).
     instance_name : str
         The FMI instance name.
+    where : str
+        The caller named in the errors (a wrapper's own name, e.g. ``"rig.FmuRig"``).
 
     Examples
     --------
@@ -157,12 +159,13 @@ class FmuInstance:
     ...         fmu.set("delta_z", my_law(depth, pitch))
     """
 
-    def __init__(self, fmu_path: Path | str, instance_name: str = "vehicle"):
+    def __init__(self, fmu_path: Path | str, instance_name: str = "vehicle", where: str = "fmu_driver.FmuInstance"):
         import fmpy
         from fmpy.fmi2 import FMU2Slave
 
         self.fmu_path = Path(fmu_path)
-        description = read_fmu_description(self.fmu_path, "fmu_driver.FmuInstance")
+        self._where = where
+        description = read_fmu_description(self.fmu_path, where)
         self._unzipped = fmpy.extract(str(self.fmu_path))
         self._references = {v.name: v.valueReference for v in description.modelVariables}
         self._types = {v.name: v.type for v in description.modelVariables}
@@ -181,7 +184,7 @@ class FmuInstance:
         if name not in self._types:
             close = difflib.get_close_matches(name, list(self._types), n=3)
             hint = f" (did you mean {', '.join(close)}?)" if close else ""
-            raise ParameterError(f"fmu_driver.FmuInstance: {name!r} is not a variable of {self.fmu_path.name}{hint}")
+            raise ParameterError(f"{self._where}: {name!r} is not a variable of {self.fmu_path.name}{hint}")
         return self._references[name]
 
     def set(self, name: str, value) -> None:

@@ -375,7 +375,7 @@ class FmuRig:
         from supercav_fmu.fmu_driver import FmuInstance
 
         self.fmu_path = Path(fmu_path)
-        self._instance = FmuInstance(self.fmu_path, instance_name="rig")
+        self._instance = FmuInstance(self.fmu_path, instance_name="rig", where="rig.FmuRig")
         self.runs = 0
 
     def run(self, parameters: Mapping[str, object], inputs: Mapping[str, float], duration: float = RUN_DURATION,
