@@ -149,6 +149,9 @@ PARAMETERS: tuple[Variable, ...] = (
        "Boolean"),
     _p("pivot_station", "m", 0.0, 0.0, 50.0, "Rig pivot station from the cavitator; 0: at the mass centre"),
     _p("initial_pitch", "deg", 0.0, -30.0, 30.0, "Initial pitch when start_balanced is false"),
+    _p("initial_pitch_rate", "deg/s", 0.0, -60.0, 60.0,
+       "Pitch rate omega_z added to the start (balanced or not; on the rig about the pivot): the seed of a stability "
+       "run, as a balance is an equilibrium to round-off; the report's Fig. 9 runs seed 0.01 rad/s = 0.5730 deg/s"),
 )
 
 INPUTS: tuple[Variable, ...] = (

@@ -170,6 +170,7 @@ class SimulationSettings:
     rig_mode: bool = False
     pivot_station: float = 0.0
     initial_pitch: float = 0.0
+    initial_pitch_rate: float = 0.0  # [rad/s], added to the start by :meth:`Simulation.seed_pitch_rate`'s rule
 
 
 class Simulation:
@@ -269,7 +270,8 @@ class Simulation:
             cavity_axis_lift=CAVITY_AXIS_LIFT[int(values["cavity_axis_lift"])],
             program_path=bool(values["program_path"]),
             pivot_station=values["pivot_station"] if values["pivot_station"] > 0.0 else values["x_cg"],
-            initial_pitch=math.radians(values["initial_pitch"]))
+            initial_pitch=math.radians(values["initial_pitch"]),
+            initial_pitch_rate=math.radians(values["initial_pitch_rate"]))
         if settings.rig_mode and settings.start_balanced:
             settings.start_balanced = False  # the rig starts from the given pitch (paper section 10)
         if settings.delta_z_from_balance and not settings.start_balanced:
@@ -411,6 +413,8 @@ class Simulation:
         if settings.cavity_pressure_mode == PRESSURE_HELD:
             # the start's p_c for the whole run; the gas balance is no longer integrated (step)
             self._held_cavity_pressure = self.cavity_pressure()
+        if settings.initial_pitch_rate != 0.0:  # the interface's seed (parameter initial_pitch_rate)
+            self._add_pitch_rate(settings.initial_pitch_rate)
         self.step_index = 0
         self.t0 = 0.0
         self.initialized = True
@@ -480,6 +484,14 @@ class Simulation:
         if not self.initialized or self.step_index != 0:
             raise RuntimeError("Simulation.seed_pitch_rate: only right after initialize() (the seed is part "
                                f"of the start; step_index = {getattr(self, 'step_index', None)})")
+        self._add_pitch_rate(pitch_rate)
+        if self.record:  # the start's row is of the seeded state (its pitch rate was the unseeded one)
+            self._rows.clear()
+            self._record()
+
+    def _add_pitch_rate(self, pitch_rate: float) -> None:
+        """The start state with its body pitch rate omega_z raised by ``pitch_rate`` [rad/s] (on the rig laid again on
+        the pivot constraint); :meth:`seed_pitch_rate` and the parameter ``initial_pitch_rate``."""
         if self.settings.rig_mode:
             self.state = pivot_state(self.initial_depth, self.initial_speed, self.pitch_balanced, self.pivot_body,
                                      float(self.state[ANGULAR_VELOCITY_B][2]) + pitch_rate)
@@ -488,9 +500,6 @@ class Simulation:
             state[ANGULAR_VELOCITY_B.start + 2] += pitch_rate
             self.state = state
         self._last_loads = None
-        if self.record:  # the start's row is of the seeded state (its pitch rate was the unseeded one)
-            self._rows.clear()
-            self._record()
 
     # ------------------------------------------------------------------------------------------
     # time stepping

@@ -58,3 +58,31 @@ def test_an_fmu_instance_names_an_unknown_variable_with_the_nearest_ones(fmu_pat
         with pytest.raises(ParameterError, match=r"'dpeth' is not a variable of SupercavVehicle.fmu \(did you mean depth"):
             fmu.get(["dpeth"])
         assert fmu.do_step(0.001) == "" and fmu.time == pytest.approx(0.001)
+
+
+def test_the_fmu_takes_the_fig9_seed_as_a_parameter(fmu_path):
+    # Reference: the report's Fig. 9 open-loop run (validation.vehicle.run_case: balanced start, autopilot off, the
+    # seed Simulation.seed_pitch_rate(0.01 rad/s)); through the FMU with initial_pitch_rate = 0.5730 deg/s the same
+    # run to round-off (1e-9 relative to 1 + |value|) after 0.2 s, and an unseeded FMU run differs.
+    import math
+
+    from supercav_fmu.simulation import Simulation
+
+    seed = 0.01
+    names = ["depth", "pitch", "pitch_rate", "planing_force"]
+    sim = Simulation.from_parameters({"autopilot": False, "delta_z_from_balance": True})
+    sim.set_inputs({"cone_angle": 40.0})
+    sim.initialize()
+    sim.seed_pitch_rate(seed)
+    sim.advance_to(0.2)
+    expected = [sim.outputs()[name] for name in names]
+    runs = {}
+    with FmuInstance(fmu_path, instance_name="seed") as fmu:
+        for label, rate in (("seeded", math.degrees(seed)), ("unseeded", 0.0)):
+            fmu.start({"autopilot": False, "delta_z_from_balance": True, "initial_pitch_rate": rate})
+            for k in range(200):
+                assert fmu.do_step(0.001, time=k * 0.001) == ""
+            runs[label] = fmu.get(names)
+    for got, want in zip(runs["seeded"], expected):
+        assert abs(got - want) <= 1e-9 * (1.0 + abs(want))
+    assert abs(runs["unseeded"][2] - runs["seeded"][2]) > 1e-3
