@@ -871,37 +871,90 @@ def disturbance_amplification(frame: pd.DataFrame, trim_pitch_deg: float, offset
     return float(np.max(np.abs(window["pitch_deg"].to_numpy() - trim_pitch_deg)) / offset_deg)
 
 
-def steady_check(table: pd.DataFrame, frames: dict, regime: str) -> Check:
+#: How long the starts beside a trim that pass :func:`steady_check`'s rule over the map's window are continued [s]
+#: (as ``validation.rig_pulsation.PERSISTENCE_DURATION``): the map's 1 s ends before the cavity's breathing mode has
+#: grown from its seed (module docstring), so a pass on it alone says nothing of a disturbance growing after 1 s.
+STEADY_CONTINUATION = 3.0
+
+
+def steady_neighbours(table: pd.DataFrame, frames: dict, regime: str) -> list["MapCase"]:
+    """The starts 0.1 deg either side of every ``regime``-wall trim whose two neighbours pass :func:`steady_check`'s
+    rule over the map's window: the runs :func:`steady_check` needs continued to :data:`STEADY_CONTINUATION`."""
+    contact = _TRIM_CONTACT[regime]
+    at_trim, near = _trim_rows(table, contact)
+    chosen = []
+    for _, centre in at_trim.iterrows():
+        same = _trim_neighbours(near, centre)
+        gains = [_start_amplification(row, frames) for _, row in same.iterrows()]
+        if len(same) and (same["regime"] == regime).all() and all(np.isfinite(gains)) and max(gains) <= 1.0:
+            chosen += [MapCase(row["start_pitch_deg"], row["towing_speed_m_s"], row["cone_angle_deg"],
+                               row["rotary_angle_deg"], row["start_data"], row["trim_pitch_deg"])
+                       for _, row in same.iterrows()]
+    return chosen
+
+
+def _trim_neighbours(near: pd.DataFrame, centre) -> pd.DataFrame:
+    """The rows of ``near`` (starts beside a trim) at the trim ``centre``'s adapter, speed and cone."""
+    return near[(near["rotary_angle_deg"] == centre["rotary_angle_deg"])
+                & (near["towing_speed_m_s"] == centre["towing_speed_m_s"])
+                & (near["cone_angle_deg"] == centre["cone_angle_deg"])]
+
+
+def _continued_amplification(row, continued: dict) -> tuple[float, str]:
+    """(:func:`disturbance_amplification` of the continued run of a start beside a trim over t >= SETTLE_TIME to its
+    end, what happened): inf when the model stopped it, NaN when it was not continued."""
+    frame = continued.get(row_key(row))
+    if frame is None or not len(frame):
+        return math.nan, "not continued"
+    end = float(frame["time_s"].iloc[-1])
+    if frame.attrs.get("stop_reason"):
+        return math.inf, f"stopped by the model at {end:.2f} s"
+    return disturbance_amplification(frame, row["trim_pitch_deg"], TRIM_START_OFFSET_DEG), f"ran to {end:.2f} s"
+
+
+def steady_check(table: pd.DataFrame, frames: dict, regime: str, continued: dict | None = None) -> Check:
     """``tank/regime/<regime>/steady``: 1 if, at some model trim on that wall, both starts 0.1 deg either
     side are classified ``regime`` and neither amplifies its disturbance by the settled window
     (:func:`disturbance_amplification` <= 1); reference 1 ([P] section 10: the *steady* planing).
 
     A rule of this check, not of the classifier (unchanged): the classifier's 1 deg pitch range over a
     0.5 s window does not see a departure from an unstable trim that is still small at 1 s
-    (docs/rig-runs.md section 8).
+    (docs/rig-runs.md section 8). ``continued``: :func:`row_key` -> the same start run to
+    :data:`STEADY_CONTINUATION` (:func:`steady_neighbours`); when given, a trim passes only if neither neighbour's
+    continued run is stopped by the model or amplifies its disturbance over t >= SETTLE_TIME to its end (an audit of
+    2026-12-14: the +14 deg adapter's neighbours at 8.5 and 10 m/s, amplification 0.95 and 0.55 over the map's 1 s,
+    left their trims by 1 deg at 1.75-2.13 s and were stopped by the model at 2.4-2.6 s).
     """
     contact = _TRIM_CONTACT[regime]
     at_trim, near = _trim_rows(table, contact)
     parts, steady = [], False
     for _, centre in at_trim.iterrows():
-        same = near[(near["rotary_angle_deg"] == centre["rotary_angle_deg"])
-                    & (near["towing_speed_m_s"] == centre["towing_speed_m_s"])
-                    & (near["cone_angle_deg"] == centre["cone_angle_deg"])]
+        same = _trim_neighbours(near, centre)
         gains = [_start_amplification(row, frames) for _, row in same.iterrows()]
         classified = bool(len(same)) and bool((same["regime"] == regime).all())
         worst = max(gains) if gains and all(np.isfinite(gains)) else math.nan
         ok = classified and worst <= 1.0
+        longer = ""
+        if ok and continued is not None:
+            late = [_continued_amplification(row, continued) for _, row in same.iterrows()]
+            worst_late = max(gain for gain, _ in late)
+            ok = worst_late <= 1.0  # NaN (not continued) does not pass
+            longer = (f"; continued to {STEADY_CONTINUATION:g} s: amplification {worst_late:.2f} ("
+                      + ", ".join(dict.fromkeys(what for _, what in late)) + ")")
         steady = steady or ok
         parts.append(f"delta_z {centre['rotary_angle_deg']:+g} deg, {centre['towing_speed_m_s']:g} m/s "
                      f"(psi* {centre['trim_pitch_deg']:.3f} deg): neighbours "
-                     f"{'both' if classified else 'not both'} {regime}, amplification {worst:.2f}")
+                     f"{'both' if classified else 'not both'} {regime}, amplification {worst:.2f}{longer}")
     if not parts:
         note = f"[not reproduced] predicted: the model has no {contact}-wall trim at the mapped adapters and speeds"
     else:
         tag = "[predicted]" if steady else "[not reproduced] predicted:"  # the basis column reads "predicted"
+        rule = ("" if continued is None else
+                f", and the same over the two starts continued to {STEADY_CONTINUATION:g} s, neither stopped by the "
+                f"model")
         note = (f"{tag} starts {TRIM_START_OFFSET_DEG:g} deg either side of each {contact}-wall trim; steady = both "
                 f"classified {regime} and max |psi - psi*| over t >= {SETTLE_TIME:g} s at most the starting offset "
-                f"(amplification <= 1). " + "; ".join(parts) + "." + domain_text(near))
+                f"(amplification <= 1){rule}. " + "; ".join(parts) + "." + domain_text(near))
     return compare(STEADY_CHECKS[regime], 1.0 if steady else 0.0, 1.0, "1", 0.0,
                    f"{SECTION10}; regime {'1' if regime == rg.LOWER_WALL_PLANING else '2'}: 'the steady planing'",
                    note=note)
@@ -1131,6 +1184,16 @@ def run(out_dir) -> list[Check]:
               f"{rig_pulsation.LONG_RUN_DURATION:g} s (gas balance, p_c held)", flush=True)
         long_ricochets: dict = {}
         long_rows = rig_pulsation.long_runs(long_cases, fmu_rig.run, frames=long_ricochets)
+        steady_starts = [case for regime in STEADY_CHECKS for case in steady_neighbours(table, frames, regime)]
+        print(f"[rig] the {len(steady_starts)} trim neighbours that hold over the map's window continued to "
+              f"{STEADY_CONTINUATION:g} s (steady checks)", flush=True)
+        continued: dict = {}
+        run_long = case_runner(fmu_rig.run, rig, tank, duration=STEADY_CONTINUATION, keep=continued)
+        for case in steady_starts:
+            try:
+                run_long(case.start_pitch_deg, case.speed, case.cone_angle_deg, case.rotary_angle_deg)
+            except RigRunStopped:  # a stop is a result here: its frame (kept, with its stop_reason) says when
+                pass
         recorded_checks = recorded_runs.for_report(out_dir, tank, fmu_rig.run, rig,
                                                    progress=lambda text: print(f"[rig] {text}", flush=True))
     print("[rig] the cavity's breathing mode at the lower-wall trims (linear theory, in process)", flush=True)
@@ -1150,7 +1213,7 @@ def run(out_dir) -> list[Check]:
     balance = rig_mass_balance.report_note(balance_rows, own_offset)
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
-    checks += [steady_check(table, frames, regime) for regime in STEADY_CHECKS]
+    checks += [steady_check(table, frames, regime, continued) for regime in STEADY_CHECKS]
     checks += [check for check in (domain_check(table, regime, frames) for regime in rg.RECORDED_REGIMES)
                if check is not None]
     checks = [dataclasses.replace(check, note=f"{check.note} {diagnostic}")

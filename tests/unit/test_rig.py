@@ -543,3 +543,47 @@ def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monk
     unknown = pd.DataFrame({"forebody_wetted_share": [math.nan, math.nan]})  # no run reached the window
     monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: unknown)
     assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
+
+
+def test_steady_check_needs_the_continued_runs_to_hold():
+    """A trim whose neighbours decay over the map's 1 s window but grow, or are stopped by the model, when continued
+    to rig.STEADY_CONTINUATION is not steady (audit of 2026-12-14: every neighbour that passed at 1 s was stopped by
+    the model at 2.3-2.8 s); continued runs that keep decaying still pass."""
+    t1 = np.arange(0.0, 1.0 + 1e-9, 0.01)
+    t3 = np.arange(0.0, rig.STEADY_CONTINUATION + 1e-9, 0.01)
+
+    def frame(t, offset, rate):
+        growth = np.exp(-3.0 * np.minimum(t, 1.0) + rate * np.maximum(t - 1.0, 0.0))
+        return pd.DataFrame({"time_s": t, "pitch_deg": -1.0 + offset * growth * np.cos(20.0 * t),
+                             "wall_contact": np.full(t.size, rg.LOWER_WALL)})
+
+    starts = (("lower-wall trim -0.1 deg", -0.1), ("lower-wall trim", 0.0), ("lower-wall trim +0.1 deg", 0.1))
+    rows, frames = [], {}
+    for label, offset in starts:
+        run = frame(t1, offset, 0.0)
+        row = dict.fromkeys(rig.RIG_MAP_COLUMNS, math.nan)
+        row.update(start_pitch_deg=-1.0 + offset, towing_speed_m_s=8.5, cone_angle_deg=40.0,
+                   regime=rg.classify_run(run, settle_time=rig.SETTLE_TIME).regime, error="", rotary_angle_deg=14.0,
+                   start_data=label, trim_pitch_deg=-1.0)
+        rows.append(row)
+        frames[rig.row_key(row)] = run
+    table = pd.DataFrame(rows, columns=rig.RIG_MAP_COLUMNS)
+    neighbours = rig.steady_neighbours(table, frames, rg.LOWER_WALL_PLANING)
+    assert sorted(case.start_data for case in neighbours) == ["lower-wall trim +0.1 deg", "lower-wall trim -0.1 deg"]
+    assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING).status == "pass"  # the map's window alone
+
+    def continued(rate, stop=""):
+        runs = {}
+        for case in neighbours:
+            run = frame(t3, case.start_pitch_deg + 1.0, rate)
+            run.attrs["stop_reason"] = stop
+            runs[case.key] = run
+        return runs
+
+    holding = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, continued(-3.0))
+    assert holding.status == "pass" and "continued to 3 s: amplification" in holding.note
+    growing = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, continued(4.0))
+    assert growing.status == "fail" and growing.note.startswith("[not reproduced]")
+    stopped = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, continued(-3.0, "SimulationStop: the transom"))
+    assert stopped.status == "fail" and "stopped by the model at 3.00 s" in stopped.note
+    assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, {}).status == "fail"  # not continued: no pass
