@@ -3255,6 +3255,29 @@ def _rig_contact_text(analyses) -> str:
 PART = "linear"
 
 
+#: Why the effectiveness roots are calibrated, not predicted: with the cavity frozen only the cavitator's lift answers
+#: delta_z, so both roots are the root of the model's c_y0^delta (cavitator.critical_cone_angle, the check
+#: text/beta_critical), whose cubic term's sign was chosen on this very 86.85 deg (an audit of 2026-12-14: any lift
+#: law with that root passes, e.g. a straight line through it, 1.65 / -1.17 1/rad at 40 / 120 deg against Table 1's
+#: 0.874 / -0.393; with the printed sign the root moves to 179.8 deg).
+EFFECTIVENESS_BASIS = ("the root of the model's c_y0^delta of eq. (2) (the cavity frozen: only the cavitator answers "
+                       "delta_z; the same root as text/beta_critical), whose cubic term's sign was chosen on Table 1 "
+                       "and on this value (docs/physics-cavitator.md section 2)")
+
+
+def effectiveness_checks(root: float, root_force: float) -> list:
+    """``linear/effectiveness_root/moment`` and ``.../force``: the cone angles [deg] where dM_z/d(delta_z) and
+    dF_y/d(delta_z) change sign (:func:`effectiveness_root`) against [P] section 3's beta_cr = 86.85 deg, tagged
+    calibrated (:data:`EFFECTIVENESS_BASIS`)."""
+    from .report import tagged_note
+    from .results import compare
+
+    source = "paper section 3: c_y0^delta of eq. (2) vanishes at beta_cr = 86.85 deg"
+    return [compare(f"linear/effectiveness_root/{name}", value, 86.85, "deg", 0.05, source,
+                    note=tagged_note("calibrated", f"{EFFECTIVENESS_BASIS}; sign change of {what} on a 0.5 deg grid"))
+            for name, value, what in (("moment", root, "dM_z/d(delta_z)"), ("force", root_force, "dF_y/d(delta_z)"))]
+
+
 def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str = "frozen") -> list:
     """The section 7 verdicts on the depth modes of one balance: ``.../depth_mode_open_loop_unstable/<beta>``
     (Fig. 9 a, a depth mode with Re > 0) and ``.../depth_mode_closed_loop_stable/<beta>`` (Fig. 9 b, law (16)/(17)
@@ -3393,12 +3416,7 @@ def run(out_dir) -> list:
     moment, force = control_effectiveness(grid, reference)
     root = math.degrees(effectiveness_root(grid, moment))
     root_force = math.degrees(effectiveness_root(grid, force))
-    checks.append(compare("linear/effectiveness_root/moment", root, 86.85, "deg", 0.05,
-                          "paper section 3: c_y0^delta of eq. (2) vanishes at beta_cr = 86.85 deg",
-                          note=tagged_note("predicted", "sign change of dM_z/d(delta_z) on a 0.5 deg grid")))
-    checks.append(compare("linear/effectiveness_root/force", root_force, 86.85, "deg", 0.05,
-                          "paper section 3: c_y0^delta of eq. (2) vanishes at beta_cr = 86.85 deg",
-                          note=tagged_note("predicted", "sign change of dF_y/d(delta_z) on a 0.5 deg grid")))
+    checks += effectiveness_checks(root, root_force)
 
     figures = [
         ("effectiveness", figures_linear.plot_effectiveness(np.degrees(grid), moment, force, (root, root_force)),

@@ -167,6 +167,26 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
         lin.effectiveness_root([0.0, 1.0], [1.0, 2.0])
 
 
+def test_effectiveness_roots_are_the_calibrated_lift_root(trim40):
+    """linear/effectiveness_root/*: with the cavity frozen only the cavitator's lift answers delta_z, so the root is
+    the cubic's (cavitator.critical_cone_angle, 86.8505 deg; 0.01 deg on a 0.5 deg bracket), whose sign was chosen on
+    the 86.85 deg: the checks are tagged calibrated, as text/beta_critical (audit of 2026-12-14: they read
+    "predicted")."""
+    from supercav_fmu.cavitator import critical_cone_angle
+    from validation import report
+
+    grid = np.radians([86.5, 87.0])
+    moment, force = lin.control_effectiveness(grid, trim40)
+    for values in (moment, force):
+        assert math.degrees(lin.effectiveness_root(grid, values)) == pytest.approx(
+            math.degrees(critical_cone_angle()), abs=0.01)
+    checks = lin.effectiveness_checks(86.8514, 86.8514)
+    assert [c.id for c in checks] == ["linear/effectiveness_root/moment", "linear/effectiveness_root/force"]
+    assert [c.status for c in checks] == ["pass", "pass"]
+    assert [report.basis_label(c.note) for c in checks] == ["calibrated"] * 2
+    assert all("text/beta_critical" in c.note for c in checks)
+
+
 @pytest.mark.parametrize("call, pattern", [
     pytest.param(lambda trim: lin.trim_point(20.0),
                  r"^linear\.trim_point: cone_angle_deg = 20\.0 is outside the valid range \[30, 180\] deg$",
