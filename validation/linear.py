@@ -72,6 +72,7 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 
+from supercav_fmu import interface
 from supercav_fmu.autopilot import DepthStabilizer
 from supercav_fmu.balancing import BalanceError, level_state, pivot_state
 from supercav_fmu.cavitator import Cavitator, base_diameter_for_equivalent_disk
@@ -80,10 +81,13 @@ from supercav_fmu.checks import ParameterError, check_range
 from supercav_fmu.dynamics import Controls, VehicleDynamics
 from supercav_fmu.frames import quaternion_from_euler, rotation_matrix
 from supercav_fmu.rigid_body import ANGULAR_VELOCITY_B, ATTITUDE, make_state
+from supercav_fmu.fmu_experiment import PAPER_RUN_DISTANCE
 from supercav_fmu.simulation import GAS_BALANCE, PRESSURE_HELD, SIGMA_HELD
 
 from .rig import RIG_CONE_ANGLES_DEG, RIG_ROTARY_ANGLES_DEG, RIG_SPEEDS
 
+#: Speed of the paper's vehicle runs [m/s] (section 5; the interface default initial_speed).
+PAPER_SPEED = float(interface.by_name()["initial_speed"].start)
 #: Cone angles of Table 3 [deg] (paper section 6); 80 and 90 deg are used when a balance exists.
 TABLE3_CONE_ANGLES_DEG = (30.0, 40.0, 60.0, 80.0, 90.0, 120.0, 150.0, 180.0)
 
@@ -3257,7 +3261,7 @@ PART = "linear"
 
 #: Why the effectiveness roots are calibrated, not predicted: with the cavity frozen only the cavitator's lift answers
 #: delta_z, so both roots are the root of the model's c_y0^delta (cavitator.critical_cone_angle, the check
-#: text/beta_critical), whose cubic term's sign was chosen on this very 86.85 deg (an audit of 2026-12-14: any lift
+#: text/beta_critical), whose cubic term's sign was chosen on this very 86.85 deg (an audit of 2026-12-13: any lift
 #: law with that root passes, e.g. a straight line through it, 1.65 / -1.17 1/rad at 40 / 120 deg against Table 1's
 #: 0.874 / -0.393; with the printed sign the root moves to 179.8 deg).
 EFFECTIVENESS_BASIS = ("the root of the model's c_y0^delta of eq. (2) (the cavity frozen: only the cavitator answers "
@@ -3294,11 +3298,20 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
                                 "linear/depth_mode_open_loop_unstable): ", "with the model's gas balance linearised: "))
     open_unstable = bool(open_depth.size and np.max(open_depth.real) > 0.0)
     closed_stable = bool(closed_depth.size and np.max(closed_depth.real) < 0.0)
+    growth = ""
+    if open_unstable:
+        # how fast: a growth rate of 0.001 1/s passes the sign test but needs ~1000 s to grow by e (an audit of
+        # 2026-12-13: the 90-180 deg cones' modes at +0.001 to +0.005 1/s), while Fig. 9 lasts 500 m / 120 m/s
+        e_folding = 1.0 / float(np.max(open_depth.real))
+        run_time = PAPER_RUN_DISTANCE / PAPER_SPEED
+        growth = (f"; e-folding time 1 / Re = {e_folding:.3g} s against the {run_time:.3g} s of Fig. 9's "
+                  f"{PAPER_RUN_DISTANCE:g} m at {PAPER_SPEED:g} m/s"
+                  + (" (the growth within the figure's run is small)" if e_folding > run_time else ""))
     return [
         compare(f"{prefix}depth_mode_open_loop_unstable/{beta_id}", float(open_unstable), 1.0, "1", 0.0,
                 "paper section 7, Fig. 9 a: the balanced motion is unstable in depth for any beta_n",
                 note=tagged_note("predicted", f"{open_text}1 = a depth mode (|s| < {DEPTH_MODE_LIMIT:g} rad/s) "
-                                              f"with Re > 0: {_pole_text(open_depth)} 1/s")),
+                                              f"with Re > 0: {_pole_text(open_depth)} 1/s{growth}")),
         compare(f"{prefix}depth_mode_closed_loop_stable/{beta_id}", float(closed_stable), 1.0, "1", 0.0,
                 f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the depth",
                 note=tagged_note("predicted", f"{closed_text}1 = every depth mode with Re < 0: "

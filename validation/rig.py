@@ -771,8 +771,11 @@ def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames
         from_trims_only = "start_data" in found and (found["start_data"] != GRID_START).all()
         tag = (f"[predicted] only from starts within {TRIM_START_OFFSET_DEG:g} deg of the model's own trim whose "
                f"disturbance decays, never from the study grid:" if from_trims_only else "[predicted]")
+        window = (f" Classified over the map's window, t = {SETTLE_TIME:g}-{RUN_DURATION:g} s: whether the regime lasts "
+                  f"beyond it is tank/regime/<wall>/steady's question (its trim neighbours continued to "
+                  f"{STEADY_CONTINUATION:g} s)." if regime in STEADY_CHECKS else "")
         note = (f"{tag} found in {len(found)} of {len(table)} cases, e.g. {_case_text(first)}: "
-                f"{first['reason']}.{domain_text(found)}{trims} {assumptions_note}")
+                f"{first['reason']}.{domain_text(found)}{window}{trims} {assumptions_note}")
         value = 1.0
     else:
         value = 0.0
@@ -922,7 +925,7 @@ def steady_check(table: pd.DataFrame, frames: dict, regime: str, continued: dict
     (docs/rig-runs.md section 8). ``continued``: :func:`row_key` -> the same start run to
     :data:`STEADY_CONTINUATION` (:func:`steady_neighbours`); when given, a trim passes only if neither neighbour's
     continued run is stopped by the model or amplifies its disturbance over t >= SETTLE_TIME to its end (an audit of
-    2026-12-14: the +14 deg adapter's neighbours at 8.5 and 10 m/s, amplification 0.95 and 0.55 over the map's 1 s,
+    2026-12-13: the +14 deg adapter's neighbours at 8.5 and 10 m/s, amplification 0.95 and 0.55 over the map's 1 s,
     left their trims by 1 deg at 1.75-2.13 s and were stopped by the model at 2.4-2.6 s).
     """
     contact = _TRIM_CONTACT[regime]

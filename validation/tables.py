@@ -168,6 +168,15 @@ def table2_checks(case: Case = PAPER_CASE) -> list[Check]:
         if beta_deg == 180.0:
             note = ("disk: eq. (13) c_x0 = 0.8275, no friction; the table's value matches the classical "
                     "0.82 (1 + sigma) (docs/physics-cavitator.md)")
+        else:
+            # eq. (5) gives every column the disk's pressure drag; the friction share says what the column tests
+            # (an audit of 2026-12-13: a model without friction passes the 90-150 deg columns)
+            share = row[4] / row[2]
+            tolerance = TOLERANCES["table2/F_nx"][0]
+            note = (f"pressure drag {row[3]:.3f} kN (eqs. 12-13; the same in every column by eq. 5), friction "
+                    f"{row[4]:.3f} kN = {share:.2%} of F_nx"
+                    + (f", less than the {tolerance:.0%} tolerance: this column does not resolve eq. (11)'s "
+                       f"friction" if share < tolerance else ""))
         checks.append(_check("table2/F_nx", key, row[2], ref.TABLE2_DRAG_KN[beta_deg], note=note))
     return checks
 

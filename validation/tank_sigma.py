@@ -129,12 +129,17 @@ def tank_sigma_checks(rows: list[TankSigma], tank=None) -> list:
     depth = tank.suspension.immersion_depth.value
     printed = tank.conditions.cavitation_number
     reference, tolerance = 0.5 * (printed.low + printed.high), 0.5 * (printed.high - printed.low)
-    source = ("paper section 2: Q_in ~ 6.4-7.2 l/s 'made it possible ... to achieve the very low cavitation number "
-              f"sigma ~ {printed.low:g}-{printed.high:g}', Fr_d ~ 11.5-14.3")
+    supply, froude = tank.conditions.air_supply_rate, tank.conditions.froude_number_diameter
+    source = (f"paper section 2: Q_in ~ {1e3 * supply.low:g}-{1e3 * supply.high:g} l/s 'made it possible ... to achieve "
+              f"the very low cavitation number sigma ~ {printed.low:g}-{printed.high:g}', Fr_d ~ "
+              f"{froude.low:g}-{froude.high:g}")
+    # the mid-points of the tank file (a user's file has its own; until 2026-12-13 the notes printed the shipped ones)
+    supply_mid, froude_mid = 0.5 * (supply.low + supply.high), 0.5 * (froude.low + froude.high)
     checks = []
     for row in rows:
-        text = (f"the model's gas equilibrium (twin-vortex law, the steady cavity of eqs. 4, 6-8, H = 150 mm) at Q_in "
-                f"6.8 l/s and V = {row.speed_mid:.2f} m/s (Fr_d 12.9): {row.sigma_mid:.4f}; over Q_in "
+        text = (f"the model's gas equilibrium (twin-vortex law, the steady cavity of eqs. 4, 6-8, H = "
+                f"{1e3 * depth:g} mm) at Q_in {1e3 * supply_mid:.3g} l/s and V = {row.speed_mid:.2f} m/s (Fr_d "
+                f"{froude_mid:.3g}): {row.sigma_mid:.4f}; over Q_in "
                 f"{1e3 * row.supplies[0]:g}-{1e3 * row.supplies[1]:g} l/s and V {row.speeds[0]:.2f}-"
                 f"{row.speeds[1]:.2f} m/s (the printed Fr_d): {row.sigma_low:.4f}-{row.sigma_high:.4f}. Reading "
                 f"(ASSUMED): the printed range holds for each cavitator. Whether the law's closed cavity stays below "
@@ -145,7 +150,7 @@ def tank_sigma_checks(rows: list[TankSigma], tank=None) -> list:
         if is_calibration_point(row):
             _, model = calibration_volumes()
             tag = "calibrated"
-            text = (f"k_tv fitted on this cavitator at these mid-points (sigma 0.035; "
+            text = (f"k_tv fitted on this cavitator at these mid-points (sigma {reference:g}; "
                     f"ventilation.calibrate_twin_vortex_constant). {text}. The fit gives the law the volume the "
                     f"model gives it, its steady cavity's (eqs. 6-8, {1e3 * model:.1f} l), so the model returns the "
                     f"fitted value at the fit's point; until 2026-12-13 the fit used an ellipsoid 13 % smaller "

@@ -170,7 +170,7 @@ def test_effectiveness_root_interpolates_a_single_sign_change():
 def test_effectiveness_roots_are_the_calibrated_lift_root(trim40):
     """linear/effectiveness_root/*: with the cavity frozen only the cavitator's lift answers delta_z, so the root is
     the cubic's (cavitator.critical_cone_angle, 86.8505 deg; 0.01 deg on a 0.5 deg bracket), whose sign was chosen on
-    the 86.85 deg: the checks are tagged calibrated, as text/beta_critical (audit of 2026-12-14: they read
+    the 86.85 deg: the checks are tagged calibrated, as text/beta_critical (audit of 2026-12-13: they read
     "predicted")."""
     from supercav_fmu.cavitator import critical_cone_angle
     from validation import report

@@ -547,7 +547,7 @@ def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monk
 
 def test_steady_check_needs_the_continued_runs_to_hold():
     """A trim whose neighbours decay over the map's 1 s window but grow, or are stopped by the model, when continued
-    to rig.STEADY_CONTINUATION is not steady (audit of 2026-12-14: every neighbour that passed at 1 s was stopped by
+    to rig.STEADY_CONTINUATION is not steady (audit of 2026-12-13: every neighbour that passed at 1 s was stopped by
     the model at 2.3-2.8 s); continued runs that keep decaying still pass."""
     t1 = np.arange(0.0, 1.0 + 1e-9, 0.01)
     t3 = np.arange(0.0, rig.STEADY_CONTINUATION + 1e-9, 0.01)
