@@ -17,10 +17,12 @@ tail-slap swings) are held by the tests of docs/rig-runs.md sections 1-19, on it
 | regime (paper section 10)  | starting data (psi0, V, beta_n, delta_z) | verdict (measured 2026-12-13, consistent k_tv 0.0735) | test  |
 |----------------------------|------------------------------------------|---------------------------------------------|---------------|
 | 1 lower-wall planing       | 0 deg, 10 m/s, 40 deg, 0                 | lower_wall_planing (lower 100 %, range 0.786 deg), nose frustum dry | must pass |
-| 1 ... steady               | psi* -/+ 0.1 deg, 10 m/s, 40, +14 deg (psi* +1.710 deg) | both lower_wall_planing, amplification 0.55 / 0.55 | must pass |
+| 1 ... steady over 1 s      | psi* -/+ 0.1 deg, 10 m/s, 40, +14 deg (psi* +1.710 deg) | both lower_wall_planing, amplification 0.55 / 0.55 | must pass |
+| 1 ... steady to 3 s        | the same two starts run to 3 s           | stopped by the model at 2.58 / 2.59 s       | xfail strict  |
 | 1 ... not steady at 0 deg  | psi* -/+ 0.1 deg, 10 m/s, 40, 0 (psi* +0.098 deg) | amplification 4.4 / 5.2                 | must pass     |
 | 2 upper-wall planing       | -7 deg, 8.5 m/s, 40 deg, -14 deg         | upper_wall_planing (upper 96 %, range 0.298 deg) | must pass |
-| 2 ... steady               | psi* -/+ 0.1 deg, 8.5 m/s, 40, -14 deg (psi* -8.428 deg) | both upper_wall_planing, amplification 0.07 | must pass |
+| 2 ... steady over 1 s      | psi* -/+ 0.1 deg, 8.5 m/s, 40, -14 deg (psi* -8.428 deg) | both upper_wall_planing, amplification 0.07 | must pass |
+| 2 ... steady to 3 s        | the same two starts run to 3 s           | stopped by the model at 2.28 / 2.31 s       | xfail strict  |
 | 2 ... inside the domain    | the run of the line above but one        | nose frustum wetted 100 % of the window     | xfail strict  |
 | 2 ... at the 0 deg adapter | 8.5 m/s, 40 deg, 0                       | no upper-wall trim (only -1.082 deg, lower) | must pass     |
 | 3 ricochet                 | -6 deg, 8.5 m/s, 120 deg, 0 (the map's closest case) | undetermined: 1 alternation, range 15.0 deg | xfail strict |
@@ -36,7 +38,9 @@ upper-wall planing case moved from a -6 deg to a -7 deg start (test_upper_wall_p
 "Steady" (a rule of these tests and of the check tank/regime/<wall>/steady, not of the
 classifier): started 0.1 deg either side of the trim, the largest |psi - psi*|
 over the settled window is at most the starting 0.1 deg (amplification <= 1): the disturbance of the
-start does not grow. The classifier's 1 deg range over 0.5 s does not see a departure that is still
+start does not grow; since 2026-12-13 (an audit: the 1 s runs end before the cavity's breathing mode has grown,
+validation/rig.py) the check also continues the two starts to rig.STEADY_CONTINUATION = 3 s and asks the same of
+them, not stopped by the model; the "to 3 s" tests here. The classifier's 1 deg range over 0.5 s does not see a departure that is still
 small at 1 s (docs/rig-runs.md section 8). Tolerance of the frequency: one 50 frame/s video frame
 (0.02 s, [P] section 2) in one 0.217 s period, 9.2 %. The runs are in process: the FMU gives the
 same frames to 1e-9 (tests/integration/test_rig_fmu.py). A strict xfail turns into a failure the
@@ -138,8 +142,8 @@ def test_lower_wall_planing_is_classified_inside_the_planing_domain(rig_data):
     assert rig.forebody_wetted_share(frame) == 0.0
 
 
-def test_lower_wall_planing_is_steady(lower_wall_trim_runs):
-    """Regime 1, steady: from 0.1 deg either side of the lower-wall trim at the +14 deg adapter, 10 m/s (psi* =
+def test_lower_wall_planing_is_steady_over_the_maps_window(lower_wall_trim_runs):
+    """Regime 1, steady over the map's 1 s (to 3 s: test_lower_wall_planing_stays_steady_to_3_s): from 0.1 deg either side of the lower-wall trim at the +14 deg adapter, 10 m/s (psi* =
     +1.710 deg) the model still planes on the lower wall and the disturbance has decayed (measured amplification
     0.55 / 0.55, a decaying pitch oscillation; the check tank/regime/lower_wall_planing/steady). Re-measured on
     2026-12-13 with the consistent k_tv 0.0735 (docs/rig-runs.md section 26); was psi* = +1.528 deg, amplification
@@ -163,6 +167,45 @@ def test_the_level_lower_wall_trim_is_not_steady(level_lower_wall_trim_runs):
         assert rig.disturbance_amplification(runs[offset], trim, TRIM_OFFSET) > 3.0
 
 
+def _continued(rig_data, trim, speed, rotary_angle_deg):
+    """The starts psi* -/+ 0.1 deg run to rig.STEADY_CONTINUATION (a run the model stops: its frame so far)."""
+    assumptions, tank = rig_data
+    run_case = rig.case_runner(rig.run_in_process, assumptions, tank, duration=rig.STEADY_CONTINUATION)
+    runs = {}
+    for offset in (-TRIM_OFFSET, TRIM_OFFSET):
+        try:
+            runs[offset] = run_case(trim + offset, speed, 40.0, rotary_angle_deg)
+        except rig.RigRunStopped as stop:
+            runs[offset] = stop.frame
+    return runs
+
+
+def _assert_steady_to_the_end(runs, trim):
+    for run in runs.values():
+        assert not run.attrs.get("stop_reason"), run.attrs.get("stop_reason")
+        assert run["time_s"].iloc[-1] == pytest.approx(rig.STEADY_CONTINUATION)
+        assert rig.disturbance_amplification(run, trim, TRIM_OFFSET) <= STEADY_AMPLIFICATION
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "not reproduced: the lower-wall trim neighbours at +14 deg, 10 m/s, steady over the map's 1 s (amplification "
+    "0.55), are stopped by the model at 2.58 / 2.59 s (the transom more than a body diameter into the wall) when "
+    "run to 3 s: the cavity's breathing mode grows with the gas balance (tank/cavity/breathing_stable; with p_c held "
+    "they stay, docs/rig-runs.md sections 13, 21); the check tank/regime/lower_wall_planing/steady"))
+def test_lower_wall_planing_stays_steady_to_3_s(rig_data, lower_wall_trim_runs):
+    trim, _ = lower_wall_trim_runs
+    _assert_steady_to_the_end(_continued(rig_data, trim, 10.0, 14.0), trim)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "not reproduced: the upper-wall trim neighbours at -14 deg, 8.5 m/s, steady over the map's 1 s (amplification "
+    "0.07), are stopped by the model at 2.28 / 2.31 s when run to 3 s (as every upper-wall trim's, 2.3-2.8 s); the "
+    "check tank/regime/upper_wall_planing/steady"))
+def test_upper_wall_planing_stays_steady_to_3_s(rig_data, upper_wall_trim_runs):
+    trim, _ = upper_wall_trim_runs
+    _assert_steady_to_the_end(_continued(rig_data, trim, 8.5, -14.0), trim)
+
+
 def test_upper_wall_planing_is_classified_at_the_nose_down_adapter(upper_wall_run):
     """Regime 2: nose down, tail on the upper wall, with the -14 deg adapter (-7 deg, 8.5 m/s, 40 deg; measured
     upper 96 %, pitch range 0.298 deg, mean -8.43 deg).
@@ -181,8 +224,8 @@ def test_upper_wall_planing_is_classified_at_the_nose_down_adapter(upper_wall_ru
     assert diagnostics.mean_pitch < 0.0  # nose down, tail up on the upper wall
 
 
-def test_upper_wall_planing_is_steady(upper_wall_trim_runs):
-    """Regime 2, steady: from 0.1 deg either side of the upper-wall trim at the -14 deg adapter, 8.5 m/s (psi* =
+def test_upper_wall_planing_is_steady_over_the_maps_window(upper_wall_trim_runs):
+    """Regime 2, steady over the map's 1 s (to 3 s: test_upper_wall_planing_stays_steady_to_3_s): from 0.1 deg either side of the upper-wall trim at the -14 deg adapter, 8.5 m/s (psi* =
     -8.428 deg), measured amplification 0.07 / 0.07. Re-measured on 2026-12-13 with the consistent k_tv 0.0735
     (docs/rig-runs.md section 26); was psi* = -8.233 deg, amplification 0.08 / 0.08 with k_tv 0.0971."""
     trim, runs = upper_wall_trim_runs
