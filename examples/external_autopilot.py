@@ -42,6 +42,7 @@ from supercav_fmu import interface
 from supercav_fmu.autopilot import DepthStabilizer, law_for_cone_angle
 from supercav_fmu.checks import ParameterError, check_range
 from supercav_fmu.fmu_driver import FmuInstance
+from supercav_fmu.fmu_experiment import STOP_TIME_MARGIN
 
 #: Outputs recorded at every communication point (interface names and units).
 RECORDED = ("distance", "depth", "pitch", "pitch_rate", "speed", "delta_z_applied", "cavity_length",
@@ -81,6 +82,8 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
     parameters = {"start_balanced": True, "autopilot": not external, "cone_angle": float(cone_angle)}
     settings = {**defaults, **parameters}
     supply = float(settings["gas_supply_rate"])
+    # a bound on the run, as fmu_driver.simulate's: the distance at the initial speed, times the margin
+    last_step = math.ceil(STOP_TIME_MARGIN * distance / float(settings["initial_speed"]) / step)
     rows, stop_reason = [], ""
     with FmuInstance(fmu_path, instance_name="external" if external else "internal") as fmu:
         fmu.start(parameters)
@@ -90,6 +93,10 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
             values = dict(zip(RECORDED, fmu.get(RECORDED)))
             rows.append({"time": k * step, **values})
             if values["distance"] >= distance:
+                break
+            if k >= last_step:
+                stop_reason = (f"{where}: {distance:g} m not reached within {STOP_TIME_MARGIN:g} x its time at the "
+                               f"initial speed ({k * step:g} s)")
                 break
             if k * step >= drop_time:
                 fmu.set("gas_supply_rate", supply * (1.0 - supply_drop))
