@@ -3263,7 +3263,8 @@ PART = "linear"
 #: delta_z, so both roots are the root of the model's c_y0^delta (cavitator.critical_cone_angle, the check
 #: text/beta_critical), whose cubic term's sign was chosen on this very 86.85 deg (an audit of 2026-12-13: any lift
 #: law with that root passes, e.g. a straight line through it, 1.65 / -1.17 1/rad at 40 / 120 deg against Table 1's
-#: 0.874 / -0.393; with the printed sign the root moves to 179.8 deg).
+#: 0.874 / -0.393; with the printed sign the effectiveness root moves to 179.8 deg, while the cubic itself then
+#: has no real root in 30-180 deg: roots -862 deg and a complex pair, an acceptance audit of 2026-12-13).
 EFFECTIVENESS_BASIS = ("the root of the model's c_y0^delta of eq. (2) (the cavity frozen: only the cavitator answers "
                        "delta_z; the same root as text/beta_critical), whose cubic term's sign was chosen on Table 1 "
                        "and on this value (docs/physics-cavitator.md section 2)")
@@ -3276,8 +3277,11 @@ def effectiveness_checks(root: float, root_force: float) -> list:
     from .report import tagged_note
     from .results import compare
 
-    source = "paper section 3: c_y0^delta of eq. (2) vanishes at beta_cr = 86.85 deg"
-    return [compare(f"linear/effectiveness_root/{name}", value, 86.85, "deg", 0.05, source,
+    from .paper_reference import CRITICAL_CONE_ANGLE_DEG
+
+    critical = CRITICAL_CONE_ANGLE_DEG.value
+    source = f"paper section 3: c_y0^delta of eq. (2) vanishes at beta_cr = {critical:g} deg"
+    return [compare(f"linear/effectiveness_root/{name}", value, critical, "deg", 0.05, source,
                     note=tagged_note("calibrated", f"{EFFECTIVENESS_BASIS}; sign change of {what} on a 0.5 deg grid"))
             for name, value, what in (("moment", root, "dM_z/d(delta_z)"), ("force", root_force, "dF_y/d(delta_z)"))]
 
