@@ -26,7 +26,7 @@ tail-slap swings) are held by the tests of docs/rig-runs.md sections 1-19, on it
 | 2 ... inside the domain    | the run of the line above but one        | nose frustum wetted 100 % of the window     | xfail strict  |
 | 2 ... at the 0 deg adapter | 8.5 m/s, 40 deg, 0                       | no upper-wall trim (only -1.082 deg, lower) | must pass     |
 | 3 ricochet                 | -6 deg, 8.5 m/s, 120 deg, 0 (the map's closest case) | undetermined: 1 alternation, range 15.0 deg | xfail strict |
-| 3 ricochet, f vs 4.6 Hz    | same                                     | spectral 2.44 Hz (-47 %)                    | xfail strict  |
+| 3 ricochet, f vs 4.6 Hz    | same                                     | no spectral peak in the band (NaN)          | xfail strict  |
 | 3 ... what the run shows   | same                                     | wall to wall: +5.1 deg on the lower, -8.1 deg on the upper | must pass |
 
 The table was re-measured on 2026-12-13 with the consistent twin-vortex constant k_tv 0.0735 (docs/rig-runs.md
@@ -45,6 +45,8 @@ small at 1 s (docs/rig-runs.md section 8). Tolerance of the frequency: one 50 fr
 (0.02 s, [P] section 2) in one 0.217 s period, 9.2 %. The runs are in process: the FMU gives the
 same frames to 1e-9 (tests/integration/test_rig_fmu.py). A strict xfail turns into a failure the
 day the model reproduces the regime: then move the case into the passing tests and the part's checks.
+Every xfail names ``raises=AssertionError``: a crash (a trim not found, a run stopped outside the
+_continued helper) is a failure, not the known disagreement.
 """
 
 from __future__ import annotations
@@ -187,7 +189,7 @@ def _assert_steady_to_the_end(runs, trim):
         assert rig.disturbance_amplification(run, trim, TRIM_OFFSET) <= STEADY_AMPLIFICATION
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced: the lower-wall trim neighbours at +14 deg, 10 m/s, steady over the map's 1 s (amplification "
     "0.55), are stopped by the model at 2.58 / 2.59 s (the transom more than a body diameter into the wall) when "
     "run to 3 s: the cavity's breathing mode grows with the gas balance (tank/cavity/breathing_stable; with p_c held "
@@ -197,7 +199,7 @@ def test_lower_wall_planing_stays_steady_to_3_s(rig_data, lower_wall_trim_runs):
     _assert_steady_to_the_end(_continued(rig_data, trim, 10.0, 14.0), trim)
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced: the upper-wall trim neighbours at -14 deg, 8.5 m/s, steady over the map's 1 s (amplification "
     "0.07), are stopped by the model at 2.28 / 2.31 s when run to 3 s (as every upper-wall trim's, 2.3-2.8 s); the "
     "check tank/regime/upper_wall_planing/steady"))
@@ -235,7 +237,7 @@ def test_upper_wall_planing_is_steady_over_the_maps_window(upper_wall_trim_runs)
         assert rig.disturbance_amplification(runs[offset], trim, TRIM_OFFSET) <= STEADY_AMPLIFICATION
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced inside the domain: the upper-wall planing run (-7 deg, 8.5 m/s, 40 deg, delta_z -14 deg) has "
     "the nose frustum in the cavity wall over 100 % of the settled window, a load the transom planing law does not "
     "have (docs/rig-runs.md sections 18, 21; the check tank/regime/upper_wall_planing/in_planing_domain)"))
@@ -254,7 +256,7 @@ def test_no_upper_wall_trim_at_the_level_adapter():
         linear.rig_trim_point(8.5, 40.0, "upper")
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced: the map's closest case (-6 deg, 8.5 m/s, 120 deg, delta_z 0) touches both walls (lower 31 %, "
     "upper 14 % of the window) with 1 lower/upper alternation of contact episodes of at least 0.039 s, a 15.0 deg "
     "swing (consistent k_tv 0.0735; 33 %, 12 %, 15.7 deg with 0.0971); no run of the 147-case map is a ricochet "
@@ -276,10 +278,13 @@ def test_the_closest_run_swings_from_wall_to_wall(ricochet_run, rig_data):
     _assert_wall_to_wall(ricochet_run, rig_data, 8.5, 120.0)
 
 
-@pytest.mark.xfail(strict=True, reason="measured (predicted, nothing fitted): the wall-to-wall swing (not a "
-                                       "classified ricochet, above) at spectral 2.44 Hz over the 0.5 s window "
-                                       "(resolution about 2 Hz), -47 % from 4.6 Hz (consistent k_tv 0.0735; "
-                                       "2.30 Hz with 0.0971); no rig parameter was "
-                                       "calibrated on the frequency (docs/rig-runs.md section 21)")
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="measured (predicted, nothing fitted): the wall-to-wall swing (not a classified ricochet, "
+                          "above) has no spectral peak in the 0.5 s window's band (from 1.5 / 0.51 s = 2.94 Hz; "
+                          "resolution about 2 Hz): the estimator gives NaN since 1bb3981 (no peak at the band's "
+                          "edge); the 2.44 Hz read before (consistent k_tv 0.0735; 2.30 Hz with 0.0971) was the "
+                          "band's edge moved by the peak interpolation, a value below 2.94 Hz, far from 4.6 Hz either "
+                          "way (2.45 Hz with the band opened to 0.5 Hz, re-measured by the h19 audit, 2026-12-13); "
+                          "no rig parameter was calibrated on the frequency (docs/rig-runs.md section 21)")
 def test_ricochet_at_the_paper_frequency(ricochet_run):
     assert _spectral_frequency(ricochet_run) == pytest.approx(RICOCHET_FREQUENCY, rel=FREQUENCY_TOLERANCE)
