@@ -26,9 +26,11 @@ def test_table3_balances_plane_at_the_transom_only(beta):
     assert 0.0 < result.transom_immersion < 1e-3
 
 
-@pytest.mark.xfail(strict=True, reason="docs/rig-runs.md section 18: at the rig's upper-wall trim (8.5 m/s, 40 deg, "
-                                       "psi* -6.94 deg) the body is wetted from station 0.108 m, 0.252 m of its nose "
-                                       "frustum, the transom 43 mm into the wall: outside the law's domain")
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="docs/rig-runs.md section 18: at the rig's upper-wall trim (8.5 m/s, 40 deg, psi* -7.22 deg) "
+                          "the body is wetted from station 0.096 m, 0.264 m of its nose frustum, the transom 46 mm "
+                          "into the wall: outside the law's domain (consistent k_tv 0.0735, re-measured by the h19 "
+                          "audit, 2026-12-13; -6.94 deg, 0.108 m, 0.252 m, 43 mm with k_tv 0.0971, section 18's)")
 def test_rig_upper_wall_trim_keeps_the_nose_frustum_dry():
     trim = linear.cached_rig_trim(8.5, 40.0, "upper")
     assert trim is not None
@@ -36,9 +38,11 @@ def test_rig_upper_wall_trim_keeps_the_nose_frustum_dry():
 
 
 def test_rig_lower_wall_trim_of_the_blunt_cone_is_within_the_domain():
-    # Reference: the 120 deg cone's lower-wall trim at 8.5 m/s (psi* -0.51 deg): the load path's transom contact is
-    # 0.09 mm, the body's surface just clear of the wall (measured 2026-12-13, docs/rig-runs.md section 18), the
-    # frustum dry. Tolerance: immersion below 1 mm.
+    # Reference: the 120 deg cone's lower-wall trim at 8.5 m/s, the frustum dry. Tolerance: immersion below 1 mm.
+    # Measured (docs/rig-runs.md section 18, k_tv 0.0971): psi* -0.51 deg, the load path's transom contact 0.09 mm,
+    # the body's surface just clear of the wall. Re-measured by the h19 audit (2026-12-13, consistent k_tv 0.0735):
+    # psi* -0.330 deg, transom_immersion 0.0 mm, no wetted station (the whole body clear of the wall), so the
+    # immersion bound passes at its lower edge.
     trim = linear.cached_rig_trim(8.5, 120.0, "lower")
     assert trim is not None
     result = trim_wetting(trim)
