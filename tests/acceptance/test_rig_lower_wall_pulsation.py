@@ -19,6 +19,12 @@ statically balanced rig the lower-wall planing is steady only with a constant ca
 rig holds it through the pulsation for the 1 s window: tests/acceptance/test_rig_mass_balance_regimes.py, docs/rig-runs.md
 section 14). A model change that damped the breathing mode,
 or changed how p_c answers the pitch motion, would move these and fail the test.
+
+The numbers above were measured on 2026-12-12, before the k_tv 0.0735 refit; they were not re-measured with the 48 pinned tests
+of docs/rig-runs.md section 26. Re-measured by the h19 audit on 2026-12-13 with the consistent k_tv 0.0735 (same case,
+same code path, this module's earlier rig): psi* = -1.267 deg (start -1.167 deg); amplification 8.24 (mode 0), 0.85
+(mode 1), 11.53 (mode 2); in mode 0 sigma between 0.0001 and 0.0554 over t >= 0.3 s, sigma0 = 0.0190. The thresholds
+are unchanged and hold; mode 1's margin to its bound 1 is now 0.15.
 """
 
 from __future__ import annotations
