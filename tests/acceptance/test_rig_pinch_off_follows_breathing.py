@@ -7,6 +7,11 @@ grown to full amplitude); removing the detached gas from the cavity (mass-conser
 stops 24 of the 30 runs within 2 s against 6 of 30 with the gas kept. The test reruns one start (8.5 m/s, the
 0 deg adapter, trim + 0.1 deg) and asserts the two orderings stated there, no tolerance on times: the first
 piece after the first sigma = 0; the run with the gas removed stopping before 2 s and before the run with it kept.
+
+The 30-start numbers above were measured before the k_tv 0.0735 refit (commit e5eb2f0, 09:38, against 8876fc0,
+14:28). Re-run by the h19 audit on 2026-12-13 (``python -m validation.rig_pinch_off``, consistent k_tv 0.0735): with
+the gas removed 20 of the 30 runs stop within 2 s, against 6 of 30 with it kept (the ordering the test asserts
+holds; the 0.10-0.30 s delay was not re-derived).
 """
 
 from __future__ import annotations
@@ -43,8 +48,10 @@ def test_the_linear_breathing_theory_gives_the_growth_at_the_default_rig_trim():
     """Section 22's reading rests on section 12's linear theory (no pinch-off in it) giving the time loop's growth
     on the default rig too. Measured 2026-12-13 (``python -m validation.breathing --cases rig-lower-trim``, 8.5 m/s,
     delta_z 0, start at the lower-wall trim, gas mass x (1 + 1e-6), 0.6 s, h = 0.5 ms): 23.05 Hz, +7.32 1/s against
-    the predicted 23.07 Hz, +6.52 1/s. Tolerances section 12's, stated there before its runs: frequency 2 %, growth
-    rate 15 % (the O(h) growth of the explicit section update; +6.99 1/s at 0.25 ms). Re-measured 2026-12-13 with the
+    the predicted 23.07 Hz, +6.52 1/s. Tolerances section 12's, fixed there before this case was run (but written
+    after section 12's own exploratory runs of 2026-12-12, as its test module says:
+    tests/acceptance/test_cavity_breathing_stability.py): frequency 2 %, growth rate 15 % (the O(h) growth of the
+    explicit section update; +6.99 1/s at 0.25 ms). Re-measured 2026-12-13 with the
     consistent twin-vortex fit (docs/rig-runs.md section 26) on the 0.8 s record ``breathing.DURATIONS`` now gives:
     24.03 Hz, +6.82 1/s against the predicted 24.12 Hz, +6.25 1/s (on 0.6 s the pencil's growth was +5.36, -14 %, its
     fit not converged in the record's length)."""
