@@ -66,7 +66,9 @@ def test_table1_c_x0(beta_deg, reference):
     *_cases(TABLE1_C_Y0_DELTA)[:-1],
     pytest.param(180.0, TABLE1_C_Y0_DELTA[-1], id="beta=180-by-construction")])
 def test_table1_c_y0_delta(beta_deg, reference):
-    """Table 1, c_y0^delta [1/rad], eq. (2) (sign-corrected cubic); tolerance +/- 0.001.
+    """Table 1, c_y0^delta [1/rad], eq. (2) (sign-corrected cubic); tolerance +/- 0.001. Calibrated: the cubic
+    term's sign was chosen on this table and on beta_cr (docs/physics-cavitator.md section 2); the coefficients are
+    the paper's, so the other columns check their transcription and evaluation.
     beta = 180 holds by construction: the model's disk slope is the section 2 value -0.783, which is also
     Table 1's disk entry (test_table1_disk_lift_slope_is_the_section2_constant)."""
     assert cav.lift_slope_zero_sigma(math.radians(beta_deg)) == pytest.approx(reference, abs=0.001)
@@ -100,7 +102,12 @@ def test_table2_drag(beta_deg, reference):
 
 
 def test_text_critical_cone_angle():
-    """Section 3: c_y0^delta = 0 at beta_cr = 86.85 deg (root of eq. 2); tolerance +/- 0.01 deg."""
+    """Section 3: c_y0^delta = 0 at beta_cr = 86.85 deg (root of eq. 2); tolerance +/- 0.01 deg.
+
+    Calibrated, not predicted: the sign of eq. (2)'s cubic term was chosen on Table 1 and on this value
+    (docs/physics-cavitator.md section 2; with the printed + sign the cubic has no real root in 30-180 deg,
+    c_y0^delta > 0 throughout: its roots are -862 deg and a complex pair), so the check
+    confirms that choice and the root finder (the report's text/beta_critical is tagged calibrated)."""
     assert math.degrees(cav.critical_cone_angle()) == pytest.approx(86.85, abs=0.01)
 
 
@@ -108,24 +115,30 @@ def test_text_disk_efficiency_by_construction():
     """Section 4: |mu| = 0.946 for the disk (eq. 15); tolerance +/- 0.0005 (3 printed decimals).
     By construction: |mu_disk| = 0.783 / 0.8275 (the section 2 constant over eq. (13) at 180 deg, exactly
     0.8275), test_table1_disk_lift_slope_is_the_section2_constant; with eq. (2)'s -0.79036 it would be
-    0.79036 / 0.8275 = 0.9551. The derived 65.4 deg, +41.5 % and x4.4 below are genuine checks."""
+    0.79036 / 0.8275 = 0.9551. The derived 65.4 deg, +41.5 % and x4.4 below are calibrated, not genuine
+    predictions: the disk's 0.783 was preferred to the cubic's 0.7904 with them among the evidence (with 0.955 the
+    crossover is 65.28 deg, outside its +/- 0.1 deg; docs/physics-cavitator.md section 3; the report's basis
+    validation.tables._DISK_VALUE_CHOSEN). They still check eq. (13), the cubic at 40 / 60 deg and the root finder."""
     assert abs(cav.efficiency(math.pi)) == pytest.approx(0.946, abs=0.0005)
     assert abs(cav.efficiency(math.pi)) == pytest.approx(-cav.DISK_LIFT_SLOPE_ZERO_SIGMA / 0.8275, rel=1e-12)
 
 
 def test_text_efficiency_crossover():
-    """Section 4 and Conclusions: cones beat the equivalent disk for beta_n < 65.4 deg; +/- 0.1 deg."""
+    """Section 4 and Conclusions: cones beat the equivalent disk for beta_n < 65.4 deg; +/- 0.1 deg.
+    Calibrated: the disk value 0.783 was chosen with this number among the evidence (test above)."""
     assert math.degrees(cav.efficiency_crossover_angle()) == pytest.approx(65.4, abs=0.1)
 
 
 def test_text_efficiency_gain_60():
-    """Section 4: at beta_n = 60 deg the efficiency is higher by 41.5 %; within 1 % (relative)."""
+    """Section 4: at beta_n = 60 deg the efficiency is higher by 41.5 %; within 1 % (relative).
+    Calibrated: the disk value 0.783 was chosen with this number among the evidence (with 0.955: +40.1 %)."""
     gain_percent = 100.0 * (cav.efficiency_relative_to_disk(math.radians(60.0)) - 1.0)
     assert gain_percent == pytest.approx(41.5, rel=0.01)
 
 
 def test_text_efficiency_ratio_40():
-    """Section 4: at beta_n = 40 deg the efficiency is 4.4 times higher; within 1 % (relative)."""
+    """Section 4: at beta_n = 40 deg the efficiency is 4.4 times higher; within 1 % (relative).
+    Calibrated: the disk value 0.783 was chosen with this number among the evidence (with 0.955: x4.355)."""
     assert cav.efficiency_relative_to_disk(math.radians(40.0)) == pytest.approx(4.4, rel=0.01)
 
 
