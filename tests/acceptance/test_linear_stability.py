@@ -7,7 +7,7 @@
 | depth and planing modes separated | no pole in 12-40 rad/s | the split itself | exact |
 | closed loop of law (17) stable in all modes at 40 deg | Fig. 9 b | paper section 7 | every mode Re < 0 (Pade poles confirmed with the exact delay; with the default quasi-steady eq. (9) axis deflection) |
 | the 80 deg closed loop has an unstable mode at |s| tau = 7.2 | +1.819 +/- 173.381j 1/s | exact-delay characteristic equation | 1e-3 relative |
-| effectiveness changes sign at beta_cr | 86.85 deg | paper section 3, eq. (2) | +/- 0.05 deg |
+| effectiveness changes sign at beta_cr (calibrated: eq. (2)'s sign chosen on this value) | 86.85 deg | paper section 3, eq. (2) | +/- 0.05 deg |
 | Pade order converged | order 8 | numerical | 1 % on the rightmost closed-loop pole |
 | Nyquist count consistent with the closed-loop poles | Z = N + P | Nyquist criterion | exact |
 | margins finite (full loop) | | ct.stability_margins | finite, GM > 0 |
@@ -103,7 +103,11 @@ def test_closed_loop_at_80_deg_has_an_unstable_mode_beyond_the_pade_range():
 
 
 def test_control_effectiveness_changes_sign_at_beta_cr():
-    # reference: beta_cr = 86.85 deg, root of c_y0^delta of eq. (2), paper section 3; tolerance 0.05 deg
+    # reference: beta_cr = 86.85 deg, root of c_y0^delta of eq. (2), paper section 3; tolerance 0.05 deg.
+    # Calibrated, not predicted: with the cavity frozen only the cavitator's lift answers delta_z, so both roots
+    # are the root of the model's c_y0^delta, whose cubic term's sign was chosen on Table 1 and on this 86.85 deg
+    # (docs/physics-cavitator.md section 2; the report's linear/effectiveness_root/* are tagged calibrated,
+    # validation.linear.EFFECTIVENESS_BASIS); it checks the linearisation's sign change, not the paper's value.
     trim = lin.cached_trim(40.0)
     grid = np.radians(np.arange(80.0, 94.0 + 1e-9, 0.5))
     moment, force = lin.control_effectiveness(grid, trim)
