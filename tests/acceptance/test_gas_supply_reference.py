@@ -13,6 +13,10 @@ the breathing mode (damped at 22 1/s, docs/rig-runs.md section 12) has died out.
 8.66 s (0) and 2.87 s (1); the fixed-cavity tau of the start (W = 0.504 m^3) is 5.16 s and 1.56 s. The 3 %
 covers the fit window, the 1 % perturbation's nonlinearity and the step (the theory's number is of a
 0.25 ms start, the run's of 1 ms).
+
+Order (an audit of 2026-12-13): the 3 % and the factor 0.5 of case 1 were committed with these measurements (b0f6413,
+which added the test and quotes 8.66 / 2.87 s); that they were fixed before the measurement is not recorded, so read
+them as set after seeing it (case 0 at -0.6 % of the reference, case 1 at 0.33 of case 0).
 """
 
 from __future__ import annotations
