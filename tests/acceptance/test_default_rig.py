@@ -89,7 +89,7 @@ def test_the_pitch_mode_about_the_lower_wall_trims(speed, frozen_hz, gas_hz):
     assert gas.frequency == pytest.approx(gas_hz, rel=0.005) and gas.damping < 0.0 and not gas.stable
 
 
-@pytest.mark.xfail(strict=True, reason="not reproduced (predicted, nothing fitted): the linearised pitch mode about "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="not reproduced (predicted, nothing fitted): the linearised pitch mode about "
                                        "the lower-wall trim at 8.5 m/s, 40 deg is at 3.06 Hz with p_c frozen "
                                        "(2.83 Hz with the gas in equilibrium), -33 % from 4.6 Hz; 3.1-3.6 Hz at "
                                        "7-10 m/s (the check linear/rig/<V>/40/pitch_mode_frequency; consistent "
