@@ -62,7 +62,7 @@ def _ringing(start_pitch_deg, speed, delta_z_deg, duration=1.0, settle=0.3):
     return measured, lumped
 
 
-SWING_XFAIL = pytest.mark.xfail(strict=True, reason=(
+SWING_XFAIL = pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "changed with the consistent k_tv 0.0735 (docs/rig-runs.md section 26): the large-amplitude swing (+2 deg, 7 m/s, "
     "+7.5 deg) rings at 45.09 Hz against the lumped 41.54 Hz, +8.5 % (was 45.80 against 43.91 Hz, +4.3 %, with "
     "k_tv 0.0971); the neighbouring starts 1.5 / 2.5 deg give +9.3 / +8.6 %"))
