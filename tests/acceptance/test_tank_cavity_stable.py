@@ -20,7 +20,7 @@ import pytest
 from validation import breathing
 
 
-@pytest.mark.xfail(strict=True, reason="not reproduced: the model's tank cavity breathes unstably at every lower-wall "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="not reproduced: the model's tank cavity breathes unstably at every lower-wall "
                                        "trim (+6.2 to +6.6 1/s, docs/rig-runs.md sections 23, 26)")
 def test_the_tank_cavity_is_stable_at_every_lower_wall_trim():
     rows = breathing.tank_cavity_roots()
