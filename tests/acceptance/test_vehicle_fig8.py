@@ -31,7 +31,7 @@ def fig8():
 
 
 @pytest.mark.parametrize("quantity", ["delta_z", "psi"])
-@pytest.mark.parametrize("beta", [pytest.param(30.0, marks=pytest.mark.xfail(strict=True, reason=_FIN_BORNE)),
+@pytest.mark.parametrize("beta", [pytest.param(30.0, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=_FIN_BORNE)),
                                   40.0, 60.0, 120.0, 150.0, 180.0])
 def test_fig8_balance_is_linear_in_the_mass_centre(fig8, beta, quantity):
     """[P] section 6, Fig. 8: delta_z*(x_c / L), psi*(x_c / L) linear for any cone angle; departure from the
