@@ -8,7 +8,7 @@ Nothing in the model is fitted on these numbers: every comparison is a predictio
 size of the section 5 vehicle was chosen after a sensitivity sweep of the section 7-8 runs (the
 smallest span at which they stop depending on it; docs/vehicle.md "The fins"), which is disclosed there.
 
-Known disagreements are marked ``xfail(strict=True)`` with the measured value and the reason, so
+Known disagreements are marked ``xfail(strict=True, raises=AssertionError)`` (a crash is no known disagreement) with the measured value and the reason, so
 that a change which makes them pass is noticed (docs/vehicle.md).
 """
 
@@ -44,9 +44,9 @@ _PSI_SLOPE = ("the model's psi* falls with beta_n faster than the paper's (+0.7 
 @pytest.mark.parametrize("beta", [30.0, 40.0, 60.0,
                                   *(pytest.param(beta, id=label) for beta, label in _EXTRAPOLATED.items()),
                                   120.0,
-                                  pytest.param(150.0, marks=pytest.mark.xfail(strict=True, reason=(
+                                  pytest.param(150.0, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
                                       "measured 0.3638 deg against 0.3891 deg (-6.5 %): " + _PSI_SLOPE))),
-                                  pytest.param(180.0, marks=pytest.mark.xfail(strict=True, reason=(
+                                  pytest.param(180.0, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
                                       "measured 0.3480 deg against 0.3725 deg (-6.6 %): " + _PSI_SLOPE)))])
 def test_table3_pitch_within_5_percent(table3, beta):
     """psi*(beta_n), Table 3, within 5 % relative. At 80 and 90 deg the comparison holds beyond eq. (1)'s
@@ -58,7 +58,7 @@ def test_table3_pitch_within_5_percent(table3, beta):
 
 @pytest.mark.parametrize("beta", [
     30.0, 40.0, 60.0, *(pytest.param(beta, id=label) for beta, label in _EXTRAPOLATED.items()), 120.0, 150.0,
-    pytest.param(180.0, marks=pytest.mark.xfail(strict=True, reason=(
+    pytest.param(180.0, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
         "measured -6.41 deg against -5.77 deg (+11 %): Table 3's disk column is inconsistent with its cone "
         "columns under one inflow-angle convention, docs/vehicle.md 'Table 3 and the inflow angle'"))),
 ])
@@ -106,7 +106,7 @@ def assert_law_holds_depth(beta, closed_loop, law):
     assert free > vehicle.OPEN_LOOP_GROWTH_FACTOR * held, f"law ({law}): {held:.5f} m, open loop {free:.5f} m"
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced within 500 m: from the 0.01 rad/s seed the open-loop depth error is 0.038 m against "
     "0.0003 m with law (17) (> 10 x), but it is not growing at 500 m (last 100 m / the 100 m before = 0.96): "
     "a slow oscillation first, the divergence after (0.28 m at 800 m; with p_c frozen the same run climbs "
@@ -186,7 +186,7 @@ def depth_runs():
     return vehicle.fig10_runs()
 
 
-@pytest.mark.parametrize("beta", [pytest.param(40.0, marks=pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.parametrize("beta", [pytest.param(40.0, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "not reproduced: measured 286.4 m against 416 m (-31 %; the cavitator's surface event, 290.4 m by the mass "
     "centre's); the model's 40 deg cone climbs faster than the paper's, whatever the fin span from 0.24 to 0.30 m "
     "(289-292 m by the mass centre) and with either eq. (9) axis memory; Table 3's own lift slopes with the "
