@@ -5,7 +5,8 @@ with ``python -m validation.rig_scan``, 84 s) found none under the report's rule
 under the longer rule; these tests rerun two of its families (30 runs, about 17 s) and the four gas-balance
 runs with the most changes, and hold the documented numbers: verdicts exactly, frequencies to 0.01 Hz
 (measured 2026-12-12 with the module, h = 1 ms; the documented values have two decimals), restitution medians
-to 0.01. The numbers of the two failing tests below were re-measured on 2026-12-13 with the consistent
+to 0.01. The numbers of the two tests below whose values moved (test_slow_cycles_with_pc_held_are_ricochets_only_by_
+the_long_rule, test_gas_balance_best_runs_make_three_changes; neither fails) were re-measured on 2026-12-13 with the consistent
 twin-vortex constant k_tv 0.0735 (docs/rig-runs.md section 26; whole scan rerun, 181 runs, 77 s); each test gives the
 values of k_tv 0.0971, which are section 15's.
 """
