@@ -30,6 +30,11 @@ lower 84 % of the window, range 0.84 deg; with k_tv 0.0971 undetermined, lower 8
 thresholds hold. That every lower-wall run is at a nose-up adapter, which the test also asserted, no longer holds;
 it rested on one run near the classifier's threshold, so it is no longer asserted (a review of 2026-12-13: a strict
 xfail of it would flip on unrelated changes).
+
+Re-measured by the h19 audit on 2026-12-13 with k_tv 0.0735, the 0 and 0.2 m runs (same code path): balanced, lower-wall
+planing 0, upper-wall planing 6 of 18; 0.2 m aft, lower-wall planing 11, upper 0; sigma below 1e-4 in 9 of the 11,
+below 0.018 / 4 in 10 (threshold 9: a margin of one run); the level start continued planes to 1.5 s and is stopped at
+2.51 s by a fin's sigma out of range. The thresholds hold.
 """
 
 from __future__ import annotations
