@@ -47,18 +47,20 @@ def test_partial_cavitation_at_the_start(fig12):
 
 
 def test_cavity_responds_with_a_delay(fig12):
-    # Statement 1. At the first state with the new beta_n (one 4 ms step after the last 60 deg
-    # state), L_c and p_c have moved by less than 1 % of their values before the step; the 90 %
-    # settling times of L_c and p_c are at least the section transit time L_c / V (the time a
-    # section needs to travel the cavity length, ~0.04 s here).
+    # Statement 1, "the cavity reaction ... is of a delayed nature", by the report's criterion (validation.vehicle:
+    # fig12/delay): the 90 % settling times of L_c and p_c after the beta_n step are at least FIG12_DELAY_TRANSITS = 10
+    # section transit times L_c / V (~0.04 s here; a cavity laid section by section without the gas balance settles
+    # within about one). The factor was chosen on 2026-12-13 after the 6.6 s (L_c) and 4.9 s (p_c) had been seen.
+    # Until then this test asked for one transit time, which the measured times exceed 130-170 times, and for L_c
+    # and p_c one step after the step within 1 % of before, which holds by the order of the step's updates (an
+    # acceptance audit of 2026-12-13).
+    from validation.vehicle import FIG12_DELAY_TRANSITS
+
     before = _at(fig12, STEP_TIME - TIME_STEP)
-    just_after = _at(fig12, STEP_TIME)
-    assert just_after["cone_angle_rad"] == pytest.approx(math.radians(90.0))
-    assert just_after["cavity_length_m"] == pytest.approx(before["cavity_length_m"], rel=0.01)
-    assert just_after["cavity_pressure_Pa"] == pytest.approx(before["cavity_pressure_Pa"], rel=0.01)
+    assert _at(fig12, STEP_TIME)["cone_angle_rad"] == pytest.approx(math.radians(90.0))
     transit_time = before["cavity_length_m"] / before["speed_m_s"]
     for column in ("cavity_length_m", "cavity_pressure_Pa"):
-        assert cc.response_time(fig12, column, STEP_TIME, 0.9) >= transit_time, column
+        assert cc.response_time(fig12, column, STEP_TIME, 0.9) >= FIG12_DELAY_TRANSITS * transit_time, column
 
 
 def test_cavitation_drag_goes_up(fig12):
