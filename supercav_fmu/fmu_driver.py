@@ -33,6 +33,13 @@ FMU_LOADED = {"value": False}  # set once this process has instantiated a python
 # (pythonfmu passes its messages unformatted, so the proxy is not needed).
 _LOG_SINK: dict[str, list | None] = {"messages": None}
 _CALLBACKS = {"value": None}
+#: The log of each live :class:`FmuInstance`, by the ``componentEnvironment`` of its own callbacks (a message of
+#: another instance, e.g. ``simulate``'s, goes to ``_LOG_SINK``). One global sink let the newest instance take every
+#: instance's messages, and closing one dropped the others' (a review of 2026-12-13: the first instance's discard
+#: then read "FMU status 2" without its reason).
+_INSTANCE_SINKS: dict[int, list] = {}
+#: Every per-instance callbacks struct made, kept for the process's lifetime (the FMU holds a pointer to it).
+_INSTANCE_CALLBACKS: list = []
 
 
 def _persistent_callbacks():
@@ -42,8 +49,10 @@ def _persistent_callbacks():
         from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                                fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
-        def log_message(_env, _instance, _status, _category, message):
-            sink = _LOG_SINK["messages"]
+        def log_message(env, _instance, _status, _category, message):
+            sink = _INSTANCE_SINKS.get(env) if env else None
+            if sink is None:
+                sink = _LOG_SINK["messages"]
             if sink is not None:
                 # an FMI message is a printf format (the slave doubles every '%'); this logger takes no arguments,
                 # so the only conversion it can hold is '%%'
@@ -56,6 +65,22 @@ def _persistent_callbacks():
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         _CALLBACKS["value"] = callbacks
     return _CALLBACKS["value"]
+
+
+def _instance_callbacks(messages: list):
+    """(callbacks, key): fmi2CallbackFunctions with the persistent logger whose messages go to ``messages`` (registered
+    in ``_INSTANCE_SINKS`` under ``key``, the struct's componentEnvironment, until the caller removes it)."""
+    from fmpy.fmi2 import fmi2CallbackFunctions
+
+    shared = _persistent_callbacks()
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger, callbacks.allocateMemory, callbacks.freeMemory = (shared.logger, shared.allocateMemory,
+                                                                        shared.freeMemory)
+    key = len(_INSTANCE_CALLBACKS) + 1
+    callbacks.componentEnvironment = key
+    _INSTANCE_CALLBACKS.append(callbacks)
+    _INSTANCE_SINKS[key] = messages
+    return callbacks, key
 
 
 class Progress:
@@ -173,12 +198,25 @@ class FmuInstance:
         self.messages: list[str] = []
         #: Time of the last communication point [s].
         self.time = 0.0
-        FMU_LOADED["value"] = True
-        self._fmu = FMU2Slave(guid=description.guid, unzipDirectory=self._unzipped,
-                              modelIdentifier=description.coSimulation.modelIdentifier, instanceName=instance_name)
-        _LOG_SINK["messages"] = self.messages
-        self._fmu.instantiate(callbacks=_persistent_callbacks(), loggingOn=True)
+        self._fmu = None  # until instantiated (close() before then only removes the unzipped FMU)
+        self._sink_key = None
         self._started = False
+        try:
+            FMU_LOADED["value"] = True
+            fmu = FMU2Slave(guid=description.guid, unzipDirectory=self._unzipped,
+                            modelIdentifier=description.coSimulation.modelIdentifier, instanceName=instance_name)
+            callbacks, self._sink_key = _instance_callbacks(self.messages)
+            fmu.instantiate(callbacks=callbacks, loggingOn=True)
+        except BaseException:
+            self.close()
+            raise
+        self._fmu = fmu
+
+    def _open(self):
+        """The FMU2Slave; a closed instance is refused (its freed native instance would crash the process)."""
+        if self._fmu is None:
+            raise RuntimeError(f"{self._where}: the FMU instance is closed (make a new one)")
+        return self._fmu
 
     def _reference(self, name: str) -> int:
         if name not in self._types:
@@ -190,35 +228,37 @@ class FmuInstance:
     def set(self, name: str, value) -> None:
         """Set one variable by interface name (a parameter before :meth:`start` has exited initialisation is set
         through ``start``'s values; during a run, an input)."""
+        fmu = self._open()
         reference = self._reference(name)
         kind = self._types[name]
-        getattr(self._fmu, "set" + kind)([reference], [bool(value) if kind == "Boolean" else
+        getattr(fmu, "set" + kind)([reference], [bool(value) if kind == "Boolean" else
                                                        int(value) if kind == "Integer" else float(value)])
 
     def get(self, names) -> list:
         """The values of ``names`` (interface names), in that order: one get call per FMI type."""
+        fmu = self._open()
         references = [self._reference(name) for name in names]
         kinds = [self._types[name] for name in names]
         values = {}
         for kind in set(kinds):
-            values[kind] = iter(getattr(self._fmu, "get" + kind)([r for r, k in zip(references, kinds) if k == kind]))
+            values[kind] = iter(getattr(fmu, "get" + kind)([r for r, k in zip(references, kinds) if k == kind]))
         return [next(values[kind]) for kind in kinds]
 
     def start(self, values: Mapping[str, object] | None = None) -> None:
         """(Re)start a run at t = 0: reset a used instance, set ``values`` (parameters and inputs by interface name,
         checked by :func:`start_values`' rules are the caller's) in initialisation mode, and leave it; the log is
         cleared. A start the model refuses is seen at the first :meth:`do_step` (its reason in the log)."""
-        _LOG_SINK["messages"] = self.messages
+        fmu = self._open()
         self.messages.clear()
         if self._started:
-            self._fmu.reset()
+            fmu.reset()
         self._started = True
         self.time = 0.0
-        self._fmu.setupExperiment(startTime=0.0)
-        self._fmu.enterInitializationMode()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
         for name, value in dict(values or {}).items():
             self.set(name, value)
-        self._fmu.exitInitializationMode()
+        fmu.exitInitializationMode()
 
     def do_step(self, step: float, time: float | None = None) -> str:
         """One communication step of ``step`` [s] from ``time`` [s] (default :attr:`time`; a loop of equal steps
@@ -226,9 +266,10 @@ class FmuInstance:
         end, else why it did not (the model's "discarded"/"failed" log message, or the FMI status)."""
         from fmpy.fmi1 import FMICallException
 
+        fmu = self._open()
         start = self.time if time is None else float(time)
         try:
-            self._fmu.doStep(currentCommunicationPoint=start, communicationStepSize=step)
+            fmu.doStep(currentCommunicationPoint=start, communicationStepSize=step)
         except FMICallException as error:
             found = [m for m in self.messages if "discarded" in m or "failed" in m]
             return found[-1] if found else f"FMU status {error.status} at t = {start:g} s"
@@ -236,16 +277,21 @@ class FmuInstance:
         return ""
 
     def close(self) -> None:
-        """Terminate and free the instance, remove the unzipped FMU."""
+        """Terminate and free the instance, remove the unzipped FMU; a second call does nothing (a second
+        fmi2FreeInstance crashed the process), and the instance is refused from then on."""
         import shutil
 
+        fmu, self._fmu = self._fmu, None
         try:
-            self._fmu.terminate()
-        except Exception:  # noqa: BLE001 - a stopped instance may refuse terminate; free it anyway
-            pass
-        self._fmu.freeInstance()
-        _LOG_SINK["messages"] = None
-        shutil.rmtree(self._unzipped, ignore_errors=True)
+            if fmu is not None:
+                try:
+                    fmu.terminate()
+                except Exception:  # noqa: BLE001 - a stopped instance may refuse terminate; free it anyway
+                    pass
+                fmu.freeInstance()
+        finally:
+            _INSTANCE_SINKS.pop(self._sink_key, None)
+            shutil.rmtree(self._unzipped, ignore_errors=True)
 
     def __enter__(self):
         return self
