@@ -907,11 +907,13 @@ def _continued_amplification(row, continued: dict) -> tuple[float, str]:
     """(:func:`disturbance_amplification` of the continued run of a start beside a trim over t >= SETTLE_TIME to its
     end, what happened): inf when the model stopped it, NaN when it was not continued."""
     frame = continued.get(row_key(row))
-    if frame is None or not len(frame):
+    if frame is None:
         return math.nan, "not continued"
-    end = float(frame["time_s"].iloc[-1])
-    if frame.attrs.get("stop_reason"):
+    end = float(frame["time_s"].iloc[-1]) if len(frame) else 0.0
+    if frame.attrs.get("stop_reason"):  # also a run stopped at its start (no row: run_in_process)
         return math.inf, f"stopped by the model at {end:.2f} s"
+    if not len(frame):
+        return math.nan, "continued run without rows"
     return disturbance_amplification(frame, row["trim_pitch_deg"], TRIM_START_OFFSET_DEG), f"ran to {end:.2f} s"
 
 
@@ -940,8 +942,9 @@ def steady_check(table: pd.DataFrame, frames: dict, regime: str, continued: dict
         longer = ""
         if ok and continued is not None:
             late = [_continued_amplification(row, continued) for _, row in same.iterrows()]
-            worst_late = max(gain for gain, _ in late)
-            ok = worst_late <= 1.0  # NaN (not continued) does not pass
+            # NaN (not continued) does not pass: whichever neighbour it is (max() kept a NaN only in first place)
+            worst_late = (math.nan if any(math.isnan(gain) for gain, _ in late) else max(gain for gain, _ in late))
+            ok = worst_late <= 1.0
             longer = (f"; continued to {STEADY_CONTINUATION:g} s: amplification {worst_late:.2f} ("
                       + ", ".join(dict.fromkeys(what for _, what in late)) + ")")
         steady = steady or ok

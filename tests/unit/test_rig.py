@@ -587,3 +587,38 @@ def test_steady_check_needs_the_continued_runs_to_hold():
     stopped = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, continued(-3.0, "SimulationStop: the transom"))
     assert stopped.status == "fail" and "stopped by the model at 3.00 s" in stopped.note
     assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, {}).status == "fail"  # not continued: no pass
+
+
+def test_steady_check_fails_when_either_neighbour_was_not_continued_or_stopped_at_once():
+    """rig.steady_check(..., continued): a neighbour without a continued run (NaN) fails the trim whichever of the two
+    it is, and a continued run the model stopped at its start without a row (run_in_process's empty frame) is a stop
+    (inf), not 'not continued'. Until this review the worst of (0.19, NaN) was 0.19 (max keeps NaN only in first
+    place): the trim passed on one continued neighbour."""
+    t1 = np.arange(0.0, 1.0 + 1e-9, 0.01)
+    t3 = np.arange(0.0, rig.STEADY_CONTINUATION + 1e-9, 0.01)
+
+    def frame(t, offset):
+        return pd.DataFrame({"time_s": t, "pitch_deg": -1.0 + offset * np.exp(-3.0 * t) * np.cos(20.0 * t),
+                             "wall_contact": np.full(t.size, rg.LOWER_WALL)})
+
+    rows, frames = [], {}
+    for label, offset in (("lower-wall trim -0.1 deg", -0.1), ("lower-wall trim", 0.0), ("lower-wall trim +0.1 deg", 0.1)):
+        run = frame(t1, offset)
+        row = dict.fromkeys(rig.RIG_MAP_COLUMNS, math.nan)
+        row.update(start_pitch_deg=-1.0 + offset, towing_speed_m_s=8.5, cone_angle_deg=40.0,
+                   regime=rg.classify_run(run, settle_time=rig.SETTLE_TIME).regime, error="", rotary_angle_deg=14.0,
+                   start_data=label, trim_pitch_deg=-1.0)
+        rows.append(row)
+        frames[rig.row_key(row)] = run
+    table = pd.DataFrame(rows, columns=rig.RIG_MAP_COLUMNS)
+    first, second = rig.steady_neighbours(table, frames, rg.LOWER_WALL_PLANING)
+    both = {first.key: frame(t3, -0.1), second.key: frame(t3, 0.1)}
+    assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, both).status == "pass"
+    for missing in (first.key, second.key):
+        one = {key: run for key, run in both.items() if key != missing}
+        check = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, one)
+        assert check.status == "fail" and "amplification nan" in check.note and "not continued" in check.note
+    stopped_at_once = frame(t3, 0.1).iloc[0:0]
+    stopped_at_once.attrs["stop_reason"] = "SimulationStop: model range at the start"
+    check = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, {**both, second.key: stopped_at_once})
+    assert check.status == "fail" and "stopped by the model at 0.00 s" in check.note
