@@ -41,7 +41,7 @@ from pathlib import Path
 from supercav_fmu import interface
 from supercav_fmu.autopilot import DepthStabilizer, law_for_cone_angle
 from supercav_fmu.checks import ParameterError, check_range
-from supercav_fmu.fmu_driver import FmuInstance
+from supercav_fmu.fmu_driver import INITIALISATION_FAILED, FmuInstance
 from supercav_fmu.fmu_experiment import STOP_TIME_MARGIN
 
 #: Outputs recorded at every communication point (interface names and units).
@@ -78,6 +78,11 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
     check_range("supply_drop", supply_drop, 0.0, 1.0, where, "1", high_inclusive=False)
     check_range("distance", distance, 0.0, 1.0e4, where, "m", low_inclusive=False)
     check_range("step", step, 1.0e-4, 0.1, where, "s")
+    # nan never dropped the supply (k * step >= nan is false): a run without the disturbance, exit 0
+    check_range("drop_time", drop_time, 0.0, math.inf, where, "s", high_inclusive=False)
+    problem = interface.value_problem(interface.by_name()["cone_angle"], cone_angle)
+    if problem is not None:  # before a run: the FMU's discard, then the law's own error on the radian round trip
+        raise ParameterError(f"{where}: {problem}")
     defaults = {v.name: v.start for v in interface.ALL_VARIABLES}
     parameters = {"start_balanced": True, "autopilot": not external, "cone_angle": float(cone_angle)}
     settings = {**defaults, **parameters}
@@ -163,6 +168,9 @@ def main(argv=None) -> int:
     parser.add_argument("--step", type=float, default=1.0e-3, help="communication step [s] (default 1e-3)")
     parser.add_argument("--out", type=Path, default=Path("run_external"), help="folder of runs.csv, runs.png")
     args = parser.parse_args(argv)
+    if args.out.exists() and not args.out.is_dir():  # checked before the runs (mkdir raised after them)
+        print(f"external_autopilot: --out {args.out} is a file, not a folder", file=sys.stderr)
+        return 2
     try:
         options = dict(cone_angle=args.cone_angle, distance=args.distance, supply_drop=args.supply_drop,
                        drop_time=args.drop_time, step=args.step)
@@ -175,9 +183,17 @@ def main(argv=None) -> int:
     for name, frame in (("internal", internal), ("external", external)):
         if frame.attrs["stop_reason"]:
             print(f"{name} run stopped: {frame.attrs['stop_reason']}")
+    if any(INITIALISATION_FAILED in frame.attrs["stop_reason"] for frame in (internal, external)):
+        # no run was made (e.g. no balance near beta_cr): nothing to compare (supercav simulate's exit 1)
+        print("external_autopilot: the FMU could not initialise the run", file=sys.stderr)
+        return 1
     result = compare(internal, external)
+    common = min(len(internal), len(external))
+    over = ("" if len(internal) == len(external) else
+            f" (over the first {common} rows only, to {min(internal['distance'].iloc[common - 1], external['distance'].iloc[common - 1]):.4g} m)")
     print(f"max |H - H0|: {1e3 * result['internal_m']:.2f} mm with the FMU's stabiliser, "
-          f"{1e3 * result['external_m']:.2f} mm closed outside; largest difference {1e3 * result['difference_m']:.3f} mm")
+          f"{1e3 * result['external_m']:.2f} mm closed outside; largest difference {1e3 * result['difference_m']:.3f} mm"
+          + over)
     args.out.mkdir(parents=True, exist_ok=True)
     internal.assign(run="internal").to_csv(args.out / "runs.csv", index=False)
     external.assign(run="external").to_csv(args.out / "runs.csv", index=False, mode="a", header=False)

@@ -86,3 +86,22 @@ def test_the_fmu_takes_the_fig9_seed_as_a_parameter(fmu_path):
     for got, want in zip(runs["seeded"], expected):
         assert abs(got - want) <= 1e-9 * (1.0 + abs(want))
     assert abs(runs["unseeded"][2] - runs["seeded"][2]) > 1e-3
+
+
+def test_the_example_refuses_options_before_running_and_fails_a_start_the_fmu_refuses(example, fmu_path, tmp_path,
+                                                                                       capsys):
+    # Reference (review of 2026-12-13): --drop-time nan never dropped the supply and exited 0; --cone-angle 500 ran
+    # the internal run, then failed in the law with 'lift_slope_zero_sigma: cone_angle = 500.00000000000006'; --out
+    # naming a file raised FileExistsError after both runs; a start without a balance (86.85 deg, beta_cr) printed a
+    # 0.00 mm comparison of two placeholder rows and exited 0 (supercav simulate exits 1 there).
+    out = ["--distance", "2", "--out", str(tmp_path / "run")]
+    assert example.main([str(fmu_path), "--drop-time", "nan", *out]) == 2
+    assert "drop_time = nan" in capsys.readouterr().err
+    assert example.main([str(fmu_path), "--cone-angle", "500", *out]) == 2
+    assert "external_autopilot.run: cone_angle = 500.0 is outside the valid range [30, 180] deg" in capsys.readouterr().err
+    (tmp_path / "file").write_text("")
+    assert example.main([str(fmu_path), "--distance", "2", "--out", str(tmp_path / "file")]) == 2
+    assert "is a file, not a folder" in capsys.readouterr().err
+    assert example.main([str(fmu_path), "--cone-angle", "86.85", *out]) == 1
+    captured = capsys.readouterr()
+    assert "could not initialise" in captured.err and "max |H - H0|" not in captured.out
