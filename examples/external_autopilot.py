@@ -13,7 +13,8 @@ shrinks and the vehicle must be held at depth while it does.
 * **external**: ``autopilot = false``; this script reads the outputs ``depth``, ``pitch``, ``pitch_rate``, ``speed``
   and the balance ``delta_z_balanced``, ``pitch_balanced`` at every communication point and sets the input
   ``delta_z`` from the same law, :class:`supercav_fmu.autopilot.DepthStabilizer`, held over the step (a
-  zero-order hold, as any sampled controller). Replace :func:`law_17_controller` by your own law.
+  zero-order hold, as any sampled controller); with ``delta_z_from_balance = true`` the input is the command's
+  offset from the balanced delta_z*, so that it stays within the input's [-20, 20] deg at every cone. Replace :func:`law_17_controller` by your own law.
 
 It prints the largest depth error of each run and their largest difference, and writes ``runs.csv`` and
 ``runs.png`` into ``--out``. With the communication step equal to the model's internal step (1 ms, the defaults of
@@ -84,7 +85,10 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
     if problem is not None:  # before a run: the FMU's discard, then the law's own error on the radian round trip
         raise ParameterError(f"{where}: {problem}")
     defaults = {v.name: v.start for v in interface.ALL_VARIABLES}
-    parameters = {"start_balanced": True, "autopilot": not external, "cone_angle": float(cone_angle)}
+    # external: the input delta_z is the offset from the balance (delta_z_from_balance), so the law's command, which
+    # holds delta_z* (-65 deg at 90 deg), stays in the input's [-20, 20] deg as the FMU's own stabiliser does
+    parameters = {"start_balanced": True, "autopilot": not external, "delta_z_from_balance": external,
+                  "cone_angle": float(cone_angle)}
     settings = {**defaults, **parameters}
     supply = float(settings["gas_supply_rate"])
     # a bound on the run, as fmu_driver.simulate's: the distance at the initial speed, times the margin
@@ -106,7 +110,7 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
             if k * step >= drop_time:
                 fmu.set("gas_supply_rate", supply * (1.0 - supply_drop))
             if external:
-                fmu.set("delta_z", law_17_controller({**values, **balance}, settings))
+                fmu.set("delta_z", law_17_controller({**values, **balance}, settings) - balance["delta_z_balanced"])
             stop_reason = fmu.do_step(step, time=k * step)
             if stop_reason:
                 break

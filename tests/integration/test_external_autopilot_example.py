@@ -105,3 +105,14 @@ def test_the_example_refuses_options_before_running_and_fails_a_start_the_fmu_re
     assert example.main([str(fmu_path), "--cone-angle", "86.85", *out]) == 1
     captured = capsys.readouterr()
     assert "could not initialise" in captured.err and "max |H - H0|" not in captured.out
+
+
+def test_the_law_closed_outside_runs_where_the_balanced_delta_z_is_beyond_the_inputs_range(example, fmu_path):
+    # Reference (review of 2026-12-13): at 90 deg delta_z* = -64.95 deg; the external loop set it absolute and the FMU
+    # stopped the run at its first step (input delta_z outside [-20, 20] deg) while its own stabiliser ran. Set as the
+    # offset from the balance (delta_z_from_balance) both run, the same law to round-off (1e-9 m, as at 40 deg).
+    options = dict(cone_angle=90.0, distance=5.0, supply_drop=0.2, drop_time=0.05)
+    internal = example.run(fmu_path, external=False, **options)
+    external = example.run(fmu_path, external=True, **options)
+    assert internal.attrs["stop_reason"] == "" and external.attrs["stop_reason"] == ""
+    assert len(internal) == len(external) and example.compare(internal, external)["difference_m"] <= 1e-9
