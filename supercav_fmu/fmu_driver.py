@@ -201,6 +201,7 @@ class FmuInstance:
         self._fmu = None  # until instantiated (close() before then only removes the unzipped FMU)
         self._sink_key = None
         self._started = False
+        self._initializing = False
         try:
             FMU_LOADED["value"] = True
             fmu = FMU2Slave(guid=description.guid, unzipDirectory=self._unzipped,
@@ -226,17 +227,36 @@ class FmuInstance:
         return self._references[name]
 
     def set(self, name: str, value) -> None:
-        """Set one variable by interface name (a parameter before :meth:`start` has exited initialisation is set
-        through ``start``'s values; during a run, an input)."""
+        """Set one variable by interface name: a parameter only through :meth:`start`'s values (in initialisation
+        mode), an input at any time.
+
+        Raises
+        ------
+        ParameterError
+            An unknown name; a value not of the variable's FMI type (:func:`supercav_fmu.interface.type_problem`:
+            fmpy would round 1.9 to an Integer 1 and take 0.5 as a Boolean true); a parameter set during a run (the
+            FMU would discard the next step and stay stopped until the next :meth:`start`; a review of 2026-12-13).
+        """
         fmu = self._open()
         reference = self._reference(name)
+        variable = interface.by_name().get(name)
+        if variable is not None:
+            problem = interface.type_problem(variable, value)
+            if problem is not None:
+                raise ParameterError(f"{self._where}: {problem}")
+            if variable.causality == "parameter" and not self._initializing:
+                raise ParameterError(f"{self._where}: {name!r} is a parameter: set it in start()'s values (it cannot "
+                                     f"change during a run); inputs may be set at any time")
         kind = self._types[name]
         getattr(fmu, "set" + kind)([reference], [bool(value) if kind == "Boolean" else
                                                        int(value) if kind == "Integer" else float(value)])
 
     def get(self, names) -> list:
-        """The values of ``names`` (interface names), in that order: one get call per FMI type."""
+        """The values of ``names`` (interface names; one name as a string gives a list of one), in that order: one
+        get call per FMI type."""
         fmu = self._open()
+        if isinstance(names, str):
+            names = [names]
         references = [self._reference(name) for name in names]
         kinds = [self._types[name] for name in names]
         values = {}
@@ -246,8 +266,8 @@ class FmuInstance:
 
     def start(self, values: Mapping[str, object] | None = None) -> None:
         """(Re)start a run at t = 0: reset a used instance, set ``values`` (parameters and inputs by interface name,
-        checked by :func:`start_values`' rules are the caller's) in initialisation mode, and leave it; the log is
-        cleared. A start the model refuses is seen at the first :meth:`do_step` (its reason in the log)."""
+        each checked by :meth:`set`) in initialisation mode, and leave it; the log is cleared. A start the model
+        refuses (a value out of range, no balance) is seen at the first :meth:`do_step`, its reason in the log."""
         fmu = self._open()
         self.messages.clear()
         if self._started:
@@ -256,8 +276,12 @@ class FmuInstance:
         self.time = 0.0
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        for name, value in dict(values or {}).items():
-            self.set(name, value)
+        self._initializing = True
+        try:
+            for name, value in dict(values or {}).items():
+                self.set(name, value)
+        finally:
+            self._initializing = False
         fmu.exitInitializationMode()
 
     def do_step(self, step: float, time: float | None = None) -> str:

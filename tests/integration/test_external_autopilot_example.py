@@ -116,3 +116,18 @@ def test_the_law_closed_outside_runs_where_the_balanced_delta_z_is_beyond_the_in
     external = example.run(fmu_path, external=True, **options)
     assert internal.attrs["stop_reason"] == "" and external.attrs["stop_reason"] == ""
     assert len(internal) == len(external) and example.compare(internal, external)["difference_m"] <= 1e-9
+
+
+def test_an_fmu_instance_refuses_a_parameter_during_a_run_and_a_value_of_the_wrong_type(fmu_path):
+    # A review of 2026-12-13: a parameter set after start() was accepted by the driver, and the FMU then discarded
+    # the next step and stayed stopped until the next start; fin_layout = 1.9 became 1 and autopilot = 0.5 True.
+    with FmuInstance(fmu_path, instance_name="checks") as fmu:
+        fmu.start({"autopilot": False})
+        with pytest.raises(ParameterError, match="'k1' is a parameter: set it in start"):
+            fmu.set("k1", 3.0)
+        with pytest.raises(ParameterError, match="is not a Boolean"):
+            fmu.start({"autopilot": 0.5})
+        fmu.start({"fin_layout": 1})
+        fmu.set("delta_z", 1.0)  # an input: any time
+        assert fmu.do_step(0.001) == ""
+        assert fmu.get("delta_z_applied") == pytest.approx(fmu.get(["delta_z_applied"]))
