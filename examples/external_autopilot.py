@@ -98,7 +98,11 @@ def run(fmu_path, cone_angle: float = 40.0, distance: float = 500.0, supply_drop
         fmu.start(parameters)
         balance = dict(zip(("delta_z_balanced", "pitch_balanced"), fmu.get(["delta_z_balanced", "pitch_balanced"])))
         k = 0
-        while True:
+        if not fmu.get("model_running")[0]:  # the start was refused (e.g. no balance near beta_cr): its reason
+            failed = [m for m in fmu.messages if INITIALISATION_FAILED in m]
+            stop_reason = failed[-1] if failed else fmu.do_step(step, time=0.0)
+            rows.append({"time": 0.0, **dict(zip(RECORDED, fmu.get(RECORDED)))})
+        while not stop_reason:
             values = dict(zip(RECORDED, fmu.get(RECORDED)))
             rows.append({"time": k * step, **values})
             if values["distance"] >= distance:

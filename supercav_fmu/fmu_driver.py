@@ -234,7 +234,8 @@ class FmuInstance:
         ------
         ParameterError
             An unknown name; a value not of the variable's FMI type (:func:`supercav_fmu.interface.type_problem`:
-            fmpy would round 1.9 to an Integer 1 and take 0.5 as a Boolean true); a parameter set during a run (the
+            fmpy would round 1.9 to an Integer 1 and take 0.5 as a Boolean true) or outside its range
+            (:func:`supercav_fmu.interface.value_problem`, the FMU's own check); a parameter set during a run (the
             FMU would discard the next step and stay stopped until the next :meth:`start`; a review of 2026-12-13).
         """
         fmu = self._open()
@@ -242,6 +243,8 @@ class FmuInstance:
         variable = interface.by_name().get(name)
         if variable is not None:
             problem = interface.type_problem(variable, value)
+            if problem is None and variable.type != "Boolean":
+                problem = interface.value_problem(variable, value)  # the FMU would refuse it at the next step
             if problem is not None:
                 raise ParameterError(f"{self._where}: {problem}")
             if variable.causality == "parameter" and not self._initializing:

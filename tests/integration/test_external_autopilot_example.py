@@ -131,3 +131,15 @@ def test_an_fmu_instance_refuses_a_parameter_during_a_run_and_a_value_of_the_wro
         fmu.set("delta_z", 1.0)  # an input: any time
         assert fmu.do_step(0.001) == ""
         assert fmu.get("delta_z_applied") == pytest.approx(fmu.get(["delta_z_applied"]))
+
+
+def test_an_fmu_instance_refuses_a_value_outside_its_range_at_once(fmu_path):
+    # Reference: the interface's range of cone_angle, [30, 180] deg (supercav_fmu/interface.py); the FMU itself
+    # refuses it only at the next step (a discard), which an external loop would meet one step late.
+    with FmuInstance(fmu_path, instance_name="ranges") as fmu:
+        fmu.start({})
+        with pytest.raises(ParameterError, match=r"cone_angle = 500.*valid range \[30, 180\] deg"):
+            fmu.set("cone_angle", 500.0)
+        with pytest.raises(ParameterError, match="delta_z = nan is not finite"):
+            fmu.set("delta_z", float("nan"))
+        assert fmu.do_step(0.001) == ""

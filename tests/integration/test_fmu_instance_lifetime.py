@@ -19,13 +19,14 @@ def test_two_live_fmu_instances_keep_their_own_messages(fmu_path):
         first.start({})
         with FmuInstance(fmu_path, instance_name="second") as second:
             second.start({})
-            first.set("cone_angle", 500.0)  # outside [30, 180] deg: the next step is discarded with the reason
-            reason = first.do_step(0.001)
-            assert "first: step discarded: input cone_angle = 500.0" in reason
-            assert any("cone_angle = 500.0" in message for message in first.messages)
+            # a step from a point where the FMU is not (FMI 2.0 section 4.2.2) is discarded with the reason (an
+            # out-of-range input, the first way this test provoked a discard, FmuInstance.set now refuses itself)
+            reason = first.do_step(0.001, time=5.0)
+            assert "first: step discarded" in reason and "currentCommunicationPoint = 5.0 s" in reason
+            assert any("currentCommunicationPoint = 5.0 s" in message for message in first.messages)
             assert second.messages == []
         # the second instance closed: the first still hears its model
-        assert "cone_angle = 500.0" in first.do_step(0.001) and first.time == 0.0
+        assert "currentCommunicationPoint = 5.0 s" in first.do_step(0.001, time=5.0) and first.time == 0.0
 
 
 CHILD = r'''
