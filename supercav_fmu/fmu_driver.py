@@ -194,6 +194,7 @@ class FmuInstance:
         self._unzipped = fmpy.extract(str(self.fmu_path))
         self._references = {v.name: v.valueReference for v in description.modelVariables}
         self._types = {v.name: v.type for v in description.modelVariables}
+        self._variables = interface.by_name()  # the interface's ranges and causalities, for set's checks
         #: The FMU's log messages since the last :meth:`start` (formatted, '%%' undone).
         self.messages: list[str] = []
         #: Time of the last communication point [s].
@@ -240,7 +241,7 @@ class FmuInstance:
         """
         fmu = self._open()
         reference = self._reference(name)
-        variable = interface.by_name().get(name)
+        variable = self._variables.get(name)
         if variable is not None:
             problem = interface.type_problem(variable, value)
             if problem is None and variable.type != "Boolean":

@@ -545,6 +545,21 @@ def test_the_domain_check_asks_for_one_run_of_the_regime_with_a_dry_frustum(monk
     assert rig.domain_check(pd.DataFrame(), rg.UPPER_WALL_PLANING) is None
 
 
+def _synthetic_trim_map(run_of_offset):
+    """A map table and its frames for a lower-wall trim at psi* = -1 deg (+14 deg adapter, 8.5 m/s, 40 deg) and its
+    neighbours 0.1 deg either side; ``run_of_offset(offset)`` gives each start's run frame."""
+    rows, frames = [], {}
+    for label, offset in (("lower-wall trim -0.1 deg", -0.1), ("lower-wall trim", 0.0), ("lower-wall trim +0.1 deg", 0.1)):
+        run = run_of_offset(offset)
+        row = dict.fromkeys(rig.RIG_MAP_COLUMNS, math.nan)
+        row.update(start_pitch_deg=-1.0 + offset, towing_speed_m_s=8.5, cone_angle_deg=40.0,
+                   regime=rg.classify_run(run, settle_time=rig.SETTLE_TIME).regime, error="", rotary_angle_deg=14.0,
+                   start_data=label, trim_pitch_deg=-1.0)
+        rows.append(row)
+        frames[rig.row_key(row)] = run
+    return pd.DataFrame(rows, columns=rig.RIG_MAP_COLUMNS), frames
+
+
 def test_steady_check_needs_the_continued_runs_to_hold():
     """A trim whose neighbours decay over the map's 1 s window but grow, or are stopped by the model, when continued
     to rig.STEADY_CONTINUATION is not steady (audit of 2026-12-13: every neighbour that passed at 1 s was stopped by
@@ -557,17 +572,7 @@ def test_steady_check_needs_the_continued_runs_to_hold():
         return pd.DataFrame({"time_s": t, "pitch_deg": -1.0 + offset * growth * np.cos(20.0 * t),
                              "wall_contact": np.full(t.size, rg.LOWER_WALL)})
 
-    starts = (("lower-wall trim -0.1 deg", -0.1), ("lower-wall trim", 0.0), ("lower-wall trim +0.1 deg", 0.1))
-    rows, frames = [], {}
-    for label, offset in starts:
-        run = frame(t1, offset, 0.0)
-        row = dict.fromkeys(rig.RIG_MAP_COLUMNS, math.nan)
-        row.update(start_pitch_deg=-1.0 + offset, towing_speed_m_s=8.5, cone_angle_deg=40.0,
-                   regime=rg.classify_run(run, settle_time=rig.SETTLE_TIME).regime, error="", rotary_angle_deg=14.0,
-                   start_data=label, trim_pitch_deg=-1.0)
-        rows.append(row)
-        frames[rig.row_key(row)] = run
-    table = pd.DataFrame(rows, columns=rig.RIG_MAP_COLUMNS)
+    table, frames = _synthetic_trim_map(lambda offset: frame(t1, offset, 0.0))
     neighbours = rig.steady_neighbours(table, frames, rg.LOWER_WALL_PLANING)
     assert sorted(case.start_data for case in neighbours) == ["lower-wall trim +0.1 deg", "lower-wall trim -0.1 deg"]
     assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING).status == "pass"  # the map's window alone
@@ -601,16 +606,7 @@ def test_steady_check_fails_when_either_neighbour_was_not_continued_or_stopped_a
         return pd.DataFrame({"time_s": t, "pitch_deg": -1.0 + offset * np.exp(-3.0 * t) * np.cos(20.0 * t),
                              "wall_contact": np.full(t.size, rg.LOWER_WALL)})
 
-    rows, frames = [], {}
-    for label, offset in (("lower-wall trim -0.1 deg", -0.1), ("lower-wall trim", 0.0), ("lower-wall trim +0.1 deg", 0.1)):
-        run = frame(t1, offset)
-        row = dict.fromkeys(rig.RIG_MAP_COLUMNS, math.nan)
-        row.update(start_pitch_deg=-1.0 + offset, towing_speed_m_s=8.5, cone_angle_deg=40.0,
-                   regime=rg.classify_run(run, settle_time=rig.SETTLE_TIME).regime, error="", rotary_angle_deg=14.0,
-                   start_data=label, trim_pitch_deg=-1.0)
-        rows.append(row)
-        frames[rig.row_key(row)] = run
-    table = pd.DataFrame(rows, columns=rig.RIG_MAP_COLUMNS)
+    table, frames = _synthetic_trim_map(lambda offset: frame(t1, offset))
     first, second = rig.steady_neighbours(table, frames, rg.LOWER_WALL_PLANING)
     both = {first.key: frame(t3, -0.1), second.key: frame(t3, 0.1)}
     assert rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, both).status == "pass"
