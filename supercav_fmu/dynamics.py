@@ -34,7 +34,6 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import constants
 from . import fins as fins_module
 from . import friction
 from . import planing as planing_module

@@ -37,7 +37,7 @@ from .balancing import Balance, balance, level_state, pivot_state
 from .cavitator import Cavitator, base_diameter_for_equivalent_disk, drag_coefficient_zero_sigma
 from .cavity_steady import SIGMA_MAX, cavity_max_diameter, max_diameter_kernel
 from .cavity_unsteady import LIFT_OFFSET_CHOICES as CAVITY_AXIS_LIFT
-from .cavity_unsteady import (UnsteadyCavity, _advance_sections, _cone, _frontal_volume_kernel, _length_kernel,
+from .cavity_unsteady import (_advance_sections, _cone, _frontal_volume_kernel, _length_kernel,
                               _lift_unit, _normalised, _sections_volume, raise_zero_lift_direction)
 from .checks import ParameterError, check_finite, check_range
 from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION, VALUE_LIFT_COEFFICIENT, VALUE_LIFT_DIRECTION,

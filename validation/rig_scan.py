@@ -56,7 +56,6 @@ import math
 import time as _time
 from dataclasses import dataclass
 
-import numpy as np
 import pandas as pd
 
 from supercav_fmu import simulation as _simulation

@@ -1149,11 +1149,11 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[dict[str, tuple[str, in
         if text.startswith("#") and ":" in text and text[1:].split(":", 1)[0].strip().lower() in known:
             key = text[1:].split(":", 1)[0].strip().lower()
             raise TankDataError(path, later + 1, f"# {key}", f"header line after the column line (line {column + 1}): "
-                                                             f"header lines must come before the column line")
+                                                             "header lines must come before the column line")
     for key in _HEADER_KEYS:
         if key not in header:
             raise TankDataError(path, None, f"# {key}", "required header line is missing "
-                                f"(the header needs '# source:', '# recorded: true|false', '# units:')")
+                                "(the header needs '# source:', '# recorded: true|false', '# units:')")
     return header, index
 
 

@@ -442,8 +442,8 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
         diverged = left or (value > reference and growth >= OPEN_LOOP_GROWTH_PER_100M)
         law = held_run.simulation.law
         checks.append(Check(f"fig9/open_loop_depth_change/{beta:g}", value, reference, "m", 0.0,
-                            f"section 7, Fig. 9 a: without stabilisation the balanced motion is unstable in depth "
-                            f"('for any beta_n'; the figure shows 40 deg)",
+                            "section 7, Fig. 9 a: without stabilisation the balanced motion is unstable in depth "
+                            "('for any beta_n'; the figure shows 40 deg)",
                             "pass" if diverged else "fail", "absolute",
                             f"diverged = a divergence event, or value > reference ({OPEN_LOOP_GROWTH_FACTOR:g} x the law "
                             f"({law}) run's {held:.4f} m from the same pitch-rate seed of {FIG9_PITCH_RATE_SEED:g} rad/s) "

@@ -46,7 +46,6 @@ def run_fmpy(spec):
 
 
 def run_libcosim(spec):
-    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -114,7 +113,7 @@ if __name__ == "__main__":
     try:
         main(sys.argv[1], sys.argv[2])
         code = 0
-    except BaseException as error:  # report, then leave without running the exit destructors
+    except BaseException:  # report, then leave without running the exit destructors
         import traceback
         traceback.print_exc()
         code = 1

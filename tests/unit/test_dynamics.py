@@ -68,6 +68,7 @@ def test_cavitator_force_in_body_axes_is_axial_drag_plus_normal_lift(balanced_40
     velocity_b = np.array([SPEED * math.cos(result.pitch), -SPEED * math.sin(result.pitch), 0.0])
     cav = dynamics.cavitator.loads(velocity_b, SIGMA, result.delta_z, 0.0, WATER)
     force = dynamics._cavitator_force_body(cav)
+    assert loads.cavitator_drag == pytest.approx(cav.drag, rel=1e-9)  # the loads evaluate the same inflow
     assert force[0] == pytest.approx(-cav.drag, rel=1e-12)
     assert force[1] == pytest.approx(abs(cav.lift), rel=1e-4)
     assert force[2] == 0.0

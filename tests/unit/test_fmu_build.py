@@ -18,7 +18,6 @@ import shutil
 import stat
 import subprocess
 import sys
-import textwrap
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path

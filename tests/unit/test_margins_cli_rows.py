@@ -15,8 +15,6 @@ docs/linearisation.md sections 3 and 8. What is verified:
 
 from __future__ import annotations
 
-import pytest
-
 from validation import margins_cli
 
 

@@ -8,8 +8,6 @@ known answer); the contact table of a synthetic step series; the CLI.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pandas as pd
 import pytest
