@@ -21,7 +21,7 @@ id                                  unit  what                                  
 ``fig12/cavitator_drag_up``         1     c_nx after > before (beta_n 60 -> 90 deg)      sign
 ``fig12/friction_drag_down``        1     c_bx after < before                           sign
 ``fig12/total_drag_down``           1     c_x after < before                            sign
-``fig13/partial_compensation``      1     L_c with beta_n control > without, after 6 s   sign
+``fig13/partial_compensation``      1     share of the shortening compensated, 6 s       > 0
 ``fig13/cavitator_drag_up``         1     c_nx after 6 s > at the start (with control)  sign
 ``fig13/total_drag_up``             1     c_x after 6 s > at the start (with control)   sign
 ==================================  ====  ==========================================  =========
@@ -652,16 +652,45 @@ def fig12_checks(frame) -> list[Check]:
     ]
 
 
+def compensated_share(length_start, length_held, length_controlled):
+    """Share of a cavity's shortening that a control compensates (Fig. 13's statement as a number).
+
+    Parameters
+    ----------
+    length_start : float
+        Cavity length before the disturbance [m].
+    length_held, length_controlled : float
+        Cavity length after it without and with the control [m].
+
+    Returns
+    -------
+    float
+        ``(length_controlled - length_held) / (length_start - length_held)`` [1]: 0 no compensation, 1 the start's
+        length restored, above 1 over-compensated, negative the control shortening the cavity further; NaN when
+        the uncontrolled cavity did not shorten (nothing to compensate).
+    """
+    shortening = length_start - length_held
+    if not shortening > 0.0:
+        return math.nan
+    return (length_controlled - length_held) / shortening
+
+
 def fig13_checks(runs) -> list[Check]:
     controlled, held = runs["with beta_n control"], runs["beta_n held at 60 deg"]
     length_c, length_h = controlled["cavity_length_m"].iloc[-1], held["cavity_length_m"].iloc[-1]
     start, final = controlled.iloc[0], controlled.iloc[-1]
     drag_source = ("section 9, Fig. 13: 'During the regulation, the total model drag increased due to the cavitation "
                    "drag growth'")
-    return [_flag("fig13/partial_compensation", length_c > length_h,
-                  "section 9, Fig. 13: raising beta_n compensates the cavity shortening of a depth increase",
-                  f"L_c after 6 s: {length_c:.2f} m with beta_n 60 -> 89 deg, {length_h:.2f} m at 60 deg "
-                  f"(start {controlled['cavity_length_m'].iloc[0]:.2f} m): partial compensation"),
+    length_start = float(controlled["cavity_length_m"].iloc[0])
+    compensated = compensated_share(length_start, length_h, length_c)
+    return [Check("fig13/partial_compensation", compensated, 0.0, "1", 0.0,
+                  "section 9, Fig. 13: raising beta_n compensates the cavity shortening of a depth increase "
+                  "('within certain limits'; the figure's curves are not in the text)",
+                  "pass" if compensated > 0.0 else "fail", "absolute",
+                  f"L_c after 6 s: {length_c:.2f} m with beta_n 60 -> 89 deg, {length_h:.2f} m at 60 deg, "
+                  f"{length_start:.2f} m at the start: {100.0 * compensated:.0f} % of the shortening compensated",
+                  "value > 0: the share (L_c controlled - L_c held) / (L_c at the start - L_c held) after 6 s; "
+                  "the paper gives no share, so any compensation passes"),
             _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,
                   f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg"),
             _flag("fig13/total_drag_up", final["c_x"] > start["c_x"], drag_source,

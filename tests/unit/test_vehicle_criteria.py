@@ -180,3 +180,34 @@ def test_the_fig13_drag_checks_follow_the_papers_statement_and_can_fail():
     assert statuses(run(0.55, 0.58, 4.9))["fig13/cavitator_drag_up"] == "pass"
     assert statuses(run(0.35, 0.70, 4.9))["fig13/cavitator_drag_up"] == "fail"
     assert statuses(run(0.55, 0.70, 4.5))["fig13/partial_compensation"] == "fail"
+
+
+def test_the_fig13_compensation_is_the_share_of_the_shortening():
+    """[P] section 9, Fig. 13: raising beta_n compensates the cavity's shortening by the depth step. The check's value
+    is the compensated share (L_c controlled - L_c held) / (L_c start - L_c held): synthetic lengths 5.6 m at the
+    start, 4.6 m held, 4.9 m controlled give 0.3 (exact, 1e-12); 5.6 m (the start restored) 1; a controlled cavity
+    shorter than the held one a negative share and "fail"; a held cavity that did not shorten NaN and "fail".
+    Until 2026-12-13 the value was 1 or 0, which hid how much of the shortening the control undid."""
+    import numpy as np
+    import pandas as pd
+
+    from validation import vehicle
+
+    time = np.linspace(0.0, 6.0, 7)
+
+    def run(length_end, length_start=5.6):
+        return pd.DataFrame({"time_s": time, "cavity_length_m": np.linspace(length_start, length_end, time.size),
+                             "c_nx": np.linspace(0.40, 0.55, time.size), "c_x": np.linspace(0.60, 0.70, time.size)})
+
+    def compensation(controlled, held):
+        checks = vehicle.fig13_checks({"with beta_n control": controlled, "beta_n held at 60 deg": held})
+        return next(c for c in checks if c.id == "fig13/partial_compensation")
+
+    partial = compensation(run(4.9), run(4.6))
+    assert partial.value == pytest.approx(0.3, rel=1e-12) and partial.status == "pass"
+    assert "30 % of the shortening compensated" in partial.note
+    assert compensation(run(5.6), run(4.6)).value == pytest.approx(1.0, rel=1e-12)
+    worse = compensation(run(4.4), run(4.6))
+    assert worse.value == pytest.approx(-0.2, rel=1e-12) and worse.status == "fail"
+    unshortened = compensation(run(5.7), run(5.6))
+    assert math.isnan(unshortened.value) and unshortened.status == "fail"
