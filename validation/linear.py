@@ -3323,6 +3323,39 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
     ]
 
 
+def closed_loop_check(beta: float, law: int, roots):
+    """``linear/closed_loop_all_modes_stable/<beta>``: 1 if every closed-loop root (Pade poles confirmed with the exact
+    delay) has Re < 0, reference 1 ([P] section 7, Fig. 9 b).
+
+    A failure is tagged "not reproduced" (the documented disagreement, docs/linearisation.md) only when every unstable
+    root is one of the fast delay-planing modes (|s| > :data:`DEPTH_MODE_LIMIT`), the modes the nonlinear model bounds
+    as a contact/no-contact cycle; an unstable depth mode (|s| < the limit) is a plain failure, and the note names
+    the fast modes only when there are some (an audit of 2026-12-13: every failure was tagged and described as
+    fast modes, whatever the unstable roots were)."""
+    from .report import tagged_note
+    from .results import compare
+
+    roots = np.asarray(roots)
+    unstable = roots[roots.real > 0.0]
+    fast = unstable[np.abs(unstable) > DEPTH_MODE_LIMIT]
+    slow = unstable[np.abs(unstable) <= DEPTH_MODE_LIMIT]
+    stable = bool(_max_real(roots) < 0.0)  # as TrimAnalysis.closed_loop_stable
+    text = (f"1 = every closed-loop mode with Re < 0; unstable modes (Pade poles confirmed as roots with the "
+            f"exact delay, delay_root): {_pole_text(unstable)} 1/s")
+    if fast.size:
+        text += (f"; {_pole_text(fast)} 1/s: the fast delay-planing modes (|s| > {DEPTH_MODE_LIMIT:g} rad/s) of "
+                 f"continuous planing; the nonlinear model turns them into a bounded contact/no-contact cycle; "
+                 f"docs/linearisation.md")
+    if slow.size:
+        text += (f"; {_pole_text(slow)} 1/s: an unstable depth mode (|s| <= {DEPTH_MODE_LIMIT:g} rad/s), not the "
+                 f"documented fast planing modes")
+    documented = bool(unstable.size) and not slow.size
+    note = (tagged_note("predicted", text) if stable or not documented
+            else tagged_note("not reproduced", f"predicted: {text}"))
+    return compare(f"linear/closed_loop_all_modes_stable/{beta:g}", float(stable), 1.0, "1", 0.0,
+                   f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion", note=note)
+
+
 def run(out_dir) -> list:
     """The ``linear`` part of ``python -m validation``: checks and figures (PNG) into ``out_dir``.
 
@@ -3358,17 +3391,7 @@ def run(out_dir) -> list:
         beta_id = f"{beta:g}"
         law = result.trim.stabilizer.law
         checks += _depth_mode_checks(beta, result.open_loop_depth_poles, result.closed_loop_depth_poles, law)
-        roots = result.closed_loop_roots
-        unstable = roots[roots.real > 0.0]
-        text = (f"1 = every closed-loop mode with Re < 0; unstable modes (Pade poles confirmed as roots with the "
-                f"exact delay, delay_root): "
-                f"{_pole_text(unstable)} 1/s: the fast delay-planing "
-                f"modes (|s| > {DEPTH_MODE_LIMIT:g} rad/s) of continuous planing; the nonlinear model turns them "
-                f"into a bounded contact/no-contact cycle; docs/linearisation.md")
-        checks.append(compare(f"linear/closed_loop_all_modes_stable/{beta_id}", float(result.closed_loop_stable), 1.0,
-                              "1", 0.0, f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion",
-                              note=(tagged_note("predicted", text) if result.closed_loop_stable
-                                    else tagged_note("not reproduced", f"predicted: {text}"))))
+        checks.append(closed_loop_check(beta, law, result.closed_loop_roots))
 
     # The same section 7 verdicts with the model's own gas balance linearised (docs/linearisation.md section 8):
     # the frozen p_c above is the main result, as for the rig; this says whether the verdicts hold for the
