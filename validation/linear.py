@@ -3286,7 +3286,8 @@ def effectiveness_checks(root: float, root_force: float) -> list:
             for name, value, what in (("moment", root, "dM_z/d(delta_z)"), ("force", root_force, "dF_y/d(delta_z)"))]
 
 
-def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str = "frozen") -> list:
+def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str = "frozen",
+                       extrapolated_delta_z: float | None = None) -> list:
     """The section 7 verdicts on the depth modes of one balance: ``.../depth_mode_open_loop_unstable/<beta>``
     (Fig. 9 a, a depth mode with Re > 0) and ``.../depth_mode_closed_loop_stable/<beta>`` (Fig. 9 b, law (16)/(17)
     ``law`` with k = (2, 5, 10): every depth mode with Re < 0), from the depth poles [1/s] of the linearisation
@@ -3301,6 +3302,7 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
         ("linear/gas_balance/", "with the model's gas balance linearised (the p_c-frozen check above: "
                                 "linear/depth_mode_open_loop_unstable): ", "with the model's gas balance linearised: "))
     open_unstable = bool(open_depth.size and np.max(open_depth.real) > 0.0)
+    extrapolated = extrapolation_text(extrapolated_delta_z)
     closed_stable = bool(closed_depth.size and np.max(closed_depth.real) < 0.0)
     growth = ""
     if open_unstable:
@@ -3315,15 +3317,31 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
         compare(f"{prefix}depth_mode_open_loop_unstable/{beta_id}", float(open_unstable), 1.0, "1", 0.0,
                 "paper section 7, Fig. 9 a: the balanced motion is unstable in depth for any beta_n",
                 note=tagged_note("predicted", f"{open_text}1 = a depth mode (|s| < {DEPTH_MODE_LIMIT:g} rad/s) "
-                                              f"with Re > 0: {_pole_text(open_depth)} 1/s{growth}")),
+                                              f"with Re > 0: {_pole_text(open_depth)} 1/s{growth}{extrapolated}")),
         compare(f"{prefix}depth_mode_closed_loop_stable/{beta_id}", float(closed_stable), 1.0, "1", 0.0,
+                NEAR_CRITICAL_SOURCE if extrapolated_delta_z is not None else
                 f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the depth",
                 note=tagged_note("predicted", f"{closed_text}1 = every depth mode with Re < 0: "
-                                              f"{_pole_text(closed_depth)} 1/s")),
+                                              f"{_pole_text(closed_depth)} 1/s{extrapolated}")),
     ]
 
 
-def closed_loop_check(beta: float, law: int, roots):
+#: The paper's words on the stabilisation near beta_cr ([P] section 7), for the closed-loop checks at the balances that
+#: continue eq. (1) beyond its 20 deg (80, 90 deg: |delta_z*| 24.7, 65 deg), where Table 3 is checked by its sign only.
+NEAR_CRITICAL_SOURCE = ("paper section 7: law (16)/(17), k = (2, 5, 10), shown stabilising at 40 deg only (Fig. 9 b); "
+                        "'for the cone angles close to the critical value beta_n = 86.85 deg this motion stabilization "
+                        "system will not work'")
+
+
+def extrapolation_text(delta_z: float | None) -> str:
+    """The sentence a linear check's note carries at a balance with |delta_z*| > 20 deg (``delta_z`` [rad]; None: "")."""
+    if delta_z is None:
+        return ""
+    return (f"; the balance continues eq. (1) beyond its 20 deg (delta_z* = {math.degrees(delta_z):+.2f} deg; Table 3 "
+            f"is checked there by the sign only, table3/sign): this point is outside the lift law's domain")
+
+
+def closed_loop_check(beta: float, law: int, roots, extrapolated_delta_z: float | None = None):
     """``linear/closed_loop_all_modes_stable/<beta>``: 1 if every closed-loop root (Pade poles confirmed with the exact
     delay) has Re < 0, reference 1 ([P] section 7, Fig. 9 b).
 
@@ -3349,11 +3367,13 @@ def closed_loop_check(beta: float, law: int, roots):
     if slow.size:
         text += (f"; {_pole_text(slow)} 1/s: an unstable depth mode (|s| <= {DEPTH_MODE_LIMIT:g} rad/s), not the "
                  f"documented fast planing modes")
+    text += extrapolation_text(extrapolated_delta_z)
     documented = bool(unstable.size) and not slow.size
     note = (tagged_note("predicted", text) if stable or not documented
             else tagged_note("not reproduced", f"predicted: {text}"))
-    return compare(f"linear/closed_loop_all_modes_stable/{beta:g}", float(stable), 1.0, "1", 0.0,
-                   f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion", note=note)
+    source = (NEAR_CRITICAL_SOURCE if extrapolated_delta_z is not None else
+              f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the motion")
+    return compare(f"linear/closed_loop_all_modes_stable/{beta:g}", float(stable), 1.0, "1", 0.0, source, note=note)
 
 
 def run(out_dir) -> list:
@@ -3390,8 +3410,10 @@ def run(out_dir) -> list:
             continue
         beta_id = f"{beta:g}"
         law = result.trim.stabilizer.law
-        checks += _depth_mode_checks(beta, result.open_loop_depth_poles, result.closed_loop_depth_poles, law)
-        checks.append(closed_loop_check(beta, law, result.closed_loop_roots))
+        beyond = result.trim.delta_z if result.trim.extrapolated else None  # 80, 90 deg: eq. (1) beyond 20 deg
+        checks += _depth_mode_checks(beta, result.open_loop_depth_poles, result.closed_loop_depth_poles, law,
+                                     extrapolated_delta_z=beyond)
+        checks.append(closed_loop_check(beta, law, result.closed_loop_roots, extrapolated_delta_z=beyond))
 
     # The same section 7 verdicts with the model's own gas balance linearised (docs/linearisation.md section 8):
     # the frozen p_c above is the main result, as for the rig; this says whether the verdicts hold for the
@@ -3404,7 +3426,8 @@ def run(out_dir) -> list:
         open_depth, closed_depth = depth_modes(trim, gas="balance")
         print(f"  {beta:g} deg: open loop {_pole_text(open_depth)}, law ({trim.stabilizer.law}) "
               f"{_pole_text(closed_depth)} 1/s", flush=True)
-        checks += _depth_mode_checks(beta, open_depth, closed_depth, trim.stabilizer.law, gas="balance")
+        checks += _depth_mode_checks(beta, open_depth, closed_depth, trim.stabilizer.law, gas="balance",
+                                     extrapolated_delta_z=trim.delta_z if trim.extrapolated else None)
 
     checks.append(root_count_check(
         "linear/unstable_root_count/vehicle",
