@@ -637,7 +637,8 @@ def fig12_checks(frame) -> list[Check]:
     threshold = FIG12_DELAY_TRANSITS * transit
     return [
         Check("fig12/delay", settling, threshold, "s", 0.0, source + ": 'the cavity reaction ... is of a delayed nature'",
-              "pass" if settling >= threshold else "fail", "absolute",
+              # finite only: response_time returns inf when L_c does not change at all (no reaction, not a delay)
+              "pass" if math.isfinite(settling) and settling >= threshold else "fail", "absolute",
               f"L_c settles (90 %) {settling:.2f} s after the beta_n step; the transit time L_c / V before it is "
               f"{1e3 * transit:.1f} ms (the factor {FIG12_DELAY_TRANSITS:g} chosen after the value was seen)",
               f"value >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
