@@ -439,7 +439,9 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
         value, held = depth_change(run), depth_change(held_run)
         reference, growth, _ = criteria[beta]
         left = run.event in DIVERGENCE_EVENTS
-        diverged = left or (value > reference and growth >= OPEN_LOOP_GROWTH_PER_100M)
+        # the growth path needs a run that reached its distance: one stopped by the model's own range or a non-finite
+        # state (not DIVERGENCE_EVENTS) has no trustworthy growth (a short run's windows reach back to its start)
+        diverged = left or (run.event is None and value > reference and growth >= OPEN_LOOP_GROWTH_PER_100M)
         law = held_run.simulation.law
         checks.append(Check(f"fig9/open_loop_depth_change/{beta:g}", value, reference, "m", 0.0,
                             "section 7, Fig. 9 a: without stabilisation the balanced motion is unstable in depth "
