@@ -3,7 +3,8 @@
 Everything is computed with :mod:`supercav_fmu` (in-process, the same code the FMU packs) and
 compared with :mod:`validation.paper_reference`. Check ids:
 
-==================================  ====  ==========================================  =========
+==================================  ====  ==========================================  ==
+
 id                                  unit  what                                        tolerance
 ==================================  ====  ==========================================  =========
 ``table3/delta_z/<beta>``           deg   balanced rotary angle delta_z* (section 6)   10 % rel.
@@ -678,6 +679,11 @@ def compensated_share(length_start, length_held, length_controlled):
     return (length_controlled - length_held) / shortening
 
 
+def _friction(row) -> float:
+    """c_bx of a cone-control row (c_x - c_nx when the frame has no c_bx column)."""
+    return float(row["c_bx"]) if "c_bx" in row.index else float(row["c_x"] - row["c_nx"])
+
+
 def fig13_checks(runs) -> list[Check]:
     controlled, held = runs["with beta_n control"], runs["beta_n held at 60 deg"]
     length_c, length_h = controlled["cavity_length_m"].iloc[-1], held["cavity_length_m"].iloc[-1]
@@ -697,7 +703,12 @@ def fig13_checks(runs) -> list[Check]:
             _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,
                   f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg"),
             _flag("fig13/total_drag_up", final["c_x"] > start["c_x"], drag_source,
-                  f"c_x {start['c_x']:.3f} at the start -> {final['c_x']:.3f} after 6 s with beta_n 60 -> 89 deg")]
+                  f"c_x {start['c_x']:.3f} at the start -> {final['c_x']:.3f} after 6 s with beta_n 60 -> 89 deg "
+                  f"(c_nx {final['c_nx'] - start['c_nx']:+.3f}, c_bx {_friction(final) - _friction(start):+.3f}); with "
+                  f"beta_n held at 60 deg the depth step alone takes c_x {held['c_x'].iloc[0]:.3f} -> "
+                  f"{held['c_x'].iloc[-1]:.3f}"
+                  + (": the rise does not need the cavitation drag's growth, so this sign does not test 'due to "
+                     "the cavitation drag growth'" if held["c_x"].iloc[-1] > held["c_x"].iloc[0] else ""))]
 
 
 # ----------------------------------------------------------------------------------------------
