@@ -769,8 +769,12 @@ def regime_check(table: pd.DataFrame, regime: str, assumptions_note: str, frames
     if len(found):
         first = found.iloc[0]
         from_trims_only = "start_data" in found and (found["start_data"] != GRID_START).all()
-        tag = (f"[predicted] only from starts within {TRIM_START_OFFSET_DEG:g} deg of the model's own trim whose "
-               f"disturbance decays, never from the study grid:" if from_trims_only else "[predicted]")
+        # a rig chosen while looking at which regimes appeared makes the regime a calibrated result (the project's
+        # rule for "calibrated": a model choice made on this very reference; an audit of 2026-12-13 found it
+        # tagged predicted beside the note's own "not an independent prediction")
+        basis = "[calibrated]" if NOT_INDEPENDENT in assumptions_note else "[predicted]"
+        tag = (f"{basis} only from starts within {TRIM_START_OFFSET_DEG:g} deg of the model's own trim whose "
+               f"disturbance decays, never from the study grid:" if from_trims_only else basis)
         window = (f" Classified over the map's window, t = {SETTLE_TIME:g}-{RUN_DURATION:g} s: whether the regime lasts "
                   f"beyond it is tank/regime/<wall>/steady's question (its trim neighbours continued to "
                   f"{STEADY_CONTINUATION:g} s)." if regime in STEADY_CHECKS else "")
@@ -994,6 +998,11 @@ def frequency_check(estimate, tank: TankTest, case_text: str, assumptions_note: 
                    FREQUENCY_TOLERANCE, reference.source, "relative", note=note)
 
 
+#: The words of the default rig's summary that make a regime found on it a calibrated result, not a prediction (the
+#: rig was picked from a hand sweep while looking at which regimes appeared): :func:`regime_check` tags on them.
+NOT_INDEPENDENT = "the regimes found are not an independent prediction"
+
+
 def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
     """One sentence naming the assumed rig (for the check notes): the repository's rig, a variant of it in
     ``tank_data/`` (no entry marked measured), or a user's file (``--rig-assumptions``) by its path, with the entries
@@ -1008,7 +1017,7 @@ def assumptions_summary(rig: RigAssumptions, tank: TankTest) -> str:
                 f"sweep and adopted after the report had been run on this rig (docs/rig-runs.md sections 20-21); its "
                 f"length, fins and cone are the earlier rig's, sized from "
                 f"the model's own tank cavity and picked from a hand sweep while looking at which regimes appeared "
-                f"(never at the frequency): the regimes found are not an independent prediction.")
+                f"(never at the frequency): {NOT_INDEPENDENT}.")
     if is_repository_file(path) and not rig.measured_names():
         return (f"ASSUMED rig variant of the repository (tank_data/{path.name}, not the default; its reasons and "
                 f"tank_data/README.md say how it was chosen): {_rig_numbers(rig, tank)}")
