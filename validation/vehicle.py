@@ -516,13 +516,21 @@ def departure_distance(run: Run, limit: float = DEPARTURE_LIMIT) -> float:
 def departure_checks(runs: dict) -> list[Check]:
     """Section 7, 'unstable for any beta_n': each long open-loop run leaves the balanced depth by more than
     :data:`DEPARTURE_LIMIT` within :data:`DEPARTURE_DISTANCE` (value: the distance [m] at which it did; the
-    ``criterion`` says so in words, from the same constants)."""
-    criterion = (f"|H - H0| > {DEPARTURE_LIMIT:g} m, or a divergence event, within reference "
-                 f"(= {DEPARTURE_DISTANCE:g} m); value: where")
+    ``criterion`` says so in words, from the same constants).
+
+    Leaving the band counts only while the depth error still grows as Fig. 9 a's divergence criterion asks
+    (:func:`depth_error_growth` >= :data:`OPEN_LOOP_GROWTH_PER_100M` over the run's last 100 m, the run ending
+    within the 25 m piece in which it left the band); a divergence event counts alone. Until 2026-12-13 (an audit)
+    any exit passed, so a slow drift of the balance (growth about 1.1 per 100 m) would have passed as an
+    instability; the report's six runs grew 1.58-2.64 x per 100 m when they left (measured then)."""
+    criterion = (f"|H - H0| > {DEPARTURE_LIMIT:g} m while still growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m, "
+                 f"or a divergence event, within reference (= {DEPARTURE_DISTANCE:g} m); value: where")
     checks = []
     for beta, run in runs.items():
         where = departure_distance(run)
-        left = not math.isnan(where)
+        growth = depth_error_growth(run)
+        diverged = run.event in DIVERGENCE_EVENTS
+        left = not math.isnan(where) and (diverged or growth >= OPEN_LOOP_GROWTH_PER_100M)
         end = float(run.frame["distance [m]"].iloc[-1])
         checks.append(Check(f"stability/open_loop_departure/{beta:g}", where if left else end,
                             DEPARTURE_DISTANCE, "m", 0.0,
@@ -533,8 +541,11 @@ def departure_checks(runs: dict) -> list[Check]:
                             f"H) or a divergence event ended the run, from the pitch-rate seed of "
                             f"{FIG9_PITCH_RATE_SEED:g} rad/s; passes when that happens within the reference (horizon and "
                             f"band chosen after the 500 m runs had been seen, docs/vehicle.md); "
-                            + ("" if left else f"|H - H0| stayed below the band (largest {depth_change(run):.3f} m), "
-                               "the value is where the run ended; ")
+                            + f"growth of |H - H0| over the last 100 m {growth:.2f}; "
+                            + ("" if left else (f"|H - H0| stayed below the band (largest {depth_change(run):.3f} m), "
+                                                if math.isnan(where) else
+                                                f"it left the band at {where:.0f} m without growing, ")
+                               + "the value is where the run ended; ")
                             + f"run ended: {run.reason}", criterion))
     return checks
 

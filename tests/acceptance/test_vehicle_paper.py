@@ -139,12 +139,15 @@ def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
     every Table 3 cone angle with a defined law (30, 40, 60, 120, 150, 180 deg). The horizon is beyond
     Fig. 9 a's 500 m (that figure's check is the strict xfail above) and was set after the 500 m runs were
     seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg), 962 m (40),
-    986 m (60), 630 m (120), 771 m (150), 1008 m (disk)."""
+    986 m (60), 630 m (120), 771 m (150), 1008 m (disk). Leaving counts while the error still grows by Fig. 9 a's
+    1.5 x per 100 m (vehicle.OPEN_LOOP_GROWTH_PER_100M; since an audit of 2026-12-13, measured then: 2.64, 2.12,
+    1.58, 1.81, 2.17, 2.02 x over the last 100 m), so a drift of the balance does not count as the instability."""
     run = vehicle.departure_runs(cone_angles=(beta,))[beta]
     assert run.event in (None, *vehicle.DIVERGENCE_EVENTS), run.reason
     where = vehicle.departure_distance(run)
     assert not math.isnan(where), f"|H - H0| stayed below 1 m: {vehicle.depth_change(run):.3f} m over 1500 m"
     assert where <= vehicle.DEPARTURE_DISTANCE
+    assert run.event in vehicle.DIVERGENCE_EVENTS or vehicle.depth_error_growth(run) >= vehicle.OPEN_LOOP_GROWTH_PER_100M
 
 
 def test_law_17_holds_depth_over_500_m(stabilised_run):

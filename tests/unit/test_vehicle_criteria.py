@@ -62,6 +62,20 @@ def test_a_divergence_event_counts_as_departure_where_it_ended_the_run():
     assert check.status == "pass"
 
 
+def test_a_departure_without_growth_fails():
+    """An audit of 2026-12-13: a slow drift of the balance is not the instability of section 7. Reference: the
+    Fig. 9 a growth rule, vehicle.OPEN_LOOP_GROWTH_PER_100M = 1.5 per 100 m, exact. Synthetic runs stopped 25 m
+    after leaving the 1 m band: a ramp H - H0 = s / 1000 m (growth (1.025) / (0.925) = 1.11) fails with the exit
+    named; 1e-3 exp(s / 100 m) (growth about e) passes at 691 m. Until then any exit passed."""
+    distance = np.arange(0.0, 1025.5, 0.5)
+    (drift,) = vehicle.departure_checks({40.0: synthetic_run(distance, 10.0 + distance / 1000.0)})
+    assert drift.status == "fail" and "left the band at 1000 m without growing" in drift.note
+    assert drift.value == pytest.approx(1025.0)
+    distance = np.arange(0.0, 716.5, 0.5)
+    (growing,) = vehicle.departure_checks({40.0: synthetic_run(distance, 10.0 + 1e-3 * np.exp(distance / 100.0))})
+    assert growing.status == "pass" and growing.value == pytest.approx(691.0, abs=0.5)
+
+
 def test_depth_error_growth_compares_the_last_two_100_m():
     """H - H0 = 1e-3 (exp(s / 100 m) - 1) over 500 m: (e^5 - 1) / (e^4 - 1) = 2.750; a constant offset gives 1."""
     distance = np.arange(0.0, 500.5, 0.5)
@@ -114,7 +128,8 @@ def test_threshold_checks_state_their_criterion_from_the_constants_they_use(monk
     assert checks["fig9/closed_loop_depth_error/40"].criterion == "value < reference (= 0.01 m) and no event"
     flat = synthetic_run(np.arange(0.0, 100.0), np.full(100, 10.0))
     assert vehicle.departure_checks({40.0: flat})[0].criterion == (
-        "|H - H0| > 1 m, or a divergence event, within reference (= 1500 m); value: where")
+        "|H - H0| > 1 m while still growing ≥ 1.5× per 100 m, or a divergence event, within reference (= 1500 m); "
+        "value: where")
     monkeypatch.setattr(vehicle, "OPEN_LOOP_GROWTH_FACTOR", 20.0)
     monkeypatch.setattr(vehicle, "CLOSED_LOOP_LIMIT", 0.02)
     monkeypatch.setattr(vehicle, "DEPARTURE_DISTANCE", 900.0)
