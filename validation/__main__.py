@@ -160,7 +160,7 @@ def run_parts(names: list[str], out_dir: Path, require: bool, run_started: str =
 def check_line(name: str, check: Check) -> str:
     """The console line of one check of part ``name``: outcome, id, value against reference, tolerance, source
     (``rig --recorded-only``'s lines, every check)."""
-    label = report.check_outcome({"status": check.status, "note": check.note}).upper()
+    label = report.check_outcome({"id": check.id, "status": check.status, "note": check.note}).upper()
     return (f"[{name}]   {label} {check.id}: {check.value:.6g} vs {check.reference:.6g} {check.unit} "
             f"(tol {check.tolerance:g} {check.tolerance_kind}; {check.source})")
 

@@ -15,8 +15,9 @@ What a part does to appear in the report
   ``[calibrated] fitted on ...``, ``[predicted] ...``, ``[verification] ...`` (the code checked
   against itself: a linear model against finite differences or nonlinear runs, a Pade order
   against a higher one; no paper or tank number is predicted), ``[not reproduced] ...`` (a failing
-  check so tagged counts as "not reproduced", not as "failed"). Untagged notes are read by
-  keywords (:func:`basis_label`).
+  check so tagged counts as "not reproduced", not as "failed", when its id is one of the documented
+  disagreements of :mod:`validation.known_disagreements`; otherwise it is a failure). Untagged notes are read
+  by keywords (:func:`basis_label`).
 
 The page (:func:`write_report`): the input files of the run (``results.json``'s ``"inputs"``: path and sha256 of
 the rig assumptions and the tank test, a user-supplied one as a warning; :func:`input_line`), a summary (checks
@@ -51,6 +52,7 @@ from typing import Iterable, Mapping
 
 from supercav_fmu.checks import ParameterError
 
+from . import known_disagreements
 from .results import RESULTS_FILE, read_inputs, read_results
 
 REPORT_FILE = "index.html"
@@ -512,15 +514,30 @@ def check_outcome(record: Mapping) -> str:
     """:data:`OUTCOME_PASS`, :data:`OUTCOME_FAIL` or :data:`OUTCOME_NOT_REPRODUCED` of one check.
 
     ``status`` "pass" is a pass. A failing check is "not reproduced" when its status says so
-    ("xfail", "not reproduced", "not-reproduced") or its note starts with ``[not reproduced]``;
-    every other status (including a missing one) is a failure.
+    ("xfail", "not reproduced", "not-reproduced") or its note starts with ``[not reproduced]``, *and* its
+    ``id`` is one of the documented disagreements (:mod:`validation.known_disagreements`); every other
+    status (including a missing one), and a tagged failure whose id is not documented, is a failure
+    (:func:`undocumented_claim` tells the two apart).
     """
     status = str(record.get("status", "")).strip().lower().replace("-", " ").replace("_", " ")
     if status == "pass":
         return OUTCOME_PASS
-    if status in ("xfail", "not reproduced") or note_tag(record.get("note", "")) == "not reproduced":
+    if _claims_not_reproduced(record, status) and known_disagreements.is_documented(record.get("id")):
         return OUTCOME_NOT_REPRODUCED
     return OUTCOME_FAIL
+
+
+def _claims_not_reproduced(record: Mapping, status: str) -> bool:
+    return status in ("xfail", "not reproduced") or note_tag(record.get("note", "")) == "not reproduced"
+
+
+def undocumented_claim(record: Mapping) -> bool:
+    """True for a failing check tagged "not reproduced" whose id is not a documented disagreement
+    (:mod:`validation.known_disagreements`): :func:`check_outcome` counts it as a failure, and the summary
+    says why."""
+    status = str(record.get("status", "")).strip().lower().replace("-", " ").replace("_", " ")
+    return (status != "pass" and _claims_not_reproduced(record, status)
+            and not known_disagreements.is_documented(record.get("id")))
 
 
 def basis_label(note: str) -> str:
@@ -637,6 +654,11 @@ def problem_summary(record: Mapping) -> str:
     value > reference ..."); a check without a value, or with tolerance 0 and no criterion (a yes/no check,
     a criterion only its note states), the start of its note without the tag, cut at
     :data:`SUMMARY_NOTE_LENGTH` characters."""
+    if undocumented_claim(record):
+        return ("tagged 'not reproduced', but not one of the documented disagreements "
+                "(validation/known_disagreements.py), so counted as a failure: "
+                + problem_summary({key: value for key, value in record.items() if key not in ("status", "note")}
+                                  | {"status": "fail", "note": _untagged(record.get("note", ""))}))
     unit = record.get("unit", "")
     value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
     criterion = (record.get("criterion") or "").strip()
@@ -648,10 +670,14 @@ def problem_summary(record: Mapping) -> str:
         return (f"computed {shown(value)}, reference {shown(reference)} "
                 f"{format_tolerance(tolerance, record.get('tolerance_kind', 'absolute'), unit)}; "
                 f"deviation {format_deviation(value, reference)}")
-    note = record.get("note", "") or ""
-    match = _TAG_PATTERN.match(note)
-    text = (note[match.end():] if match and note_tag(note) else note).strip() or "see its row"
+    text = _untagged(record.get("note", "")).strip() or "see its row"
     return text if len(text) <= SUMMARY_NOTE_LENGTH else text[:SUMMARY_NOTE_LENGTH - 1].rstrip() + "…"
+
+
+def _untagged(note) -> str:
+    note = note or ""
+    match = _TAG_PATTERN.match(note)
+    return note[match.end():] if match and note_tag(note) else note
 
 
 def count_outcomes(records: Iterable[Mapping]) -> dict[str, int]:

@@ -110,7 +110,7 @@ def test_the_report_checks_the_lower_wall_trims_stability_and_tags_the_disagreem
     checks = {check.id: check for check in lin._rig_checks(analyses, lin.tank_ricochet_frequency())}
     stable = checks["linear/rig/8.5/40/lower_wall_trim_stable"]
     assert stable.value == 0.0 and "steady planing on the lower wall" in stable.source
-    assert report.check_outcome({"status": stable.status, "note": stable.note}) == report.OUTCOME_NOT_REPRODUCED
+    assert report.check_outcome({"id": stable.id, "status": stable.status, "note": stable.note}) == report.OUTCOME_NOT_REPRODUCED
     assert "linear/rig/8.5/40/upper_wall_trim_stable" not in checks
     assert "delays at DC" in checks["linear/rig/8.5/40/quasi_steady_stiffness"].note
 

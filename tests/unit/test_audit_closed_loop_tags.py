@@ -15,7 +15,7 @@ from validation.report import check_outcome, note_tag
 
 
 def _record(check):
-    return {"status": check.status, "note": check.note}
+    return {"id": check.id, "status": check.status, "note": check.note}
 
 
 def test_fast_planing_modes_alone_are_the_documented_not_reproduced():

@@ -46,18 +46,18 @@ def test_nan_equals_nan_and_a_value_appearing_is_a_change():
     (1.0, 2.0, "[not reproduced] documented", "worse", True),  # pass -> not reproduced
 ])
 def test_outcome_order_pass_not_reproduced_fail(old_value, new_value, note, change, regression):
-    """Reference: the order pass < not reproduced < fail of report.check_outcome (a tagged failing note is
-    'not reproduced'); a move to the right is a regression."""
-    old = [_record("a", old_value, note=note if old_value == 2.0 else "")]
-    new = [_record("a", new_value, note=note if new_value == 2.0 else "")]
+    """Reference: the order pass < not reproduced < fail of report.check_outcome (a tagged failing note of a
+    documented disagreement, here table3/psi/150, is 'not reproduced'); a move to the right is a regression."""
+    old = [_record("table3/psi/150", old_value, note=note if old_value == 2.0 else "")]
+    new = [_record("table3/psi/150", new_value, note=note if new_value == 2.0 else "")]
     (difference,) = cmp.compare_records(old, new)
     assert difference.change == change
     assert cmp.is_regression([difference]) is regression
 
 
 def test_not_reproduced_to_fail_is_worse():
-    old = [_record("a", 2.0, note="[not reproduced] documented")]
-    new = [_record("a", 2.0)]
+    old = [_record("table3/psi/150", 2.0, note="[not reproduced] documented")]
+    new = [_record("table3/psi/150", 2.0)]
     (difference,) = cmp.compare_records(old, new)
     assert (difference.old_outcome, difference.new_outcome, difference.change) == ("not reproduced", "fail", "worse")
 

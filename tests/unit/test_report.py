@@ -20,10 +20,19 @@ from hypothesis import strategies as st
 
 from supercav_fmu.checks import ParameterError
 from validation import __main__ as cli
-from validation import fmu_step, report
+from validation import fmu_step, known_disagreements, report
 from validation.results import Check, compare, merge_results, read_results
 
 FIXED_ENVIRONMENT = {"date (UTC)": "2026-01-01 00:00:00", "numpy": "test"}
+
+
+
+@pytest.fixture(autouse=True)
+def documented_test_doubles(monkeypatch):
+    """The test doubles' tagged failures are documented disagreements, registered as the real ones are
+    (validation.known_disagreements: without an entry a tagged failure counts as a failure)."""
+    for check_id in ("fake/known", "known/1"):
+        monkeypatch.setitem(known_disagreements.DOCUMENTED, check_id, ("docs/report.md", "# "))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -105,10 +114,13 @@ def fake_run(tmp_path, monkeypatch):
 @pytest.mark.parametrize("record, expected", [
     ({"status": "pass", "note": ""}, report.OUTCOME_PASS),
     ({"status": "fail", "note": ""}, report.OUTCOME_FAIL),
-    ({"status": "fail", "note": "[not reproduced] documented"}, report.OUTCOME_NOT_REPRODUCED),
-    ({"status": "fail", "note": "[Not-Reproduced] documented"}, report.OUTCOME_NOT_REPRODUCED),
-    ({"status": "xfail"}, report.OUTCOME_NOT_REPRODUCED),
-    ({"status": "not-reproduced"}, report.OUTCOME_NOT_REPRODUCED),
+    ({"id": "table3/psi/150", "status": "fail", "note": "[not reproduced] documented"}, report.OUTCOME_NOT_REPRODUCED),
+    ({"id": "table3/psi/150", "status": "fail", "note": "[Not-Reproduced] documented"},
+     report.OUTCOME_NOT_REPRODUCED),
+    ({"id": "tank/ricochet_frequency", "status": "xfail"}, report.OUTCOME_NOT_REPRODUCED),
+    ({"id": "tank/cavity/below_free_surface/120", "status": "not-reproduced"}, report.OUTCOME_NOT_REPRODUCED),
+    ({"id": "table3/psi/40", "status": "fail", "note": "[not reproduced] not a documented one"}, report.OUTCOME_FAIL),
+    ({"status": "fail", "note": "[not reproduced] without an id"}, report.OUTCOME_FAIL),
     ({"status": "pass", "note": "[not reproduced] but it passes"}, report.OUTCOME_PASS),
     ({"status": "garbage"}, report.OUTCOME_FAIL),
     ({}, report.OUTCOME_FAIL),
@@ -165,7 +177,7 @@ def test_formatting():
 @settings(max_examples=50, deadline=None)
 @given(st.lists(st.sampled_from(["pass", "fail", "xfail", "other"]), max_size=30))
 def test_counts_add_up(statuses):
-    counts = report.count_outcomes({"status": status} for status in statuses)
+    counts = report.count_outcomes({"id": "table3/psi/150", "status": status} for status in statuses)
     assert counts["total"] == len(statuses)
     assert counts[report.OUTCOME_PASS] == statuses.count("pass")
     assert counts[report.OUTCOME_NOT_REPRODUCED] == statuses.count("xfail")
@@ -286,7 +298,7 @@ def test_page_summary_rows_and_labels(fake_run):
 def test_problem_summary_without_a_tolerance_comparison_gives_the_note():
     """A check without a value, or a yes/no check (tolerance 0), is summarised by its note, tag removed, cut
     at SUMMARY_NOTE_LENGTH characters with an ellipsis."""
-    missing = {"id": "x", "value": None, "reference": 1.0, "unit": "m", "tolerance": 0.1,
+    missing = {"id": "fake/known", "value": None, "reference": 1.0, "unit": "m", "tolerance": 0.1,
                "note": "[not reproduced] the part raised"}
     assert report.problem_summary(missing) == "the part raised"
     yes_no = {"id": "y", "value": 0.0, "reference": 1.0, "unit": "1", "tolerance": 0.0, "note": "[predicted] " + "w" * 300}

@@ -1,0 +1,66 @@
+"""The documented disagreements (validation.known_disagreements): a failing check counts as "not reproduced" only
+when its id is listed there with the page that explains it (an audit of 2026-12-13: until then the tag alone
+decided, so a regression of a check whose builder tags every failure would have been shown as the old, explained
+disagreement)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from validation import known_disagreements as known
+from validation import report
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("pattern", sorted(known.DOCUMENTED))
+def test_every_documented_disagreement_names_a_heading_that_exists(pattern):
+    """Reference: the repository's docs. Each entry's doc exists and has a line that starts with the entry's
+    heading (exact text), so the report's "not reproduced" always points at a written explanation."""
+    doc, heading = known.DOCUMENTED[pattern]
+    lines = (ROOT / doc).read_text(encoding="utf-8").splitlines()
+    assert any(line.startswith(heading) for line in lines), f"{doc} has no heading starting {heading!r}"
+
+
+def test_parametrised_ids_match_their_pattern_and_others_do_not():
+    assert known.documentation("linear/rig/8.5/40/lower_wall_trim_stable") == known.DOCUMENTED[
+        "linear/rig/*/*/lower_wall_trim_stable"]
+    assert known.is_documented("tank/cavity/below_free_surface/60")
+    assert not known.is_documented("linear/rig/8.5/40/pitch_mode_frequency")  # a plain failure (3.06 vs 4.6 Hz)
+    assert not known.is_documented("table3/psi/40")
+    assert not known.is_documented(None) and not known.is_documented(3.0)
+
+
+def test_an_undocumented_not_reproduced_claim_is_a_failure_and_says_why():
+    """A tagged failure of an id outside the list (here table3/psi/40, which passes today) counts as a failure in
+    the summary, the counts and --strict; the summary line names the list and keeps the numbers."""
+    record = {"id": "table3/psi/40", "value": 0.60, "reference": 0.5499, "unit": "deg", "tolerance": 0.05,
+              "tolerance_kind": "relative", "status": "fail", "note": "[not reproduced] an old explanation"}
+    assert report.check_outcome(record) == report.OUTCOME_FAIL
+    assert report.undocumented_claim(record)
+    summary = report.problem_summary(record)
+    assert summary.startswith("tagged 'not reproduced', but not one of the documented disagreements")
+    assert "computed 0.6 deg, reference 0.5499 deg" in summary
+    assert report.count_outcomes([record])[report.OUTCOME_FAIL] == 1
+    documented = record | {"id": "table3/psi/150"}
+    assert report.check_outcome(documented) == report.OUTCOME_NOT_REPRODUCED
+    assert not report.undocumented_claim(documented)
+    assert not report.undocumented_claim(record | {"status": "pass"})
+
+
+def test_the_last_reports_not_reproduced_checks_are_all_documented():
+    """The 31 checks of the report of 2801f94 (fresh clone, 2026-12-13) that were not reproduced, by id: each is
+    in the list (this is the list's premise; a new one must be added with its explanation, not by the tag)."""
+    ids = ["table3/psi/150", "table3/delta_z/180", "table3/psi/180", "fig8/linearity/delta_z/30",
+           "fig8/linearity/psi/30", "fig9/open_loop_depth_change/40", "fig9/open_loop_depth_change/180",
+           "fig10/surface_distance/40", "tank/regime/ricochet", "tank/regime/lower_wall_planing/steady",
+           "tank/regime/upper_wall_planing/steady", "tank/regime/upper_wall_planing/in_planing_domain",
+           "tank/ricochet_frequency", "tank/cavity/breathing_stable", "tank/conditions/cavitation_number/40",
+           "tank/conditions/cavitation_number/60"]
+    ids += [f"tank/cavity/below_free_surface/{cone}" for cone in (40, 60, 120, 180)]
+    ids += ["linear/closed_loop_all_modes_stable/80", "linear/closed_loop_all_modes_stable/90"]
+    ids += [f"linear/rig/{speed:g}/{cone}/lower_wall_trim_stable" for speed in (7, 8.5, 10) for cone in (40, 60, 120)]
+    assert len(ids) == 31
+    assert [check_id for check_id in ids if not known.is_documented(check_id)] == []
