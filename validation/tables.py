@@ -92,12 +92,16 @@ _DISK_VALUE_CHOSEN = ("the disk's |c_y0^delta| = 0.783 is [P]'s section 2 value,
 #: choice of the model was made on this very reference (a printed sign corrected, a published value preferred,
 #: which length is reported), "predicted" where the paper's formulas are evaluated and nothing was chosen on it.
 BASIS = {
-    "table1/gamma": ("predicted", "eq. (5) with c_x0 of eq. (13) evaluated; nothing fitted on Table 1"),
-    "table1/c_x0": ("predicted", "eq. (13) evaluated; nothing fitted on Table 1"),
+    "table1/gamma": ("predicted", "eq. (5) with c_x0 of eq. (13) evaluated; nothing fitted on Table 1 (the paper "
+                                  "computed Table 1 by the same formulas, so this checks their implementation and the "
+                                  "printed coefficients, not the physics)"),
+    "table1/c_x0": ("predicted", "eq. (13) evaluated; nothing fitted on Table 1 (the paper computed Table 1 by the "
+                                 "same formula: a check of its implementation and its printed coefficients)"),
     "table1/c_y0_delta": ("calibrated", "the sign of eq. (2)'s cubic term was chosen on Table 1 and beta_cr "
                                         "(printed +, the model's -; docs/physics-cavitator.md section 2); its "
                                         "coefficients are the paper's"),
-    "table2/D_n": ("predicted", "eq. (5) with D_n^(e) = 70 mm; nothing fitted on Table 2"),
+    "table2/D_n": ("predicted", "eq. (5) with D_n^(e) = 70 mm; nothing fitted on Table 2 (gamma D_n^(e): a check of "
+                                "the implementation, as table1/gamma)"),
     "table2/F_nx": ("predicted", "eq. (11) with the flat-plate Prandtl-Schlichting friction the architecture "
                                  "names; no friction factor fitted on Table 2 (docs/physics-cavitator.md section 4)"),
     "text/beta_critical": ("calibrated", "root of eq. (2), whose cubic term's sign was chosen on Table 1 and on this "

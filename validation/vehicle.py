@@ -156,7 +156,9 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
             reference = math.copysign(1.0, row["delta_z* paper [deg]"])
             checks.append(compare(f"table3/sign/{key}", value, reference, "1", 0.0,
                                   "Table 3, sign of delta_z* either side of beta_cr = 86.85 deg",
-                                  note=f"delta_z* = {row['delta_z* [deg]']:.2f} deg; {row['note']}",
+                                  note=f"delta_z* = {row['delta_z* [deg]']:.2f} deg; {row['note']}; the sign follows "
+                                       "that of eq. (2)'s c_y0^delta, which changes at beta_cr (table1/c_y0_delta, "
+                                       "whose cubic's sign was chosen on Table 1)",
                                   criterion="exact: the same sign (+1 or -1) as the paper's delta_z*"))
             continue
         note = f"{DISK_NOTE}; {TABLE3_BASIS}" if beta == 180.0 else f"calibrated; {TABLE3_BASIS}"
@@ -280,7 +282,10 @@ def fig8_checks(frame: pd.DataFrame, tolerance: float = FIG8_LINEARITY_TOLERANCE
             checks.append(compare(
                 f"fig8/linearity/{name}/{beta:g}", departure, 0.0, "1", tolerance, FIG8_SOURCE,
                 note=(f"prediction; slope {slope / 10:+.4f} deg per 0.1 of x_c / L over {x.min():.2f}-{x.max():.2f} "
-                      f"(ASSUMED range, {len(x)} balances); {contact}"),
+                      f"(ASSUMED range, {len(x)} balances); {contact}"
+                      + ("; with the tail load at a fixed station the cavitator's lift is linear in x_c by statics "
+                         "for any tail law, so delta_z*'s line mostly tests eq. (1)'s linearity in delta; psi*'s is "
+                         "the test of the afterbody's loads" if name == "delta_z" else "")),
                 criterion=(f"largest departure from the least-squares line <= {tolerance:g} of the line's rise over "
                            f"x_c / L {x.min():.2f}-{x.max():.2f}")))
     return checks
@@ -658,7 +663,8 @@ def fig12_checks(frame) -> list[Check]:
               f"value >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
 
         _flag("fig12/cavitator_drag_up", final["c_nx"] > before["c_nx"], source,
-              f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f}"),
+              f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f} (eq. (13)'s c_x0 rises with beta_n, so this sign "
+              "follows from the formula)"),
         _flag("fig12/friction_drag_down", final["c_bx"] < before["c_bx"], source,
               f"c_bx {before['c_bx']:.3f} -> {final['c_bx']:.3f}"),
         _flag("fig12/total_drag_down", final["c_x"] < before["c_x"], source,
@@ -712,7 +718,8 @@ def fig13_checks(runs) -> list[Check]:
                   "value > 0: the share (L_c controlled - L_c held) / (L_c at the start - L_c held) after 6 s; "
                   "the paper gives no share, so any compensation passes"),
             _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,
-                  f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg"),
+                  f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg "
+                  "(eq. (13)'s c_x0 rises with beta_n, so this sign follows from the formula)"),
             _flag("fig13/total_drag_up", final["c_x"] > start["c_x"], drag_source,
                   f"c_x {start['c_x']:.3f} at the start -> {final['c_x']:.3f} after 6 s with beta_n 60 -> 89 deg "
                   f"(c_nx {final['c_nx'] - start['c_nx']:+.3f}, c_bx {_friction(final) - _friction(start):+.3f}); with "
