@@ -527,3 +527,116 @@ def test_delta_z_from_balance_offsets_the_open_loop_input_from_the_trim():
 def test_delta_z_from_balance_needs_a_balanced_start(parameters):
     with pytest.raises(ParameterError, match=r"delta_z_from_balance = true needs a balanced start"):
         Simulation.from_parameters({"autopilot": False, "delta_z_from_balance": True, **parameters})
+
+
+def test_partial_cavitation_afterbody_buoyancy_and_friction_at_hand_values():
+    """The body behind the closure (partial cavitation, ``wetted_length`` branch of ``loads_kernel``).
+
+    At sigma = 0.05 (disk-equivalent 40 deg cone, 120 m/s, 10 m, zero pitch and rates, ``speed_mode = 1`` so
+    that no thrust enters the ``other`` group) the cavity closes ahead of the transom, on the cylinder, so the
+    wetted part is a cylinder of radius R = 0.17 m and length l_w = L - L_cavity. References, each evaluated
+    here by hand:
+
+    * buoyancy (Archimedes): B = rho g pi R^2 l_w upward, acting at the centroid of the wetted cylinder,
+      x = x_cg - L + l_w / 2 in body axes (x forward from the mass centre), so M_z = x B (nose down);
+    * skin friction F_bx ([P] section 9, "the skin friction drag of the wetted part of the body"):
+      F = 1/2 rho V^2 c_f(Re) A_w, A_w = 2 pi R l_w, Re = V l_w / nu, with the Prandtl-Schlichting
+      c_f = 0.455 / (log10 Re)^2.58 (Schlichting, Boundary-Layer Theory, 7th ed., ch. XXI, turbulent flat
+      plate; written out here, not taken from ``friction``), directed against the motion (-x_b at zero pitch).
+
+    The total force and moment (what the equations of motion integrate) must be the sum of the load groups.
+    Tolerance: relative 1e-9 (the same arithmetic in another order). Guards the terms no other unit or
+    acceptance test fixes: a buoyancy without pi (-68 %), its centroid at x_cg - L - l_w/2, the friction
+    doubled, or along +v all passed the unit tier and the acceptance tier (mutation audit 2026-12-13).
+    """
+    vehicle = Vehicle()
+    cavitator = Cavitator.equivalent_to_disk(vehicle.equivalent_disk_diameter, math.radians(40.0),
+                                             on_out_of_range="clip")
+    dynamics = VehicleDynamics(vehicle, WATER, cavitator, speed_mode=1)
+    state = level_state(DEPTH, SPEED, 0.0)
+    controls = Controls(delta_z=0.0, cone_angle=math.radians(40.0))
+    cavity, pressure = dynamics.steady_cavity(state, controls, 0.05, SPACING)
+    loads, groups = dynamics.load_groups(state, controls, cavity, pressure)
+    wetted = vehicle.length - cavity.length
+    assert vehicle.cylinder_start < cavity.length < vehicle.length - 0.5  # closes on the cylinder, 0.5 m ahead
+    assert loads.wetted_length == pytest.approx(wetted, rel=1e-12)
+    assert loads.planing_force == 0.0
+    radius = 0.5 * vehicle.body_diameter
+    buoyancy = WATER.density * WATER.gravity * math.pi * radius ** 2 * wetted
+    reynolds = SPEED * wetted / WATER.kinematic_viscosity
+    c_f = 0.455 / math.log10(reynolds) ** 2.58
+    friction = 0.5 * WATER.density * SPEED ** 2 * c_f * 2.0 * math.pi * radius * wetted
+    force, moment = groups["other"]
+    assert loads.body_friction == pytest.approx(friction, rel=1e-9)
+    assert force[0] == pytest.approx(-friction, rel=1e-9)
+    assert force[1] == pytest.approx(buoyancy, rel=1e-9)
+    assert abs(force[2]) < 1e-9 * buoyancy
+    assert moment[2] == pytest.approx((vehicle.x_cg - vehicle.length + 0.5 * wetted) * buoyancy, rel=1e-9)
+    # ... and the totals the equations of motion integrate are the sum of the groups (body axes = earth axes at
+    # zero pitch; load_groups_from_values' contract), so the hand values above hold in the total as well
+    np.testing.assert_allclose(loads.force_earth, sum(f for f, _ in groups.values()), rtol=0.0, atol=1e-9 * friction)
+    np.testing.assert_allclose(loads.moment_body, sum(m for _, m in groups.values()), rtol=0.0, atol=1e-9 * friction)
+
+
+@pytest.mark.parametrize("pitch_deg, pitch_rate", [(0.0, 0.5), (3.0, -0.8)])
+def test_pivot_state_keeps_the_pivot_at_the_carriage(pitch_deg, pitch_rate):
+    """``balancing.pivot_state``: the towed rig's pivot moves with the carriage.
+
+    Reference, rigid-body kinematics (any mechanics text, e.g. [LL] section 31): a point P fixed in the
+    body at p_B from the mass centre G has r_P = r_G + R p_B and v_P = v_G + R (omega_B x p_B). With the
+    pivot 1.2 m ahead of the mass centre (pivot_station != x_cg, so p_B != 0) the state must give
+    r_P = (0, -depth, 0) and v_P = (V, 0, 0) exactly, and omega_z = the given pitch rate. Tolerance 1e-12
+    (round-off). Guards the sign of the omega x (-p_B) term: with (-p_B) x omega the mass centre starts with
+    2 |omega| |p_B| of spurious vertical velocity; the unit tier missed it (mutation audit 2026-12-13).
+    """
+    from supercav_fmu.balancing import pivot_state
+    from supercav_fmu.frames import rotation_matrix
+
+    pivot_body = np.array([1.2, 0.0, 0.0])
+    state = pivot_state(DEPTH, SPEED, math.radians(pitch_deg), pivot_body, pitch_rate)
+    rot = rotation_matrix(state[6:10])
+    omega = state[10:13]
+    assert omega.tolist() == [0.0, 0.0, pitch_rate]
+    np.testing.assert_allclose(state[0:3] + rot @ pivot_body, [0.0, -DEPTH, 0.0], atol=1e-12)
+    np.testing.assert_allclose(state[3:6] + rot @ np.cross(omega, pivot_body), [SPEED, 0.0, 0.0], atol=1e-12)
+
+
+def test_pitch_rate_inclines_the_cavitator_inflow_at_a_hand_value():
+    """The cavitator sees its local inflow v + omega x r_n (the pitch damping of the cavitator).
+
+    Level state at 10 m, 120 m/s, zero pitch and delta_z, pitch rate omega_z = 0.5 rad/s; the cavitator base is
+    r_n = (x_cg, 0, 0) = (3, 0, 0) m from the mass centre, so (rigid-body kinematics) it moves at
+    v_n = (120, 1.5, 0) m/s: inclination delta = atan(1.5 / 120) of its axis x_b to the inflow, the water coming
+    from above. Eq. (1) c_y = c_y0^delta (1 + sigma) delta with eq. (2) at 40 deg, c_y0^delta = -2.05e-7 (40)^3 +
+    1.355e-4 (40)^2 - 3.325e-2 (40) + 2 = 0.87368 (the sign correction of docs/physics-cavitator.md), on the
+    base area pi D_n^2 / 4 of the eq. (5) cone D_n = 0.07 sqrt(0.8275 / c_x0), c_x0 of eq. (13) at 40 deg, and
+    q = rho |v_n|^2 / 2, sigma = 2 (p_a + rho g H - p_c) / (rho |v_n|^2) at the cavitator (all written out here).
+    In the default "body" resolution the normal force is along -y_b (it pushes the rising nose down):
+    F_y = -q S_n c_y, and its moment about the mass centre M_z = 3 F_y. Tolerance: relative 1e-9 (round-off).
+    Guards the sign of omega x r_n (with r_n x omega the force pushes the nose up, an undamping cavitator) and
+    the (1 + sigma) of eq. (1) in the time loop's kernel; before this test only a trajectory's pinned event
+    digits (test_surface_event_is_the_cavitator_breaking_the_surface_when_it_comes_first) caught either
+    (mutation audit 2026-12-13).
+    """
+    dynamics = dynamics_for(40.0)
+    controls = Controls(delta_z=0.0, cone_angle=math.radians(40.0))
+    still = level_state(DEPTH, SPEED, 0.0)
+    cavity, pressure = dynamics.steady_cavity(still, controls, SIGMA, SPACING)
+    turning = still.copy()
+    turning[12] = 0.5
+    _, groups = dynamics.load_groups(turning, controls, cavity, pressure)
+    force, moment = groups["cavitator"]
+    upward = 0.5 * 3.0  # (omega x r_n)_y [m/s]
+    speed_squared = SPEED ** 2 + upward ** 2
+    delta = math.atan2(upward, SPEED)
+    slope = -2.05e-7 * 40.0 ** 3 + 1.355e-4 * 40.0 ** 2 - 3.325e-2 * 40.0 + 2.0
+    assert slope == pytest.approx(0.87368, abs=1e-5)
+    u = 40.0 / 360.0 - 0.25
+    c_x0 = 0.5 + 1.81 * u - 2.0 * u ** 2
+    area = 0.25 * math.pi * (0.07 * math.sqrt(0.8275 / c_x0)) ** 2
+    sigma = 2.0 * (WATER.atmospheric_pressure + WATER.density * WATER.gravity * DEPTH - pressure) / (
+        WATER.density * speed_squared)
+    normal = 0.5 * WATER.density * speed_squared * area * slope * (1.0 + sigma) * delta
+    assert force[1] == pytest.approx(-normal, rel=1e-9)
+    assert abs(force[2]) <= 1e-12 * normal
+    assert moment[2] == pytest.approx(3.0 * force[1], rel=1e-9)
