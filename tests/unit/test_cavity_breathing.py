@@ -242,3 +242,28 @@ def test_documented_real_root_and_breathing_mode(documented_cases, name):
     assert abs(mode.imag / (2.0 * math.pi) - frequency) < 0.01 and abs(mode.real - rate) < 0.01
     assert all(r.imag > 0.0 for r in cb.breathing_eigenvalues(case))
     assert (root > mode.real) == (name == "vehicle")
+
+
+@pytest.mark.parametrize("s", [complex(-2.0, 25.0), complex(0.5, 60.0)])
+def test_characteristic_function_length_term_is_the_body_area_times_the_closure_shift(s):
+    """The cavity-length term of F(s) (module docstring, "Cavity length"; derived there, no paper number).
+
+    While the cavity closes on the body, dW = dW_c - A_body dL_c with dL_c = V dS(T) / |dS/dt(T)| and
+    dS(T) = (k P / rho) E(T, s), E(T, s) = (1 - exp(-sT)) / s^2 - T exp(-sT) / s (the double integral of
+    the section law d2 dS/dt2 = k dp_c / rho from zero at birth). So F with A_body > 0 differs from F with
+    A_body = 0 by exactly -p_g s A_body V (k / rho) E(T, s) / (|dS/dt(T)| W); E is written out here by hand
+    (not taken from ``section_area_response``). Tolerance: relative 1e-9 of the difference (round-off).
+    Guards the body-area correction G_W = G - A_body V G_T / |dS/dt|: replacing G_W by G passed every unit
+    and acceptance test of the breathing mode (mutation audit 2026-12-13).
+    """
+    body_area, area_rate = 0.0227, 0.35
+    without = cb.BreathingCase(**{**RIG_LIKE.__dict__, "leakage_volume_derivative": 0.8})
+    with_body = cb.BreathingCase(**{**without.__dict__, "body_area_at_closure": body_area,
+                                    "closure_area_rate": area_rate})
+    t = RIG_LIKE.lifetime
+    e = (1.0 - np.exp(-s * t)) / s ** 2 - t * np.exp(-s * t) / s
+    expected = (-RIG_LIKE.gas_pressure * s * body_area * RIG_LIKE.speed * SECTION_EXPANSION_CONSTANT / RIG_LIKE.density
+                * e / (area_rate * RIG_LIKE.free_volume))
+    difference = cb.characteristic_function(s, with_body) - cb.characteristic_function(s, without)
+    assert abs(difference - expected) <= 1e-9 * abs(expected)
+    assert abs(expected) > 1e-3 * abs(cb.characteristic_function(s, without))  # the term is not negligible here
