@@ -425,6 +425,23 @@ def test_inflow_rotation_term_at_a_hand_value():
     np.testing.assert_allclose(rotating.moment_B, sliding.moment_B, rtol=1e-12, atol=1e-9)
 
 
+def test_inflow_rotation_axial_term_at_a_hand_value():
+    """The axial component of omega x r in a fin's inflow (the chordwise speed). Top fin of the cruciform, concentric
+    cavity R_c = 0.2 m: point r = (-1.95, 0.235, 0) m. Pitch rate omega = (0, 0, 5) rad/s, v = (120, 0, 2) m/s:
+    (omega x r)_x = omega_y r_z - omega_z r_y = -5 (0.235) = -1.175 m/s and (omega x r)_y = omega_z r_x = -9.75 m/s
+    (spanwise, not seen by the section), so the fin sees u_t = 120 - 1.175 = 118.825 m/s, u_n = -2 m/s:
+    alpha = -atan(2 / 118.825) and N = q c s (pi/2)(1.02) alpha with q = rho (118.825^2 + 2^2) / 2 (rigid-body
+    kinematics v_P = v + omega x r, and the Tulin law of the module docstring, evaluated by hand). Tolerance 1e-12
+    relative (round-off). With the sign of the axial term flipped the normal force is 2 % off (mutation audit
+    2026-12-13: no test covered this component; the y and z ones are in the test above)."""
+    rotating = fins.fin_set_loads(top_fin(), [SPEED, 0.0, 2.0], 0.2, 0.02, RHO, angular_velocity_B=[0.0, 0.0, 5.0])
+    chordwise = SPEED - 5.0 * 0.235
+    alpha = -math.atan2(2.0, chordwise)
+    np.testing.assert_allclose(rotating.angles_of_attack, [alpha], rtol=1e-12)
+    normal = 0.5 * RHO * (chordwise ** 2 + 2.0 ** 2) * 0.06 * 0.07 * (math.pi / 2) * 1.02 * alpha
+    np.testing.assert_allclose(rotating.normal_forces, [normal], rtol=1e-12)
+
+
 @pytest.mark.parametrize("along, across, span, centroid", [
     # cavity of radius 0.02 m centred 0.21 m out along the fin: it covers r in [0.19, 0.23]; wetted [0.17, 0.19]
     # (0.02 m, centroid 0.18) and [0.23, 0.27] (0.04 m, centroid 0.25): s = 0.06 m, centroid 0.0136 / 0.06
