@@ -809,13 +809,21 @@ def stop_text(table: pd.DataFrame) -> str:
             f"rig_regime_map.csv)")
 
 
-def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -> Check | None:
+#: Why a dry nose frustum on the default rig is a calibrated result (docs/rig-runs.md sections 20-21).
+CHOSEN_IN_DOMAIN = ("the default rig was chosen so that a restoring trim of every tank cone and speed keeps the nose "
+                    "frustum dry (docs/rig-runs.md sections 20-21), so a dry run of the regime is what it was chosen for")
+
+
+def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None,
+                 rig_chosen_in_domain: bool = False) -> Check | None:
     """``<regime check>/in_planing_domain``: 1 if a run that shows ``regime`` (:func:`regime_evidence`) keeps the nose
     frustum dry over its whole settled window (map column ``forebody_wetted_share`` = 0: inside the transom planing
     law's domain, docs/rig-runs.md section 18), reference 1; None when no run shows the regime (nothing to qualify).
 
     Criterion set on 2026-12-13 after the map's shares had been seen (every upper-wall planing run wetted): it
-    asks whether the regime the model shows is one the model describes, not a paper number."""
+    asks whether the regime the model shows is one the model describes, not a paper number. A pass is tagged
+    calibrated when ``rig_chosen_in_domain`` (the default rig, :data:`CHOSEN_IN_DOMAIN`; an audit of 2026-12-13 found
+    it tagged predicted), predicted otherwise."""
     found = regime_evidence(table, regime, frames)
     if len(found) == 0 or "forebody_wetted_share" not in found or found["forebody_wetted_share"].isna().all():
         return None
@@ -827,7 +835,8 @@ def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None) -
             f"frustum dry over the settled window; median share wetted {shares.median():.2f}; of all "
             f"{len(classified)} runs classified {regime}, {int((classified == 0.0).sum())} dry (FMU output "
             f"forebody_wetted; docs/rig-runs.md section 18)")
-    note = f"[predicted] {text}" if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model "
+    passed = f"[calibrated] {CHOSEN_IN_DOMAIN}: {text}" if rig_chosen_in_domain else f"[predicted] {text}"
+    note = passed if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model "
                                               f"shows the regime only outside the transom planing law's domain on "
                                               f"the assumed rig")
     return compare(f"{REGIME_CHECKS[regime]}/in_planing_domain", float(dry > 0), 1.0, "1", 0.0, SECTION10, note=note,
@@ -1229,8 +1238,11 @@ def run(out_dir) -> list[Check]:
     note = assumptions_summary(rig, tank) + " " + cavitation_number_text(frames, tank)
     checks = [regime_check(table, regime, note, frames) for regime in rg.RECORDED_REGIMES]
     checks += [steady_check(table, frames, regime, continued) for regime in STEADY_CHECKS]
-    checks += [check for check in (domain_check(table, regime, frames) for regime in rg.RECORDED_REGIMES)
-               if check is not None]
+    from .tank_data import is_default_file
+
+    chosen_in_domain = is_default_file("rig_assumptions", Path(rig.path).resolve())
+    checks += [check for check in (domain_check(table, regime, frames, chosen_in_domain)
+                                   for regime in rg.RECORDED_REGIMES) if check is not None]
     checks = [dataclasses.replace(check, note=f"{check.note} {diagnostic}")
               if diagnostic and check.id in LOWER_WALL_CHECK_IDS else check for check in checks]
     checks = [dataclasses.replace(check, note=f"{check.note} {balance}")

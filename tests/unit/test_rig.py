@@ -618,3 +618,21 @@ def test_steady_check_fails_when_either_neighbour_was_not_continued_or_stopped_a
     stopped_at_once.attrs["stop_reason"] = "SimulationStop: model range at the start"
     check = rig.steady_check(table, frames, rg.LOWER_WALL_PLANING, {**both, second.key: stopped_at_once})
     assert check.status == "fail" and "stopped by the model at 0.00 s" in check.note
+
+
+def test_a_dry_frustum_on_the_default_rig_is_a_calibrated_result(monkeypatch):
+    """docs/rig-runs.md sections 20-21: the default rig was chosen so that its trims keep the nose frustum dry, so a
+    pass of tank/regime/<regime>/in_planing_domain on it is tagged calibrated (rig.CHOSEN_IN_DOMAIN; an audit of
+    2026-12-13 found it tagged predicted); on another rig predicted; a failure stays [not reproduced] either way."""
+    from validation.report import basis_label
+
+    found = pd.DataFrame({"forebody_wetted_share": [0.0, 1.0]})
+    monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found)
+    chosen = rig.domain_check(pd.DataFrame(), rg.LOWER_WALL_PLANING, rig_chosen_in_domain=True)
+    assert chosen.status == "pass" and basis_label(chosen.note) == "calibrated"
+    assert rig.CHOSEN_IN_DOMAIN in chosen.note
+    other = rig.domain_check(pd.DataFrame(), rg.LOWER_WALL_PLANING)
+    assert other.status == "pass" and basis_label(other.note) == "predicted"
+    found.loc[0, "forebody_wetted_share"] = 0.5
+    wet = rig.domain_check(pd.DataFrame(), rg.LOWER_WALL_PLANING, rig_chosen_in_domain=True)
+    assert wet.status == "fail" and wet.note.startswith("[not reproduced]")
