@@ -3408,7 +3408,6 @@ def run(out_dir) -> list:
     for beta, result in analyses.items():
         if result is None:
             continue
-        beta_id = f"{beta:g}"
         law = result.trim.stabilizer.law
         beyond = result.trim.delta_z if result.trim.extrapolated else None  # 80, 90 deg: eq. (1) beyond 20 deg
         checks += _depth_mode_checks(beta, result.open_loop_depth_poles, result.closed_loop_depth_poles, law,

@@ -519,24 +519,26 @@ def check_outcome(record: Mapping) -> str:
     status (including a missing one), and a tagged failure whose id is not documented, is a failure
     (:func:`undocumented_claim` tells the two apart).
     """
-    status = str(record.get("status", "")).strip().lower().replace("-", " ").replace("_", " ")
-    if status == "pass":
+    if _status(record) == "pass":
         return OUTCOME_PASS
-    if _claims_not_reproduced(record, status) and known_disagreements.is_documented(record.get("id")):
+    if _claims_not_reproduced(record) and known_disagreements.is_documented(record.get("id")):
         return OUTCOME_NOT_REPRODUCED
     return OUTCOME_FAIL
 
 
-def _claims_not_reproduced(record: Mapping, status: str) -> bool:
-    return status in ("xfail", "not reproduced") or note_tag(record.get("note", "")) == "not reproduced"
+def _status(record: Mapping) -> str:
+    return str(record.get("status", "")).strip().lower().replace("-", " ").replace("_", " ")
+
+
+def _claims_not_reproduced(record: Mapping) -> bool:
+    return _status(record) in ("xfail", "not reproduced") or note_tag(record.get("note", "")) == "not reproduced"
 
 
 def undocumented_claim(record: Mapping) -> bool:
     """True for a failing check tagged "not reproduced" whose id is not a documented disagreement
     (:mod:`validation.known_disagreements`): :func:`check_outcome` counts it as a failure, and the summary
     says why."""
-    status = str(record.get("status", "")).strip().lower().replace("-", " ").replace("_", " ")
-    return (status != "pass" and _claims_not_reproduced(record, status)
+    return (_status(record) != "pass" and _claims_not_reproduced(record)
             and not known_disagreements.is_documented(record.get("id")))
 
 

@@ -836,9 +836,8 @@ def domain_check(table: pd.DataFrame, regime: str, frames: dict | None = None,
             f"{len(classified)} runs classified {regime}, {int((classified == 0.0).sum())} dry (FMU output "
             f"forebody_wetted; docs/rig-runs.md section 18)")
     passed = f"[calibrated] {CHOSEN_IN_DOMAIN}: {text}" if rig_chosen_in_domain else f"[predicted] {text}"
-    note = passed if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model "
-                                              f"shows the regime only outside the transom planing law's domain on "
-                                              f"the assumed rig")
+    note = passed if dry else (f"[not reproduced] predicted, nothing calibrated: {text}. The model shows the regime "
+                               f"only outside the transom planing law's domain on the assumed rig")
     return compare(f"{REGIME_CHECKS[regime]}/in_planing_domain", float(dry > 0), 1.0, "1", 0.0, SECTION10, note=note,
                    criterion="exact: at least one run of the regime with the nose frustum dry")
 
