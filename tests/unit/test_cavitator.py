@@ -137,7 +137,7 @@ def test_cone_angle_out_of_range(beta_deg):
     assert "[30, 180] deg" in message
 
 
-def test_cone_angle_bounds_accept_round_off():
+def test_cavitator_cone_angle_bounds_accept_round_off():
     # math.radians(30) -> 29.999999999999996 deg on the way back: must be accepted
     assert cav.lift_slope_zero_sigma(math.radians(30.0)) == pytest.approx(1.118915)
     assert cav.drag_coefficient_zero_sigma(math.radians(180.0)) == pytest.approx(0.8275)

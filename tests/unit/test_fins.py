@@ -317,7 +317,7 @@ def test_moment_about_another_point():
     pytest.param(lambda: fins.FinSet(roll_angles=(0.0,), axial_positions=-1.0, root_radii=0.17, spans=0.0, chords=0.06),
                  r"^FinSet: spans = \[0\.\] is outside the valid range \(0, inf\] m$", id="FinSet-spans"),
 ])
-def test_bad_input_raises_parameter_error(call, pattern):
+def test_fin_bad_input_raises_parameter_error(call, pattern):
     # reference: checks.py's message: place, argument, value and valid range (or what is wrong with it)
     with pytest.raises(ParameterError, match=pattern):
         call()

@@ -276,7 +276,7 @@ def test_model_description_carries_the_interface(test_double_fmu):
     assert 0.0 <= stop - 500.0 / 120.0 < 1e-3
 
 
-def test_fmu_validates(test_double_fmu):
+def test_the_test_double_fmu_validates(test_double_fmu):
     """fmpy.validation.validate_fmu finds no problem (docs/fmi.md: calculated outputs need <InitialUnknowns>)."""
     assert fmu_build.validate(test_double_fmu) == []
 

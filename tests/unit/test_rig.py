@@ -25,6 +25,7 @@ from hypothesis import strategies as st
 from supercav_fmu.checks import ParameterError
 from validation import regimes as rg
 from validation import rig
+from validation.report import basis_label
 from validation.tank_data import TANK_DATA_DIR, load_rig_assumptions, load_tank_test
 
 RICOCHET_FREQUENCY = 4.6  # [Hz] paper section 10
@@ -624,8 +625,6 @@ def test_a_dry_frustum_on_the_default_rig_is_a_calibrated_result(monkeypatch):
     """docs/rig-runs.md sections 20-21: the default rig was chosen so that its trims keep the nose frustum dry, so a
     pass of tank/regime/<regime>/in_planing_domain on it is tagged calibrated (rig.CHOSEN_IN_DOMAIN; an audit of
     2026-12-13 found it tagged predicted); on another rig predicted; a failure stays [not reproduced] either way."""
-    from validation.report import basis_label
-
     found = pd.DataFrame({"forebody_wetted_share": [0.0, 1.0]})
     monkeypatch.setattr(rig, "regime_evidence", lambda table, regime, frames=None: found)
     chosen = rig.domain_check(pd.DataFrame(), rg.LOWER_WALL_PLANING, rig_chosen_in_domain=True)
@@ -636,3 +635,22 @@ def test_a_dry_frustum_on_the_default_rig_is_a_calibrated_result(monkeypatch):
     found.loc[0, "forebody_wetted_share"] = 0.5
     wet = rig.domain_check(pd.DataFrame(), rg.LOWER_WALL_PLANING, rig_chosen_in_domain=True)
     assert wet.status == "fail" and wet.note.startswith("[not reproduced]")
+
+
+
+def test_a_regime_found_on_the_default_rig_is_calibrated():
+    """[P] section 10: three regimes recorded 'in dependence on the starting data'; reference 1 (some case of the map
+    shows the regime), tolerance 0. The default rig's summary (rig.assumptions_summary) says its length, fins and
+    cone were 'picked from a hand sweep while looking at which regimes appeared ...: the regimes found are not an
+    independent prediction'; by the project's rule (a model choice made on this very reference) a pass on that rig
+    is tagged [calibrated] (an audit of 2026-12-13 found it tagged predicted). Synthetic map rows."""
+    note = f"ASSUMED rig (tank_data/rig_assumptions.toml): ... picked from a hand sweep: {rig.NOT_INDEPENDENT}."
+    check = rig.regime_check(_table([rg.NO_CONTACT, rg.LOWER_WALL_PLANING]), rg.LOWER_WALL_PLANING, note)
+    assert check.status == "pass" and basis_label(check.note) == "calibrated"
+
+
+def test_a_regime_found_on_another_rig_stays_predicted():
+    """A rig without the default's sentence (a user's file) keeps [predicted] (rig.regime_check)."""
+    check = rig.regime_check(_table([rg.NO_CONTACT, rg.LOWER_WALL_PLANING]), rg.LOWER_WALL_PLANING,
+                             "user-supplied rig (x.toml)")
+    assert check.status == "pass" and basis_label(check.note) == "predicted"

@@ -65,6 +65,6 @@ def test_the_fin_laws_do_not_act_at_the_trims():
         assert rig_load_laws.law_point(variant, 8.5)["frequency_hz"] == pytest.approx(report, rel=1e-9), variant
 
 
-def test_an_unknown_variant_is_refused():
+def test_an_unknown_load_law_variant_is_refused():
     with pytest.raises(ParameterError, match=r"variant = 'stiffer walls' is not one of \['report', "):
         rig_load_laws.law_point("stiffer walls", 8.5)
