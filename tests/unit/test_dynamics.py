@@ -640,3 +640,48 @@ def test_pitch_rate_inclines_the_cavitator_inflow_at_a_hand_value():
     assert force[1] == pytest.approx(-normal, rel=1e-9)
     assert abs(force[2]) <= 1e-12 * normal
     assert moment[2] == pytest.approx(3.0 * force[1], rel=1e-9)
+
+
+def _planing_at(balanced, rates=(0.0, 0.0, 0.0), extra_velocity=(0.0, 0.0, 0.0)):
+    """The 40 deg balance's loads (tail planing on the lower wall) with body rates [rad/s] and an added earth-frame
+    velocity [m/s], in the balance's steady cavity."""
+    from supercav_fmu.frames import rotation_matrix
+
+    dynamics, result = balanced
+    state = level_state(DEPTH, SPEED, result.pitch)
+    controls = Controls(delta_z=result.delta_z, cone_angle=math.radians(40.0))
+    cavity, pressure = dynamics.steady_cavity(state, controls, SIGMA, SPACING)
+    state[3:6] += np.asarray(extra_velocity)
+    state[10:13] = rates
+    return dynamics.loads(state, controls, cavity, pressure), rotation_matrix(state[6:10]), dynamics.r_transom
+
+
+def test_the_planing_force_sees_the_transom_velocity_including_the_rotation(balanced_40):
+    """Rigid-body kinematics (v_T = v_G + R (omega x r_T), [LL] section 31): the transom law of the planing module
+    sees only the transom's velocity, so a pitch rate q about the mass centre and, without it, the translation that
+    gives the transom the same velocity must give the same planing force (rel. 1e-5, below). A pitch rate of 0.2 rad/s
+    moves the transom (r_T = x_cg - L = -2 m) down at 0.4 m/s, into the lower wall: the immersion-rate term k hdot
+    / V raises the force above the balance's (mutation audit of 2026-12-13: r_T x omega for omega x r_T passed every
+    test but a trajectory's printed digits)."""
+    rates = np.array([0.0, 0.0, 0.2])
+    rotating, rot, r_transom = _planing_at(balanced_40, rates=rates)
+    translated, _, _ = _planing_at(balanced_40, extra_velocity=rot @ np.cross(rates, r_transom))
+    at_rest, _, _ = _planing_at(balanced_40)
+    assert rotating.wall_contact == translated.wall_contact == at_rest.wall_contact == 1
+    # rel. 1e-5: the wall's own velocity is referred to the cavitator's speed (dynamics._contact_incidence), which
+    # the two states give differently, by (0.6^2 - 0.4^2) / (2 x 120) = 8e-4 m/s (the cavitator 3 m ahead)
+    assert rotating.planing_force == pytest.approx(translated.planing_force, rel=1e-5)
+    assert rotating.planing_force > at_rest.planing_force * (1.0 + 1e-3)
+
+
+def test_the_planing_force_grows_with_the_transom_moving_into_the_wall(balanced_40):
+    """Logvinovich's planing relation as used (docs/physics-planing-fins.md section 1: w = V alpha + k hdot, hdot > 0
+    into the wall): at the same immersion the normal force is larger with the transom moving into the lower wall
+    (down, -0.2 m/s added to the whole body), smaller moving out of it (+0.2 m/s), than at rest; the force is
+    monotonic in hdot (a sign check, exact ordering). Mutation audit of 2026-12-13: the rate term's sign flipped
+    passed every test but a trajectory's printed digits."""
+    into, _, _ = _planing_at(balanced_40, extra_velocity=(0.0, -0.2, 0.0))
+    rest, _, _ = _planing_at(balanced_40)
+    out, _, _ = _planing_at(balanced_40, extra_velocity=(0.0, 0.2, 0.0))
+    assert into.wall_contact == rest.wall_contact == out.wall_contact == 1
+    assert into.planing_force > rest.planing_force > out.planing_force > 0.0
