@@ -1096,6 +1096,38 @@ def _longitudinal_plant(trim: TrimPoint, order: int, jacobians: CoreJacobians | 
     return jac, longitudinal_system(trim, order, jac, gas_case=case), case
 
 
+#: Factor on the Jacobian steps (:data:`DEFAULT_STEPS`) with which a slow open-loop depth mode's sign is confirmed
+#: (:func:`refined_depth_poles`): a growth rate of 1e-3 1/s is a small difference of large terms, so its sign is
+#: only a result if smaller steps give it too (an audit of 2026-12-13; four times the steps halve it at 90 deg).
+REFINED_STEP_FACTOR = 0.25
+
+
+def refined_depth_poles(trim: TrimPoint, factor: float = REFINED_STEP_FACTOR,
+                        order: int = DEFAULT_PADE_ORDER) -> np.ndarray:
+    """The open-loop depth poles (p_c frozen) of ``trim`` with the Jacobian steps times ``factor``.
+
+    Parameters
+    ----------
+    trim : TrimPoint
+    factor : float
+        Multiplies every step of :data:`DEFAULT_STEPS` [1].
+    order : int
+        Pade order of the transit delay.
+
+    Returns
+    -------
+    numpy.ndarray
+        The poles with |s| < :data:`DEPTH_MODE_LIMIT` [1/s], sorted, as ``analyse(trim).open_loop_depth_poles``.
+    """
+    import control as ct
+
+    if not (math.isfinite(factor) and factor > 0.0):
+        raise ParameterError(f"linear.refined_depth_poles: factor = {factor!r}, expected a finite number > 0")
+    steps = {block: tuple(factor * step for step in values) for block, values in DEFAULT_STEPS.items()}
+    _, plant, _ = _longitudinal_plant(trim, order, TrimLinearisation(trim).jacobians(steps=steps), "frozen")
+    return depth_poles(np.sort_complex(ct.poles(plant)))
+
+
 def depth_modes(trim: TrimPoint, order: int = DEFAULT_PADE_ORDER, gas: str = "frozen") -> tuple[np.ndarray, np.ndarray]:
     """The depth modes of :func:`analyse` alone, without its margins and root counts (which cost most of its
     time with the gas balance's 71 states).
@@ -3287,12 +3319,14 @@ def effectiveness_checks(root: float, root_force: float) -> list:
 
 
 def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str = "frozen",
-                       extrapolated_delta_z: float | None = None) -> list:
+                       extrapolated_delta_z: float | None = None, refined_open_depth=None) -> list:
     """The section 7 verdicts on the depth modes of one balance: ``.../depth_mode_open_loop_unstable/<beta>``
     (Fig. 9 a, a depth mode with Re > 0) and ``.../depth_mode_closed_loop_stable/<beta>`` (Fig. 9 b, law (16)/(17)
     ``law`` with k = (2, 5, 10): every depth mode with Re < 0), from the depth poles [1/s] of the linearisation
     with the cavity ``gas``: ids under ``linear/`` for p_c frozen (the main result), ``linear/gas_balance/`` for
-    the model's gas balance linearised."""
+    the model's gas balance linearised. ``refined_open_depth``: the open-loop depth poles with smaller Jacobian steps
+    (:func:`refined_depth_poles`), given for a slow mode (growth within Fig. 9's run small); the open loop then
+    counts as unstable only if they have a pole with Re > 0 too."""
     from .report import tagged_note
     from .results import compare
 
@@ -3302,6 +3336,13 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
         ("linear/gas_balance/", "with the model's gas balance linearised (the p_c-frozen check above: "
                                 "linear/depth_mode_open_loop_unstable): ", "with the model's gas balance linearised: "))
     open_unstable = bool(open_depth.size and np.max(open_depth.real) > 0.0)
+    refined = ""
+    if refined_open_depth is not None:
+        refined_depth = np.asarray(refined_open_depth)
+        confirmed = bool(refined_depth.size and np.max(refined_depth.real) > 0.0)
+        refined = (f"; with {REFINED_STEP_FACTOR:g} x the Jacobian steps {_pole_text(refined_depth)} 1/s: the sign "
+                   + ("is resolved" if confirmed == open_unstable else "is not resolved, so no verdict"))
+        open_unstable = open_unstable and confirmed
     extrapolated = extrapolation_text(extrapolated_delta_z)
     closed_stable = bool(closed_depth.size and np.max(closed_depth.real) < 0.0)
     growth = ""
@@ -3317,7 +3358,8 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
         compare(f"{prefix}depth_mode_open_loop_unstable/{beta_id}", float(open_unstable), 1.0, "1", 0.0,
                 "paper section 7, Fig. 9 a: the balanced motion is unstable in depth for any beta_n",
                 note=tagged_note("predicted", f"{open_text}1 = a depth mode (|s| < {DEPTH_MODE_LIMIT:g} rad/s) "
-                                              f"with Re > 0: {_pole_text(open_depth)} 1/s{growth}{extrapolated}")),
+                                              f"with Re > 0: {_pole_text(open_depth)} 1/s{growth}{refined}"
+                                              f"{extrapolated}")),
         compare(f"{prefix}depth_mode_closed_loop_stable/{beta_id}", float(closed_stable), 1.0, "1", 0.0,
                 NEAR_CRITICAL_SOURCE if extrapolated_delta_z is not None else
                 f"paper section 7, Fig. 9 b: law ({law}), k = (2, 5, 10) stabilises the depth",
@@ -3410,8 +3452,10 @@ def run(out_dir) -> list:
             continue
         law = result.trim.stabilizer.law
         beyond = result.trim.delta_z if result.trim.extrapolated else None  # 80, 90 deg: eq. (1) beyond 20 deg
-        checks += _depth_mode_checks(beta, result.open_loop_depth_poles, result.closed_loop_depth_poles, law,
-                                     extrapolated_delta_z=beyond)
+        open_depth = result.open_loop_depth_poles
+        slow = bool(open_depth.size) and 0.0 < np.max(open_depth.real) < PAPER_SPEED / PAPER_RUN_DISTANCE
+        checks += _depth_mode_checks(beta, open_depth, result.closed_loop_depth_poles, law, extrapolated_delta_z=beyond,
+                                     refined_open_depth=refined_depth_poles(result.trim) if slow else None)
         checks.append(closed_loop_check(beta, law, result.closed_loop_roots, extrapolated_delta_z=beyond))
 
     # The same section 7 verdicts with the model's own gas balance linearised (docs/linearisation.md section 8):

@@ -29,3 +29,27 @@ def test_the_open_loop_depth_note_gives_the_e_folding_time_against_the_run():
     assert slow.status == "pass" and "e-folding time 1 / Re = 806 s against the 4.17 s" in slow.note
     assert "the growth within the figure's run is small" in slow.note
     assert "1 / Re = 0.833 s" in fast.note and "small" not in fast.note
+
+
+def test_a_slow_open_loop_depth_mode_counts_only_if_smaller_jacobian_steps_confirm_its_sign():
+    """linear/depth_mode_open_loop_unstable at a slow mode (an audit of 2026-12-13: +0.00124 1/s at 90 deg, halved by
+    four times the Jacobian steps): the refined poles (linear.refined_depth_poles, a quarter of the steps) must have
+    Re > 0 too. Synthetic poles: confirmed passes and says "resolved"; a refined pole with Re < 0 fails and says
+    "not resolved, so no verdict". Exact."""
+    slow = np.array([0.00124 + 0.0936j, 0.00124 - 0.0936j])
+    confirmed = linear._depth_mode_checks(90.0, slow, np.array([-1.0]), 16, refined_open_depth=slow * 1.0001)[0]
+    assert confirmed.status == "pass" and "the sign is resolved" in confirmed.note
+    flipped = linear._depth_mode_checks(90.0, slow, np.array([-1.0]), 16,
+                                        refined_open_depth=np.array([-0.0002 + 0.09j, -0.0002 - 0.09j]))[0]
+    assert flipped.status == "fail" and flipped.value == 0.0 and "is not resolved, so no verdict" in flipped.note
+
+
+def test_the_slow_depth_modes_are_resolved_by_the_default_jacobian_steps():
+    """Measured 2026-12-13: the open-loop depth mode of the 120 deg balance is +0.00378 +/- 0.4630j 1/s with the
+    default Jacobian steps (linear.DEFAULT_STEPS) and the same with a quarter of them (to 1e-5 1/s in Re, 1e-4 in
+    Im); the default steps are converged, four times them are not (+0.00357 +/- 0.4416j)."""
+    default = linear.cached_analysis(120.0).open_loop_depth_poles
+    refined = linear.refined_depth_poles(linear.cached_trim(120.0))
+    top, top_refined = default[np.argmax(default.real)], refined[np.argmax(refined.real)]
+    assert abs(top.real - 0.00378) < 1e-5
+    assert abs(top_refined.real - top.real) < 1e-5 and abs(abs(top_refined.imag) - abs(top.imag)) < 1e-4
