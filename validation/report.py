@@ -920,6 +920,21 @@ def _changes_section(differences, previous_count: int, row_anchor: Mapping[str, 
     return lines
 
 
+def explanation_link(record: Mapping, out_dir: Path | str) -> str:
+    """HTML after a not-reproduced check in the summary: where the disagreement is explained
+    (:mod:`validation.known_disagreements`), a link to the report folder's copy of the doc when it is there
+    (:func:`copy_documents`), else the doc's name; "" for any other check."""
+    if check_outcome(record) != OUTCOME_NOT_REPRODUCED:
+        return ""
+    where = known_disagreements.documentation(record.get("id"))
+    if where is None:  # an xfail status of an undocumented id is a failure: not reached
+        return ""
+    doc, heading = where
+    copy = f"{DOCS_DIR}/{Path(doc).name}"
+    name = (f'<a href="{_e(copy)}">{_e(doc)}</a>' if (Path(out_dir) / copy).is_file() else _e(doc))
+    return f" — explained in {name}, “{_e(heading.lstrip('#').strip())}…”"
+
+
 def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[PartOutcome],
                 figures: list[FigureRecord], environment: Mapping[str, str],
                 documents: list[DocumentLink], title: str = "supercav validation report",
@@ -987,7 +1002,8 @@ def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[Part
         for record in problems:
             lines.append(f'<li class="{_css_class(check_outcome(record))}"><a href="#{row_anchor[record["id"]]}">'
                          f"<code>{_e(record['id'])}</code></a>: {_e(check_outcome(record))} "
-                         f'<span class="muted">({_e(problem_summary(record))})</span></li>')
+                         f'<span class="muted">({_e(problem_summary(record))})</span>'
+                         f"{explanation_link(record, out_dir)}</li>")
         lines.append("</ul>")
     if previous is not None:
         from .compare import compare_records

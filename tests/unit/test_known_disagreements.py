@@ -64,3 +64,17 @@ def test_the_last_reports_not_reproduced_checks_are_all_documented():
     ids += [f"linear/rig/{speed:g}/{cone}/lower_wall_trim_stable" for speed in (7, 8.5, 10) for cone in (40, 60, 120)]
     assert len(ids) == 31
     assert [check_id for check_id in ids if not known.is_documented(check_id)] == []
+
+
+def test_the_summary_links_a_not_reproduced_check_to_its_explanation(tmp_path):
+    """The page's list of checks that did not pass names, after a not-reproduced check, the doc and heading of
+    validation.known_disagreements: a link to the report folder's copy (docs/<name>, report.copy_documents) when it
+    is there, the doc's name otherwise; nothing after a pass or a plain failure."""
+    record = {"id": "table3/psi/150", "status": "fail", "note": "[not reproduced] why"}
+    text = report.explanation_link(record, tmp_path)
+    assert text == " — explained in docs/vehicle.md, “Table 3 and the inflow angle…”"
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "docs" / "vehicle.md").write_text("# copy\n", encoding="utf-8")
+    assert '<a href="docs/vehicle.md">docs/vehicle.md</a>' in report.explanation_link(record, tmp_path)
+    assert report.explanation_link(record | {"status": "pass"}, tmp_path) == ""
+    assert report.explanation_link(record | {"id": "table3/psi/40"}, tmp_path) == ""  # a failure, not documented
