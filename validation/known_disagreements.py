@@ -17,7 +17,7 @@ user comparing rigs needs to see.
 
 from __future__ import annotations
 
-from fnmatch import fnmatchcase
+import re
 
 _TABLE3 = ("docs/vehicle.md", "## Table 3 and the inflow angle")
 _FIG8 = ("docs/vehicle.md", "## Fig. 8: the balance against the mass-centre position")
@@ -31,8 +31,8 @@ _SURFACE = ("docs/rig-runs.md", "## 28. The model's tank cavity against the free
 _CLOSED_LOOP = ("docs/linearisation.md", "## 3. Results")
 _RIG_TRIM = ("docs/rig-runs.md", "## 21. The in-domain rig as the default")
 
-#: Check id (an ``fnmatch`` pattern where a check is parametrised) -> (doc, the start of the heading that explains
-#: the disagreement).
+#: Check id (a pattern where a check is parametrised: a segment ``*`` stands for exactly one non-empty segment of
+#: the id, :func:`id_pattern`) -> (doc, the start of the heading that explains the disagreement).
 DOCUMENTED: dict[str, tuple[str, str]] = {
     "table3/psi/150": _TABLE3,
     "table3/psi/180": _TABLE3,
@@ -57,6 +57,26 @@ DOCUMENTED: dict[str, tuple[str, str]] = {
 }
 
 
+def id_pattern(pattern: str) -> re.Pattern:
+    """The regular expression of one :data:`DOCUMENTED` key: its ``/``-separated segments literally, a segment ``*``
+    as exactly one non-empty segment (``[^/]+``), matched against the whole id.
+
+    ``fnmatch``'s ``*`` (used until this was found in review) also crosses ``/`` and matches nothing, so
+    ``tank/cavity/below_free_surface/*`` documented ``tank/cavity/below_free_surface/`` and
+    ``tank/cavity/below_free_surface/40/any/deeper/check`` as well.
+
+    Raises
+    ------
+    ValueError
+        A ``*`` that is part of a segment (``lower_*``): not a pattern this list uses.
+    """
+    segments = pattern.split("/")
+    if any("*" in segment and segment != "*" for segment in segments):
+        raise ValueError(f"known_disagreements: pattern {pattern!r} has a '*' inside a segment; only a whole "
+                         f"segment '*' (one segment of the id) is supported")
+    return re.compile("/".join("[^/]+" if segment == "*" else re.escape(segment) for segment in segments) + r"\Z")
+
+
 def documentation(check_id) -> tuple[str, str] | None:
     """(doc, heading) of the documented disagreement ``check_id`` belongs to, or None.
 
@@ -68,7 +88,7 @@ def documentation(check_id) -> tuple[str, str] | None:
     if not isinstance(check_id, str):
         return None
     for pattern, where in DOCUMENTED.items():
-        if fnmatchcase(check_id, pattern):
+        if id_pattern(pattern).match(check_id):
             return where
     return None
 

@@ -78,3 +78,25 @@ def test_the_summary_links_a_not_reproduced_check_to_its_explanation(tmp_path):
     assert '<a href="docs/vehicle.md">docs/vehicle.md</a>' in report.explanation_link(record, tmp_path)
     assert report.explanation_link(record | {"status": "pass"}, tmp_path) == ""
     assert report.explanation_link(record | {"id": "table3/psi/40"}, tmp_path) == ""  # a failure, not documented
+
+
+@pytest.mark.parametrize("check_id", [
+    "tank/cavity/below_free_surface/",                 # an empty cone segment
+    "tank/cavity/below_free_surface/40/extra",         # a deeper id under a documented one
+    "linear/rig///lower_wall_trim_stable",             # empty speed and cone segments
+    "linear/rig/8.5/40/gas_balance/lower_wall_trim_stable",  # one segment too many
+])
+def test_a_pattern_segment_stands_for_one_segment_of_the_id(check_id):
+    """A ``*`` in a DOCUMENTED key is one non-empty segment of the id (known_disagreements.id_pattern): with
+    fnmatch's ``*`` (which crosses '/' and matches nothing) each of these ids was documented."""
+    assert not known.is_documented(check_id)
+
+
+@pytest.mark.parametrize("pattern", sorted(known.DOCUMENTED))
+def test_every_pattern_compiles_with_whole_segment_wildcards(pattern):
+    assert known.id_pattern(pattern).match(pattern.replace("*", "x"))
+
+
+def test_a_wildcard_inside_a_segment_is_refused():
+    with pytest.raises(ValueError, match="inside a segment"):
+        known.id_pattern("linear/rig/*/*/lower_*")
