@@ -655,12 +655,17 @@ def problem_summary(record: Mapping) -> str:
     threshold check its numbers and its criterion ("computed 0.0382 m, reference 0.0025 m; passes when
     value > reference ..."); a check without a value, or with tolerance 0 and no criterion (a yes/no check,
     a criterion only its note states), the start of its note without the tag, cut at
-    :data:`SUMMARY_NOTE_LENGTH` characters."""
+    :data:`SUMMARY_NOTE_LENGTH` characters. A tagged failure whose id is not documented
+    (:func:`undocumented_claim`) is prefixed once with why it counts as a failure."""
     if undocumented_claim(record):
         return ("tagged 'not reproduced', but not one of the documented disagreements "
-                "(validation/known_disagreements.py), so counted as a failure: "
-                + problem_summary({key: value for key, value in record.items() if key not in ("status", "note")}
-                                  | {"status": "fail", "note": _untagged(record.get("note", ""))}))
+                "(validation/known_disagreements.py), so counted as a failure: " + _check_summary(record))
+    return _check_summary(record)
+
+
+def _check_summary(record: Mapping) -> str:
+    """:func:`problem_summary`'s numbers, criterion or note, without the undocumented-claim prefix (no recursion:
+    a note that repeats its tag gave the prefix once per tag, and about a thousand tags a RecursionError)."""
     unit = record.get("unit", "")
     value, reference, tolerance = record.get("value"), record.get("reference"), record.get("tolerance")
     criterion = (record.get("criterion") or "").strip()

@@ -100,3 +100,12 @@ def test_every_pattern_compiles_with_whole_segment_wildcards(pattern):
 def test_a_wildcard_inside_a_segment_is_refused():
     with pytest.raises(ValueError, match="inside a segment"):
         known.id_pattern("linear/rig/*/*/lower_*")
+
+
+def test_the_undocumented_claim_prefix_is_given_once_whatever_the_note():
+    """report.problem_summary names the list once: a note that repeats its tag gave the prefix once per tag (it
+    recursed on the untagged note), and a note of 1200 tags raised RecursionError."""
+    prefix = "tagged 'not reproduced', but not one of the documented disagreements"
+    record = {"id": "table3/psi/40", "status": "fail", "note": "[not reproduced] [not reproduced] why"}
+    assert report.problem_summary(record).count(prefix) == 1
+    assert report.problem_summary(record | {"note": "[not reproduced]" * 1200}).count(prefix) == 1
