@@ -422,7 +422,9 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
 
     "Diverges": a divergence event (:data:`DIVERGENCE_EVENTS`), or a depth error that is at least
     :data:`OPEN_LOOP_GROWTH_FACTOR` times the stabilised run's from the same seed *and* still growing
-    (:func:`depth_error_growth` >= :data:`OPEN_LOOP_GROWTH_PER_100M`). Until 2026-12-12 the criterion was
+    (:func:`depth_error_growth` >= :data:`OPEN_LOOP_GROWTH_PER_100M`) in a run that no other event stopped (a run
+    stopped by another event, the model's range or a non-finite state, has growth windows that reach back to its
+    start). Until 2026-12-12 the criterion was
     |H - H0| > 0.5 m from the unseeded balance; with the cross of fins (docs/vehicle.md "The fins") the
     tail-slap that used to seed the divergence is gone and that criterion fails at 40 and 60 deg
     (0.054 m, 0.004 m from the unseeded balance), so it was replaced by this one (docs/vehicle.md).
@@ -436,7 +438,8 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
     place of the tolerance 0, which a threshold check does not use).
     """
     open_criterion = (f"value > reference (= {OPEN_LOOP_GROWTH_FACTOR:g} × the stabilised run's) and still "
-                      f"growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m; or a divergence event")
+                      f"growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m in a run no other event "
+                      f"stopped; or a divergence event")
     closed_criterion = f"value < reference (= {CLOSED_LOOP_LIMIT:g} m) and no event"
     checks = []
     criteria = open_loop_criteria(open_loop, closed_loop)
@@ -456,7 +459,11 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
                             f"diverged = a divergence event, or value > reference ({OPEN_LOOP_GROWTH_FACTOR:g} x the law "
                             f"({law}) run's {held:.4f} m from the same pitch-rate seed of {FIG9_PITCH_RATE_SEED:g} rad/s) "
                             f"and still growing (last 100 m / the 100 m before = {growth:.2f}, needs >= "
-                            f"{OPEN_LOOP_GROWTH_PER_100M:g}); run ended: {run.reason}", open_criterion))
+                            f"{OPEN_LOOP_GROWTH_PER_100M:g})"
+                            + ("" if run.event is None or left else
+                               f"; stopped by the model ({run.event}) before its distance, so its growth does "
+                               f"not count")
+                            + f"; run ended: {run.reason}", open_criterion))
         checks.append(Check(f"fig9/closed_loop_depth_error/{beta:g}", held, CLOSED_LOOP_LIMIT, "m", 0.0,
                             f"section 7, Fig. 9 b: law ({law}), k = (2, 5, 10), holds depth over 500 m (the figure "
                             f"shows 40 deg)",

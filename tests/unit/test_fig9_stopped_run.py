@@ -31,6 +31,10 @@ def test_a_run_stopped_by_the_model_is_not_a_divergence():
     stopped = _run(distance, 10.0 + 0.05 * distance / 150.0, event="non-finite")
     check = vehicle.fig9_checks({40.0: stopped}, {40.0: _held()})[0]
     assert check.id == "fig9/open_loop_depth_change/40" and check.status == "fail"
+    # its growth (3.0) and value (0.05 m > 0.001 m) meet the numbers the note gives, so the note and the criterion
+    # must say why it fails
+    assert "stopped by the model (non-finite) before its distance, so its growth does not count" in check.note
+    assert "in a run no other event stopped" in check.criterion
 
 
 def test_a_growing_run_to_its_distance_and_a_divergence_event_still_pass():

@@ -124,7 +124,8 @@ def test_threshold_checks_state_their_criterion_from_the_constants_they_use(monk
     follow them (here the defaults, then a growth factor of 20, a band of 0.02 m and a horizon of 900 m)."""
     checks = fig9_pair(open_error=0.05, held_error=0.001)
     assert checks["fig9/open_loop_depth_change/40"].criterion == (
-        "value > reference (= 10 × the stabilised run's) and still growing ≥ 1.5× per 100 m; or a divergence event")
+        "value > reference (= 10 × the stabilised run's) and still growing ≥ 1.5× per 100 m in a run no other event "
+        "stopped; or a divergence event")
     assert checks["fig9/closed_loop_depth_error/40"].criterion == "value < reference (= 0.01 m) and no event"
     flat = synthetic_run(np.arange(0.0, 100.0), np.full(100, 10.0))
     assert vehicle.departure_checks({40.0: flat})[0].criterion == (
