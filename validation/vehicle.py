@@ -721,7 +721,9 @@ def fig13_checks(runs) -> list[Check]:
                   "('within certain limits'; the figure's curves are not in the text)",
                   "pass" if compensated > 0.0 else "fail", "absolute",
                   f"L_c after 6 s: {length_c:.2f} m with beta_n 60 -> 89 deg, {length_h:.2f} m at 60 deg, "
-                  f"{length_start:.2f} m at the start: {100.0 * compensated:.0f} % of the shortening compensated",
+                  f"{length_start:.2f} m at the start: "
+                  + (f"{100.0 * compensated:.0f} % of the shortening compensated" if math.isfinite(compensated) else
+                     "the cavity at 60 deg did not shorten, so there is no shortening to compensate"),
                   "value > 0: the share (L_c controlled - L_c held) / (L_c at the start - L_c held) after 6 s; "
                   "the paper gives no share, so any compensation passes"),
             _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,

@@ -227,3 +227,4 @@ def test_the_fig13_compensation_is_the_share_of_the_shortening():
     assert worse.value == pytest.approx(-0.2, rel=1e-12) and worse.status == "fail"
     unshortened = compensation(run(5.7), run(5.6))
     assert math.isnan(unshortened.value) and unshortened.status == "fail"
+    assert "did not shorten, so there is no shortening to compensate" in unshortened.note and "nan" not in unshortened.note
