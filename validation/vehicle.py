@@ -3,8 +3,7 @@
 Everything is computed with :mod:`supercav_fmu` (in-process, the same code the FMU packs) and
 compared with :mod:`validation.paper_reference`. Check ids:
 
-==================================  ====  ==========================================  ==
-
+==================================  ====  ==========================================  =========
 id                                  unit  what                                        tolerance
 ==================================  ====  ==========================================  =========
 ``table3/delta_z/<beta>``           deg   balanced rotary angle delta_z* (section 6)   10 % rel.
