@@ -10,9 +10,10 @@ with the page that explains it; any other tagged failure is a failure (``check_o
 Adding an entry is a statement that the disagreement is understood and written down: name the doc and the
 heading where it is (``tests/unit/test_known_disagreements.py`` checks that the heading exists).
 
-The list is for the repository's default inputs (``tank_data/rig_assumptions.toml``, ``tank_data/tank_test.toml``):
-with another rig a check that fails differently from the documented way is shown as a failure, which is what a
-user comparing rigs needs to see.
+The list is for the repository's default inputs (``tank_data/rig_assumptions.toml``, ``tank_data/tank_test.toml``),
+and it is by id only: with another rig, a check outside the list that fails (one the default rig passes) is
+shown as a failure, which is what a user comparing rigs needs to see; a listed id that fails is still "not
+reproduced" there, whatever the reason of that failure (the entry explains the default inputs' failure only).
 """
 
 from __future__ import annotations

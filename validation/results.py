@@ -13,9 +13,10 @@ not one (a threshold the value must cross, a yes/no statement): the report shows
 tolerance. Files written before it existed have no ``criterion`` (read as "").
 
 ``outcome`` is the report page's word for the check, written with every record (files before 2026-12-13 lack it):
-"pass", "fail" or "not reproduced", the last a failing check (``status`` "fail") that its note tags as a known,
-documented disagreement (:func:`validation.report.check_outcome`). A top-level ``"outcomes"`` counts them over
-the whole file (``{"total", "pass", "fail", "not reproduced"}``), as the page's summary does.
+"pass", "fail" or "not reproduced", the last a failing check (``status`` "fail") that its note tags as a known
+disagreement and whose id is listed in :mod:`validation.known_disagreements` (:func:`validation.report.check_outcome`).
+A top-level ``"outcomes"`` counts them over the whole file (``{"total", "pass", "fail", "not reproduced"}``), as the
+page's summary does.
 Merging replaces checks of the same id and keeps all others, so the parts may run separately.
 
 A top-level ``"inputs"`` (written by ``python -m validation``; absent in files written before it) names the two
@@ -177,8 +178,9 @@ def merge_results(out_dir, checks: Iterable[Check], inputs: Mapping | None = Non
 
 def summary(checks: Iterable[Check]) -> str:
     """``"N checks, N passed, N failed, N not reproduced"``: the three outcomes of the report's page
-    (:func:`validation.report.check_outcome`; a failing check tagged ``[not reproduced]`` is not counted
-    as failed), in the words of :func:`validation.report.counts_text`."""
+    (:func:`validation.report.check_outcome`; a failing check tagged ``[not reproduced]`` whose id is a
+    documented disagreement, :mod:`validation.known_disagreements`, is not counted as failed), in the words of
+    :func:`validation.report.counts_text`."""
     from .report import count_outcomes, counts_text
 
     return counts_text(count_outcomes(asdict(check) for check in checks))
