@@ -644,13 +644,16 @@ def test_a_regime_found_on_the_default_rig_is_calibrated():
     cone were 'picked from a hand sweep while looking at which regimes appeared ...: the regimes found are not an
     independent prediction'; by the project's rule (a model choice made on this very reference) a pass on that rig
     is tagged [calibrated] (an audit of 2026-12-13 found it tagged predicted). Synthetic map rows."""
-    note = f"ASSUMED rig (tank_data/rig_assumptions.toml): ... picked from a hand sweep: {rig.NOT_INDEPENDENT}."
+    note = rig.assumptions_summary(load_rig_assumptions(), load_tank_test())  # the default rig's own summary
     check = rig.regime_check(_table([rg.NO_CONTACT, rg.LOWER_WALL_PLANING]), rg.LOWER_WALL_PLANING, note)
     assert check.status == "pass" and basis_label(check.note) == "calibrated"
 
 
 def test_a_regime_found_on_another_rig_stays_predicted():
-    """A rig without the default's sentence (a user's file) keeps [predicted] (rig.regime_check)."""
-    check = rig.regime_check(_table([rg.NO_CONTACT, rg.LOWER_WALL_PLANING]), rg.LOWER_WALL_PLANING,
-                             "user-supplied rig (x.toml)")
-    assert check.status == "pass" and basis_label(check.note) == "predicted"
+    """A rig without the default's sentence (a user's file, the repository's variant) keeps [predicted]
+    (rig.regime_check)."""
+    for note in ("user-supplied rig (x.toml)",
+                 rig.assumptions_summary(load_rig_assumptions(TANK_DATA_DIR / "rig_assumptions_balanced_120mm.toml"),
+                                         load_tank_test())):
+        check = rig.regime_check(_table([rg.NO_CONTACT, rg.LOWER_WALL_PLANING]), rg.LOWER_WALL_PLANING, note)
+        assert check.status == "pass" and basis_label(check.note) == "predicted"
