@@ -664,9 +664,11 @@ def fig12_checks(frame) -> list[Check]:
         Check("fig12/delay", settling, threshold, "s", 0.0, source + ": 'the cavity reaction ... is of a delayed nature'",
               # finite only: response_time returns inf when L_c does not change at all (no reaction, not a delay)
               "pass" if math.isfinite(settling) and settling >= threshold else "fail", "absolute",
-              f"L_c settles (90 %) {settling:.2f} s after the beta_n step; the transit time L_c / V before it is "
-              f"{1e3 * transit:.1f} ms (the factor {FIG12_DELAY_TRANSITS:g} chosen after the value was seen)",
-              f"value >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
+              (f"L_c settles (90 %) {settling:.2f} s after the beta_n step" if math.isfinite(settling) else
+               "L_c does not change after the beta_n step (no reaction, so no delayed one)")
+              + f"; the transit time L_c / V before it is {1e3 * transit:.1f} ms (the factor "
+              f"{FIG12_DELAY_TRANSITS:g} chosen after the value was seen)",
+              f"value finite and >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
 
         _flag("fig12/cavitator_drag_up", final["c_nx"] > before["c_nx"], source,
               f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f} (eq. (13)'s c_x0 rises with beta_n, so this sign "

@@ -24,6 +24,9 @@ def _frame(length):
 def test_a_cavity_without_reaction_fails_the_delay_check():
     check = vehicle.fig12_checks(_frame(lambda t: np.full_like(t, 5.0)))[0]
     assert check.id == "fig12/delay" and check.status == "fail"
+    # the value is inf, which 'value >= reference' would pass: the criterion and the note must say why it fails
+    assert check.criterion.startswith("value finite and >= reference")
+    assert "L_c does not change after the beta_n step" in check.note and "inf s" not in check.note
 
 
 def test_a_slow_reaction_still_passes():
