@@ -3376,7 +3376,13 @@ NEAR_CRITICAL_SOURCE = ("paper section 7: law (16)/(17), k = (2, 5, 10), shown s
 
 
 def extrapolation_text(delta_z: float | None) -> str:
-    """The sentence a linear check's note carries at a balance with |delta_z*| > 20 deg (``delta_z`` [rad]; None: "")."""
+    """The sentence a linear check's note carries at a balance with |delta_z*| > 20 deg.
+
+    Parameters
+    ----------
+    delta_z : float or None
+        The balance's rotary angle delta_z* [rad]; None for a balance within eq. (1)'s domain (the text is then "").
+    """
     if delta_z is None:
         return ""
     return (f"; the balance continues eq. (1) beyond its 20 deg (delta_z* = {math.degrees(delta_z):+.2f} deg; Table 3 "
@@ -3391,7 +3397,23 @@ def closed_loop_check(beta: float, law: int, roots, extrapolated_delta_z: float 
     root is one of the fast delay-planing modes (|s| > :data:`DEPTH_MODE_LIMIT`), the modes the nonlinear model bounds
     as a contact/no-contact cycle; an unstable depth mode (|s| < the limit) is a plain failure, and the note names
     the fast modes only when there are some (an audit of 2026-12-13: every failure was tagged and described as
-    fast modes, whatever the unstable roots were)."""
+    fast modes, whatever the unstable roots were).
+
+    Parameters
+    ----------
+    beta : float
+        Cone angle [deg] (the id's last segment).
+    law : int
+        The stabilisation law, 16 or 17 (named in the source).
+    roots : array_like of complex
+        The closed-loop roots [1/s].
+    extrapolated_delta_z : float or None
+        delta_z* [rad] of a balance beyond eq. (1)'s 20 deg (:func:`extrapolation_text`), else None.
+
+    Returns
+    -------
+    validation.results.Check
+    """
     from .report import tagged_note
     from .results import compare
 
