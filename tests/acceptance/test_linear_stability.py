@@ -211,6 +211,14 @@ def test_every_linear_check_states_its_basis(tmp_path):
     from validation import report
 
     checks = lin.run(tmp_path)
+    # the part's disagreements are the documented ones (validation.known_disagreements; fresh clone of 8168a9b,
+    # 2026-12-14: 67 pass, 11 not reproduced, 3 failures, the rig's pitch mode against 4.6 Hz)
+    from collections import Counter
+    from dataclasses import asdict
+
+    assert [check.id for check in checks if report.undocumented_claim(asdict(check))] == []
+    assert Counter(report.check_outcome(asdict(check)) for check in checks) == {
+        report.OUTCOME_PASS: 67, report.OUTCOME_NOT_REPRODUCED: 11, report.OUTCOME_FAIL: 3}
     bases = {check.id: report.basis_label(check.note) for check in checks}
     assert all(bases.values()), [check_id for check_id, basis in bases.items() if not basis]
     for beta in ("80", "90"):
