@@ -15,6 +15,8 @@ tolerance. Files written before it existed have no ``criterion`` (read as "").
 ``outcome`` is the report page's word for the check, written with every record (files before 2026-12-13 lack it):
 "pass", "fail" or "not reproduced", the last a failing check (``status`` "fail") that its note tags as a known
 disagreement and whose id is listed in :mod:`validation.known_disagreements` (:func:`validation.report.check_outcome`).
+A "not reproduced" record also has ``explained_in``, the doc and heading of its entry in that list (e.g.
+``"docs/vehicle.md: Table 3 and the inflow angle"``; since 2026-12-14); other records have none.
 A top-level ``"outcomes"`` counts them over the whole file (``{"total", "pass", "fail", "not reproduced"}``), as the
 page's summary does.
 Merging replaces checks of the same id and keeps all others, so the parts may run separately.
@@ -162,10 +164,15 @@ def merge_results(out_dir, checks: Iterable[Check], inputs: Mapping | None = Non
         else:
             index[check.id] = len(records)
             records.append(record)
-    from .report import check_outcome, count_outcomes
+    from .known_disagreements import documentation
+    from .report import OUTCOME_NOT_REPRODUCED, check_outcome, count_outcomes
 
     for record in records:  # older records too: the outcome follows the status and the note as they are now
         record["outcome"] = check_outcome(record)
+        record.pop("explained_in", None)
+        if record["outcome"] == OUTCOME_NOT_REPRODUCED:
+            doc, heading = documentation(record["id"])
+            record["explained_in"] = f"{doc}: {heading.lstrip('#').strip()}"
     path = out_dir / RESULTS_FILE
     handle, temporary = tempfile.mkstemp(dir=out_dir, prefix=".results.", suffix=".json")
     with os.fdopen(handle, "w", encoding="utf-8") as stream:

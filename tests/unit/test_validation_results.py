@@ -46,7 +46,7 @@ def test_every_record_carries_the_pages_outcome_and_the_file_counts_them(tmp_pat
     # the page shows as documented disagreements, and counts them as the page does
     from validation import known_disagreements
 
-    monkeypatch.setitem(known_disagreements.DOCUMENTED, "o/known", ("docs/report.md", "# "))
+    monkeypatch.setitem(known_disagreements.DOCUMENTED, "o/known", ("docs/report.md", "# the test double's entry"))
     merge_results(tmp_path, [compare("o/pass", 1.0, 1.0, "1", 0.1, "s"), compare("o/fail", 5.0, 1.0, "1", 0.1, "s"),
                              compare("o/known", 5.0, 1.0, "1", 0.1, "s", note="[not reproduced] documented")])
     merge_results(tmp_path, [compare("o/later", 1.0, 1.0, "1", 0.1, "s")])  # a later part keeps the others' outcomes
@@ -55,6 +55,9 @@ def test_every_record_carries_the_pages_outcome_and_the_file_counts_them(tmp_pat
         "o/pass": ("pass", "pass"), "o/fail": ("fail", "fail"), "o/known": ("fail", "not reproduced"),
         "o/later": ("pass", "pass")}
     assert data["outcomes"] == {"total": 4, "pass": 2, "fail": 1, "not reproduced": 1}
+    # the documented disagreement says where it is explained (its entry's doc and heading); no other record does
+    assert {r["id"]: r.get("explained_in") for r in data["checks"]} == {
+        "o/pass": None, "o/fail": None, "o/known": "docs/report.md: the test double's entry", "o/later": None}
 
 def test_non_finite_values_are_written_as_null(tmp_path):
     merge_results(tmp_path, [Check("n/1", math.nan, 1.0, "1", 0.1, "s", "fail")])
