@@ -20,20 +20,21 @@ from __future__ import annotations
 
 import re
 
-_TABLE3 = ("docs/vehicle.md", "## Table 3 and the inflow angle")
-_FIG8 = ("docs/vehicle.md", "## Fig. 8: the balance against the mass-centre position")
-_RUNS = ("docs/vehicle.md", "## What the simulation shows")
-_RICOCHET = ("docs/rig-runs.md", "## 15. Why the model has no ricochet")
-_STEADY = ("docs/rig-runs.md", "## 30. The steady checks continued to 3 s")
-_DOMAIN = ("docs/rig-runs.md", "## 18. The body in its cavity at the rig's trims")
-_BREATHING = ("docs/rig-runs.md", "## 23. The paper's \"stable supercavitation flow\"")
-_SIGMA = ("docs/rig-runs.md", "## 26. The model's cavitation number at the tank's air supply")
-_SURFACE = ("docs/rig-runs.md", "## 28. The model's tank cavity against the free surface")
-_CLOSED_LOOP = ("docs/linearisation.md", "## 3. Results")
-_RIG_TRIM = ("docs/rig-runs.md", "## 21. The in-domain rig as the default")
+_TABLE3 = ("docs/vehicle.md", "Table 3 and the inflow angle")
+_FIG8 = ("docs/vehicle.md", "Fig. 8: the balance against the mass-centre position")
+_RUNS = ("docs/vehicle.md", "What the simulation shows")
+_RICOCHET = ("docs/rig-runs.md", "15. Why the model has no ricochet")
+_STEADY = ("docs/rig-runs.md", "30. The steady checks continued to 3 s")
+_DOMAIN = ("docs/rig-runs.md", "18. The body in its cavity at the rig's trims")
+_BREATHING = ("docs/rig-runs.md", "23. The paper's \"stable supercavitation flow\"")
+_SIGMA = ("docs/rig-runs.md", "26. The model's cavitation number at the tank's air supply")
+_SURFACE = ("docs/rig-runs.md", "28. The model's tank cavity against the free surface")
+_CLOSED_LOOP = ("docs/linearisation.md", "3. Results")
+_RIG_TRIM = ("docs/rig-runs.md", "21. The in-domain rig as the default")
 
 #: Check id (a pattern where a check is parametrised: a segment ``*`` stands for exactly one non-empty segment of
-#: the id, :func:`id_pattern`) -> (doc, the start of the heading that explains the disagreement).
+#: the id, :func:`id_pattern`) -> (doc, the start of the text of the heading that explains the disagreement, without
+#: its ``#`` marks).
 DOCUMENTED: dict[str, tuple[str, str]] = {
     "table3/psi/150": _TABLE3,
     "table3/psi/180": _TABLE3,

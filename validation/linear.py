@@ -3350,10 +3350,9 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
         # how fast: a growth rate of 0.001 1/s passes the sign test but needs ~1000 s to grow by e (an audit of
         # 2026-12-13: the 90-180 deg cones' modes at +0.001 to +0.005 1/s), while Fig. 9 lasts 500 m / 120 m/s
         e_folding = 1.0 / float(np.max(open_depth.real))
-        run_time = PAPER_RUN_DISTANCE / PAPER_SPEED
-        growth = (f"; e-folding time 1 / Re = {e_folding:.3g} s against the {run_time:.3g} s of Fig. 9's "
-                  f"{PAPER_RUN_DISTANCE:g} m at {PAPER_SPEED:g} m/s"
-                  + (" (the growth within the figure's run is small)" if e_folding > run_time else ""))
+        growth = (f"; e-folding time 1 / Re = {e_folding:.3g} s against the {PAPER_RUN_DISTANCE / PAPER_SPEED:.3g} s "
+                  f"of Fig. 9's {PAPER_RUN_DISTANCE:g} m at {PAPER_SPEED:g} m/s"
+                  + (" (the growth within the figure's run is small)" if _grows_slowly(open_depth) else ""))
     return [
         compare(f"{prefix}depth_mode_open_loop_unstable/{beta_id}", float(open_unstable), 1.0, "1", 0.0,
                 "paper section 7, Fig. 9 a: the balanced motion is unstable in depth for any beta_n",
@@ -3366,6 +3365,13 @@ def _depth_mode_checks(beta: float, open_depth, closed_depth, law: int, gas: str
                 note=tagged_note("predicted", f"{closed_text}1 = every depth mode with Re < 0: "
                                               f"{_pole_text(closed_depth)} 1/s{extrapolated}")),
     ]
+
+
+def _grows_slowly(depth_poles) -> bool:
+    """True when the fastest-growing of ``depth_poles`` [1/s] grows, but by less than e over Fig. 9's run:
+    0 < max Re < V / s (120 m/s over 500 m, [P] sections 5 and 7)."""
+    depth_poles = np.asarray(depth_poles)
+    return bool(depth_poles.size) and 0.0 < float(np.max(depth_poles.real)) < PAPER_SPEED / PAPER_RUN_DISTANCE
 
 
 #: The paper's words on the stabilisation near beta_cr ([P] section 7), for the closed-loop checks at the balances that
@@ -3475,9 +3481,9 @@ def run(out_dir) -> list:
         law = result.trim.stabilizer.law
         beyond = result.trim.delta_z if result.trim.extrapolated else None  # 80, 90 deg: eq. (1) beyond 20 deg
         open_depth = result.open_loop_depth_poles
-        slow = bool(open_depth.size) and 0.0 < np.max(open_depth.real) < PAPER_SPEED / PAPER_RUN_DISTANCE
         checks += _depth_mode_checks(beta, open_depth, result.closed_loop_depth_poles, law, extrapolated_delta_z=beyond,
-                                     refined_open_depth=refined_depth_poles(result.trim) if slow else None)
+                                     refined_open_depth=(refined_depth_poles(result.trim)
+                                                         if _grows_slowly(open_depth) else None))
         checks.append(closed_loop_check(beta, law, result.closed_loop_roots, extrapolated_delta_z=beyond))
 
     # The same section 7 verdicts with the model's own gas balance linearised (docs/linearisation.md section 8):

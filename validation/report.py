@@ -937,7 +937,7 @@ def explanation_link(record: Mapping, out_dir: Path | str) -> str:
     doc, heading = where
     copy = f"{DOCS_DIR}/{Path(doc).name}"
     name = (f'<a href="{_e(copy)}">{_e(doc)}</a>' if (Path(out_dir) / copy).is_file() else _e(doc))
-    return f" — explained in {name}, “{_e(heading.lstrip('#').strip())}…”"
+    return f" — explained in {name}, “{_e(heading)}…”"
 
 
 def render_html(out_dir: Path | str, records: list[Mapping], outcomes: list[PartOutcome],

@@ -172,7 +172,7 @@ def merge_results(out_dir, checks: Iterable[Check], inputs: Mapping | None = Non
         record.pop("explained_in", None)
         if record["outcome"] == OUTCOME_NOT_REPRODUCED:
             doc, heading = documentation(record["id"])
-            record["explained_in"] = f"{doc}: {heading.lstrip('#').strip()}"
+            record["explained_in"] = f"{doc}: {heading}"
     path = out_dir / RESULTS_FILE
     handle, temporary = tempfile.mkstemp(dir=out_dir, prefix=".results.", suffix=".json")
     with os.fdopen(handle, "w", encoding="utf-8") as stream:

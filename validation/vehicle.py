@@ -671,8 +671,7 @@ def fig12_checks(frame) -> list[Check]:
               f"value finite and >= reference ({FIG12_DELAY_TRANSITS:g} transit times L_c / V)"),
 
         _flag("fig12/cavitator_drag_up", final["c_nx"] > before["c_nx"], source,
-              f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f} (eq. (13)'s c_x0 rises with beta_n, so this sign "
-              "follows from the formula)"),
+              f"c_nx {before['c_nx']:.3f} -> {final['c_nx']:.3f} {CAVITATOR_DRAG_BY_FORMULA}"),
         _flag("fig12/friction_drag_down", final["c_bx"] < before["c_bx"], source,
               f"c_bx {before['c_bx']:.3f} -> {final['c_bx']:.3f}"),
         _flag("fig12/total_drag_down", final["c_x"] < before["c_x"], source,
@@ -704,9 +703,8 @@ def compensated_share(length_start, length_held, length_controlled):
     return (length_controlled - length_held) / shortening
 
 
-def _friction(row) -> float:
-    """c_bx of a cone-control row (c_x - c_nx when the frame has no c_bx column)."""
-    return float(row["c_bx"]) if "c_bx" in row.index else float(row["c_x"] - row["c_nx"])
+#: Why the sign of the cavitator's drag rise in Figs. 12-13 is no test of the model's dynamics.
+CAVITATOR_DRAG_BY_FORMULA = "(eq. (13)'s c_x0 rises with beta_n, so this sign follows from the formula)"
 
 
 def fig13_checks(runs) -> list[Check]:
@@ -715,7 +713,7 @@ def fig13_checks(runs) -> list[Check]:
     start, final = controlled.iloc[0], controlled.iloc[-1]
     drag_source = ("section 9, Fig. 13: 'During the regulation, the total model drag increased due to the cavitation "
                    "drag growth'")
-    length_start = float(controlled["cavity_length_m"].iloc[0])
+    length_start = float(start["cavity_length_m"])
     compensated = compensated_share(length_start, length_h, length_c)
     return [Check("fig13/partial_compensation", compensated, 0.0, "1", 0.0,
                   "section 9, Fig. 13: raising beta_n compensates the cavity shortening of a depth increase "
@@ -729,10 +727,10 @@ def fig13_checks(runs) -> list[Check]:
                   "the paper gives no share, so any compensation passes"),
             _flag("fig13/cavitator_drag_up", final["c_nx"] > start["c_nx"], drag_source,
                   f"c_nx {start['c_nx']:.3f} at the start -> {final['c_nx']:.3f} after 6 s with beta_n 60 -> 89 deg "
-                  "(eq. (13)'s c_x0 rises with beta_n, so this sign follows from the formula)"),
+                  f"{CAVITATOR_DRAG_BY_FORMULA}"),
             _flag("fig13/total_drag_up", final["c_x"] > start["c_x"], drag_source,
                   f"c_x {start['c_x']:.3f} at the start -> {final['c_x']:.3f} after 6 s with beta_n 60 -> 89 deg "
-                  f"(c_nx {final['c_nx'] - start['c_nx']:+.3f}, c_bx {_friction(final) - _friction(start):+.3f}); with "
+                  f"(c_nx {final['c_nx'] - start['c_nx']:+.3f}, c_bx {final['c_bx'] - start['c_bx']:+.3f}); with "
                   f"beta_n held at 60 deg the depth step alone takes c_x {held['c_x'].iloc[0]:.3f} -> "
                   f"{held['c_x'].iloc[-1]:.3f}"
                   + (": the rise does not need the cavitation drag's growth, so this sign does not test 'due to "

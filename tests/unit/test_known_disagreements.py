@@ -5,6 +5,7 @@ disagreement)."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -17,11 +18,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.mark.parametrize("pattern", sorted(known.DOCUMENTED))
 def test_every_documented_disagreement_names_a_heading_that_exists(pattern):
-    """Reference: the repository's docs. Each entry's doc exists and has a line that starts with the entry's
-    heading (exact text), so the report's "not reproduced" always points at a written explanation."""
+    """Reference: the repository's docs. Each entry's doc exists and has a heading (a line of ``#`` marks and a
+    space) whose text starts with the entry's (exact text), so the report's "not reproduced" always points at a
+    written explanation."""
     doc, heading = known.DOCUMENTED[pattern]
     lines = (ROOT / doc).read_text(encoding="utf-8").splitlines()
-    assert any(line.startswith(heading) for line in lines), f"{doc} has no heading starting {heading!r}"
+    headings = [line.lstrip("#").strip() for line in lines if re.match(r"#+ ", line)]
+    assert any(text.startswith(heading) for text in headings), f"{doc} has no heading starting {heading!r}"
 
 
 def test_parametrised_ids_match_their_pattern_and_others_do_not():

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from supercav_fmu.checks import ParameterError
 from validation import __main__ as cli
-from validation import fmu_step, known_disagreements, report
+from validation import fmu_step, report
 from validation.results import Check, compare, merge_results, read_results
 
 FIXED_ENVIRONMENT = {"date (UTC)": "2026-01-01 00:00:00", "numpy": "test"}
@@ -28,11 +28,10 @@ FIXED_ENVIRONMENT = {"date (UTC)": "2026-01-01 00:00:00", "numpy": "test"}
 
 
 @pytest.fixture(autouse=True)
-def documented_test_doubles(monkeypatch):
-    """The test doubles' tagged failures are documented disagreements, registered as the real ones are
-    (validation.known_disagreements: without an entry a tagged failure counts as a failure)."""
+def documented_test_doubles(document_disagreement):
+    """The test doubles' tagged failures are documented disagreements (conftest.document_disagreement)."""
     for check_id in ("fake/known", "known/1"):
-        monkeypatch.setitem(known_disagreements.DOCUMENTED, check_id, ("docs/report.md", "# "))
+        document_disagreement(check_id)
 
 
 # ------------------------------------------------------------------------------------------------

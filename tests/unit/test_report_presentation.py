@@ -13,16 +13,15 @@ import re
 import pytest
 
 from validation import __main__ as cli
-from validation import known_disagreements, report, tables, vehicle
+from validation import report, tables, vehicle
 from validation.results import Check, compare
 
 
 @pytest.fixture(autouse=True)
-def documented_test_doubles(monkeypatch):
-    """The test doubles' tagged failures are documented disagreements, registered as the real ones are
-    (validation.known_disagreements: without an entry a tagged failure counts as a failure)."""
+def documented_test_doubles(document_disagreement):
+    """The test doubles' tagged failures are documented disagreements (conftest.document_disagreement)."""
     for check_id in ("three/known",):
-        monkeypatch.setitem(known_disagreements.DOCUMENTED, check_id, ("docs/report.md", "# "))
+        document_disagreement(check_id)
 
 
 def three_outcomes(out_dir):

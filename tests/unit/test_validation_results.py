@@ -40,13 +40,11 @@ def test_merge_replaces_same_id_and_keeps_others(tmp_path):
 
 
 
-def test_every_record_carries_the_pages_outcome_and_the_file_counts_them(tmp_path, monkeypatch):
+def test_every_record_carries_the_pages_outcome_and_the_file_counts_them(tmp_path, document_disagreement):
     # a pass, a failure, and a failure whose note tags it "[not reproduced]" (validation.report.check_outcome), an id
     # registered as a documented disagreement (validation.known_disagreements): the JSON says which failing checks
     # the page shows as documented disagreements, and counts them as the page does
-    from validation import known_disagreements
-
-    monkeypatch.setitem(known_disagreements.DOCUMENTED, "o/known", ("docs/report.md", "# the test double's entry"))
+    document_disagreement("o/known", "the test double's entry")
     merge_results(tmp_path, [compare("o/pass", 1.0, 1.0, "1", 0.1, "s"), compare("o/fail", 5.0, 1.0, "1", 0.1, "s"),
                              compare("o/known", 5.0, 1.0, "1", 0.1, "s", note="[not reproduced] documented")])
     merge_results(tmp_path, [compare("o/later", 1.0, 1.0, "1", 0.1, "s")])  # a later part keeps the others' outcomes

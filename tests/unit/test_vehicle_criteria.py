@@ -180,9 +180,9 @@ def test_the_fig13_drag_checks_follow_the_papers_statement_and_can_fail():
     time = np.linspace(0.0, 6.0, 7)
 
     def run(c_nx_end, c_x_end, length_end):
+        c_nx, c_x = np.linspace(0.40, c_nx_end, time.size), np.linspace(0.60, c_x_end, time.size)
         return pd.DataFrame({"time_s": time, "cavity_length_m": np.linspace(5.6, length_end, time.size),
-                             "c_nx": np.linspace(0.40, c_nx_end, time.size),
-                             "c_x": np.linspace(0.60, c_x_end, time.size)})
+                             "c_nx": c_nx, "c_bx": c_x - c_nx, "c_x": c_x})
 
     held = run(0.40, 0.62, 4.6)
 
@@ -212,8 +212,9 @@ def test_the_fig13_compensation_is_the_share_of_the_shortening():
     time = np.linspace(0.0, 6.0, 7)
 
     def run(length_end, length_start=5.6):
+        c_nx, c_x = np.linspace(0.40, 0.55, time.size), np.linspace(0.60, 0.70, time.size)
         return pd.DataFrame({"time_s": time, "cavity_length_m": np.linspace(length_start, length_end, time.size),
-                             "c_nx": np.linspace(0.40, 0.55, time.size), "c_x": np.linspace(0.60, 0.70, time.size)})
+                             "c_nx": c_nx, "c_bx": c_x - c_nx, "c_x": c_x})
 
     def compensation(controlled, held):
         checks = vehicle.fig13_checks({"with beta_n control": controlled, "beta_n held at 60 deg": held})
