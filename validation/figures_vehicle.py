@@ -220,8 +220,9 @@ def _once(labelled, row, label):
 
 
 def fig8_figure(frame, path, table3=None, table3_position=0.6):
-    """Save :func:`draw_fig8` to ``path`` (PNG); return ``path``."""
-    return _save(draw_fig8(frame, table3, table3_position), path)
+    """Save :func:`draw_fig8` to ``path`` (PNG); return ``path``. Saved without a second ``tight_layout`` (as
+    Fig. 9): :func:`draw_fig8` lays the panels out above the band its figure legend needs."""
+    return _save(draw_fig8(frame, table3, table3_position), path, layout=False)
 
 
 def deflection(frame, length):

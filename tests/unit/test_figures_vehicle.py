@@ -325,3 +325,31 @@ def test_fig9_open_loop_panel_draws_each_divergence_threshold_and_names_the_grow
     texts = [text.get_text() for text in figure.legends[0].get_texts()]
     assert any("0.96×" in text and "≥ 1.5×" in text for text in texts)
     assert len(lower_left.get_lines()) == 2
+
+
+def test_fig8_saved_figure_keeps_its_legend_clear_of_the_lower_axes(tmp_path, monkeypatch):
+    """The saved Fig. 8 (``fig8_figure``, the report's PNG) reserves the band below the panels for the figure
+    legend: the lower panels with their tick labels and x label end above the legend's top edge. Until
+    2026-12-14 ``fig8_figure`` saved through ``_save`` with ``layout=True``, whose second ``tight_layout()``
+    undid ``draw_fig8``'s ``rect`` and put the two-row legend (six cones + the two marker entries, as in the
+    report) over the x labels. Reference: the figure's own geometry (display pixels), no tolerance."""
+    rows = []
+    for beta, delta0, psi0 in ((30.0, 0.3, 0.62), (40.0, 1.2, 0.55), (60.0, 4.8, 0.48), (120.0, -12.0, 0.40),
+                               (150.0, -9.0, 0.38), (180.0, -8.0, 0.36)):
+        for k, x in enumerate(np.linspace(0.5, 0.7, 5)):
+            rows.append({"cone_angle [deg]": beta, "x_c/L [1]": x, "delta_z* [deg]": delta0 - k,
+                         "psi* [deg]": psi0 - 0.01 * k, "planing contact": not (beta == 30.0 and k == 0)})
+    frame = pd.DataFrame(rows)
+    table3 = {beta: (ref.TABLE3_DELTA_Z_DEG[beta].value, ref.TABLE3_PSI_DEG[beta].value)
+              for beta in (30.0, 40.0, 60.0, 120.0, 150.0, 180.0)}
+    drawn = {}
+    draw = fv.draw_fig8
+    monkeypatch.setattr(fv, "draw_fig8", lambda *args, **kwargs: drawn.setdefault("figure", draw(*args, **kwargs)))
+    fv.fig8_figure(frame, tmp_path / "fig8.png", table3, 0.6)
+    figure = drawn["figure"]
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    renderer = FigureCanvasAgg(figure).get_renderer()  # the saved layout (closing detached pyplot's canvas)
+    (legend,) = figure.legends
+    legend_top = legend.get_window_extent(renderer).y1
+    lower_axes_bottom = min(axis.get_tightbbox(renderer).y0 for axis in figure.axes[2:4])
+    assert lower_axes_bottom >= legend_top, (lower_axes_bottom, legend_top)
