@@ -21,9 +21,12 @@ generalisation implemented here (physics-notes section 2, [L69]):
   steady formula the unsteady model must reproduce, is written with ``sqrt(c_x0)``; with
   ``c_x0 (1 + sigma)`` the steady limit would differ from eq. (7) by ``sqrt(1 + sigma) - 1``
   (1 % at sigma = 0.02) in the expansion rate.
-* Each step is integrated exactly for ``dp`` constant over the step (quadratic in time), ``dp``
-  evaluated at the middle of the step; so constant conditions on a horizontal path reproduce
-  eq. (7) to round-off.
+* Each step is integrated exactly for ``dp`` constant over the step (quadratic in time), with the
+  cavity pressure ``p_c`` the caller passes held over the step (the vehicle's time loop and
+  ``cone_control`` pass the value at the start of the step, before the gas balance's update: an
+  explicit, first-order coupling of the cavity and its gas); only the depth of the displaced centre
+  (``pressure_depth="centre"``) is taken at the middle of the step. So constant conditions on a
+  horizontal path reproduce eq. (7) to round-off.
 * The frontal part ``0 <= x < x_1`` is quasi-steady: eq. (6)/(8) with the current cavitator.
 * The axis of a section is displaced from its birth point by eqs. (9) (applied for x >= x_1, see
   :func:`supercav_fmu.cavity_steady.axis_offset_lift`) and (10), evaluated at the section's
@@ -470,7 +473,8 @@ def _age_sections(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_ce
     steps 1-2); returns how many of the oldest to drop (all older than the newest closed one).
 
     Exact for dp constant over the step: S += dS/dt dt - k dp dt^2 / (2 rho), dS/dt += -k dp dt / rho,
-    dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step).
+    dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step), p_c the
+    value passed, held over the step.
     """
     k = SECTION_EXPANSION_CONSTANT
     if depth_at_centre:
