@@ -151,6 +151,7 @@ class SupercavVehicle(Fmi2Slave):
         # the host's end of the last step made [s]: where the next fmi2DoStep must start
         self._communication_time = 0.0
         self._off_grid_warned = False    # a communication point off the internal-step grid was logged once
+        self._law_warned = False         # a cone_angle across beta_cr from the initial one was logged once
         self._initialization_mode = False  # between fmi2EnterInitializationMode and fmi2ExitInitializationMode
         # (parameters, inputs, Simulation or None) built to answer an output read in Initialization Mode
         self._provisional = None
@@ -517,6 +518,7 @@ class SupercavVehicle(Fmi2Slave):
             if self._inputs_dirty:
                 self._simulation.set_inputs(dict(self._inputs))
                 self._inputs_dirty = False
+                self._warn_law_crossing()
             target = current_time + step_size - self._start_time
             self._simulation.advance_to(target)
             self._warn_off_grid(target, internal_step, current_time + step_size)
@@ -543,6 +545,37 @@ class SupercavVehicle(Fmi2Slave):
                 f"internal steps (internal_step = {internal_step!r} s): the outputs are the model's at the nearest "
                 f"step, {model_time + self._start_time!r} s (up to half a step from the host's time; logged once). "
                 f"Put the communication points on multiples of internal_step for outputs at the host's times"),
+                Fmi2Status.warning)
+        except Exception:
+            pass
+
+    def _warn_law_crossing(self) -> None:
+        """Log once (fmi2Warning) when the input ``cone_angle`` lies across beta_cr from the cone angle the model was
+        initialised with while the depth stabilisation (16)/(17) or the program path is on. The law, and with it the
+        sign of every feedback term, is chosen once, at initialisation, from the sign of the lift slope c_y0^delta
+        (``supercav_fmu.autopilot.law_for_cone_angle``, paper section 7); across beta_cr that slope changes sign, so
+        the kept law feeds back with the wrong sign (measured through the FMU, 2026-12-14: 40 -> 120 deg at 0.2 s,
+        law (17) kept, the depth 11.6 m off 3 s later; 120 -> 40 deg: the transom through the cavity wall in 0.3 s),
+        and nothing said so. The run goes on (the value is within the input's range)."""
+        if self._law_warned or not (self._parameters.get("autopilot") or self._parameters.get("program_path")):
+            return
+        law = getattr(self._simulation, "law", None)  # (a test double of the model may have none)
+        if law not in (16, 17):
+            return
+        from supercav_fmu.autopilot import law_for_cone_angle
+        from supercav_fmu.cavitator import critical_cone_angle
+        cone = float(self._inputs["cone_angle"])
+        if law_for_cone_angle(math.radians(cone)) == law:
+            return
+        self._law_warned = True
+        initial = (self._initial_inputs or {}).get("cone_angle")
+        try:
+            self.log(printf_safe(
+                f"{self.instance_name}: input cone_angle = {cone!r} deg lies across beta_cr = "
+                f"{math.degrees(critical_cone_angle()):.2f} deg from the cone angle at initialisation "
+                f"({initial!r} deg): the {'program path' if self._parameters.get('program_path') else 'depth stabilisation'}"
+                f" keeps law ({law}) chosen there, whose feedback signs assume the other sign of the cavitator's lift "
+                f"slope (paper section 7), so it now feeds back with the wrong sign; logged once"),
                 Fmi2Status.warning)
         except Exception:
             pass

@@ -80,7 +80,9 @@ PARAMETERS: tuple[Variable, ...] = (
     _p("start_balanced", "", True, None, None,
        "Start at the balanced delta_z*, psi* of paper section 6", "Boolean"),
     _p("autopilot", "", True, None, None,
-       "Depth stabilisation by law (16) (beta_n > beta_cr) or (17) (beta_n < beta_cr)", "Boolean"),
+       "Depth stabilisation by law (16) (beta_n > beta_cr) or (17) (beta_n < beta_cr), chosen by the cone angle at "
+       "initialisation and kept: a later cone_angle across beta_cr is logged as a warning (the law then feeds back "
+       "with the wrong sign)", "Boolean"),
     _p("delta_z_from_balance", "", False, None, None,
        "With the autopilot and the program path off: the input delta_z is an offset from the balanced delta_z* "
        "(as it is with the autopilot on) instead of absolute, for open-loop runs from the trim; needs "
