@@ -312,14 +312,17 @@ def plot_bode(result, beta):
             axes[0].plot([marks.phase_crossover if inside else omega[0]], [abs(marks.phase_crossover_value)],
                          "v" if inside else "<", color=color, ms=8, gid=f"gain_margin:{name}",
                          label=marks.gain_margin_label() + ("" if inside else " (marked at the left edge)"))
-            if inside:
-                axes[1].axvline(marks.phase_crossover, color=color, ls=":", lw=0.8)
+            if inside:  # on the magnitude axes, where the GM is read (the legend's row below)
+                axes[0].axvline(marks.phase_crossover, color=color, ls=":", lw=0.8, gid=f"phase_crossover:{name}")
         if not math.isnan(marks.gain_crossover):  # PM: arg L at |L| = 1, read on the plotted (unwrapped) phase
             index = int(np.argmin(np.abs(omega - marks.gain_crossover)))
             shift = 360.0 * round((phase[index] - math.degrees(np.angle(marks.gain_crossover_value))) / 360.0)
             axes[1].plot([marks.gain_crossover], [math.degrees(np.angle(marks.gain_crossover_value)) + shift], "o",
                          color=color, ms=7, mfc="none", gid=f"phase_margin:{name}", label=marks.phase_margin_label())
-            axes[0].axvline(marks.gain_crossover, color=color, ls=":", lw=0.8)
+            # on the phase axes, where the PM is read (until a review of 2026-12-14 the two verticals were drawn on
+            # the other axes, the opposite of the legend's "gain crossover on the phase axes, phase crossover on
+            # the magnitude")
+            axes[1].axvline(marks.gain_crossover, color=color, ls=":", lw=0.8, gid=f"gain_crossover:{name}")
         else:
             axes[1].plot([], [], " ", label=marks.phase_margin_label())
     limit = margin_marks(result).pade_limit

@@ -480,6 +480,34 @@ def test_bode_and_nyquist_mark_the_printed_margins_and_the_pade_limit():
         plt.close(nyquist)
 
 
+def test_bode_crossover_verticals_sit_on_the_axes_the_legend_names():
+    """The Bode figure's legend says "dotted verticals: ... gain crossover on the phase axes, phase crossover on the
+    magnitude" (where each margin is read: the GM on |L| at the phase crossover, the PM on arg L at the gain
+    crossover). Reference: the 40 deg full loop's crossovers of analyse (67.7 and 734 rad/s, both inside the plotted
+    band). Read off the figure's vertical lines (two equal x values), 1e-9 relative. A review of 2026-12-14 found the
+    two drawn on the other axes."""
+    import matplotlib.pyplot as plt
+
+    result = lin.cached_analysis(40.0)
+    bode = figures_linear.plot_bode(result, 40.0)
+    try:
+        magnitude, phase = bode.axes[:2]
+
+        def verticals(axis):
+            return [float(line.get_xdata()[0]) for line in axis.get_lines()
+                    if len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1]
+                    and line.get_linestyle() == ":"]
+
+        assert any(x == pytest.approx(result.phase_crossover, rel=1e-9) for x in verticals(magnitude))
+        assert any(x == pytest.approx(result.gain_crossover, rel=1e-9) for x in verticals(phase))
+        assert not any(x == pytest.approx(result.gain_crossover, rel=1e-9) for x in verticals(magnitude))
+        assert not any(x == pytest.approx(result.phase_crossover, rel=1e-9) for x in verticals(phase))
+        labels = [t.get_text() for legend in bode.legends for t in legend.get_texts()]
+        assert any("gain crossover on the phase axes, phase crossover on the magnitude" in t for t in labels)
+    finally:
+        plt.close(bode)
+
+
 def test_margin_marks_are_the_analysis_margins():
     """lin.margin_marks returns analyse's margins unchanged (the printed ones) and L at each crossover:
     |L(j w_pc)| = 1 / GM, |L(j w_gc)| = 1 (1e-6: ct.stability_margins' accuracy); nan without a crossover."""
