@@ -415,12 +415,19 @@ def _export(result, export: str | None, command: str, settings: dict | None = No
     """Write ``result``'s linear models to ``export`` (None: nothing); the exit code (2 when it cannot be written)."""
     if export is None:
         return 0
+    record = linear_model_record(result, command=command, settings=settings)
     try:
-        path = write_linear_model(linear_model_record(result, command=command, settings=settings), export)
+        path = write_linear_model(record, export)
     except OSError as error:
         print(f"supercav margins --export: could not write {export!r}: {error}", file=sys.stderr)
         return 2
-    print(f"  linear models written to {path} (exact-delay and Pade state-space forms, names and units; "
+    # the blocks actually written: with the gas balance a block has no exact-delay form (a review of 2026-12-14
+    # found "exact-delay and Pade state-space forms" printed for --gas balance, whose longitudinal block has none)
+    exact = [name[:-len("_delay_A")] for name in record if name.endswith("_delay_A")]
+    pade = [name[:-len("_A")] for name in record
+            if name.endswith("_A") and not name.endswith("_delay_A") and name != "closed_loop_A"]
+    print(f"  linear models written to {path} (state-space forms, Pade delays: {', '.join(pade) or 'none'}; "
+          f"exact-delay forms: {', '.join(exact) or 'none'}; names and units; "
           f"validation.linear_export.read_linear_model reads it back)")
     return 0
 

@@ -166,6 +166,19 @@ def test_the_command_line_writes_the_file_and_refuses_a_bad_suffix(monkeypatch, 
     assert "has the suffix '.xlsx'" in capsys.readouterr().err
 
 
+def test_the_export_message_names_the_blocks_written_in_each_form(monkeypatch, tmp_path, capsys):
+    # reference: the record's own entries (<block>_A: state-space form; <block>_delay_A: exact-delay form); with the
+    # gas balance the longitudinal block has no exact-delay form (docs/linearisation.md section 9), so the message
+    # must not claim one (a review of 2026-12-14: it said "exact-delay and Pade state-space forms" regardless)
+    record = {"longitudinal_A": 0, "lateral_A": 0, "lateral_delay_A": 0, "depth_modes_A": 0, "closed_loop_A": 0}
+    monkeypatch.setattr(margins_cli, "linear_model_record", lambda *args, **kwargs: record)
+    monkeypatch.setattr(margins_cli, "write_linear_model", lambda record, path: path)
+    assert margins_cli._export(None, str(tmp_path / "m.npz"), "supercav margins") == 0
+    out = capsys.readouterr().out
+    assert "state-space forms, Pade delays: longitudinal, lateral, depth_modes;" in out
+    assert "exact-delay forms: lateral;" in out
+
+
 def test_with_the_gas_balance_only_the_state_space_form_is_written():
     # reference: docs/linearisation.md section 8 (the gas balance's memory is its cell chains, not one delay);
     # the lateral block does not see the gas and keeps its exact-delay form
