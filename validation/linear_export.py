@@ -165,6 +165,14 @@ def linear_model_record(result, *, command: str = "", settings: dict | None = No
         first = next(iter(result.values()))
         record.update(_trim_entries("rig", first.trim, first.order, ",".join(result)))  # gas: the models written
         record["pivot_inertia_kg_m2"] = float(first.trim.pivot_inertia)
+        # which ASSUMED rig (the printout names it; the file did not until a review of 2026-12-14): the file selected
+        # when the record is made (tank_data.selected_file: the SUPERCAV_RIG_ASSUMPTIONS override included), which
+        # supercav margins --rig analyses in the same process
+        from .tank_data import file_sha256, selected_file, shown_path
+
+        rig_file = selected_file("rig_assumptions").resolve()
+        record["rig_assumptions_file"] = shown_path(rig_file)
+        record["rig_assumptions_sha256"] = file_sha256(rig_file)
         for gas, analysis in result.items():
             prefix = f"rig_{gas}"
             record.update(_block(prefix, analysis.plant, RIG_PITCH, RIG_STATE_UNITS,

@@ -131,6 +131,20 @@ def test_the_rig_file_has_each_gas_model(rig, tmp_path):
     assert back["rig_frozen_inputs"] == ["delta_z"]  # a one-name list, which MATLAB squeezes to a string
 
 
+def test_the_rig_file_names_the_assumed_rig_it_was_made_with(rig, tmp_path):
+    # reference: validation.tank_data.selected_file("rig_assumptions") (the file supercav margins --rig prints as
+    # "ASSUMED rig of ...") and tank_data.file_sha256 of it; exact. A review of 2026-12-14 found the rig's file
+    # silent on which rig geometry (selectable by SUPERCAV_RIG_ASSUMPTIONS) its matrices belong to.
+    from validation.tank_data import file_sha256, selected_file, shown_path
+
+    _, record = rig
+    chosen = selected_file("rig_assumptions").resolve()
+    assert record["rig_assumptions_file"] == shown_path(chosen)
+    assert record["rig_assumptions_sha256"] == file_sha256(chosen) and len(record["rig_assumptions_sha256"]) == 64
+    back = export.read_linear_model(export.write_linear_model(record, tmp_path / "rig.mat"))
+    assert back["rig_assumptions_file"] == record["rig_assumptions_file"]
+
+
 def test_bad_files_and_names_are_refused(vehicle, tmp_path):
     # reference: the standard's "an error naming the value, the valid range and the place"
     _, record = vehicle
