@@ -128,7 +128,9 @@ PARAMETERS: tuple[Variable, ...] = (
        "memory: it reaches the transom one transit time later), 1 the current lift along the whole axis "
        "(quasi-steady; docs/physics-cavity.md)", "Integer"),
     _p("internal_step", "s", 1.0e-3, 1.0e-5, 1.0e-2,
-       "Fixed internal integration step (also the cavity section spacing divided by the speed)"),
+       "Fixed internal integration step (also the cavity section spacing divided by the speed); 1 ms converges the "
+       "stabilised runs and the section 8 distances, but an open loop whose afterbody tail-slaps on the cavity wall "
+       "needs about 0.1 ms (docs/vehicle.md 'The step of the section 7 runs')"),
     _p("leakage_law", "", 0, 0, 2,
        "Gas leakage law: 0 automatic (re-entrant jet unless its equilibrium has sigma Fr_d < 1), 1 re-entrant "
        "jet, 2 twin vortex (the section 2 tank rig: sigma Fr_d ~ 0.45)", "Integer"),
@@ -198,8 +200,12 @@ OUTPUTS: tuple[Variable, ...] = (
                                 "the afterbody load in pitch"),
     _o("fin_force_side", "N", "Fins' force along the body's z axis (to starboard): the rudder's and the fins' side force"),
     _o("delta_z_applied", "deg", "Rotary angle delta_z applied to the cavitator"),
-    _o("delta_z_balanced", "deg", "Balanced delta_z* (computed at initialisation)"),
-    _o("pitch_balanced", "deg", "Balanced pitch psi* (computed at initialisation)"),
+    _o("delta_z_balanced", "deg", "Balanced delta_z* (computed at initialisation); without a balanced start "
+                                  "(start_balanced = false, or rig_mode) the initial delta_z input instead: the "
+                                  "reference law (16)/(17) holds either way"),
+    _o("pitch_balanced", "deg", "Balanced pitch psi* (computed at initialisation); without a balanced start "
+                                "(start_balanced = false, or rig_mode) initial_pitch instead: the reference law "
+                                "(16)/(17) holds either way"),
     _o("model_running", "", "True while the model steps; false before a successful initialisation, after a failed "
                             "one and once the FMU stopped the run (fmi2Discard; the reason is in the log). The other "
                             "outputs are 0 when it was never true", "Boolean"),

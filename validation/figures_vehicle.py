@@ -78,7 +78,7 @@ def _table3_panel(axis, frame, column, tolerance, sign_only, critical, checked_l
     axis.grid(alpha=0.3)
 
 
-def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_DEG.value):
+def draw_table3(frame, sign_only=(), critical=ref.CRITICAL_CONE_ANGLE_DEG.value):
     """Figure of Table 3: delta_z*, psi* [deg] against beta_n [deg], simulated and the paper's.
 
     Parameters
@@ -87,8 +87,8 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
         :func:`validation.vehicle.table3_frame` (columns ``cone_angle [deg]``, ``delta_z* [deg]``,
         ``delta_z* paper [deg]``, ``psi* [deg]``, ``psi* paper [deg]``).
     sign_only : tuple of float
-        Cone angles [deg] at which the report checks only the sign of delta_z* (and not psi*): drawn
-        without a tolerance band.
+        Cone angles [deg] at which only the sign of delta_z* is checked (and not psi*): drawn without a tolerance
+        band. None in the report since 2026-12-14 (80 and 90 deg were, until their values were checked too).
     critical : float
         beta_cr [deg] (paper section 3), where the computed line is broken.
 
@@ -133,7 +133,7 @@ def draw_table3(frame, sign_only=(80.0, 90.0), critical=ref.CRITICAL_CONE_ANGLE_
     return figure
 
 
-def table3_figure(frame, path, sign_only=(80.0, 90.0)):
+def table3_figure(frame, path, sign_only=()):
     """Save :func:`draw_table3` to ``path`` (PNG); return ``path``."""
     return _save(draw_table3(frame, sign_only), path)
 

@@ -41,8 +41,6 @@ DOCUMENTED: dict[str, tuple[str, str]] = {
     "table3/delta_z/180": _TABLE3,
     "fig8/linearity/delta_z/30": _FIG8,
     "fig8/linearity/psi/30": _FIG8,
-    "fig9/open_loop_depth_change/40": _RUNS,
-    "fig9/open_loop_depth_change/180": _RUNS,
     "fig10/surface_distance/40": _RUNS,
     "tank/regime/ricochet": _RICOCHET,
     "tank/ricochet_frequency": _RICOCHET,

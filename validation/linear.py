@@ -3375,7 +3375,7 @@ def _grows_slowly(depth_poles) -> bool:
 
 
 #: The paper's words on the stabilisation near beta_cr ([P] section 7), for the closed-loop checks at the balances that
-#: continue eq. (1) beyond its 20 deg (80, 90 deg: |delta_z*| 24.7, 65 deg), where Table 3 is checked by its sign only.
+#: continue eq. (1) beyond its 20 deg (80, 90 deg: |delta_z*| 24.7, 65 deg), where Table 3 is checked by its sign and (since 2026-12-14) its values.
 NEAR_CRITICAL_SOURCE = ("paper section 7: law (16)/(17), k = (2, 5, 10), shown stabilising at 40 deg only (Fig. 9 b); "
                         "'for the cone angles close to the critical value beta_n = 86.85 deg this motion stabilization "
                         "system will not work'")
@@ -3392,7 +3392,7 @@ def extrapolation_text(delta_z: float | None) -> str:
     if delta_z is None:
         return ""
     return (f"; the balance continues eq. (1) beyond its 20 deg (delta_z* = {math.degrees(delta_z):+.2f} deg; Table 3 "
-            f"is checked there by the sign only, table3/sign): this point is outside the lift law's domain")
+            f"continues it there too, table3/sign and table3/delta_z): this point is outside the lift law's domain")
 
 
 def closed_loop_check(beta: float, law: int, roots, extrapolated_delta_z: float | None = None):

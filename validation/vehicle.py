@@ -9,6 +9,7 @@ id                                  unit  what                                  
 ``table3/delta_z/<beta>``           deg   balanced rotary angle delta_z* (section 6)   10 % rel.
 ``table3/psi/<beta>``               deg   balanced pitch psi* (section 6)               5 % rel.
 ``table3/sign/<beta>`` (80, 90)     1     sign of delta_z* either side of beta_cr       exact
+``fig9/open_loop_step_doubled/<b>`` 1     Fig. 9 a's verdict again at twice the step    the same
 ``fig8/linearity/delta_z/<beta>``   1     delta_z* against x_c / L: departure from a    <= 0.02 of
                                           straight line (section 6, Fig. 8)             its rise
 ``fig8/linearity/psi/<beta>``       1     psi* against x_c / L, the same                <= 0.02
@@ -73,15 +74,26 @@ DEPTH = 10.0  # [P] section 5
 SIGMA = 0.02  # [P] section 5
 #: Time step of the validation runs [s] (section spacing V h = 0.12 m).
 INTERNAL_STEP = 1.0e-3
+#: Time step of the section 7 runs [s] (Fig. 9 a and b, the 1500 m departures; section spacing V h = 12 mm).
+#: Their open loops end in a tail-slap cycle of the afterbody on the cavity wall (about 10 Hz, from about 1.2 s at
+#: 40 deg), whose mean effect on the slow depth mode converges only at first order in the step. Measured
+#: 2026-12-14 (a review found it; 40 deg open loop, 0.01 rad/s seed, 500 m, max |H - H0| [mm] at h = 2 / 1 / 0.5 /
+#: 0.25 / 0.1 / 0.05 / 0.025 ms): 188 / **38** / 95 / 153 / 217 / 250 / 267, the limit about 285 (first-order
+#: extrapolation); the disk 116 mm at 1 ms, 1477 mm at 0.1 ms. At the 1 ms of :data:`INTERNAL_STEP` the
+#: divergence of Fig. 9 a was suppressed (growth 0.96 per 100 m at 40 deg); at 0.1 ms every open loop diverges,
+#: and :func:`fig9_step_checks` repeats them at twice the step. The stabilised runs converge at 1 ms (0.250 /
+#: 0.268 mm at 1 / 0.1 ms). The sources found so far (docs/vehicle.md "The step of the section 7 runs"): the
+#: section born with the lift of the step's start, and the cavity snapshot moved with the cavitator within a step.
+STABILITY_INTERNAL_STEP = 1.0e-4
 #: Length of the paper's runs [m] (Figs. 9-11).
 RUN_DISTANCE = 500.0
 
 TABLE3_TOLERANCE_DELTA = 0.10  # relative, issue 3 acceptance
 TABLE3_TOLERANCE_PSI = 0.05  # relative, issue 3 acceptance
 SURFACE_TOLERANCE = 0.10  # relative, issue 3 acceptance
-#: Cone angles [deg] either side of beta_cr at which Table 3 is checked by the sign of delta_z* only
-#: (psi* not checked there): their balances need eq. (1) beyond its 20 deg.
-TABLE3_SIGN_ONLY_DEG = (80.0, 90.0)
+#: Cone angles [deg] either side of beta_cr whose balances need eq. (1) beyond its 20 deg: Table 3 is checked there
+#: by the sign of delta_z* (``table3/sign``) and, since 2026-12-14, by its values as elsewhere.
+TABLE3_BEYOND_EQ1_DEG = (80.0, 90.0)
 #: Pitch-rate seed [rad/s] of both Fig. 9 runs (ASSUMPTION, module doc; the value of the linear
 #: part's perturbation test, validation.linear.perturbation_response).
 FIG9_PITCH_RATE_SEED = 0.01
@@ -144,13 +156,21 @@ TABLE3_BASIS = ("a choice calibrated on Table 3: the cavitator's coefficients re
                 "'Loads', docs/architecture.md); the vehicle's parameters are the paper's and Fig. 7's reconstruction")
 
 
+#: What the Table 3 checks at 80 and 90 deg (:data:`TABLE3_BEYOND_EQ1_DEG`) say beside their values.
+TABLE3_EXTRAPOLATED_NOTE = ("the balance needs |delta| beyond eq. (1)'s 20 deg: eq. (1) continued linearly (cavitator "
+                            "policy 'extrapolate'), as the paper's Table 3 must have done to print these columns; "
+                            "section 6 says that near beta_cr = 86.85 deg no balance exists")
+
+
 def table3_checks(frame: pd.DataFrame) -> list[Check]:
-    """Checks of Table 3: tolerances on 30, 40, 60, 120, 150, 180 deg; signs at 80 and 90 deg."""
+    """Checks of Table 3: tolerances on every column (30, 40, 60, 80, 90, 120, 150, 180 deg); at 80 and 90 deg,
+    whose balances continue eq. (1) beyond its 20 deg, also the sign of delta_z* either side of beta_cr (until
+    2026-12-14 the sign only: a review found the values within the tolerances and not reported)."""
     checks = []
     for _, row in frame.iterrows():
         beta = row["cone_angle [deg]"]
         key = f"{beta:g}"
-        if beta in TABLE3_SIGN_ONLY_DEG:
+        if beta in TABLE3_BEYOND_EQ1_DEG:
             value = math.copysign(1.0, row["delta_z* [deg]"]) if math.isfinite(row["delta_z* [deg]"]) else math.nan
             reference = math.copysign(1.0, row["delta_z* paper [deg]"])
             checks.append(compare(f"table3/sign/{key}", value, reference, "1", 0.0,
@@ -159,13 +179,17 @@ def table3_checks(frame: pd.DataFrame) -> list[Check]:
                                        "that of eq. (2)'s c_y0^delta, which changes at beta_cr (table1/c_y0_delta, "
                                        "whose cubic's sign was chosen on Table 1)",
                                   criterion="exact: the same sign (+1 or -1) as the paper's delta_z*"))
-            continue
-        note = f"{DISK_NOTE}; {TABLE3_BASIS}" if beta == 180.0 else f"calibrated; {TABLE3_BASIS}"
+            # and the values (since 2026-12-14, a review): the paper's Table 3 continues eq. (1) there as well
+            note = f"calibrated; {TABLE3_BASIS}; {TABLE3_EXTRAPOLATED_NOTE}"
+        elif beta == 180.0:
+            note = f"{DISK_NOTE}; {TABLE3_BASIS}"
+        else:
+            note = f"calibrated; {TABLE3_BASIS}"
         checks.append(compare(f"table3/delta_z/{key}", row["delta_z* [deg]"], row["delta_z* paper [deg]"], "deg",
                               TABLE3_TOLERANCE_DELTA, ref.TABLE3_DELTA_Z_DEG[beta].source, "relative", note))
+        psi_note = note if beta in TABLE3_BEYOND_EQ1_DEG else f"calibrated; {TABLE3_BASIS}"
         checks.append(compare(f"table3/psi/{key}", row["psi* [deg]"], row["psi* paper [deg]"], "deg",
-                              TABLE3_TOLERANCE_PSI, ref.TABLE3_PSI_DEG[beta].source, "relative",
-                              f"calibrated; {TABLE3_BASIS}"))
+                              TABLE3_TOLERANCE_PSI, ref.TABLE3_PSI_DEG[beta].source, "relative", psi_note))
     return checks
 
 
@@ -373,20 +397,31 @@ def depth_change(run: Run) -> float:
     return float(np.max(np.abs(depth - depth.iloc[0])))
 
 
-def fig9_runs(cone_angles=(40.0, 60.0, 180.0)):
+#: Cone angles [deg] of the Fig. 9 runs (the figure shows 40 deg; 60 deg and the disk beyond it).
+FIG9_CONE_ANGLES = (40.0, 60.0, 180.0)
+
+
+def fig9_runs(cone_angles=FIG9_CONE_ANGLES, internal_step: float = STABILITY_INTERNAL_STEP, autopilot=(False, True)):
     """Fig. 9: without stabilisation (a) and with law (16)/(17) (b, the paper's 40 deg), for each cone
     angle, all from the balance with the pitch-rate seed :data:`FIG9_PITCH_RATE_SEED`.
+
+    Parameters
+    ----------
+    cone_angles : sequence of float
+        Cone angles [deg].
+    internal_step : float
+        Time step [s] (default :data:`STABILITY_INTERNAL_STEP`, why there).
+    autopilot : sequence of bool
+        Which of the two runs to make: False the open loop, True the stabilised one.
 
     Returns
     -------
     (dict, dict)
-        Open-loop and stabilised :class:`Run` by cone angle [deg].
+        Open-loop and stabilised :class:`Run` by cone angle [deg] (a dict is empty when its run was not asked for).
     """
-    open_loop = {beta: run_case(beta, autopilot=False, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
-                 for beta in cone_angles}
-    closed_loop = {beta: run_case(beta, autopilot=True, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
-                   for beta in cone_angles}
-    return open_loop, closed_loop
+    runs = {on: {beta: run_case(beta, autopilot=on, internal_step=internal_step, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
+                 for beta in cone_angles} if on in autopilot else {} for on in (False, True)}
+    return runs[False], runs[True]
 
 
 #: Events that end an open-loop run because it diverged (not "model range" or "non-finite": those
@@ -414,6 +449,16 @@ def open_loop_criteria(open_loop: dict, closed_loop: dict) -> dict:
     criterion, for the figure."""
     return {beta: (OPEN_LOOP_GROWTH_FACTOR * depth_change(closed_loop[beta]), depth_error_growth(run),
                    OPEN_LOOP_GROWTH_PER_100M) for beta, run in open_loop.items()}
+
+
+def open_loop_diverged(run: Run, reference: float) -> bool:
+    """Fig. 9 a's "diverges" for one open-loop run: a divergence event (:data:`DIVERGENCE_EVENTS`), or max |H - H0|
+    above ``reference`` [m] and still growing (:func:`depth_error_growth` >= :data:`OPEN_LOOP_GROWTH_PER_100M`) in a
+    run that no other event stopped (one stopped by the model's own range or a non-finite state has growth windows
+    that reach back to its start)."""
+    if run.event in DIVERGENCE_EVENTS:
+        return True
+    return run.event is None and depth_change(run) > reference and depth_error_growth(run) >= OPEN_LOOP_GROWTH_PER_100M
 
 
 def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
@@ -447,9 +492,7 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
         value, held = depth_change(run), depth_change(held_run)
         reference, growth, _ = criteria[beta]
         left = run.event in DIVERGENCE_EVENTS
-        # the growth path needs a run that reached its distance: one stopped by the model's own range or a non-finite
-        # state (not DIVERGENCE_EVENTS) has no trustworthy growth (a short run's windows reach back to its start)
-        diverged = left or (run.event is None and value > reference and growth >= OPEN_LOOP_GROWTH_PER_100M)
+        diverged = open_loop_diverged(run, reference)
         law = held_run.simulation.law
         checks.append(Check(f"fig9/open_loop_depth_change/{beta:g}", value, reference, "m", 0.0,
                             "section 7, Fig. 9 a: without stabilisation the balanced motion is unstable in depth "
@@ -493,13 +536,14 @@ DEPARTURE_CONE_ANGLES = (30.0, 40.0, 60.0, 120.0, 150.0, 180.0)
 DEPARTURE_PIECE = 25.0
 
 
-def departure_runs(cone_angles=DEPARTURE_CONE_ANGLES, stop_distance: float = DEPARTURE_DISTANCE) -> dict:
+def departure_runs(cone_angles=DEPARTURE_CONE_ANGLES, stop_distance: float = DEPARTURE_DISTANCE,
+                   internal_step: float = STABILITY_INTERNAL_STEP) -> dict:
     """Open-loop runs (no stabilisation) from the seeded balance, by cone angle [deg]: each to
     ``stop_distance`` [m], or to the end of the :data:`DEPARTURE_PIECE` in which |H - H0| first exceeded
-    :data:`DEPARTURE_LIMIT`, or to an event."""
+    :data:`DEPARTURE_LIMIT`, or to an event; time step ``internal_step`` [s] (:data:`STABILITY_INTERNAL_STEP`)."""
     runs = {}
     for beta in cone_angles:
-        sim = started_case(beta, autopilot=False, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
+        sim = started_case(beta, autopilot=False, internal_step=internal_step, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
         start, event, reached, reason = time.perf_counter(), None, 0.0, "ran to the end"
         while event is None and reached < stop_distance:
             reached = min(reached + DEPARTURE_PIECE, stop_distance)
@@ -737,6 +781,34 @@ def fig13_checks(runs) -> list[Check]:
                      "the cavitation drag growth'" if held["c_x"].iloc[-1] > held["c_x"].iloc[0] else ""))]
 
 
+def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict) -> list[Check]:
+    """``fig9/open_loop_step_doubled/<beta>``: Fig. 9 a's verdict does not depend on the step. Each open loop of
+    :func:`fig9_runs` (at :data:`STABILITY_INTERNAL_STEP`) is repeated at twice the step (``open_loop_coarse``) and
+    judged by :func:`open_loop_diverged` against the same reference (10 x the stabilised run at the fine step).
+    Value 1 when both steps give the same verdict, 0 when not; the note gives both max |H - H0| (the amplitude
+    itself converges at first order only, :data:`STABILITY_INTERNAL_STEP`)."""
+    checks = []
+    criteria = open_loop_criteria(open_loop, closed_loop)
+    for beta, run in open_loop.items():
+        coarse = open_loop_coarse[beta]
+        reference = criteria[beta][0]
+        fine_verdict, coarse_verdict = open_loop_diverged(run, reference), open_loop_diverged(coarse, reference)
+        h = run.simulation.settings.internal_step
+        h_coarse = coarse.simulation.settings.internal_step
+        checks.append(Check(
+            f"fig9/open_loop_step_doubled/{beta:g}", float(fine_verdict == coarse_verdict), 1.0, "1", 0.0,
+            "issue 3, results converge: Fig. 9 a's verdict (section 7) at twice the time step",
+            "pass" if fine_verdict == coarse_verdict else "fail", "absolute",
+            f"max |H - H0| {depth_change(run):.4f} m at h = {h * 1e3:g} ms (growth {depth_error_growth(run):.2f} per "
+            f"100 m, {'diverged' if fine_verdict else 'not diverged'}), {depth_change(coarse):.4f} m at "
+            f"{h_coarse * 1e3:g} ms (growth {depth_error_growth(coarse):.2f}, "
+            f"{'diverged' if coarse_verdict else 'not diverged'}); the amplitude converges at first order only "
+            f"(at the interface's 1 ms the 40 deg open loop does not diverge within 500 m: docs/vehicle.md 'The step "
+            f"of the section 7 runs')",
+            "exact: the same verdict (diverged or not) at both steps"))
+    return checks
+
+
 # ----------------------------------------------------------------------------------------------
 def run(out_dir=None, progress=print) -> list[Check]:
     """Compute every vehicle check, write the figures into ``out_dir`` (if given), return the checks."""
@@ -749,9 +821,12 @@ def run(out_dir=None, progress=print) -> list[Check]:
              f"{len(FIG8_CONE_ANGLES_DEG) * FIG8_POINTS} balances)")
     mass_centre_frame = fig8_frame()
     checks += fig8_checks(mass_centre_frame)
-    progress("vehicle: Fig. 9 (stability, 4 runs of 500 m)")
+    progress(f"vehicle: Fig. 9 (stability, {2 * len(FIG9_CONE_ANGLES)} runs of {RUN_DISTANCE:g} m at h = "
+             f"{STABILITY_INTERNAL_STEP * 1e3:g} ms, the open loops again at twice the step)")
     open_loop, closed_loop = fig9_runs()
     checks += fig9_checks(open_loop, closed_loop)
+    open_loop_coarse, _ = fig9_runs(internal_step=2.0 * STABILITY_INTERNAL_STEP, autopilot=(False,))
+    checks += fig9_step_checks(open_loop, closed_loop, open_loop_coarse)
     progress(f"vehicle: section 7 beyond Fig. 9 ({len(DEPARTURE_CONE_ANGLES)} open-loop runs of "
              f"{DEPARTURE_DISTANCE:g} m)")
     long_runs = departure_runs()
@@ -777,8 +852,7 @@ def run(out_dir=None, progress=print) -> list[Check]:
 #: Checks whose disagreement is known and documented in docs/vehicle.md (tagged "not reproduced"
 #: in the report when they fail; every other check is a plain prediction).
 KNOWN_DISAGREEMENTS = ("table3/delta_z/180", "table3/psi/150", "table3/psi/180", "fig8/linearity/delta_z/30",
-                       "fig8/linearity/psi/30", "fig9/open_loop_depth_change/40", "fig9/open_loop_depth_change/180",
-                       "fig10/surface_distance/40")
+                       "fig8/linearity/psi/30", "fig10/surface_distance/40")
 
 
 def _tagged(check: Check) -> Check:
@@ -804,7 +878,7 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
     out.mkdir(parents=True, exist_ok=True)
     frame.to_csv(out / "table3.csv", index=False)
     figures = (
-        ("table3", lambda path: figures_vehicle.table3_figure(frame, path, TABLE3_SIGN_ONLY_DEG),
+        ("table3", lambda path: figures_vehicle.table3_figure(frame, path),
          "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
          "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
          "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
@@ -813,7 +887,9 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
                                                           open_loop_criteria(open_loop, closed_loop)),
          "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
          f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
-         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case)",
+         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case); time step "
+         f"{STABILITY_INTERNAL_STEP * 1e3:g} ms (at the interface's 1 ms the open loops' tail-slap phase is not "
+         "converged, fig9/open_loop_step_doubled)",
          "Fig. 9 (qualitative: the paper shows curves only); panel a draws each open loop's divergence threshold "
          "and names its growth, panel b draws the closed-loop band",
          f"diverges: max |H - H0| > {OPEN_LOOP_GROWTH_FACTOR:g} x the stabilised run's and still growing "

@@ -106,22 +106,19 @@ def assert_law_holds_depth(beta, closed_loop, law):
     assert free > vehicle.OPEN_LOOP_GROWTH_FACTOR * held, f"law ({law}): {held:.5f} m, open loop {free:.5f} m"
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "not reproduced within 500 m: from the 0.01 rad/s seed the open-loop depth error is 0.038 m against "
-    "0.0003 m with law (17) (> 10 x), but it is not growing at 500 m (last 100 m / the 100 m before = 0.96): "
-    "a slow oscillation first, the divergence after (0.28 m at 800 m; with p_c frozen the same run climbs "
-    "monotonically, +0.20 m at 500 m: the gas balance delays it; with sigma held, cavity_pressure_mode 2, "
-    "0.131 m growing 3.0 x); with the quasi-steady eq. (9) axis "
-    "deflection (the default) the open loop diverges more slowly than with the per-section memory "
-    "(0.189 m, growing 2.1 x); the linear depth mode is unstable (+1.2 1/s); docs/vehicle.md"))
 def test_without_stabilisation_the_balanced_motion_diverges():
     """Section 7 / Fig. 9 a (the paper's case, beta_n = 40 deg): without stabilisation the balanced motion
     is unstable in depth. Both Fig. 9 runs start from the balance with the same pitch-rate seed
     (validation.vehicle.FIG9_PITCH_RATE_SEED, 0.01 rad/s; a balance is an equilibrium to round-off): over
     500 m the open-loop depth error must exceed 10 x the law (17) run's and still grow: over the last 100 m
     at least 1.5 x the 100 m before. 60 and 180 deg: the report's checks (fig9/open_loop_depth_change/<beta>);
-    the instability of every cone angle is the linearisation's check (tests/acceptance/test_linear_stability.py)."""
+    the instability of every cone angle is the linearisation's check (tests/acceptance/test_linear_stability.py).
+    The runs are made at validation.vehicle.STABILITY_INTERNAL_STEP (0.1 ms). Until 2026-12-14 they were made at
+    1 ms and this test was a strict xfail: 38 mm, growth 0.96 per 100 m, a step artefact of the open loop's
+    tail-slap phase (measured 2026-12-14: 38 / 95 / 153 / 217 / 250 mm at 1 / 0.5 / 0.25 / 0.1 / 0.05 ms;
+    at 0.1 ms 217 mm against 0.27 mm with law (17), growth 3.24)."""
     open_loop, closed_loop = vehicle.fig9_runs(cone_angles=(40.0,))
+    assert open_loop[40.0].simulation.settings.internal_step == vehicle.STABILITY_INTERNAL_STEP
     run = open_loop[40.0]
     assert run.event is None, run.reason
     assert vehicle.depth_change(run) > vehicle.OPEN_LOOP_GROWTH_FACTOR * vehicle.depth_change(closed_loop[40.0])
@@ -137,11 +134,13 @@ def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
     any beta_n". Reference: |H - H0| > 1.0 m (10 % of H = 10 m, 100 times the 0.01 m band the stabilised
     runs keep) within 1500 m of open-loop flight from the balance with the 0.01 rad/s pitch-rate seed, for
     every Table 3 cone angle with a defined law (30, 40, 60, 120, 150, 180 deg). The horizon is beyond
-    Fig. 9 a's 500 m (that figure's check is the strict xfail above) and was set after the 500 m runs were
-    seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg), 962 m (40),
+    Fig. 9 a's 500 m (that figure's check is the test above; a strict xfail until 2026-12-14) and was set after the
+    500 m runs were seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg), 962 m (40),
     986 m (60), 630 m (120), 771 m (150), 1008 m (disk). Leaving counts while the error still grows by Fig. 9 a's
     1.5 x per 100 m (vehicle.OPEN_LOOP_GROWTH_PER_100M; since an audit of 2026-12-13, measured then: 2.64, 2.12,
-    1.58, 1.81, 2.17, 2.02 x over the last 100 m), so a drift of the balance does not count as the instability."""
+    1.58, 1.81, 2.17, 2.02 x over the last 100 m), so a drift of the balance does not count as the instability.
+    Since 2026-12-14 at vehicle.STABILITY_INTERNAL_STEP (0.1 ms), measured then: 560, 686, 541, 507, 451, 439 m,
+    growth 2.73, 2.15, 2.25, 1.92, 2.02, 2.29."""
     run = vehicle.departure_runs(cone_angles=(beta,))[beta]
     assert run.event in (None, *vehicle.DIVERGENCE_EVENTS), run.reason
     where = vehicle.departure_distance(run)

@@ -54,19 +54,28 @@ def test_an_undocumented_not_reproduced_claim_is_a_failure_and_says_why():
 
 
 def test_the_last_reports_not_reproduced_checks_are_all_documented():
-    """The 31 checks of the report of 2801f94 (fresh clone, 2026-12-13) that were not reproduced, by id: each is
-    in the list (this is the list's premise; a new one must be added with its explanation, not by the tag)."""
+    """The 31 checks of the report of 2801f94 (fresh clone, 2026-12-13) that were not reproduced, by id, less the two
+    of Fig. 9 a, which pass since their runs are made at the converged step (2026-12-14,
+    validation.vehicle.STABILITY_INTERNAL_STEP): each is in the list (this is the list's premise; a new one must be
+    added with its explanation, not by the tag)."""
     ids = ["table3/psi/150", "table3/delta_z/180", "table3/psi/180", "fig8/linearity/delta_z/30",
-           "fig8/linearity/psi/30", "fig9/open_loop_depth_change/40", "fig9/open_loop_depth_change/180",
-           "fig10/surface_distance/40", "tank/regime/ricochet", "tank/regime/lower_wall_planing/steady",
+           "fig8/linearity/psi/30", "fig10/surface_distance/40", "tank/regime/ricochet", "tank/regime/lower_wall_planing/steady",
            "tank/regime/upper_wall_planing/steady", "tank/regime/upper_wall_planing/in_planing_domain",
            "tank/ricochet_frequency", "tank/cavity/breathing_stable", "tank/conditions/cavitation_number/40",
            "tank/conditions/cavitation_number/60"]
     ids += [f"tank/cavity/below_free_surface/{cone}" for cone in (40, 60, 120, 180)]
     ids += ["linear/closed_loop_all_modes_stable/80", "linear/closed_loop_all_modes_stable/90"]
     ids += [f"linear/rig/{speed:g}/{cone}/lower_wall_trim_stable" for speed in (7, 8.5, 10) for cone in (40, 60, 120)]
-    assert len(ids) == 31
+    assert len(ids) == 29
     assert [check_id for check_id in ids if not known.is_documented(check_id)] == []
+
+
+def test_the_fig9_open_loops_are_no_longer_listed():
+    """Fig. 9 a's open loops diverge at every cone angle at validation.vehicle.STABILITY_INTERNAL_STEP (0.1 ms; at 1 ms
+    the 40 deg and disk runs did not, a step artefact): their ids left the list, so a failure of theirs would now count
+    as a failure, not as an explained disagreement."""
+    for beta in (40, 60, 180):
+        assert not known.is_documented(f"fig9/open_loop_depth_change/{beta}")
 
 
 def test_the_summary_links_a_not_reproduced_check_to_its_explanation(tmp_path):

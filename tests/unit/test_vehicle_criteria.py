@@ -229,3 +229,58 @@ def test_the_fig13_compensation_is_the_share_of_the_shortening():
     unshortened = compensation(run(5.7), run(5.6))
     assert math.isnan(unshortened.value) and unshortened.status == "fail"
     assert "did not shorten, so there is no shortening to compensate" in unshortened.note and "nan" not in unshortened.note
+
+
+def _stepped(run, internal_step):
+    """``run`` with a simulation stub that names its time step [s] (what fig9_step_checks reads)."""
+    return vehicle.Run(run.cone_angle, run.frame, run.event, run.reason,
+                       SimpleNamespace(settings=SimpleNamespace(internal_step=internal_step), law=17), 0.0)
+
+
+@pytest.mark.parametrize("coarse_error, coarse_growth, value", [(0.2, 100.0, 1.0), (0.04, 1e9, 0.0)])
+def test_step_doubled_check_asks_for_the_same_verdict(coarse_error, coarse_growth, value):
+    """fig9/open_loop_step_doubled (2026-12-14): the open loop repeated at twice the step must give Fig. 9 a's verdict
+    again (reference 1, exact), judged against the fine step's threshold (10 x its stabilised run). Synthetic runs: the
+    fine open loop 0.3 m growing e per 100 m against a held 0.3 mm (threshold 3 mm): diverged. A coarse one of 0.2 m
+    growing e again: the same verdict, 1. A coarse one of 0.04 m that has stopped growing (exp of a huge length
+    scale, growth about 1): not diverged, 0, and the check fails. The 1 ms open loop at 40 deg was like that one
+    (38 mm, growth 0.96) while the 0.1 ms run diverges (217 mm, 3.24)."""
+    distance = np.arange(0.0, 500.5, 0.5)
+    fine = _stepped(synthetic_run(distance, 10.0 + 0.3 * np.exp((distance - 500.0) / 100.0)), 1e-4)
+    coarse = _stepped(synthetic_run(distance, 10.0 + coarse_error * np.exp((distance - 500.0) / coarse_growth)), 2e-4)
+    held = _stepped(synthetic_run(distance, 10.0 + 3e-4 * distance / 500.0), 1e-4)
+    (check,) = vehicle.fig9_step_checks({40.0: fine}, {40.0: held}, {40.0: coarse})
+    assert check.id == "fig9/open_loop_step_doubled/40" and check.reference == 1.0
+    assert check.value == value and check.status == ("pass" if value else "fail")
+    assert "at h = 0.1 ms" in check.note and "at 0.2 ms" in check.note
+
+
+def test_open_loop_diverged_is_the_fig9_rule():
+    """vehicle.open_loop_diverged, the rule fig9_checks and fig9_step_checks share: a divergence event alone; else
+    max |H - H0| above the reference and growing >= 1.5 x per 100 m in a run no other event stopped."""
+    distance = np.arange(0.0, 500.5, 0.5)
+    growing = 10.0 + 0.3 * np.exp((distance - 500.0) / 100.0)
+    assert vehicle.open_loop_diverged(synthetic_run(distance, growing), 0.003)
+    assert not vehicle.open_loop_diverged(synthetic_run(distance, growing), 0.5)  # below the reference
+    assert not vehicle.open_loop_diverged(synthetic_run(distance, growing, "model range"), 0.003)
+    assert vehicle.open_loop_diverged(synthetic_run(distance, np.full_like(distance, 10.0), "surface"), 0.003)
+    flat = 10.0 + 0.3 * np.minimum(distance / 100.0, 1.0)  # stopped growing after 100 m
+    assert not vehicle.open_loop_diverged(synthetic_run(distance, flat), 0.003)
+
+
+def test_table3_checks_the_values_beyond_eq1_too():
+    """Table 3 at 80 and 90 deg (balances beyond eq. (1)'s 20 deg): since 2026-12-14 (a review) the values are checked
+    as at the other columns (10 % / 5 %) besides the sign; reference the paper's columns, e.g. delta_z* 24.6956 deg at
+    80 (validation.paper_reference.TABLE3_DELTA_Z_DEG). A synthetic frame 1 % off passes, 20 % off fails, and the
+    note says that eq. (1) was continued."""
+    from validation import paper_reference as ref
+    rows = [{"cone_angle [deg]": beta, "delta_z* [deg]": factor * ref.TABLE3_DELTA_Z_DEG[beta].value,
+             "delta_z* paper [deg]": ref.TABLE3_DELTA_Z_DEG[beta].value,
+             "psi* [deg]": factor * ref.TABLE3_PSI_DEG[beta].value, "psi* paper [deg]": ref.TABLE3_PSI_DEG[beta].value,
+             "note": ""} for beta, factor in ((80.0, 1.01), (90.0, 1.2))]
+    checks = {check.id: check for check in vehicle.table3_checks(pd.DataFrame(rows))}
+    assert set(checks) == {f"table3/{kind}/{beta}" for kind in ("sign", "delta_z", "psi") for beta in (80, 90)}
+    assert checks["table3/delta_z/80"].status == "pass" and checks["table3/psi/80"].status == "pass"
+    assert checks["table3/delta_z/90"].status == "fail" and checks["table3/psi/90"].status == "fail"
+    assert checks["table3/sign/90"].status == "pass"
+    assert "eq. (1) continued linearly" in checks["table3/psi/80"].note
