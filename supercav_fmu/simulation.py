@@ -410,6 +410,8 @@ class Simulation:
             self.gas.initialize_for_sigma(sigma0, free, speed, depth_cavitator)
         except ParameterError as error:
             raise self._start_error(error) from error
+        if self.balance is not None:
+            self._check_balance_in_domain()
         if settings.cavity_pressure_mode == PRESSURE_HELD:
             # the start's p_c for the whole run; the gas balance is no longer integrated (step)
             self._held_cavity_pressure = self.cavity_pressure()
@@ -424,6 +426,27 @@ class Simulation:
         self._rows.clear()
         if self.record:
             self._record()
+
+    def _check_balance_in_domain(self) -> None:
+        """ParameterError when the balanced start has the body wetted ahead of its cylinder (the nose frustum beyond
+        the cavity wall, :attr:`planing.BodyWetting.forebody_wetted`): the balance of paper section 6 (planing at
+        the transom only) is then outside the model's domain. An FMU review of 2026-12-14 found body_diameter =
+        0.5-2 m, wider than the 0.494 m cavity, "balanced" at psi* = 0.0892 deg whatever the diameter, and then run
+        with fmi2OK with the forebody wetted."""
+        wetting = self.dynamics.body_wetting(self.state, self.cavity)
+        if not wetting.forebody_wetted:
+            return
+        vehicle = self.vehicle
+        station = wetting.first_wetted_station
+        first = int(np.argmax(wetting.wetted))
+        raise ParameterError(
+            f"Simulation.initialize: the balanced start is outside the model's domain: the body is wetted ahead of "
+            f"its cylinder (from {station:.3g} m behind the cavitator base, {-1e3 * wetting.clearance[first]:.3g} mm "
+            f"beyond the cavity wall there; body_diameter = {vehicle.body_radius * 2.0:g} m, the cylinder from "
+            f"{vehicle.cylinder_start:.3g} m, the cavity's largest diameter {1e3 * self.cavity.max_diameter:.4g} mm "
+            f"at sigma0 = {self.initial_sigma:.4g}); the balance (paper section 6) loads the afterbody at the "
+            f"transom only; valid: a body inside its cavity ahead of the transom (a smaller body_diameter, or a "
+            f"larger cavity: a lower sigma, a larger cavitator)")
 
     def _supply_pressure(self) -> float | None:
         """Pressure the gas supply rates refer to by ``gas_supply_reference`` [Pa]: None (the cavity gas state)

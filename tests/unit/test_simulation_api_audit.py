@@ -48,9 +48,11 @@ def test_a_state_of_another_model_is_refused():
 def test_a_state_of_another_cone_angle_is_refused():
     """A second audit of 2026-12-13: with a fixed cavitator_diameter a 40 deg run's state was accepted into a 60 deg
     run (the fingerprint left out the initial cone angle and the balance; at 0.5 s the depth was 10.0002 against
-    9.4975 m). Reference: Simulation.model_fingerprint's docstring; the same cone angle is accepted."""
+    9.4975 m). Reference: Simulation.model_fingerprint's docstring; the same cone angle is accepted. The diameter is
+    0.13 m since 2026-12-14: the audit's 0.06 m gives a 263 mm cavity at 40 deg, narrower than the 340 mm body, a
+    balanced start that Simulation.initialize now refuses (tests/unit/test_balanced_start_domain.py)."""
     def started(cone):
-        sim = Simulation.from_parameters({"cavitator_diameter": 0.06})
+        sim = Simulation.from_parameters({"cavitator_diameter": 0.13})
         sim.set_inputs({"cone_angle": cone})
         sim.initialize()
         return sim
