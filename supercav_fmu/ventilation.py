@@ -975,8 +975,10 @@ class VentilatedCavityGas:
             raise ParameterError(f"{where}: depth = {depth!r} is outside the valid range of depths with "
                                  "ambient pressure above the vapour pressure")
         if status == _GAS_TOO_MUCH:
-            raise ParameterError(f"{where}: supply_rate = {supply_rate!r} is outside the valid range: the gas "
-                                 "pressure would exceed the ambient pressure (sigma <= 0, cavity undefined)")
+            raise ParameterError(f"{where}: the gas pressure would exceed the ambient pressure at the cavitator's "
+                                 f"depth {depth:.4g} m (sigma <= 0, cavity undefined): the supply (supply_rate = "
+                                 f"{supply_rate:.4g} m^3/s) is more than the cavity's leakage takes, or the cavity's "
+                                 "pressure swings (the breathing mode) took it above ambient; valid: sigma > 0")
         if status == ROOT_NAN:
             raise ValueError(f"{where}: the gas balance is nan at gas mass {mass!r} kg; the solver cannot continue")
         raise RuntimeError(f"{where}: the gas balance did not converge in 200 iterations, value is {mass!r}")

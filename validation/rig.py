@@ -803,8 +803,9 @@ def stop_text(table: pd.DataFrame) -> str:
     if transom.any():
         reasons.append(f"{int(transom.sum())} with the transom more than a body diameter into the wall")
     if len(others):
+        example = others.iloc[0].split('SimulationStop: ')[-1]
         reasons.append(f"{len(others)} for another reason of the model's range (e.g. "
-                       f"{others.iloc[0].split('SimulationStop: ')[-1][:90]})")
+                       f"{example if len(example) <= 240 else example[:239] + '…'})")
     return (f"{len(stopped)} runs were stopped by the model ({'; '.join(reasons)}; column error of "
             f"rig_regime_map.csv)")
 

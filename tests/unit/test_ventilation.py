@@ -510,3 +510,17 @@ def test_cavity_pressure_from_gas_names_its_argument():
     # The argument is gas_pressure_value; the message said gas_pressure (review of 2026-12-12).
     with pytest.raises(ParameterError, match=r"^cavity_pressure_from_gas: gas_pressure_value = -1.0 is outside"):
         vent.cavity_pressure_from_gas(-1.0)
+
+
+def test_the_gas_above_ambient_message_names_both_causes():
+    """A docs review of 2026-12-14: the stop of a pulsating tank cavity read 'supply_rate = 0.0068 is outside the valid
+    range', though the supply was the tank's printed 6.8 l/s ([P] section 2) and the cavity's breathing swing had
+    taken p_c above ambient. The message names sigma <= 0, the depth, the supply and both causes."""
+    from supercav_fmu import ventilation
+
+    with pytest.raises(ParameterError) as raised:
+        ventilation.VentilatedCavityGas.raise_for_status(ventilation._GAS_TOO_MUCH, 1e-3, 0.15, 0.0068,
+                                                         "VentilatedCavityGas.advance")
+    text = str(raised.value)
+    assert "sigma <= 0" in text and "0.15 m" in text and "supply_rate = 0.0068 m^3/s" in text
+    assert "breathing mode" in text and "is outside the valid range" not in text
