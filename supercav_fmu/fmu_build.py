@@ -428,7 +428,13 @@ def add_cli_arguments(parser) -> None:
 
 
 def run_cli(args) -> int:
-    """``supercav build-fmu --out DIR``: build, rewrite, validate; print the FMU path."""
+    """``supercav build-fmu --out DIR``: build, rewrite, validate; print the FMU path.
+
+    Exit status: 0 built; 1 the build failed; 2 ``--out`` names a file, not a folder."""
+    if Path(args.out).exists() and not Path(args.out).is_dir():
+        print(f"supercav build-fmu: --out {args.out}: is a file, not a folder (give the folder for "
+              f"{FMU_NAME}.fmu)", file=sys.stderr)
+        return 2
     try:
         path = build_fmu(args.out)
     except FmuBuildError as error:

@@ -724,6 +724,9 @@ def run_cli(args) -> int:
     the FMU could not initialise it (e.g. no balance near beta_cr; the one-row CSV is still written); 2 for
     an invalid argument."""
     try:
+        if Path(args.out).exists() and not Path(args.out).is_dir():  # before the build: it was its traceback
+            raise ParameterError(f"--out {args.out}: is a file, not a folder (give the folder for run.csv, "
+                                 f"run.json, run.png)")
         assignments = dict(parse_assignment(text) for text in args.set)
         if args.cone_angle is not None:
             if "cone_angle" in assignments and assignments["cone_angle"] != args.cone_angle:

@@ -75,3 +75,17 @@ def test_simulate_names_a_file_that_is_not_an_fmu(tmp_path, capsys):
     bogus.write_text("not an FMU\n")
     assert cli.run(["simulate", "--fmu", str(bogus), "--out", str(tmp_path), "--quiet"]) == 2
     assert f"fmu_driver.simulate: {bogus} is not an FMU (BadZipFile" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", [["simulate", "--quiet"], ["build-fmu"]])
+def test_out_naming_a_file_is_refused_with_the_option_named(command, tmp_path, capsys):
+    # reference: the CLI's error policy (docs/architecture.md "Errors": exit 2, one line naming the value and
+    # the place); a review of 2026-12-14 found `supercav simulate --out FILE` printing the FMU build's
+    # FileExistsError traceback twice (parent and child process) and `build-fmu --out FILE` "supercav: [Errno 17]"
+    existing = tmp_path / "notes.txt"
+    existing.write_text("a file, not a folder\n")
+    assert cli.run([command[0], "--out", str(existing), *command[1:]]) == 2
+    err = capsys.readouterr().err
+    assert f"supercav {command[0]}: --out {existing}: is a file, not a folder" in err
+    assert "Traceback" not in err
+    assert existing.read_text() == "a file, not a folder\n"
