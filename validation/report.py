@@ -381,6 +381,18 @@ def run_on_input_files(prog: str, rig_assumptions, tank_test, run, *, error_exit
         except tank_data.TankDataError as error:
             print(f"{prog}: {error}", file=error_file or sys.stdout, flush=True)
             return error_exit
+        # A file selected by its environment variable alone (README: export SUPERCAV_RIG_ASSUMPTIONS=...) is checked
+        # here too: before, a misspelt path or a malformed file stopped the run later with a traceback (exit 1).
+        for name, given, load in (("rig_assumptions", rig_assumptions, tank_data.load_rig_assumptions),
+                                  ("tank_test", tank_test, tank_data.load_tank_test)):
+            variable = tank_data.INPUT_FILES[name][0]
+            if given is None and os.environ.get(variable):
+                try:
+                    load()
+                except tank_data.TankDataError as error:
+                    print(f"{prog}: {error} (selected by the environment variable {variable})",
+                          file=error_file or sys.stdout, flush=True)
+                    return error_exit
         arguments = parse() if parse is not None else None
         for record in tank_data.input_files().values():
             print(f"{prog}: {input_line(record)}", flush=True)

@@ -154,6 +154,30 @@ def test_supercav_rig_stops_on_a_malformed_file_with_the_file_named(malformed_ri
     assert RIG_ASSUMPTIONS_ENV not in os.environ and TANK_TEST_ENV not in os.environ
 
 
+@pytest.mark.parametrize("variable", [RIG_ASSUMPTIONS_ENV, TANK_TEST_ENV])
+def test_a_file_selected_by_its_environment_variable_alone_is_refused_in_one_line(variable, malformed_rig, tmp_path,
+                                                                                  monkeypatch, capsys):
+    """The README's ``export SUPERCAV_RIG_ASSUMPTIONS=FILE`` (no option): a misspelt path or a file that does not load
+    is exit 2 with the loader's message and the variable named, no traceback, before anything runs, in
+    ``python -m validation``, ``supercav rig`` and ``supercav margins --rig`` (a review of 2026-12-14 found a traceback
+    and exit 1 in all three: only the files given as options were checked first)."""
+    from supercav_fmu import cli
+
+    for selected in (tmp_path / "absent.toml", malformed_rig):
+        monkeypatch.setenv(variable, str(selected))
+        out = tmp_path / "out"
+        assert validation_main.main(["rig", "--recorded-only", "--out", str(out)]) == 2
+        error = capsys.readouterr().err
+        assert f"validation: {selected}" in error and variable in error and "Traceback" not in error
+        assert not out.exists()
+        assert cli.run(["rig", "--in-process", "--out", str(out)]) == 2
+        error = capsys.readouterr().err
+        assert f"supercav rig: {selected}" in error and variable in error and "Traceback" not in error
+        assert cli.run(["margins", "--rig"]) == 2
+        error = capsys.readouterr().err
+        assert f"supercav margins --rig: {selected}" in error and variable in error and "Traceback" not in error
+
+
 def test_supercav_rig_runs_the_given_rig_with_its_defaults(tmp_path, monkeypatch, capsys):
     """``supercav rig --rig-assumptions FILE --in-process``: the run's FMU parameters carry the file's fin span and
     its towing speed (8 m/s, the default of --speed read from the selected file, not from the repository's 9 m/s
