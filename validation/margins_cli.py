@@ -492,6 +492,9 @@ def margins_main(argv=None) -> int:
     gas = "frozen" if args.gas is None else args.gas
     if gas == "balance" and args.figures is not None:
         parser.error("--figures draws the exact-delay loops, which have no gas states; not with --gas balance")
+    if args.figures is not None and Path(args.figures).exists() and not Path(args.figures).is_dir():
+        # before the analysis (it was "supercav: [Errno 17] File exists" after it, exit 1)
+        parser.error(f"--figures {args.figures}: is a file, not a folder (give the folder for the PNGs)")
     try:
         check_range("pade_order", args.pade_order, *PADE_ORDERS, "margins_cli.margins_main", "")
         # the option's own name in the message (it was linear.trim_point's cone_angle_deg; new-user review)

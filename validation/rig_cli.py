@@ -336,6 +336,8 @@ def _run(args, parser) -> int:
     args.duration = getattr(args, "duration", None)   # None: not given (the help's default, or the record's span)
     if args.in_process and args.fmu is not None:
         parser.error("--fmu and --in-process exclude each other (--in-process runs no FMU)")
+    if args.out.exists() and not args.out.is_dir():  # before the run (it was "supercav: [Errno 17]" after it)
+        parser.error(f"--out {args.out}: is a file, not a folder (give the folder for rig_run.csv, .json, .png)")
     from .tank_data import TankDataError
 
     try:

@@ -15,6 +15,8 @@ docs/linearisation.md sections 3 and 8. What is verified:
 
 from __future__ import annotations
 
+import pytest
+
 from validation import margins_cli
 
 
@@ -59,3 +61,17 @@ def test_the_default_balance_has_none_of_the_notes(capsys):
     text = _run(capsys, "--cone-angle", "40")
     assert "WARNING" not in text and "artefact" not in text and "K itself unstable" not in text
     assert "0.008913 ... inf" in _row(text, "stable for K times", after="depth-mode loop")
+
+
+def test_margins_figures_naming_a_file_is_a_usage_error_before_the_analysis(tmp_path, capsys):
+    # reference: the CLI's error policy (exit 2, one line naming the option and the value); a review of 2026-12-14
+    # found "supercav: [Errno 17] File exists" (exit 1) after the whole analysis had been printed
+    existing = tmp_path / "notes.txt"
+    existing.write_text("a file\n")
+    with pytest.raises(SystemExit) as raised:
+        margins_cli.margins_main(["--cone-angle", "40", "--figures", str(existing)])
+    assert raised.value.code == 2
+    captured = capsys.readouterr()
+    assert f"--figures {existing}: is a file, not a folder" in captured.err
+    assert "Linearised stability" not in captured.out   # refused before the analysis
+

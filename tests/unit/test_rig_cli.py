@@ -80,6 +80,17 @@ def test_fmu_and_in_process_together_are_a_usage_error(tmp_path, capsys):
     assert "--fmu and --in-process exclude each other" in capsys.readouterr().err
 
 
+def test_rig_out_naming_a_file_is_a_usage_error_before_the_run(tmp_path, capsys):
+    # reference: the CLI's error policy (exit 2, one line naming the option and the value); a review of 2026-12-14
+    # found "supercav: [Errno 17] File exists" (exit 1), with --in-process only after the whole run
+    existing = tmp_path / "notes.txt"
+    existing.write_text("a file\n")
+    with pytest.raises(SystemExit) as raised:
+        rig_cli.main(["--in-process", "--duration", "0.05", "--out", str(existing)])
+    assert raised.value.code == 2
+    assert f"--out {existing}: is a file, not a folder" in capsys.readouterr().err
+
+
 # ------------------------------------------------------------------------------------------------
 # --recorded: the run from a recorded series' starting data, compared with it
 # ------------------------------------------------------------------------------------------------
