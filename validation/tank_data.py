@@ -674,13 +674,20 @@ class _TomlContext:
                              f"(expected one of {list(UNITS[dimension])})")
         return UNITS[dimension][unit]
 
-    def _number(self, spec: dict, dotted: str, key: str) -> float:
+    def _number(self, spec: dict, dotted: str, key: str, valid: str = "") -> float:
+        """``spec[key]`` as a float; ``valid``: the valid range in words, for the message of a NaN or inf."""
         value = spec[key]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.error(f"{dotted}.{key}", f"expected a number, got {value!r}")
         if not math.isfinite(value):
-            raise self.error(f"{dotted}.{key}", f"{value!r} is not finite")
+            raise self.error(f"{dotted}.{key}",
+                             f"{value!r} is not finite" + (f" (valid range {valid})" if valid else ""))
         return float(value)
+
+    @staticmethod
+    def _range_text(low: float, high: float, factor: float, unit: str) -> str:
+        """``[low, high] unit`` in the file's unit (``low``, ``high`` in SI), as :meth:`_check_range` writes it."""
+        return f"[{low / factor:g}, {high / factor:g}] {unit}"
 
     def _check_range(self, dotted: str, key: str, value_si: float, given: float, unit: str,
                      low: float, high: float, dimension: str):
@@ -695,7 +702,7 @@ class _TomlContext:
         """``{value, unit, source}`` -> Quantity in SI; range ``[low, high]`` in SI."""
         spec = self.table(data, dotted, {"value", "unit", source_key}, {"note"})
         factor = self._unit(spec, dotted, dimension)
-        given = self._number(spec, dotted, "value")
+        given = self._number(spec, dotted, "value", self._range_text(low, high, factor, spec["unit"]))
         self._check_range(dotted, "value", given * factor, given, spec["unit"], low, high, dimension)
         source = self.text(spec, dotted, source_key)
         return Quantity(given * factor, si_unit(dimension), source, f"{given:g} {spec['unit']}")
@@ -704,9 +711,9 @@ class _TomlContext:
         """``{min, max, unit, source}`` -> Interval in SI; both ends within ``[low, high]``."""
         spec = self.table(data, dotted, {"min", "max", "unit", "source"}, {"note"})
         factor = self._unit(spec, dotted, dimension)
-        lo = self._number(spec, dotted, "min")
-        hi = self._number(spec, dotted, "max")
         unit = spec["unit"]
+        lo = self._number(spec, dotted, "min", self._range_text(low, high, factor, unit))
+        hi = self._number(spec, dotted, "max", self._range_text(low, high, factor, unit))
         self._check_range(dotted, "min", lo * factor, lo, unit, low, high, dimension)
         self._check_range(dotted, "max", hi * factor, hi, unit, low, high, dimension)
         if hi < lo:
@@ -725,7 +732,8 @@ class _TomlContext:
         values = []
         for i, item in enumerate(raw):
             if isinstance(item, bool) or not isinstance(item, (int, float)) or not math.isfinite(item):
-                raise self.error(f"{dotted}.values", f"item {i} = {item!r} is not a finite number")
+                raise self.error(f"{dotted}.values", f"item {i} = {item!r} is not a finite number (valid range "
+                                 f"{self._range_text(low, high, factor, spec['unit'])})")
             self._check_range(dotted, "values", item * factor, item, spec["unit"], low, high, dimension)
             values.append(float(item) * factor)
         return ValueList(tuple(values), si_unit(dimension), self.text(spec, dotted, source_key),

@@ -248,6 +248,10 @@ TOML_CASES = [
      "max = 4.0", "outside the valid range"),
     ("not finite", 'width = { value = 4.0', 'width = { value = nan', "tank.width.value",
      "value = nan", "not finite"),
+    # the valid range named with a NaN or inf as with a number outside it (a review of 2026-12-14: "nan is not
+    # finite" alone); the ranges are RIG_ASSUMPTION_FIELDS' / the tank test's loader's, in the file's unit
+    ("not finite, range named", 'cavitation_number = { min = 0.03', 'cavitation_number = { min = inf',
+     "conditions.cavitation_number.min", "min = inf", "inf is not finite (valid range ["),
     ("unknown key", 'depth = { value = 1.8, unit = "m", source = "paper section 2" }',
      'depth = { value = 1.8, unit = "m", source = "paper section 2" }\ndepht = 3',
      "tank.depht", "depht = 3", "unknown key"),
@@ -290,6 +294,8 @@ RIG_CASES = [
      "assumed.pitch_inertia_about_pivot.unit", 'unit = "kg m"', "not a unit of inertia"),
     ("station beyond the model", 'value = 1.1925', 'value = 1.5', "assumed.fin_station.value",
      "value = 1.5", "beyond the model length"),
+    ("not finite, range named", 'value = 100.0\nunit = "mm"', 'value = nan\nunit = "mm"',
+     "assumed.body_diameter.value", "value = nan", "nan is not finite (valid range ["),
     # the README: every reason starts with "ASSUMED"; the loader did not check it (a reason "measured on
     # the rig" would have loaded as an assumption)
     ("reason not marked ASSUMED", 'reason = "ASSUMED: a horizontal pair', 'reason = "measured: a horizontal pair',
