@@ -1349,6 +1349,173 @@ def _by_frequency(margins, frequencies) -> tuple[np.ndarray, np.ndarray]:
     return margins[order], frequencies[order]
 
 
+#: Lowest frequency of the gain-crossover search of :func:`loop_delay_margins` [rad/s]: the DC crossover's
+#: :data:`DC_CROSSOVER_FREQUENCY` (CHOICE; the frozen-gas loops have a finite, real L(0), |L(0)| = 84-120 at the
+#: Table 3 balances, and |L| > 1 from there to the first crossover, 1.9-1235 rad/s, measured 2026-12-14).
+DELAY_MARGIN_LOWEST_FREQUENCY = 1e-6
+
+#: Points per decade of the gain-crossover search grid of :func:`loop_delay_margins` [1] (CHOICE: neighbours
+#: 0.06 % apart, three times finer than :data:`MARGIN_FREQUENCIES`; two crossovers closer than that would cancel
+#: unseen. At the Table 3 balances ten times finer, 40000 a decade, finds the same crossovers, measured 2026-12-14).
+DELAY_MARGIN_POINTS_PER_DECADE = 4000
+
+
+@dataclass(frozen=True)
+class LoopDelayMargins:
+    """Every gain crossover of the exact-delay full loop with its phase and delay margins
+    (:func:`loop_delay_margins`).
+
+    The delay margin of a gain crossover omega_c is the smallest extra loop delay T >= 0 (an actuator's or a sensor's
+    lag, a sampled law's hold) that puts ``L(j omega_c) exp(-j omega_c T)`` on -1, i.e. a closed-loop root on the
+    imaginary axis at j omega_c: ``T = (PM mod 360 deg) / omega_c`` (PM in radians). A root reaches the imaginary axis
+    only where |L| = 1, so the loop's delay margin is the smallest of these: the extra delay up to which the closed
+    loop stays stable, when it is stable without it (a delay does not move the roots at omega = 0, and the characteristic
+    equation stays retarded, so none comes from infinity).
+
+    Attributes
+    ----------
+    gain_crossovers : numpy.ndarray
+        Every omega_c [rad/s] with |L(j omega_c)| = 1, by frequency.
+    phase_margins : numpy.ndarray
+        PM = 180 deg + arg L(j omega_c) [deg], wrapped to (-180, 180] (``ct.stability_margins``' convention).
+    delay_margins : numpy.ndarray
+        (PM mod 360 deg) / omega_c [s] at each crossover.
+    searched : tuple of float
+        (lowest, highest) frequency [rad/s] searched; no crossover lies above the highest (the bound of
+        :func:`gain_crossover_bound`).
+    """
+
+    gain_crossovers: np.ndarray
+    phase_margins: np.ndarray
+    delay_margins: np.ndarray
+    searched: tuple
+
+    @property
+    def binding_index(self) -> int | None:
+        """Index of the crossover with the smallest delay margin (None: the loop has no gain crossover)."""
+        return int(np.argmin(self.delay_margins)) if self.delay_margins.size else None
+
+    @property
+    def delay_margin(self) -> float:
+        """The loop's delay margin [s]: the smallest of :attr:`delay_margins`; inf without a gain crossover (|L| < 1
+        or > 1 at every frequency: no delay puts a root on the imaginary axis). The extra delay up to which the
+        closed loop stays stable only when it is stable without it."""
+        index = self.binding_index
+        return math.inf if index is None else float(self.delay_margins[index])
+
+    @property
+    def binding_crossover(self) -> float:
+        """The gain crossover [rad/s] of :attr:`delay_margin` (nan without a gain crossover)."""
+        index = self.binding_index
+        return math.nan if index is None else float(self.gain_crossovers[index])
+
+
+def exact_loop_values(result: TrimAnalysis, omega) -> np.ndarray:
+    """L(j omega) = -K G(j omega) of the longitudinal loop with the exact delay exp(-tau s) [1], vectorised.
+
+    The same loop as :func:`delay_loop_response` (``G(s) = (s I - A - z E C)^-1 (B + z E D)``, ``z = exp(-tau s)``,
+    the Jacobians of ``result``), solved for all frequencies at once (``numpy.linalg.solve`` on stacked 4 x 4
+    systems; ~1 microsecond a frequency).
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+        With ``gas`` "frozen" or "equilibrium".
+    omega : array_like
+        Frequencies [rad/s].
+
+    Raises
+    ------
+    ParameterError
+        ``result.gas == "balance"`` (no exact-delay form of this kind: docs/linearisation.md section 8).
+    """
+    if result.gas == "balance":
+        raise ParameterError("linear.exact_loop_values: result.gas = 'balance'; the exact-delay loop is built "
+                             "for 'frozen' or 'equilibrium' only (use result.loop)")
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
+    z = np.exp(-result.trim.transit_time * s)[:, None, None]
+    matrix = s[:, None, None] * np.eye(a.shape[0]) - a - z * (e @ c)
+    plant = np.linalg.solve(matrix, b[None, :, :] + z * (e @ d))
+    return -(np.asarray(result.gain, dtype=float) @ plant)[:, 0, 0]
+
+
+def gain_crossover_bound(result: TrimAnalysis) -> float:
+    """A frequency [rad/s] above which |L(j omega)| < 1 for the exact-delay loop of :func:`exact_loop_values`.
+
+    For ``|s| > ||X||``, ``||(s I - X)^-1|| <= 1 / (|s| - ||X||)`` (Neumann series), and ``|exp(-j omega tau)| = 1``,
+    so ``|L| <= ||K T^-1|| (||T B|| + ||T E D||) / (omega - ||T A T^-1|| - ||T E C T^-1||)`` (2-norms; L is unchanged
+    by the similarity T): |L| < 1 beyond ``||T A T^-1|| + ||T E C T^-1|| + ||K T^-1|| (||T B|| + ||T E D||)``. The
+    smaller of T = I and the diagonal balancing of ``|A| + |E C|`` (``scipy.linalg.matrix_balance``, as
+    :func:`root_count.retarded_root_bound`). 4.8e4-6.7e4 rad/s at the Table 3 balances (measured 2026-12-14).
+    """
+    from scipy.linalg import matrix_balance
+
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    ec, ed, gain = e @ c, e @ d, np.asarray(result.gain, dtype=float)
+    _, (scale, _) = matrix_balance(np.abs(a) + np.abs(ec), permute=False, separate=True)
+
+    def norm(matrix):
+        return float(np.linalg.norm(matrix, 2))
+
+    bounds = []
+    for t in (np.ones_like(scale), scale):
+        similar = t[:, None] / t[None, :]  # T X T^-1 for diagonal T
+        bounds.append(norm(a * similar) + norm(ec * similar)
+                      + norm(gain / t[None, :]) * (norm(b * t[:, None]) + norm(ed * t[:, None])))
+    return min(bounds)
+
+
+def loop_delay_margins(result: TrimAnalysis) -> LoopDelayMargins:
+    """Every gain crossover of the full loop with the exact transit delay, its phase margin and its delay margin.
+
+    The loop is :func:`exact_loop_values` (L = -K G, broken at delta_z, the delay exp(-tau s) exact; the loop
+    ``supercav margins`` reads its margins on, :func:`exact_loop_margins`). |L| - 1 is sampled on a logarithmic grid
+    (:data:`DELAY_MARGIN_POINTS_PER_DECADE`) from :data:`DELAY_MARGIN_LOWEST_FREQUENCY` to the bound of
+    :func:`gain_crossover_bound` (no crossover beyond it); each sign change is refined by Brent's method on
+    log |L| to 1e-12 relative. Phase margin PM = 180 deg + arg L, wrapped to (-180, 180]; delay margin
+    (PM mod 360 deg) / omega_c (:class:`LoopDelayMargins`). ``ct.stability_margins`` gives one phase margin, the
+    smallest in magnitude (:meth:`ExactDelayMargins.binding`), whose PM / omega_c is not the loop's delay margin
+    where another crossover lies at a higher frequency: at 180 deg, 38.66 deg at 5.834 rad/s (116 ms), while the
+    crossover at 333.6 rad/s (PM 74.4 deg) allows 3.89 ms (measured 2026-12-14; unit test).
+
+    Parameters
+    ----------
+    result : TrimAnalysis
+        With ``gas`` "frozen" or "equilibrium".
+
+    Returns
+    -------
+    LoopDelayMargins
+        The delay margin is the tolerable extra delay only where the closed loop is stable without it (the callers
+        say "none" otherwise).
+
+    Raises
+    ------
+    ParameterError
+        ``result.gas == "balance"``.
+    """
+    from scipy.optimize import brentq
+
+    low = DELAY_MARGIN_LOWEST_FREQUENCY
+    high = max(gain_crossover_bound(result), MARGIN_FREQUENCIES[-1])
+    points = int(math.ceil(DELAY_MARGIN_POINTS_PER_DECADE * math.log10(high / low))) + 1
+    omega = np.logspace(math.log10(low), math.log10(high), points)
+    excess = np.log(np.abs(exact_loop_values(result, omega)))  # log |L|: zero at a gain crossover
+
+    def log_gain(w: float) -> float:
+        return float(np.log(np.abs(exact_loop_values(result, [w])[0])))
+
+    crossings = np.nonzero(np.signbit(excess[:-1]) != np.signbit(excess[1:]))[0]
+    frequencies = np.array([brentq(log_gain, omega[i], omega[i + 1], xtol=1e-300, rtol=1e-12) for i in crossings])
+    values = exact_loop_values(result, frequencies) if frequencies.size else np.zeros(0, dtype=complex)
+    phase = 180.0 + np.degrees(np.angle(values))  # (0, 360]
+    phase_margins = np.where(phase > 180.0, phase - 360.0, phase)
+    delays = np.radians(np.mod(phase_margins, 360.0)) / frequencies if frequencies.size else np.zeros(0)
+    return LoopDelayMargins(gain_crossovers=frequencies, phase_margins=phase_margins, delay_margins=delays,
+                            searched=(low, float(high)))
+
+
 def trusted_margins(result: TrimAnalysis, exact: ExactDelayMargins | None = None) -> dict:
     """The full loop's gain and phase margins, each from the Pade loop (:func:`loop_margins`) where its
     crossover lies within the approximant's range (omega tau <= order), else the exact-delay loop's binding one
