@@ -59,6 +59,7 @@ from .linear import (
     core_blocks,
     delay_plant_response,
     depth_mode_plant,
+    loop_delay_margins,
 )
 
 #: File suffixes :func:`write_linear_model` writes and :func:`read_linear_model` reads.
@@ -85,6 +86,11 @@ _DESCRIPTION = (
     "Modes *_roots: roots of the exact-delay characteristic equation that Pade poles stand for, Newton-refined "
     "[1/s]: open_loop_roots of det(s I - A - exp(-s tau) E C) = 0, closed_loop_roots of det(s I - (A + B K) - "
     "exp(-s tau) (E C + E D K)) = 0; *_poles: the eigenvalues of the Pade form. "
+    "Vehicle, exact-delay loop L = -K G: every gain crossover |L| = 1 (loop_gain_crossovers_rad_s), its phase margin "
+    "180 deg + arg L wrapped to (-180, 180] (loop_phase_margins_deg) and delay margin (PM mod 360 deg) / omega "
+    "(loop_delay_margins_s); loop_delay_margin_s, the smallest, at loop_delay_margin_crossover_rad_s, is the largest "
+    "extra loop delay (actuator, sensor, sampling) before a closed-loop root reaches the imaginary axis; written "
+    "only when the closed loop is stable and has a gain crossover (loop_delay_margin_note says which). "
     "Conventions: docs/linearisation.md sections 1 and 9 of the supercav repository.")
 
 
@@ -118,7 +124,8 @@ def _block(prefix: str, system, part: dict, state_units, jacobians=None) -> dict
     return record
 
 
-def linear_model_record(result, *, command: str = "", settings: dict | None = None) -> dict:
+def linear_model_record(result, *, command: str = "", settings: dict | None = None,
+                        closed_loop_stable: bool | None = None) -> dict:
     """The flat record of :func:`write_linear_model` for a vehicle trim or the rig's trims.
 
     Parameters
@@ -131,6 +138,10 @@ def linear_model_record(result, *, command: str = "", settings: dict | None = No
         The command line that made it (written as ``command``).
     settings : dict, optional
         The vehicle parameters set (``--set``), written as JSON text (``settings_json``).
+    closed_loop_stable : bool, optional
+        Vehicle: the closed loop's verdict as printed (``supercav margins``); default
+        ``result.closed_loop_stable``. The delay margin (:func:`_delay_margin_entries`) is written only for a stable
+        closed loop.
 
     Returns
     -------
@@ -160,6 +171,9 @@ def linear_model_record(result, *, command: str = "", settings: dict | None = No
             "open_loop_roots": np.asarray(result.open_loop_roots, dtype=complex),
             "closed_loop_roots": np.asarray(result.closed_loop_roots, dtype=complex),
         })
+        if exact:
+            stable = result.closed_loop_stable if closed_loop_stable is None else closed_loop_stable
+            record.update(_delay_margin_entries(result, bool(stable)))
         return record
     if isinstance(result, dict) and result and all(isinstance(value, RigAnalysis) for value in result.values()):
         first = next(iter(result.values()))
@@ -181,6 +195,33 @@ def linear_model_record(result, *, command: str = "", settings: dict | None = No
         return record
     raise ParameterError(f"linear_export.linear_model_record: result is {type(result).__name__}; expected a "
                          "validation.linear.TrimAnalysis or a non-empty dict of gas model -> RigAnalysis")
+
+
+#: The record's arrays of the exact-delay loop's gain crossovers (:func:`_delay_margin_entries`), one value a
+#: crossover: 1-d however a format flattens them (MATLAB squeezes one value to a scalar).
+LOOP_CROSSOVER_ARRAYS = ("loop_gain_crossovers_rad_s", "loop_phase_margins_deg", "loop_delay_margins_s")
+
+
+def _delay_margin_entries(result: TrimAnalysis, closed_loop_stable: bool) -> dict:
+    """The exact-delay loop's gain crossovers [rad/s], phase margins [deg] and delay margins [s]
+    (:func:`validation.linear.loop_delay_margins`), and its delay margin [s] with its crossover [rad/s] when the
+    closed loop is stable and has a gain crossover (else absent: JSON has no nan or inf); a note says which."""
+    margins = loop_delay_margins(result)
+    entries = {"loop_gain_crossovers_rad_s": np.asarray(margins.gain_crossovers, dtype=float),
+               "loop_phase_margins_deg": np.asarray(margins.phase_margins, dtype=float),
+               "loop_delay_margins_s": np.asarray(margins.delay_margins, dtype=float)}
+    if not closed_loop_stable:
+        entries["loop_delay_margin_note"] = "closed loop unstable without extra delay: no delay margin"
+    elif margins.binding_index is None:
+        entries["loop_delay_margin_note"] = ("no gain crossover: no extra delay puts a closed-loop root on the "
+                                             "imaginary axis (delay margin infinite)")
+    else:
+        entries.update({"loop_delay_margin_s": float(margins.delay_margin),
+                        "loop_delay_margin_crossover_rad_s": float(margins.binding_crossover),
+                        "loop_delay_margin_note": ("the smallest of loop_delay_margins_s: the extra loop delay up "
+                                                   "to which the closed loop stays stable (the model has no actuator "
+                                                   "or sensor dynamics)")})
+    return entries
 
 
 def _trim_entries(kind: str, trim, order: int, gas: str) -> dict:
@@ -302,6 +343,9 @@ def _restore(record: dict) -> dict:
             if key in record:
                 record[key] = np.asarray(record[key], dtype=float).reshape(
                     len(record[f"{block}_{rows}"]), len(record[f"{block}_{columns}"]))
+    for name in LOOP_CROSSOVER_ARRAYS:
+        if name in record:
+            record[name] = np.atleast_1d(np.asarray(record[name], dtype=float)).ravel()
     if "gain_K" in record:
         record["gain_K"] = np.asarray(record["gain_K"], dtype=float).reshape(1, len(record["gain_signals"]))
         n = len(record["longitudinal_states"])

@@ -54,6 +54,7 @@ from .linear import (
     depth_mode_plant,
     exact_loop_margins,
     full_loop_stable_gain_range,
+    loop_delay_margins,
     phase_crossovers,
     rig_analyse,
     rig_point_trim,
@@ -61,6 +62,7 @@ from .linear import (
     stable_gain_range,
     tank_ricochet_frequency,
     trim_point,
+    trusted_margins,
 )
 from .linear_export import EXPORT_FORMATS, export_suffix, linear_model_record, write_linear_model
 from .tank_data import selected_file, shown_path
@@ -153,6 +155,58 @@ def _margin_rows(loop, gain_margin: float, phase_margin: float, phase_crossover:
                      "closest to 1)" if read_exactly
                      else "1 at rad/s (the gain margin above is the one closest to 1)"))
     return rows + margin("phase", phase_margin, gain_crossover, lambda value: f"{value:.3f}", "deg")
+
+
+def _delay_margin_rows(margins, closed_loop_stable: bool, printed_phase: tuple, transit_time: float) -> list:
+    """The rows of the full loop's gain crossovers and its delay margin in ``supercav margins``.
+
+    Parameters
+    ----------
+    margins : LoopDelayMargins or None
+        :func:`validation.linear.loop_delay_margins` of the exact-delay loop; None with the gas balance (no such
+        loop).
+    closed_loop_stable : bool
+        The verdict (:func:`_closed_loop_verdict`): the delay margin of an unstable closed loop is none.
+    printed_phase : tuple
+        ``(phase margin [deg], gain crossover [rad/s], source)`` as printed above (:func:`validation.linear.
+        trusted_margins`): python-control's single phase margin, whose PM / omega the delay margin row sets beside
+        its own (a control-engineer review of 2026-12-14 found 38.7 deg at 5.83 rad/s read as 116 ms of tolerable
+        delay at 180 deg, against 3.89 ms).
+    transit_time : float
+        tau [s] (omega tau of the binding crossover).
+    """
+    if margins is None:
+        return [("  delay margin", "not computed",
+                 "(the exact-delay loop has no gas states; --gas frozen or equilibrium gives every gain crossover "
+                 "and the delay margin)")]
+    rows = [("  every gain crossover (exact delay)", f"{margins.gain_crossovers.size}",
+             "omega [rad/s] (f [Hz]): phase margin PM [deg], delay margin (PM mod 360 deg) / omega [ms]")]
+    for number, (omega, phase, delay) in enumerate(
+            zip(margins.gain_crossovers, margins.phase_margins, margins.delay_margins), start=1):
+        rows.append((f"    {number}", f"{omega:.4g} ({omega / (2.0 * math.pi):.4g} Hz)",
+                     f"PM {phase:+.3f} deg, delay margin {1e3 * delay:.4g} ms"))
+    meaning = ("the smallest extra delay in the loop (actuator, sensor, a sampled law's hold) that puts a closed-loop "
+               "root on the imaginary axis; the model has no actuator or sensor dynamics (docs/linearisation.md "
+               "section 2)")
+    if not closed_loop_stable:
+        return rows + [("  delay margin", "none", "(closed loop unstable without extra delay: no delay margin)")]
+    if margins.binding_index is None:
+        return rows + [("  delay margin", "inf", "(no gain crossover: no delay puts a closed-loop root on the "
+                                                 "imaginary axis)")]
+    omega = margins.binding_crossover
+    pm, pm_omega, _ = printed_phase
+    if math.isfinite(pm_omega) and abs(pm_omega / omega - 1.0) < 1e-3:
+        versus = "the crossover of the phase margin above"
+    elif math.isfinite(pm_omega):
+        versus = (f"not the phase margin above, {pm:.3f} deg at {pm_omega:.4g} rad/s, python-control's pick (the "
+                  f"smallest |PM|), whose PM / omega = {1e3 * math.radians(pm % 360.0) / pm_omega:.4g} ms is not a "
+                  f"tolerable delay")
+    else:
+        versus = "no phase margin printed above"
+    return rows + [("  delay margin", f"{1e3 * margins.delay_margin:.4g} ms",
+                    f"at gain crossover {margins.binding_index + 1} of {margins.gain_crossovers.size}, "
+                    f"{omega:.4g} rad/s ({omega / (2.0 * math.pi):.4g} Hz, omega tau = {omega * transit_time:.3g}; "
+                    f"{versus}): {meaning}")]
 
 
 #: A pole with |s| below this [1/s] is tagged as a neutral mode (e.g. the free lateral position or heading; what is
@@ -411,11 +465,13 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = 
     return _export(results, export, command)
 
 
-def _export(result, export: str | None, command: str, settings: dict | None = None) -> int:
-    """Write ``result``'s linear models to ``export`` (None: nothing); the exit code (2 when it cannot be written)."""
+def _export(result, export: str | None, command: str, settings: dict | None = None,
+            closed_loop_stable: bool | None = None) -> int:
+    """Write ``result``'s linear models to ``export`` (None: nothing); the exit code (2 when it cannot be written).
+    ``closed_loop_stable``: the printed verdict (vehicle; the file's delay margin is none when it is False)."""
     if export is None:
         return 0
-    record = linear_model_record(result, command=command, settings=settings)
+    record = linear_model_record(result, command=command, settings=settings, closed_loop_stable=closed_loop_stable)
     try:
         path = write_linear_model(record, export)
     except OSError as error:
@@ -522,6 +578,9 @@ def margins_main(argv=None) -> int:
           "(y, v_y, psi, dpsi/dt), K the law's gains; margins are those of L (docs/linearisation.md section 2)")
     roots_closed = result.closed_loop_roots
     verdict = _closed_loop_verdict(result)  # the confirmed poles, or the exact root count where they miss roots
+    exact = None if gas == "balance" else exact_loop_margins(result)
+    delay_margins = None if gas == "balance" else loop_delay_margins(result)
+    printed_phase = (math.nan, math.nan, "") if gas == "balance" else trusted_margins(result, exact)["phase"]
     rows = [
         ("delta_z*", f"{math.degrees(trim.delta_z):.4f}", "deg" + (" (eq. 1 extrapolated)" if trim.extrapolated else "")),
         ("psi*", f"{math.degrees(trim.pitch):.4f}", "deg"),
@@ -555,7 +614,8 @@ def margins_main(argv=None) -> int:
          f"confirmed / argument principle (R = {result.closed_loop_root_count.radius:.4g} 1/s)"),
         *_margin_rows(result.loop, result.gain_margin, result.phase_margin, result.phase_crossover,
                       result.gain_crossover, verdict[0], trim.transit_time, result.order,
-                      exact=None if gas == "balance" else exact_loop_margins(result)),
+                      exact=exact),
+        *_delay_margin_rows(delay_margins, verdict[0], printed_phase, trim.transit_time),
         ("  stable for K times", "not computed", "(the exact loop with the gas balance is counted at K only)")
         if gas == "balance" else
         _gain_range_row(*_full_loop_stable_gains(result),
@@ -574,7 +634,7 @@ def margins_main(argv=None) -> int:
     print(_format_poles(result.lateral_poles, *delay))
     if args.figures is not None:
         _write_margin_figures(result, args.cone_angle, args.figures)
-    return _export(result, args.export, command, parameters)
+    return _export(result, args.export, command, parameters, closed_loop_stable=verdict[0])
 
 
 #: ``supercav margins --set``: run options (``supercav_fmu.interface`` parameters) that neither the trim
