@@ -2214,7 +2214,11 @@ def equilibrium_residual(trim: TrimPoint) -> float:
 
 
 def results_table(analyses: dict):
-    """One row per cone angle [deg]: trim, poles, margins, effectiveness (display units)."""
+    """One row per cone angle [deg]: trim, poles, margins, effectiveness (display units).
+
+    The report prints it and writes it as ``linear_points.csv`` (:func:`run`). Beside python-control's gain and
+    phase margins (:func:`_table_margins`) every gain crossover of the exact-delay loop with its phase margin and
+    delay margin, and the loop's delay margin [ms] (:func:`_table_delay_margins`; no paper value, no check)."""
     import pandas as pd
 
     rows = []
@@ -2236,6 +2240,7 @@ def results_table(analyses: dict):
             "roots Re > 0, closed loop: confirmed / argument principle": _root_count_text(
                 result.closed_loop_roots, result.closed_loop_root_count),
             **_table_margins(result),
+            **_table_delay_margins(result),
             "depth-loop gain margin [1]": result.depth_gain_margin,
             "depth-loop phase margin [deg]": result.depth_phase_margin,
             "depth-loop stable gain factors [1]": "%.4g - %.4g" % result.depth_stable_gains,
@@ -3212,6 +3217,19 @@ def _table_margins(result: TrimAnalysis) -> dict:
                                       for kind, (_, omega, source) in margins.items())}
 
 
+def _table_delay_margins(result: TrimAnalysis) -> dict:
+    """The exact-delay loop's gain crossovers and delay margin for :func:`results_table` (:func:`loop_delay_margins`):
+    the delay margin [ms] is the smallest extra loop delay (actuator, sensor, sampling; the model has none) that puts
+    a closed-loop root on the imaginary axis, nan where the closed loop is unstable without it."""
+    margins = loop_delay_margins(result)
+    stable = result.closed_loop_stable
+    return {"gain crossovers, exact delay [rad/s: PM deg / delay margin ms]": "; ".join(
+                f"{omega:.4g}: {phase:+.2f} / {1e3 * delay:.4g}" for omega, phase, delay in
+                zip(margins.gain_crossovers, margins.phase_margins, margins.delay_margins)) or "none",
+            "delay margin [ms]": 1e3 * margins.delay_margin if stable else math.nan,
+            "delay margin crossover [rad/s]": margins.binding_crossover if stable else math.nan}
+
+
 def tank_ricochet_frequency():
     """The tank's ricochet frequency (``tank_data``: 4.6 Hz, paper section 10) as a ``Quantity``."""
     from . import regimes
@@ -3617,7 +3635,8 @@ def run(out_dir) -> list:
     """The ``linear`` part of ``python -m validation``: checks and figures (PNG) into ``out_dir``.
 
     The checks are built here from this module's numbers (the rig's: :func:`_rig_checks`); the tables are
-    printed and ``out_dir/linear_rig_points.csv`` written; the figures are :mod:`validation.figures_linear`'s.
+    printed and ``out_dir/linear_points.csv`` (:func:`results_table`, the Table 3 balances) and
+    ``out_dir/linear_rig_points.csv`` written; the figures are :mod:`validation.figures_linear`'s.
 
     Parameters
     ----------
@@ -3641,7 +3660,9 @@ def run(out_dir) -> list:
     analyses = {beta: cached_analysis(beta) for beta in TABLE3_CONE_ANGLES_DEG}
     print("linear: longitudinal poles and margins at the balanced points (Pade order %d)" % DEFAULT_PADE_ORDER,
           flush=True)
-    print(results_table(analyses).to_string(index=False), flush=True)
+    table = results_table(analyses)
+    print(table.to_string(index=False), flush=True)
+    table.to_csv(out_dir / "linear_points.csv", index=False)
     for beta, result in analyses.items():
         if result is None:
             continue
@@ -3729,7 +3750,11 @@ def run(out_dir) -> list:
          "Open-loop (delta_z held) and closed-loop (law (17) below beta_cr, (16) above, k = (2, 5, 10)) "
          f"longitudinal Pade poles (order {DEFAULT_PADE_ORDER}, p_c frozen) at the Table 3 balances; lower row: "
          f"the depth modes (|s| < {DEPTH_MODE_LIMIT:g} rad/s) the section 7 checks read; a marker per cone angle, "
-         f"Re s > 0 shaded, closed-loop roots with Re s > 0 ringed in red",
+         f"Re s > 0 shaded, closed-loop roots with Re s > 0 ringed in red; table: linear_points.csv (per balance "
+         f"the trim, poles and margins, and every gain crossover of the exact-delay loop with its phase margin and "
+         f"delay margin (PM mod 360 deg) / omega; 'delay margin [ms]', the smallest, is the extra loop delay "
+         f"(actuator, sensor, sampling: the model has none) at which the closed loop loses stability, no paper "
+         f"value, no check)",
          "section 7: depth modes open loop unstable (Re > 0), closed loop stable (Re < 0)", "sign of Re",
          "paper section 7, Fig. 9 (open loop unstable for any beta_n, law (16)/(17) stabilises)"),
     ]
@@ -3746,8 +3771,14 @@ def run(out_dir) -> list:
     for beta in (40.0, 180.0):
         result = analyses.get(beta)
         if result is not None:
+            delay = loop_delay_margins(result)
+            delay_text = (f"its delay margin is {1e3 * delay.delay_margin:.4g} ms at {delay.binding_crossover:.4g} "
+                          f"rad/s (the smallest extra loop delay that destabilises it)" if result.closed_loop_stable
+                          else "its closed loop is unstable: no delay margin")
             figures.append((f"bode_{beta:g}", figures_linear.plot_bode(result, beta),
-                            f"Bode plot of the loop broken at delta_z (full and depth-mode loops), beta_n = {beta:g} deg",
+                            f"Bode plot of the loop broken at delta_z (full and depth-mode loops), beta_n = {beta:g} deg; "
+                            f"the full loop (exact delay) crosses |L| = 1 {delay.gain_crossovers.size} time(s), "
+                            f"{delay_text}; every crossover: linear_points.csv",
                             *margin_figure_fields))
             figures.append((f"nyquist_{beta:g}", figures_linear.plot_nyquist(result, beta),
                             f"Nyquist plots of the loop broken at delta_z (full and depth-mode loops), "

@@ -7,7 +7,8 @@ only python-control's single phase margin printed (38.66 deg at 5.834 rad/s at 1
 delay; the loop tolerates 3.89 ms). What is verified: the printout lists every crossover with its frequency in rad/s
 and Hz, phase margin and delay margin, and a delay-margin row naming the binding crossover and setting
 python-control's pick beside it; an unstable closed loop (80 deg) has none; the exported file carries the same
-numbers in every format (no NaN or Infinity in JSON); the row's words for the gas balance and a loop without a gain
+numbers in every format (no NaN or Infinity in JSON); the report's linear table (linear_points.csv) has the delay
+margin column (nan for an unstable closed loop); the row's words for the gas balance and a loop without a gain
 crossover.
 """
 
@@ -98,3 +99,16 @@ def test_the_export_of_an_unstable_closed_loop_has_crossovers_but_no_delay_margi
     assert record["loop_gain_crossovers_rad_s"].size == 3
     assert "loop_delay_margin_s" not in record and "unstable" in record["loop_delay_margin_note"]
     assert "loop_delay_margin_s" in export.linear_model_record(lin.cached_analysis(40.0))
+
+
+def test_the_reports_linear_table_has_the_delay_margin_column():
+    # reference: loop_delay_margins of the same analyses; nan for the unstable closed loop at 80 deg (no delay margin);
+    # the python-control columns are unchanged by it
+    analyses = {40.0: lin.cached_analysis(40.0), 80.0: lin.cached_analysis(80.0), 85.0: None}
+    table = lin.results_table(analyses).set_index("beta_n [deg]")
+    margins = lin.loop_delay_margins(analyses[40.0])
+    assert table.loc[40.0, "delay margin [ms]"] == pytest.approx(1e3 * margins.delay_margin, rel=1e-12)
+    assert table.loc[40.0, "delay margin crossover [rad/s]"] == margins.binding_crossover
+    assert table.loc[40.0, "phase margin [deg]"] == pytest.approx(92.26, abs=0.01)
+    assert math.isnan(table.loc[80.0, "delay margin [ms]"])
+    assert table.loc[80.0, "gain crossovers, exact delay [rad/s: PM deg / delay margin ms]"].count(";") == 2
