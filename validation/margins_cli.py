@@ -7,7 +7,8 @@ The command line of :mod:`validation.linear` (printing only; every number comes 
   default p_c frozen, docs/linearisation.md section 8): the section 6 balance of the vehicle (or of the vehicle set by ``--set``,
   :func:`vehicle_parameters`; :data:`NOT_LINEARISED` names the options the linearisation does not
   represent), its depth modes, the gain and phase margins of the depth-mode and full loops broken at
-  delta_z, the root counts and the poles; ``--figures`` also writes the Bode and Nyquist figures of
+  delta_z, every gain crossover of the full loop with the exact delay and its delay margin
+  (:func:`validation.linear.loop_delay_margins`), the root counts and the poles; ``--figures`` also writes the Bode and Nyquist figures of
   :mod:`validation.figures_linear`;
 * ``supercav margins --rig [--speed V] [--contact upper|lower|free]`` (:func:`rig_margins_main`): the
   towing-tank rig's trim about its pivot, its modes with the gas frozen, in equilibrium and its balance
@@ -15,7 +16,8 @@ The command line of :mod:`validation.linear` (printing only; every number comes 
   (no loop margins: the rig is not controlled).
 
 With ``--export FILE`` (``.npz``, ``.mat`` or ``.json``) either form also writes the linear models it printed
-(:mod:`validation.linear_export`: the exact-delay and Pade state-space forms, the law's gains, the modes).
+(:mod:`validation.linear_export`: the exact-delay and Pade state-space forms, the law's gains, the modes, the
+gain crossovers and the delay margin).
 
 ``supercav_fmu.cli`` hands the words after ``margins`` to :func:`margins_main`. Exit status 0, or 2 when
 no balance exists or an argument is invalid. Units: SI and radians inside; degrees, ms, kN and Hz in the
