@@ -87,15 +87,18 @@ def test_console_script_exits_cleanly_after_running_the_fmu(tmp_path, fmu_path):
 
 
 def test_console_script_exits_cleanly_after_an_error_that_follows_the_fmu_run(tmp_path, fmu_path):
-    """--out naming a file: the run is made, writing run.csv fails. The OSError escaped main(), the
-    interpreter exited normally and aborted (measured: traceback, "corrupted double-linked list", exit
-    134); now one line naming the path, exit 1, through os._exit."""
-    (tmp_path / "a_file").write_text("")
+    """Writing run.csv fails after the run was made. The OSError escaped main(), the interpreter exited normally and
+    aborted (measured: traceback, "corrupted double-linked list", exit 134); now one line naming the path, exit 1,
+    through os._exit. The failing write: a folder where run.csv goes (until 2026-12-14 --out naming a file, which
+    the CLI now refuses before the run, exit 2)."""
+    out = tmp_path / "out"
+    (out / "run.csv").mkdir(parents=True)
     for _ in range(REPEATS):
-        done = _console(tmp_path, ["simulate", "--fmu", str(fmu_path), "--out", str(tmp_path / "a_file"),
+        done = _console(tmp_path, ["simulate", "--fmu", str(fmu_path), "--out", str(out),
                                    "--stop-distance", "3", "--no-plot", "--quiet"])
         assert done.returncode == 1, done.stdout + done.stderr
-        assert done.stderr.strip().splitlines()[-1] == f"supercav: [Errno 17] File exists: '{tmp_path / 'a_file'}'"
+        last = done.stderr.strip().splitlines()[-1]
+        assert last.startswith("supercav: [Errno 21] Is a directory") and str(out / "run.csv") in last, last
         assert ATEXIT_MARKER not in done.stdout + done.stderr, "the CLI ended by a normal interpreter exit"
 
 
