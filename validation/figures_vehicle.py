@@ -73,7 +73,8 @@ def _table3_panel(axis, frame, column, tolerance, sign_only, critical, checked_l
     checked = ~beta.isin(sign_only)
     axis.errorbar(beta[checked], paper[checked], yerr=tolerance * paper[checked].abs(), fmt="s", mfc="none",
                   color="C1", capsize=3, label=f"paper Table 3 (+/-{tolerance:.0%} checked)")
-    axis.plot(beta[~checked], paper[~checked], "D", mfc="none", color="C2", label=checked_label)
+    if (~checked).any():  # no legend entry for an empty set (the report checks every column since 2026-12-14)
+        axis.plot(beta[~checked], paper[~checked], "D", mfc="none", color="C2", label=checked_label)
     axis.axvline(critical, color="grey", ls=":", label=f"beta_cr = {critical:g} deg (paper)")
     axis.grid(alpha=0.3)
 

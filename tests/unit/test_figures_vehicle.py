@@ -60,8 +60,8 @@ def _legend_texts(axis):
 # -- Table 3 -------------------------------------------------------------------------------------
 def test_table3_tolerance_bars_only_where_a_tolerance_is_checked():
     # reference: the report's Table 3 checks (validation.vehicle): delta_z* within TABLE3_TOLERANCE_DELTA
-    # (10 %) and psi* within TABLE3_TOLERANCE_PSI (5 %) of the paper's value, except at 80 and 90 deg (sign
-    # only); each bar is paper +/- tolerance x |paper| (1e-12 relative), centred on the paper's point (exact)
+    # (10 %) and psi* within TABLE3_TOLERANCE_PSI (5 %) of the paper's value (here with 80 and 90 deg drawn as sign
+    # only, the report's until 2026-12-14); each bar is paper +/- tolerance x |paper| (1e-12 relative), centred on the paper's point (exact)
     frame = _table3_frame()
     checked = frame[~frame["cone_angle [deg]"].isin((80.0, 90.0))]
     figure = fv.draw_table3(frame, sign_only=(80.0, 90.0))
@@ -83,8 +83,12 @@ def test_table3_each_panel_has_its_own_legend_with_its_tolerance():
     top, bottom, deviation = fv.draw_table3(_table3_frame()).axes
     assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_DELTA:.0%} checked)" in _legend_texts(top)
     assert f"paper Table 3 (+/-{vehicle.TABLE3_TOLERANCE_PSI:.0%} checked)" in _legend_texts(bottom)
-    assert any("not checked" in text for text in _legend_texts(bottom))
-    assert any("sign checked" in text for text in _legend_texts(top))
+    # the report checks every column's values since 2026-12-14 (the default): no "sign checked" / "not checked"
+    # entry then; with sign-only columns they are drawn and named
+    assert not any("checked)" in text and "+/-" not in text for text in _legend_texts(top) + _legend_texts(bottom))
+    top_signs, bottom_signs, _ = fv.draw_table3(_table3_frame(), sign_only=(80.0, 90.0)).axes
+    assert any("not checked" in text for text in _legend_texts(bottom_signs))
+    assert any("sign checked" in text for text in _legend_texts(top_signs))
     # the deviation panel (since 2026-12-13): each checked column's supercav / paper - 1 [%] with its band; the frame's
     # computed columns are 1.03 x the paper's, so every point lies at +3 %, inside both bands, and no "outside"
     # marker is drawn
