@@ -56,9 +56,12 @@ def main(argv=None) -> dict:
     argv = sys.argv[1:] if argv is None else argv
     path = Path(argv[0]) if argv else Path("margins/m40.npz")
     if not path.exists():  # the command of docs/linearisation.md section 9 (its printout not repeated here)
+        print(f"{path} not found: exporting the section 5 vehicle's 40 deg balance there first "
+              f"(supercav margins --cone-angle 40 --export {path}; about 6 s)")
         with contextlib.redirect_stdout(io.StringIO()):
             margins_cli.margins_main(["--cone-angle", "40", "--export", str(path)])
     record = linear_export.read_linear_model(path)
+    print(f"linear model of {path}: cone angle {float(record['cone_angle_deg']):g} deg, {record['kind']}")
     plant = linear_export.state_space(record, "longitudinal")
     law = record["gain_K"]
     omega = np.logspace(-3, 3.5, 4000)

@@ -460,7 +460,8 @@ CAVITY_MODELS = ("shared", "straight-run")
 
 def fig13_case(**changes) -> ConeControlCase:
     """Fig. 13: depth 5 m -> 10 m compensated by beta_n 60 -> 89 deg (both steps at t = 1 s;
-    ASSUMPTION: simultaneous steps, the paper's timing is not readable from the text)."""
+    ASSUMPTION: simultaneous steps; [P] section 9 says "from 5 m to 10 m per 5 s", which may mean a step at 5 s or a
+    change over 5 s, and gives no time for the cone angle's step)."""
     settings = dict(cone_angle=step_schedule(math.radians(60.0), math.radians(89.0), 1.0),
                     depth=step_schedule(5.0, 10.0, 1.0), duration=6.0)
     settings.update(changes)

@@ -11,8 +11,9 @@ the communication step, the run length, the classifier and its settle time are t
 the study is not part of the report (about 4 minutes on 2 cores).
 
 Run: ``python -m validation.rig_convergence [--map report/rig_regime_map.csv] [--steps 1e-3 5e-4 2.5e-4]
-[--jobs 2] [--whole-map] [--min-contact-dwell 0.039]``. Without ``--map`` the 147-case map is first run in process at the report's
-1 ms step to select the cases; ``--whole-map`` reruns all 147 instead.
+[--jobs 2] [--whole-map] [--min-contact-dwell 0.039]``. Without ``--map`` the map (150 cases on the default rig, 147
+on the earlier one) is first run in process at the report's 1 ms step to select the cases; ``--whole-map`` reruns
+all of them instead.
 
 Public API
 ----------
@@ -68,7 +69,7 @@ _SHORT = {rg.UPPER_WALL_PLANING: "UPPER", rg.LOWER_WALL_PLANING: "LOWER", rg.RIC
 
 def map_cases() -> list[rig.MapCase]:
     """The cases of the report's rig map: the grid of :func:`validation.rig.default_grid`, then
-    :func:`validation.rig.trim_cases` (147 cases)."""
+    :func:`validation.rig.trim_cases` (150 cases on the default rig, 147 on the earlier one)."""
     grid = rig.default_grid(load_rig_assumptions(), load_tank_test())
     return grid.cases() + rig.trim_cases(grid)
 

@@ -19,7 +19,8 @@ reruns its lower-wall trim cases with both through the FMU and draws one of them
 
 Run: ``python -m validation.rig_pulsation [--whole-map]``: in process, the lower-wall trims of the map
 at the nose-up adapters and their 0.1 deg neighbours under the three treatments (about 15 s); with
-``--whole-map`` also the regime counts of the 147-case map under each (about 80 s).
+``--whole-map`` also the regime counts of the map (150 cases on the default rig, 147 on the earlier one) under each
+(about 80 s).
 
 Public API
 ----------
@@ -363,7 +364,8 @@ def format_table(table: pd.DataFrame) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m validation.rig_pulsation", description=__doc__.splitlines()[0])
-    parser.add_argument("--whole-map", action="store_true", help="also the regime counts of the 147-case map")
+    parser.add_argument("--whole-map", action="store_true",
+                        help="also the regime counts of the whole map (150 cases on the default rig)")
     args = parser.parse_args(argv)
     started = _time.perf_counter()
     table = pulsation_table(lower_trim_cases())

@@ -26,4 +26,9 @@ def test_the_example_reproduces_the_printout_and_checks_its_design(tmp_path, cap
     assert result["law_exact_margins"][1] == pytest.approx(92.260, abs=0.01)
     assert result["law_unstable"] == 0
     assert result["pade_stable"] and result["unstable"] == 0 and result["margins"][1] > 30.0
-    assert "LQR without the delay" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "LQR without the delay" in out
+    # a docs review of 2026-12-14: a mistyped path silently gave the 40 deg results; the export and the model's
+    # cone angle are now said
+    assert "m40.npz not found: exporting the section 5 vehicle's 40 deg balance there first" in out
+    assert "cone angle 40 deg" in out
