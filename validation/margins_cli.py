@@ -485,7 +485,8 @@ def _export(result, export: str | None, command: str, settings: dict | None = No
     pade = [name[:-len("_A")] for name in record
             if name.endswith("_A") and not name.endswith("_delay_A") and name != "closed_loop_A"]
     print(f"  linear models written to {path} (state-space forms, Pade delays: {', '.join(pade) or 'none'}; "
-          f"exact-delay forms: {', '.join(exact) or 'none'}; names and units; "
+          f"exact-delay forms: {', '.join(exact) or 'none'}; names, units, signs and FMU variables "
+          f"(<block>_signal_conventions); "
           f"validation.linear_export.read_linear_model reads it back)")
     return 0
 
@@ -518,7 +519,8 @@ def margins_main(argv=None) -> int:
     parser.add_argument("--export", default=None, metavar="FILE",
                         help="also write the linear models the printout is computed from (the exact-delay form "
                              "dx/dt = A x + B u + E w(t - tau), the Pade state-space form, the law's gains, the "
-                             f"modes; names and units) to FILE, in the format of its suffix: "
+                             f"modes; names, units, signs and the FMU variables, the rotary-angle limit, the "
+                             f"code's commit) to FILE, in the format of its suffix: "
                              f"{', '.join(EXPORT_FORMATS)} (numpy, MATLAB, JSON)")
     add_rig_arguments(parser)
     words = sys.argv[1:] if argv is None else list(argv)
