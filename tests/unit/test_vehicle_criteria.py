@@ -237,17 +237,27 @@ def _stepped(run, internal_step):
                        SimpleNamespace(settings=SimpleNamespace(internal_step=internal_step), law=17), 0.0)
 
 
-@pytest.mark.parametrize("coarse_error, coarse_growth, value", [(0.2, 100.0, 1.0), (0.04, 1e9, 0.0)])
-def test_step_doubled_check_asks_for_the_same_verdict(coarse_error, coarse_growth, value):
+#: The coarse open loops of test_step_doubled_check_asks_for_the_same_verdict: |H - H0| [m] against distance [m].
+COARSE_OPEN_LOOPS = {
+    "growing": lambda distance: 0.2 * np.exp((distance - 500.0) / 100.0),  # 0.2 m, e per 100 m: diverged
+    "not growing": lambda distance: 0.04 * np.minimum(distance / 200.0, 1.0),  # 0.04 m from 200 m on: growth 1
+}
+
+
+@pytest.mark.parametrize("coarse, value", [("growing", 1.0), ("not growing", 0.0)])
+def test_step_doubled_check_asks_for_the_same_verdict(coarse, value):
     """fig9/open_loop_step_doubled (2026-12-14): the open loop repeated at twice the step must give Fig. 9 a's verdict
     again (reference 1, exact), judged against the fine step's threshold (10 x its stabilised run). Synthetic runs: the
     fine open loop 0.3 m growing e per 100 m against a held 0.3 mm (threshold 3 mm): diverged. A coarse one of 0.2 m
-    growing e again: the same verdict, 1. A coarse one of 0.04 m that has stopped growing (exp of a huge length
-    scale, growth about 1): not diverged, 0, and the check fails. The 1 ms open loop at 40 deg was like that one
-    (38 mm, growth 0.96) while the 0.1 ms run diverges (217 mm, 3.24)."""
+    growing e again: the same verdict, 1. A coarse one of 0.04 m, above the threshold, that has stopped growing
+    (flat over the last 200 m, growth 1 < 1.5): not diverged by the growth rule alone, 0, and the check fails. The
+    1 ms open loop at 40 deg was like that one (38 mm, growth 0.96) while the 0.1 ms run diverges (217 mm, 3.24).
+    (Until a review of 2026-12-14 the second case was 0.04 exp((s - 500 m) / 1e9 m), whose |H - H0| from its own
+    start is 2e-8 m: below the threshold, so the growth rule was never reached.)"""
     distance = np.arange(0.0, 500.5, 0.5)
     fine = _stepped(synthetic_run(distance, 10.0 + 0.3 * np.exp((distance - 500.0) / 100.0)), 1e-4)
-    coarse = _stepped(synthetic_run(distance, 10.0 + coarse_error * np.exp((distance - 500.0) / coarse_growth)), 2e-4)
+    coarse = _stepped(synthetic_run(distance, 10.0 + COARSE_OPEN_LOOPS[coarse](distance)), 2e-4)
+    assert coarse.frame["depth [m]"].sub(10.0).abs().max() > 10 * 3e-4  # above the threshold in both cases
     held = _stepped(synthetic_run(distance, 10.0 + 3e-4 * distance / 500.0), 1e-4)
     (check,) = vehicle.fig9_step_checks({40.0: fine}, {40.0: held}, {40.0: coarse})
     assert check.id == "fig9/open_loop_step_doubled/40" and check.reference == 1.0
