@@ -162,6 +162,20 @@ TABLE3_EXTRAPOLATED_NOTE = ("the balance needs |delta| beyond eq. (1)'s 20 deg: 
                             "section 6 says that near beta_cr = 86.85 deg no balance exists")
 
 
+def table3_figure_comparison(cone_angles=None) -> tuple[str, str]:
+    """(compared with, tolerance) of the report's Table 3 figure, as :func:`table3_checks` checks it: delta_z* and
+    psi* at every column, at :data:`TABLE3_BEYOND_EQ1_DEG` also the sign of delta_z*. ``cone_angles`` [deg]: the
+    columns (default the paper's, ``paper_reference.TABLE3_DELTA_Z_DEG``). Until a review of 2026-12-14 the figure
+    said "at 80, 90 deg only the sign of delta_z* (psi* not compared)" after those values were checked too."""
+    columns = sorted(ref.TABLE3_DELTA_Z_DEG) if cone_angles is None else sorted(cone_angles)
+    beyond = ", ".join(f"{beta:g}" for beta in TABLE3_BEYOND_EQ1_DEG)
+    return (f"Table 3 delta_z*, psi* at {', '.join(f'{beta:g}' for beta in columns)} deg; at {beyond} deg (eq. (1) "
+            f"continued beyond its 20 deg) also the sign of delta_z*",
+            f"delta_z* {100 * TABLE3_TOLERANCE_DELTA:g} %, psi* {100 * TABLE3_TOLERANCE_PSI:g} % (relative); "
+            f"the sign at {beyond} "
+            f"deg exact")
+
+
 def table3_checks(frame: pd.DataFrame) -> list[Check]:
     """Checks of Table 3: tolerances on every column (30, 40, 60, 80, 90, 120, 150, 180 deg); at 80 and 90 deg,
     whose balances continue eq. (1) beyond its 20 deg, also the sign of delta_z* either side of beta_cr (until
@@ -880,8 +894,7 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
     figures = (
         ("table3", lambda path: figures_vehicle.table3_figure(frame, path),
          "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
-         "Table 3 delta_z*, psi* at 30, 40, 60, 120, 150, 180 deg; at 80, 90 deg only the sign of delta_z* "
-         "(psi* not compared)", "delta_z* 10 %, psi* 5 % (relative); sign at 80, 90 deg", "Table 3"),
+         *table3_figure_comparison(), "Table 3"),
         ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path,
                                                           Vehicle().length, CLOSED_LOOP_LIMIT,
                                                           open_loop_criteria(open_loop, closed_loop)),

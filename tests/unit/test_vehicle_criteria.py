@@ -294,3 +294,23 @@ def test_table3_checks_the_values_beyond_eq1_too():
     assert checks["table3/delta_z/90"].status == "fail" and checks["table3/psi/90"].status == "fail"
     assert checks["table3/sign/90"].status == "pass"
     assert "eq. (1) continued linearly" in checks["table3/psi/80"].note
+
+
+def test_the_table3_figure_names_what_table3_checks_checks():
+    """The report's Table 3 figure descriptor (vehicle.table3_figure_comparison) names the columns whose delta_z* and
+    psi* table3_checks compares and those where it also checks the sign; reference: the ids table3_checks makes from a
+    frame of every paper column (validation.paper_reference.TABLE3_DELTA_Z_DEG). A review of 2026-12-14 found the
+    figure saying "at 80, 90 deg only the sign of delta_z* (psi* not compared)" after those values were checked too."""
+    import re
+
+    from validation import paper_reference as ref
+    rows = [{"cone_angle [deg]": beta, "delta_z* [deg]": ref.TABLE3_DELTA_Z_DEG[beta].value,
+             "delta_z* paper [deg]": ref.TABLE3_DELTA_Z_DEG[beta].value, "psi* [deg]": ref.TABLE3_PSI_DEG[beta].value,
+             "psi* paper [deg]": ref.TABLE3_PSI_DEG[beta].value, "note": ""} for beta in sorted(ref.TABLE3_DELTA_Z_DEG)]
+    ids = [check.id for check in vehicle.table3_checks(pd.DataFrame(rows))]
+    compared, tolerance = vehicle.table3_figure_comparison()
+    valued = re.match(r"Table 3 delta_z\*, psi\* at ([0-9, ]+) deg; at ([0-9, ]+) deg", compared)
+    assert valued, compared
+    assert [f"table3/psi/{beta}" for beta in valued.group(1).split(", ")] == [i for i in ids if "/psi/" in i]
+    assert [f"table3/sign/{beta}" for beta in valued.group(2).split(", ")] == [i for i in ids if "/sign/" in i]
+    assert "not compared" not in compared and "10 %" in tolerance and "5 %" in tolerance
