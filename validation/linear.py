@@ -1355,8 +1355,8 @@ def _by_frequency(margins, frequencies) -> tuple[np.ndarray, np.ndarray]:
 DELAY_MARGIN_LOWEST_FREQUENCY = 1e-6
 
 #: Points per decade of the gain-crossover search grid of :func:`loop_delay_margins` [1] (CHOICE: neighbours
-#: 0.06 % apart, three times finer than :data:`MARGIN_FREQUENCIES`; two crossovers closer than that would cancel
-#: unseen. At the Table 3 balances ten times finer, 40000 a decade, finds the same crossovers, measured 2026-12-14).
+#: 0.06 % apart, 1.4 times finer than :data:`MARGIN_FREQUENCIES`' 2857 a decade; two crossovers closer than that
+#: would cancel unseen. At the Table 3 balances ten times finer, 40000 a decade, finds the same crossovers, measured 2026-12-14).
 DELAY_MARGIN_POINTS_PER_DECADE = 4000
 
 
