@@ -573,7 +573,8 @@ class SupercavVehicle(Fmi2Slave):
             self.log(printf_safe(
                 f"{self.instance_name}: input cone_angle = {cone!r} deg lies across beta_cr = "
                 f"{math.degrees(critical_cone_angle()):.2f} deg from the cone angle at initialisation "
-                f"({initial!r} deg): the {'program path' if self._parameters.get('program_path') else 'depth stabilisation'}"
+                f"({initial!r} deg): the "
+                f"{'program path' if self._parameters.get('program_path') else 'depth stabilisation'}"
                 f" keeps law ({law}) chosen there, whose feedback signs assume the other sign of the cavitator's lift "
                 f"slope (paper section 7), so it now feeds back with the wrong sign; logged once"),
                 Fmi2Status.warning)

@@ -44,7 +44,8 @@ COMMANDS: tuple[Command, ...] = (
             "supercav_fmu.fmu_build:add_cli_arguments", "supercav_fmu.fmu_build:run_cli"),
     Command("simulate", "run the FMU through fmpy; write a CSV and a plot",
             "supercav_fmu.fmu_driver:add_cli_arguments", "supercav_fmu.fmu_driver:run_cli"),
-    Command("margins", "linearised stability of a trim point: poles, gain, phase and delay margins (validation.margins_cli)",
+    Command("margins", "linearised stability of a trim point: poles, gain, phase and delay margins "
+                       "(validation.margins_cli)",
             None, "validation.margins_cli:margins_main"),
     Command("rig", "one run of the pitch-free tank rig through the FMU, classified; a CSV and a plot "
                    "(validation.rig_cli)", None, "validation.rig_cli:main"),

@@ -1356,7 +1356,8 @@ DELAY_MARGIN_LOWEST_FREQUENCY = 1e-6
 
 #: Points per decade of the gain-crossover search grid of :func:`loop_delay_margins` [1] (CHOICE: neighbours
 #: 0.06 % apart, 1.4 times finer than :data:`MARGIN_FREQUENCIES`' 2857 a decade; two crossovers closer than that
-#: would cancel unseen. At the Table 3 balances ten times finer, 40000 a decade, finds the same crossovers, measured 2026-12-14).
+#: would cancel unseen. At the Table 3 balances ten times finer, 40000 a decade, finds the same crossovers, measured
+#: 2026-12-14).
 DELAY_MARGIN_POINTS_PER_DECADE = 4000
 
 
@@ -1369,8 +1370,8 @@ class LoopDelayMargins:
     lag, a sampled law's hold) that puts ``L(j omega_c) exp(-j omega_c T)`` on -1, i.e. a closed-loop root on the
     imaginary axis at j omega_c: ``T = (PM mod 360 deg) / omega_c`` (PM in radians). A root reaches the imaginary axis
     only where |L| = 1, so the loop's delay margin is the smallest of these: the extra delay up to which the closed
-    loop stays stable, when it is stable without it (a delay does not move the roots at omega = 0, and the characteristic
-    equation stays retarded, so none comes from infinity).
+    loop stays stable, when it is stable without it (a delay does not move the roots at omega = 0, and the
+    characteristic equation stays retarded, so none comes from infinity).
 
     Attributes
     ----------
@@ -3560,7 +3561,8 @@ def _grows_slowly(depth_poles) -> bool:
 
 
 #: The paper's words on the stabilisation near beta_cr ([P] section 7), for the closed-loop checks at the balances that
-#: continue eq. (1) beyond its 20 deg (80, 90 deg: |delta_z*| 24.7, 65 deg), where Table 3 is checked by its sign and (since 2026-12-14) its values.
+#: continue eq. (1) beyond its 20 deg (80, 90 deg: |delta_z*| 24.7, 65 deg), where Table 3 is checked by its sign and
+#: (since 2026-12-14) its values.
 NEAR_CRITICAL_SOURCE = ("paper section 7: law (16)/(17), k = (2, 5, 10), shown stabilising at 40 deg only (Fig. 9 b); "
                         "'for the cone angles close to the critical value beta_n = 86.85 deg this motion stabilization "
                         "system will not work'")
@@ -3776,7 +3778,8 @@ def run(out_dir) -> list:
                           f"rad/s (the smallest extra loop delay that destabilises it)" if result.closed_loop_stable
                           else "its closed loop is unstable: no delay margin")
             figures.append((f"bode_{beta:g}", figures_linear.plot_bode(result, beta),
-                            f"Bode plot of the loop broken at delta_z (full and depth-mode loops), beta_n = {beta:g} deg; "
+                            f"Bode plot of the loop broken at delta_z (full and depth-mode loops), "
+                            f"beta_n = {beta:g} deg; "
                             f"the full loop (exact delay) crosses |L| = 1 {delay.gain_crossovers.size} time(s), "
                             f"{delay_text}; every crossover: linear_points.csv",
                             *margin_figure_fields))

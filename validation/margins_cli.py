@@ -8,8 +8,8 @@ The command line of :mod:`validation.linear` (printing only; every number comes 
   :func:`vehicle_parameters`; :data:`NOT_LINEARISED` names the options the linearisation does not
   represent), its depth modes, the gain and phase margins of the depth-mode and full loops broken at
   delta_z, every gain crossover of the full loop with the exact delay and its delay margin
-  (:func:`validation.linear.loop_delay_margins`), the root counts and the poles; ``--figures`` also writes the Bode and Nyquist figures of
-  :mod:`validation.figures_linear`;
+  (:func:`validation.linear.loop_delay_margins`), the root counts and the poles; ``--figures`` also writes the
+  Bode and Nyquist figures of :mod:`validation.figures_linear`;
 * ``supercav margins --rig [--speed V] [--contact upper|lower|free]`` (:func:`rig_margins_main`): the
   towing-tank rig's trim about its pivot, its modes with the gas frozen, in equilibrium and its balance
   linearised, the frequency response delta_z -> pitch and the trims at the tank's rotary-angle adapters

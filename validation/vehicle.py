@@ -900,7 +900,8 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
                                                           open_loop_criteria(open_loop, closed_loop)),
          "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
          f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
-         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case); time step "
+         f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case); "
+         f"time step "
          f"{STABILITY_INTERNAL_STEP * 1e3:g} ms (at the interface's 1 ms the open loops' tail-slap phase is not "
          "converged, fig9/open_loop_step_doubled)",
          "Fig. 9 (qualitative: the paper shows curves only); panel a draws each open loop's divergence threshold "

@@ -135,10 +135,11 @@ def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
     runs keep) within 1500 m of open-loop flight from the balance with the 0.01 rad/s pitch-rate seed, for
     every Table 3 cone angle with a defined law (30, 40, 60, 120, 150, 180 deg). The horizon is beyond
     Fig. 9 a's 500 m (that figure's check is the test above; a strict xfail until 2026-12-14) and was set after the
-    500 m runs were seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg), 962 m (40),
-    986 m (60), 630 m (120), 771 m (150), 1008 m (disk). Leaving counts while the error still grows by Fig. 9 a's
-    1.5 x per 100 m (vehicle.OPEN_LOOP_GROWTH_PER_100M; since an audit of 2026-12-13, measured then: 2.64, 2.12,
-    1.58, 1.81, 2.17, 2.02 x over the last 100 m), so a drift of the balance does not count as the instability.
+    500 m runs were seen (docs/vehicle.md). Measured 2026-12-12 (h = 1 ms): the 1 m band is left at 959 m (30 deg),
+    962 m (40), 986 m (60), 630 m (120), 771 m (150), 1008 m (disk). Leaving counts while the error still grows by
+    Fig. 9 a's 1.5 x per 100 m (vehicle.OPEN_LOOP_GROWTH_PER_100M; since an audit of 2026-12-13, measured then:
+    2.64, 2.12, 1.58, 1.81, 2.17, 2.02 x over the last 100 m), so a drift of the balance does not count as the
+    instability.
     Since 2026-12-14 at vehicle.STABILITY_INTERNAL_STEP (0.1 ms), measured then: 560, 686, 541, 507, 451, 439 m,
     growth 2.73, 2.15, 2.25, 1.92, 2.02, 2.29."""
     run = vehicle.departure_runs(cone_angles=(beta,))[beta]

@@ -61,7 +61,8 @@ def _legend_texts(axis):
 def test_table3_tolerance_bars_only_where_a_tolerance_is_checked():
     # reference: the report's Table 3 checks (validation.vehicle): delta_z* within TABLE3_TOLERANCE_DELTA
     # (10 %) and psi* within TABLE3_TOLERANCE_PSI (5 %) of the paper's value (here with 80 and 90 deg drawn as sign
-    # only, the report's until 2026-12-14); each bar is paper +/- tolerance x |paper| (1e-12 relative), centred on the paper's point (exact)
+    # only, the report's until 2026-12-14); each bar is paper +/- tolerance x |paper| (1e-12 relative), centred on
+    # the paper's point (exact)
     frame = _table3_frame()
     checked = frame[~frame["cone_angle [deg]"].isin((80.0, 90.0))]
     figure = fv.draw_table3(frame, sign_only=(80.0, 90.0))

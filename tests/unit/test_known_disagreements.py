@@ -59,7 +59,8 @@ def test_the_last_reports_not_reproduced_checks_are_all_documented():
     validation.vehicle.STABILITY_INTERNAL_STEP): each is in the list (this is the list's premise; a new one must be
     added with its explanation, not by the tag)."""
     ids = ["table3/psi/150", "table3/delta_z/180", "table3/psi/180", "fig8/linearity/delta_z/30",
-           "fig8/linearity/psi/30", "fig10/surface_distance/40", "tank/regime/ricochet", "tank/regime/lower_wall_planing/steady",
+           "fig8/linearity/psi/30", "fig10/surface_distance/40", "tank/regime/ricochet",
+           "tank/regime/lower_wall_planing/steady",
            "tank/regime/upper_wall_planing/steady", "tank/regime/upper_wall_planing/in_planing_domain",
            "tank/ricochet_frequency", "tank/cavity/breathing_stable", "tank/conditions/cavitation_number/40",
            "tank/conditions/cavitation_number/60"]

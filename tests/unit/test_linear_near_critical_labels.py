@@ -2,7 +2,8 @@
 
 [P] section 7 shows law (17), k = (2, 5, 10), stabilising at 40 deg only (Fig. 9 b) and says "for the cone angles
 close to the critical value beta_n = 86.85 deg this motion stabilization system will not work"; Table 3's 80 / 90 deg
-balances need |delta_z*| = 24.7 / 65 deg, beyond eq. (1)'s -20..20 deg (Table 3 is checked there by the sign and, since 2026-12-14, its values).
+balances need |delta_z*| = 24.7 / 65 deg, beyond eq. (1)'s -20..20 deg (Table 3 is checked there by the sign and,
+since 2026-12-14, its values).
 Reference 1, tolerance 0 (yes/no checks): the status is unchanged; the source must not credit the paper with a
 stabilisation at these angles, and the note must say the balance is outside the lift law's domain.
 """

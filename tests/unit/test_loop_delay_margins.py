@@ -147,7 +147,8 @@ def test_no_gain_crossover_lies_beyond_the_bound(analysis):
     _, result = analysis
     bound = lin.gain_crossover_bound(result)
     assert 1e3 < bound < 1e6
-    assert np.max(np.abs(lin.exact_loop_values(result, np.logspace(math.log10(bound), math.log10(bound) + 2, 401)))) < 1.0
+    beyond = np.logspace(math.log10(bound), math.log10(bound) + 2, 401)
+    assert np.max(np.abs(lin.exact_loop_values(result, beyond))) < 1.0
     assert lin.loop_delay_margins(result).searched[1] >= bound
 
 
