@@ -1350,8 +1350,9 @@ def _by_frequency(margins, frequencies) -> tuple[np.ndarray, np.ndarray]:
 
 
 #: Lowest frequency of the gain-crossover search of :func:`loop_delay_margins` [rad/s]: the DC crossover's
-#: :data:`DC_CROSSOVER_FREQUENCY` (CHOICE; the frozen-gas loops have a finite, real L(0), |L(0)| = 84-120 at the
-#: Table 3 balances, and |L| > 1 from there to the first crossover, 1.9-1235 rad/s, measured 2026-12-14).
+#: :data:`DC_CROSSOVER_FREQUENCY` (CHOICE; the frozen-gas loops have a finite, real L(0), |L(0)| = 84-414 at the
+#: Table 3 balances (104-120 at the six with a stable closed loop; 84 at 80 deg, 414 at 90 deg), and |L| > 1 from
+#: there to the first crossover, 1.9-1235 rad/s, measured 2026-12-14).
 DELAY_MARGIN_LOWEST_FREQUENCY = 1e-6
 
 #: Points per decade of the gain-crossover search grid of :func:`loop_delay_margins` [1] (CHOICE: neighbours
