@@ -152,6 +152,7 @@ class SupercavVehicle(Fmi2Slave):
         self._communication_time = 0.0
         self._off_grid_warned = False    # a communication point off the internal-step grid was logged once
         self._law_warned = False         # a cone_angle across beta_cr from the initial one was logged once
+        self._tail_slap_warned = False   # the tail-slap caution (Simulation.tail_slap_step_warning) was logged once
         self._initialization_mode = False  # between fmi2EnterInitializationMode and fmi2ExitInitializationMode
         # (parameters, inputs, Simulation or None) built to answer an output read in Initialization Mode
         self._provisional = None
@@ -522,6 +523,7 @@ class SupercavVehicle(Fmi2Slave):
             target = current_time + step_size - self._start_time
             self._simulation.advance_to(target)
             self._warn_off_grid(target, internal_step, current_time + step_size)
+            self._warn_tail_slap()
             if not self._accept_outputs(self._simulation.outputs()):
                 return self._stop(self._stop_reason or "non-finite output")
             self._communication_time = current_time + step_size
@@ -546,6 +548,21 @@ class SupercavVehicle(Fmi2Slave):
                 f"step, {model_time + self._start_time!r} s (up to half a step from the host's time; logged once). "
                 f"Put the communication points on multiples of internal_step for outputs at the host's times"),
                 Fmi2Status.warning)
+        except Exception:
+            pass
+
+    def _warn_tail_slap(self) -> None:
+        """Log once (fmi2Warning) the model's caution that its afterbody tail-slaps at a step too coarse for an
+        open-loop amplitude (``Simulation.tail_slap_step_warning``; found 2026-12-14: the section 7 open loop at 40 deg
+        gives 38 mm at the default 1 ms against about 285 mm converged, with fmi2OK and no message). The run goes on."""
+        if self._tail_slap_warned:
+            return
+        message = getattr(self._simulation, "tail_slap_step_warning", None)  # (a test double may have none)
+        if not isinstance(message, str):
+            return
+        self._tail_slap_warned = True
+        try:
+            self.log(printf_safe(f"{self.instance_name}: {message}; logged once"), Fmi2Status.warning)
         except Exception:
             pass
 

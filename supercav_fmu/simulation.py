@@ -71,6 +71,16 @@ RESULT_COLUMNS = (
 )
 
 
+#: Changes between planing contact and none of the afterbody [1] from which a free vehicle's run counts as in
+#: tail-slap (ten contact cycles), and the internal step [s] above which such a run's open-loop amplitude is known not
+#: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14: the 40 deg open loop's
+#: max |H - H0| over 500 m converges at first order in h, 38 / 95 / 153 / 217 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit
+#: about 285 mm; its tail-slap has 48 contact changes at 1 ms, the stabilised runs 0-2, the section 8 climbs 38-61
+#: whose distances move by 1.5 % from 1 to 0.1 ms). :attr:`Simulation.tail_slap_step_warning` says so.
+TAIL_SLAP_CONTACT_CHANGES = 20
+TAIL_SLAP_CONVERGED_STEP = 2.0e-4
+
+
 class RecordedRows:
     """The rows behind :meth:`Simulation.results`: float64 blocks of ``BLOCK_ROWS`` rows of ``columns`` values.
 
@@ -423,6 +433,7 @@ class Simulation:
         self.stop_event = None
         self.run_end = None
         self._last_loads = None
+        self.contact_changes, self._in_contact = 0, None
         self._rows.clear()
         if self.record:
             self._record()
@@ -711,9 +722,31 @@ class Simulation:
                 # Simulation.run as an exception)
                 raise SimulationStop("model range", f"Simulation.step at t = {self.time:.4f} s: {error}") from error
         self._last_loads = None
+        in_contact = immersion > 0.0
+        if self._in_contact is not None and in_contact != self._in_contact:
+            self.contact_changes += 1
+        self._in_contact = in_contact
         if self.record:
             self._record()
         self._check_events(immersion, -float(motion[0][1]))
+
+    @property
+    def tail_slap_step_warning(self) -> str | None:
+        """A caution, or None: the free vehicle's afterbody has changed between planing contact and none at least
+        :data:`TAIL_SLAP_CONTACT_CHANGES` times (tail-slap) at an internal step above :data:`TAIL_SLAP_CONVERGED_STEP`,
+        where an open-loop run's amplitude is known not to be converged (the FMU logs it once as a warning). None in
+        rig mode (its step dependence: docs/rig-runs.md section 10)."""
+        h = self.settings.internal_step
+        if (self.settings.rig_mode or h <= TAIL_SLAP_CONVERGED_STEP
+                or getattr(self, "contact_changes", 0) < TAIL_SLAP_CONTACT_CHANGES):
+            return None
+        return (f"the afterbody tail-slaps on the cavity wall ({self.contact_changes} changes between planing contact "
+                f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
+                f"depth and pitch converge at first order in the step only (the section 7 open loop at 40 deg: max "
+                f"|H - H0| over 500 m 38 mm at 1 ms, 217 mm at 0.1 ms, about 285 mm in the limit; the section 8 "
+                f"distances move by 1.5 % from 1 to 0.1 ms); for such runs use internal_step <= "
+                f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with twice that (docs/vehicle.md 'The step of the section "
+                f"7 runs')")
 
     def _drag_coefficient_zero_sigma(self, cone_angle) -> float:
         """c_x0 of eq. (13) at ``cone_angle``, cached for the last angle (it changes only with the input)."""

@@ -415,7 +415,7 @@ def depth_change(run: Run) -> float:
 FIG9_CONE_ANGLES = (40.0, 60.0, 180.0)
 
 
-def fig9_runs(cone_angles=FIG9_CONE_ANGLES, internal_step: float = STABILITY_INTERNAL_STEP, autopilot=(False, True)):
+def fig9_runs(cone_angles=FIG9_CONE_ANGLES, internal_step: float = STABILITY_INTERNAL_STEP, loops=(False, True)):
     """Fig. 9: without stabilisation (a) and with law (16)/(17) (b, the paper's 40 deg), for each cone
     angle, all from the balance with the pitch-rate seed :data:`FIG9_PITCH_RATE_SEED`.
 
@@ -425,8 +425,8 @@ def fig9_runs(cone_angles=FIG9_CONE_ANGLES, internal_step: float = STABILITY_INT
         Cone angles [deg].
     internal_step : float
         Time step [s] (default :data:`STABILITY_INTERNAL_STEP`, why there).
-    autopilot : sequence of bool
-        Which of the two runs to make: False the open loop, True the stabilised one.
+    loops : sequence of bool
+        Which of the two runs to make, by their autopilot setting: False the open loop, True the stabilised one.
 
     Returns
     -------
@@ -434,7 +434,7 @@ def fig9_runs(cone_angles=FIG9_CONE_ANGLES, internal_step: float = STABILITY_INT
         Open-loop and stabilised :class:`Run` by cone angle [deg] (a dict is empty when its run was not asked for).
     """
     runs = {on: {beta: run_case(beta, autopilot=on, internal_step=internal_step, pitch_rate_seed=FIG9_PITCH_RATE_SEED)
-                 for beta in cone_angles} if on in autopilot else {} for on in (False, True)}
+                 for beta in cone_angles} if on in loops else {} for on in (False, True)}
     return runs[False], runs[True]
 
 
@@ -817,8 +817,8 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict)
             f"100 m, {'diverged' if fine_verdict else 'not diverged'}), {depth_change(coarse):.4f} m at "
             f"{h_coarse * 1e3:g} ms (growth {depth_error_growth(coarse):.2f}, "
             f"{'diverged' if coarse_verdict else 'not diverged'}); the amplitude converges at first order only "
-            f"(at the interface's 1 ms the 40 deg open loop does not diverge within 500 m: docs/vehicle.md 'The step "
-            f"of the section 7 runs')",
+            f"(at the interface's 1 ms the 40 deg and disk open loops did not diverge within 500 m: docs/vehicle.md "
+            f"'The step of the section 7 runs')",
             "exact: the same verdict (diverged or not) at both steps"))
     return checks
 
@@ -839,7 +839,7 @@ def run(out_dir=None, progress=print) -> list[Check]:
              f"{STABILITY_INTERNAL_STEP * 1e3:g} ms, the open loops again at twice the step)")
     open_loop, closed_loop = fig9_runs()
     checks += fig9_checks(open_loop, closed_loop)
-    open_loop_coarse, _ = fig9_runs(internal_step=2.0 * STABILITY_INTERNAL_STEP, autopilot=(False,))
+    open_loop_coarse, _ = fig9_runs(internal_step=2.0 * STABILITY_INTERNAL_STEP, loops=(False,))
     checks += fig9_step_checks(open_loop, closed_loop, open_loop_coarse)
     progress(f"vehicle: section 7 beyond Fig. 9 ({len(DEPARTURE_CONE_ANGLES)} open-loop runs of "
              f"{DEPARTURE_DISTANCE:g} m)")

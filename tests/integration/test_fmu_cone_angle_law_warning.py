@@ -48,3 +48,17 @@ def test_no_law_warning_on_the_same_side_of_beta_cr_or_without_a_law(make, value
     vehicle.start(values)
     _run_with_cone_change(vehicle, new_cone_angle)
     assert not [m for m in vehicle.messages if CROSSING in m], vehicle.messages
+
+
+def test_the_fmu_cautions_once_about_a_tail_slap_at_the_default_step(make):  # noqa: F811
+    """Review of 2026-12-14: the Fig. 9 a open loop at 40 deg through the FMU gave 38 mm over 500 m at the default 1 ms
+    against 217 mm at 0.1 ms with fmi2OK and no message. Reference: Simulation.tail_slap_step_warning (>= 20 changes
+    between planing contact and none at a step above 0.2 ms; docs/vehicle.md 'The step of the section 7 runs'): one
+    warning over the 4.2 s (500 m) run, the steps still OK."""
+    vehicle = make("slap")
+    vehicle.start({"autopilot": False, "delta_z_from_balance": True, "initial_pitch_rate": 0.573})
+    vehicle.run(417)
+    cautions = [m for m in vehicle.messages if "tail-slaps on the cavity wall" in m]
+    assert len(cautions) == 1, vehicle.messages
+    assert "internal_step = 0.001 s" in cautions[0] and "logged once" in cautions[0], cautions[0]
+    assert vehicle.get("model_running")
