@@ -9,12 +9,12 @@ id                                  unit  what                                  
 ``table3/delta_z/<beta>``           deg   balanced rotary angle delta_z* (section 6)   10 % rel.
 ``table3/psi/<beta>``               deg   balanced pitch psi* (section 6)               5 % rel.
 ``table3/sign/<beta>`` (80, 90)     1     sign of delta_z* either side of beta_cr       exact
-``fig9/open_loop_step_doubled/<b>`` 1     Fig. 9 a's verdict again at twice the step    the same
 ``fig8/linearity/delta_z/<beta>``   1     delta_z* against x_c / L: departure from a    <= 0.02 of
                                           straight line (section 6, Fig. 8)             its rise
 ``fig8/linearity/psi/<beta>``       1     psi* against x_c / L, the same                <= 0.02
 ``fig9/open_loop_depth_change/<b>`` m     no stabilisation: max |H - H0| (seeded)      > 10 x (16)/(17), growing
 ``fig9/closed_loop_depth_error/<b>`` m    law (16)/(17), k = (2, 5, 10): max |H - H0|    < 0.01 m, no event
+``fig9/open_loop_step_doubled/<b>`` 1     Fig. 9 a's verdict again at twice the step    the same
 ``fig10/surface_distance/40``       m     delta_z = 1.2 deg: distance to the surface    10 % rel.
 ``fig10/surface_distance/60``       m     delta_z = 4.3 deg: distance to the surface    10 % rel.
 ``fig11/course_order``              1     |lateral offset| 40 deg > 60 deg > disk        ordering
@@ -800,7 +800,10 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict)
     :func:`fig9_runs` (at :data:`STABILITY_INTERNAL_STEP`) is repeated at twice the step (``open_loop_coarse``) and
     judged by :func:`open_loop_diverged` against the same reference (10 x the stabilised run at the fine step).
     Value 1 when both steps give the same verdict, 0 when not; the note gives both max |H - H0| (the amplitude
-    itself converges at first order only, :data:`STABILITY_INTERNAL_STEP`)."""
+    itself converges at first order only, :data:`STABILITY_INTERNAL_STEP`). A numerical verification (the code
+    against itself at another step), tagged so."""
+    from .report import tagged_note
+
     checks = []
     criteria = open_loop_criteria(open_loop, closed_loop)
     for beta, run in open_loop.items():
@@ -812,13 +815,13 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict)
         checks.append(Check(
             f"fig9/open_loop_step_doubled/{beta:g}", float(fine_verdict == coarse_verdict), 1.0, "1", 0.0,
             "issue 3, results converge: Fig. 9 a's verdict (section 7) at twice the time step",
-            "pass" if fine_verdict == coarse_verdict else "fail", "absolute",
-            f"max |H - H0| {depth_change(run):.4f} m at h = {h * 1e3:g} ms (growth {depth_error_growth(run):.2f} per "
+            "pass" if fine_verdict == coarse_verdict else "fail", "absolute", tagged_note(
+                "verification", f"max |H - H0| {depth_change(run):.4f} m at h = {h * 1e3:g} ms (growth {depth_error_growth(run):.2f} per "
             f"100 m, {'diverged' if fine_verdict else 'not diverged'}), {depth_change(coarse):.4f} m at "
             f"{h_coarse * 1e3:g} ms (growth {depth_error_growth(coarse):.2f}, "
             f"{'diverged' if coarse_verdict else 'not diverged'}); the amplitude converges at first order only "
             f"(at the interface's 1 ms the 40 deg and disk open loops did not diverge within 500 m: docs/vehicle.md "
-            f"'The step of the section 7 runs')",
+            f"'The step of the section 7 runs')"),
             "exact: the same verdict (diverged or not) at both steps"))
     return checks
 
@@ -874,6 +877,8 @@ def _tagged(check: Check) -> Check:
 
     from .report import basis_label, tagged_note
 
+    if check.note.startswith("[verification]"):  # tagged where it was made (fig9_step_checks)
+        return check
     known = check.status == "fail" and check.id in KNOWN_DISAGREEMENTS
     calibrated = check.note.startswith("calibrated; ")  # a model choice made on this reference (TABLE3_BASIS)
     text = check.note.removeprefix("calibrated; ").removeprefix("prediction; ").removeprefix("prediction ")

@@ -263,6 +263,8 @@ def test_step_doubled_check_asks_for_the_same_verdict(coarse, value):
     assert check.id == "fig9/open_loop_step_doubled/40" and check.reference == 1.0
     assert check.value == value and check.status == ("pass" if value else "fail")
     assert "at h = 0.1 ms" in check.note and "at 0.2 ms" in check.note
+    # a numerical verification (the code against itself at another step), and the part's tagging keeps it so
+    assert check.note.startswith("[verification] ") and vehicle._tagged(check).note == check.note
 
 
 def test_open_loop_diverged_is_the_fig9_rule():
