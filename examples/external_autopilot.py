@@ -41,7 +41,7 @@ from pathlib import Path
 
 from supercav_fmu import interface
 from supercav_fmu.autopilot import DepthStabilizer, law_for_cone_angle
-from supercav_fmu.checks import ParameterError, check_range
+from supercav_fmu.checks import ParameterError, check_range, output_folder_problem
 from supercav_fmu.fmu_driver import INITIALISATION_FAILED, FmuInstance
 from supercav_fmu.fmu_experiment import STOP_TIME_MARGIN
 
@@ -176,8 +176,9 @@ def main(argv=None) -> int:
     parser.add_argument("--step", type=float, default=1.0e-3, help="communication step [s] (default 1e-3)")
     parser.add_argument("--out", type=Path, default=Path("run_external"), help="folder of runs.csv, runs.png")
     args = parser.parse_args(argv)
-    if args.out.exists() and not args.out.is_dir():  # checked before the runs (mkdir raised after them)
-        print(f"external_autopilot: --out {args.out} is a file, not a folder", file=sys.stderr)
+    problem = output_folder_problem("--out", args.out, "runs.csv, runs.png")
+    if problem is not None:  # checked before the runs (mkdir raised after them)
+        print(f"external_autopilot: {problem}", file=sys.stderr)
         return 2
     try:
         options = dict(cone_angle=args.cone_angle, distance=args.distance, supply_drop=args.supply_drop,

@@ -5,6 +5,7 @@ the place. Used by every public function of ``supercav_fmu``.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -130,3 +131,31 @@ def check_scalars(where: str, **values):
     """:func:`check_scalar` for each named value, ``check_scalars("place", speed=speed, depth=depth)``."""
     for name, value in values.items():
         check_scalar(name, value, where)
+
+
+def output_folder_problem(option: str, path, contents: str) -> str | None:
+    """The usage error when the output folder given to a command-line ``option`` names an existing file, else
+    None; checked before the run, which would otherwise stop after it on ``mkdir``'s "[Errno 17] File exists".
+
+    One wording for every command (``supercav simulate`` / ``build-fmu`` / ``rig --out``, ``supercav margins
+    --figures``, ``examples/external_autopilot.py``); the caller turns it into its exit 2 (``parser.error`` or
+    its one-line message).
+
+    Parameters
+    ----------
+    option : str
+        The option as typed, e.g. ``"--out"``.
+    path : str or path
+        Its value.
+    contents : str
+        What the command writes into the folder, e.g. ``"run.csv, run.json, run.png"``.
+
+    Returns
+    -------
+    str or None
+        ``"--out PATH: is a file, not a folder (give the folder for CONTENTS)"``, or None when ``path`` is a
+        folder or does not exist yet.
+    """
+    if Path(path).exists() and not Path(path).is_dir():
+        return f"{option} {path}: is a file, not a folder (give the folder for {contents})"
+    return None

@@ -29,6 +29,7 @@ import zipfile
 from pathlib import Path
 
 from supercav_fmu import interface
+from supercav_fmu.checks import output_folder_problem
 
 FMU_NAME = "SupercavVehicle"  # model identifier = slave class name (fmu_src/supercav_vehicle_slave.py)
 SLAVE_SCRIPT_NAME = "supercav_vehicle_slave.py"
@@ -431,9 +432,9 @@ def run_cli(args) -> int:
     """``supercav build-fmu --out DIR``: build, rewrite, validate; print the FMU path.
 
     Exit status: 0 built; 1 the build failed; 2 ``--out`` names a file, not a folder."""
-    if Path(args.out).exists() and not Path(args.out).is_dir():
-        print(f"supercav build-fmu: --out {args.out}: is a file, not a folder (give the folder for "
-              f"{FMU_NAME}.fmu)", file=sys.stderr)
+    problem = output_folder_problem("--out", args.out, f"{FMU_NAME}.fmu")
+    if problem is not None:
+        print(f"supercav build-fmu: {problem}", file=sys.stderr)
         return 2
     try:
         path = build_fmu(args.out)

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Callable, Mapping
 
 from supercav_fmu import interface
-from supercav_fmu.checks import ParameterError, check_range
+from supercav_fmu.checks import ParameterError, check_range, output_folder_problem
 from supercav_fmu.fmu_experiment import DEFAULT_COMMUNICATION_STEP, PAPER_RUN_DISTANCE, STOP_TIME_MARGIN
 
 FMU_LOADED = {"value": False}  # set once this process has instantiated a pythonfmu FMU
@@ -724,9 +724,9 @@ def run_cli(args) -> int:
     the FMU could not initialise it (e.g. no balance near beta_cr; the one-row CSV is still written); 2 for
     an invalid argument."""
     try:
-        if Path(args.out).exists() and not Path(args.out).is_dir():  # before the build: it was its traceback
-            raise ParameterError(f"--out {args.out}: is a file, not a folder (give the folder for run.csv, "
-                                 f"run.json, run.png)")
+        problem = output_folder_problem("--out", args.out, "run.csv, run.json, run.png")
+        if problem is not None:  # before the build: it was its traceback
+            raise ParameterError(problem)
         assignments = dict(parse_assignment(text) for text in args.set)
         if args.cone_angle is not None:
             if "cone_angle" in assignments and assignments["cone_angle"] != args.cone_angle:

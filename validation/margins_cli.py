@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from supercav_fmu.balancing import BalanceError
-from supercav_fmu.checks import ParameterError, check_range
+from supercav_fmu.checks import ParameterError, check_range, output_folder_problem
 
 from .linear import (
     DEFAULT_PADE_ORDER,
@@ -552,9 +552,9 @@ def margins_main(argv=None) -> int:
     gas = "frozen" if args.gas is None else args.gas
     if gas == "balance" and args.figures is not None:
         parser.error("--figures draws the exact-delay loops, which have no gas states; not with --gas balance")
-    if args.figures is not None and Path(args.figures).exists() and not Path(args.figures).is_dir():
-        # before the analysis (it was "supercav: [Errno 17] File exists" after it, exit 1)
-        parser.error(f"--figures {args.figures}: is a file, not a folder (give the folder for the PNGs)")
+    problem = None if args.figures is None else output_folder_problem("--figures", args.figures, "the PNGs")
+    if problem is not None:  # before the analysis (it was "supercav: [Errno 17] File exists" after it, exit 1)
+        parser.error(problem)
     try:
         check_range("pade_order", args.pade_order, *PADE_ORDERS, "margins_cli.margins_main", "")
         # the option's own name in the message (it was linear.trim_point's cone_angle_deg; new-user review)

@@ -52,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 from supercav_fmu import simulation as _simulation
-from supercav_fmu.checks import ParameterError
+from supercav_fmu.checks import ParameterError, output_folder_problem
 
 from . import regimes as rg
 from . import rig
@@ -336,8 +336,9 @@ def _run(args, parser) -> int:
     args.duration = getattr(args, "duration", None)   # None: not given (the help's default, or the record's span)
     if args.in_process and args.fmu is not None:
         parser.error("--fmu and --in-process exclude each other (--in-process runs no FMU)")
-    if args.out.exists() and not args.out.is_dir():  # before the run (it was "supercav: [Errno 17]" after it)
-        parser.error(f"--out {args.out}: is a file, not a folder (give the folder for rig_run.csv, .json, .png)")
+    problem = output_folder_problem("--out", args.out, "rig_run.csv, .json, .png")
+    if problem is not None:  # before the run (it was "supercav: [Errno 17]" after it)
+        parser.error(problem)
     from .tank_data import TankDataError
 
     try:

@@ -10,6 +10,8 @@
 | RangeError (the kernels' error)                   | the same text as check_range                        | exact     |
 | bounds themselves, return value, types            | ``low <= value <= high``; value returned unchanged  | exact     |
 | check_scalar: an array where one number is needed | the place, name, value and shape in the message     | exact     |
+| output_folder_problem: an output folder that is a | the CLI's error policy (docs/architecture.md        | exact     |
+| file; None for a folder or a path not there yet   | "Errors"): the option, the path, what goes there    | text      |
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import numpy as np
 import pytest
 
 from supercav_fmu.checks import (ParameterError, RangeError, check_finite, check_positive, check_range,
-                                 check_scalar)
+                                 check_scalar, output_folder_problem)
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -157,3 +159,15 @@ def test_scalar_only_functions_name_an_array_argument(where, name, call):
     # scalars" or "operands could not be broadcast", naming neither the argument nor the function.
     with pytest.raises(ParameterError, match=rf"^{where}: {name} = \[.*\] is not a scalar \(shape \(2,\)"):
         call()
+
+
+def test_output_folder_problem_names_the_option_and_the_file_and_passes_folders(tmp_path):
+    # the one wording of supercav simulate / build-fmu / rig --out, margins --figures (review of 2026-12-14:
+    # four copies, each with its own wording)
+    existing = tmp_path / "notes.txt"
+    existing.write_text("a file\n")
+    assert output_folder_problem("--out", existing, "run.csv") == (
+        f"--out {existing}: is a file, not a folder (give the folder for run.csv)")
+    assert output_folder_problem("--figures", str(existing), "the PNGs").startswith(f"--figures {existing}: ")
+    assert output_folder_problem("--out", tmp_path, "run.csv") is None
+    assert output_folder_problem("--out", tmp_path / "not_yet", "run.csv") is None
