@@ -535,14 +535,12 @@ def margins_main(argv=None) -> int:
         if args.figures is not None:
             parser.error("--figures draws the loops of a vehicle balance; the rig has no loop (use the report's "
                          "linear_rig.png)")
-        from .tank_data import RIG_ASSUMPTIONS_ENV, TANK_TEST_ENV, TankDataError, load_rig_assumptions, load_tank_test
-        for load, variable in ((load_rig_assumptions, RIG_ASSUMPTIONS_ENV), (load_tank_test, TANK_TEST_ENV)):
-            try:  # the selected file (default or the variable's): one line, exit 2; it was a traceback, exit 1
-                load()
-            except TankDataError as error:
-                print(f"supercav margins --rig: {error} (the file {variable} selects, else tank_data's)",
-                      file=sys.stderr)
-                return 2
+        from .tank_data import TankDataError, check_input_files
+        try:  # a file selected by its environment variable: one line, exit 2; it was a traceback, exit 1
+            check_input_files()
+        except TankDataError as error:
+            print(f"supercav margins --rig: {error}", file=sys.stderr)
+            return 2
         return rig_margins_main(RIG_DEFAULT_SPEED if args.speed is None else args.speed, args.cone_angle,
                                 args.contact, args.pade_order, args.export, command)
     ignored = [flag for flag, value in (("--speed", args.speed), ("--contact", args.contact)) if value is not None]

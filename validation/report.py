@@ -354,8 +354,9 @@ def run_on_input_files(prog: str, rig_assumptions, tank_test, run, *, error_exit
                        parse=None) -> int:
     """The command-line preamble of ``python -m validation`` and ``supercav rig``: select the input files
     (``--rig-assumptions`` / ``--tank-test``, :func:`validation.tank_data.selected_files`), check the given
-    ones, parse the command line if asked, print one :func:`input_line` per file, then return the run's exit
-    status; the selection is restored on return.
+    ones and those selected by their environment variable alone (:func:`validation.tank_data.check_input_files`),
+    parse the command line if asked, print one :func:`input_line` per file, then return the run's exit status; the
+    selection is restored on return.
 
     Parameters
     ----------
@@ -366,7 +367,7 @@ def run_on_input_files(prog: str, rig_assumptions, tank_test, run, *, error_exit
     run : callable
         ``run() -> int``, or ``run(parse()) -> int`` with ``parse``; called with the files selected.
     error_exit : int
-        Exit status when a given file cannot be read or checked (its error printed, nothing run).
+        Exit status when a given or environment-selected file does not load (its error printed, nothing run).
     error_file : file, optional
         Where that error goes (default ``sys.stdout``).
     parse : callable, optional
@@ -377,22 +378,10 @@ def run_on_input_files(prog: str, rig_assumptions, tank_test, run, *, error_exit
 
     with tank_data.selected_files(rig_assumptions, tank_test):
         try:
-            tank_data.check_given_files(rig_assumptions, tank_test)
+            tank_data.check_input_files(rig_assumptions, tank_test)   # also a file selected by its variable alone
         except tank_data.TankDataError as error:
             print(f"{prog}: {error}", file=error_file or sys.stdout, flush=True)
             return error_exit
-        # A file selected by its environment variable alone (README: export SUPERCAV_RIG_ASSUMPTIONS=...) is checked
-        # here too: before, a misspelt path or a malformed file stopped the run later with a traceback (exit 1).
-        for name, given, load in (("rig_assumptions", rig_assumptions, tank_data.load_rig_assumptions),
-                                  ("tank_test", tank_test, tank_data.load_tank_test)):
-            variable = tank_data.INPUT_FILES[name][0]
-            if given is None and os.environ.get(variable):
-                try:
-                    load()
-                except tank_data.TankDataError as error:
-                    print(f"{prog}: {error} (selected by the environment variable {variable})",
-                          file=error_file or sys.stdout, flush=True)
-                    return error_exit
         arguments = parse() if parse is not None else None
         for record in tank_data.input_files().values():
             print(f"{prog}: {input_line(record)}", flush=True)

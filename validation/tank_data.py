@@ -188,19 +188,34 @@ def add_input_file_arguments(parser) -> None:
                                  f"tank_data/README.md; sets {variable} for the run)")
 
 
-def check_given_files(rig_assumptions: str | Path | None = None, tank_test: str | Path | None = None) -> None:
-    """Load the given files (None: skip), so that a command stops before it runs anything on a file that does not
-    load.
+def check_input_files(rig_assumptions: str | Path | None = None, tank_test: str | Path | None = None) -> None:
+    """Load the given files and, for an input not given (None), the file its environment variable of
+    :data:`INPUT_FILES` alone selects (README: ``export SUPERCAV_RIG_ASSUMPTIONS=FILE``), so that a command stops
+    before it runs anything on a file that does not load (it was a traceback, exit 1, later in the run). The
+    repository's defaults are not loaded here.
+
+    Used by ``python -m validation``, ``supercav rig`` (:func:`validation.report.run_on_input_files`) and
+    ``supercav margins --rig``, which reads both files (the rig trim checks the towing speed against the tank
+    test's and takes its immersion depth and air supply, ``validation.rig.case_setup``; the printout compares
+    with its ricochet frequency).
 
     Raises
     ------
     TankDataError
-        The loader's error: the file, the line and the field.
+        The loader's error: the file, the line and the field; for a file selected by its environment variable,
+        the variable is named after the problem.
     """
-    if rig_assumptions is not None:
-        load_rig_assumptions(rig_assumptions)
-    if tank_test is not None:
-        load_tank_test(tank_test)
+    for name, given, load in (("rig_assumptions", rig_assumptions, load_rig_assumptions),
+                              ("tank_test", tank_test, load_tank_test)):
+        variable = INPUT_FILES[name][0]
+        if given is not None:
+            load(given)
+        elif os.environ.get(variable):
+            try:
+                load()
+            except TankDataError as error:
+                raise TankDataError(error.path, error.line, error.field,
+                                    f"{error.problem} (selected by the environment variable {variable})") from error
 
 
 class TankDataError(ValueError):
