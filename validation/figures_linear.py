@@ -274,36 +274,114 @@ def plot_pole_map(analyses):
     return figure
 
 
-#: Frequencies of the Bode plot [rad/s] (the gain crossovers of the full loop, 730-770 rad/s, inside).
+#: Frequencies of the Bode plot [rad/s] (the gain crossovers of the full loop, 730-770 rad/s, inside); widened at
+#: this density to take in every exact-delay gain crossover passed in (1235 rad/s at 30 deg; :func:`plot_bode`).
 BODE_FREQUENCIES = np.logspace(-1, 3, 800)
 #: Frequencies of the Nyquist plot [rad/s].
 NYQUIST_FREQUENCIES = np.logspace(-2, 3.5, 3000)
 
 
-def plot_bode(result, beta):
+def _bode_frequencies(delay_margins) -> np.ndarray:
+    """The Bode plot's frequencies [rad/s]: :data:`BODE_FREQUENCIES`, widened (at its density) to take in every gain
+    crossover of ``delay_margins`` (a :class:`validation.linear.LoopDelayMargins` or None) with a margin of 25 %."""
+    if delay_margins is None or not np.size(delay_margins.gain_crossovers):
+        return BODE_FREQUENCIES
+    low = min(BODE_FREQUENCIES[0], float(np.min(delay_margins.gain_crossovers)) / 1.25)
+    high = max(BODE_FREQUENCIES[-1], 1.25 * float(np.max(delay_margins.gain_crossovers)))
+    if low == BODE_FREQUENCIES[0] and high == BODE_FREQUENCIES[-1]:
+        return BODE_FREQUENCIES
+    density = (BODE_FREQUENCIES.size - 1) / math.log10(BODE_FREQUENCIES[-1] / BODE_FREQUENCIES[0])  # a decade [1]
+    return np.logspace(math.log10(low), math.log10(high), int(math.ceil(density * math.log10(high / low))) + 1)
+
+
+def _on_plotted_branch(phase_deg, omega, plotted_phase, frequencies) -> np.ndarray:
+    """``phase_deg`` [deg] at ``frequencies`` [rad/s] shifted by k 360 deg to the branch nearest the plotted
+    (unwrapped) phase ``plotted_phase`` [deg] on the grid ``omega`` [rad/s] (interpolated in log omega)."""
+    frequencies, phase_deg = np.atleast_1d(frequencies), np.atleast_1d(phase_deg)
+    reference = np.interp(np.log(frequencies), np.log(omega), plotted_phase)
+    return phase_deg + 360.0 * np.round((reference - phase_deg) / 360.0)
+
+
+def _mark_delay_margins(axes, delay_margins, omega, full_phase, closed_loop_stable: bool) -> None:
+    """Mark on the Bode axes every gain crossover of the exact-delay full loop (small dots on the phase axes, at
+    arg L = -180 deg + PM on the branch of the plotted full-loop phase) and the binding one, the delay margin (a star
+    and a dash-dotted vertical on both axes), as :func:`validation.margins_cli._delay_margin_rows` prints them.
+
+    Parameters
+    ----------
+    axes : sequence of matplotlib.axes.Axes
+        (magnitude, phase) axes of :func:`plot_bode`.
+    delay_margins : LoopDelayMargins
+        :func:`validation.linear.loop_delay_margins` (crossovers [rad/s], PM [deg], delay margins [s]).
+    omega, full_phase : numpy.ndarray
+        The plotted frequencies [rad/s] and the full (Pade) loop's unwrapped phase [deg] on them.
+    closed_loop_stable : bool
+        The closed loop without extra delay is stable (else there is no delay margin: "none", no star).
+    """
+    crossovers = np.asarray(delay_margins.gain_crossovers, dtype=float)
+    count = crossovers.size
+    phase = _on_plotted_branch(-180.0 + np.asarray(delay_margins.phase_margins, dtype=float), omega, full_phase,
+                               crossovers) if count else np.zeros(0)
+    axes[1].plot(crossovers, phase, "o", color="k", ms=3.5, ls="none", zorder=5, gid="gain_crossovers:exact",
+                 label=f"full loop, exact delay: its {count} gain crossover{'' if count == 1 else 's'} |L| = 1, at arg L = "
+                       f"-180 deg + PM (each with its PM and delay margin in supercav margins)")
+    index = delay_margins.binding_index
+    if not closed_loop_stable:
+        axes[1].plot([], [], " ", label="delay margin none: the closed loop is unstable without extra delay")
+        return
+    if index is None:
+        axes[1].plot([], [], " ", label="delay margin inf: the exact-delay loop has no gain crossover")
+        return
+    binding = float(crossovers[index])
+    axes[1].plot([binding], [phase[index]], "*", color="C3", ms=14, mec="k", mew=0.6, ls="none", zorder=6,
+                 gid="delay_margin:exact",
+                 label=f"delay margin {1e3 * delay_margins.delay_margin:.4g} ms at {binding:.4g} rad/s (exact delay, "
+                       f"PM {float(delay_margins.phase_margins[index]):.3f} deg; crossover {index + 1} of {count}): "
+                       f"the smallest extra loop delay that destabilises the closed loop")
+    for ax in axes:
+        ax.axvline(binding, color="C3", ls="-.", lw=0.9, gid="delay_margin_crossover:exact")
+
+
+def plot_bode(result, beta, delay_margins=None, closed_loop_stable=None):
     """Bode plot of the full and depth-mode loops with the margins marked at their crossovers and the band
-    omega tau > order shaded.
+    omega tau > order shaded; with ``delay_margins``, every gain crossover of the exact-delay full loop and its
+    delay margin too.
 
     Parameters
     ----------
     result : TrimAnalysis
         :func:`validation.linear.analyse` of the trim; the marks are :func:`validation.linear.margin_marks`
-        (the margins ``supercav margins`` prints).
+        (the margins ``supercav margins`` prints; the PM is python-control's, the smallest |PM| over the gain
+        crossovers of the plotted Pade loop).
     beta : float
         Cone angle beta_n [deg] (the title).
+    delay_margins : LoopDelayMargins, optional
+        :func:`validation.linear.loop_delay_margins` of the same analysis (computed by the caller): each gain
+        crossover of the exact-delay full loop is marked on the phase axes at its arg L = -180 deg + PM [deg]
+        (on the k 360 deg branch of the plotted curve; small dots), the binding one (the delay margin) with a
+        large star and a dash-dotted vertical on both axes, its value in the legend. The frequency band is widened
+        to take in every crossover. None (default): not drawn.
+    closed_loop_stable : bool, optional
+        The caller's verdict on the closed loop without extra delay (``supercav margins``' verdict; the report's
+        ``result.closed_loop_stable``); default ``result.closed_loop_stable``. An unstable closed loop has no delay
+        margin: the crossovers are marked, the star is not, the legend says "none".
 
     Returns
     -------
     matplotlib.figure.Figure
-        Artists carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``, ``pade_untrusted``) for the tests.
+        Artists carry gids (``gain_margin:<loop>``, ``phase_margin:<loop>``, ``pade_untrusted``, and with
+        ``delay_margins`` ``gain_crossovers:exact`` and ``delay_margin:exact``) for the tests.
     """
-    omega = BODE_FREQUENCIES
+    omega = _bode_frequencies(delay_margins)
     figure, axes = plt.subplots(2, 1, figsize=(9, 8.5), sharex=True)
     phase_range = [math.inf, -math.inf]
+    full_phase = None
     for loop, name, style, color in ((result.loop, "full", "-", "C0"), (result.depth_loop, "depth", "--", "C1")):
         marks = margin_marks(result, name)
         response = _loop_response(loop, omega)
         phase = np.degrees(np.unwrap(np.angle(response)))
+        if name == "full":
+            full_phase = phase
         phase_range = [min(phase_range[0], float(np.min(phase))), max(phase_range[1], float(np.max(phase)))]
         axes[0].loglog(omega, np.abs(response), style, color=color, label=f"{name} loop")
         axes[1].semilogx(omega, phase, style, color=color)
@@ -317,14 +395,20 @@ def plot_bode(result, beta):
         if not math.isnan(marks.gain_crossover):  # PM: arg L at |L| = 1, read on the plotted (unwrapped) phase
             index = int(np.argmin(np.abs(omega - marks.gain_crossover)))
             shift = 360.0 * round((phase[index] - math.degrees(np.angle(marks.gain_crossover_value))) / 360.0)
+            # python-control's one PM, the smallest |PM| (a review of 2026-12-14: at 180 deg its PM / omega read as
+            # 115.7 ms of tolerable delay where the loop tolerates 3.889 ms, the delay margin marked below)
             axes[1].plot([marks.gain_crossover], [math.degrees(np.angle(marks.gain_crossover_value)) + shift], "o",
-                         color=color, ms=7, mfc="none", gid=f"phase_margin:{name}", label=marks.phase_margin_label())
+                         color=color, ms=7, mfc="none", gid=f"phase_margin:{name}",
+                         label=marks.phase_margin_label() + ", python-control's smallest |PM|")
             # on the phase axes, where the PM is read (until a review of 2026-12-14 the two verticals were drawn on
             # the other axes, the opposite of the legend's "gain crossover on the phase axes, phase crossover on
             # the magnitude")
             axes[1].axvline(marks.gain_crossover, color=color, ls=":", lw=0.8, gid=f"gain_crossover:{name}")
         else:
             axes[1].plot([], [], " ", label=marks.phase_margin_label())
+    if delay_margins is not None:
+        _mark_delay_margins(axes, delay_margins, omega, full_phase,
+                            result.closed_loop_stable if closed_loop_stable is None else closed_loop_stable)
     limit = margin_marks(result).pade_limit
     for k, ax in enumerate(axes):
         ax.axvspan(limit, omega[-1], color="0.85", zorder=0, gid="pade_untrusted" if k == 0 else None,
@@ -337,8 +421,9 @@ def plot_bode(result, beta):
     lowest, highest = math.ceil((phase_range[0] - 180.0) / 360.0), math.floor((phase_range[1] - 180.0) / 360.0)
     for k in range(min(lowest, 0), max(highest, 0) + 1):
         axes[1].axhline(180.0 + 360.0 * k, color="k", lw=0.6)
-    axes[1].plot([], [], ":", color="0.4", lw=0.8, label="dotted verticals: the loop's crossover frequencies (gain "
-                                                         "crossover on the phase axes, phase crossover on the magnitude)")
+    axes[1].plot([], [], ":", color="0.4", lw=0.8, label="dotted verticals: the loop's crossover frequencies of "
+                                                         "ct.stability_margins (gain crossover on the phase axes, "
+                                                         "phase crossover on the magnitude)")
     axes[1].plot([], [], "-", color="k", lw=0.6, label="black: |L| = 1; arg L = -180 deg + k 360 deg")
     axes[1].set_ylabel("arg L [deg]")
     axes[1].set_xlabel("omega [rad/s]")
@@ -354,11 +439,14 @@ def plot_bode(result, beta):
         ax.grid(True, which="both", alpha=0.3)
     from supercav_fmu.fmu_driver import wrap_title
 
+    exact_text = ("" if delay_margins is None else
+                  "; dots: every gain crossover of the exact-delay full loop at its arg L (beyond the Pade range off "
+                  "the plotted Pade curve), star: the one of its delay margin")
     figure.suptitle(wrap_title(f"Loop broken at delta_z, L = -K G, beta_n = {beta:g} deg, law "
                                f"({result.trim.stabilizer.law}), k = (2, 5, 10), Pade order {result.order}\nmargins of "
                                f"ct.stability_margins on the plotted Pade loop (v: GM at the phase crossover, o: PM at "
-                               f"the gain crossover); beyond the Pade range supercav margins prints the exact-delay "
-                               f"value, named in the legend. A GM below 1 (the plant is open-loop unstable) is the "
+                               f"the gain crossover, the smallest |PM|){exact_text}; beyond the Pade range supercav "
+                               f"margins prints the exact-delay value, named in the legend. A GM below 1 (the plant is open-loop unstable) is the "
                                f"factor by which the gains may be reduced before the loop loses stability",
                                figure.get_figwidth(), 8), fontsize=8)
     figure.tight_layout(rect=(0.0, 0.02 + 0.022 * len(labels), 1.0, 1.0))

@@ -3778,7 +3778,8 @@ def run(out_dir) -> list:
             delay_text = (f"its delay margin is {1e3 * delay.delay_margin:.4g} ms at {delay.binding_crossover:.4g} "
                           f"rad/s (the smallest extra loop delay that destabilises it)" if result.closed_loop_stable
                           else "its closed loop is unstable: no delay margin")
-            figures.append((f"bode_{beta:g}", figures_linear.plot_bode(result, beta),
+            figures.append((f"bode_{beta:g}", figures_linear.plot_bode(result, beta, delay,
+                                                                         result.closed_loop_stable),
                             f"Bode plot of the loop broken at delta_z (full and depth-mode loops), "
                             f"beta_n = {beta:g} deg; "
                             f"the full loop (exact delay) crosses |L| = 1 {delay.gain_crossovers.size} time(s), "

@@ -635,7 +635,7 @@ def margins_main(argv=None) -> int:
     print("  lateral open-loop poles [1/s]:")
     print(_format_poles(result.lateral_poles, *delay))
     if args.figures is not None:
-        _write_margin_figures(result, args.cone_angle, args.figures)
+        _write_margin_figures(result, args.cone_angle, args.figures, delay_margins, verdict[0])
     return _export(result, args.export, command, parameters, closed_loop_stable=verdict[0])
 
 
@@ -708,8 +708,15 @@ def vehicle_parameters(assignments) -> dict:
     return parameters
 
 
-def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir) -> None:
-    """``supercav margins --figures DIR``: the report's Bode and Nyquist figures of this trim (PNG)."""
+def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir, delay_margins=None,
+                          closed_loop_stable: bool | None = None) -> None:
+    """``supercav margins --figures DIR``: the report's Bode and Nyquist figures of this trim (PNG).
+
+    ``delay_margins`` (:func:`validation.linear.loop_delay_margins`, None with the gas balance) and
+    ``closed_loop_stable`` (the printed verdict) are those of the printout: the Bode figure marks every gain
+    crossover of the exact-delay loop and the delay margin the printout gives (:func:`validation.figures_linear.
+    plot_bode`).
+    """
     import matplotlib  # only with --figures: `supercav margins` itself draws nothing
 
     matplotlib.use("Agg")
@@ -719,7 +726,8 @@ def _write_margin_figures(result: TrimAnalysis, beta: float, out_dir) -> None:
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    for name, draw in (("bode", plot_bode), ("nyquist", plot_nyquist)):
+    for name, draw in (("bode", lambda *common: plot_bode(*common, delay_margins, closed_loop_stable)),
+                       ("nyquist", plot_nyquist)):
         figure = draw(result, beta)
         try:
             path = out_dir / f"linear_{name}_{beta:g}.png"

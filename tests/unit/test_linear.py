@@ -227,10 +227,13 @@ def test_margins_main_prints_the_table(capsys, tmp_path):
 
     import matplotlib.pyplot as plt
 
-    for name, draw in (("bode", figures_linear.plot_bode), ("nyquist", figures_linear.plot_nyquist)):
+    analysis = lin.cached_analysis(40.0)  # the Bode figure with the printout's delay margins and verdict
+    bode = (lambda *common: figures_linear.plot_bode(*common, lin.loop_delay_margins(analysis),
+                                                     margins_cli._closed_loop_verdict(analysis)[0]))
+    for name, draw in (("bode", bode), ("nyquist", figures_linear.plot_nyquist)):
         path = tmp_path / f"linear_{name}_40.png"
         assert f"  figure: {path}" in text.splitlines()
-        figure = draw(lin.cached_analysis(40.0), 40.0)
+        figure = draw(analysis, 40.0)
         try:
             expected = io.BytesIO()
             figure.savefig(expected, dpi=120, format="png")

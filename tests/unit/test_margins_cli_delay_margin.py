@@ -112,3 +112,60 @@ def test_the_reports_linear_table_has_the_delay_margin_column():
     assert table.loc[40.0, "phase margin [deg]"] == pytest.approx(92.26, abs=0.01)
     assert math.isnan(table.loc[80.0, "delay margin [ms]"])
     assert table.loc[80.0, "gain crossovers, exact delay [rad/s: PM deg / delay margin ms]"].count(";") == 2
+
+
+def test_margins_bode_figure_marks_every_exact_delay_gain_crossover_and_the_delay_margin_at_180_deg(
+        capsys, tmp_path, monkeypatch):
+    """``supercav margins --cone-angle 180 --figures DIR``: the Bode figure marks, on its phase axes, every gain
+    crossover of the exact-delay loop and the binding one with the delay margin the printout gives, beside
+    python-control's single PM (labelled as its smallest |PM|). Until 2026-12-14 only python-control's crossover,
+    5.834 rad/s (PM / omega = 115.7 ms), was marked; the loop tolerates 3.889 ms at 333.7 rad/s.
+
+    Reference: :func:`validation.linear.loop_delay_margins` of the same analysis, and the value measured on
+    2026-12-14 (docs/linearisation.md section 2, "Delay margin": 3.889 ms at 333.7 rad/s). The marks are read off
+    the figure the CLI draws (its plot_bode captured): x positions against the crossovers, 1e-9 relative; heights
+    -180 deg + PM modulo 360 deg, 1e-9 deg."""
+    from validation import figures_linear
+
+    drawn = []
+
+    def capture(*args, **kwargs):
+        drawn.append(original(*args, **kwargs))
+        return drawn[-1]
+
+    original = figures_linear.plot_bode
+    monkeypatch.setattr(figures_linear, "plot_bode", capture)
+    text = _run(capsys, "--cone-angle", "180", "--figures", str(tmp_path))
+    assert (tmp_path / "linear_bode_180.png").is_file() and len(drawn) == 1
+    figure = drawn[0]
+    margins = lin.loop_delay_margins(lin.cached_analysis(180.0))
+    phase_axes = figure.axes[1]
+
+    def mark(gid):
+        found = [line for line in phase_axes.get_lines() if line.get_gid() == gid]
+        assert len(found) == 1, gid
+        return found[0]
+
+    every = mark("gain_crossovers:exact")
+    assert every.get_xdata().size == margins.gain_crossovers.size == 5
+    np.testing.assert_allclose(every.get_xdata(), margins.gain_crossovers, rtol=1e-9)
+    wrapped = np.mod(np.asarray(every.get_ydata()) + 180.0 - margins.phase_margins + 180.0, 360.0) - 180.0
+    np.testing.assert_allclose(wrapped, 0.0, atol=1e-9)
+    binding = mark("delay_margin:exact")
+    assert binding.get_xdata()[0] == pytest.approx(margins.binding_crossover, rel=1e-9)
+    assert binding.get_xdata()[0] == pytest.approx(margins.gain_crossovers[4], rel=1e-9)  # crossover 5 of 5
+    assert binding.get_ydata()[0] == pytest.approx(every.get_ydata()[4], abs=1e-9)
+    labels = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
+    label = f"delay margin {1e3 * margins.delay_margin:.4g} ms at {margins.binding_crossover:.4g} rad/s"
+    assert label == "delay margin 3.889 ms at 333.7 rad/s"
+    assert sum(t.startswith(label) for t in labels) == 1, labels
+    printed, = _rows(text, "delay margin ")
+    assert printed.split()[2:4] == ["3.889", "ms"]  # the figure's value is the printout's
+    # python-control's mark is kept, at its own crossover, named as its smallest |PM|
+    result = lin.cached_analysis(180.0)
+    assert mark("phase_margin:full").get_xdata()[0] == pytest.approx(result.gain_crossover, rel=1e-9)
+    assert any(t.startswith(f"full loop: PM {result.phase_margin:.3f} deg at {result.gain_crossover:.4g} rad/s")
+               and t.endswith("python-control's smallest |PM|") for t in labels), labels
+    import matplotlib.pyplot as plt
+
+    plt.close(figure)
