@@ -217,6 +217,8 @@ class Simulation:
         self.inputs = {k: float(v) for k, v in interface.default_inputs().items()}
         self.initialized = False
         self.step_index, self.t0 = 0, 0.0
+        # changes between planing contact and none, and the last contact (None before a step): tail_slap_step_warning
+        self.contact_changes, self._in_contact = 0, None
         #: the SimulationStop that ended the run (None while it can go on; reset by initialize() and set_state())
         self.stop_event: SimulationStop | None = None
         #: how the last :meth:`run` ended (its docstring); None before one, and after initialize() or set_state()
@@ -737,8 +739,7 @@ class Simulation:
         where an open-loop run's amplitude is known not to be converged (the FMU logs it once as a warning). None in
         rig mode (its step dependence: docs/rig-runs.md section 10)."""
         h = self.settings.internal_step
-        if (self.settings.rig_mode or h <= TAIL_SLAP_CONVERGED_STEP
-                or getattr(self, "contact_changes", 0) < TAIL_SLAP_CONTACT_CHANGES):
+        if self.settings.rig_mode or h <= TAIL_SLAP_CONVERGED_STEP or self.contact_changes < TAIL_SLAP_CONTACT_CHANGES:
             return None
         return (f"the afterbody tail-slaps on the cavity wall ({self.contact_changes} changes between planing contact "
                 f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
@@ -1122,6 +1123,7 @@ class Simulation:
         held = saved.get("held_cavity_pressure")
         self._held_cavity_pressure = None if held is None else float(held)
         self._last_loads = None
+        self._in_contact = None  # the count of contact changes goes on from here (a caution, not the model's state)
 
 
 def _check_number(name: str, value, where: str, unit: str, what: str = ""):
