@@ -356,8 +356,13 @@ class SupercavVehicle(Fmi2Slave):
         self._log_error(f"{problem}; {action}every step is discarded until fmi2Reset")
 
     def _log_error(self, message: str) -> None:
+        self._log(message, Fmi2Status.error)
+
+    def _log(self, message: str, status) -> None:
+        """Log ``message`` with the instance name in front (printf-safe); a failing logger is ignored (the slave
+        never raises)."""
         try:
-            self.log(printf_safe(f"{self.instance_name}: {message}"), Fmi2Status.error)
+            self.log(printf_safe(f"{self.instance_name}: {message}"), status)
         except Exception:
             pass
 
@@ -369,10 +374,7 @@ class SupercavVehicle(Fmi2Slave):
 
     def _discard(self, reason: str) -> bool:
         """Log why this step is discarded and discard it."""
-        try:
-            self.log(printf_safe(f"{self.instance_name}: step discarded: {reason}"), Fmi2Status.discard)
-        except Exception:
-            pass
+        self._log(f"step discarded: {reason}", Fmi2Status.discard)
         return False
 
     # ----------------------------------------------------------------------------------------
@@ -541,15 +543,11 @@ class SupercavVehicle(Fmi2Slave):
         if self._off_grid_warned or not isinstance(model_time, float) or abs(model_time - target) <= tolerance:
             return
         self._off_grid_warned = True
-        try:
-            self.log(printf_safe(
-                f"{self.instance_name}: communication point {target + self._start_time!r} s is not a whole number of "
-                f"internal steps (internal_step = {internal_step!r} s): the outputs are the model's at the nearest "
-                f"step, {model_time + self._start_time!r} s (up to half a step from the host's time; logged once). "
-                f"Put the communication points on multiples of internal_step for outputs at the host's times"),
-                Fmi2Status.warning)
-        except Exception:
-            pass
+        self._log(f"communication point {target + self._start_time!r} s is not a whole number of internal steps "
+                  f"(internal_step = {internal_step!r} s): the outputs are the model's at the nearest step, "
+                  f"{model_time + self._start_time!r} s (up to half a step from the host's time; logged once). Put "
+                  f"the communication points on multiples of internal_step for outputs at the host's times",
+                  Fmi2Status.warning)
 
     def _warn_tail_slap(self) -> None:
         """Log once (fmi2Warning) the model's caution that its afterbody tail-slaps at a step too coarse for an
@@ -561,10 +559,7 @@ class SupercavVehicle(Fmi2Slave):
         if not isinstance(message, str):
             return
         self._tail_slap_warned = True
-        try:
-            self.log(printf_safe(f"{self.instance_name}: {message}; logged once"), Fmi2Status.warning)
-        except Exception:
-            pass
+        self._log(f"{message}; logged once", Fmi2Status.warning)
 
     def _warn_law_crossing(self) -> None:
         """Log once (fmi2Warning) when the input ``cone_angle`` lies across beta_cr from the cone angle the model was
@@ -586,17 +581,11 @@ class SupercavVehicle(Fmi2Slave):
             return
         self._law_warned = True
         initial = (self._initial_inputs or {}).get("cone_angle")
-        try:
-            self.log(printf_safe(
-                f"{self.instance_name}: input cone_angle = {cone!r} deg lies across beta_cr = "
-                f"{math.degrees(critical_cone_angle()):.2f} deg from the cone angle at initialisation "
-                f"({initial!r} deg): the "
-                f"{'program path' if self._parameters.get('program_path') else 'depth stabilisation'}"
-                f" keeps law ({law}) chosen there, whose feedback signs assume the other sign of the cavitator's lift "
-                f"slope (paper section 7), so it now feeds back with the wrong sign; logged once"),
-                Fmi2Status.warning)
-        except Exception:
-            pass
+        self._log(f"input cone_angle = {cone!r} deg lies across beta_cr = {math.degrees(critical_cone_angle()):.2f} "
+                  f"deg from the cone angle at initialisation ({initial!r} deg): the "
+                  f"{'program path' if self._parameters.get('program_path') else 'depth stabilisation'} keeps law "
+                  f"({law}) chosen there, whose feedback signs assume the other sign of the cavitator's lift slope "
+                  f"(paper section 7), so it now feeds back with the wrong sign; logged once", Fmi2Status.warning)
 
     def _accept_outputs(self, outputs: dict) -> bool:
         """Copy the model outputs if every one is finite; otherwise keep the last finite ones."""

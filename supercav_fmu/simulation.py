@@ -76,7 +76,8 @@ RESULT_COLUMNS = (
 #: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14: the 40 deg open loop's
 #: max |H - H0| over 500 m converges at first order in h, 38 / 95 / 153 / 217 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit
 #: about 285 mm; its tail-slap has 48 contact changes at 1 ms, the stabilised runs 0-2, the section 8 climbs 38-61
-#: whose distances move by 1.5 % from 1 to 0.1 ms). :attr:`Simulation.tail_slap_step_warning` says so.
+#: whose distances move by 1.5 % from 1 to 0.1 ms). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
+#: set after those counts and steps were measured (a caution, not a check: nothing is decided by them).
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 2.0e-4
 

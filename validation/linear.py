@@ -906,6 +906,13 @@ class TrimAnalysis:
         return vehicle_root_count(self, closed=False)
 
     @cached_property
+    def delay_margins(self) -> "LoopDelayMargins":
+        """Every gain crossover of the exact-delay full loop with its phase and delay margins
+        (:func:`loop_delay_margins`), computed once per analysis (the report's table and Bode captions, ``supercav
+        margins`` and its export read it)."""
+        return loop_delay_margins(self)
+
+    @cached_property
     def closed_loop_root_count(self):
         """Closed-loop (law 16/17) exact-delay roots with Re > 0 by the argument principle (:func:`vehicle_root_count`)."""
         return vehicle_root_count(self, closed=True)
@@ -1257,13 +1264,16 @@ def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
     realisation of the delay is involved: the reference of the Pade loop's frequency response and of
     its margins (``ct.stability_margins(ct.frd(delay_loop_response(...), omega))``).
 
+    All frequencies are solved at once (``numpy.linalg.solve`` on stacked 4 x 4 systems; about 1 microsecond a
+    frequency; :func:`loop_delay_margins` samples the loop on 4000 points a decade).
+
     Parameters
     ----------
     result : TrimAnalysis
     omega : array_like
         Frequencies [rad/s].
     delay : callable, optional
-        z(s) [1]; default the exact delay ``exp(-tau s)``.
+        z(s) [1], called with one complex s at a time; default the exact delay ``exp(-tau s)``.
 
     Raises
     ------
@@ -1274,15 +1284,13 @@ def delay_loop_response(result: TrimAnalysis, omega, delay=None) -> np.ndarray:
     if result.gas == "balance":
         raise ParameterError("linear.delay_loop_response: result.gas = 'balance'; the exact-delay loop is built "
                              "for 'frozen' or 'equilibrium' only (use result.loop)")
-    blocks = _longitudinal_blocks(result.jacobians)
-    tau = result.trim.transit_time
-    delay = (lambda s: np.exp(-tau * s)) if delay is None else delay
-    response = []
-    for w in np.atleast_1d(np.asarray(omega, dtype=float)):
-        s = 1j * w
-        plant = delay_plant_response(blocks, s, delay(s))
-        response.append(complex(-(result.gain @ plant)[0, 0]))
-    return np.array(response)
+    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
+    s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
+    z = (np.exp(-result.trim.transit_time * s) if delay is None
+         else np.array([delay(point) for point in s], dtype=complex))[:, None, None]
+    # G(s) of delay_plant_response, for every s at once
+    plant = np.linalg.solve(s[:, None, None] * np.eye(a.shape[0]) - a - z * (e @ c), b[None, :, :] + z * (e @ d))
+    return -(np.asarray(result.gain, dtype=float) @ plant)[:, 0, 0]
 
 
 def delay_plant_response(blocks, s: complex, z: complex) -> np.ndarray:
@@ -1412,38 +1420,8 @@ class LoopDelayMargins:
         return math.nan if index is None else float(self.gain_crossovers[index])
 
 
-def exact_loop_values(result: TrimAnalysis, omega) -> np.ndarray:
-    """L(j omega) = -K G(j omega) of the longitudinal loop with the exact delay exp(-tau s) [1], vectorised.
-
-    The same loop as :func:`delay_loop_response` (``G(s) = (s I - A - z E C)^-1 (B + z E D)``, ``z = exp(-tau s)``,
-    the Jacobians of ``result``), solved for all frequencies at once (``numpy.linalg.solve`` on stacked 4 x 4
-    systems; ~1 microsecond a frequency).
-
-    Parameters
-    ----------
-    result : TrimAnalysis
-        With ``gas`` "frozen" or "equilibrium".
-    omega : array_like
-        Frequencies [rad/s].
-
-    Raises
-    ------
-    ParameterError
-        ``result.gas == "balance"`` (no exact-delay form of this kind: docs/linearisation.md section 8).
-    """
-    if result.gas == "balance":
-        raise ParameterError("linear.exact_loop_values: result.gas = 'balance'; the exact-delay loop is built "
-                             "for 'frozen' or 'equilibrium' only (use result.loop)")
-    a, b, e, c, d = _longitudinal_blocks(result.jacobians)
-    s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
-    z = np.exp(-result.trim.transit_time * s)[:, None, None]
-    matrix = s[:, None, None] * np.eye(a.shape[0]) - a - z * (e @ c)
-    plant = np.linalg.solve(matrix, b[None, :, :] + z * (e @ d))
-    return -(np.asarray(result.gain, dtype=float) @ plant)[:, 0, 0]
-
-
 def gain_crossover_bound(result: TrimAnalysis) -> float:
-    """A frequency [rad/s] above which |L(j omega)| < 1 for the exact-delay loop of :func:`exact_loop_values`.
+    """A frequency [rad/s] above which |L(j omega)| < 1 for the exact-delay loop of :func:`delay_loop_response`.
 
     For ``|s| > ||X||``, ``||(s I - X)^-1|| <= 1 / (|s| - ||X||)`` (Neumann series), and ``|exp(-j omega tau)| = 1``,
     so ``|L| <= ||K T^-1|| (||T B|| + ||T E D||) / (omega - ||T A T^-1|| - ||T E C T^-1||)`` (2-norms; L is unchanged
@@ -1471,7 +1449,7 @@ def gain_crossover_bound(result: TrimAnalysis) -> float:
 def loop_delay_margins(result: TrimAnalysis) -> LoopDelayMargins:
     """Every gain crossover of the full loop with the exact transit delay, its phase margin and its delay margin.
 
-    The loop is :func:`exact_loop_values` (L = -K G, broken at delta_z, the delay exp(-tau s) exact; the loop
+    The loop is :func:`delay_loop_response` (L = -K G, broken at delta_z, the delay exp(-tau s) exact; the loop
     ``supercav margins`` reads its margins on, :func:`exact_loop_margins`). |L| - 1 is sampled on a logarithmic grid
     (:data:`DELAY_MARGIN_POINTS_PER_DECADE`) from :data:`DELAY_MARGIN_LOWEST_FREQUENCY` to the bound of
     :func:`gain_crossover_bound` (no crossover beyond it); each sign change is refined by Brent's method on
@@ -1503,14 +1481,14 @@ def loop_delay_margins(result: TrimAnalysis) -> LoopDelayMargins:
     high = max(gain_crossover_bound(result), MARGIN_FREQUENCIES[-1])
     points = int(math.ceil(DELAY_MARGIN_POINTS_PER_DECADE * math.log10(high / low))) + 1
     omega = np.logspace(math.log10(low), math.log10(high), points)
-    excess = np.log(np.abs(exact_loop_values(result, omega)))  # log |L|: zero at a gain crossover
+    excess = np.log(np.abs(delay_loop_response(result, omega)))  # log |L|: zero at a gain crossover
 
     def log_gain(w: float) -> float:
-        return float(np.log(np.abs(exact_loop_values(result, [w])[0])))
+        return float(np.log(np.abs(delay_loop_response(result, [w])[0])))
 
     crossings = np.nonzero(np.signbit(excess[:-1]) != np.signbit(excess[1:]))[0]
     frequencies = np.array([brentq(log_gain, omega[i], omega[i + 1], xtol=1e-300, rtol=1e-12) for i in crossings])
-    values = exact_loop_values(result, frequencies) if frequencies.size else np.zeros(0, dtype=complex)
+    values = delay_loop_response(result, frequencies) if frequencies.size else np.zeros(0, dtype=complex)
     phase = 180.0 + np.degrees(np.angle(values))  # (0, 360]
     phase_margins = np.where(phase > 180.0, phase - 360.0, phase)
     delays = np.radians(np.mod(phase_margins, 360.0)) / frequencies if frequencies.size else np.zeros(0)
@@ -3223,7 +3201,7 @@ def _table_delay_margins(result: TrimAnalysis) -> dict:
     """The exact-delay loop's gain crossovers and delay margin for :func:`results_table` (:func:`loop_delay_margins`):
     the delay margin [ms] is the smallest extra loop delay (actuator, sensor, sampling; the model has none) that puts
     a closed-loop root on the imaginary axis, nan where the closed loop is unstable without it."""
-    margins = loop_delay_margins(result)
+    margins = result.delay_margins
     stable = result.closed_loop_stable
     return {"gain crossovers, exact delay [rad/s: PM deg / delay margin ms]": "; ".join(
                 f"{omega:.4g}: {phase:+.2f} / {1e3 * delay:.4g}" for omega, phase, delay in
@@ -3774,7 +3752,7 @@ def run(out_dir) -> list:
     for beta in (40.0, 180.0):
         result = analyses.get(beta)
         if result is not None:
-            delay = loop_delay_margins(result)
+            delay = result.delay_margins
             delay_text = (f"its delay margin is {1e3 * delay.delay_margin:.4g} ms at {delay.binding_crossover:.4g} "
                           f"rad/s (the smallest extra loop delay that destabilises it)" if result.closed_loop_stable
                           else "its closed loop is unstable: no delay margin")

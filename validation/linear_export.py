@@ -66,7 +66,6 @@ from .linear import (
     core_blocks,
     delay_plant_response,
     depth_mode_plant,
-    loop_delay_margins,
 )
 
 #: File suffixes :func:`write_linear_model` writes and :func:`read_linear_model` reads.
@@ -532,7 +531,7 @@ def _delay_margin_entries(result: TrimAnalysis, closed_loop_stable: bool) -> dic
     """The exact-delay loop's gain crossovers [rad/s], phase margins [deg] and delay margins [s]
     (:func:`validation.linear.loop_delay_margins`), and its delay margin [s] with its crossover [rad/s] when the
     closed loop is stable and has a gain crossover (else absent: JSON has no nan or inf); a note says which."""
-    margins = loop_delay_margins(result)
+    margins = result.delay_margins
     entries = {"loop_gain_crossovers_rad_s": np.asarray(margins.gain_crossovers, dtype=float),
                "loop_phase_margins_deg": np.asarray(margins.phase_margins, dtype=float),
                "loop_delay_margins_s": np.asarray(margins.delay_margins, dtype=float)}

@@ -56,7 +56,6 @@ from .linear import (
     depth_mode_plant,
     exact_loop_margins,
     full_loop_stable_gain_range,
-    loop_delay_margins,
     phase_crossovers,
     rig_analyse,
     rig_point_trim,
@@ -581,7 +580,7 @@ def margins_main(argv=None) -> int:
     roots_closed = result.closed_loop_roots
     verdict = _closed_loop_verdict(result)  # the confirmed poles, or the exact root count where they miss roots
     exact = None if gas == "balance" else exact_loop_margins(result)
-    delay_margins = None if gas == "balance" else loop_delay_margins(result)
+    delay_margins = None if gas == "balance" else result.delay_margins
     printed_phase = (math.nan, math.nan, "") if gas == "balance" else trusted_margins(result, exact)["phase"]
     rows = [
         ("delta_z*", f"{math.degrees(trim.delta_z):.4f}", "deg" + (" (eq. 1 extrapolated)" if trim.extrapolated else "")),

@@ -708,9 +708,8 @@ class _TomlContext:
                      low: float, high: float, dimension: str):
         if not low <= value_si <= high:
             factor = UNITS[dimension][unit]
-            raise self.error(f"{dotted}.{key}",
-                             f"{given:g} {unit} is outside the valid range "
-                             f"[{low / factor:g}, {high / factor:g}] {unit}")
+            raise self.error(f"{dotted}.{key}", f"{given:g} {unit} is outside the valid range "
+                                                f"{self._range_text(low, high, factor, unit)}")
 
     def quantity(self, data: dict, dotted: str, dimension: str, low: float, high: float,
                  source_key: str = "source") -> Quantity:

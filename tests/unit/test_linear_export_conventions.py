@@ -34,8 +34,9 @@ from supercav_fmu.simulation import Simulation
 from validation import linear as lin
 from validation import linear_export as export
 
-CONE = 40.0
-RIG_SPEED = 8.5
+# the 40 deg balance and the 8.5 m/s rig trim with their records, as the export's own tests build them
+from test_linear_export import CONE, rig, vehicle  # noqa: F401  (fixtures)
+
 #: FMU outputs that a core state maps onto (docs/fmu-interface.md)
 FMU_STATE_OUTPUTS = ("depth", "pitch", "pitch_rate", "lateral_offset", "yaw", "yaw_rate", "roll_rate")
 #: Central-difference steps of the core states [m, m/s, rad, rad/s, ...] (validation.linear.DEFAULT_STEPS' sizes)
@@ -46,18 +47,6 @@ INPUT_STEP_DEG = 0.05
 #: delayed cavitator signals are still the trim's and the exact-delay form reduces to dx/dt = A x + B u
 RESPONSE_STEPS = 10
 
-
-@pytest.fixture(scope="module")
-def vehicle():
-    result = lin.cached_analysis(CONE)
-    return result, export.linear_model_record(result, command="test")
-
-
-@pytest.fixture(scope="module")
-def rig():
-    trim = lin.rig_point_trim(RIG_SPEED, CONE)
-    results = {gas: lin.rig_analyse(trim, lin.DEFAULT_PADE_ORDER, gas) for gas in lin.TrimLinearisation.GAS_MODELS}
-    return results, export.linear_model_record(results, command="test")
 
 
 @pytest.fixture(scope="module")

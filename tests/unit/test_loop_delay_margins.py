@@ -129,17 +129,21 @@ def test_loop_delay_margins_crossovers_agree_with_control_on_the_exact_loop(anal
     assert margins.gain_crossovers.size == exact.gain_crossovers.size
     np.testing.assert_allclose(margins.gain_crossovers, exact.gain_crossovers, rtol=1e-3)
     np.testing.assert_allclose(margins.phase_margins, exact.phase_margins, atol=0.05)
-    np.testing.assert_allclose(np.abs(lin.exact_loop_values(result, margins.gain_crossovers)), 1.0, rtol=1e-10)
+    np.testing.assert_allclose(np.abs(lin.delay_loop_response(result, margins.gain_crossovers)), 1.0, rtol=1e-10)
     expected = np.radians(np.mod(margins.phase_margins, 360.0)) / margins.gain_crossovers
     np.testing.assert_allclose(margins.delay_margins, expected, rtol=1e-14)
 
 
-def test_exact_loop_values_equal_the_loops_scalar_response(analysis):
-    # reference: delay_loop_response (one frequency at a time); rounding only (1e-12 relative)
+def test_delay_loop_response_equals_the_loops_scalar_response(analysis):
+    # reference: -K G(j omega) of delay_plant_response, one frequency at a time (the scalar form the vectorised loop
+    # replaced); rounding only (1e-12 relative)
     _, result = analysis
     omega = np.logspace(-3, 4, 57)
-    np.testing.assert_allclose(lin.exact_loop_values(result, omega), lin.delay_loop_response(result, omega),
-                               rtol=1e-12)
+    blocks = lin._longitudinal_blocks(result.jacobians)
+    tau = result.trim.transit_time
+    scalar = [complex(-(result.gain @ lin.delay_plant_response(blocks, 1j * w, np.exp(-1j * w * tau)))[0, 0])
+              for w in omega]
+    np.testing.assert_allclose(lin.delay_loop_response(result, omega), scalar, rtol=1e-12)
 
 
 def test_no_gain_crossover_lies_beyond_the_bound(analysis):
@@ -148,7 +152,7 @@ def test_no_gain_crossover_lies_beyond_the_bound(analysis):
     bound = lin.gain_crossover_bound(result)
     assert 1e3 < bound < 1e6
     beyond = np.logspace(math.log10(bound), math.log10(bound) + 2, 401)
-    assert np.max(np.abs(lin.exact_loop_values(result, beyond))) < 1.0
+    assert np.max(np.abs(lin.delay_loop_response(result, beyond))) < 1.0
     assert lin.loop_delay_margins(result).searched[1] >= bound
 
 
