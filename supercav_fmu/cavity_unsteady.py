@@ -476,14 +476,7 @@ def _age_sections(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_ce
     dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step), p_c the
     value passed, held over the step.
     """
-    k = SECTION_EXPANSION_CONSTANT
-    if depth_at_centre:
-        x = v[_X0] + v[_V] * ((time + 0.5 * dt) - v[_T])
-        centre_y = v[_BY] + v[_O0Y] + x * (v[_O1Y] + x * v[_O2Y])
-    else:
-        centre_y = v[_BY]
-    # acc = -k (p_atm + rho g (-y) - p_c) / rho
-    acc = (k * gravity) * centre_y - k * (p_atm - cavity_pressure) / rho
+    acc = _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre)
     v[_S] += v[_SD] * dt + (0.5 * dt * dt) * acc
     v[_SD] += acc * dt
     # closure: keep the newest closed section as the tail, drop everything older
@@ -491,6 +484,35 @@ def _age_sections(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_ce
     if closed.size:
         return int(closed[-1])
     return 0
+
+
+@jitable
+def _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre):
+    """d^2 S / dt^2 of every section of the block ``v`` over a step ``dt`` from ``time`` [m^2/s^2]: eq. (7)'s
+    -k dp / rho, dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step), p_c
+    held over the step (:func:`_age_sections`, :func:`aged_block`)."""
+    k = SECTION_EXPANSION_CONSTANT
+    if depth_at_centre:
+        x = v[_X0] + v[_V] * ((time + 0.5 * dt) - v[_T])
+        centre_y = v[_BY] + v[_O0Y] + x * (v[_O1Y] + x * v[_O2Y])
+    else:
+        centre_y = v[_BY]
+    # acc = -k (p_atm + rho g (-y) - p_c) / rho
+    return (k * gravity) * centre_y - k * (p_atm - cavity_pressure) / rho
+
+
+@jitable
+def aged_block(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre):
+    """A C-contiguous copy of the living sections ``v`` (_NF, m) aged by ``dt`` [s] from ``time``: area and
+    area rate as :func:`_age_sections` (exact for p_c held over the step), no closure (a section aged to S <= 0
+    reads as closed, as the query clips the area at 0). The cavity an RK4 stage at ``time + dt`` sees
+    (``dynamics._rk4_in_cavity``): the sections stay where they were born, each with its own age."""
+    aged = np.ascontiguousarray(v).copy()
+    if dt != 0.0 and v.shape[1] > 0:
+        acc = _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre)
+        aged[_S] = v[_S] + v[_SD] * dt + (0.5 * dt * dt) * acc
+        aged[_SD] = v[_SD] + acc * dt
+    return aged
 
 
 def raise_zero_lift_direction(where, direction, lift_coefficient):

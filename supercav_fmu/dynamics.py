@@ -22,8 +22,11 @@ Modelling choices that the paper does not state (each also in docs/vehicle.md):
   of contact, from two cavity sections 0.1 m apart at the transom, plus the transom's velocity into
   the wall, relative to the cavity profile travelling with the cavitator, divided by the speed
   (the immersion-rate term of the unsteady planing relations; zero in steady motion).
-* The cavity is advanced once per time step; within the step the rigid body sees that snapshot
-  moved along the path with the cavitator (``loads(cavity_shift=...)``, exact in steady motion).
+* The cavity is advanced once per time step; an RK4 stage at time tau into the step sees the cavity of
+  that instant (:func:`_rk4_in_cavity`, ``loads(stage_time=...)``): every section where it was born,
+  aged by tau (area and area rate, eq. (7) with p_c held over the step), and the quasi-steady frontal
+  part at the cavitator, moved along the path by its advance (docs/vehicle.md "The step of the section
+  7 runs"; until 2026-12-14 the whole snapshot moved with the cavitator, exact in steady motion only).
 """
 
 from __future__ import annotations
@@ -38,7 +41,7 @@ from . import fins as fins_module
 from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
-from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, _query_point, _query_point_from,
+from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, aged_block, _query_point, _query_point_from,
                               _section_normal_sines)
 from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
@@ -331,7 +334,8 @@ class VehicleDynamics:
                                      cavity._sections, cavity._start, cavity._end, cavity._cavitator,
                                      float(cavity.time), disc_search)
 
-    def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> Loads:
+    def loads(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None,
+              stage_time=None) -> Loads:
         """All loads on the vehicle at ``state`` against the cavity snapshot (optionally moved, below).
 
         Written on Python floats (3-vectors as tuples) with the unchecked kernels of the load
@@ -355,21 +359,41 @@ class VehicleDynamics:
             exactly the cavity of the current instant (the section profile travels with the
             cavitator), where a frozen snapshot would show the transom sections one step too
             young (an error of V h |dR/dx|, 5 mm at h = 1 ms against a 1.4 mm immersion).
+        stage_time : float, optional
+            With it [s], the cavity of the instant ``stage_time`` after the snapshot, as the time loop's RK4 stages
+            see it (:func:`_rk4_in_cavity`): every section aged by ``stage_time`` where it was born (p_c held), and
+            only the quasi-steady frontal part moved by ``cavity_shift`` (the cavitator's advance; zero if None).
         """
-        return loads_from_values(self._load_values(state, controls, cavity, cavity_pressure, cavity_shift))
+        return loads_from_values(self._load_values(state, controls, cavity, cavity_pressure, cavity_shift,
+                                                   stage_time))
 
-    def _load_values(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None) -> tuple:
+    def _load_values(self, state, controls: Controls, cavity, cavity_pressure: float, cavity_shift=None,
+                     stage_time=None) -> tuple:
         """The tuple of :func:`loads_kernel` (arguments as :meth:`loads`)."""
         _check_cavity_laid(cavity, "UnsteadyCavity.query")
         shift = (0.0, 0.0, 0.0) if cavity_shift is None else tuple(float(c) for c in cavity_shift)
-        return _loads_entry(np.asarray(state, dtype=float), *self._kernel_inputs(controls, cavity, cavity_pressure),
-                            np.array(shift))
+        if stage_time is None:
+            return _loads_entry(np.asarray(state, dtype=float),
+                                *self._kernel_inputs(controls, cavity, cavity_pressure), np.array(shift))
+        return _loads_entry_stage(np.asarray(state, dtype=float),
+                                  *self._kernel_inputs(controls, cavity, cavity_pressure), np.array(shift),
+                                  float(stage_time))
+
+    def cavitator_lift(self, state, controls: Controls, cavity, cavity_pressure: float) -> tuple:
+        """The cavitator's signed lift coefficient c_y [1] and lift direction in earth axes (ndarray (3,)) at
+        ``state`` (arguments as :meth:`loads`; the cavity only for the kernel's inputs): the lift of the section
+        born at the end of a rig step (eq. (9), ``Simulation._step``)."""
+        model_values, r_fin_stations, fin_station_index, cavitator_values, step_values = (
+            self._kernel_inputs(controls, cavity, cavity_pressure)[:5])
+        c_y, direction = _cavitator_lift_entry(np.asarray(state, dtype=float), model_values, r_fin_stations,
+                                               fin_station_index, cavitator_values, step_values)
+        return c_y, np.array(direction)
 
     def load_groups(self, state, controls: Controls, cavity, cavity_pressure: float,
-                    cavity_shift=None) -> tuple[Loads, dict]:
+                    cavity_shift=None, stage_time=None) -> tuple[Loads, dict]:
         """:meth:`loads` and the same loads split by group (:func:`load_groups_from_values`), from one
         evaluation of :func:`loads_kernel` (arguments as :meth:`loads`)."""
-        values = self._load_values(state, controls, cavity, cavity_pressure, cavity_shift)
+        values = self._load_values(state, controls, cavity, cavity_pressure, cavity_shift, stage_time)
         return loads_from_values(values), load_groups_from_values(values, np.asarray(state, dtype=float),
                                                                   self.gravity_force)
 
@@ -390,7 +414,7 @@ class VehicleDynamics:
         wetted_area = (self.vehicle.wetted_surface_behind(self.vehicle.length - wetted_length, self.cavitator_radius)
                        if wetted_length > 0.0 else 0.0)
         step_values = np.array((controls.delta_z, controls.delta_y, cavity_pressure, cavity.time, wetted_length,
-                                wetted_area))
+                                wetted_area, float(cavity._depth_at_centre)))
         # the whole (C-contiguous) section storage and the bounds of the living block: numba types a
         # contiguous array at C speed, a strided view through Python (about 1 us per argument)
         return (*self._model_arrays, self.cavitator.kernel_values(), step_values, fin_rows, cavity._sections,
@@ -398,8 +422,9 @@ class VehicleDynamics:
 
     def rk4_step_in_cavity(self, state, h, controls: Controls, cavity, cavity_pressure: float):
         """One RK4 step of the free vehicle (``rigid_body.rk4_kernel``) with the loads of
-        :func:`loads_kernel` at every stage against the cavity snapshot moved along the path with
-        the cavitator (``Simulation.step``), in one compiled call (docs/performance.md).
+        :func:`loads_kernel` at every stage against the cavity of the stage's instant (the sections
+        aged to it, the frontal part moved with the cavitator: :func:`_rk4_in_cavity`;
+        ``Simulation.step``), in one compiled call (docs/performance.md).
 
         Returns
         -------
@@ -410,7 +435,7 @@ class VehicleDynamics:
         cavitator_motion : ndarray (2, 3)
             :meth:`cavitator_motion` at ``new_state``.
         """
-        new_state, values, motion = self.rk4_step_in_cavity_values(state, h, controls, cavity, cavity_pressure)
+        new_state, values, motion, _ = self.rk4_step_in_cavity_values(state, h, controls, cavity, cavity_pressure)
         return new_state, loads_from_values(values), motion
 
     def rk4_step_in_cavity_values(self, state, h, controls: Controls, cavity, cavity_pressure: float):
@@ -424,6 +449,9 @@ class VehicleDynamics:
         start_values : tuple of float
             The loads of the first stage, in the order of :func:`loads_from_values`.
         cavitator_motion : ndarray (2, 3)
+        end_lift : tuple of 4 floats
+            The cavitator's signed c_y and lift direction in earth axes (3) at ``new_state`` (the lift of the
+            section born at t + h, eq. (9)); zeros when the new state is not finite.
         """
         if cavity._cavitator[-1] == 0.0:
             raise ParameterError("UnsteadyCavity.query: the cavity is empty; call initialize_steady or advance first")
@@ -862,6 +890,36 @@ def strip_planing_kernel(rot, position, velocity, rates, speed_n, model, section
 
 
 @jitable
+def _cavitator_inflow_loads(state, rot, model, cavitator_parameters, delta_z, delta_y, cavity_pressure):
+    """Part 1 of :func:`loads_kernel`: the cavitator at its local inflow (body rates included), eqs. (1)-(3),
+    (11)-(13). Returns the body's velocity in body axes (3), the cavitator's (3), its speed [m/s], sigma at its
+    depth, ``cavitator_loads_kernel``'s force components (3), drag and lift [N], lift direction in body axes (3)
+    and signed c_y."""
+    density = model.density
+    rates = (state[10], state[11], state[12])
+    r_cav = model.r_cavitator
+    c_off = _to_earth(rot, r_cav)
+    depth_n = -(state[1] + c_off[1])
+    vb = _to_body(rot, (state[3], state[4], state[5]))
+    wr = _cross3(rates, r_cav)
+    v_cavitator_b = (vb[0] + wr[0], vb[1] + wr[1], vb[2] + wr[2])
+    speed_n = math.sqrt(v_cavitator_b[0] ** 2 + v_cavitator_b[1] ** 2 + v_cavitator_b[2] ** 2)
+    p_inf = model.atmospheric_pressure + density * model.gravity * depth_n
+    # sigma at the cavitator's inflow; undefined at rest, where every load that uses it has zero dynamic
+    # pressure: taken as 0 there, so that a state at rest has finite (cavitator-free) loads. Not a limit:
+    # the cavitator drag c_x0 (1 + sigma) q S_n tends to c_x0 S_n (p_inf - p_c) as V -> 0, and at small
+    # nonzero V the fins' sigma leaves its validity (a ParameterError)
+    sigma = 2.0 * (p_inf - cavity_pressure) / (density * speed_n ** 2) if speed_n > 0.0 else 0.0
+    (c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low, reynolds_high,
+     policy) = cavitator_parameters
+    (cfx, cfy, cfz, cav_drag, cav_lift, _, _, _, lx, ly, lz, _, _, c_y_signed, _) = cavitator_loads_kernel(
+        v_cavitator_b[0], v_cavitator_b[1], v_cavitator_b[2], sigma, delta_z, delta_y, density, model.viscosity,
+        c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low,
+        reynolds_high, policy)
+    return vb, v_cavitator_b, speed_n, sigma, cfx, cfy, cfz, cav_drag, cav_lift, lx, ly, lz, c_y_signed
+
+
+@jitable
 def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, cavity_shift):
     """All loads on the vehicle at ``state`` against a cavity snapshot moved by ``cavity_shift``.
 
@@ -896,24 +954,8 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
 
     # 1. cavitator at its local inflow (body rates included), eqs. (1)-(3), (11)-(13)
     r_cav = model.r_cavitator
-    c_off = _to_earth(rot, r_cav)
-    depth_n = -(py + c_off[1])
-    vb = _to_body(rot, velocity)
-    wr = _cross3(rates, r_cav)
-    v_cavitator_b = (vb[0] + wr[0], vb[1] + wr[1], vb[2] + wr[2])
-    speed_n = math.sqrt(v_cavitator_b[0] ** 2 + v_cavitator_b[1] ** 2 + v_cavitator_b[2] ** 2)
-    p_inf = model.atmospheric_pressure + density * model.gravity * depth_n
-    # sigma at the cavitator's inflow; undefined at rest, where every load that uses it has zero dynamic
-    # pressure: taken as 0 there, so that a state at rest has finite (cavitator-free) loads. Not a limit:
-    # the cavitator drag c_x0 (1 + sigma) q S_n tends to c_x0 S_n (p_inf - p_c) as V -> 0, and at small
-    # nonzero V the fins' sigma leaves its validity (a ParameterError)
-    sigma = 2.0 * (p_inf - cavity_pressure) / (density * speed_n ** 2) if speed_n > 0.0 else 0.0
-    (c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low, reynolds_high,
-     policy) = cavitator_parameters
-    (cfx, cfy, cfz, cav_drag, cav_lift, _, _, _, lx, ly, lz, _, _, c_y_signed, _) = cavitator_loads_kernel(
-        v_cavitator_b[0], v_cavitator_b[1], v_cavitator_b[2], sigma, delta_z, delta_y, density, model.viscosity,
-        c_x0, c_y0_delta, generatrix_length, friction_factor, base_area, friction_formula, reynolds_low,
-        reynolds_high, policy)
+    (vb, v_cavitator_b, speed_n, sigma, cfx, cfy, cfz, cav_drag, cav_lift, lx, ly, lz,
+     c_y_signed) = _cavitator_inflow_loads(state, rot, model, cavitator_parameters, delta_z, delta_y, cavity_pressure)
     force_b = cavitator_force_body_components(cfx, cfy, cfz, cav_drag, cav_lift, lx, ly, lz, model.force_axes_flow)
     mx, my, mz = _cross3(r_cav, force_b)
     fbx, fby, fbz = force_b
@@ -1086,26 +1128,46 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
 
 
 @jitable
-def _derivative_in_cavity(_t, y, arguments):
-    """d state / dt of the free vehicle at an RK4 stage (``Simulation.step``): the loads of
-    :func:`loads_kernel` against the snapshot moved along the start path ``path_0`` by the distance
-    the cavitator has advanced from ``point_0``, into ``rigid_body.derivative_kernel``."""
-    model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0 = arguments
-    rot = _rotation_rows_checked(y[6], y[7], y[8], y[9])
-    c_off = _to_earth(rot, model.r_cavitator)
-    advance = ((y[0] + c_off[0] - point_0[0]) * path_0[0] + (y[1] + c_off[1] - point_0[1]) * path_0[1]
-               + (y[2] + c_off[2] - point_0[2]) * path_0[2])
-    shift = (advance * path_0[0], advance * path_0[1], advance * path_0[2])
-    values = loads_kernel(y, model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, shift)
+def _derivative_in_cavity(t, y, arguments):
+    """d state / dt of the free vehicle at an RK4 stage at ``t`` into the step (``Simulation.step``): the loads
+    of :func:`loads_kernel` against the cavity of that instant (:func:`_stage_cavitator`: the sections aged to
+    it, ``blocks`` for t = 0, h/2, h; the quasi-steady frontal part at the cavitator, moved along the start path
+    ``path_0`` by the distance it has advanced from ``point_0``), into ``rigid_body.derivative_kernel``."""
+    model, cavitator_parameters, step_values, fin_rows, blocks, cavitator_state, point_0, path_0, half = arguments
+    index = 0 if t <= 0.0 else (1 if t < 1.5 * half else 2)
+    cavitator_stage, step_stage = _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t)
+    values = loads_kernel(y, model, cavitator_parameters, step_stage, fin_rows, blocks[index], cavitator_stage,
+                          (0.0, 0.0, 0.0))
     return derivative_kernel(y[3], y[4], y[5], y[6], y[7], y[8], y[9], y[10], y[11], y[12], values[0], values[1],
                              values[2], values[3], values[4], values[5], model.mass, model.inertia_rows,
                              model.inverse_inertia_rows)
 
 
+@jitable
+def _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t):
+    """The cavity of an instant ``t`` [s] into the step at the state ``y``, but for the sections' ages: the
+    stored cavitator (the quasi-steady frontal part of the query) moved along ``path_0`` by the distance the
+    cavitator has advanced from ``point_0``, and the step values with the cavity's time ``t`` later (the sections'
+    axis offsets of eqs. (9)-(10) at their distance behind the cavitator then). Returns both."""
+    rot = _rotation_rows_checked(y[6], y[7], y[8], y[9])
+    c_off = _to_earth(rot, model.r_cavitator)
+    advance = ((y[0] + c_off[0] - point_0[0]) * path_0[0] + (y[1] + c_off[1] - point_0[1]) * path_0[1]
+               + (y[2] + c_off[2] - point_0[2]) * path_0[2])
+    cavitator_stage = cavitator_state.copy()
+    for k in range(3):
+        cavitator_stage[k] = cavitator_state[k] + advance * path_0[k]
+    step_stage = (step_values[0], step_values[1], step_values[2], step_values[3] + t, step_values[4], step_values[5])
+    return cavitator_stage, step_stage
+
+
 @jit
 def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, cavitator_values, step_values, fin_rows,
                    storage, start, end, cavitator_state):
-    """Compiled entry point of :meth:`VehicleDynamics.rk4_step_in_cavity` (arrays and floats in)."""
+    """Compiled entry point of :meth:`VehicleDynamics.rk4_step_in_cavity` (arrays and floats in).
+
+    Returns the new state, the loads of the first stage (the tuple of :func:`loads_kernel`), the cavitator's
+    motion at the new state and its lift there (signed c_y and the lift direction in earth axes, 3), the lift
+    the section born at the step's end takes (eq. (9))."""
     sections = storage[:, start:end]
     # the cavity moves on with the cavitator during the step: along its path at the start
     point_0, velocity_0 = _cavitator_motion(state, (model_values[0], model_values[1], model_values[2]))
@@ -1116,9 +1178,27 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     step = (step_values[0], step_values[1], step_values[2], step_values[3], step_values[4], step_values[5])
     start_loads = loads_kernel(state, model, cavitator_parameters, step, fin_rows, sections, cavitator_state,
                                (0.0, 0.0, 0.0))
-    arguments = (model, cavitator_parameters, step, fin_rows, sections, cavitator_state, point_0, path_0)
+    # the sections at the stage times 0, h/2 and h (each aged from the snapshot with p_c held)
+    time, pressure, depth_at_centre = step_values[3], step_values[2], step_values[6] != 0.0
+    half = 0.5 * h
+    blocks = (aged_block(sections, 0.0, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
+                         depth_at_centre),
+              aged_block(sections, half, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
+                         depth_at_centre),
+              aged_block(sections, h, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
+                         depth_at_centre))
+    arguments = (model, cavitator_parameters, step, fin_rows, blocks, cavitator_state, point_0, path_0, half)
     new_state = rk4_kernel(_derivative_in_cavity, 0.0, state, h, arguments, 6, 10)
-    return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator)
+    end_lift = (0.0, 0.0, 0.0, 0.0)     # a non-finite new state: the caller stops the run
+    finite = True
+    for i in range(new_state.shape[0]):
+        finite = finite and math.isfinite(new_state[i])
+    if finite:
+        rot = _rotation_rows_checked(new_state[6], new_state[7], new_state[8], new_state[9])
+        lift = _cavitator_inflow_loads(new_state, rot, model, cavitator_parameters, step[0], step[1], pressure)
+        lift_e = _to_earth(rot, (lift[9], lift[10], lift[11]))
+        end_lift = (lift[12], lift_e[0], lift_e[1], lift_e[2])
+    return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator), end_lift
 
 
 @jitable
@@ -1194,3 +1274,33 @@ def _loads_entry(state, model_values, r_fin_stations, fin_station_index, cavitat
                         (step_values[0], step_values[1], step_values[2], step_values[3], step_values[4],
                          step_values[5]), fin_rows, sections, cavitator_state,
                         (cavity_shift[0], cavity_shift[1], cavity_shift[2]))
+
+
+@jit
+def _loads_entry_stage(state, model_values, r_fin_stations, fin_station_index, cavitator_values, step_values,
+                       fin_rows, storage, start, end, cavitator_state, cavitator_shift, stage_time):
+    """Compiled entry point of :meth:`VehicleDynamics.loads` with ``stage_time``: :func:`loads_kernel` against the
+    sections aged by ``stage_time`` [s] (:func:`cavity_unsteady.aged_block`) and the stored cavitator moved by
+    ``cavitator_shift`` [m], at the cavity time ``stage_time`` later (the cavity of an RK4 stage,
+    :func:`_rk4_in_cavity`)."""
+    model = _unpack_model(model_values, r_fin_stations, fin_station_index)
+    block = aged_block(storage[:, start:end], stage_time, step_values[3], step_values[2], model.density,
+                       model.gravity, model.atmospheric_pressure, step_values[6] != 0.0)
+    cavitator_stage = cavitator_state.copy()
+    for k in range(3):
+        cavitator_stage[k] = cavitator_state[k] + cavitator_shift[k]
+    return loads_kernel(state, model, cavitator_parameters_from_values(cavitator_values),
+                        (step_values[0], step_values[1], step_values[2], step_values[3] + stage_time, step_values[4],
+                         step_values[5]), fin_rows, block, cavitator_stage, (0.0, 0.0, 0.0))
+
+
+@jit
+def _cavitator_lift_entry(state, model_values, r_fin_stations, fin_station_index, cavitator_values, step_values):
+    """The cavitator's signed c_y and lift direction in earth axes (3) at ``state`` (part 1 of :func:`loads_kernel`:
+    no cavity needed), :meth:`VehicleDynamics.cavitator_lift`."""
+    model = _unpack_model(model_values, r_fin_stations, fin_station_index)
+    rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
+    lift = _cavitator_inflow_loads(state, rot, model, cavitator_parameters_from_values(cavitator_values),
+                                   step_values[0], step_values[1], step_values[2])
+    lift_e = _to_earth(rot, (lift[9], lift[10], lift[11]))
+    return lift[12], (lift_e[0], lift_e[1], lift_e[2])

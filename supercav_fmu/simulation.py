@@ -7,11 +7,12 @@ of sections), the gas in the cavity, the controller and the time. One internal s
 1. the rotary angle delta_z is commanded (autopilot law (16)/(17), program-path control, or the
    input), the other inputs are held over the step;
 2. the rigid body advances by classical RK4 with all loads of ``dynamics`` evaluated at every
-   stage against the cavity snapshot of the start of the step, moved along the path by the
-   distance the cavitator has advanced since (``VehicleDynamics.loads(cavity_shift=...)``: exact
-   in steady motion; the sections' own ageing within the step is otherwise neglected);
+   stage against the cavity of the stage's instant: the sections of the start of the step aged to
+   it where they were born (p_c held over the step), the quasi-steady frontal part moved with the
+   cavitator (``dynamics._rk4_in_cavity``, ``VehicleDynamics.loads(stage_time=...)``);
 3. the cavity advances: every section expands under its own pressure difference, a new section
-   is born at the cavitator's new position (Logvinovich's principle);
+   is born at the cavitator's new position with the cavitator's lift there (eq. (9); Logvinovich's
+   principle);
 4. the gas balance advances with the new cavity volume (implicit, ``ventilation``).
 
 Events stop the run with :class:`SimulationStop` and a reason: the cavitator or the mass centre,
@@ -40,7 +41,7 @@ from .cavity_unsteady import LIFT_OFFSET_CHOICES as CAVITY_AXIS_LIFT
 from .cavity_unsteady import (_advance_sections, _cone, _frontal_volume_kernel, _length_kernel,
                               _lift_unit, _normalised, _sections_volume, raise_zero_lift_direction)
 from .checks import ParameterError, check_finite, check_range
-from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION, VALUE_LIFT_COEFFICIENT, VALUE_LIFT_DIRECTION,
+from .dynamics import (FIN_MODELS, PLANING_MODELS, VALUE_IMMERSION,
                        Controls, VehicleDynamics, lift_input_kernel, loads_from_values)
 from .fast_paths import all_finite, jit, jitable
 from .fmu_experiment import STOP_TIME_MARGIN
@@ -73,10 +74,10 @@ RESULT_COLUMNS = (
 
 #: Changes between planing contact and none of the afterbody [1] from which a free vehicle's run counts as in
 #: tail-slap (ten contact cycles), and the internal step [s] above which such a run's open-loop amplitude is known not
-#: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14: the 40 deg open loop's
-#: max |H - H0| over 500 m converges at first order in h, 38 / 95 / 153 / 217 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit
-#: about 285 mm; its tail-slap has 48 contact changes at 1 ms, the stabilised runs 0-2, the section 8 climbs 38-61
-#: whose distances move by 1.5 % from 1 to 0.1 ms). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
+#: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14 with the time loop of
+#: stage-aged sections: the 40 deg open loop's max |H - H0| over 500 m converges at first order in h, 184 / 233 /
+#: 259 / 274 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit about 285 mm; before that loop 38 / 95 / 153 / 217 mm, with 48
+#: contact changes at 1 ms against 0-2 for the stabilised runs). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
 #: set after those counts and steps were measured (a caution, not a check: nothing is decided by them).
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 2.0e-4
@@ -675,15 +676,16 @@ class Simulation:
             if self.settings.rig_mode:
                 new_state, loads = self._rig_rk4_step(state, h, controls, pressure)
                 motion = dynamics.cavitator_motion(new_state)
-                lift_coefficient, lift_e, immersion = (loads.cavitator_lift_coefficient,
-                                                       loads.cavitator_lift_direction_earth, loads.immersion)
+                immersion = loads.immersion
+                lift_coefficient, lift_e = ((dynamics.cavitator_lift(new_state, controls, cavity, pressure))
+                                            if all_finite(new_state) else (0.0, np.zeros(3)))
             else:
-                # compiled: the four RK4 stages with the loads against the moving snapshot; the
-                # Loads of the first stage only for the record (or an error message)
-                new_state, values, motion = dynamics.rk4_step_in_cavity_values(state, h, controls, cavity, pressure)
+                # compiled: the four RK4 stages with the loads against the cavity of each stage's instant; the
+                # Loads of the first stage only for the record (or an error message), the lift at the new state
+                new_state, values, motion, end_lift = dynamics.rk4_step_in_cavity_values(state, h, controls, cavity,
+                                                                                         pressure)
                 loads = loads_from_values(values) if self.record else None
-                lift_coefficient, lift_e, immersion = (values[VALUE_LIFT_COEFFICIENT], values[VALUE_LIFT_DIRECTION],
-                                                       values[VALUE_IMMERSION])
+                lift_coefficient, lift_e, immersion = end_lift[0], end_lift[1:], values[VALUE_IMMERSION]
         except ParameterError as error:
             # a load law left its validity inside the step (e.g. the fins' sigma > 1 when the
             # ventilated cavity's pressure swings, docs/rig-runs.md section 6): the run cannot go on,
@@ -693,9 +695,9 @@ class Simulation:
             raise SimulationStop("non-finite", f"Simulation.step: the state became non-finite at t = {self.time:.6f} s")
         if self.record and loads is not None:
             self._fill_row_loads(self.time, loads)  # before anything below can stop the step
-        # cavity: new section at the cavitator's new position; its lift for eq. (9) is the one at
-        # the start of the step (the loads of the first RK4 stage), a lag of one step; then the gas
-        # balance with the new cavity volume (compiled: _after_rigid_step)
+        # cavity: new section at the cavitator's new position with the cavitator's lift there (eq. (9); until
+        # 2026-12-14 the first stage's, a lag of one step: docs/vehicle.md "The step of the section 7 runs"); then
+        # the gas balance with the new cavity volume (compiled: _after_rigid_step)
         where = "UnsteadyCavity.advance"
         cone_angle = _cone(controls.cone_angle, where)
         _, sqrt_cx0, factor, gamma = cavity.cone_parameters(cone_angle)
@@ -745,8 +747,8 @@ class Simulation:
         return (f"the afterbody tail-slaps on the cavity wall ({self.contact_changes} changes between planing contact "
                 f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
                 f"depth and pitch converge at first order in the step only (the section 7 open loop at 40 deg: max "
-                f"|H - H0| over 500 m 38 mm at 1 ms, 217 mm at 0.1 ms, about 285 mm in the limit; the section 8 "
-                f"distances move by 1.5 % from 1 to 0.1 ms); for such runs use internal_step <= "
+                f"|H - H0| over 500 m 184 mm at 1 ms, 274 mm at 0.1 ms, about 285 mm in the limit); for such runs "
+                f"use internal_step <= "
                 f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with twice that (docs/vehicle.md 'The step of the section "
                 f"7 runs')")
 
@@ -769,9 +771,10 @@ class Simulation:
         path_0 = velocity_0 / math.sqrt(float(velocity_0 @ velocity_0))
         stage_loads = []
 
-        def f(_t, y):
+        def f(t, y):
             advance = float((dynamics.cavitator_position(y) - point_0) @ path_0)
-            loads = dynamics.loads(y, controls, cavity, pressure, cavity_shift=advance * path_0)
+            loads = dynamics.loads(y, controls, cavity, pressure, cavity_shift=advance * path_0,
+                                   stage_time=t - self.time)
             stage_loads.append(loads)
             return dynamics.pivot_derivative(y, loads, self.pivot_body)
 

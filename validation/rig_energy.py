@@ -73,7 +73,7 @@ WALL_NAMES = {1: "lower", 2: "upper"}
 # ----------------------------------------------------------------------------------------------
 # The breakdown of the loads at one state
 # ----------------------------------------------------------------------------------------------
-def load_groups(dynamics, state, controls, cavity, cavity_pressure, cavity_shift=None) -> dict:
+def load_groups(dynamics, state, controls, cavity, cavity_pressure, cavity_shift=None, stage_time=None) -> dict:
     """The loads of ``dynamics.loads`` at one state, kept apart by group.
 
     :meth:`supercav_fmu.dynamics.VehicleDynamics.load_groups`: the parts the model's ``loads_kernel`` sums its
@@ -91,6 +91,8 @@ def load_groups(dynamics, state, controls, cavity, cavity_pressure, cavity_shift
         p_c [Pa].
     cavity_shift : array_like (3,), optional
         How far the snapshot has moved with the cavitator [m] (``VehicleDynamics.loads``).
+    stage_time : float, optional
+        The RK4 stage's time after the snapshot [s] (``VehicleDynamics.loads``).
 
     Returns
     -------
@@ -99,7 +101,7 @@ def load_groups(dynamics, state, controls, cavity, cavity_pressure, cavity_shift
         axes, moment [N m] about the mass centre in body axes), and ``"contact"`` (wall code, 0 none),
         ``"planing_force"`` (normal force [N]) and ``"immersion"`` (transom immersion [m]).
     """
-    loads, groups = dynamics.load_groups(state, controls, cavity, cavity_pressure, cavity_shift)
+    loads, groups = dynamics.load_groups(state, controls, cavity, cavity_pressure, cavity_shift, stage_time)
     out = dict(groups)
     out.update(contact=loads.wall_contact, planing_force=loads.planing_force, immersion=loads.immersion)
     return out
@@ -145,7 +147,7 @@ def recorded_stage_loads(simulation, observe=None):
     ----------
     simulation : supercav_fmu.simulation.Simulation
     observe : callable, optional
-        ``observe(state, controls, cavity, cavity_pressure, cavity_shift)`` called at each call, *before*
+        ``observe(state, controls, cavity, cavity_pressure, cavity_shift, stage_time)`` called at each call, *before*
         the step ends: the cavity snapshot is advanced in place after the RK4 stages, so anything that
         reads it (:func:`load_groups`) must run here. Its result is recorded.
 
@@ -159,10 +161,10 @@ def recorded_stage_loads(simulation, observe=None):
     original = dynamics.loads
     calls = []
 
-    def recording(state, controls, cavity, cavity_pressure, cavity_shift=None):
-        loads = original(state, controls, cavity, cavity_pressure, cavity_shift=cavity_shift)
+    def recording(state, controls, cavity, cavity_pressure, cavity_shift=None, stage_time=None):
+        loads = original(state, controls, cavity, cavity_pressure, cavity_shift=cavity_shift, stage_time=stage_time)
         observed = (None if observe is None else
-                    observe(state, controls, cavity, cavity_pressure, cavity_shift))
+                    observe(state, controls, cavity, cavity_pressure, cavity_shift, stage_time))
         calls.append((np.array(state, dtype=float), controls, cavity, cavity_pressure,
                       None if cavity_shift is None else np.array(cavity_shift, dtype=float), loads, observed))
         return loads
@@ -253,8 +255,8 @@ def energy_run(parameters, inputs, duration: float = rig.RUN_DURATION,
     pivot_body = np.array(simulation.pivot_body, dtype=float)
     inertia_pivot = simulation.dynamics.pivot_inertia(pivot_body)
     rows, times, frame_rows, stop_reason = [], [], [], ""
-    def groups(state, controls, cavity, cavity_pressure, cavity_shift):
-        parts = load_groups(simulation.dynamics, state, controls, cavity, cavity_pressure, cavity_shift)
+    def groups(state, controls, cavity, cavity_pressure, cavity_shift, stage_time):
+        parts = load_groups(simulation.dynamics, state, controls, cavity, cavity_pressure, cavity_shift, stage_time)
         return {g: pivot_moment(*parts[g], pivot_body) for g in GROUPS}
 
     with recorded_stage_loads(simulation, groups) as calls:

@@ -82,8 +82,10 @@ INTERNAL_STEP = 1.0e-3
 #: extrapolation); the disk 116 mm at 1 ms, 1477 mm at 0.1 ms. At the 1 ms of :data:`INTERNAL_STEP` the
 #: divergence of Fig. 9 a was suppressed (growth 0.96 per 100 m at 40 deg); at 0.1 ms every open loop diverges,
 #: and :func:`fig9_step_checks` repeats them at twice the step. The stabilised runs converge at 1 ms (0.250 /
-#: 0.268 mm at 1 / 0.1 ms). The sources found so far (docs/vehicle.md "The step of the section 7 runs"): the
-#: section born with the lift of the step's start, and the cavity snapshot moved with the cavitator within a step.
+#: 0.268 mm at 1 / 0.1 ms). Two sources were found and mended the same day (docs/vehicle.md "The step of the section
+#: 7 runs"): the section born with the lift of the step's start, and the cavity snapshot moved with the cavitator
+#: within a step. With the time loop since, 40 deg: 119 / 184 / 233 / 259 / 274 mm at 2 / 1 / 0.5 / 0.25 / 0.1 ms;
+#: 60 deg and the disk within 4.4 % and 1.0 % of 0.1 ms at 1 ms. The report keeps 0.1 ms.
 STABILITY_INTERNAL_STEP = 1.0e-4
 #: Length of the paper's runs [m] (Figs. 9-11).
 RUN_DISTANCE = 500.0
@@ -819,9 +821,9 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict)
                 "verification", f"max |H - H0| {depth_change(run):.4f} m at h = {h * 1e3:g} ms (growth {depth_error_growth(run):.2f} per "
             f"100 m, {'diverged' if fine_verdict else 'not diverged'}), {depth_change(coarse):.4f} m at "
             f"{h_coarse * 1e3:g} ms (growth {depth_error_growth(coarse):.2f}, "
-            f"{'diverged' if coarse_verdict else 'not diverged'}); the amplitude converges at first order only "
-            f"(at the interface's 1 ms the 40 deg and disk open loops did not diverge within 500 m: docs/vehicle.md "
-            f"'The step of the section 7 runs')"),
+            f"{'diverged' if coarse_verdict else 'not diverged'}); the 40 deg amplitude converges at first order "
+            f"only (its tail-slap; at the interface's 1 ms 0.18 m: docs/vehicle.md 'The step of the section 7 "
+            f"runs')"),
             "exact: the same verdict (diverged or not) at both steps"))
     return checks
 

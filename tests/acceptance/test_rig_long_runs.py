@@ -25,6 +25,11 @@ The three tested runs were re-measured on 2026-12-13 with the consistent twin-vo
 (docs/rig-runs.md section 26; the 90-start survey above was not rerun): each is still a ricochet over 0.5-2 s, at
 spectral 1.746 Hz (crossings 1.85 Hz, 5 changes; was 1.858), 2.074 Hz (6 changes; was 2.138) and 3.184 Hz
 (8 changes; was 3.170), 31-62 % below 4.6 Hz. The expected values below are these; the 5 % tolerance is kept.
+
+Re-measured on 2026-12-14 with the time loop of stage-aged sections and the new section's lift at the step's end
+(docs/vehicle.md "The step of the section 7 runs"): the first two are ricochets as before (within the 5 %); the
+third (p_c held, +4 deg, 8.5 m/s, 14 deg adapter) is no longer one: 2 alternations (36 counting every contact),
+lower 23 % / upper 48 % / none 29 % of 0.5-2 s, undetermined. It stays in the list with that outcome.
 """
 
 from __future__ import annotations
@@ -37,10 +42,10 @@ from validation import rig, rig_pulsation
 # The measurements of the rig that was the default until 2026-12-13 (tests/conftest.py).
 pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
-CASES = [  # (treatment, start pitch [deg], speed [m/s], delta_z [deg], measured spectral frequency [Hz])
+CASES = [  # (treatment, start pitch [deg], speed [m/s], delta_z [deg], measured spectral frequency [Hz] or None)
     (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.746),  # 1.858 with k_tv 0.0971
     (rig_pulsation.HELD, 2.0, 10.0, 0.0, 2.074),  # 2.138 with k_tv 0.0971
-    (rig_pulsation.HELD, 4.0, 8.5, 14.0, 3.184),  # 3.170 with k_tv 0.0971
+    (rig_pulsation.HELD, 4.0, 8.5, 14.0, None),  # 3.184 until 2026-12-14 (3.170 with k_tv 0.0971); undetermined since
 ]
 
 
@@ -49,5 +54,8 @@ def test_longer_runs_ricochet_below_the_tank_frequency(treatment, pitch, speed, 
     case = rig.MapCase(pitch, speed, 40.0, rotary)
     table = rig_pulsation.long_runs([case], treatments=(treatment,))
     row = table.iloc[0]
+    if measured_hz is None:
+        assert row["regime"] == rg.UNDETERMINED and row["wall_alternations"] == 2, row.to_dict()
+        return
     assert row["regime"] == rg.RICOCHET, row.to_dict()
     assert row["frequency_Hz"] == pytest.approx(measured_hz, rel=0.05)

@@ -50,12 +50,13 @@ def test_slow_cycles_with_pc_held_are_ricochets_only_by_the_long_rule(cycle_fami
     0.6 m with I = 1.33 and 0.8 kg m^2, at 2.07 and 1.89 Hz (section 15: the swing frequency barely moves with the
     inertia; here -9 % for -40 % of I, where 1/sqrt(I) would give +29 %), and nowhere else in the family; both more
     than 50 % below the tank's 4.6 Hz ([P] section 10). Re-measured with k_tv 0.0735; with k_tv 0.0971 the same two
-    cases at 2.14 and 2.07 Hz."""
+    cases at 2.14 and 2.07 Hz. Re-measured 2026-12-14 with the time loop of stage-aged sections (docs/vehicle.md "The
+    step of the section 7 runs"): the same two cases, at 2.10 and 1.95 Hz (-7 % for -40 % of I)."""
     ricochets = cycle_family[cycle_family["regime_long"] == rg.RICOCHET]
     found = {(row.pivot_station_m, row.pivot_inertia_kg_m2): row.frequency_Hz for row in ricochets.itertuples()}
     assert set(found) == {(0.6, 1.33), (0.6, 0.8)}
-    assert found[(0.6, 1.33)] == pytest.approx(2.07, abs=0.01)
-    assert found[(0.6, 0.8)] == pytest.approx(1.89, abs=0.01)
+    assert found[(0.6, 1.33)] == pytest.approx(2.10, abs=0.01)
+    assert found[(0.6, 0.8)] == pytest.approx(1.95, abs=0.01)
     assert TANK_HZ == pytest.approx(4.6)
     assert max(found.values()) < 0.5 * TANK_HZ
 
@@ -84,6 +85,7 @@ def test_gas_balance_best_runs_make_three_changes():
 
 def test_lower_wall_restitution_of_the_1s_runs(adapter_family):
     """Median of the runs' median lower-wall restitution, p_c held, adapters x speeds: 0.42 (section 15; the scratch
-    study's 0.43 was not traced to its run)."""
+    study's 0.43 was not traced to its run); 0.45 since 2026-12-14 (0.4476, re-measured with the time loop of
+    stage-aged sections)."""
     held = adapter_family[adapter_family["gas"] == "p_c held"]
-    assert held["restitution_lower"].median() == pytest.approx(0.42, abs=0.01)
+    assert held["restitution_lower"].median() == pytest.approx(0.45, abs=0.01)

@@ -128,6 +128,24 @@ def test_without_stabilisation_the_balanced_motion_diverges():
     assert checks["fig9/closed_loop_depth_error/40"].status == "pass"
 
 
+@pytest.mark.parametrize("beta, tolerance", [(60.0, 0.10), (180.0, 0.10), (40.0, 0.40)])
+def test_open_loop_amplitude_at_the_default_step(beta, tolerance):
+    """Fig. 9 a's open loop at the FMU's default internal step (1 ms) against the report's 0.1 ms
+    (vehicle.STABILITY_INTERNAL_STEP): max |H - H0| over 500 m from the seeded balance within ``tolerance``
+    (relative). Until 2026-12-14 the RK4 stages saw the cavity snapshot moved with the cavitator and a new section
+    took the lift of the step's start; measured then, 1 ms against 0.1 ms: 69 / 732 mm at 60 deg, 116 / 1477 mm for
+    the disk, 38 / 217 mm at 40 deg (-82 to -92 %). With the stages against the sections aged to their instant and
+    the new section's lift at the step's end (measured 2026-12-14): 763 / 798 mm (-4.4 %), 1479 / 1464 mm (+1.0 %),
+    184 / 274 mm (-33 %; the 40 deg tail-slap converges at first order, the limit about 285 mm: docs/vehicle.md "The
+    step of the section 7 runs"). Tolerances set after those measurements: 10 %, and 40 % at 40 deg."""
+    fine = vehicle.fig9_runs(cone_angles=(beta,), loops=(False,))[0][beta]
+    coarse = vehicle.run_case(beta, autopilot=False, internal_step=1e-3, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
+    assert fine.simulation.settings.internal_step == vehicle.STABILITY_INTERNAL_STEP
+    assert fine.event is None and coarse.event is None, (fine.reason, coarse.reason)
+    reference = vehicle.depth_change(fine)
+    assert vehicle.depth_change(coarse) == pytest.approx(reference, rel=tolerance)
+
+
 @pytest.mark.parametrize("beta", vehicle.DEPARTURE_CONE_ANGLES)
 def test_without_stabilisation_every_cone_angle_leaves_the_balanced_depth(beta):
     """Section 7: "the motion of the balanced SC-vehicle with the cone cavitators ... is also unstable for

@@ -99,11 +99,15 @@ def test_compiled_and_python_loads_agree_at_identical_states(running_simulation,
     compiled = dynamics_module._loads_entry(simulation.state, *inputs, shift)
     python = python_function(dynamics_module._loads_entry)(simulation.state, *inputs, shift)
     np.testing.assert_allclose(compiled, python, rtol=1e-12, atol=1e-9)  # N, N m: 1e-9 of loads ~1e4
-    state_c, loads_c, motion_c = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
-    state_p, loads_p, motion_p = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
+    state_c, loads_c, motion_c, lift_c = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
+    state_p, loads_p, motion_p, lift_p = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
     np.testing.assert_allclose(motion_c, motion_p, rtol=1e-13, atol=1e-12)
     np.testing.assert_allclose(state_c, state_p, rtol=1e-13, atol=1e-15)
     np.testing.assert_allclose(loads_c, loads_p, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(lift_c, lift_p, rtol=1e-12, atol=1e-15)
+    stage = dynamics_module._loads_entry_stage(simulation.state, *inputs, shift, 5e-4)
+    stage_python = python_function(dynamics_module._loads_entry_stage)(simulation.state, *inputs, shift, 5e-4)
+    np.testing.assert_allclose(stage, stage_python, rtol=1e-12, atol=1e-9)
 
 
 @pytest.mark.parametrize("steps", [0, 100, 300])
@@ -129,8 +133,8 @@ def test_compiled_and_python_loads_agree_on_the_rig_with_fin_wetting_1(steps):
     compiled = dynamics_module._loads_entry(simulation.state, *inputs, shift)
     python = python_function(dynamics_module._loads_entry)(simulation.state, *inputs, shift)
     np.testing.assert_allclose(compiled, python, rtol=1e-12, atol=1e-12)  # rig loads ~1-100 N
-    state_c, _, _ = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
-    state_p, _, _ = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
+    state_c, _, _, _ = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
+    state_p, _, _, _ = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
     np.testing.assert_allclose(state_c, state_p, rtol=1e-13, atol=1e-15)
 
 

@@ -175,8 +175,11 @@ def test_export_conventions_input_signs_match_the_simulation(vehicle, simulation
     # Tolerance: the same sign at every step, and 5 % at 10 ms: the time loop lays the quasi-steady cavity axis of
     # eq. (9) with the lift of the step before (measured 2026-12-14: the pitch-rate response to delta_z is the
     # cavity-frozen B's over the first 1 ms step, 0.0161 against 0.0157 deg/s, then follows the file's B one step
-    # late; 0.532 against 0.549 deg/s at 10 ms, 3 %). The cavity-frozen B is 80 % off there: the FMU follows the B
-    # with the axis bend folded in (docs/linearisation.md section 9).
+    # late; 0.532 against 0.549 deg/s at 10 ms, 3 %). Since the new section takes the lift at the step's end
+    # (2026-12-14, docs/vehicle.md "The step of the section 7 runs"): 0.0160 deg/s after the first step (the bend is
+    # laid at its end), 0.103 against 0.167 after the second, 0.541 against 0.549 deg/s at 10 ms (1.5 %). The
+    # cavity-frozen B is 80 % off there: the FMU follows the B with the axis bend folded in (docs/linearisation.md
+    # section 9).
     result, record = vehicle
     sim = simulation
     saved = sim.get_state()

@@ -100,8 +100,8 @@ def test_compiled_and_python_vehicle_step_agree_with_fin_wetting_1(model):
     dyn = simulation.dynamics
     inputs = dyn._kernel_inputs(simulation.controls(simulation.state), simulation.cavity,
                                 simulation.cavity_pressure())
-    state_c, _, _ = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
-    state_p, _, _ = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
+    state_c, _, _, _ = dynamics_module._rk4_in_cavity(simulation.state, 1e-3, *inputs)
+    state_p, _, _, _ = python_function(dynamics_module._rk4_in_cavity)(simulation.state, 1e-3, *inputs)
     np.testing.assert_allclose(state_c, state_p, rtol=1e-13, atol=1e-15)
 
 

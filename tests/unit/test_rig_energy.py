@@ -73,8 +73,8 @@ def test_breakdown_sums_to_the_kernel_total_at_stage_states(planing_model):
     simulation.initialize()
     pairs = []
 
-    def observe(state, controls, cavity, pressure, shift):
-        return rig_energy.load_groups(simulation.dynamics, state, controls, cavity, pressure, shift)
+    def observe(state, controls, cavity, pressure, shift, stage_time):
+        return rig_energy.load_groups(simulation.dynamics, state, controls, cavity, pressure, shift, stage_time)
 
     with rig_energy.recorded_stage_loads(simulation, observe) as calls:
         for _ in range(250):

@@ -116,20 +116,23 @@ def test_the_strip_runs_stop_because_the_frustum_cancels_the_tails_moment():
     # planing moment only +0.49 N m (it was +7.97 at 0.16 s) and the total -1.42 N m (the cavitator's -3.88 wins over
     # the fins' +1.97); the run stops by 0.25 s with the transom a body diameter into the wall. With the transom law,
     # at the same time the planing moment is +8.50 N m, the total +4.93 N m, and the run goes on (tolerance 0.05 N m
-    # on each measured moment, 0.05 deg on the pitch)
+    # on each measured moment, 0.05 deg on the pitch). Re-measured 2026-12-14 with the time loop of stage-aged sections and the new
+    # section's lift at the step's end (docs/vehicle.md "The step of the section 7 runs"): -9.12 deg, frustum -3.51,
+    # cylinder +3.30, strip planing +0.43 (+7.98 at 0.16 s), total -1.47, cavitator -3.89 N m; transom law +8.47 and
+    # +4.88 N m; the same story
     overrides = vented_rig.vented_rig_overrides(0.9, 0.5, 0.080)
     strip = {row["time"]: row for row in vented_rig.pivot_moment_budget(overrides, 3)}
     at = strip[0.20]
-    assert at["contact"] == 2 and at["pitch_deg"] == pytest.approx(-9.05, abs=0.05)
-    assert at["upper_frustum_Nm"] == pytest.approx(-3.45, abs=0.05)
-    assert at["upper_cylinder_Nm"] == pytest.approx(3.31, abs=0.05)
-    assert at["planing_Nm"] == pytest.approx(0.49, abs=0.05)
-    assert strip[0.16]["planing_Nm"] == pytest.approx(7.97, abs=0.05)
-    assert at["total_Nm"] == pytest.approx(-1.42, abs=0.05) and at["cavitator_Nm"] == pytest.approx(-3.88, abs=0.05)
+    assert at["contact"] == 2 and at["pitch_deg"] == pytest.approx(-9.12, abs=0.05)
+    assert at["upper_frustum_Nm"] == pytest.approx(-3.51, abs=0.05)
+    assert at["upper_cylinder_Nm"] == pytest.approx(3.30, abs=0.05)
+    assert at["planing_Nm"] == pytest.approx(0.43, abs=0.05)
+    assert strip[0.16]["planing_Nm"] == pytest.approx(7.98, abs=0.05)
+    assert at["total_Nm"] == pytest.approx(-1.47, abs=0.05) and at["cavitator_Nm"] == pytest.approx(-3.89, abs=0.05)
     assert "into the cavity wall (more than the body diameter)" in strip[0.25]["stop"]
     transom = {row["time"]: row for row in vented_rig.pivot_moment_budget(overrides, 0)}
-    assert transom[0.20]["planing_Nm"] == pytest.approx(8.50, abs=0.05)
-    assert transom[0.20]["total_Nm"] == pytest.approx(4.93, abs=0.05) and "stop" not in transom[0.25]
+    assert transom[0.20]["planing_Nm"] == pytest.approx(8.47, abs=0.05)
+    assert transom[0.20]["total_Nm"] == pytest.approx(4.88, abs=0.05) and "stop" not in transom[0.25]
 
 
 def test_the_budget_needs_a_candidate(capsys):

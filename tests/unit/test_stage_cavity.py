@@ -1,0 +1,118 @@
+"""The cavity an RK4 stage sees, and the lift a new section takes (the time loop of 2026-12-14).
+
+Reference: Logvinovich's principle as the model applies it ([P] section 4, eq. (7)): every section expands where it
+was born under its own pressure difference, and a section takes the cavitator lift at its birth for the axis bend of
+eq. (9). Until 2026-12-14 the RK4 stages saw the snapshot of the step's start moved along the path with the cavitator
+(exact in steady motion only) and the new section took the lift of the step's start; docs/vehicle.md "The step of the
+section 7 runs" has what that did to the section 7 open loops (the disk's max |H - H0| over 500 m 116 mm at 1 ms
+against 1477 mm at 0.1 ms).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from supercav_fmu import cavity_unsteady
+from supercav_fmu import dynamics as dynamics_module
+from supercav_fmu.simulation import Simulation
+
+_LIFT = cavity_unsteady._F["lift_coefficient"]
+
+
+def _balanced(cone_angle=40.0, **parameters):
+    simulation = Simulation.from_parameters({"autopilot": False, **parameters})
+    simulation.set_inputs({"cone_angle": cone_angle})
+    simulation.initialize()
+    return simulation
+
+
+def test_aged_block_is_the_section_law_of_a_step():
+    """aged_block(v, dt) holds the area and area rate that _age_sections gives the sections in place over dt (the same
+    formula, eq. (7) with p_c held: S + dS/dt dt - k dp dt^2 / (2 rho)); to round-off (1e-15 relative), and dt = 0 is
+    a copy. A pressure 2 kPa above the one the cavity was laid with makes the ages differ from a translation."""
+    simulation = _balanced()
+    cavity = simulation.cavity
+    block = cavity._sections[:, cavity._start:cavity._end]
+    pressure = simulation.cavity_pressure() + 2000.0
+    dt, time = 5e-4, float(cavity.time)
+    aged = cavity_unsteady.aged_block(block, dt, time, pressure, 998.2, 9.81, 101325.0, False)
+    in_place = np.ascontiguousarray(block).copy()
+    cavity_unsteady._age_sections(in_place, dt, time, pressure, 998.2, 9.81, 101325.0, False)
+    np.testing.assert_allclose(aged, in_place, rtol=1e-15, atol=0.0)
+    np.testing.assert_array_equal(cavity_unsteady.aged_block(block, 0.0, time, pressure, 998.2, 9.81, 101325.0, False),
+                                  block)
+    assert aged.flags.c_contiguous and not np.shares_memory(aged, block)
+
+
+@pytest.mark.parametrize("stage_time", [1e-3, 2e-3])
+def test_in_steady_motion_the_aged_cavity_is_the_cavity_moved_with_the_cavitator(stage_time):
+    """At the 40 deg balance (steady horizontal motion, the cavity laid steady with sections V h apart, h = 1 ms): the
+    loads at the state moved along the path by V tau against the sections aged by tau (the frontal part moved with the
+    cavitator) equal those against the snapshot moved by V tau (the earlier time loop, exact in steady motion): to
+    1e-9 of the largest load, for tau a whole number of steps (the section law is quadratic in time and the query's
+    Hermite interpolation exact for it). At tau = h / 2 the query points fall half a spacing elsewhere between the
+    sections, and the centres' linear interpolation (eq. (10)'s x^2 bend, about 1e-6 m over 0.12 m) moves the
+    transom's planing force by 2.2 N of 1412 N (measured 2026-12-14): the discretisation, not a difference of model."""
+    simulation = _balanced()
+    dynamics = simulation.dynamics
+    state = simulation.state.copy()
+    speed = float(np.linalg.norm(state[3:6]))
+    path = state[3:6] / speed
+    moved = state.copy()
+    moved[0:3] += speed * stage_time * path
+    shift = speed * stage_time * path
+    controls = simulation.controls(simulation.state)
+    pressure = simulation.cavity_pressure()
+    inputs = dynamics._kernel_inputs(controls, simulation.cavity, pressure)
+    aged = np.array(dynamics_module._loads_entry_stage(moved, *inputs, shift, stage_time))
+    translated = np.array(dynamics_module._loads_entry(moved, *inputs, shift))
+    scale = np.abs(translated[:6]).max()
+    np.testing.assert_allclose(aged[:6], translated[:6], rtol=0.0, atol=1e-9 * scale)
+    assert aged[14] == pytest.approx(translated[14], abs=1e-9)       # the transom's immersion [m]
+
+
+def test_off_steady_the_stage_sees_the_sections_aged_not_moved():
+    """With a cavity pressure 2 kPa above the laid one (the sections then shrink in place), the stage's transom
+    immersion differs from the translated snapshot's: the two treatments are not the same model off the steady state
+    (the difference is -k dp tau^2 / (2 rho) in every area, about 5e-5 of the transom section's at tau = 1 ms)."""
+    simulation = _balanced()
+    dynamics = simulation.dynamics
+    state = simulation.state.copy()
+    speed = float(np.linalg.norm(state[3:6]))
+    shift = 1e-3 * state[3:6]
+    moved = state.copy()
+    moved[0:3] += shift
+    inputs = dynamics._kernel_inputs(simulation.controls(state), simulation.cavity, simulation.cavity_pressure() + 2e3)
+    aged = dynamics_module._loads_entry_stage(moved, *inputs, shift, 1e-3)
+    translated = dynamics_module._loads_entry(moved, *inputs, shift)
+    assert speed > 100.0 and abs(aged[14] - translated[14]) > 1e-8
+
+
+@pytest.mark.parametrize("rig", [False, True])
+def test_a_new_section_takes_the_cavitator_lift_at_its_birth(rig):
+    """eq. (9) with Logvinovich's principle: the section born at the end of a step carries the cavitator's c_y at the
+    step's end state (to 1e-12), not at its start (the lag of one step until 2026-12-14; with a pitch rate of 0.05
+    rad/s the two differ by more than 1e-7)."""
+    if rig:
+        from validation.rig import rig_inputs, rig_parameters
+        from validation.tank_data import load_rig_assumptions, load_tank_test
+
+        rig_assumptions, tank = load_rig_assumptions(), load_tank_test()
+        simulation = Simulation.from_parameters(rig_parameters(rig_assumptions, tank, start_pitch_deg=2.0,
+                                                               towing_speed=8.5))
+        simulation.set_inputs(rig_inputs(rig_assumptions, tank, cone_angle_deg=40.0))
+        simulation.initialize()
+    else:
+        simulation = _balanced()
+        simulation.set_inputs({"delta_z": -3.0})
+        simulation.seed_pitch_rate(0.05)
+    controls = simulation.controls(simulation.state)
+    pressure = simulation.cavity_pressure()
+    start = simulation.dynamics.loads(simulation.state, controls, simulation.cavity, pressure)
+    simulation.step()
+    cavity = simulation.cavity
+    born = cavity._sections[_LIFT, cavity._end - 1]
+    at_end, _ = simulation.dynamics.cavitator_lift(simulation.state, controls, cavity, pressure)
+    assert born == pytest.approx(at_end, rel=1e-12, abs=1e-15)
+    assert abs(born - start.cavitator_lift_coefficient) > 1e-7
