@@ -87,7 +87,7 @@ from .cavitator import drag_coefficient, drag_coefficient_zero_sigma, generatrix
 from .checks import ParameterError, check_positive, check_range
 from .friction import VALID_REYNOLDS, skin_friction_coefficient
 from .vehicle import Vehicle
-from .ventilation import VentilatedCavityGas
+from .ventilation import VentilatedCavityGas, mid_step_cavity_pressure
 from .water import Water
 
 #: k = 4 pi / A^2 of the section law d^2S/dt^2 = -k dp / rho [1] - [P] eq. (7) (k_1), physics-notes section 2.
@@ -552,13 +552,18 @@ def run_cone_control(case: ConeControlCase = ConeControlCase(), water: Water = W
             "wetted_area_m2": area, "gas_mass_kg": gas.gas_mass})
 
     record(0.0, beta0, speed0, depth0, supply0)
+    previous_pressure = None
     for n in range(1, steps + 1):
         t_old, t = (n - 1) * dt, n * dt  # time = n h (no accumulated rounding)
         beta, speed, depth, supply = beta_of(t), speed_of(t), depth_of(t), supply_of(t)
+        # p_c held over the step: its mid-step value, extrapolated (ventilation.mid_step_cavity_pressure)
+        pressure = gas.cavity_pressure
+        step_pressure = mid_step_cavity_pressure(pressure, previous_pressure) if gas.ventilated else pressure
+        previous_pressure = pressure
         if shared:
-            cavity.advance(dt, speed, beta, gas.cavity_pressure, depth)
+            cavity.advance(dt, speed, beta, step_pressure, depth)
         else:
-            pressure_difference = float(water.pressure_at_depth(depth_of(t_old))) - gas.cavity_pressure
+            pressure_difference = float(water.pressure_at_depth(depth_of(t_old))) - step_pressure
             cavity.advance(dt, speed, beta, pressure_difference, water.density)
         gas.advance(dt, supply, cavity.volume, gas_volume(cavity), speed, depth, cavity.max_diameter)
         record(t, beta, speed, depth, supply)

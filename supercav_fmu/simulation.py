@@ -50,7 +50,7 @@ from .frames import (angle_of_attack, euler_angles_kernel, euler_from_quaternion
                      rotation_rows)
 from .rigid_body import ANGULAR_VELOCITY_B, rk4_step
 from .vehicle import DEFAULT_FIN_SETBACK, Vehicle, fin_set_geometry, volume_ahead_kernel
-from .ventilation import VentilatedCavityGas, _gas_step_kernel
+from .ventilation import VentilatedCavityGas, _gas_step_kernel, mid_step_cavity_pressure
 from .water import Water, cavitation_number_kernel
 
 
@@ -227,6 +227,9 @@ class Simulation:
         self.run_end: dict | None = None
         self._rows = RecordedRows(len(RESULT_COLUMNS))
         self._held_cavity_pressure = None  # [Pa], set by initialize() with cavity_pressure_mode = HELD
+        # [Pa] p_c at the start of the last step (the gas balance integrated), for the mid-step p_c of the next
+        # (ventilation.mid_step_cavity_pressure); None before the first step
+        self._previous_cavity_pressure = None
         #: the interface parameters given to :meth:`from_parameters` away from their defaults (named in a start's
         #: error: a load law's range error names its inner quantity, e.g. a Reynolds number, not the parameter)
         self.parameters_set: dict = {}
@@ -325,6 +328,7 @@ class Simulation:
         vehicle, water, settings = self.vehicle, self.water, self.settings
         _check_settings(settings, "Simulation.initialize")
         self._held_cavity_pressure = None
+        self._previous_cavity_pressure = None
         cone_angle = math.radians(self.inputs["cone_angle"])
         self.initial_cone_angle = cone_angle
         if vehicle.cavitator_diameter > 0.0:
@@ -668,7 +672,13 @@ class Simulation:
         h = self.settings.internal_step
         state = self.state
         controls = self.controls(state)
-        pressure = self.cavity_pressure()
+        ventilated = self.settings.ventilated and self.settings.cavity_pressure_mode == GAS_BALANCE  # integrate?
+        # p_c held over the step (the RK4 stages, the sections' ageing): with the gas balance integrated, its
+        # mid-step value extrapolated from this step's and the last one's start values (second order; the coupling
+        # was half a step late until 2026-12-14: docs/physics-cavity.md section 2 item 3)
+        pressure_start = self.cavity_pressure()
+        pressure = (mid_step_cavity_pressure(pressure_start, self._previous_cavity_pressure) if ventilated
+                    else pressure_start)
         cavity = self.cavity
         dynamics = self.dynamics
 
@@ -702,7 +712,6 @@ class Simulation:
         cone_angle = _cone(controls.cone_angle, where)
         _, sqrt_cx0, factor, gamma = cavity.cone_parameters(cone_angle)
         gas = self.gas
-        ventilated = self.settings.ventilated and self.settings.cavity_pressure_mode == GAS_BALANCE  # integrate?
         (start, end, cavity_time, cavity_path, cavity_status, gas_mass, gas_status, free_volume, depth_n,
          speed) = _after_rigid_step(
             cavity._sections, cavity._cavitator, cavity._start, cavity._end, cavity.max_sections, float(cavity.time),
@@ -717,6 +726,7 @@ class Simulation:
         cavity.accept_advance(start, end, cavity_time, cavity_path, cavity_status, where)
         self.state = new_state
         self.step_index += 1
+        self._previous_cavity_pressure = pressure_start
         if ventilated:
             try:
                 gas.accept_step(h, gas_mass, gas_status, free_volume, depth_n, self.inputs["gas_supply_rate"],
@@ -1023,7 +1033,8 @@ class Simulation:
                 "cone_angle": float(self.cavitator.cone_angle),
                 "cavity_pressure_mode": int(self.settings.cavity_pressure_mode),
                 "gas_supply_reference": int(self.settings.gas_supply_reference),
-                "held_cavity_pressure": self._held_cavity_pressure, "model": self.model_fingerprint()}
+                "held_cavity_pressure": self._held_cavity_pressure,
+                "previous_cavity_pressure": self._previous_cavity_pressure, "model": self.model_fingerprint()}
 
     def model_fingerprint(self) -> str:
         """sha256 of what a state belongs to: the vehicle, the settings, the water, the start's speed, depth and
@@ -1115,6 +1126,9 @@ class Simulation:
         held = saved.get("held_cavity_pressure")
         if held is not None:
             check_finite("held_cavity_pressure", held, where)
+        previous = saved.get("previous_cavity_pressure")
+        if previous is not None:
+            check_finite("previous_cavity_pressure", previous, where)
 
     def _restore(self, saved: dict) -> None:
         self.state = np.array(saved["state"], dtype=float)
@@ -1126,6 +1140,8 @@ class Simulation:
         self.cavitator.cone_angle = float(saved["cone_angle"])
         held = saved.get("held_cavity_pressure")
         self._held_cavity_pressure = None if held is None else float(held)
+        previous = saved.get("previous_cavity_pressure")  # (a state saved before 2026-12-14 has none: restarted)
+        self._previous_cavity_pressure = None if previous is None else float(previous)
         self._last_loads = None
         self._in_contact = None  # the count of contact changes goes on from here (a caution, not the model's state)
 

@@ -157,6 +157,20 @@ steady_cavity_max_diameter = cavity_max_diameter
 steady_cavity_length = cavity_length_eq4
 
 
+def mid_step_cavity_pressure(current: float, previous: float | None) -> float:
+    """The cavity pressure p_c [Pa] a time loop holds over its step from t_n to t_n + h: the value at mid-step,
+    extrapolated from the step's start value ``current`` (p_n) and the last step's ``previous`` (p_n-1, the same h),
+    ``1.5 p_n - 0.5 p_n-1`` (second order in h for a smooth p_c); ``current`` at the first step (``previous`` None).
+
+    Why: the gas balance's new p_c is known only after the cavity's step (its volume), so a loop that holds p_n over
+    the step couples cavity and gas half a step late, a first-order error in h. Measured 2026-12-14 (the rig at its
+    8.5 m/s, 40 deg lower-wall trim, 2.5 s; docs/physics-cavity.md section 2 item 3): the range of p_c 2165 / 1966 /
+    1893 / 1846 Pa at h = 1 / 0.5 / 0.25 / 0.1 ms with p_n held, 1775 / 1811 / 1799 / 1805 Pa with this value."""
+    if previous is None:
+        return current
+    return 1.5 * current - 0.5 * previous
+
+
 def ellipsoid_cavity_volume(max_diameter, length):
     """Volume of an ellipsoid of revolution of diameter D_c and length L_c: pi D_c^2 L_c / 6 [m^3].
 

@@ -29,7 +29,9 @@ spectral 1.746 Hz (crossings 1.85 Hz, 5 changes; was 1.858), 2.074 Hz (6 changes
 Re-measured on 2026-12-14 with the time loop of stage-aged sections and the new section's lift at the step's end
 (docs/vehicle.md "The step of the section 7 runs"): the first two are ricochets as before (within the 5 %); the
 third (p_c held, +4 deg, 8.5 m/s, 14 deg adapter) is no longer one: 2 alternations (36 counting every contact),
-lower 23 % / upper 48 % / none 29 % of 0.5-2 s, undetermined. It stays in the list with that outcome.
+lower 23 % / upper 48 % / none 29 % of 0.5-2 s, undetermined. It stays in the list with that outcome. With the
+cavity pressure held over a step at its extrapolated mid-step value (the same day; docs/physics-cavity.md section 2
+item 3) the gas-balance run's ricochet is at 1.508 Hz (1.746 with the coupling half a step late).
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ from validation import rig, rig_pulsation
 pytestmark = [pytest.mark.slow, pytest.mark.earlier_rig]
 
 CASES = [  # (treatment, start pitch [deg], speed [m/s], delta_z [deg], measured spectral frequency [Hz] or None)
-    (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.746),  # 1.858 with k_tv 0.0971
+    (rig_pulsation.GAS_BALANCE, -6.0, 8.5, 7.5, 1.508),  # 1.746 until 2026-12-14; 1.858 with k_tv 0.0971
     (rig_pulsation.HELD, 2.0, 10.0, 0.0, 2.074),  # 2.138 with k_tv 0.0971
     (rig_pulsation.HELD, 4.0, 8.5, 14.0, None),  # 3.184 until 2026-12-14 (3.170 with k_tv 0.0971); undetermined since
 ]
