@@ -477,6 +477,7 @@ class SupercavVehicle(Fmi2Slave):
         self._simulation = simulation
         self._inputs_dirty = False
         self._accept_outputs(outputs)
+        self._warn_step_stability()
 
     def terminate(self):
         """fmi2Terminate: no step after it (until fmi2Reset), as FMI 2.0's state machine says."""
@@ -561,6 +562,15 @@ class SupercavVehicle(Fmi2Slave):
             return
         self._tail_slap_warned = True
         self._log(f"{message}; logged once", Fmi2Status.warning)
+
+    def _warn_step_stability(self) -> None:
+        """Log once (fmi2Warning), at fmi2ExitInitializationMode, the model's caution that its internal step is beyond
+        the stability boundary of this vehicle's angular-rate damping (``Simulation.step_stability_warning``; found
+        2026-12-14: the section 5 vehicle with inertia_y below 577 kg m^2, or at cone_angle = 30 deg, chatters on the
+        cavity wall at the default 1 ms with fmi2OK and no message). The run goes on."""
+        message = getattr(self._simulation, "step_stability_warning", None)  # (a test double may have none)
+        if isinstance(message, str):
+            self._log(f"{message}; logged once, at initialisation", Fmi2Status.warning)
 
     def _warn_law_crossing(self) -> None:
         """Log once (fmi2Warning) when the input ``cone_angle`` lies across beta_cr from the cone angle the model was

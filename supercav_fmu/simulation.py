@@ -82,6 +82,33 @@ RESULT_COLUMNS = (
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 2.0e-4
 
+#: The step number ``h |lambda|`` [1] at which a run of the free section 5 vehicle at 40 deg goes unstable in pitch/yaw,
+#: with the depth stabiliser (16)/(17) and without it (``delta_z_from_balance``, open loop), ``lambda`` the largest
+#: |eigenvalue| of its angular-rate Jacobian (:meth:`Simulation.rate_jacobian`). MEASURED 2026-12-14 (bisection on
+#: inertia_y, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and
+#: none, which the 0.1 ms runs of the same vehicles never have): with the stabiliser inertia_y = 577 / 281 / 58 kg m^2
+#: at h = 1 / 0.5 / 0.1 ms, h |lambda| = 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2 at 1 / 0.5 / 0.25 ms,
+#: h |lambda| = 0.458 / 0.448 / 0.471. Below the boundary the afterbody chatters on the cavity wall (planing force
+#: 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms), with no model stop. It is not the RK4 limit of the
+#: rigid body (below): the explicit step-by-step coupling with the cavity and the stabiliser's command held over a step
+#: make it 6-12 times lower (mechanism not isolated). ASSUMPTION: other vehicles share these numbers.
+STEP_RATE_LIMIT_STABILISED = 0.24
+STEP_RATE_LIMIT_OPEN = 0.45
+#: RK4's stability boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW]
+#: section IV.2, Fig. 2.1), the limit of the roll mode: its damping (the fins' roll control) acts within the RK4 stages.
+#: MEASURED 2026-12-14 (bisection on inertia_x, 0.5 s runs with a 0.01 rad/s roll-rate seed; unstable: a model stop or
+#: |roll| > 1 deg): the default vehicle at 1 ms goes unstable between inertia_x = 0.1719 and 0.1703 kg m^2, h |lambda| =
+#: 2.770 and 2.795.
+STEP_RATE_LIMIT_ROLL = 2.7853
+#: Share [1] of the boundary above which :attr:`Simulation.step_stability_warning` cautions (CHOICE: a 15 % margin
+#: for the estimate's spread, 0.239-0.247 and 0.448-0.471 above; the section 5 vehicle at the default 1 ms is at 0.64
+#: of it in pitch, h |lambda| = 0.154, and at 0.02 of it in roll).
+STEP_RATE_MARGIN = 0.85
+#: Angular-rate step [rad/s] of the central differences of :meth:`Simulation.rate_jacobian` (CHOICE: 1e-4 rad/s moves
+#: the transom 0.2 mm/s and the fins' angle of attack 2e-6 rad at 120 m/s; 1e-3 and 1e-5 rad/s give the same h |lambda|
+#: to 2e-10, measured 2026-12-14 at the default, 577 kg m^2, inertia_x = 0.1703 kg m^2 and the 37 kg m^2 open loop).
+RATE_JACOBIAN_STEP = 1.0e-4
+
 
 class RecordedRows:
     """The rows behind :meth:`Simulation.results`: float64 blocks of ``BLOCK_ROWS`` rows of ``columns`` values.
@@ -221,6 +248,7 @@ class Simulation:
         self.step_index, self.t0 = 0, 0.0
         # changes between planing contact and none, and the last contact (None before a step): tail_slap_step_warning
         self.contact_changes, self._in_contact = 0, None
+        self._step_stability_warning = None  # set by initialize() (step_stability_warning)
         #: the SimulationStop that ended the run (None while it can go on; reset by initialize() and set_state())
         self.stop_event: SimulationStop | None = None
         #: how the last :meth:`run` ended (its docstring); None before one, and after initialize() or set_state()
@@ -442,6 +470,7 @@ class Simulation:
         self.run_end = None
         self._last_loads = None
         self.contact_changes, self._in_contact = 0, None
+        self._step_stability_warning = self._step_stability_caution()
         self._rows.clear()
         if self.record:
             self._record()
@@ -466,6 +495,75 @@ class Simulation:
             f"at sigma0 = {self.initial_sigma:.4g}); the balance (paper section 6) loads the afterbody at the "
             f"transom only; valid: a body inside its cavity ahead of the transom (a smaller body_diameter, or a "
             f"larger cavity: a lower sigma, a larger cavitator)")
+
+    def rate_jacobian(self) -> np.ndarray:
+        """d(d omega / dt) / d omega at the current state [1/s]: the angular-rate block of the rigid-body derivative's
+        Jacobian, by central differences of step :data:`RATE_JACOBIAN_STEP` (body rates omega_x roll, omega_y yaw,
+        omega_z pitch; 3 x 3; on the rig 1 x 1, pitch about the pivot, states of ``balancing.pivot_state``).
+
+        The loads are those of an RK4 stage at this state against the current cavity (``VehicleDynamics.loads``), with
+        the control angles re-evaluated at each perturbed state (:meth:`controls`: the stabiliser's pitch-rate
+        feedback is in it). The rigid-body derivative of ``rigid_body.RigidBody.derivative`` (the free vehicle, [SL]
+        ch. 1) or ``VehicleDynamics.pivot_derivative`` (the rig, paper section 10)."""
+        self._require_initialized("rate_jacobian")
+        dynamics, step, pressure = self.dynamics, RATE_JACOBIAN_STEP, self.cavity_pressure()
+        if self.settings.rig_mode:
+            pitch_rate = float(self.state[ANGULAR_VELOCITY_B][2])
+            sides = []
+            for sign in (1.0, -1.0):
+                state = pivot_state(self.initial_depth, self.initial_speed, self.pitch_balanced, self.pivot_body,
+                                    pitch_rate + sign * step)
+                loads = dynamics.loads(state, self.controls(state), self.cavity, pressure)
+                sides.append(dynamics.pivot_derivative(state, loads, self.pivot_body)[12])
+            return np.array([[(sides[0] - sides[1]) / (2.0 * step)]])
+        jacobian = np.empty((3, 3))
+        for column in range(3):
+            sides = []
+            for sign in (1.0, -1.0):
+                state = self.state.copy()
+                state[ANGULAR_VELOCITY_B.start + column] += sign * step
+                loads = dynamics.loads(state, self.controls(state), self.cavity, pressure)
+                sides.append(dynamics.rigid_body.derivative(state, loads.force_earth, loads.moment_body)[10:13])
+            jacobian[:, column] = (sides[0] - sides[1]) / (2.0 * step)
+        return jacobian
+
+    def _step_stability_caution(self) -> str | None:
+        """The caution of :attr:`step_stability_warning` at the start (None when the step is inside the margin, or
+        when the estimate cannot be made: a load law out of range at a perturbed rate; the start itself is not
+        refused for it). Each eigenvalue of :meth:`rate_jacobian` is taken with the limit of its axis (the largest
+        component of its eigenvector: roll, or pitch/yaw)."""
+        try:
+            eigenvalues, vectors = np.linalg.eig(self.rate_jacobian())
+        except (ParameterError, ValueError, ArithmeticError, np.linalg.LinAlgError):
+            return None
+        h = self.settings.internal_step
+        stabilised = self.settings.autopilot and not self.settings.program_path and not self.settings.rig_mode
+        pitch_limit = STEP_RATE_LIMIT_STABILISED if stabilised else STEP_RATE_LIMIT_OPEN
+        worst = None  # (share of the limit, |lambda| [1/s], limit [1], axis)
+        for index, eigenvalue in enumerate(eigenvalues):
+            roll = not self.settings.rig_mode and int(np.argmax(np.abs(vectors[:, index]))) == 0
+            limit = STEP_RATE_LIMIT_ROLL if roll else pitch_limit
+            rate = float(abs(eigenvalue))
+            if not math.isfinite(rate):
+                return None
+            if worst is None or h * rate / limit > worst[0]:
+                worst = (h * rate / limit, rate, limit, "roll" if roll else "pitch/yaw")
+        share, rate, limit, axis = worst
+        if share <= STEP_RATE_MARGIN:
+            return None
+        largest_stable = limit / rate
+        vehicle = self.vehicle
+        boundary = ("RK4's own, on the negative real axis" if axis == "roll" else
+                    f"measured, {'with' if stabilised else 'without'} the depth stabiliser")
+        return (f"internal_step = {h:g} s is too large for this vehicle's {axis} damping: h |lambda| = {h * rate:.3g}, "
+                f"|lambda| = {rate:.4g} 1/s the largest |eigenvalue| of the angular-rate Jacobian at the start "
+                f"(inertia_y = {vehicle.inertia_y:g} kg m^2, inertia_x = {vehicle.inertia_x:g} kg m^2), against the "
+                f"stability boundary h |lambda| = {limit:g} ({boundary}; the section 5 vehicle at the default 1 ms: "
+                f"0.154 in pitch): beyond it the run goes unstable without saying so ("
+                + ("the afterbody chatters on the cavity wall, planing contact on and off every few steps"
+                   if axis != "roll" else "the roll rate grows until a load law leaves its range")
+                + f"); largest stable step about {largest_stable:.3g} s, use internal_step <= "
+                f"{STEP_RATE_MARGIN * largest_stable:.3g} s (docs/fmi.md 'Bad input and model stops')")
 
     def _supply_pressure(self) -> float | None:
         """Pressure the gas supply rates refer to by ``gas_supply_reference`` [Pa]: None (the cavity gas state)
@@ -744,6 +842,16 @@ class Simulation:
         if self.record:
             self._record()
         self._check_events(immersion, -float(motion[0][1]))
+
+    @property
+    def step_stability_warning(self) -> str | None:
+        """A caution, or None: the internal step is beyond :data:`STEP_RATE_MARGIN` of the measured stability boundary
+        of the step for this vehicle's angular-rate damping, estimated at :meth:`initialize` from the largest
+        |eigenvalue| of :meth:`rate_jacobian` (``h |lambda|`` against :data:`STEP_RATE_LIMIT_STABILISED` with the
+        depth stabiliser, :data:`STEP_RATE_LIMIT_OPEN` without); the message names h |lambda|, the step and the
+        largest stable step. The FMU logs it once as a warning at fmi2ExitInitializationMode; the start is not
+        refused (a caution: the boundary was measured on the section 5 vehicle). None before :meth:`initialize`."""
+        return self._step_stability_warning
 
     @property
     def tail_slap_step_warning(self) -> str | None:
