@@ -577,6 +577,28 @@ def export_suffix(path, where: str) -> str:
     return suffix
 
 
+def check_export_path(path, where: str) -> None:
+    """Check before the analysis that ``path`` can be written as the export file, as ``--out`` is checked
+    (``supercav_fmu.checks.output_folder_problem``): its folder may be missing (:func:`write_linear_model` makes it,
+    as ``--out`` does, and ``supercav margins`` says so), but the path must not be a folder and no parent of it a
+    file (until 2026-12-14 that failed after the seconds-long analysis with the system's "[Errno 17] File exists"
+    or "[Errno 20] Not a directory").
+
+    Raises
+    ------
+    ParameterError
+        The message names the path and the parent that is a file (or the folder it is).
+    """
+    path = Path(path)
+    if path.is_dir():
+        raise ParameterError(f"{where} {path}: is a folder, not a file (give the file, e.g. {path / 'linear.npz'})")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise ParameterError(f"{where} {path}: {parent} is a file, not a folder (give a file in a folder)")
+            break
+
+
 def _to_json(value):
     if isinstance(value, np.ndarray):
         if np.iscomplexobj(value):

@@ -65,7 +65,8 @@ from .linear import (
     trim_point,
     trusted_margins,
 )
-from .linear_export import EXPORT_FORMATS, export_suffix, linear_model_record, write_linear_model
+from .linear_export import (EXPORT_FORMATS, check_export_path, export_suffix, linear_model_record,
+                            write_linear_model)
 from .tank_data import selected_file, shown_path
 
 
@@ -406,6 +407,7 @@ def rig_margins_main(speed: float, cone_angle_deg: float, contact: str | None = 
         check_range("pade_order", order, *PADE_ORDERS, "margins_cli.rig_margins_main", "")
         if export is not None:
             export_suffix(export, "--export")
+            check_export_path(export, "--export")
         trim = _rig_trim(speed, cone_angle_deg, contact)
         contact = trim.contact
     except (ParameterError, RigTrimError) as error:
@@ -473,6 +475,8 @@ def _export(result, export: str | None, command: str, settings: dict | None = No
     if export is None:
         return 0
     record = linear_model_record(result, command=command, settings=settings, closed_loop_stable=closed_loop_stable)
+    folder = Path(export).parent
+    made_folder = not folder.exists()  # write_linear_model makes it, as --out's folder is made; said below
     try:
         path = write_linear_model(record, export)
     except OSError as error:
@@ -486,7 +490,8 @@ def _export(result, export: str | None, command: str, settings: dict | None = No
     print(f"  linear models written to {path} (state-space forms, Pade delays: {', '.join(pade) or 'none'}; "
           f"exact-delay forms: {', '.join(exact) or 'none'}; names, units, signs and FMU variables "
           f"(<block>_signal_conventions); "
-          f"validation.linear_export.read_linear_model reads it back)")
+          f"validation.linear_export.read_linear_model reads it back)"
+          + (f"; made the folder {folder}, which did not exist" if made_folder else ""))
     return 0
 
 
@@ -558,6 +563,7 @@ def margins_main(argv=None) -> int:
         check_range("--cone-angle", args.cone_angle, 30.0, 180.0, "margins_cli.margins_main", "deg")
         if args.export is not None:
             export_suffix(args.export, "--export")
+            check_export_path(args.export, "--export")
         parameters = vehicle_parameters(args.set)
         gains = tuple(float(parameters.get(name, default)) for name, default in zip(("k1", "k2", "k3"), PAPER_GAINS))
         trim = trim_point(args.cone_angle, parameters, gains)

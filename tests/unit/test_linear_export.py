@@ -236,3 +236,36 @@ def test_the_printed_effectiveness_and_the_depth_mode_plant_are_in_the_file(vehi
                                result.open_loop_depth_poles, rtol=1e-9)
     assert record["longitudinal_output_units"] == ["m", "m/s", "rad", "rad/s"]
     assert record["longitudinal_input_units"] == ["rad"]
+
+
+def test_the_export_to_a_missing_folder_makes_it_and_says_so(vehicle, monkeypatch, tmp_path, capsys):
+    # reference: --out of supercav simulate / build-fmu / rig and --figures make a missing folder (mkdir parents) and
+    # refuse a path through a file before the run (supercav_fmu.checks.output_folder_problem, exit 2); --export now
+    # does the same and says that it made the folder (until 2026-12-14 it made it without a word)
+    monkeypatch.setattr(margins_cli, "linear_model_record", lambda *args, **kwargs: vehicle[1])
+    target = tmp_path / "new" / "deeper" / "m.npz"
+    assert margins_cli._export(None, str(target), "supercav margins") == 0
+    out = capsys.readouterr().out
+    assert target.is_file() and f"made the folder {target.parent}, which did not exist" in out, out
+    assert margins_cli._export(None, str(target), "supercav margins") == 0  # the folder exists now: not said again
+    assert "made the folder" not in capsys.readouterr().out
+
+
+def test_an_export_path_through_a_file_or_onto_a_folder_is_refused_before_the_analysis(monkeypatch, tmp_path, capsys):
+    # reference: exit 2 with a message naming the path and the parent that is a file, before the (seconds-long)
+    # analysis, as --out's output_folder_problem (it failed after the analysis with "[Errno 17] File exists")
+    def no_analysis(*args, **kwargs):
+        raise AssertionError("analysed before the export path was checked")
+
+    monkeypatch.setattr(margins_cli, "analyse", no_analysis)
+    monkeypatch.setattr(margins_cli, "rig_analyse", no_analysis)
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    for argv in (["--cone-angle", "40"], ["--rig"]):
+        assert margins_cli.margins_main([*argv, "--export", str(blocker / "m.npz")]) == 2
+        err = capsys.readouterr().err
+        assert f"--export {blocker / 'm.npz'}: {blocker} is a file, not a folder" in err, err
+    folder = tmp_path / "folder.npz"
+    folder.mkdir()
+    assert margins_cli.margins_main(["--cone-angle", "40", "--export", str(folder)]) == 2
+    assert f"--export {folder}: is a folder, not a file" in capsys.readouterr().err
