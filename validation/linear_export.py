@@ -9,7 +9,8 @@
   this form (docs/linearisation.md section 8): then only the state-space form is written;
 * the **state-space form** the margins are computed on (``ct.StateSpace``: the block with each delayed signal
   through a Pade approximant of the chosen order, ``ct.pade(1, n)`` realised by ``ct.tf2ss`` with A and B divided by
-  tau, states ``delay_<signal>_x[k]``, and with ``--gas balance`` the gas balance's states), with its state, input
+  tau, states ``delay_<signal>_x[k]``, and with ``--gas balance`` the gas balance's states; the states no input drives
+  or no output sees removed, :func:`dead_states`, named in ``<block>_removed_states``), with its state, input
   and output names and the units of its inputs and outputs; for the vehicle also the depth-mode plant of the
   printout's depth-mode loop (``depth_modes``: the fast modes residualised, :func:`validation.linear.depth_mode_plant`);
 * for the vehicle, the **law (16)/(17)** as a gain row, ``delta_z - delta_z* = K y`` with ``y`` the longitudinal
@@ -86,7 +87,9 @@ _DESCRIPTION = (
     "Exact-delay form <block>_delay_*: dx/dt = A x + B u + E w(t - tau), w = C x + D u, tau = transit_time_s "
     "(the cavitator signals w lay the cavity at the transom one transit time later; no approximation). "
     "State-space form <block>_A.._D: the same block with each delayed signal through a Pade approximant of order "
-    "pade_order (and, with gas = 'balance', the gas balance's states), outputs = the block's states. "
+    "pade_order (and, with gas = 'balance', the gas balance's states), outputs = the block's states; states that no "
+    "input drives or no output sees are removed (<block>_removed_states: with cavity_axis_lift = current the delay "
+    "states of the delayed cavitator lift, which nothing uses; the transfer function is unchanged). "
     "Vehicle: the law (16)/(17) is delta_z - delta_z* = gain_K @ y, y = longitudinal outputs; the loop broken at "
     "delta_z is L = -K G. Exact-delay transfer function: G(s) = (s I - A - exp(-s tau) E C)^-1 (B + exp(-s tau) E D). "
     "Modes *_roots: roots of the exact-delay characteristic equation that Pade poles stand for, Newton-refined "
@@ -416,11 +419,56 @@ def provenance_entries(package_dir=None) -> dict:
             "source_note": f"git checkout {root}" + (" with uncommitted changes to tracked files" if dirty else "")}
 
 
+def dead_states(a, b, c) -> list[int]:
+    """Indices of the states of ``dx/dt = a x + b u, y = c x + d u`` that are structurally unobservable or
+    uncontrollable: the largest set S with ``c[:, S] = 0`` and ``a[not S, S] = 0`` (nothing outside S, and no output,
+    reads S), joined with the largest set with ``b[S, :] = 0`` and ``a[S, not S] = 0`` (no input, and nothing outside
+    S, drives S). Exact zeros only: such states can be removed without changing the transfer function at all (the
+    Kalman decomposition, e.g. [Kailath 1980, Linear Systems, section 2.4]; here by the sparsity pattern, not by a
+    rank test with a tolerance).
+
+    In the Pade forms of the model these are the delay states of a delayed signal that the block does not use: with
+    ``cavity_axis_lift`` = current (the default) the cavity's axis bends with the current cavitator lift, so the lift
+    signals delayed by one transit time, ``cavitator_lift_vertical`` / ``_lateral``, enter nowhere (their column of
+    the exact-delay form's ``E`` is zero) and their Pade chains (``pade_order`` states each) are unobservable.
+    """
+    a, b, c = (np.asarray(m, dtype=float) for m in (a, b, c))
+    n = a.shape[0]
+
+    def largest(reads, others):  # the largest set S whose states are read by no row of `reads` and no state outside S
+        inside = np.array([not np.any(reads[:, j]) for j in range(n)], dtype=bool)
+        changed = True
+        while changed:
+            changed = False
+            for j in np.flatnonzero(inside):
+                if np.any(others[~inside, j]):
+                    inside[j], changed = False, True
+        return inside
+
+    unobservable = largest(c != 0.0, a != 0.0)
+    uncontrollable = largest((b != 0.0).T, (a != 0.0).T)
+    return [int(j) for j in np.flatnonzero(unobservable | uncontrollable)]
+
+
+def without_dead_states(system):
+    """``system`` (``ct.StateSpace``) without its :func:`dead_states`, names kept, and the names removed."""
+    import control as ct
+
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (system.A, system.B, system.C, system.D))
+    dead = set(dead_states(a, b, c))
+    keep = [j for j in range(a.shape[0]) if j not in dead]
+    names = list(system.state_labels)
+    reduced = ct.ss(a[np.ix_(keep, keep)], b[keep, :], c[:, keep], d, states=[names[j] for j in keep],
+                    inputs=list(system.input_labels), outputs=list(system.output_labels), name=system.name)
+    return reduced, [names[j] for j in sorted(dead)]
+
+
 def _block(prefix: str, system, part: dict, state_units, core: dict, jacobians=None) -> dict:
-    """The entries of one block: its state-space form ``system`` (outputs: the block's states, ``state_units``),
-    given ``jacobians`` its exact-delay form (:func:`validation.linear.core_blocks` of ``part``), and the
+    """The entries of one block: its state-space form ``system`` (outputs: the block's states, ``state_units``) without
+    its dead states (:func:`without_dead_states`; their names in ``<prefix>_removed_states``), given ``jacobians`` its exact-delay form (:func:`validation.linear.core_blocks` of ``part``), and the
     conventions of every label (``<prefix>_signal_conventions``, :func:`signal_conventions` of ``core``)."""
     inputs = [INPUT_UNITS[k] for k in part["inputs"]]
+    system, removed = without_dead_states(system)
     record = {
         f"{prefix}_A": np.asarray(system.A, dtype=float), f"{prefix}_B": np.asarray(system.B, dtype=float),
         f"{prefix}_C": np.asarray(system.C, dtype=float), f"{prefix}_D": np.asarray(system.D, dtype=float),
@@ -429,6 +477,8 @@ def _block(prefix: str, system, part: dict, state_units, core: dict, jacobians=N
         f"{prefix}_output_units": list(state_units),
         f"{prefix}_poles": np.sort_complex(np.linalg.eigvals(np.asarray(system.A, dtype=float))),
     }
+    if removed:  # (absent when none: an empty name list does not survive every format as a list)
+        record[f"{prefix}_removed_states"] = removed
     if jacobians is not None:
         a, b, e, c, d = core_blocks(jacobians, part)
         names = part.get("state_names", STATES)
@@ -491,7 +541,9 @@ def linear_model_record(result, *, command: str = "", settings: dict | None = No
             "law": f"({trim.stabilizer.law})", "gain_K": np.asarray(result.gain, dtype=float),
             "gain_signals": list(result.longitudinal.output_labels),
             "gain_units": ["rad/m", "rad s/m", "1", "s"],
-            "closed_loop_A": np.asarray(closed_loop(result.longitudinal, result.gain).A, dtype=float),
+            # of the exported longitudinal form (its dead states removed, as in _block)
+            "closed_loop_A": np.asarray(closed_loop(without_dead_states(result.longitudinal)[0], result.gain).A,
+                                        dtype=float),
             "open_loop_roots": np.asarray(result.open_loop_roots, dtype=complex),
             "closed_loop_roots": np.asarray(result.closed_loop_roots, dtype=complex),
         })

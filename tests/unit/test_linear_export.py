@@ -56,6 +56,22 @@ def _same_record(back: dict, record: dict) -> None:
             assert back[name] == value, name
 
 
+#: Relative tolerance [1] on poles of the exported form against the analysis' (1e-9 until the dead states were removed,
+#: 2026-12-14): the analysis' matrix has each Pade pole three times (three identical chains), where round-off moves the
+#: eigenvalues by up to 1.7e-9 relative (measured: -203.930418 +- 41.642336j at 40 deg); the exported form has them
+#: twice and is the more accurate of the two.
+POLE_RTOL = 1e-8
+
+
+def _with_removed_poles(record: dict, block: str, poles) -> np.ndarray:
+    """``poles`` of a block's exported form with the poles of its removed delay chains (``<block>_removed_states``,
+    the Pade chain of one delayed signal each, validation.linear.delay_system) put back: the analysis' poles."""
+    signals = sorted({name[len("delay_"):name.rindex("_x[")] for name in record.get(f"{block}_removed_states", [])})
+    chains = [np.linalg.eigvals(np.asarray(lin.delay_system(record["transit_time_s"], record["pade_order"], signal).A,
+                                           dtype=float)) for signal in signals]
+    return np.sort_complex(np.concatenate([np.asarray(poles), *chains]))
+
+
 @pytest.mark.parametrize("suffix", export.EXPORT_FORMATS)
 def test_every_format_gives_back_the_record(vehicle, rig, tmp_path, suffix):
     # reference: the record written; tolerance: exact (binary formats keep the doubles; JSON writes them in full)
@@ -68,11 +84,15 @@ def test_the_state_space_form_is_the_printouts(vehicle):
     # reference: validation.linear.analyse at the 40 deg balance (the numbers supercav margins prints);
     # tolerance 1e-9 relative on the poles (eigenvalues of the same matrices), 1e-12 on the frequency response
     result, record = vehicle
-    poles = np.sort_complex(np.linalg.eigvals(record["longitudinal_A"]))
-    np.testing.assert_allclose(poles, result.open_loop_poles, rtol=1e-9)
-    closed = np.sort_complex(np.linalg.eigvals(record["closed_loop_A"]))
-    np.testing.assert_allclose(closed, result.closed_loop_poles, rtol=1e-9)
-    np.testing.assert_allclose(record["longitudinal_poles"], result.open_loop_poles, rtol=1e-9)
+    # (the file's form lacks the 6 dead delay states of the delayed lift, whose Pade poles the analysis keeps:
+    # test_the_exported_forms_without_their_dead_states_have_the_unreduced_response; tolerance POLE_RTOL)
+    poles = np.linalg.eigvals(record["longitudinal_A"])
+    np.testing.assert_allclose(_with_removed_poles(record, "longitudinal", poles), result.open_loop_poles, rtol=POLE_RTOL)
+    closed = np.linalg.eigvals(record["closed_loop_A"])
+    np.testing.assert_allclose(_with_removed_poles(record, "longitudinal", closed), result.closed_loop_poles,
+                               rtol=POLE_RTOL)
+    np.testing.assert_allclose(_with_removed_poles(record, "longitudinal", record["longitudinal_poles"]),
+                               result.open_loop_poles, rtol=POLE_RTOL)
     plant = export.state_space(record, "longitudinal")
     assert list(plant.output_labels) == record["gain_signals"] == ["height", "vertical_velocity", "pitch", "pitch_rate"]
     loop = lin.loop_transfer(plant, record["gain_K"])  # L = -K G from the file's entries alone
@@ -116,8 +136,15 @@ def test_the_rig_file_has_each_gas_model(rig, tmp_path):
     results, record = rig
     assert record["kind"] == "rig" and record["contact"] == results["frozen"].trim.contact
     for gas, analysis in results.items():
-        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(record[f"rig_{gas}_A"])), analysis.poles,
-                                   rtol=1e-9)
+        if gas == "balance":
+            # the gas balance's cell chains make this block's eigenvalues ill-conditioned (removing the exactly
+            # decoupled lift chain moves some of them by 2 %): its A is the analysis' without those rows and columns
+            names = list(analysis.plant.state_labels)
+            keep = [names.index(name) for name in record["rig_balance_states"]]
+            np.testing.assert_array_equal(record["rig_balance_A"], np.asarray(analysis.plant.A)[np.ix_(keep, keep)])
+            continue
+        np.testing.assert_allclose(_with_removed_poles(record, f"rig_{gas}", np.linalg.eigvals(record[f"rig_{gas}_A"])),
+                                   analysis.poles, rtol=POLE_RTOL)
         np.testing.assert_array_equal(record[f"rig_{gas}_roots"], analysis.roots)
     assert "rig_balance_delay_A" not in record  # the gas balance's memory is not of the exact-delay form
     tau = record["transit_time_s"]
@@ -199,8 +226,12 @@ def test_with_the_gas_balance_only_the_state_space_form_is_written():
     result = lin.analyse(lin.cached_analysis(CONE).trim, lin.DEFAULT_PADE_ORDER, gas="balance")
     record = export.linear_model_record(result)
     assert "longitudinal_delay_A" not in record and "lateral_delay_A" in record
-    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(record["longitudinal_A"])), result.open_loop_poles,
-                               rtol=1e-9)
+    # the gas balance's cell chains make the eigenvalues ill-conditioned (removing the exactly decoupled lift chain
+    # moves some by 1.2e-4 relative): the file's A is the analysis' without the removed rows and columns
+    names = list(result.longitudinal.state_labels)
+    keep = [names.index(name) for name in record["longitudinal_states"]]
+    assert len(keep) == len(names) - lin.DEFAULT_PADE_ORDER
+    np.testing.assert_array_equal(record["longitudinal_A"], np.asarray(result.longitudinal.A)[np.ix_(keep, keep)])
     assert record["gas"] == "balance" and math.isfinite(record["sigma"])
     assert isinstance(export.state_space(record, "longitudinal"), ct.StateSpace)
 
@@ -269,3 +300,51 @@ def test_an_export_path_through_a_file_or_onto_a_folder_is_refused_before_the_an
     folder.mkdir()
     assert margins_cli.margins_main(["--cone-angle", "40", "--export", str(folder)]) == 2
     assert f"--export {folder}: is a folder, not a file" in capsys.readouterr().err
+
+
+def test_the_exported_forms_without_their_dead_states_have_the_unreduced_response(vehicle, rig):
+    # reference: the unreduced Pade forms of validation.linear (analyse, rig_analyse: the interconnection of the core
+    # with one Pade chain per delayed signal); tolerance 1e-9 relative on the frequency response (a removal of exactly
+    # decoupled states changes it by round-off only). With cavity_axis_lift = current (the default) the delayed
+    # cavitator lift enters nowhere (its column of the exact-delay E is zero), so its 6 Pade states are unobservable:
+    # exactly those are removed, from every block
+    result, record = vehicle
+    results, rig_record = rig
+    omega = np.array([0.1, 1.0, 10.0, 100.0, 300.0, 1000.0])
+    pairs = [(record, "longitudinal", result.longitudinal), (record, "lateral", result.lateral)]
+    pairs += [(rig_record, f"rig_{gas}", analysis.plant) for gas, analysis in results.items()]
+    for file, block, unreduced in pairs:
+        lift = "cavitator_lift_lateral" if block == "lateral" else "cavitator_lift_vertical"
+        removed = [f"delay_{lift}_x[{k}]" for k in range(file["pade_order"])]
+        assert file[f"{block}_removed_states"] == removed, block
+        assert len(file[f"{block}_states"]) == len(unreduced.state_labels) - len(removed), block
+        assert not set(removed) & set(file[f"{block}_states"]), block
+        if f"{block}_delay_E" in file:  # the reason: the delayed lift's column of E is zero
+            assert not np.any(file[f"{block}_delay_E"][:, file[f"{block}_delay_signals"].index(lift)]), block
+        exported = export.state_space(file, block)
+        for w in omega:
+            np.testing.assert_allclose(exported(1j * w), unreduced(1j * w), rtol=1e-9, atol=0.0,
+                                       err_msg=f"{block} at {w} rad/s")
+
+
+def test_nothing_is_removed_when_the_delayed_lift_bends_the_cavity():
+    # reference: cavity_axis_lift = section (docs/physics-cavity.md: each section's axis bent by the lift at its birth,
+    # eq. 9), where the delayed lift enters the transom's cavity (its column of E is non-zero): no dead states
+    from validation.margins_cli import PAPER_GAINS
+
+    trim = lin.trim_point(CONE, {"cavity_axis_lift": 0}, PAPER_GAINS)
+    record = export.linear_model_record(lin.analyse(trim, lin.DEFAULT_PADE_ORDER))
+    assert "longitudinal_removed_states" not in record and "lateral_removed_states" not in record
+    assert len(record["longitudinal_states"]) == 4 + 3 * lin.DEFAULT_PADE_ORDER
+
+
+def test_dead_states_finds_both_kinds_exactly():
+    # reference: the definition (a state read by no output and no other state; one driven by no input and no other
+    # state); a coupling of 1e-300 is a coupling
+    a = np.array([[-1.0, 0.0, 0.0, 0.0], [0.0, -2.0, 0.0, 0.0], [0.0, 0.0, -3.0, 0.0], [1.0, 0.0, 1e-300, -4.0]])
+    b = np.array([[1.0], [0.0], [1.0], [0.0]])
+    c = np.array([[1.0, 1.0, 0.0, 0.0]])
+    # state 1: no input, nothing drives it (uncontrollable); state 3: driven, but no output and no state reads it
+    # (unobservable); state 2 drives state 3 only, which nobody sees (unobservable with it)
+    assert export.dead_states(a, b, c) == [1, 2, 3]
+    assert export.dead_states(a, b, np.ones((1, 4))) == [1]
