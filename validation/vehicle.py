@@ -477,7 +477,7 @@ def open_loop_diverged(run: Run, reference: float) -> bool:
     return run.event is None and depth_change(run) > reference and depth_error_growth(run) >= OPEN_LOOP_GROWTH_PER_100M
 
 
-def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
+def fig9_checks(open_loop: dict, closed_loop: dict, criteria: dict | None = None) -> list[Check]:
     """Fig. 9 checks for every cone angle run: open loop diverges, law (16)/(17) holds the depth.
 
     "Diverges": a divergence event (:data:`DIVERGENCE_EVENTS`), or a depth error that is at least
@@ -495,14 +495,16 @@ def fig9_checks(open_loop: dict, closed_loop: dict) -> list[Check]:
     the review of 2026-12-12).
 
     Each check's ``criterion`` states its rule in words from the same constants (the report shows it in
-    place of the tolerance 0, which a threshold check does not use).
+    place of the tolerance 0, which a threshold check does not use). ``criteria``: :func:`open_loop_criteria` of
+    these runs when the caller has it (:func:`run` computes it once for this, :func:`fig9_step_checks` and the
+    figure), else computed here.
     """
     open_criterion = (f"value > reference (= {OPEN_LOOP_GROWTH_FACTOR:g} × the stabilised run's) and still "
                       f"growing ≥ {OPEN_LOOP_GROWTH_PER_100M:g}× per 100 m in a run no other event "
                       f"stopped; or a divergence event")
     closed_criterion = f"value < reference (= {CLOSED_LOOP_LIMIT:g} m) and no event"
     checks = []
-    criteria = open_loop_criteria(open_loop, closed_loop)
+    criteria = open_loop_criteria(open_loop, closed_loop) if criteria is None else criteria
     for beta, run in open_loop.items():
         held_run = closed_loop[beta]
         value, held = depth_change(run), depth_change(held_run)
@@ -797,17 +799,19 @@ def fig13_checks(runs) -> list[Check]:
                      "the cavitation drag growth'" if held["c_x"].iloc[-1] > held["c_x"].iloc[0] else ""))]
 
 
-def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict) -> list[Check]:
+def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict,
+                     criteria: dict | None = None) -> list[Check]:
     """``fig9/open_loop_step_doubled/<beta>``: Fig. 9 a's verdict does not depend on the step. Each open loop of
     :func:`fig9_runs` (at :data:`STABILITY_INTERNAL_STEP`) is repeated at twice the step (``open_loop_coarse``) and
     judged by :func:`open_loop_diverged` against the same reference (10 x the stabilised run at the fine step).
     Value 1 when both steps give the same verdict, 0 when not; the note gives both max |H - H0| (the amplitude
     itself converges at first order only, :data:`STABILITY_INTERNAL_STEP`). A numerical verification (the code
-    against itself at another step), tagged so."""
+    against itself at another step), tagged so. ``criteria``: :func:`open_loop_criteria` of ``open_loop`` and
+    ``closed_loop`` when the caller has it (as :func:`fig9_checks`), else computed here."""
     from .report import tagged_note
 
     checks = []
-    criteria = open_loop_criteria(open_loop, closed_loop)
+    criteria = open_loop_criteria(open_loop, closed_loop) if criteria is None else criteria
     for beta, run in open_loop.items():
         coarse = open_loop_coarse[beta]
         reference = criteria[beta][0]
@@ -843,9 +847,9 @@ def run(out_dir=None, progress=print) -> list[Check]:
     progress(f"vehicle: Fig. 9 (stability, {2 * len(FIG9_CONE_ANGLES)} runs of {RUN_DISTANCE:g} m at h = "
              f"{STABILITY_INTERNAL_STEP * 1e3:g} ms, the open loops again at twice the step)")
     open_loop, closed_loop = fig9_runs()
-    checks += fig9_checks(open_loop, closed_loop)
     open_loop_coarse, _ = fig9_runs(internal_step=2.0 * STABILITY_INTERNAL_STEP, loops=(False,))
-    checks += fig9_step_checks(open_loop, closed_loop, open_loop_coarse)
+    fig9_list, criteria = fig9_all_checks(open_loop, closed_loop, open_loop_coarse)
+    checks += fig9_list
     progress(f"vehicle: section 7 beyond Fig. 9 ({len(DEPARTURE_CONE_ANGLES)} open-loop runs of "
              f"{DEPARTURE_DISTANCE:g} m)")
     long_runs = departure_runs()
@@ -864,8 +868,16 @@ def run(out_dir=None, progress=print) -> list[Check]:
     checks = [_tagged(check) for check in checks]
     if out is not None:
         _write_figures(out, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame, depth_step,
-                       long_runs, mass_centre_frame)
+                       long_runs, mass_centre_frame, criteria)
     return checks
+
+
+def fig9_all_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict) -> tuple[list[Check], dict]:
+    """:func:`fig9_checks` then :func:`fig9_step_checks` of the Fig. 9 runs, with :func:`open_loop_criteria` computed
+    once for both (each computed it for the same runs until 2026-12-14), and that criteria dict (for the figure)."""
+    criteria = open_loop_criteria(open_loop, closed_loop)
+    return (fig9_checks(open_loop, closed_loop, criteria)
+            + fig9_step_checks(open_loop, closed_loop, open_loop_coarse, criteria)), criteria
 
 
 #: Checks whose disagreement is known and documented in docs/vehicle.md (tagged "not reproduced"
@@ -891,8 +903,10 @@ def _tagged(check: Check) -> Check:
 
 
 def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_runs, cone_frame=None,
-                   depth_step=None, long_runs=None, mass_centre_frame=None) -> None:
-    """Draw the vehicle figures into the report's figure folder and register their captions."""
+                   depth_step=None, long_runs=None, mass_centre_frame=None, criteria=None) -> None:
+    """Draw the vehicle figures into the report's figure folder and register their captions (``criteria``: the Fig. 9
+    runs' :func:`open_loop_criteria`, computed here when not given)."""
+    criteria = open_loop_criteria(open_loop, closed_loop) if criteria is None else criteria
     from . import figures_vehicle
     from .report import figure_path, register_figure
 
@@ -903,8 +917,7 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          "Balanced rotary angle and pitch against the cone angle (section 6), simulated and Table 3",
          *table3_figure_comparison(), "Table 3"),
         ("fig9", lambda path: figures_vehicle.fig9_figure(open_loop, closed_loop[40.0], path,
-                                                          Vehicle().length, CLOSED_LOOP_LIMIT,
-                                                          open_loop_criteria(open_loop, closed_loop)),
+                                                          Vehicle().length, CLOSED_LOOP_LIMIT, criteria),
          "Simulated pitch and deflection y / L over 500 m from the balanced start (every run seeded with a "
          f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
          f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case); "

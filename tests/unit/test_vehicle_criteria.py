@@ -316,3 +316,25 @@ def test_the_table3_figure_names_what_table3_checks_checks():
     assert [f"table3/psi/{beta}" for beta in valued.group(1).split(", ")] == [i for i in ids if "/psi/" in i]
     assert [f"table3/sign/{beta}" for beta in valued.group(2).split(", ")] == [i for i in ids if "/sign/" in i]
     assert "not compared" not in compared and "10 %" in tolerance and "5 %" in tolerance
+
+
+def test_the_fig9_checks_compute_the_open_loop_criteria_once(monkeypatch):
+    """vehicle.run's Fig. 9 part (vehicle.fig9_all_checks, 2026-12-14): fig9_checks and fig9_step_checks each computed
+    open_loop_criteria for the same runs; now once, with the same checks (ids, values, references, statuses, notes:
+    exact equality with the two functions called alone) and the same criteria for the figure. Synthetic runs of
+    test_step_doubled_check_asks_for_the_same_verdict at two cone angles, one coarse open loop growing, one not."""
+    distance = np.arange(0.0, 500.5, 0.5)
+    fine = {beta: _stepped(synthetic_run(distance, 10.0 + 0.3 * np.exp((distance - 500.0) / 100.0)), 1e-4)
+            for beta in (40.0, 60.0)}
+    held = {beta: _stepped(synthetic_run(distance, 10.0 + 3e-4 * distance / 500.0), 1e-4) for beta in fine}
+    coarse = {40.0: _stepped(synthetic_run(distance, 10.0 + COARSE_OPEN_LOOPS["growing"](distance)), 2e-4),
+              60.0: _stepped(synthetic_run(distance, 10.0 + COARSE_OPEN_LOOPS["not growing"](distance)), 2e-4)}
+    alone = vehicle.fig9_checks(fine, held) + vehicle.fig9_step_checks(fine, held, coarse)
+    expected_criteria = vehicle.open_loop_criteria(fine, held)
+    calls = []
+    original = vehicle.open_loop_criteria
+    monkeypatch.setattr(vehicle, "open_loop_criteria", lambda *args: calls.append(args) or original(*args))
+    together, criteria = vehicle.fig9_all_checks(fine, held, coarse)
+    assert len(calls) == 1
+    assert together == alone and criteria == expected_criteria
+    assert [check.status for check in together if "step_doubled" in check.id] == ["pass", "fail"]
