@@ -86,14 +86,17 @@ TAIL_SLAP_CONVERGED_STEP = 2.0e-4
 #: with the depth stabiliser (16)/(17) and without it (``delta_z_from_balance``, open loop), ``lambda`` the largest
 #: |eigenvalue| of its angular-rate Jacobian (:meth:`Simulation.rate_jacobian`). MEASURED 2026-12-14 (bisection on
 #: inertia_y, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and
-#: none, which the 0.1 ms runs of the same vehicles never have): with the stabiliser inertia_y = 577 / 281 / 58 kg m^2
-#: at h = 1 / 0.5 / 0.1 ms, h |lambda| = 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2 at 1 / 0.5 / 0.25 ms,
-#: h |lambda| = 0.458 / 0.448 / 0.471. Below the boundary the afterbody chatters on the cavity wall (planing force
-#: 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms), with no model stop. It is not the RK4 limit of the
-#: rigid body (below): the explicit step-by-step coupling with the cavity and the stabiliser's command held over a step
-#: make it 6-12 times lower (mechanism not isolated). ASSUMPTION: other vehicles share these numbers.
-STEP_RATE_LIMIT_STABILISED = 0.24
-STEP_RATE_LIMIT_OPEN = 0.45
+#: none, which the 0.1 ms runs of the same vehicles never have), with the time loop of stage-aged sections and the
+#: mid-step cavity pressure (e1dd041, c642799): with the stabiliser inertia_y = 550.6 / 272.1 / 54.4 kg m^2 at h = 1 /
+#: 0.5 / 0.1 ms, h |lambda| = 0.252 / 0.255 / 0.255; open loop 18.3 / 7.25 kg m^2 at 1 / 0.5 ms, h |lambda| = 0.93 /
+#: 1.17 (the lower taken). With the time loop before (the snapshot moved with the cavitator): 577 / 281 / 58 kg m^2,
+#: 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2, 0.458 / 0.448 / 0.471. Below the boundary the afterbody
+#: chatters on the cavity wall (planing force 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms, before),
+#: with no model stop. It is not the RK4 limit of the rigid body (below): the explicit step-by-step coupling with the
+#: cavity and the stabiliser's command held over a step make it 3-11 times lower (mechanism not isolated).
+#: ASSUMPTION: other vehicles share these numbers.
+STEP_RATE_LIMIT_STABILISED = 0.25
+STEP_RATE_LIMIT_OPEN = 0.93
 #: RK4's stability boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW]
 #: section IV.2, Fig. 2.1), the limit of the roll mode: its damping (the fins' roll control) acts within the RK4 stages.
 #: MEASURED 2026-12-14 (bisection on inertia_x, 0.5 s runs with a 0.01 rad/s roll-rate seed; unstable: a model stop or
@@ -101,7 +104,7 @@ STEP_RATE_LIMIT_OPEN = 0.45
 #: 2.770 and 2.795.
 STEP_RATE_LIMIT_ROLL = 2.7853
 #: Share [1] of the boundary above which :attr:`Simulation.step_stability_warning` cautions (CHOICE: a 15 % margin
-#: for the estimate's spread, 0.239-0.247 and 0.448-0.471 above; the section 5 vehicle at the default 1 ms is at 0.64
+#: for the estimate's spread, 0.252-0.255 and 0.93-1.17 above; the section 5 vehicle at the default 1 ms is at 0.62
 #: of it in pitch, h |lambda| = 0.154, and at 0.02 of it in roll).
 STEP_RATE_MARGIN = 0.85
 #: Angular-rate step [rad/s] of the central differences of :meth:`Simulation.rate_jacobian` (CHOICE: 1e-4 rad/s moves

@@ -64,10 +64,11 @@ def test_the_fmu_cautions_once_about_a_tail_slap_at_the_default_step(make):  # n
     assert vehicle.get("model_running")
 
 
-@pytest.mark.parametrize("values, cautioned", [({"inertia_y": 577.0}, True), ({}, False)])
+@pytest.mark.parametrize("values, cautioned", [({"inertia_y": 540.0}, True), ({}, False)])
 def test_the_fmu_cautions_once_at_initialisation_about_a_step_beyond_the_rate_damping_boundary(make, values,  # noqa: F811
                                                                                                cautioned):
-    """Review of 2026-12-14: the section 5 vehicle with inertia_y below 577 kg m^2 chatters on the cavity wall at the
+    """Review of 2026-12-14: the section 5 vehicle with inertia_y below 550.6 kg m^2 (577 with the time loop before
+    that day's) chatters on the cavity wall at the
     default 1 ms (the measured boundary, tests/unit/test_step_stability_caution.py) with fmi2OK and no message.
     Reference: Simulation.step_stability_warning; one warning at fmi2ExitInitializationMode, none at the defaults,
     the steps still OK."""
@@ -77,5 +78,5 @@ def test_the_fmu_cautions_once_at_initialisation_about_a_step_beyond_the_rate_da
     cautions = [m for m in vehicle.messages if "too large for this vehicle's" in m]
     assert len(cautions) == int(cautioned), vehicle.messages
     if cautioned:
-        assert "inertia_y = 577 kg m^2" in cautions[0] and "logged once, at initialisation" in cautions[0], cautions[0]
+        assert "inertia_y = 540 kg m^2" in cautions[0] and "logged once, at initialisation" in cautions[0], cautions[0]
     assert vehicle.get("model_running")

@@ -1,14 +1,16 @@
 """Simulation.step_stability_warning: an internal step beyond the stability boundary of the vehicle's rate damping.
 
 Reference (measured 2026-12-14, supercav_fmu/simulation.py STEP_RATE_LIMIT_*; docs/fmi.md "Bad input and model
-stops"): the section 5 vehicle at 40 deg, default parameters, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s.
-Bisection on inertia_y at the default 1 ms: unstable (planing contact on and off, none in the 0.1 ms run) below
-577 kg m^2 (576.8-577.1) with the depth stabiliser, where h |lambda| = 0.240 (|lambda| the largest |eigenvalue| of
-the angular-rate Jacobian); 281 kg m^2 at 0.5 ms (0.247), 58 kg m^2 at 0.1 ms (0.239); without the stabiliser 37 kg m^2
-at 1 ms (0.458). The default inertia_y = 900 kg m^2 gives h |lambda| = 0.154. Roll: unstable below inertia_x = 0.1703-
-0.1719 kg m^2 at 1 ms, h |lambda| = 2.795-2.770, RK4's real-axis boundary 2.7853. The caution fires above 0.85 of the
-boundary (STEP_RATE_MARGIN). Tolerances: the thresholds exactly as measured (bisection to 0.5 kg m^2), h |lambda| to
-0.005 (the differences' spread between steps 1e-3 and 1e-5 rad/s is 2e-10).
+stops"): the section 5 vehicle at 40 deg, default parameters, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s,
+with the time loop of stage-aged sections and the mid-step cavity pressure. Bisection on inertia_y at the default
+1 ms: unstable (planing contact on and off, none in the 0.1 ms run) below 550.6 kg m^2 (550.5-550.8) with the depth
+stabiliser, where h |lambda| = 0.252 (|lambda| the largest |eigenvalue| of the angular-rate Jacobian); 272.1 kg m^2
+at 0.5 ms (0.255), 54.4 kg m^2 at 0.1 ms (0.255); without the stabiliser 18.3 kg m^2 at 1 ms (0.928; 1.17 at 0.5 ms).
+(With the time loop before: 577 / 281 / 58 kg m^2, 0.240 / 0.247 / 0.239; open loop 37 kg m^2, 0.458.) The default
+inertia_y = 900 kg m^2 gives h |lambda| = 0.154. Roll: unstable below inertia_x = 0.1703-0.1719 kg m^2 at 1 ms,
+h |lambda| = 2.795-2.770, RK4's real-axis boundary 2.7853. The caution fires above 0.85 of the boundary
+(STEP_RATE_MARGIN). Tolerances: the thresholds exactly as measured (bisection to 0.5 kg m^2), h |lambda| to 0.005
+(the differences' spread between steps 1e-3 and 1e-5 rad/s is 2e-10).
 """
 
 from __future__ import annotations
@@ -40,10 +42,10 @@ def test_the_default_vehicle_at_1_ms_has_no_caution():
     assert _step_number(sim) == pytest.approx(0.154, abs=0.005)
 
 
-@pytest.mark.parametrize("parameters, limit", [({"inertia_y": 577.0}, simulation.STEP_RATE_LIMIT_STABILISED),
-                                               ({"inertia_y": 281.0, "internal_step": 5.0e-4},
+@pytest.mark.parametrize("parameters, limit", [({"inertia_y": 550.6}, simulation.STEP_RATE_LIMIT_STABILISED),
+                                               ({"inertia_y": 272.1, "internal_step": 5.0e-4},
                                                 simulation.STEP_RATE_LIMIT_STABILISED),
-                                               ({"inertia_y": 37.0, "autopilot": False, "delta_z_from_balance": True},
+                                               ({"inertia_y": 18.3, "autopilot": False, "delta_z_from_balance": True},
                                                 simulation.STEP_RATE_LIMIT_OPEN)])
 def test_the_caution_fires_at_the_measured_pitch_boundary(parameters, limit):
     sim = _start(**parameters)
@@ -57,13 +59,13 @@ def test_the_caution_fires_at_the_measured_pitch_boundary(parameters, limit):
 
 
 def test_no_caution_inside_the_margin_open_loop():
-    # 45 kg m^2 open loop: h |lambda| = 0.376 < 0.85 x 0.45 (and stable at 1 ms: the boundary is 37 kg m^2)
-    assert _start(inertia_y=45.0, autopilot=False, delta_z_from_balance=True).step_stability_warning is None
+    # 25 kg m^2 open loop: h |lambda| = 0.676 < 0.85 x 0.93 (and stable at 1 ms: the boundary is 18.3 kg m^2)
+    assert _start(inertia_y=25.0, autopilot=False, delta_z_from_balance=True).step_stability_warning is None
 
 
 def test_the_caution_tells_the_unstable_run_from_the_stable_one():
-    # the measured behaviour itself (0.5 s, 1 ms): at 560 kg m^2 (cautioned) the contact chatters, at 900 it does not
-    for inertia, chatters in ((560.0, True), (900.0, False)):
+    # the measured behaviour itself (0.5 s, 1 ms): at 540 kg m^2 (cautioned) the contact chatters, at 900 it does not
+    for inertia, chatters in ((540.0, True), (900.0, False)):
         sim = _start(inertia_y=inertia, initial_pitch_rate=SEED)
         assert (sim.step_stability_warning is not None) is chatters
         assert sim.run(stop_time=0.5) is None
