@@ -107,8 +107,15 @@ CAVITATOR_FIELDS = ("pos_x", "pos_y", "pos_z", "dir_x", "dir_y", "dir_z", "speed
                     "base_diameter", "cone_angle", "frontal_factor",
                     "offset0_x", "offset0_y", "offset0_z", "offset1_x", "offset1_y", "offset1_z",
                     "offset2_x", "offset2_y", "offset2_z",
+                    "stage_time", "stage_acceleration", "stage_depth_gain", "stage_depth_at_centre",
                     "valid")
 _NC = len(CAVITATOR_FIELDS)
+#: Indices of the stage fields: the query of an RK4 stage ``stage_time`` [s] after the snapshot ages every section it
+#: reads by it (:func:`_stage_area`; 0 in the stored cavitator: the snapshot itself).
+_C_STAGE = CAVITATOR_FIELDS.index("stage_time")
+_C_ACC = CAVITATOR_FIELDS.index("stage_acceleration")
+_C_GAIN = CAVITATOR_FIELDS.index("stage_depth_gain")
+_C_CENTRE = CAVITATOR_FIELDS.index("stage_depth_at_centre")
 
 #: Where p_inf of a section is taken: "path" = at the depth of its birth point on the cavitator
 #: path (default; the steady limit is eq. (7) to round-off), "centre" = at the depth of its centre
@@ -267,12 +274,14 @@ def _query_point_from(v, cavitator, time, px, py, pz, first):
         e_a = v[_PLANE, j + 1] - (px * newer[_DX] + py * newer[_DY] + pz * newer[_DZ])
         span = e_a - eta_j
         s = e_a / span
-        slope_a = newer[_SD] / newer[_V] * span
-        slope_b = older[_SD] / older[_V] * span
+        area_a, rate_a = _stage_area(newer, cavitator, time)
+        area_b, rate_b = _stage_area(older, cavitator, time)
+        slope_a = rate_a / newer[_V] * span
+        slope_b = rate_b / older[_V] * span
         s2 = s * s
         s3 = s2 * s
         h01 = 3.0 * s2 - 2.0 * s3
-        area = ((1.0 - h01) * newer[_S] + h01 * older[_S] + (s3 - 2.0 * s2 + s) * slope_a
+        area = ((1.0 - h01) * area_a + h01 * area_b + (s3 - 2.0 * s2 + s) * slope_a
                 + (s3 - s2) * slope_b)
         area = max(area, 0.0)
         ca_x, ca_y, ca_z = _section_centre(newer, time)
@@ -305,6 +314,43 @@ def _query_point_from(v, cavitator, time, px, py, pz, first):
         ax, ay, az = cavitator[3], cavitator[4], cavitator[5]
         wx, wy, wz = ax, ay, az
     return math.sqrt(area / math.pi), cx, cy, cz, ax, ay, az, wx, wy, wz
+
+
+@jitable
+def _stage_area(column, cavitator, time):
+    """Area S [m^2] and area rate dS/dt [m^2/s] of one section (a column of :data:`FIELD_NAMES` values) as the query
+    at ``time`` reads them: the stored values aged by the cavitator's ``stage_time`` tau (0 for the snapshot itself)
+    with the section law of :func:`_age_sections`, S + dS/dt tau + acc tau^2 / 2, dS/dt + acc tau, acc =
+    ``stage_acceleration`` + ``stage_depth_gain`` y, y the birth point's height (or, with ``stage_depth_at_centre``,
+    the displaced centre's at mid-stage, ``time - tau / 2``): eq. (7) with p_c held over the step, the cavity an RK4
+    stage sees (``dynamics._rk4_in_cavity``) without copying the sections."""
+    tau = cavitator[_C_STAGE]
+    if tau == 0.0:
+        return column[_S], column[_SD]
+    if cavitator[_C_CENTRE] != 0.0:
+        x = column[_X0] + column[_V] * ((time - 0.5 * tau) - column[_T])
+        centre_y = column[_BY] + column[_O0Y] + x * (column[_O1Y] + x * column[_O2Y])
+    else:
+        centre_y = column[_BY]
+    acc = cavitator[_C_ACC] + cavitator[_C_GAIN] * centre_y
+    return column[_S] + column[_SD] * tau + (0.5 * tau * tau) * acc, column[_SD] + acc * tau
+
+
+@jitable
+def stage_cavitator(cavitator, shift, tau, cavity_pressure, rho, gravity, p_atm, depth_at_centre):
+    """A copy of the stored cavitator for the query of an RK4 stage ``tau`` [s] after the snapshot: its position (the
+    quasi-steady frontal part) moved by ``shift`` (3) [m], and the stage fields that make the query age the sections
+    it reads by tau (:func:`_stage_area`: acc = -k (p_atm + rho g (-y) - p_c) / rho, p_c held; the formula of
+    :func:`_area_acceleration`)."""
+    stage = cavitator.copy()
+    for k in range(3):
+        stage[k] = cavitator[k] + shift[k]
+    k_expansion = SECTION_EXPANSION_CONSTANT
+    stage[_C_STAGE] = tau
+    stage[_C_ACC] = -k_expansion * (p_atm - cavity_pressure) / rho
+    stage[_C_GAIN] = k_expansion * gravity
+    stage[_C_CENTRE] = 1.0 if depth_at_centre else 0.0
+    return stage
 
 
 #: Margin of :func:`_disc_search_start` [m per m of plane distance, and m]: a section is skipped only
@@ -397,7 +443,7 @@ def _store_cavitator(cavitator, position, direction, speed, base_diameter, cone_
     off0, off1, off2 = offsets
     values = (position[0], position[1], position[2], direction[0], direction[1], direction[2], speed, base_diameter,
               cone_angle, factor, off0[0], off0[1], off0[2], off1[0], off1[1], off1[2], off2[0], off2[1], off2[2],
-              1.0)
+              0.0, 0.0, 0.0, 0.0, 1.0)
     for i in range(_NC):
         cavitator[i] = values[i]
 
@@ -490,7 +536,7 @@ def _age_sections(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_ce
 def _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre):
     """d^2 S / dt^2 of every section of the block ``v`` over a step ``dt`` from ``time`` [m^2/s^2]: eq. (7)'s
     -k dp / rho, dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step), p_c
-    held over the step (:func:`_age_sections`, :func:`aged_block`)."""
+    held over the step (:func:`_age_sections`; the stage query's :func:`_stage_area` has the same formula)."""
     k = SECTION_EXPANSION_CONSTANT
     if depth_at_centre:
         x = v[_X0] + v[_V] * ((time + 0.5 * dt) - v[_T])
@@ -499,20 +545,6 @@ def _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_
         centre_y = v[_BY]
     # acc = -k (p_atm + rho g (-y) - p_c) / rho
     return (k * gravity) * centre_y - k * (p_atm - cavity_pressure) / rho
-
-
-@jitable
-def aged_block(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre):
-    """A C-contiguous copy of the living sections ``v`` (_NF, m) aged by ``dt`` [s] from ``time``: area and
-    area rate as :func:`_age_sections` (exact for p_c held over the step), no closure (a section aged to S <= 0
-    reads as closed, as the query clips the area at 0). The cavity an RK4 stage at ``time + dt`` sees
-    (``dynamics._rk4_in_cavity``): the sections stay where they were born, each with its own age."""
-    aged = np.ascontiguousarray(v).copy()
-    if dt != 0.0 and v.shape[1] > 0:
-        acc = _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_at_centre)
-        aged[_S] = v[_S] + v[_SD] * dt + (0.5 * dt * dt) * acc
-        aged[_SD] = v[_SD] + acc * dt
-    return aged
 
 
 def raise_zero_lift_direction(where, direction, lift_coefficient):

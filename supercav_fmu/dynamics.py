@@ -41,7 +41,7 @@ from . import fins as fins_module
 from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
-from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, aged_block, _query_point, _query_point_from,
+from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, _query_point, _query_point_from, stage_cavitator,
                               _section_normal_sines)
 from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
@@ -1130,13 +1130,12 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
 @jitable
 def _derivative_in_cavity(t, y, arguments):
     """d state / dt of the free vehicle at an RK4 stage at ``t`` into the step (``Simulation.step``): the loads
-    of :func:`loads_kernel` against the cavity of that instant (:func:`_stage_cavitator`: the sections aged to
-    it, ``blocks`` for t = 0, h/2, h; the quasi-steady frontal part at the cavitator, moved along the start path
-    ``path_0`` by the distance it has advanced from ``point_0``), into ``rigid_body.derivative_kernel``."""
-    model, cavitator_parameters, step_values, fin_rows, blocks, cavitator_state, point_0, path_0, half = arguments
-    index = 0 if t <= 0.0 else (1 if t < 1.5 * half else 2)
+    of :func:`loads_kernel` against the cavity of that instant (:func:`_stage_cavitator`: the sections aged to it as
+    the query reads them, the quasi-steady frontal part at the cavitator, moved along the start path ``path_0`` by
+    the distance it has advanced from ``point_0``), into ``rigid_body.derivative_kernel``."""
+    model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0 = arguments
     cavitator_stage, step_stage = _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t)
-    values = loads_kernel(y, model, cavitator_parameters, step_stage, fin_rows, blocks[index], cavitator_stage,
+    values = loads_kernel(y, model, cavitator_parameters, step_stage, fin_rows, sections, cavitator_stage,
                           (0.0, 0.0, 0.0))
     return derivative_kernel(y[3], y[4], y[5], y[6], y[7], y[8], y[9], y[10], y[11], y[12], values[0], values[1],
                              values[2], values[3], values[4], values[5], model.mass, model.inertia_rows,
@@ -1145,17 +1144,19 @@ def _derivative_in_cavity(t, y, arguments):
 
 @jitable
 def _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t):
-    """The cavity of an instant ``t`` [s] into the step at the state ``y``, but for the sections' ages: the
-    stored cavitator (the quasi-steady frontal part of the query) moved along ``path_0`` by the distance the
-    cavitator has advanced from ``point_0``, and the step values with the cavity's time ``t`` later (the sections'
-    axis offsets of eqs. (9)-(10) at their distance behind the cavitator then). Returns both."""
+    """The cavity of an instant ``t`` [s] into the step at the state ``y``: the stored cavitator (the quasi-steady
+    frontal part of the query) moved along ``path_0`` by the distance the cavitator has advanced from ``point_0``,
+    with the stage fields that make the query age every section it reads by ``t``
+    (``cavity_unsteady.stage_cavitator``: the area law of eq. (7) with p_c, ``step_values[2]``, held), and the step
+    values with the cavity's time ``t`` later (the sections' axis offsets of eqs. (9)-(10) at their distance behind
+    the cavitator then). Returns both."""
     rot = _rotation_rows_checked(y[6], y[7], y[8], y[9])
     c_off = _to_earth(rot, model.r_cavitator)
     advance = ((y[0] + c_off[0] - point_0[0]) * path_0[0] + (y[1] + c_off[1] - point_0[1]) * path_0[1]
                + (y[2] + c_off[2] - point_0[2]) * path_0[2])
-    cavitator_stage = cavitator_state.copy()
-    for k in range(3):
-        cavitator_stage[k] = cavitator_state[k] + advance * path_0[k]
+    cavitator_stage = stage_cavitator(cavitator_state, (advance * path_0[0], advance * path_0[1], advance * path_0[2]),
+                                      t, step_values[2], model.density, model.gravity, model.atmospheric_pressure,
+                                      step_values[6] != 0.0)
     step_stage = (step_values[0], step_values[1], step_values[2], step_values[3] + t, step_values[4], step_values[5])
     return cavitator_stage, step_stage
 
@@ -1178,16 +1179,8 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     step = (step_values[0], step_values[1], step_values[2], step_values[3], step_values[4], step_values[5])
     start_loads = loads_kernel(state, model, cavitator_parameters, step, fin_rows, sections, cavitator_state,
                                (0.0, 0.0, 0.0))
-    # the sections at the stage times 0, h/2 and h (each aged from the snapshot with p_c held)
-    time, pressure, depth_at_centre = step_values[3], step_values[2], step_values[6] != 0.0
-    half = 0.5 * h
-    blocks = (aged_block(sections, 0.0, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
-                         depth_at_centre),
-              aged_block(sections, half, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
-                         depth_at_centre),
-              aged_block(sections, h, time, pressure, model.density, model.gravity, model.atmospheric_pressure,
-                         depth_at_centre))
-    arguments = (model, cavitator_parameters, step, fin_rows, blocks, cavitator_state, point_0, path_0, half)
+    pressure = step_values[2]
+    arguments = (model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0)
     new_state = rk4_kernel(_derivative_in_cavity, 0.0, state, h, arguments, 6, 10)
     end_lift = (0.0, 0.0, 0.0, 0.0)     # a non-finite new state: the caller stops the run
     finite = True
@@ -1280,18 +1273,16 @@ def _loads_entry(state, model_values, r_fin_stations, fin_station_index, cavitat
 def _loads_entry_stage(state, model_values, r_fin_stations, fin_station_index, cavitator_values, step_values,
                        fin_rows, storage, start, end, cavitator_state, cavitator_shift, stage_time):
     """Compiled entry point of :meth:`VehicleDynamics.loads` with ``stage_time``: :func:`loads_kernel` against the
-    sections aged by ``stage_time`` [s] (:func:`cavity_unsteady.aged_block`) and the stored cavitator moved by
-    ``cavitator_shift`` [m], at the cavity time ``stage_time`` later (the cavity of an RK4 stage,
+    sections aged by ``stage_time`` [s] as the query reads them (``cavity_unsteady.stage_cavitator``) and the stored
+    cavitator moved by ``cavitator_shift`` [m], at the cavity time ``stage_time`` later (the cavity of an RK4 stage,
     :func:`_rk4_in_cavity`)."""
     model = _unpack_model(model_values, r_fin_stations, fin_station_index)
-    block = aged_block(storage[:, start:end], stage_time, step_values[3], step_values[2], model.density,
-                       model.gravity, model.atmospheric_pressure, step_values[6] != 0.0)
-    cavitator_stage = cavitator_state.copy()
-    for k in range(3):
-        cavitator_stage[k] = cavitator_state[k] + cavitator_shift[k]
+    cavitator_stage = stage_cavitator(cavitator_state, (cavitator_shift[0], cavitator_shift[1], cavitator_shift[2]),
+                                      stage_time, step_values[2], model.density, model.gravity,
+                                      model.atmospheric_pressure, step_values[6] != 0.0)
     return loads_kernel(state, model, cavitator_parameters_from_values(cavitator_values),
                         (step_values[0], step_values[1], step_values[2], step_values[3] + stage_time, step_values[4],
-                         step_values[5]), fin_rows, block, cavitator_stage, (0.0, 0.0, 0.0))
+                         step_values[5]), fin_rows, storage[:, start:end], cavitator_stage, (0.0, 0.0, 0.0))
 
 
 @jit

@@ -27,22 +27,39 @@ def _balanced(cone_angle=40.0, **parameters):
     return simulation
 
 
-def test_aged_block_is_the_section_law_of_a_step():
-    """aged_block(v, dt) holds the area and area rate that _age_sections gives the sections in place over dt (the same
-    formula, eq. (7) with p_c held: S + dS/dt dt - k dp dt^2 / (2 rho)); to round-off (1e-15 relative), and dt = 0 is
-    a copy. A pressure 2 kPa above the one the cavity was laid with makes the ages differ from a translation."""
+@pytest.mark.parametrize("depth_at_centre", [False, True])
+def test_the_stage_query_reads_the_sections_aged_by_the_section_law(depth_at_centre):
+    """A query with a stage cavitator of tau (cavity_unsteady.stage_cavitator, its position unmoved) at time t + tau
+    equals the query of the snapshot aged in place by _age_sections over tau (the step's formula, eq. (7) with p_c
+    held: S + dS/dt tau - k dp tau^2 / (2 rho)) with the stored cavitator: radius to 1e-12 relative at points along
+    the body (both pressure-depth choices); tau = 0 is the snapshot itself. A pressure 2 kPa above the one the cavity
+    was laid with makes the ages differ from a translation."""
     simulation = _balanced()
     cavity = simulation.cavity
     block = cavity._sections[:, cavity._start:cavity._end]
     pressure = simulation.cavity_pressure() + 2000.0
-    dt, time = 5e-4, float(cavity.time)
-    aged = cavity_unsteady.aged_block(block, dt, time, pressure, 998.2, 9.81, 101325.0, False)
-    in_place = np.ascontiguousarray(block).copy()
-    cavity_unsteady._age_sections(in_place, dt, time, pressure, 998.2, 9.81, 101325.0, False)
-    np.testing.assert_allclose(aged, in_place, rtol=1e-15, atol=0.0)
-    np.testing.assert_array_equal(cavity_unsteady.aged_block(block, 0.0, time, pressure, 998.2, 9.81, 101325.0, False),
-                                  block)
-    assert aged.flags.c_contiguous and not np.shares_memory(aged, block)
+    tau, time = 5e-4, float(cavity.time)
+    water = simulation.water
+    rho, gravity, p_atm = water.density, water.gravity, water.atmospheric_pressure
+    stage = cavity_unsteady.stage_cavitator(cavity._cavitator, (0.0, 0.0, 0.0), tau, pressure, rho, gravity, p_atm,
+                                            depth_at_centre)
+    aged = np.ascontiguousarray(block).copy()
+    cavity_unsteady._age_sections(aged, tau, time, pressure, rho, gravity, p_atm, depth_at_centre)
+    nose = simulation.dynamics.cavitator_position(simulation.state)
+    axis = simulation.state[3:6] / np.linalg.norm(simulation.state[3:6])
+    differs = 0
+    for distance in np.linspace(0.3, 5.0, 25):
+        point = nose - distance * axis + np.array([0.0, -0.01, 0.0])
+        staged = cavity_unsteady._query_point(block, stage, time + tau, *point)
+        reference = cavity_unsteady._query_point(aged, cavity._cavitator, time + tau, *point)
+        assert staged[0] == pytest.approx(reference[0], rel=1e-12)
+        untouched = cavity_unsteady._query_point(block, cavity._cavitator, time + tau, *point)
+        differs += untouched[0] != pytest.approx(reference[0], rel=1e-9)
+    assert differs > 20
+    snapshot = cavity_unsteady.stage_cavitator(cavity._cavitator, (0.0, 0.0, 0.0), 0.0, pressure, rho, gravity, p_atm,
+                                               depth_at_centre)
+    assert cavity_unsteady._query_point(block, snapshot, time, *nose) == cavity_unsteady._query_point(
+        block, cavity._cavitator, time, *nose)
 
 
 @pytest.mark.parametrize("stage_time", [1e-3, 2e-3])
