@@ -133,3 +133,65 @@ def test_a_new_section_takes_the_cavitator_lift_at_its_birth(rig):
     at_end, _ = simulation.dynamics.cavitator_lift(simulation.state, controls, cavity, pressure)
     assert born == pytest.approx(at_end, rel=1e-12, abs=1e-15)
     assert abs(born - start.cavitator_lift_coefficient) > 1e-7
+
+
+def test_the_compiled_step_is_the_python_step_of_the_stage_cavity():
+    """The vehicle's compiled RK4 step (``dynamics._rk4_in_cavity``: the sections aged to the stage times 0, h/2, h,
+    the stage chosen from t) and a Python RK4 step (``rigid_body.rk4_step``) whose stages take
+    ``VehicleDynamics.loads(stage_time=t - t_n, cavity_shift=...)``, as the rig's ``Simulation._rig_rk4_step`` does,
+    are one model: the same new state to 1e-12 (relative; measured 2026-12-14: equal to the bit), and the same end lift.
+    The state is off-steady (60 deg open loop, 0.05 rad/s seed, delta_z 4.3 deg, after 0.3 s) and p_c 300 Pa above the
+    gas's, so that the aged sections differ from the translated snapshot of the earlier loop (checked: more than
+    1e-9 apart), and a stage that read the wrong block would show."""
+    from supercav_fmu.rigid_body import rk4_step
+
+    simulation = _balanced(60.0)
+    simulation.set_inputs({"delta_z": 4.3})
+    simulation.seed_pitch_rate(0.05)
+    simulation.advance_to(0.3)
+    dynamics, cavity = simulation.dynamics, simulation.cavity
+    state, h = simulation.state.copy(), simulation.settings.internal_step
+    controls = simulation.controls(state)
+    pressure = simulation.cavity_pressure() + 300.0
+    compiled, _, _, end_lift = dynamics.rk4_step_in_cavity_values(state, h, controls, cavity, pressure)
+    point_0 = dynamics.cavitator_position(state)
+    velocity_0 = dynamics.cavitator_velocity(state)
+    path_0 = velocity_0 / np.linalg.norm(velocity_0)
+
+    def python_step(stage_times):
+        def derivative(t, y):
+            advance = float((dynamics.cavitator_position(y) - point_0) @ path_0)
+            loads = dynamics.loads(y, controls, cavity, pressure, cavity_shift=advance * path_0,
+                                   stage_time=(t - simulation.time) if stage_times else None)
+            return dynamics.rigid_body.derivative(y, loads.force_earth, loads.moment_body)
+        return rk4_step(derivative, simulation.time, state, h)
+
+    python = python_step(True)
+    scale = np.abs(state) + 1.0
+    np.testing.assert_allclose(compiled / scale, python / scale, rtol=0.0, atol=1e-12)
+    c_y, direction = dynamics.cavitator_lift(compiled, controls, cavity, pressure)
+    assert end_lift[0] == pytest.approx(c_y, rel=1e-12, abs=1e-15)
+    np.testing.assert_allclose(end_lift[1:], direction, rtol=0.0, atol=1e-12)
+    assert np.abs((compiled - python_step(False)) / scale).max() > 1e-9
+
+
+def test_the_rigs_step_asks_for_the_cavity_of_each_stage_time():
+    """The rig's Python step (``Simulation._rig_rk4_step``) evaluates its four RK4 stages against the cavity of the
+    stage times 0, h/2, h/2, h after the step's start (``VehicleDynamics.loads(stage_time=...)``, the model of
+    :func:`test_the_compiled_step_is_the_python_step_of_the_stage_cavity`), at whatever time the step starts; to 1e-15
+    s (the rounding of t - t_n)."""
+    from validation import rig_energy
+    from validation.rig import rig_inputs, rig_parameters
+    from validation.tank_data import load_rig_assumptions, load_tank_test
+
+    rig_assumptions, tank = load_rig_assumptions(), load_tank_test()
+    simulation = Simulation.from_parameters(rig_parameters(rig_assumptions, tank, start_pitch_deg=2.0, towing_speed=8.5))
+    simulation.set_inputs(rig_inputs(rig_assumptions, tank, cone_angle_deg=40.0))
+    simulation.initialize()
+    h = simulation.settings.internal_step
+    with rig_energy.recorded_stage_loads(simulation, lambda *arguments: arguments[-1]) as calls:
+        for _ in range(3):
+            calls.clear()
+            simulation.step()
+            np.testing.assert_allclose([call[-1] for call in calls], [0.0, 0.5 * h, 0.5 * h, h], rtol=0.0,
+                                       atol=1e-15)
