@@ -77,3 +77,24 @@ def test_a_restored_state_replays_the_extrapolated_pressure():
     restarted.set_state(old_format)
     restarted.advance_to(0.04)
     assert np.isfinite(restarted.outputs()["cavity_pressure"])
+
+
+def test_initialize_restarts_the_extrapolation():
+    """initialize() forgets the last step's p_c (Simulation._previous_cavity_pressure): a simulation run for 20 ms and
+    initialised again replays a fresh simulation's first 20 ms exactly (equal outputs; a p_c of the earlier run
+    would enter the first step's 1.5 p_n - 0.5 p_n-1)."""
+    def started():
+        simulation = Simulation.from_parameters({"internal_step": 1e-3})
+        simulation.set_inputs({"cone_angle": 40.0})
+        simulation.initialize()
+        return simulation
+
+    reused = started()
+    reused.set_inputs({"gas_supply_rate": 1.2 * reused.inputs["gas_supply_rate"]})  # p_c moves in the first run
+    reused.advance_to(0.02)
+    reused.set_inputs({"gas_supply_rate": started().inputs["gas_supply_rate"]})
+    reused.initialize()
+    reused.advance_to(0.02)
+    fresh = started()
+    fresh.advance_to(0.02)
+    assert reused.outputs() == fresh.outputs()
