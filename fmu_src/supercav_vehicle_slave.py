@@ -554,7 +554,8 @@ class SupercavVehicle(Fmi2Slave):
         """Log once (fmi2Warning) the model's caution that its afterbody tail-slaps at a step too coarse for an
         open-loop amplitude (``Simulation.tail_slap_step_warning``; found 2026-12-14: the section 7 open loop at 40 deg
         gave 38 mm at the default 1 ms against about 285 mm converged, with fmi2OK and no message; 184 mm with the
-        time loop since). The run goes on."""
+        stage-aged time loop since, 187 mm with the mid-step p_c of the same day, measured through the FMU). The run
+        goes on."""
         if self._tail_slap_warned:
             return
         message = getattr(self._simulation, "tail_slap_step_warning", None)  # (a test double may have none)

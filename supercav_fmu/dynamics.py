@@ -358,7 +358,9 @@ class VehicleDynamics:
             back by it and the centres found are moved forward by it: in steady motion this is
             exactly the cavity of the current instant (the section profile travels with the
             cavitator), where a frozen snapshot would show the transom sections one step too
-            young (an error of V h |dR/dx|, 5 mm at h = 1 ms against a 1.4 mm immersion).
+            young (an error of V h |dR/dx|, 5 mm at h = 1 ms against a 1.4 mm immersion). Without
+            ``stage_time`` the whole snapshot is moved: the time loop's stages until 2026-12-14, exact in steady
+            motion only (docs/vehicle.md "The step of the section 7 runs").
         stage_time : float, optional
             With it [s], the cavity of the instant ``stage_time`` after the snapshot, as the time loop's RK4 stages
             see it (:func:`_rk4_in_cavity`): every section aged by ``stage_time`` where it was born (p_c held), and

@@ -77,7 +77,8 @@ RESULT_COLUMNS = (
 #: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14 with the time loop of
 #: stage-aged sections: the 40 deg open loop's max |H - H0| over 500 m converges at first order in h, 184 / 233 /
 #: 259 / 274 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit about 285 mm; before that loop 38 / 95 / 153 / 217 mm, with 48
-#: contact changes at 1 ms against 0-2 for the stabilised runs). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
+#: contact changes at 1 ms against 0-2 for the stabilised runs; with the mid-step p_c of the same day 186 / 275 mm at
+#: 1 / 0.1 ms, 85 contact changes at 1 ms, 2 for the stabilised run). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
 #: set after those counts and steps were measured (a caution, not a check: nothing is decided by them).
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 2.0e-4
@@ -868,7 +869,7 @@ class Simulation:
         return (f"the afterbody tail-slaps on the cavity wall ({self.contact_changes} changes between planing contact "
                 f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
                 f"depth and pitch converge at first order in the step only (the section 7 open loop at 40 deg: max "
-                f"|H - H0| over 500 m 184 mm at 1 ms, 274 mm at 0.1 ms, about 285 mm in the limit); for such runs "
+                f"|H - H0| over 500 m 186 mm at 1 ms, 275 mm at 0.1 ms, about 285 mm in the limit); for such runs "
                 f"use internal_step <= "
                 f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with twice that (docs/vehicle.md 'The step of the section "
                 f"7 runs')")
@@ -883,7 +884,9 @@ class Simulation:
 
     def _rig_rk4_step(self, state, h, controls, pressure):
         """RK4 step of the towing-tank rig (pitch about the towed pivot), the loads as in
-        :meth:`VehicleDynamics.rk4_step_in_cavity` (the cavity snapshot moving with the cavitator).
+        :meth:`VehicleDynamics.rk4_step_in_cavity`: each stage at ``t`` against the cavity of its instant
+        (``VehicleDynamics.loads(stage_time=t - t_n, cavity_shift=...)``: the sections aged to it where they were
+        born, the quasi-steady frontal part moved with the cavitator; until 2026-12-14 the whole snapshot moved).
 
         Returns the new state and the loads of the first stage (at ``state``)."""
         dynamics, cavity = self.dynamics, self.cavity
@@ -1326,7 +1329,8 @@ def _after_rigid_step(storage, cavitator, start, end, max_sections, cavity_time,
                       gas_values, supply_rate, c_x0):
     """Steps 3-4 of :meth:`Simulation.step` after the rigid body, compiled: the cavity advance
     (``UnsteadyCavity.advance``: a new section at the cavitator's new position ``motion`` with the
-    first-stage lift, every section aged) and the gas balance with the new cavity volume
+    cavitator's lift there, ``lift_coefficient`` / ``lift_direction`` of the step's end state (eq. (9); the
+    first stage's until 2026-12-14), every section aged with ``cavity_pressure``, the p_c the RK4 stages held) and the gas balance with the new cavity volume
     (``VentilatedCavityGas.advance``: sigma at the cavitator depth, D_c of eq. (4), the free gas
     volume = cavity volume - body volume inside it).
 
