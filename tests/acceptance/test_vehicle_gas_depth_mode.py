@@ -7,7 +7,7 @@
 | law (17), k = (2, 5, 10), still stabilises every mode | Fig. 9 b | paper section 7 | every confirmed root Re < 0 |
 | the gas-balance linearisation follows the plain model's open-loop run over 1 s (120 m) | difference of two mode-0 runs (seeded 0.01 rad/s / not seeded), 1 ms step as Fig. 9 | the model | 10 % of the height peak (stated before the measurement; measured 3.5 %) |
 | the p_c-frozen linearisation does not (the comparison tells the two apart) | the same runs | the model | error > 10 % (measured 14.4 %) |
-| the start's gas imbalance (supply 0.53 % above the leakage) drives the unseeded open-loop run over 500 m as the gas-balance depth modes say | the unseeded mode-0 run (``run_case(40, autopilot=False)``, 1 ms) | the model | 2 % of its peak (set AFTER measuring 0.67 %; 4.7 % without the re-entrant jet's sigma_v depth term, which the tolerance is chosen to catch) |
+| the start's gas imbalance (supply 0.53 % above the leakage) drives the unseeded open-loop run as the gas-balance depth modes say, up to its first loss of planing contact (at least 300 m; 403 m measured 2026-12-14) | the unseeded mode-0 run (``run_case(40, autopilot=False)``, 1 ms) | the model | 4 % of its peak, 2 x IMBALANCE_TOLERANCE (until 2026-12-14 2 % over 500 m, set AFTER measuring 0.67 %, 4.7 % without the re-entrant jet's sigma_v depth term, which the tolerance was chosen to catch; measured since: 3.5 % to 403 m, the sigma_v case not re-measured) |
 """
 
 from __future__ import annotations
@@ -76,7 +76,8 @@ def test_gas_imbalance_drives_the_unseeded_run_as_the_depth_modes_say(balance):
     2026-12-14 the run planed throughout the 500 m; with the time loop of stage-aged sections (docs/vehicle.md "The
     step of the section 7 runs") it first loses contact at 3.364 s (404 m, measured then), and the comparison stops
     there (required: not before 300 m). Tolerance: IMBALANCE_TOLERANCE (2 %) until then; since, 2 x it, as the error
-    grows in the last 0.3 s before the contact is lost (measured 2026-12-14: 0.82 mm of 24.0 mm, 3.4 %)."""
+    grows in the last 0.3 s before the contact is lost (measured 2026-12-14: 0.82 mm of 24.0 mm, 3.4 %; with the
+    mid-step p_c of c642799 contact lost at 3.361 s, 403 m, 0.84 mm of 24.1 mm, 3.5 %)."""
     from validation import vehicle
 
     frame = vehicle.run_case(40.0, autopilot=False).frame

@@ -137,7 +137,9 @@ def test_open_loop_amplitude_at_the_default_step(beta, tolerance):
     the disk, 38 / 217 mm at 40 deg (-82 to -92 %). With the stages against the sections aged to their instant and
     the new section's lift at the step's end (measured 2026-12-14): 763 / 798 mm (-4.4 %), 1479 / 1464 mm (+1.0 %),
     184 / 274 mm (-33 %; the 40 deg tail-slap converges at first order, the limit about 285 mm: docs/vehicle.md "The
-    step of the section 7 runs"). Tolerances set after those measurements: 10 %, and 40 % at 40 deg."""
+    step of the section 7 runs"). Tolerances set after those measurements: 10 %, and 40 % at 40 deg. With the
+    mid-step p_c of c642799 (re-measured 2026-12-14): 763.9 / 797.6 mm (-4.2 %), 1486.2 / 1463.8 mm (+1.5 %),
+    186.1 / 274.6 mm (-32 %)."""
     fine = vehicle.fig9_runs(cone_angles=(beta,), loops=(False,))[0][beta]
     coarse = vehicle.run_case(beta, autopilot=False, internal_step=1e-3, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
     assert fine.simulation.settings.internal_step == vehicle.STABILITY_INTERNAL_STEP

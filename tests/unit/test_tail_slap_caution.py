@@ -3,7 +3,8 @@
 Reference: docs/vehicle.md "The step of the section 7 runs" (measured 2026-12-14): the Fig. 9 a open loop at 40 deg
 (balanced start, autopilot off, the 0.01 rad/s seed) tail-slaps from about 1.2 s, with 48 changes between planing
 contact and none over 500 m at 1 ms, and its max |H - H0| converges at first order in the step (38 mm at 1 ms, 217 mm
-at 0.1 ms); the stabilised run (law (17)) keeps contact (0-2 changes). The caution needs >= 20 changes
+at 0.1 ms); the stabilised run (law (17)) keeps contact (0-2 changes). With the time loop of e1dd041/c642799
+(re-measured 2026-12-14): 85 changes at 1 ms, 186 / 275 mm at 1 / 0.1 ms; the stabilised run 2 changes. The caution needs >= 20 changes
 (simulation.TAIL_SLAP_CONTACT_CHANGES) at a step above 0.2 ms (TAIL_SLAP_CONVERGED_STEP). Exact thresholds.
 """
 
