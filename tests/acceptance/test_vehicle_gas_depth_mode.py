@@ -7,7 +7,7 @@
 | law (17), k = (2, 5, 10), still stabilises every mode | Fig. 9 b | paper section 7 | every confirmed root Re < 0 |
 | the gas-balance linearisation follows the plain model's open-loop run over 1 s (120 m) | difference of two mode-0 runs (seeded 0.01 rad/s / not seeded), 1 ms step as Fig. 9 | the model | 10 % of the height peak (stated before the measurement; measured 3.5 %) |
 | the p_c-frozen linearisation does not (the comparison tells the two apart) | the same runs | the model | error > 10 % (measured 14.4 %) |
-| the start's gas imbalance (supply 0.53 % above the leakage) drives the unseeded open-loop run as the gas-balance depth modes say, up to its first loss of planing contact (at least 300 m; 403 m measured 2026-12-14) | the unseeded mode-0 run (``run_case(40, autopilot=False)``, 1 ms) | the model | 4 % of its peak, 2 x IMBALANCE_TOLERANCE (until 2026-12-14 2 % over 500 m, set AFTER measuring 0.67 %, 4.7 % without the re-entrant jet's sigma_v depth term, which the tolerance was chosen to catch; measured since: 3.5 % to 403 m, the sigma_v case not re-measured) |
+| the start's gas imbalance (supply 0.53 % above the leakage) drives the unseeded open-loop run as the gas-balance depth modes say, up to its first loss of planing contact (at least 300 m; 350.1 m measured 2026-12-14 at 0.25 ms) | the unseeded mode-0 run (``run_case(40, autopilot=False, internal_step=2.5e-4)``) | the model | 3 % of its peak, 1.5 x IMBALANCE_TOLERANCE (until 2026-12-14 2 % over 500 m at 1 ms, set AFTER measuring 0.67 %, 4.7 % without the re-entrant jet's sigma_v depth term, which the tolerance was chosen to catch; measured since at 0.25 ms: 2.2 %, the sigma_v case not re-measured) |
 """
 
 from __future__ import annotations
@@ -70,26 +70,27 @@ IMBALANCE_TOLERANCE = 0.02
 
 
 def test_gas_imbalance_drives_the_unseeded_run_as_the_depth_modes_say(balance):
-    """Mode 0, no seed, 500 m at 1 ms (the Fig. 9 a start without the pitch-rate seed), while planing contact is kept
-    (the linearisation's regime): its depth change against the gas-balance depth modes forced by the start's excess
-    supply (``vehicle_supply_excess`` on the gas content, ``depth_mode_initial_response(forcing=...)``). Until
-    2026-12-14 the run planed throughout the 500 m; with the time loop of stage-aged sections (docs/vehicle.md "The
-    step of the section 7 runs") it first loses contact at 3.364 s (404 m, measured then), and the comparison stops
-    there (required: not before 300 m). Tolerance: IMBALANCE_TOLERANCE (2 %) until then; since, 2 x it, as the error
-    grows in the last 0.3 s before the contact is lost (measured 2026-12-14: 0.82 mm of 24.0 mm, 3.4 %; with the
-    mid-step p_c of c642799 contact lost at 3.361 s, 403 m, 0.84 mm of 24.1 mm, 3.5 %)."""
+    """Mode 0, no seed, 500 m (the Fig. 9 a start without the pitch-rate seed), while planing contact is kept (the
+    linearisation's regime): its depth change against the gas-balance depth modes forced by the start's excess supply
+    (``vehicle_supply_excess`` on the gas content, ``depth_mode_initial_response(forcing=...)``). Until 2026-12-14 the
+    run was made at 1 ms, planed throughout the 500 m and agreed to 0.67 % (tolerance IMBALANCE_TOLERANCE, 2 %). With
+    the time loop since (stage-aged sections, mid-step p_c: docs/vehicle.md "The step of the section 7 runs") the
+    1 ms run is not converged here: over the first 2.3 s the error is 3.0 / 1.6 / 1.1 % at 1 / 0.5 / 0.25 ms; the
+    old loop's 0.67 % was a cancellation of errors. So the run is made at 0.25 ms (measured 2026-12-14: contact first
+    lost at 350.1 m, 2.2 % to there; 0.1 ms: 350.0 m, 2.2 %). Tolerance 1.5 x IMBALANCE_TOLERANCE (3 %), set after
+    that measurement; required: contact kept for 300 m at least."""
     from validation import vehicle
 
-    frame = vehicle.run_case(40.0, autopilot=False).frame
+    frame = vehicle.run_case(40.0, autopilot=False, internal_step=2.5e-4).frame
     contact = frame["wall_contact [1]"].to_numpy(dtype=float)
     lost = np.flatnonzero(contact[5:] < 0.5)
     end = 5 + lost[0] if lost.size else len(frame)
     assert frame["distance [m]"].iloc[end - 1] >= 300.0  # planes for most of the run: the linearisation's regime
     frame = frame.iloc[:end]
-    times = frame["time [s]"].to_numpy()[::10]
-    depth = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).to_numpy()[::10]
+    times = frame["time [s]"].to_numpy()[::40]
+    depth = (frame["depth [m]"] - frame["depth [m]"].iloc[0]).to_numpy()[::40]
     plant = balance.longitudinal
     forcing = np.zeros(plant.nstates)
     forcing[list(plant.state_labels).index("gas_balance_gas_content")] = linear.vehicle_supply_excess(balance.trim)
     model = -linear.depth_mode_initial_response(plant, np.zeros(plant.nstates), times, forcing=forcing)[0]
-    assert np.max(np.abs(model - depth)) <= 2.0 * IMBALANCE_TOLERANCE * np.max(np.abs(depth))
+    assert np.max(np.abs(model - depth)) <= 1.5 * IMBALANCE_TOLERANCE * np.max(np.abs(depth))
