@@ -1189,10 +1189,8 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     for i in range(new_state.shape[0]):
         finite = finite and math.isfinite(new_state[i])
     if finite:
-        rot = _rotation_rows_checked(new_state[6], new_state[7], new_state[8], new_state[9])
-        lift = _cavitator_inflow_loads(new_state, rot, model, cavitator_parameters, step[0], step[1], pressure)
-        lift_e = _to_earth(rot, (lift[9], lift[10], lift[11]))
-        end_lift = (lift[12], lift_e[0], lift_e[1], lift_e[2])
+        c_y, lift_e = _cavitator_lift(new_state, model, cavitator_parameters, step[0], step[1], pressure)
+        end_lift = (c_y, lift_e[0], lift_e[1], lift_e[2])
     return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator), end_lift
 
 
@@ -1292,8 +1290,15 @@ def _cavitator_lift_entry(state, model_values, r_fin_stations, fin_station_index
     """The cavitator's signed c_y and lift direction in earth axes (3) at ``state`` (part 1 of :func:`loads_kernel`:
     no cavity needed), :meth:`VehicleDynamics.cavitator_lift`."""
     model = _unpack_model(model_values, r_fin_stations, fin_station_index)
+    return _cavitator_lift(state, model, cavitator_parameters_from_values(cavitator_values), step_values[0],
+                           step_values[1], step_values[2])
+
+
+@jitable
+def _cavitator_lift(state, model, cavitator_parameters, delta_z, delta_y, cavity_pressure):
+    """The cavitator's signed c_y [1] and lift direction in earth axes (3) at ``state`` (:func:`_cavitator_inflow_loads`
+    rotated to earth axes): the lift a section born at ``state`` takes (eq. (9))."""
     rot = _rotation_rows_checked(state[6], state[7], state[8], state[9])
-    lift = _cavitator_inflow_loads(state, rot, model, cavitator_parameters_from_values(cavitator_values),
-                                   step_values[0], step_values[1], step_values[2])
+    lift = _cavitator_inflow_loads(state, rot, model, cavitator_parameters, delta_z, delta_y, cavity_pressure)
     lift_e = _to_earth(rot, (lift[9], lift[10], lift[11]))
     return lift[12], (lift_e[0], lift_e[1], lift_e[2])

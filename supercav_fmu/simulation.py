@@ -78,8 +78,9 @@ RESULT_COLUMNS = (
 #: stage-aged sections: the 40 deg open loop's max |H - H0| over 500 m converges at first order in h, 184 / 233 /
 #: 259 / 274 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit about 285 mm; before that loop 38 / 95 / 153 / 217 mm, with 48
 #: contact changes at 1 ms against 0-2 for the stabilised runs; with the mid-step p_c of the same day 186 / 275 mm at
-#: 1 / 0.1 ms, 85 contact changes at 1 ms, 2 for the stabilised run). :attr:`Simulation.tail_slap_step_warning` says so. Both CHOICES,
-#: set after those counts and steps were measured (a caution, not a check: nothing is decided by them).
+#: 1 / 0.1 ms, 85 contact changes at 1 ms, 2 for the stabilised run). :attr:`Simulation.tail_slap_step_warning` says
+#: so. Both CHOICES, set after those counts and steps were measured (a caution, not a check: nothing is decided by
+#: them).
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 2.0e-4
 
@@ -1330,8 +1331,9 @@ def _after_rigid_step(storage, cavitator, start, end, max_sections, cavity_time,
     """Steps 3-4 of :meth:`Simulation.step` after the rigid body, compiled: the cavity advance
     (``UnsteadyCavity.advance``: a new section at the cavitator's new position ``motion`` with the
     cavitator's lift there, ``lift_coefficient`` / ``lift_direction`` of the step's end state (eq. (9); the
-    first stage's until 2026-12-14), every section aged with ``cavity_pressure``, the p_c the RK4 stages held) and the gas balance with the new cavity volume
-    (``VentilatedCavityGas.advance``: sigma at the cavitator depth, D_c of eq. (4), the free gas
+    first stage's until 2026-12-14), every section aged with ``cavity_pressure``, the p_c the RK4 stages held) and
+    the gas balance with the new cavity volume (``VentilatedCavityGas.advance``: sigma at the cavitator depth, D_c of
+    eq. (4), the free gas
     volume = cavity volume - body volume inside it).
 
     ``constants``: water density, gravity, atmospheric pressure, body length, cylinder start, body
