@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -322,7 +322,11 @@ def test_parameter_error_is_value_error():
 
 @settings(max_examples=30)
 @given(quaternions)
+@example((-5e-324, 0.0, -2.0, 0.0))
 def test_non_unit_quaternion_rotates_like_its_normalised_self(q):
+    # the Euler angles compared modulo 2 pi: at a roll of exactly +-pi both are the same attitude (hypothesis found
+    # q = (-5e-324, 0, -2, 0) on 2026-12-14: roll +pi from q, -pi from its normalised (sign-canonical) self)
     unit = frames.quaternion_normalize(q)
     assert_allclose(frames.rotation_matrix(q), frames.rotation_matrix(unit), atol=TOL)
-    assert_allclose(frames.euler_from_quaternion(q), frames.euler_from_quaternion(unit), atol=1e-9)
+    difference = np.asarray(frames.euler_from_quaternion(q)) - np.asarray(frames.euler_from_quaternion(unit))
+    assert_allclose(np.angle(np.exp(1j * difference)), 0.0, atol=1e-9)
