@@ -23,10 +23,12 @@ generalisation implemented here (physics-notes section 2, [L69]):
   (1 % at sigma = 0.02) in the expansion rate.
 * Each step is integrated exactly for ``dp`` constant over the step (quadratic in time), with the
   cavity pressure ``p_c`` the caller passes held over the step (the vehicle's time loop and
-  ``cone_control`` pass the value at the start of the step, before the gas balance's update: an
-  explicit, first-order coupling of the cavity and its gas); only the depth of the displaced centre
-  (``pressure_depth="centre"``) is taken at the middle of the step. So constant conditions on a
-  horizontal path reproduce eq. (7) to round-off.
+  ``cone_control`` pass its mid-step value, extrapolated from the last two steps,
+  ``ventilation.mid_step_cavity_pressure``; until 2026-12-14 the start value, a coupling of the cavity
+  and its gas half a step late); only the depth of the displaced centre (``pressure_depth="centre"``)
+  is taken at the middle of the step. So constant conditions on a horizontal path reproduce eq. (7)
+  to round-off. An RK4 stage's query reads the sections aged by the same law to the stage's time
+  (:func:`stage_cavitator`, :func:`_stage_area`).
 * The frontal part ``0 <= x < x_1`` is quasi-steady: eq. (6)/(8) with the current cavitator.
 * The axis of a section is displaced from its birth point by eqs. (9) (applied for x >= x_1, see
   :func:`supercav_fmu.cavity_steady.axis_offset_lift`) and (10), evaluated at the section's
@@ -327,12 +329,8 @@ def _stage_area(column, cavitator, time):
     tau = cavitator[_C_STAGE]
     if tau == 0.0:
         return column[_S], column[_SD]
-    if cavitator[_C_CENTRE] != 0.0:
-        x = column[_X0] + column[_V] * ((time - 0.5 * tau) - column[_T])
-        centre_y = column[_BY] + column[_O0Y] + x * (column[_O1Y] + x * column[_O2Y])
-    else:
-        centre_y = column[_BY]
-    acc = cavitator[_C_ACC] + cavitator[_C_GAIN] * centre_y
+    height = _pressure_height(column, time - 0.5 * tau, cavitator[_C_CENTRE] != 0.0)
+    acc = cavitator[_C_GAIN] * height + cavitator[_C_ACC]
     return column[_S] + column[_SD] * tau + (0.5 * tau * tau) * acc, column[_SD] + acc * tau
 
 
@@ -345,10 +343,8 @@ def stage_cavitator(cavitator, shift, tau, cavity_pressure, rho, gravity, p_atm,
     stage = cavitator.copy()
     for k in range(3):
         stage[k] = cavitator[k] + shift[k]
-    k_expansion = SECTION_EXPANSION_CONSTANT
+    stage[_C_GAIN], stage[_C_ACC] = _expansion_coefficients(cavity_pressure, rho, gravity, p_atm)
     stage[_C_STAGE] = tau
-    stage[_C_ACC] = -k_expansion * (p_atm - cavity_pressure) / rho
-    stage[_C_GAIN] = k_expansion * gravity
     stage[_C_CENTRE] = 1.0 if depth_at_centre else 0.0
     return stage
 
@@ -537,14 +533,28 @@ def _area_acceleration(v, dt, time, cavity_pressure, rho, gravity, p_atm, depth_
     """d^2 S / dt^2 of every section of the block ``v`` over a step ``dt`` from ``time`` [m^2/s^2]: eq. (7)'s
     -k dp / rho, dp = p_inf(depth) - p_c at the birth point's depth (or the displaced centre's at mid-step), p_c
     held over the step (:func:`_age_sections`; the stage query's :func:`_stage_area` has the same formula)."""
+    gain, constant = _expansion_coefficients(cavity_pressure, rho, gravity, p_atm)
+    return gain * _pressure_height(v, time + 0.5 * dt, depth_at_centre) + constant
+
+
+@jitable
+def _expansion_coefficients(cavity_pressure, rho, gravity, p_atm):
+    """The section law's d^2 S / dt^2 = -k dp / rho ([P] eq. (7), k_1) with dp = p_atm + rho g (-y) - p_c, written
+    ``gain y + constant``: ``(k g [m/s^2], -k (p_atm - p_c) / rho [m^2/s^2])``, y the height [m] where p_inf is taken
+    (:func:`_pressure_height`), p_c [Pa] held over the step."""
     k = SECTION_EXPANSION_CONSTANT
+    return k * gravity, -(k * (p_atm - cavity_pressure) / rho)
+
+
+@jitable
+def _pressure_height(v, time, depth_at_centre):
+    """Height y [m] at which a section's p_inf is taken (``pressure_depth``): its birth point's, or with
+    ``depth_at_centre`` its centre's displaced by eqs. (9)-(10) at ``time`` (the middle of the step or stage). ``v``
+    one section (a column of :data:`FIELD_NAMES` values) or a block (_NF, m)."""
     if depth_at_centre:
-        x = v[_X0] + v[_V] * ((time + 0.5 * dt) - v[_T])
-        centre_y = v[_BY] + v[_O0Y] + x * (v[_O1Y] + x * v[_O2Y])
-    else:
-        centre_y = v[_BY]
-    # acc = -k (p_atm + rho g (-y) - p_c) / rho
-    return (k * gravity) * centre_y - k * (p_atm - cavity_pressure) / rho
+        x = v[_X0] + v[_V] * (time - v[_T])
+        return v[_BY] + v[_O0Y] + x * (v[_O1Y] + x * v[_O2Y])
+    return v[_BY]
 
 
 def raise_zero_lift_direction(where, direction, lift_coefficient):

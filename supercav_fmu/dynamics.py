@@ -45,7 +45,7 @@ from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, _query_po
                               _section_normal_sines)
 from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
-from .fast_paths import jit, jitable
+from .fast_paths import all_finite, jit, jitable
 from .frames import ZeroQuaternionError, euler_angles_kernel, rotation_matrix, rotation_rows
 from .rigid_body import RigidBody, derivative_kernel, rk4_kernel
 from .vehicle import Vehicle, _frustum_radius
@@ -1156,9 +1156,18 @@ def _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t)
     c_off = _to_earth(rot, model.r_cavitator)
     advance = ((y[0] + c_off[0] - point_0[0]) * path_0[0] + (y[1] + c_off[1] - point_0[1]) * path_0[1]
                + (y[2] + c_off[2] - point_0[2]) * path_0[2])
-    cavitator_stage = stage_cavitator(cavitator_state, (advance * path_0[0], advance * path_0[1], advance * path_0[2]),
-                                      t, step_values[2], model.density, model.gravity, model.atmospheric_pressure,
-                                      step_values[6] != 0.0)
+    return _stage_inputs(model, step_values, cavitator_state, (advance * path_0[0], advance * path_0[1],
+                                                                advance * path_0[2]), t)
+
+
+@jitable
+def _stage_inputs(model, step_values, cavitator_state, shift, t):
+    """The stage cavitator (``cavity_unsteady.stage_cavitator``: the stored one moved by ``shift`` (3) [m], its
+    query ageing the sections by ``t`` [s] with p_c = ``step_values[2]`` held) and the step values of
+    :func:`loads_kernel` with the cavity's time ``t`` later: the cavity an RK4 stage sees (:func:`_stage_cavitator`,
+    :func:`_loads_entry_stage`)."""
+    cavitator_stage = stage_cavitator(cavitator_state, shift, t, step_values[2], model.density, model.gravity,
+                                      model.atmospheric_pressure, step_values[6] != 0.0)
     step_stage = (step_values[0], step_values[1], step_values[2], step_values[3] + t, step_values[4], step_values[5])
     return cavitator_stage, step_stage
 
@@ -1185,10 +1194,7 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     arguments = (model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0)
     new_state = rk4_kernel(_derivative_in_cavity, 0.0, state, h, arguments, 6, 10)
     end_lift = (0.0, 0.0, 0.0, 0.0)     # a non-finite new state: the caller stops the run
-    finite = True
-    for i in range(new_state.shape[0]):
-        finite = finite and math.isfinite(new_state[i])
-    if finite:
+    if all_finite(new_state):
         c_y, lift_e = _cavitator_lift(new_state, model, cavitator_parameters, step[0], step[1], pressure)
         end_lift = (c_y, lift_e[0], lift_e[1], lift_e[2])
     return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator), end_lift
@@ -1277,12 +1283,11 @@ def _loads_entry_stage(state, model_values, r_fin_stations, fin_station_index, c
     cavitator moved by ``cavitator_shift`` [m], at the cavity time ``stage_time`` later (the cavity of an RK4 stage,
     :func:`_rk4_in_cavity`)."""
     model = _unpack_model(model_values, r_fin_stations, fin_station_index)
-    cavitator_stage = stage_cavitator(cavitator_state, (cavitator_shift[0], cavitator_shift[1], cavitator_shift[2]),
-                                      stage_time, step_values[2], model.density, model.gravity,
-                                      model.atmospheric_pressure, step_values[6] != 0.0)
-    return loads_kernel(state, model, cavitator_parameters_from_values(cavitator_values),
-                        (step_values[0], step_values[1], step_values[2], step_values[3] + stage_time, step_values[4],
-                         step_values[5]), fin_rows, storage[:, start:end], cavitator_stage, (0.0, 0.0, 0.0))
+    cavitator_stage, step_stage = _stage_inputs(model, step_values, cavitator_state,
+                                                (cavitator_shift[0], cavitator_shift[1], cavitator_shift[2]),
+                                                stage_time)
+    return loads_kernel(state, model, cavitator_parameters_from_values(cavitator_values), step_stage, fin_rows,
+                        storage[:, start:end], cavitator_stage, (0.0, 0.0, 0.0))
 
 
 @jit

@@ -160,7 +160,9 @@ steady_cavity_length = cavity_length_eq4
 def mid_step_cavity_pressure(current: float, previous: float | None) -> float:
     """The cavity pressure p_c [Pa] a time loop holds over its step from t_n to t_n + h: the value at mid-step,
     extrapolated from the step's start value ``current`` (p_n) and the last step's ``previous`` (p_n-1, the same h),
-    ``1.5 p_n - 0.5 p_n-1`` (second order in h for a smooth p_c); ``current`` at the first step (``previous`` None).
+    ``1.5 p_n - 0.5 p_n-1`` (linear extrapolation to t_n + h/2, the weights of the two-step Adams-Bashforth method:
+    Hairer, Norsett, Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., 1993, section III.1; second order
+    in h for a smooth p_c); ``current`` at the first step (``previous`` None).
 
     Why: the gas balance's new p_c is known only after the cavity's step (its volume), so a loop that holds p_n over
     the step couples cavity and gas half a step late, a first-order error in h. Measured 2026-12-14 (the rig at its

@@ -52,28 +52,29 @@ def test_the_rigs_breathing_converges_at_the_default_step():
     assert coarse == pytest.approx(fine, rel=0.03)
 
 
+def _started_at_40_deg():
+    simulation = Simulation.from_parameters({"internal_step": 1e-3})
+    simulation.set_inputs({"cone_angle": 40.0})
+    simulation.initialize()
+    return simulation
+
+
 def test_a_restored_state_replays_the_extrapolated_pressure():
     """get_state -> JSON -> set_state into a fresh simulation: the next steps give outputs equal to the uninterrupted
     run's (the last step's p_c travels with the state); a state without the entry (saved before 2026-12-14) restarts
     the extrapolation (p_n at the first step) and still runs."""
-    def started():
-        simulation = Simulation.from_parameters({"internal_step": 1e-3})
-        simulation.set_inputs({"cone_angle": 40.0})
-        simulation.initialize()
-        return simulation
-
-    running = started()
+    running = _started_at_40_deg()
     running.advance_to(0.02)
     saved = json.loads(json.dumps(running.get_state()))
     assert saved["previous_cavity_pressure"] is not None
     running.advance_to(0.04)
     reference = running.outputs()
-    fresh = started()
+    fresh = _started_at_40_deg()
     fresh.set_state(saved)
     fresh.advance_to(0.04)
     assert fresh.outputs() == reference
     old_format = {key: value for key, value in saved.items() if key != "previous_cavity_pressure"}
-    restarted = started()
+    restarted = _started_at_40_deg()
     restarted.set_state(old_format)
     restarted.advance_to(0.04)
     assert np.isfinite(restarted.outputs()["cavity_pressure"])
@@ -83,18 +84,12 @@ def test_initialize_restarts_the_extrapolation():
     """initialize() forgets the last step's p_c (Simulation._previous_cavity_pressure): a simulation run for 20 ms and
     initialised again replays a fresh simulation's first 20 ms exactly (equal outputs; a p_c of the earlier run
     would enter the first step's 1.5 p_n - 0.5 p_n-1)."""
-    def started():
-        simulation = Simulation.from_parameters({"internal_step": 1e-3})
-        simulation.set_inputs({"cone_angle": 40.0})
-        simulation.initialize()
-        return simulation
-
-    reused = started()
+    reused = _started_at_40_deg()
     reused.set_inputs({"gas_supply_rate": 1.2 * reused.inputs["gas_supply_rate"]})  # p_c moves in the first run
     reused.advance_to(0.02)
-    reused.set_inputs({"gas_supply_rate": started().inputs["gas_supply_rate"]})
+    reused.set_inputs({"gas_supply_rate": _started_at_40_deg().inputs["gas_supply_rate"]})
     reused.initialize()
     reused.advance_to(0.02)
-    fresh = started()
+    fresh = _started_at_40_deg()
     fresh.advance_to(0.02)
     assert reused.outputs() == fresh.outputs()
