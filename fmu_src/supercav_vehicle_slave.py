@@ -567,8 +567,9 @@ class SupercavVehicle(Fmi2Slave):
     def _warn_step_stability(self) -> None:
         """Log once (fmi2Warning), at fmi2ExitInitializationMode, the model's caution that its internal step is beyond
         the stability boundary of this vehicle's angular-rate damping (``Simulation.step_stability_warning``; found
-        2026-12-14: the section 5 vehicle with inertia_y below 550.6 kg m^2 (577 with the time loop before that day's)
-        chatters on the cavity wall at the default 1 ms with fmi2OK and no message). The run goes on."""
+        2026-12-14: the section 5 vehicle with inertia_y below 247.3 kg m^2 (550.6 and 577 with the time loops before
+        that day's third change) chatters on the cavity wall at the default 1 ms with fmi2OK and no message). The run
+        goes on."""
         message = getattr(self._simulation, "step_stability_warning", None)  # (a test double may have none)
         if isinstance(message, str):
             self._log(f"{message}; logged once, at initialisation", Fmi2Status.warning)

@@ -110,7 +110,7 @@ CAVITATOR_FIELDS = ("pos_x", "pos_y", "pos_z", "dir_x", "dir_y", "dir_z", "speed
                     "offset0_x", "offset0_y", "offset0_z", "offset1_x", "offset1_y", "offset1_z",
                     "offset2_x", "offset2_y", "offset2_z",
                     "stage_time", "stage_acceleration", "stage_depth_gain", "stage_depth_at_centre",
-                    "valid")
+                    "stage_lift_offsets", "valid")
 _NC = len(CAVITATOR_FIELDS)
 #: Indices of the stage fields: the query of an RK4 stage ``stage_time`` [s] after the snapshot ages every section it
 #: reads by it (:func:`_stage_area`; 0 in the stored cavitator: the snapshot itself).
@@ -118,6 +118,14 @@ _C_STAGE = CAVITATOR_FIELDS.index("stage_time")
 _C_ACC = CAVITATOR_FIELDS.index("stage_acceleration")
 _C_GAIN = CAVITATOR_FIELDS.index("stage_depth_gain")
 _C_CENTRE = CAVITATOR_FIELDS.index("stage_depth_at_centre")
+#: ... and of the stage's eq. (9) axis lift (``lift_offset="current"``): with ``stage_lift_offsets`` = 1 the stage copy's
+#: offset0/offset1 are those of the stage's own cavitator lift, and the query bends every section's axis by them
+#: (:func:`set_stage_lift_offsets`, :func:`_stage_centre`; 0 in the stored cavitator).
+_C_LIFT = CAVITATOR_FIELDS.index("stage_lift_offsets")
+_C_OFFSETS = CAVITATOR_FIELDS.index("offset0_x")
+#: Lengths of the stored cavitator of earlier versions' states (:meth:`UnsteadyCavity.set_state`): without the stage
+#: fields (before 2026-12-14), without ``stage_lift_offsets`` (2026-12-14). Their stage fields are 0 outside a stage.
+_EARLIER_CAVITATOR_LENGTHS = (CAVITATOR_FIELDS.index("stage_time") + 1, _NC - 1)
 
 #: Where p_inf of a section is taken: "path" = at the depth of its birth point on the cavitator
 #: path (default; the steady limit is eq. (7) to round-off), "centre" = at the depth of its centre
@@ -236,6 +244,38 @@ def _section_centre(column, time):
 
 
 @jitable
+def _stage_centre(column, cavitator, time):
+    """:func:`_section_centre` as the query of ``cavitator`` reads it: with the stage's eq. (9) axis lift
+    (``stage_lift_offsets``, :func:`set_stage_lift_offsets`) the lift part of the offsets (offset0, offset1) is the
+    stage cavitator's, for every section, as ``lift_offset="current"`` sets them at a step's end; eq. (10)'s
+    offset2 stays the section's."""
+    if cavitator[_C_LIFT] == 0.0:
+        return _section_centre(column, time)
+    x = column[_X0] + column[_V] * (time - column[_T])
+    x2 = x * x
+    o = _C_OFFSETS
+    return (column[_BX] + cavitator[o] + x * cavitator[o + 3] + x2 * column[_O2X],
+            column[_BX + 1] + cavitator[o + 1] + x * cavitator[o + 4] + x2 * column[_O2X + 1],
+            column[_BX + 2] + cavitator[o + 2] + x * cavitator[o + 5] + x2 * column[_O2X + 2])
+
+
+@jitable
+def set_stage_lift_offsets(stage, offsets):
+    """Give a stage copy of the cavitator (:func:`stage_cavitator`) the axis-offset vectors ``offsets`` of its own
+    instant (:func:`_offset_vectors` of the stage's cavitator lift, sigma and speed) and mark them for every section
+    (``stage_lift_offsets``): the cavity of ``lift_offset="current"`` at that instant, where eq. (9) bends the whole
+    axis with the current lift (in place; for the stage copy only, never the stored cavitator). Until 2026-12-14 the
+    stages read the offsets of the step's start, held over the step: a first-order error of the time loop
+    (docs/vehicle.md "The step of the section 7 runs")."""
+    k = _C_OFFSETS
+    for vector in offsets:
+        for component in range(3):
+            stage[k] = vector[component]
+            k += 1
+    stage[_C_LIFT] = 1.0
+
+
+@jitable
 def _query_point(v, cavitator, time, px, py, pz):
     """Kernel of :meth:`UnsteadyCavity.query` for one earth-frame point (floats, no checks).
 
@@ -268,7 +308,7 @@ def _query_point_from(v, cavitator, time, px, py, pz, first):
     if j < 0:                      # behind every section: outside the cavity
         oldest = v[:, 0]
         area = 0.0
-        cx, cy, cz = _section_centre(oldest, time)
+        cx, cy, cz = _stage_centre(oldest, cavitator, time)
         ax, ay, az = oldest[_DX], oldest[_DY], oldest[_DZ]
         wx, wy, wz = ax, ay, az
     elif j < m - 1:                # between the newer section a = j + 1 and the older b = j
@@ -286,8 +326,8 @@ def _query_point_from(v, cavitator, time, px, py, pz, first):
         area = ((1.0 - h01) * area_a + h01 * area_b + (s3 - 2.0 * s2 + s) * slope_a
                 + (s3 - s2) * slope_b)
         area = max(area, 0.0)
-        ca_x, ca_y, ca_z = _section_centre(newer, time)
-        cb_x, cb_y, cb_z = _section_centre(older, time)
+        ca_x, ca_y, ca_z = _stage_centre(newer, cavitator, time)
+        cb_x, cb_y, cb_z = _stage_centre(older, cavitator, time)
         cx, cy, cz = ca_x + s * (cb_x - ca_x), ca_y + s * (cb_y - ca_y), ca_z + s * (cb_z - ca_z)
         mx = newer[_DX] + s * (older[_DX] - newer[_DX])
         my = newer[_DY] + s * (older[_DY] - newer[_DY])
@@ -439,7 +479,7 @@ def _store_cavitator(cavitator, position, direction, speed, base_diameter, cone_
     off0, off1, off2 = offsets
     values = (position[0], position[1], position[2], direction[0], direction[1], direction[2], speed, base_diameter,
               cone_angle, factor, off0[0], off0[1], off0[2], off1[0], off1[1], off1[2], off2[0], off2[1], off2[2],
-              0.0, 0.0, 0.0, 0.0, 1.0)
+              0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
     for i in range(_NC):
         cavitator[i] = values[i]
 
@@ -555,6 +595,22 @@ def _pressure_height(v, time, depth_at_centre):
         x = v[_X0] + v[_V] * (time - v[_T])
         return v[_BY] + v[_O0Y] + x * (v[_O1Y] + x * v[_O2Y])
     return v[_BY]
+
+
+def _stored_cavitator(values, where) -> np.ndarray:
+    """The stored cavitator of a saved state (:meth:`UnsteadyCavity.set_state`) in this version's layout: an earlier
+    version's (:data:`_EARLIER_CAVITATOR_LENGTHS`) gets its missing stage fields as 0, their value outside a stage."""
+    values = np.asarray(values, dtype=float).ravel()
+    if values.size == _NC:
+        return values
+    if values.size in _EARLIER_CAVITATOR_LENGTHS:
+        out = np.zeros(_NC)
+        out[:_C_STAGE] = values[:_C_STAGE]
+        out[-1] = values[-1]                       # "valid"
+        return out
+    raise ParameterError(f"{where}: cavitator = <{values.size} values> is not a stored cavitator "
+                         f"({_NC} values, or {' or '.join(str(n) for n in _EARLIER_CAVITATOR_LENGTHS)} of an "
+                         f"earlier version)")
 
 
 def raise_zero_lift_direction(where, direction, lift_coefficient):
@@ -1150,7 +1206,7 @@ class UnsteadyCavity:
         n = sections.shape[1]
         self._sections[:, :n] = sections
         self._start, self._end = 0, n
-        self._cavitator[:] = np.asarray(state["cavitator"], dtype=float)
+        self._cavitator[:] = _stored_cavitator(state["cavitator"], where)
         self.time = float(state["time"])
         self.path = float(state["path"])
         self._length = None

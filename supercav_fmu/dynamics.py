@@ -41,13 +41,13 @@ from . import fins as fins_module
 from . import friction
 from . import planing as planing_module
 from .cavitator import Cavitator, cavitator_loads_kernel, cavitator_parameters_from_values
-from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _disc_search_start, _query_point, _query_point_from, stage_cavitator,
-                              _section_normal_sines)
+from .cavity_unsteady import (LIFT_OFFSET_CHOICES, _cone, _disc_search_start, _offset_vectors, _query_point,
+                              _query_point_from, _section_normal_sines, set_stage_lift_offsets, stage_cavitator)
 from .checks import ParameterError, RangeError
 from .fast_paths import cross3 as _cross3
 from .fast_paths import all_finite, jit, jitable
 from .frames import ZeroQuaternionError, euler_angles_kernel, rotation_matrix, rotation_rows
-from .rigid_body import RigidBody, derivative_kernel, rk4_kernel
+from .rigid_body import RigidBody, derivative_kernel, rk4_kernel_from
 from .vehicle import Vehicle, _frustum_radius
 from .water import Water
 
@@ -403,8 +403,10 @@ class VehicleDynamics:
         """The arguments of the compiled entry points after the state, for controls and a cavity
         snapshot held over a time step: the model arrays (:func:`_unpack_model`), the cavitator's
         ``kernel_values``, the step values (delta_z, delta_y, p_c, cavity time, wetted length and
-        lateral area of the body behind the closure), the (deflected) fin set's rows, the cavity's
-        block of sections and its stored cavitator."""
+        lateral area of the body behind the closure; then for the stages, :func:`_stage_inputs`: whether p_inf is
+        taken at the sections' displaced centres, whether eq. (9) bends the axis with the current lift, the cone's
+        gamma and sqrt(c_x0) and D_n [m] for it), the (deflected) fin set's rows, the cavity's block of sections and
+        its stored cavitator."""
         self.cavitator.cone_angle = controls.cone_angle
         fin_set = self.fin_set
         if fin_set is not None and controls.fin_deflection != 0.0:
@@ -415,8 +417,14 @@ class VehicleDynamics:
         wetted_length = max(0.0, self.vehicle.length - float(cavity.length))
         wetted_area = (self.vehicle.wetted_surface_behind(self.vehicle.length - wetted_length, self.cavitator_radius)
                        if wetted_length > 0.0 else 0.0)
+        # eq. (9)'s axis lift of lift_offset "current" at each stage's own instant (_stage_inputs): the cone's gamma and
+        # sqrt(c_x0) and D_n of the section the stage's state would give birth to
+        lift_current = cavity._lift_offset_current
+        _, sqrt_cx0, _, gamma = (cavity.cone_parameters(_cone(controls.cone_angle, "VehicleDynamics.loads"))
+                                 if lift_current else (0.0, 0.0, 0.0, 0.0))
         step_values = np.array((controls.delta_z, controls.delta_y, cavity_pressure, cavity.time, wetted_length,
-                                wetted_area, float(cavity._depth_at_centre)))
+                                wetted_area, float(cavity._depth_at_centre), float(lift_current), gamma, sqrt_cx0,
+                                float(self.cavitator.base_diameter)))
         # the whole (C-contiguous) section storage and the bounds of the living block: numba types a
         # contiguous array at C speed, a strided view through Python (about 1 us per argument)
         return (*self._model_arrays, self.cavitator.kernel_values(), step_values, fin_rows, cavity._sections,
@@ -943,7 +951,8 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
         stabilisation's moment about x_b. Moments in body axes about the mass centre. The totals are
         accumulated exactly as before the parts were returned (the parts are copies of the terms added).
     """
-    delta_z, delta_y, cavity_pressure, cavity_time, wetted_length, wetted_area = step_values
+    (delta_z, delta_y, cavity_pressure, cavity_time, wetted_length, wetted_area, lift_current, gamma, sqrt_cx0,
+     base_diameter) = step_values
     px, py, pz = state[0], state[1], state[2]
     vx, vy, vz = state[3], state[4], state[5]
     qw, qx, qy, qz = state[6], state[7], state[8], state[9]
@@ -962,6 +971,15 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
     mx, my, mz = _cross3(r_cav, force_b)
     fbx, fby, fbz = force_b
     cavitator_moment_b = (mx, my, mz)
+    lift_dir_e = _to_earth(rot, (lx, ly, lz))
+    if lift_current != 0.0 and speed_n > 0.0:
+        # an RK4 stage of lift_offset "current" (_stage_inputs): eq. (9) bends every section's axis with this state's
+        # cavitator lift, sigma and speed, the offsets a section born at this state takes (_offset_vectors), as the
+        # step's end sets them. Until 2026-12-14 the stages read the step start's, a zero-order hold of the lift over
+        # the step: the section 7 open loops' first-order error (docs/vehicle.md "The step of the section 7 runs")
+        cavitator_state = cavitator_state.copy()
+        set_stage_lift_offsets(cavitator_state, _offset_vectors(base_diameter, gamma, sqrt_cx0, sigma, speed_n,
+                                                                model.gravity, c_y_signed, lift_dir_e))
 
     # the cavity at the transom, a point WALL_SLOPE_BASE ahead of it and the fin stations, queried
     # at the points moved back by the shift (the centres found moved forward by it)
@@ -1117,7 +1135,6 @@ def loads_kernel(state, model, cavitator_parameters, step_values, fin_rows, sect
                 thrust = -(tx * hx + ty * hy + tz * hz) / along
                 tx, ty, tz = tx + thrust * body_axis[0], ty + thrust * body_axis[1], tz + thrust * body_axis[2]
 
-    lift_dir_e = _to_earth(rot, (lx, ly, lz))
     return (tx, ty, tz, mx, my, mz, cav_drag, cav_lift, c_y_signed, lift_dir_e[0], lift_dir_e[1], lift_dir_e[2],
             planing_force, float(wall_contact), immersion, fin_force_b[0], fin_force_b[1], fin_force_b[2], thrust,
             wetted_length, body_friction,
@@ -1135,10 +1152,23 @@ def _derivative_in_cavity(t, y, arguments):
     of :func:`loads_kernel` against the cavity of that instant (:func:`_stage_cavitator`: the sections aged to it as
     the query reads them, the quasi-steady frontal part at the cavitator, moved along the start path ``path_0`` by
     the distance it has advanced from ``point_0``), into ``rigid_body.derivative_kernel``."""
+    return _derivative_from_loads(y, _stage_loads(t, y, arguments), arguments[0])
+
+
+@jitable
+def _stage_loads(t, y, arguments):
+    """The tuple of :func:`loads_kernel` at the state ``y`` of an RK4 stage ``t`` [s] into the step, against the cavity
+    of that instant (:func:`_stage_cavitator`); ``arguments`` those of :func:`_derivative_in_cavity`."""
     model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0 = arguments
     cavitator_stage, step_stage = _stage_cavitator(y, model, step_values, cavitator_state, point_0, path_0, t)
-    values = loads_kernel(y, model, cavitator_parameters, step_stage, fin_rows, sections, cavitator_stage,
-                          (0.0, 0.0, 0.0))
+    return loads_kernel(y, model, cavitator_parameters, step_stage, fin_rows, sections, cavitator_stage,
+                        (0.0, 0.0, 0.0))
+
+
+@jitable
+def _derivative_from_loads(y, values, model):
+    """d state / dt at ``y`` under the force (earth axes) and moment (body axes) of a :func:`loads_kernel` tuple
+    (``rigid_body.derivative_kernel``)."""
     return derivative_kernel(y[3], y[4], y[5], y[6], y[7], y[8], y[9], y[10], y[11], y[12], values[0], values[1],
                              values[2], values[3], values[4], values[5], model.mass, model.inertia_rows,
                              model.inverse_inertia_rows)
@@ -1165,10 +1195,18 @@ def _stage_inputs(model, step_values, cavitator_state, shift, t):
     """The stage cavitator (``cavity_unsteady.stage_cavitator``: the stored one moved by ``shift`` (3) [m], its
     query ageing the sections by ``t`` [s] with p_c = ``step_values[2]`` held) and the step values of
     :func:`loads_kernel` with the cavity's time ``t`` later: the cavity an RK4 stage sees (:func:`_stage_cavitator`,
-    :func:`_loads_entry_stage`)."""
+    :func:`_loads_entry_stage`).
+
+    For ``t`` > 0 the stage's step values carry the request of the cavity's ``lift_offset="current"``
+    (``step_values[7]``, the default axis lift, and its gamma, sqrt(c_x0) and D_n) on to :func:`loads_kernel`, which
+    bends every section's axis with the stage state's own cavitator lift."""
     cavitator_stage = stage_cavitator(cavitator_state, shift, t, step_values[2], model.density, model.gravity,
                                       model.atmospheric_pressure, step_values[6] != 0.0)
-    step_stage = (step_values[0], step_values[1], step_values[2], step_values[3] + t, step_values[4], step_values[5])
+    # t = 0 is the snapshot itself, its axis bent by the lift the newest section took (this state's, under the last
+    # step's controls and p_c): the first stage's loads are the outputs' of the instant (tested)
+    lift_request = step_values[7] if t > 0.0 else 0.0
+    step_stage = (step_values[0], step_values[1], step_values[2], step_values[3] + t, step_values[4], step_values[5],
+                  lift_request, step_values[8], step_values[9], step_values[10])
     return cavitator_stage, step_stage
 
 
@@ -1187,15 +1225,17 @@ def _rk4_in_cavity(state, h, model_values, r_fin_stations, fin_station_index, ca
     path_0 = (velocity_0[0] / speed_0, velocity_0[1] / speed_0, velocity_0[2] / speed_0)
     model = _unpack_model(model_values, r_fin_stations, fin_station_index)
     cavitator_parameters = cavitator_parameters_from_values(cavitator_values)
-    step = (step_values[0], step_values[1], step_values[2], step_values[3], step_values[4], step_values[5])
-    start_loads = loads_kernel(state, model, cavitator_parameters, step, fin_rows, sections, cavitator_state,
-                               (0.0, 0.0, 0.0))
     pressure = step_values[2]
     arguments = (model, cavitator_parameters, step_values, fin_rows, sections, cavitator_state, point_0, path_0)
-    new_state = rk4_kernel(_derivative_in_cavity, 0.0, state, h, arguments, 6, 10)
+    # the first stage's loads (the cavity of the step's start: the snapshot itself) for the record, and their
+    # derivative for RK4
+    start_loads = _stage_loads(0.0, state, arguments)
+    start_rate = _derivative_from_loads(state, start_loads, model)
+    new_state = rk4_kernel_from(_derivative_in_cavity, 0.0, state, h, arguments, start_rate, 6, 10)
     end_lift = (0.0, 0.0, 0.0, 0.0)     # a non-finite new state: the caller stops the run
     if all_finite(new_state):
-        c_y, lift_e = _cavitator_lift(new_state, model, cavitator_parameters, step[0], step[1], pressure)
+        c_y, lift_e = _cavitator_lift(new_state, model, cavitator_parameters, step_values[0], step_values[1],
+                                      pressure)
         end_lift = (c_y, lift_e[0], lift_e[1], lift_e[2])
     return new_state, start_loads, _cavitator_motion_array(new_state, model.r_cavitator), end_lift
 
@@ -1271,7 +1311,7 @@ def _loads_entry(state, model_values, r_fin_stations, fin_station_index, cavitat
     return loads_kernel(state, _unpack_model(model_values, r_fin_stations, fin_station_index),
                         cavitator_parameters_from_values(cavitator_values),
                         (step_values[0], step_values[1], step_values[2], step_values[3], step_values[4],
-                         step_values[5]), fin_rows, sections, cavitator_state,
+                         step_values[5], 0.0, 0.0, 0.0, 0.0), fin_rows, sections, cavitator_state,
                         (cavity_shift[0], cavity_shift[1], cavity_shift[2]))
 
 

@@ -395,10 +395,15 @@ def derivative_kernel(vx, vy, vz, qw, qx, qy, qz, wx, wy, wz, fx, fy, fz, mx, my
 @jitable
 def rk4_kernel(f, t, y, h, arguments, quaternion_start, quaternion_stop):
     """Kernel of :func:`rk4_step` (no checks): ``f(t, y, arguments) -> dy/dt``; the quaternion is
-    ``y[quaternion_start:quaternion_stop]`` (an empty range for none). Compiled with a compiled
-    ``f`` by the time loop (``dynamics.rk4_step_in_cavity``)."""
+    ``y[quaternion_start:quaternion_stop]`` (an empty range for none)."""
+    return rk4_kernel_from(f, t, y, h, arguments, f(t, y, arguments), quaternion_start, quaternion_stop)
+
+
+@jitable
+def rk4_kernel_from(f, t, y, h, arguments, k1, quaternion_start, quaternion_stop):
+    """:func:`rk4_kernel` with the first stage's derivative ``k1`` = f(t, y) given (the time loop,
+    ``dynamics._rk4_in_cavity``, has it from the loads it records). Compiled with a compiled ``f``."""
     half = 0.5 * h
-    k1 = f(t, y, arguments)
     k2 = f(t + half, y + half * k1, arguments)
     k3 = f(t + half, y + half * k2, arguments)
     k4 = f(t + h, y + h * k3, arguments)

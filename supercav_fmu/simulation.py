@@ -74,31 +74,33 @@ RESULT_COLUMNS = (
 
 #: Changes between planing contact and none of the afterbody [1] from which a free vehicle's run counts as in
 #: tail-slap (ten contact cycles), and the internal step [s] above which such a run's open-loop amplitude is known not
-#: to be converged (docs/vehicle.md "The step of the section 7 runs", measured 2026-12-14 with the time loop of
-#: stage-aged sections: the 40 deg open loop's max |H - H0| over 500 m converges at first order in h, 184 / 233 /
-#: 259 / 274 mm at 1 / 0.5 / 0.25 / 0.1 ms, limit about 285 mm; before that loop 38 / 95 / 153 / 217 mm, with 48
-#: contact changes at 1 ms against 0-2 for the stabilised runs; with the mid-step p_c of the same day 186 / 275 mm at
-#: 1 / 0.1 ms, 85 contact changes at 1 ms, 2 for the stabilised run). :attr:`Simulation.tail_slap_step_warning` says
-#: so. Both CHOICES, set after those counts and steps were measured (a caution, not a check: nothing is decided by
-#: them).
+#: to be converged (docs/vehicle.md "The step of the section 7 runs"). Measured 2026-12-14 with the stages' own eq. (9)
+#: axis lift, the Fig. 9 a open loops' max |H - H0| over 500 m at 1 / 0.5 / 0.1 ms: 40 deg 281.0 / 283.1 / 284.5 mm,
+#: 60 deg 795.5 / 800.4 / 801.0 mm, the disk 1348.5 / 1447.6 / 1460.4 mm (and 1487.5 mm at 0.8 ms: not yet in the
+#: asymptotic range at 1 ms; 126 contact changes at 1 ms). Before that change (the stages reading the step start's axis lift)
+#: the 40 deg run converged at first order, 186 / 234 / 275 mm, and the step was 0.2 ms. Both CHOICES, set after
+#: those counts and steps were measured (a caution, not a check: nothing is decided by them).
 TAIL_SLAP_CONTACT_CHANGES = 20
-TAIL_SLAP_CONVERGED_STEP = 2.0e-4
+TAIL_SLAP_CONVERGED_STEP = 5.0e-4
 
 #: The step number ``h |lambda|`` [1] at which a run of the free section 5 vehicle at 40 deg goes unstable in pitch/yaw,
 #: with the depth stabiliser (16)/(17) and without it (``delta_z_from_balance``, open loop), ``lambda`` the largest
 #: |eigenvalue| of its angular-rate Jacobian (:meth:`Simulation.rate_jacobian`). MEASURED 2026-12-14 (bisection on
 #: inertia_y, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and
-#: none, which the 0.1 ms runs of the same vehicles never have), with the time loop of stage-aged sections and the
-#: mid-step cavity pressure (e1dd041, c642799): with the stabiliser inertia_y = 550.6 / 272.1 / 54.4 kg m^2 at h = 1 /
-#: 0.5 / 0.1 ms, h |lambda| = 0.252 / 0.255 / 0.255; open loop 18.3 / 7.25 kg m^2 at 1 / 0.5 ms, h |lambda| = 0.93 /
-#: 1.17 (the lower taken). With the time loop before (the snapshot moved with the cavitator): 577 / 281 / 58 kg m^2,
-#: 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2, 0.458 / 0.448 / 0.471. Below the boundary the afterbody
-#: chatters on the cavity wall (planing force 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms, before),
-#: with no model stop. It is not the RK4 limit of the rigid body (below): the explicit step-by-step coupling with the
-#: cavity and the stabiliser's command held over a step make it 3-11 times lower (mechanism not isolated).
+#: none, which the 0.1 ms runs of the same vehicles never have), with the stages' own eq. (9) axis lift (the time loop
+#: since the third change of 2026-12-14): with the stabiliser inertia_y = 247.3 / 121.1 / 24.18 kg m^2 at h = 1 / 0.5 /
+#: 0.1 ms, h |lambda| = 0.560 / 0.572 / 0.573; open loop 14.87 / 8.244 kg m^2 at 1 / 0.5 ms, h |lambda| = 1.139 /
+#: 1.027 (the lower taken each time). With the stages reading the step start's axis lift (stage-aged sections and the
+#: mid-step cavity pressure, e1dd041, c642799): 550.6 / 272.1 / 54.4 kg m^2, 0.252 / 0.255 / 0.255; open loop 18.3 /
+#: 7.25 kg m^2, 0.93 / 1.17. With the time loop before that (the snapshot moved with the cavitator): 577 / 281 / 58
+#: kg m^2, 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2, 0.458 / 0.448 / 0.471. Below the boundary the
+#: afterbody chatters on the cavity wall (planing force 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms,
+#: with the first loop), with no model stop. It is not the RK4 limit of the rigid body (below): the held axis lift
+#: more than halved it until 2026-12-14; what keeps it 2.4-5 times below RK4's is not isolated (candidates: the stabiliser's
+#: command held over a step, the step-by-step birth of the sections).
 #: ASSUMPTION: other vehicles share these numbers.
-STEP_RATE_LIMIT_STABILISED = 0.25
-STEP_RATE_LIMIT_OPEN = 0.93
+STEP_RATE_LIMIT_STABILISED = 0.56
+STEP_RATE_LIMIT_OPEN = 1.03
 #: RK4's stability boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW]
 #: section IV.2, Fig. 2.1), the limit of the roll mode: its damping (the fins' roll control) acts within the RK4 stages.
 #: MEASURED 2026-12-14 (bisection on inertia_x, 0.5 s runs with a 0.01 rad/s roll-rate seed; unstable: a model stop or
@@ -106,7 +108,7 @@ STEP_RATE_LIMIT_OPEN = 0.93
 #: 2.770 and 2.795.
 STEP_RATE_LIMIT_ROLL = 2.7853
 #: Share [1] of the boundary above which :attr:`Simulation.step_stability_warning` cautions (CHOICE: a 15 % margin
-#: for the estimate's spread, 0.252-0.255 and 0.93-1.17 above; the section 5 vehicle at the default 1 ms is at 0.62
+#: for the estimate's spread, 0.560-0.573 and 1.03-1.14 above; the section 5 vehicle at the default 1 ms is at 0.28
 #: of it in pitch, h |lambda| = 0.154, and at 0.02 of it in roll).
 STEP_RATE_MARGIN = 0.85
 #: Angular-rate step [rad/s] of the central differences of :meth:`Simulation.rate_jacobian` (CHOICE: 1e-4 rad/s moves
@@ -869,9 +871,8 @@ class Simulation:
             return None
         return (f"the afterbody tail-slaps on the cavity wall ({self.contact_changes} changes between planing contact "
                 f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
-                f"depth and pitch converge at first order in the step only (the section 7 open loop at 40 deg: max "
-                f"|H - H0| over 500 m 186 mm at 1 ms, 275 mm at 0.1 ms, about 285 mm in the limit); for such runs "
-                f"use internal_step <= "
+                f"depth and pitch may depend on the step (the section 7 open loop of the disk: max |H - H0| over "
+                f"500 m 1349 mm at 1 ms, 1448 mm at 0.5 ms, 1460 mm at 0.1 ms); for such runs use internal_step <= "
                 f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with twice that (docs/vehicle.md 'The step of the section "
                 f"7 runs')")
 

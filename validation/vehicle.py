@@ -85,7 +85,9 @@ INTERNAL_STEP = 1.0e-3
 #: 0.268 mm at 1 / 0.1 ms). Two sources were found and mended the same day (docs/vehicle.md "The step of the section
 #: 7 runs"): the section born with the lift of the step's start, and the cavity snapshot moved with the cavitator
 #: within a step. With the time loop since, 40 deg: 119 / 184 / 233 / 259 / 274 mm at 2 / 1 / 0.5 / 0.25 / 0.1 ms;
-#: 60 deg and the disk within 4.4 % and 1.0 % of 0.1 ms at 1 ms. The report keeps 0.1 ms.
+#: 60 deg and the disk within 4.4 % and 1.0 % of 0.1 ms at 1 ms. A third source, the axis lift of eq. (9) held over
+#: the step in the RK4 stages, was mended later the same day: 40 deg 271 / 281 / 283 / 284 / 284.5 mm, 60 deg within
+#: 0.7 % at 1 ms, the disk 7.7 % short at 1 ms and within 0.9 % at 0.5 ms. The report keeps 0.1 ms (not re-chosen).
 STABILITY_INTERNAL_STEP = 1.0e-4
 #: Length of the paper's runs [m] (Figs. 9-11).
 RUN_DISTANCE = 500.0
@@ -804,8 +806,8 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict,
     """``fig9/open_loop_step_doubled/<beta>``: Fig. 9 a's verdict does not depend on the step. Each open loop of
     :func:`fig9_runs` (at :data:`STABILITY_INTERNAL_STEP`) is repeated at twice the step (``open_loop_coarse``) and
     judged by :func:`open_loop_diverged` against the same reference (10 x the stabilised run at the fine step).
-    Value 1 when both steps give the same verdict, 0 when not; the note gives both max |H - H0| (the amplitude
-    itself converges at first order only, :data:`STABILITY_INTERNAL_STEP`). A numerical verification (the code
+    Value 1 when both steps give the same verdict, 0 when not; the note gives both max |H - H0| (the amplitudes'
+    convergence: :data:`STABILITY_INTERNAL_STEP`). A numerical verification (the code
     against itself at another step), tagged so. ``criteria``: :func:`open_loop_criteria` of ``open_loop`` and
     ``closed_loop`` when the caller has it (as :func:`fig9_checks`), else computed here."""
     from .report import tagged_note
@@ -825,8 +827,8 @@ def fig9_step_checks(open_loop: dict, closed_loop: dict, open_loop_coarse: dict,
                 "verification", f"max |H - H0| {depth_change(run):.4f} m at h = {h * 1e3:g} ms (growth {depth_error_growth(run):.2f} per "
             f"100 m, {'diverged' if fine_verdict else 'not diverged'}), {depth_change(coarse):.4f} m at "
             f"{h_coarse * 1e3:g} ms (growth {depth_error_growth(coarse):.2f}, "
-            f"{'diverged' if coarse_verdict else 'not diverged'}); the 40 deg amplitude converges at first order "
-            f"only (its tail-slap; at the interface's 1 ms 0.18 m: docs/vehicle.md 'The step of the section 7 "
+            f"{'diverged' if coarse_verdict else 'not diverged'}); at the interface's 1 ms the 40 and 60 deg "
+            f"amplitudes are within about 1 %, the disk's 8 % short (docs/vehicle.md 'The step of the section 7 "
             f"runs')"),
             "exact: the same verdict (diverged or not) at both steps"))
     return checks
@@ -922,7 +924,7 @@ def _write_figures(out: Path, frame, open_loop, closed_loop, depth_runs, course_
          f"{FIG9_PITCH_RATE_SEED:g} rad/s pitch rate): (a) without stabilisation at "
          f"{', '.join(f'{beta:g}' for beta in open_loop)} deg, (b) with law (17) at 40 deg (the paper's case); "
          f"time step "
-         f"{STABILITY_INTERNAL_STEP * 1e3:g} ms (at the interface's 1 ms the open loops' tail-slap phase is not "
+         f"{STABILITY_INTERNAL_STEP * 1e3:g} ms (at the interface's 1 ms the disk's open loop is not yet "
          "converged, fig9/open_loop_step_doubled)",
          "Fig. 9 (qualitative: the paper shows curves only); panel a draws each open loop's divergence threshold "
          "and names its growth, panel b draws the closed-loop band",

@@ -31,16 +31,17 @@ def test_sustained_mode_1_cycle_planing_feeds_cavitator_drains():
     round-off. With k_tv 0.0971 (section 15: +0.49 / -0.52 J): four cycles at 2.14 Hz, +0.490 / -0.515 / +0.025 J.
     The claim is unchanged: the planing feeds the swing, the cavitator drains it, the sum is zero. Re-measured
     2026-12-14 with the time loop of stage-aged sections (docs/vehicle.md "The step of the section 7 runs"): five
-    cycles at 2.107 Hz, +0.732 / -0.758 / +0.025 J."""
+    cycles at 2.107 Hz, +0.732 / -0.758 / +0.025 J; and again with the stages' own eq. (9) axis lift: five cycles at
+    2.112 Hz, +0.750 / -0.774 / +0.023 J."""
     run = _run(2.0, 10.0, 1, 3.0)
     assert run.stop_reason == ""
     assert abs(run.closure_residual) < 1e-9
     cycle = rig_energy.cycle_works(run, rig.SETTLE_TIME)
     assert cycle["cycles"] == 5
-    assert cycle["frequency_Hz"] == pytest.approx(2.107, abs=0.01)
-    assert cycle["W_planing"] == pytest.approx(0.732, abs=0.01)
-    assert cycle["W_cavitator"] == pytest.approx(-0.758, abs=0.01)
-    assert cycle["W_fins"] == pytest.approx(0.025, abs=0.01)
+    assert cycle["frequency_Hz"] == pytest.approx(2.112, abs=0.01)
+    assert cycle["W_planing"] == pytest.approx(0.750, abs=0.01)
+    assert cycle["W_cavitator"] == pytest.approx(-0.774, abs=0.01)
+    assert cycle["W_fins"] == pytest.approx(0.023, abs=0.01)
     assert abs(cycle["W_sum"]) < 0.01   # a sustained cycle
 
 

@@ -51,12 +51,13 @@ def test_slow_cycles_with_pc_held_are_ricochets_only_by_the_long_rule(cycle_fami
     inertia; here -9 % for -40 % of I, where 1/sqrt(I) would give +29 %), and nowhere else in the family; both more
     than 50 % below the tank's 4.6 Hz ([P] section 10). Re-measured with k_tv 0.0735; with k_tv 0.0971 the same two
     cases at 2.14 and 2.07 Hz. Re-measured 2026-12-14 with the time loop of stage-aged sections (docs/vehicle.md "The
-    step of the section 7 runs"): the same two cases, at 2.10 and 1.95 Hz (-7 % for -40 % of I)."""
+    step of the section 7 runs"): the same two cases, at 2.10 and 1.95 Hz (-7 % for -40 % of I); and again with the
+    stages' own eq. (9) axis lift: 2.10 and 1.96 Hz (-7 %)."""
     ricochets = cycle_family[cycle_family["regime_long"] == rg.RICOCHET]
     found = {(row.pivot_station_m, row.pivot_inertia_kg_m2): row.frequency_Hz for row in ricochets.itertuples()}
     assert set(found) == {(0.6, 1.33), (0.6, 0.8)}
     assert found[(0.6, 1.33)] == pytest.approx(2.10, abs=0.01)
-    assert found[(0.6, 0.8)] == pytest.approx(1.95, abs=0.01)
+    assert found[(0.6, 0.8)] == pytest.approx(1.96, abs=0.01)
     assert TANK_HZ == pytest.approx(4.6)
     assert max(found.values()) < 0.5 * TANK_HZ
 

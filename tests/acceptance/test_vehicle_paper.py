@@ -128,7 +128,7 @@ def test_without_stabilisation_the_balanced_motion_diverges():
     assert checks["fig9/closed_loop_depth_error/40"].status == "pass"
 
 
-@pytest.mark.parametrize("beta, tolerance", [(60.0, 0.10), (180.0, 0.10), (40.0, 0.40)])
+@pytest.mark.parametrize("beta, tolerance", [(60.0, 0.03), (180.0, 0.10), (40.0, 0.03)])
 def test_open_loop_amplitude_at_the_default_step(beta, tolerance):
     """Fig. 9 a's open loop at the FMU's default internal step (1 ms) against the report's 0.1 ms
     (vehicle.STABILITY_INTERNAL_STEP): max |H - H0| over 500 m from the seeded balance within ``tolerance``
@@ -139,7 +139,11 @@ def test_open_loop_amplitude_at_the_default_step(beta, tolerance):
     184 / 274 mm (-33 %; the 40 deg tail-slap converges at first order, the limit about 285 mm: docs/vehicle.md "The
     step of the section 7 runs"). Tolerances set after those measurements: 10 %, and 40 % at 40 deg. With the
     mid-step p_c of c642799 (re-measured 2026-12-14): 763.9 / 797.6 mm (-4.2 %), 1486.2 / 1463.8 mm (+1.5 %),
-    186.1 / 274.6 mm (-32 %)."""
+    186.1 / 274.6 mm (-32 %). With the stages' own eq. (9) axis lift (the default "current" axis lift bent by the
+    stage state's cavitator lift, not held at the step start's; measured 2026-12-14): 795.5 / 801.0 mm (-0.7 %),
+    1348.5 / 1460.4 mm (-7.7 %), 281.0 / 284.5 mm (-1.2 %); the tolerances at 40 and 60 deg then tightened to 3 %
+    (the held lift gives -32 % and -4.2 %). The disk's run is not in the asymptotic range at 1 ms: 1487.5 mm at
+    0.8 ms, 1447.6 mm at 0.5 ms (its depth at 300 m: -194 / -259 / -223 mm at 1 / 0.8 / 0.5 ms, -230 at 0.1 ms)."""
     fine = vehicle.fig9_runs(cone_angles=(beta,), loops=(False,))[0][beta]
     coarse = vehicle.run_case(beta, autopilot=False, internal_step=1e-3, pitch_rate_seed=vehicle.FIG9_PITCH_RATE_SEED)
     assert fine.simulation.settings.internal_step == vehicle.STABILITY_INTERNAL_STEP

@@ -53,7 +53,7 @@ def test_no_law_warning_on_the_same_side_of_beta_cr_or_without_a_law(make, value
 def test_the_fmu_cautions_once_about_a_tail_slap_at_the_default_step(make):  # noqa: F811
     """Review of 2026-12-14: the Fig. 9 a open loop at 40 deg through the FMU gave 38 mm over 500 m at the default 1 ms
     against 217 mm at 0.1 ms with fmi2OK and no message. Reference: Simulation.tail_slap_step_warning (>= 20 changes
-    between planing contact and none at a step above 0.2 ms; docs/vehicle.md 'The step of the section 7 runs'): one
+    between planing contact and none at a step above 0.5 ms, 0.2 ms until the third change of 2026-12-14; docs/vehicle.md 'The step of the section 7 runs'): one
     warning over the 4.2 s (500 m) run, the steps still OK."""
     vehicle = make("slap")
     vehicle.start({"autopilot": False, "delta_z_from_balance": True, "initial_pitch_rate": 0.573})
@@ -64,11 +64,11 @@ def test_the_fmu_cautions_once_about_a_tail_slap_at_the_default_step(make):  # n
     assert vehicle.get("model_running")
 
 
-@pytest.mark.parametrize("values, cautioned", [({"inertia_y": 540.0}, True), ({}, False)])
+@pytest.mark.parametrize("values, cautioned", [({"inertia_y": 240.0}, True), ({}, False)])
 def test_the_fmu_cautions_once_at_initialisation_about_a_step_beyond_the_rate_damping_boundary(make, values,  # noqa: F811
                                                                                                cautioned):
-    """Review of 2026-12-14: the section 5 vehicle with inertia_y below 550.6 kg m^2 (577 with the time loop before
-    that day's) chatters on the cavity wall at the
+    """Review of 2026-12-14: the section 5 vehicle with inertia_y below 247.3 kg m^2 (550.6 and 577 with the time loops
+    before that day's third change) chatters on the cavity wall at the
     default 1 ms (the measured boundary, tests/unit/test_step_stability_caution.py) with fmi2OK and no message.
     Reference: Simulation.step_stability_warning; one warning at fmi2ExitInitializationMode, none at the defaults,
     the steps still OK."""
@@ -78,5 +78,5 @@ def test_the_fmu_cautions_once_at_initialisation_about_a_step_beyond_the_rate_da
     cautions = [m for m in vehicle.messages if "too large for this vehicle's" in m]
     assert len(cautions) == int(cautioned), vehicle.messages
     if cautioned:
-        assert "inertia_y = 540 kg m^2" in cautions[0] and "logged once, at initialisation" in cautions[0], cautions[0]
+        assert "inertia_y = 240 kg m^2" in cautions[0] and "logged once, at initialisation" in cautions[0], cautions[0]
     assert vehicle.get("model_running")

@@ -317,6 +317,27 @@ def test_set_state_rejects_foreign_state():
         UnsteadyCavity(4096).set_state(state)
 
 
+def test_set_state_takes_the_stored_cavitator_of_earlier_versions():
+    """A saved state of an earlier version has a shorter stored cavitator: 20 values before the stage fields (before
+    2026-12-14), 24 before ``stage_lift_offsets`` (2026-12-14). The stage fields are 0 outside a stage, so such a state
+    restores to the same cavity (get_state equal after the restore); any other length is refused with a message
+    naming the length and the lengths taken, not a numpy broadcast error."""
+    from supercav_fmu.cavity_unsteady import CAVITATOR_FIELDS
+
+    cav = steady_cavity()
+    state = cav.get_state()
+    assert len(state["cavitator"]) == len(CAVITATOR_FIELDS) == 25
+    stage = CAVITATOR_FIELDS.index("stage_time")
+    for kept in (stage, len(CAVITATOR_FIELDS) - 2):
+        earlier = dict(state, cavitator=state["cavitator"][:kept] + state["cavitator"][-1:])
+        other = UnsteadyCavity(4096)
+        other.set_state(earlier)
+        assert other.get_state() == state
+    broken = dict(state, cavitator=state["cavitator"][:7])
+    with pytest.raises(ParameterError, match=r"UnsteadyCavity.set_state: cavitator = <7 values> .*25 values, or 20 or 24"):
+        UnsteadyCavity(4096).set_state(broken)
+
+
 def test_field_names_documented():
     assert len(set(FIELD_NAMES)) == len(FIELD_NAMES)
     assert len(steady_cavity().get_state()["sections"]) == len(FIELD_NAMES)

@@ -269,8 +269,9 @@ def test_surface_event_is_the_cavitator_breaking_the_surface_when_it_comes_first
             cavitator_depths.append(-float(sim.dynamics.cavitator_position(sim.state)[1]))
     assert stop.value.event == "surface", stop.value.reason
     assert stop.value.reason.startswith("the cavitator reached the water surface at t = 0.0880 s"), stop.value.reason
-    # depths re-measured 2026-12-14 with the time loop of stage-aged sections (-0.0009 m and 0.2155 m before)
-    assert "cavitator depth -0.0018 m" in stop.value.reason and "mass centre depth 0.2158 m" in stop.value.reason
+    # depths re-measured 2026-12-14 with the time loop of stage-aged sections (-0.0009 m and 0.2155 m before), and again
+    # with the stages' own eq. (9) axis lift (-0.0018 m and 0.2158 m before)
+    assert "cavitator depth -0.0019 m" in stop.value.reason and "mass centre depth 0.2159 m" in stop.value.reason
     # every completed step had the cavitator in the water; the stopping step's end has it at the surface
     assert sim.step_index == 88 and min(cavitator_depths) > 0.0
     assert -float(sim.dynamics.cavitator_position(sim.state)[1]) <= 0.0

@@ -66,7 +66,8 @@ def test_a_state_of_another_cone_angle_is_refused():
 
 def test_no_step_beyond_a_stop_event():
     # reference: section 8's 60 deg delta-control run reaches the surface (measured 2026-12-14 with the time loop of
-    # stage-aged sections and the mid-step cavity pressure: 461.85 m, t = 3.850 s; 454 m, t = 3.788 s before)
+    # stage-aged sections and the mid-step cavity pressure: 461.85 m, t = 3.850 s; 454 m, t = 3.788 s before; with the
+    # stages' own eq. (9) axis lift, 462.21 m, t = 3.853 s)
     sim = Simulation.from_parameters({"autopilot": False})
     sim.set_inputs({"cone_angle": 60.0, "delta_z": 4.3})
     assert sim.run(stop_distance=600.0) == "surface"
@@ -75,7 +76,7 @@ def test_no_step_beyond_a_stop_event():
     assert sim.run_end["time"] == stopped_at and sim.run_end["distance"] < 600.0
     assert sim.run(stop_distance=700.0) == "surface" and sim.time == stopped_at
     assert sim.run_end["how"] == "model"
-    with pytest.raises(SimulationStop, match="the run stopped at t = 3.85 s .*initialize\\(\\) or set_state\\(\\)"):
+    with pytest.raises(SimulationStop, match="the run stopped at t = 3.853 s .*initialize\\(\\) or set_state\\(\\)"):
         sim.advance_to(stopped_at + 0.01)
     assert (sim.state == state).all()
     sim.initialize()

@@ -67,11 +67,13 @@ def test_in_steady_motion_the_aged_cavity_is_the_cavity_moved_with_the_cavitator
     """At the 40 deg balance (steady horizontal motion, the cavity laid steady with sections V h apart, h = 1 ms): the
     loads at the state moved along the path by V tau against the sections aged by tau (the frontal part moved with the
     cavitator) equal those against the snapshot moved by V tau (the earlier time loop, exact in steady motion): to
-    1e-9 of the largest load, for tau a whole number of steps (the section law is quadratic in time and the query's
+    1e-9 of the largest load (the planing force, about 1.4 kN; the totals are zero at the balance), for tau a whole number of steps (the section law is quadratic in time and the query's
     Hermite interpolation exact for it). At tau = h / 2 the query points fall half a spacing elsewhere between the
     sections, and the centres' linear interpolation (eq. (10)'s x^2 bend, about 1e-6 m over 0.12 m) moves the
-    transom's planing force by 2.2 N of 1412 N (measured 2026-12-14): the discretisation, not a difference of model."""
-    simulation = _balanced()
+    transom's planing force by 2.2 N of 1412 N (measured 2026-12-14): the discretisation, not a difference of model.
+    The rotary angle is the balance's (``delta_z_from_balance``), so that the cavitator lift of the moved state is the
+    one the cavity was laid with (eq. (9)'s axis lift "current" is the stage state's since 2026-12-14)."""
+    simulation = _balanced(delta_z_from_balance=True)
     dynamics = simulation.dynamics
     state = simulation.state.copy()
     speed = float(np.linalg.norm(state[3:6]))
@@ -84,8 +86,10 @@ def test_in_steady_motion_the_aged_cavity_is_the_cavity_moved_with_the_cavitator
     inputs = dynamics._kernel_inputs(controls, simulation.cavity, pressure)
     aged = np.array(dynamics_module._loads_entry_stage(moved, *inputs, shift, stage_time))
     translated = np.array(dynamics_module._loads_entry(moved, *inputs, shift))
-    scale = np.abs(translated[:6]).max()
+    scale = max(abs(translated[6]), abs(translated[12]))      # the cavitator drag, the planing force [N]
+    assert scale > 1e3                                        # (at the balance the totals are zero)
     np.testing.assert_allclose(aged[:6], translated[:6], rtol=0.0, atol=1e-9 * scale)
+    np.testing.assert_allclose(aged[12], translated[12], rtol=1e-9)
     assert aged[14] == pytest.approx(translated[14], abs=1e-9)       # the transom's immersion [m]
 
 
@@ -133,6 +137,57 @@ def test_a_new_section_takes_the_cavitator_lift_at_its_birth(rig):
     at_end, _ = simulation.dynamics.cavitator_lift(simulation.state, controls, cavity, pressure)
     assert born == pytest.approx(at_end, rel=1e-12, abs=1e-15)
     assert abs(born - start.cavitator_lift_coefficient) > 1e-7
+
+
+@pytest.mark.parametrize("rig", [False, True])
+def test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity(rig):
+    """eq. (9) applied quasi-steadily (``cavity_axis_lift`` = 1, the cavity's ``lift_offset="current"``, the default):
+    at every instant the whole axis is bent by the cavitator lift of that instant, and a step's end gives every section
+    the new section's offsets. An RK4 stage must see the same: the loads at the end state against the start's snapshot
+    aged and moved to t + h (``_loads_entry_stage``, the fourth stage's cavity) equal the loads at the end state against
+    the advanced cavity: the transom immersion to 1e-12 m, the planing force to 1e-9 (relative; measured 2026-12-14:
+    equal to the bit, and 5e-15). Until 2026-12-14 the stages read the offsets of the step's start (a zero-order hold
+    of the lift over the step, the section 7 open loops' first-order error, docs/vehicle.md "The step of the section 7
+    runs"); the step values with the stage request off (``step_values[7]`` = 0) give that and must differ by more than
+    1e-7 m here (measured: 18.9 mm on the vehicle, whose first step follows a delta_z jump from the balance's 0.83 deg
+    to -3 deg with a 0.5 rad/s pitch-rate seed, and 0.086 mm on the rig pitching 2 deg off its trim). p_c held
+    (``cavity_pressure_mode`` 1) so that both cavities have the same pressure."""
+    if rig:
+        from validation.rig import rig_inputs, rig_parameters
+        from validation.tank_data import load_rig_assumptions, load_tank_test
+
+        rig_assumptions, tank = load_rig_assumptions(), load_tank_test()
+        parameters = rig_parameters(rig_assumptions, tank, start_pitch_deg=2.0, towing_speed=8.5)
+        simulation = Simulation.from_parameters({**parameters, "cavity_pressure_mode": 1})
+        simulation.set_inputs(rig_inputs(rig_assumptions, tank, cone_angle_deg=40.0))
+        simulation.initialize()
+    else:
+        simulation = _balanced(cavity_pressure_mode=1)
+        simulation.set_inputs({"delta_z": -3.0})
+        simulation.seed_pitch_rate(0.5)
+    dynamics = simulation.dynamics
+    assert simulation.cavity.lift_offset == "current"
+    state, h = simulation.state.copy(), simulation.settings.internal_step
+    controls = simulation.controls(state)
+    pressure = simulation.cavity_pressure()
+    start_cavity = simulation.cavity.copy()
+    inputs = dynamics._kernel_inputs(controls, start_cavity, pressure)
+    simulation.step()
+    end = simulation.state.copy()
+    assert simulation.cavity_pressure() == pressure
+    point_0 = dynamics.cavitator_position(state)
+    velocity_0 = dynamics.cavitator_velocity(state)
+    path_0 = velocity_0 / np.linalg.norm(velocity_0)
+    shift = float((dynamics.cavitator_position(end) - point_0) @ path_0) * path_0
+    staged = dynamics_module._loads_entry_stage(end, *inputs, shift, h)
+    advanced = dynamics._load_values(end, controls, simulation.cavity, pressure)
+    assert staged[14] == pytest.approx(advanced[14], rel=0.0, abs=1e-12)
+    assert staged[12] == pytest.approx(advanced[12], rel=1e-9, abs=1e-9)
+    held = list(inputs)
+    held[4] = inputs[4].copy()
+    held[4][7] = 0.0
+    start_offsets = dynamics_module._loads_entry_stage(end, *held, shift, h)
+    assert abs(start_offsets[14] - advanced[14]) > 1e-7
 
 
 def test_the_compiled_step_is_the_python_step_of_the_stage_cavity():

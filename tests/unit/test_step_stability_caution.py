@@ -2,11 +2,13 @@
 
 Reference (measured 2026-12-14, supercav_fmu/simulation.py STEP_RATE_LIMIT_*; docs/fmi.md "Bad input and model
 stops"): the section 5 vehicle at 40 deg, default parameters, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s,
-with the time loop of stage-aged sections and the mid-step cavity pressure. Bisection on inertia_y at the default
-1 ms: unstable (planing contact on and off, none in the 0.1 ms run) below 550.6 kg m^2 (550.5-550.8) with the depth
-stabiliser, where h |lambda| = 0.252 (|lambda| the largest |eigenvalue| of the angular-rate Jacobian); 272.1 kg m^2
-at 0.5 ms (0.255), 54.4 kg m^2 at 0.1 ms (0.255); without the stabiliser 18.3 kg m^2 at 1 ms (0.928; 1.17 at 0.5 ms).
-(With the time loop before: 577 / 281 / 58 kg m^2, 0.240 / 0.247 / 0.239; open loop 37 kg m^2, 0.458.) The default
+with the time loop of stage-aged sections, the mid-step cavity pressure and the stages' own eq. (9) axis lift.
+Bisection on inertia_y at the default 1 ms: unstable (planing contact on and off, none in the 0.1 ms run) below
+247.3 kg m^2 (247.1-247.3) with the depth stabiliser, where h |lambda| = 0.560 (|lambda| the largest |eigenvalue| of
+the angular-rate Jacobian); 121.1 kg m^2 at 0.5 ms (0.572), 24.18 kg m^2 at 0.1 ms (0.573); without the stabiliser
+14.87 kg m^2 at 1 ms (1.139) and 8.244 kg m^2 at 0.5 ms (1.027). (With the stages reading the step start's axis lift:
+550.6 / 272.1 / 54.4 kg m^2, 0.252 / 0.255 / 0.255, open loop 18.3 / 7.25 kg m^2, 0.93 / 1.17; with the time loop
+before that 577 / 281 / 58 kg m^2, 0.240 / 0.247 / 0.239, open loop 37 kg m^2, 0.458.) The default
 inertia_y = 900 kg m^2 gives h |lambda| = 0.154. Roll: unstable below inertia_x = 0.1703-0.1719 kg m^2 at 1 ms,
 h |lambda| = 2.795-2.770, RK4's real-axis boundary 2.7853. The caution fires above 0.85 of the boundary
 (STEP_RATE_MARGIN). Tolerances: the thresholds exactly as measured (bisection to 0.5 kg m^2), h |lambda| to 0.005
@@ -42,11 +44,11 @@ def test_the_default_vehicle_at_1_ms_has_no_caution():
     assert _step_number(sim) == pytest.approx(0.154, abs=0.005)
 
 
-@pytest.mark.parametrize("parameters, limit", [({"inertia_y": 550.6}, simulation.STEP_RATE_LIMIT_STABILISED),
-                                               ({"inertia_y": 272.1, "internal_step": 5.0e-4},
+@pytest.mark.parametrize("parameters, limit", [({"inertia_y": 247.3}, simulation.STEP_RATE_LIMIT_STABILISED),
+                                               ({"inertia_y": 121.1, "internal_step": 5.0e-4},
                                                 simulation.STEP_RATE_LIMIT_STABILISED),
-                                               ({"inertia_y": 18.3, "autopilot": False, "delta_z_from_balance": True},
-                                                simulation.STEP_RATE_LIMIT_OPEN)])
+                                               ({"inertia_y": 8.244, "autopilot": False, "delta_z_from_balance": True,
+                                                 "internal_step": 5.0e-4}, simulation.STEP_RATE_LIMIT_OPEN)])
 def test_the_caution_fires_at_the_measured_pitch_boundary(parameters, limit):
     sim = _start(**parameters)
     text = sim.step_stability_warning
@@ -59,13 +61,14 @@ def test_the_caution_fires_at_the_measured_pitch_boundary(parameters, limit):
 
 
 def test_no_caution_inside_the_margin_open_loop():
-    # 25 kg m^2 open loop: h |lambda| = 0.676 < 0.85 x 0.93 (and stable at 1 ms: the boundary is 18.3 kg m^2)
+    # 25 kg m^2 open loop: h |lambda| = 0.676 < 0.85 x 1.03 (and stable at 1 ms: the boundary is 14.87 kg m^2)
     assert _start(inertia_y=25.0, autopilot=False, delta_z_from_balance=True).step_stability_warning is None
 
 
 def test_the_caution_tells_the_unstable_run_from_the_stable_one():
-    # the measured behaviour itself (0.5 s, 1 ms): at 540 kg m^2 (cautioned) the contact chatters, at 900 it does not
-    for inertia, chatters in ((540.0, True), (900.0, False)):
+    # the measured behaviour itself (0.5 s, 1 ms): at 240 kg m^2 (cautioned) the contact chatters, at 900 it does not
+    # (and at 540 kg m^2, which chattered with the stages reading the step start's axis lift, it no longer does)
+    for inertia, chatters in ((240.0, True), (540.0, False), (900.0, False)):
         sim = _start(inertia_y=inertia, initial_pitch_rate=SEED)
         assert (sim.step_stability_warning is not None) is chatters
         assert sim.run(stop_time=0.5) is None
