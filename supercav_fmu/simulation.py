@@ -96,8 +96,9 @@ TAIL_SLAP_CONVERGED_STEP = 5.0e-4
 #: kg m^2, 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2, 0.458 / 0.448 / 0.471. Below the boundary the
 #: afterbody chatters on the cavity wall (planing force 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms,
 #: with the first loop), with no model stop. It is not the RK4 limit of the rigid body (below): the held axis lift
-#: more than halved it until 2026-12-14; what keeps it 2.4-5 times below RK4's is not isolated (candidates: the stabiliser's
-#: command held over a step, the step-by-step birth of the sections).
+#: more than halved it until 2026-12-14; what keeps it 2.4-5 times below RK4's is not isolated (not the stabiliser's
+#: command held over a step: a probe with the law at every RK4 stage moved it by 3 %, docs/vehicle.md "The step of the
+#: section 7 runs"; a candidate: the step-by-step birth of the sections).
 #: ASSUMPTION: other vehicles share these numbers.
 STEP_RATE_LIMIT_STABILISED = 0.56
 STEP_RATE_LIMIT_OPEN = 1.03
