@@ -516,22 +516,32 @@ class Simulation:
         self._require_initialized("rate_jacobian")
         dynamics, step, pressure = self.dynamics, RATE_JACOBIAN_STEP, self.cavity_pressure()
         if self.settings.rig_mode:
+            # the pivot's state consistent with each pitch rate (position and velocity follow from it)
             pitch_rate = float(self.state[ANGULAR_VELOCITY_B][2])
-            sides = []
-            for sign in (1.0, -1.0):
-                state = pivot_state(self.initial_depth, self.initial_speed, self.pitch_balanced, self.pivot_body,
-                                    pitch_rate + sign * step)
-                loads = dynamics.loads(state, self.controls(state), self.cavity, pressure)
-                sides.append(dynamics.pivot_derivative(state, loads, self.pivot_body)[12])
-            return np.array([[(sides[0] - sides[1]) / (2.0 * step)]])
-        jacobian = np.empty((3, 3))
-        for column in range(3):
-            sides = []
-            for sign in (1.0, -1.0):
+
+            def perturbed(column, change):
+                return pivot_state(self.initial_depth, self.initial_speed, self.pitch_balanced, self.pivot_body,
+                                   pitch_rate + change)
+
+            def rate_derivative(state, loads):
+                return dynamics.pivot_derivative(state, loads, self.pivot_body)[12:13]
+            size = 1
+        else:
+            def perturbed(column, change):
                 state = self.state.copy()
-                state[ANGULAR_VELOCITY_B.start + column] += sign * step
+                state[ANGULAR_VELOCITY_B.start + column] += change
+                return state
+
+            def rate_derivative(state, loads):
+                return dynamics.rigid_body.derivative(state, loads.force_earth, loads.moment_body)[10:13]
+            size = 3
+        jacobian = np.empty((size, size))
+        for column in range(size):
+            sides = []
+            for sign in (1.0, -1.0):
+                state = perturbed(column, sign * step)
                 loads = dynamics.loads(state, self.controls(state), self.cavity, pressure)
-                sides.append(dynamics.rigid_body.derivative(state, loads.force_earth, loads.moment_body)[10:13])
+                sides.append(rate_derivative(state, loads))
             jacobian[:, column] = (sides[0] - sides[1]) / (2.0 * step)
         return jacobian
 
