@@ -76,7 +76,8 @@ SIGMA = 0.02  # [P] section 5
 INTERNAL_STEP = 1.0e-3
 #: Time step of the section 7 runs [s] (Fig. 9 a and b, the 1500 m departures; section spacing V h = 12 mm).
 #: Their open loops end in a tail-slap cycle of the afterbody on the cavity wall (about 10 Hz, from about 1.2 s at
-#: 40 deg), whose mean effect on the slow depth mode converges only at first order in the step. Measured
+#: 40 deg). HISTORY: with the time loop of the time, their amplitude converged only at first order in the step (put
+#: down to the tail-slap then; it was the time loop's three first-order errors, mended 2026-12-14, below). Measured
 #: 2026-12-14 (a review found it; 40 deg open loop, 0.01 rad/s seed, 500 m, max |H - H0| [mm] at h = 2 / 1 / 0.5 /
 #: 0.25 / 0.1 / 0.05 / 0.025 ms): 188 / **38** / 95 / 153 / 217 / 250 / 267, the limit about 285 (first-order
 #: extrapolation); the disk 116 mm at 1 ms, 1477 mm at 0.1 ms. At the 1 ms of :data:`INTERNAL_STEP` the
