@@ -190,6 +190,65 @@ def test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity(rig):
     assert abs(start_offsets[14] - advanced[14]) > 1e-7
 
 
+def test_a_half_step_stage_bends_the_axis_with_its_own_state_lift():
+    """The RK4 stages at t = h/2 (not only the one at t = h) see the axis of eq. (9) bent by their own state's cavitator
+    lift (``cavity_axis_lift`` = 1, ``lift_offset="current"``; docs/vehicle.md "The step of the section 7 runs" item 3).
+    Reference, built independently of the stage path (``set_stage_lift_offsets``, ``_stage_centre``): a copy of the
+    step start's cavity whose living sections and stored cavitator take the eq. (9)-(10) offset vectors of that state
+    (``_offset_vectors`` of its c_y, lift direction in earth axes, sigma at the cavitator depth with the step's p_c, the
+    cavitator speed), as ``_advance_sections`` writes them at a step's end, queried as a stage without the request
+    (``step_values[7]`` = 0): the transom immersion equal to 1e-12 m and the planing force to 1e-9 (relative; measured
+    in a review of 2026-12-14: 0 m and 0 N apart). The snapshot's own offsets must be more than 1e-7 m off (so a
+    variant that bends the axis at t = h only fails: measured, it leaves the 40 deg Fig. 9 a open loop at 214.8 mm at
+    1 ms against 281.0 mm). The state is the step's end after the delta_z jump of
+    :func:`test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity`; p_c held."""
+    simulation = _balanced(cavity_pressure_mode=1)
+    simulation.set_inputs({"delta_z": -3.0})
+    simulation.seed_pitch_rate(0.5)
+    dynamics = simulation.dynamics
+    assert simulation.cavity.lift_offset == "current"
+    state, h = simulation.state.copy(), simulation.settings.internal_step
+    controls = simulation.controls(state)
+    pressure = simulation.cavity_pressure()
+    start_cavity = simulation.cavity.copy()
+    inputs = dynamics._kernel_inputs(controls, start_cavity, pressure)
+    simulation.step()
+    stage_state = simulation.state.copy()
+    point_0 = dynamics.cavitator_position(state)
+    velocity_0 = dynamics.cavitator_velocity(state)
+    path_0 = velocity_0 / np.linalg.norm(velocity_0)
+    shift = float((dynamics.cavitator_position(stage_state) - point_0) @ path_0) * path_0
+    staged = dynamics_module._loads_entry_stage(stage_state, *inputs, shift, 0.5 * h)
+
+    water = simulation.water
+    c_y, lift_direction = dynamics.cavitator_lift(stage_state, controls, start_cavity, pressure)
+    speed = float(np.linalg.norm(dynamics.cavitator_velocity(stage_state)))
+    depth = -float(dynamics.cavitator_position(stage_state)[1])
+    sigma = 2.0 * (water.atmospheric_pressure + water.density * water.gravity * depth - pressure) / (
+        water.density * speed ** 2)
+    _, sqrt_cx0, _, gamma = start_cavity.cone_parameters(cavity_unsteady._cone(controls.cone_angle, "test"))
+    offsets = cavity_unsteady._offset_vectors(float(simulation.cavitator.base_diameter), gamma, sqrt_cx0, sigma, speed,
+                                              water.gravity, float(c_y), tuple(float(c) for c in lift_direction))
+    bent = start_cavity.copy()
+    block = bent._sections[:, bent._start:bent._end]
+    o0, o1 = cavity_unsteady._O0X, cavity_unsteady._O1X
+    for k in range(3):
+        block[o0 + k, :] = offsets[0][k]
+        block[o1 + k, :] = offsets[1][k]
+    first = cavity_unsteady.CAVITATOR_FIELDS.index("offset0_x")
+    bent._cavitator[first:first + 9] = np.concatenate(offsets)
+    held = list(dynamics._kernel_inputs(controls, bent, pressure))
+    held[4] = held[4].copy()
+    held[4][7] = 0.0
+    reference = dynamics_module._loads_entry_stage(stage_state, *held, shift, 0.5 * h)
+    assert staged[14] == pytest.approx(reference[14], rel=0.0, abs=1e-12)
+    assert staged[12] == pytest.approx(reference[12], rel=1e-9, abs=1e-9)
+    snapshot = list(inputs)
+    snapshot[4] = inputs[4].copy()
+    snapshot[4][7] = 0.0
+    assert abs(dynamics_module._loads_entry_stage(stage_state, *snapshot, shift, 0.5 * h)[14] - reference[14]) > 1e-7
+
+
 def test_the_compiled_step_is_the_python_step_of_the_stage_cavity():
     """The vehicle's compiled RK4 step (``dynamics._rk4_in_cavity``: the sections aged to the stage times 0, h/2, h,
     the stage chosen from t) and a Python RK4 step (``rigid_body.rk4_step``) whose stages take
