@@ -83,39 +83,37 @@ RESULT_COLUMNS = (
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 5.0e-4
 
-#: The step number ``h |lambda|`` [1] at which a run of the free section 5 vehicle at 40 deg goes unstable in pitch/yaw,
-#: with the depth stabiliser (16)/(17) and without it (``delta_z_from_balance``, open loop), ``lambda`` the largest
-#: |eigenvalue| of its angular-rate Jacobian (:meth:`Simulation.rate_jacobian`). MEASURED 2026-12-14 (bisection on
-#: inertia_y, 0.5 s runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and
-#: none, which the 0.1 ms runs of the same vehicles never have), with the stages' own eq. (9) axis lift (the time loop
-#: since the third change of 2026-12-14): with the stabiliser inertia_y = 247.3 / 121.1 / 24.18 kg m^2 at h = 1 / 0.5 /
-#: 0.1 ms, h |lambda| = 0.560 / 0.572 / 0.573; open loop 14.87 / 8.244 kg m^2 at 1 / 0.5 ms, h |lambda| = 1.139 /
-#: 1.027 (the lower taken each time). With the stages reading the step start's axis lift (stage-aged sections and the
-#: mid-step cavity pressure, e1dd041, c642799): 550.6 / 272.1 / 54.4 kg m^2, 0.252 / 0.255 / 0.255; open loop 18.3 /
-#: 7.25 kg m^2, 0.93 / 1.17. With the time loop before that (the snapshot moved with the cavitator): 577 / 281 / 58
-#: kg m^2, 0.240 / 0.247 / 0.239; open loop 37 / 18.9 / 9.0 kg m^2, 0.458 / 0.448 / 0.471. Below the boundary the
-#: afterbody chatters on the cavity wall (planing force 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms,
-#: with the first loop), with no model stop. It is not the RK4 limit of the rigid body (below): the held axis lift
-#: more than halved it until 2026-12-14; what keeps it 2.4-5 times below RK4's is not isolated (not the stabiliser's
-#: command held over a step: a probe with the law at every RK4 stage moved it by 3 %, docs/vehicle.md "The step of the
-#: section 7 runs"; a candidate: the step-by-step birth of the sections).
-#: ASSUMPTION: other vehicles share these numbers.
-STEP_RATE_LIMIT_STABILISED = 0.56
-STEP_RATE_LIMIT_OPEN = 1.03
-#: RK4's stability boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW]
-#: section IV.2, Fig. 2.1), the limit of the roll mode: its damping (the fins' roll control) acts within the RK4 stages.
-#: MEASURED 2026-12-14 (bisection on inertia_x, 0.5 s runs with a 0.01 rad/s roll-rate seed; unstable: a model stop or
-#: |roll| > 1 deg): the default vehicle at 1 ms goes unstable between inertia_x = 0.1719 and 0.1703 kg m^2, h |lambda| =
-#: 2.770 and 2.795.
-STEP_RATE_LIMIT_ROLL = 2.7853
+#: The step number ``h |lambda|`` [1] beyond which a fixed-step run goes unstable, ``lambda`` the largest |eigenvalue| of
+#: the angular-rate Jacobian (:meth:`Simulation.rate_jacobian`, with the loads an RK4 stage sees): RK4's stability
+#: boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW] section IV.2,
+#: Fig. 2.1), for every axis. MEASURED 2026-12-14 on the free section 5 vehicle at 40 deg (bisection on inertia_y, 0.5 s
+#: runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and none, which the
+#: 0.1 ms runs of the same vehicles never have; the time loop since ee1dc7d): with the depth stabiliser inertia_y =
+#: 247.3 / 121.1 / 24.18 kg m^2 at h = 1 / 0.5 / 0.1 ms, where h lambda = -2.878 / -2.938 / -2.943; open loop 14.87 /
+#: 8.244 kg m^2 at 1 / 0.5 ms, h lambda = -3.32 / -2.994: the runs go unstable 3-19 % beyond RK4's boundary of the
+#: start's linearisation (the caution errs on the safe side). Roll: unstable between inertia_x = 0.1719 and 0.1703 kg
+#: m^2 at 1 ms, h |lambda| = 2.770-2.795. Until 2026-12-14 the Jacobian held the cavity's eq. (9) axis at the step
+#: start's lift, which left out the damping that the quasi-steady axis bend adds through the cavitator's lift (the lift
+#: changes with the pitch rate, the axis at the transom with it): its |lambda| was 5.1 times smaller at 40 deg with the
+#: stabiliser, 2.9 open loop (a review of 2026-12-14), and the limits were fitted to it (0.56 with the stabiliser, 1.03
+#: without; 0.25 / 0.93 with the stages' held axis lift of the loop before ee1dc7d, whose measured boundaries were 550.6 /
+#: 272.1 / 54.4 and 18.3 / 7.25 kg m^2). Below the boundary the afterbody chatters on the cavity wall (planing force
+#: 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms, with the first loop of 2026-12-14), with no model
+#: stop.
+STEP_RATE_LIMIT = 2.7853
 #: Share [1] of the boundary above which :attr:`Simulation.step_stability_warning` cautions (CHOICE: a 15 % margin
-#: for the estimate's spread, 0.560-0.573 and 1.03-1.14 above; the section 5 vehicle at the default 1 ms is at 0.28
-#: of it in pitch, h |lambda| = 0.154, and at 0.02 of it in roll).
+#: for the estimate; the section 5 vehicle at the default 1 ms is at 0.28 of it in pitch, h |lambda| = 0.791, and at
+#: 0.02 of it in roll).
 STEP_RATE_MARGIN = 0.85
 #: Angular-rate step [rad/s] of the central differences of :meth:`Simulation.rate_jacobian` (CHOICE: 1e-4 rad/s moves
 #: the transom 0.2 mm/s and the fins' angle of attack 2e-6 rad at 120 m/s; 1e-3 and 1e-5 rad/s give the same h |lambda|
 #: to 2e-10, measured 2026-12-14 at the default, 577 kg m^2, inertia_x = 0.1703 kg m^2 and the 37 kg m^2 open loop).
 RATE_JACOBIAN_STEP = 1.0e-4
+#: Stage time [s] of the loads of :meth:`Simulation.rate_jacobian`: those of an RK4 stage an instant into the step
+#: (``VehicleDynamics.loads(stage_time=...)``), whose cavity bends its eq. (9) axis with the perturbed state's own
+#: cavitator lift as every stage after the first does (the default ``cavity_axis_lift`` = 1); the sections' ageing by
+#: 1e-9 s is negligible (CHOICE).
+RATE_JACOBIAN_STAGE_TIME = 1.0e-9
 
 
 class RecordedRows:
@@ -509,9 +507,11 @@ class Simulation:
         Jacobian, by central differences of step :data:`RATE_JACOBIAN_STEP` (body rates omega_x roll, omega_y yaw,
         omega_z pitch; 3 x 3; on the rig 1 x 1, pitch about the pivot, states of ``balancing.pivot_state``).
 
-        The loads are those of an RK4 stage at this state against the current cavity (``VehicleDynamics.loads``), with
-        the control angles re-evaluated at each perturbed state (:meth:`controls`: the stabiliser's pitch-rate
-        feedback is in it). The rigid-body derivative of ``rigid_body.RigidBody.derivative`` (the free vehicle, [SL]
+        The loads are those of an RK4 stage an instant into a step from this state (``VehicleDynamics.loads`` with
+        ``stage_time`` = :data:`RATE_JACOBIAN_STAGE_TIME`): with the quasi-steady axis lift the cavity's axis bends
+        with each perturbed state's own cavitator lift, as in the stages after the first (since 2026-12-14; before,
+        with the step start's lift held, the estimate missed that damping). The control angles are re-evaluated at
+        each perturbed state (:meth:`controls`: the stabiliser's pitch-rate feedback is in it). The rigid-body derivative of ``rigid_body.RigidBody.derivative`` (the free vehicle, [SL]
         ch. 1) or ``VehicleDynamics.pivot_derivative`` (the rig, paper section 10)."""
         self._require_initialized("rate_jacobian")
         dynamics, step, pressure = self.dynamics, RATE_JACOBIAN_STEP, self.cavity_pressure()
@@ -540,7 +540,8 @@ class Simulation:
             sides = []
             for sign in (1.0, -1.0):
                 state = perturbed(column, sign * step)
-                loads = dynamics.loads(state, self.controls(state), self.cavity, pressure)
+                loads = dynamics.loads(state, self.controls(state), self.cavity, pressure,
+                                       stage_time=RATE_JACOBIAN_STAGE_TIME)
                 sides.append(rate_derivative(state, loads))
             jacobian[:, column] = (sides[0] - sides[1]) / (2.0 * step)
         return jacobian
@@ -554,30 +555,26 @@ class Simulation:
             eigenvalues, vectors = np.linalg.eig(self.rate_jacobian())
         except (ParameterError, ValueError, ArithmeticError, np.linalg.LinAlgError):
             return None
-        h = self.settings.internal_step
-        stabilised = self.settings.autopilot and not self.settings.program_path and not self.settings.rig_mode
-        pitch_limit = STEP_RATE_LIMIT_STABILISED if stabilised else STEP_RATE_LIMIT_OPEN
-        worst = None  # (share of the limit, |lambda| [1/s], limit [1], axis)
+        h, limit = self.settings.internal_step, STEP_RATE_LIMIT
+        worst = None  # (|lambda| [1/s], axis)
         for index, eigenvalue in enumerate(eigenvalues):
             roll = not self.settings.rig_mode and int(np.argmax(np.abs(vectors[:, index]))) == 0
-            limit = STEP_RATE_LIMIT_ROLL if roll else pitch_limit
             rate = float(abs(eigenvalue))
             if not math.isfinite(rate):
                 return None
-            if worst is None or h * rate / limit > worst[0]:
-                worst = (h * rate / limit, rate, limit, "roll" if roll else "pitch/yaw")
-        share, rate, limit, axis = worst
-        if share <= STEP_RATE_MARGIN:
+            if worst is None or rate > worst[0]:
+                worst = (rate, "roll" if roll else "pitch/yaw")
+        rate, axis = worst
+        if h * rate / limit <= STEP_RATE_MARGIN:
             return None
         largest_stable = limit / rate
         vehicle = self.vehicle
-        boundary = ("RK4's own, on the negative real axis" if axis == "roll" else
-                    f"measured, {'with' if stabilised else 'without'} the depth stabiliser")
+        boundary = "RK4's own, on the negative real axis"
         return (f"internal_step = {h:g} s is too large for this vehicle's {axis} damping: h |lambda| = {h * rate:.3g}, "
                 f"|lambda| = {rate:.4g} 1/s the largest |eigenvalue| of the angular-rate Jacobian at the start "
                 f"(inertia_y = {vehicle.inertia_y:g} kg m^2, inertia_x = {vehicle.inertia_x:g} kg m^2), against the "
                 f"stability boundary h |lambda| = {limit:g} ({boundary}; the section 5 vehicle at the default 1 ms: "
-                f"0.154 in pitch): beyond it the run goes unstable without saying so ("
+                f"0.791 in pitch): beyond it the run goes unstable without saying so ("
                 + ("the afterbody chatters on the cavity wall, planing contact on and off every few steps"
                    if axis != "roll" else "the roll rate grows until a load law leaves its range")
                 + f"); largest stable step about {largest_stable:.3g} s, use internal_step <= "
@@ -863,12 +860,12 @@ class Simulation:
 
     @property
     def step_stability_warning(self) -> str | None:
-        """A caution, or None: the internal step is beyond :data:`STEP_RATE_MARGIN` of the measured stability boundary
-        of the step for this vehicle's angular-rate damping, estimated at :meth:`initialize` from the largest
-        |eigenvalue| of :meth:`rate_jacobian` (``h |lambda|`` against :data:`STEP_RATE_LIMIT_STABILISED` with the
-        depth stabiliser, :data:`STEP_RATE_LIMIT_OPEN` without); the message names h |lambda|, the step and the
-        largest stable step. The FMU logs it once as a warning at fmi2ExitInitializationMode; the start is not
-        refused (a caution: the boundary was measured on the section 5 vehicle). None before :meth:`initialize`."""
+        """A caution, or None: the internal step is beyond :data:`STEP_RATE_MARGIN` of RK4's stability boundary for this
+        vehicle's angular-rate damping, estimated at :meth:`initialize` from the largest |eigenvalue| of
+        :meth:`rate_jacobian` (``h |lambda|`` against :data:`STEP_RATE_LIMIT`); the message names h |lambda|, the step
+        and the largest stable step. The FMU logs it once as a warning at fmi2ExitInitializationMode; the start is not
+        refused (a caution: the estimate is the start's linearisation; the section 5 vehicle's runs go unstable 3-19 %
+        beyond it). None before :meth:`initialize`."""
         return self._step_stability_warning
 
     @property
@@ -884,7 +881,7 @@ class Simulation:
                 f"and none by t = {self.time:.3g} s) at internal_step = {h:g} s: in this phase an open-loop run's "
                 f"depth and pitch may depend on the step (the section 7 open loop of the disk: max |H - H0| over "
                 f"500 m 1349 mm at 1 ms, 1448 mm at 0.5 ms, 1460 mm at 0.1 ms); for such runs use internal_step <= "
-                f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with twice that (docs/vehicle.md 'The step of the section "
+                f"{TAIL_SLAP_CONVERGED_STEP:g} s and compare with half that (docs/vehicle.md 'The step of the section "
                 f"7 runs')")
 
     def _drag_coefficient_zero_sigma(self, cone_angle) -> float:
