@@ -118,8 +118,8 @@ _C_STAGE = CAVITATOR_FIELDS.index("stage_time")
 _C_ACC = CAVITATOR_FIELDS.index("stage_acceleration")
 _C_GAIN = CAVITATOR_FIELDS.index("stage_depth_gain")
 _C_CENTRE = CAVITATOR_FIELDS.index("stage_depth_at_centre")
-#: ... and of the stage's eq. (9) axis lift (``lift_offset="current"``): with ``stage_lift_offsets`` = 1 the stage copy's
-#: offset0/offset1 are those of the stage's own cavitator lift, and the query bends every section's axis by them
+#: ... and of the stage's eq. (9) axis lift (``lift_offset="current"``): with ``stage_lift_offsets`` = 1 the stage
+#: copy's offset0/offset1 are those of the stage's own cavitator lift, and the query bends every section's axis by them
 #: (:func:`set_stage_lift_offsets`, :func:`_stage_centre`; 0 in the stored cavitator).
 _C_LIFT = CAVITATOR_FIELDS.index("stage_lift_offsets")
 _C_OFFSETS = CAVITATOR_FIELDS.index("offset0_x")

@@ -77,14 +77,14 @@ RESULT_COLUMNS = (
 #: to be converged (docs/vehicle.md "The step of the section 7 runs"). Measured 2026-12-14 with the stages' own eq. (9)
 #: axis lift, the Fig. 9 a open loops' max |H - H0| over 500 m at 1 / 0.5 / 0.1 ms: 40 deg 281.0 / 283.1 / 284.5 mm,
 #: 60 deg 795.5 / 800.4 / 801.0 mm, the disk 1348.5 / 1447.6 / 1460.4 mm (and 1487.5 mm at 0.8 ms: not yet in the
-#: asymptotic range at 1 ms; 126 contact changes at 1 ms). Before that change (the stages reading the step start's axis lift)
-#: the 40 deg run converged at first order, 186 / 234 / 275 mm, and the step was 0.2 ms. Both CHOICES, set after
+#: asymptotic range at 1 ms; 126 contact changes at 1 ms). Before that change (the stages reading the step start's
+#: axis lift) the 40 deg run converged at first order, 186 / 234 / 275 mm, and the step was 0.2 ms. Both CHOICES, set after
 #: those counts and steps were measured (a caution, not a check: nothing is decided by them).
 TAIL_SLAP_CONTACT_CHANGES = 20
 TAIL_SLAP_CONVERGED_STEP = 5.0e-4
 
-#: The step number ``h |lambda|`` [1] beyond which a fixed-step run goes unstable, ``lambda`` the largest |eigenvalue| of
-#: the angular-rate Jacobian (:meth:`Simulation.rate_jacobian`, with the loads an RK4 stage sees): RK4's stability
+#: The step number ``h |lambda|`` [1] beyond which a fixed-step run goes unstable, ``lambda`` the largest |eigenvalue|
+#: of the angular-rate Jacobian (:meth:`Simulation.rate_jacobian`, with the loads an RK4 stage sees): RK4's stability
 #: boundary on the negative real axis, |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 at z = -2.7853 ([HNW] section IV.2,
 #: Fig. 2.1), for every axis. MEASURED 2026-12-14 on the free section 5 vehicle at 40 deg (bisection on inertia_y, 0.5 s
 #: runs seeded with initial_pitch_rate = 0.1 deg/s; unstable: a change between planing contact and none, which the
@@ -96,8 +96,8 @@ TAIL_SLAP_CONVERGED_STEP = 5.0e-4
 #: start's lift, which left out the damping that the quasi-steady axis bend adds through the cavitator's lift (the lift
 #: changes with the pitch rate, the axis at the transom with it): its |lambda| was 5.1 times smaller at 40 deg with the
 #: stabiliser, 2.9 open loop (a review of 2026-12-14), and the limits were fitted to it (0.56 with the stabiliser, 1.03
-#: without; 0.25 / 0.93 with the stages' held axis lift of the loop before ee1dc7d, whose measured boundaries were 550.6 /
-#: 272.1 / 54.4 and 18.3 / 7.25 kg m^2). Below the boundary the afterbody chatters on the cavity wall (planing force
+#: without; 0.25 / 0.93 with the stages' held axis lift of the loop before ee1dc7d, whose measured boundaries were
+#: 550.6 / 272.1 / 54.4 and 18.3 / 7.25 kg m^2). Below the boundary the afterbody chatters on the cavity wall (planing force
 #: 0-1855 N against a steady 844 N at inertia_y = 560 kg m^2, 1 ms, with the first loop of 2026-12-14), with no model
 #: stop.
 STEP_RATE_LIMIT = 2.7853

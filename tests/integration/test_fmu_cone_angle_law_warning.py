@@ -53,7 +53,8 @@ def test_no_law_warning_on_the_same_side_of_beta_cr_or_without_a_law(make, value
 def test_the_fmu_cautions_once_about_a_tail_slap_at_the_default_step(make):  # noqa: F811
     """Review of 2026-12-14: the Fig. 9 a open loop at 40 deg through the FMU gave 38 mm over 500 m at the default 1 ms
     against 217 mm at 0.1 ms with fmi2OK and no message. Reference: Simulation.tail_slap_step_warning (>= 20 changes
-    between planing contact and none at a step above 0.5 ms, 0.2 ms until the third change of 2026-12-14; docs/vehicle.md 'The step of the section 7 runs'): one
+    between planing contact and none at a step above 0.5 ms, 0.2 ms until the third change of 2026-12-14;
+    docs/vehicle.md 'The step of the section 7 runs'): one
     warning over the 4.2 s (500 m) run, the steps still OK."""
     vehicle = make("slap")
     vehicle.start({"autopilot": False, "delta_z_from_balance": True, "initial_pitch_rate": 0.573})

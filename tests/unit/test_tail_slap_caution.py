@@ -6,9 +6,9 @@ contact and none over 500 m at 1 ms, and its max |H - H0| converges at first ord
 at 0.1 ms); the stabilised run (law (17)) keeps contact (0-2 changes). With the time loop of e1dd041/c642799
 (re-measured 2026-12-14): 85 changes at 1 ms, 186 / 275 mm at 1 / 0.1 ms; the stabilised run 2 changes. With the
 stages' own eq. (9) axis lift (re-measured 2026-12-14): 63 changes at 1 ms, 281.0 / 284.5 mm at 1 / 0.1 ms,
-the stabilised run 0 changes, and the disk's open loop 1348.5 / 1447.6 / 1460.4 mm at 1 / 0.5 / 0.1 ms. The caution needs >= 20 changes
-(simulation.TAIL_SLAP_CONTACT_CHANGES) at a step above 0.5 ms (TAIL_SLAP_CONVERGED_STEP; 0.2 ms until then). Exact
-thresholds.
+the stabilised run 0 changes, and the disk's open loop 1348.5 / 1447.6 / 1460.4 mm at 1 / 0.5 / 0.1 ms. The caution
+needs >= 20 changes (simulation.TAIL_SLAP_CONTACT_CHANGES) at a step above 0.5 ms (TAIL_SLAP_CONVERGED_STEP; 0.2 ms
+until then). Exact thresholds.
 """
 
 from __future__ import annotations
