@@ -358,11 +358,17 @@ def stale_sources(fmu_path: Path | str, slave_script: Path | str | None = None,
 
 
 def build_fmu_in_subprocess(out_dir: Path | str, timeout: float = 300.0) -> Path:
-    """:func:`build_fmu` in a child Python process (keeps the caller's modules and sys.path clean)."""
+    """:func:`build_fmu` in a child Python process (keeps the caller's modules and sys.path clean).
+
+    The child imports the ``supercav_fmu`` this process has imported (its folder's parent first on ``sys.path``) and
+    not the working directory: ``-P`` keeps the folder the child runs in off ``sys.path``, so that a user's file
+    there named like a module of the standard library (``bisect.py``, ``random.py``, ...) cannot shadow it (until
+    2026-12-14 one did, and the build failed with an ImportError from inside ``tempfile``)."""
     out_dir = Path(out_dir).resolve()
-    command = [sys.executable, "-c",
-               "import sys; from supercav_fmu.fmu_build import build_fmu; print(build_fmu(sys.argv[1]))",
-               str(out_dir)]
+    command = [sys.executable, "-P", "-c",
+               "import sys; sys.path.insert(0, sys.argv[2]); from supercav_fmu.fmu_build import build_fmu; "
+               "print(build_fmu(sys.argv[1]))",
+               str(out_dir), str(package_dir().parent)]
     completed = subprocess.run(command, cwd=out_dir.parent if out_dir.parent.exists() else None,
                                capture_output=True, text=True, timeout=timeout)
     if completed.returncode != 0:

@@ -129,8 +129,8 @@ PARAMETERS: tuple[Variable, ...] = (
        "(quasi-steady; docs/physics-cavity.md)", "Integer"),
     _p("internal_step", "s", 1.0e-3, 1.0e-5, 1.0e-2,
        "Fixed internal integration step (also the cavity section spacing divided by the speed); 1 ms converges the "
-       "stabilised runs and the section 8 distances, but an open loop whose afterbody tail-slaps on the cavity wall "
-       "needs about 0.1 ms (docs/vehicle.md 'The step of the section 7 runs')"),
+       "stabilised runs, the section 8 distances and the 40 and 60 deg open loops' tail-slap (within about 1 %), "
+       "the disk's open loop wants 0.5 ms (docs/vehicle.md 'The step of the section 7 runs')"),
     _p("leakage_law", "", 0, 0, 2,
        "Gas leakage law: 0 automatic (re-entrant jet unless its equilibrium has sigma Fr_d < 1), 1 re-entrant "
        "jet, 2 twin vortex (the section 2 tank rig: sigma Fr_d ~ 0.45)", "Integer"),

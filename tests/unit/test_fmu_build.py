@@ -420,3 +420,20 @@ def test_stale_sources_names_changed_added_and_removed_files(tmp_path):
     (tmp_path / "broken.fmu").write_text("not a zip")
     problem = stale_sources(tmp_path / "broken.fmu", slave, package)
     assert len(problem) == 1 and "broken.fmu" in problem[0]
+
+
+def test_the_build_subprocess_is_not_shadowed_by_files_beside_the_output_folder(tmp_path):
+    """``supercav simulate --out run/`` builds the FMU in a child process whose working directory is the output
+    folder's parent. Until 2026-12-14 that folder was on the child's ``sys.path`` (``python -c``), and a user's
+    ``bisect.py`` there shadowed the standard library's: the build failed with an ImportError from inside
+    ``tempfile`` (found 2026-12-14 with a scratch script of that name). Reference: the build succeeds and gives a
+    valid zip with modelDescription.xml, with files that raise on import beside the output folder, named like
+    standard-library modules the build imports (``bisect``/``random``: shadowed in a fresh virtual environment;
+    ``json``/``argparse``: also where a ``.pth`` file has imported the first two at start-up, as on this machine's
+    system Python; the old command failed with each of the four, measured)."""
+    for name in ("bisect.py", "random.py", "json.py", "argparse.py"):
+        (tmp_path / name).write_text("raise RuntimeError('a user file shadowed the standard library')\n")
+    out = tmp_path / "run"
+    fmu_path = fmu_build.build_fmu_in_subprocess(out)
+    with zipfile.ZipFile(fmu_path) as archive:
+        assert "modelDescription.xml" in archive.namelist()
