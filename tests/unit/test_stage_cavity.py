@@ -139,6 +139,44 @@ def test_a_new_section_takes_the_cavitator_lift_at_its_birth(rig):
     assert abs(born - start.cavitator_lift_coefficient) > 1e-7
 
 
+def _one_step(simulation):
+    """One step of ``simulation`` (p_c held) and what the stage tests compare: the dynamics, the start's controls and
+    p_c, a copy of the start's cavity and its kernel inputs, the end state, the cavitator's advance along the start's
+    path (the stage shift) and the step h."""
+    dynamics = simulation.dynamics
+    assert simulation.cavity.lift_offset == "current"
+    state, h = simulation.state.copy(), simulation.settings.internal_step
+    controls = simulation.controls(state)
+    pressure = simulation.cavity_pressure()
+    start_cavity = simulation.cavity.copy()
+    inputs = dynamics._kernel_inputs(controls, start_cavity, pressure)
+    simulation.step()
+    end = simulation.state.copy()
+    assert simulation.cavity_pressure() == pressure
+    point_0 = dynamics.cavitator_position(state)
+    velocity_0 = dynamics.cavitator_velocity(state)
+    path_0 = velocity_0 / np.linalg.norm(velocity_0)
+    shift = float((dynamics.cavitator_position(end) - point_0) @ path_0) * path_0
+    return dynamics, controls, pressure, start_cavity, inputs, end, shift, h
+
+
+def _without_stage_lift(inputs):
+    """Kernel inputs with the stages' own-lift request off (``step_values[7]`` = 0): the step start's axis offsets."""
+    held = list(inputs)
+    held[4] = inputs[4].copy()
+    held[4][7] = 0.0
+    return held
+
+
+def _after_a_delta_z_jump():
+    """The 40 deg vehicle (p_c held) whose first step follows a delta_z jump from the balance to -3 deg with a 0.5
+    rad/s pitch-rate seed."""
+    simulation = _balanced(cavity_pressure_mode=1)
+    simulation.set_inputs({"delta_z": -3.0})
+    simulation.seed_pitch_rate(0.5)
+    return simulation
+
+
 @pytest.mark.parametrize("rig", [False, True])
 def test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity(rig):
     """eq. (9) applied quasi-steadily (``cavity_axis_lift`` = 1, the cavity's ``lift_offset="current"``, the default):
@@ -162,31 +200,13 @@ def test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity(rig):
         simulation.set_inputs(rig_inputs(rig_assumptions, tank, cone_angle_deg=40.0))
         simulation.initialize()
     else:
-        simulation = _balanced(cavity_pressure_mode=1)
-        simulation.set_inputs({"delta_z": -3.0})
-        simulation.seed_pitch_rate(0.5)
-    dynamics = simulation.dynamics
-    assert simulation.cavity.lift_offset == "current"
-    state, h = simulation.state.copy(), simulation.settings.internal_step
-    controls = simulation.controls(state)
-    pressure = simulation.cavity_pressure()
-    start_cavity = simulation.cavity.copy()
-    inputs = dynamics._kernel_inputs(controls, start_cavity, pressure)
-    simulation.step()
-    end = simulation.state.copy()
-    assert simulation.cavity_pressure() == pressure
-    point_0 = dynamics.cavitator_position(state)
-    velocity_0 = dynamics.cavitator_velocity(state)
-    path_0 = velocity_0 / np.linalg.norm(velocity_0)
-    shift = float((dynamics.cavitator_position(end) - point_0) @ path_0) * path_0
+        simulation = _after_a_delta_z_jump()
+    dynamics, controls, pressure, _, inputs, end, shift, h = _one_step(simulation)
     staged = dynamics_module._loads_entry_stage(end, *inputs, shift, h)
     advanced = dynamics._load_values(end, controls, simulation.cavity, pressure)
     assert staged[14] == pytest.approx(advanced[14], rel=0.0, abs=1e-12)
     assert staged[12] == pytest.approx(advanced[12], rel=1e-9, abs=1e-9)
-    held = list(inputs)
-    held[4] = inputs[4].copy()
-    held[4][7] = 0.0
-    start_offsets = dynamics_module._loads_entry_stage(end, *held, shift, h)
+    start_offsets = dynamics_module._loads_entry_stage(end, *_without_stage_lift(inputs), shift, h)
     assert abs(start_offsets[14] - advanced[14]) > 1e-7
 
 
@@ -202,22 +222,8 @@ def test_a_half_step_stage_bends_the_axis_with_its_own_state_lift():
     variant that bends the axis at t = h only fails: measured, it leaves the 40 deg Fig. 9 a open loop at 214.8 mm at
     1 ms against 281.0 mm). The state is the step's end after the delta_z jump of
     :func:`test_the_stage_at_the_step_end_sees_the_axis_the_step_gives_the_cavity`; p_c held."""
-    simulation = _balanced(cavity_pressure_mode=1)
-    simulation.set_inputs({"delta_z": -3.0})
-    simulation.seed_pitch_rate(0.5)
-    dynamics = simulation.dynamics
-    assert simulation.cavity.lift_offset == "current"
-    state, h = simulation.state.copy(), simulation.settings.internal_step
-    controls = simulation.controls(state)
-    pressure = simulation.cavity_pressure()
-    start_cavity = simulation.cavity.copy()
-    inputs = dynamics._kernel_inputs(controls, start_cavity, pressure)
-    simulation.step()
-    stage_state = simulation.state.copy()
-    point_0 = dynamics.cavitator_position(state)
-    velocity_0 = dynamics.cavitator_velocity(state)
-    path_0 = velocity_0 / np.linalg.norm(velocity_0)
-    shift = float((dynamics.cavitator_position(stage_state) - point_0) @ path_0) * path_0
+    simulation = _after_a_delta_z_jump()
+    dynamics, controls, pressure, start_cavity, inputs, stage_state, shift, h = _one_step(simulation)
     staged = dynamics_module._loads_entry_stage(stage_state, *inputs, shift, 0.5 * h)
 
     water = simulation.water
@@ -237,15 +243,11 @@ def test_a_half_step_stage_bends_the_axis_with_its_own_state_lift():
         block[o1 + k, :] = offsets[1][k]
     first = cavity_unsteady.CAVITATOR_FIELDS.index("offset0_x")
     bent._cavitator[first:first + 9] = np.concatenate(offsets)
-    held = list(dynamics._kernel_inputs(controls, bent, pressure))
-    held[4] = held[4].copy()
-    held[4][7] = 0.0
+    held = _without_stage_lift(dynamics._kernel_inputs(controls, bent, pressure))
     reference = dynamics_module._loads_entry_stage(stage_state, *held, shift, 0.5 * h)
     assert staged[14] == pytest.approx(reference[14], rel=0.0, abs=1e-12)
     assert staged[12] == pytest.approx(reference[12], rel=1e-9, abs=1e-9)
-    snapshot = list(inputs)
-    snapshot[4] = inputs[4].copy()
-    snapshot[4][7] = 0.0
+    snapshot = _without_stage_lift(inputs)
     assert abs(dynamics_module._loads_entry_stage(stage_state, *snapshot, shift, 0.5 * h)[14] - reference[14]) > 1e-7
 
 
